@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(duet VERSION 0.1.0 DESCRIPTION "Two-arm tabletop rearrangement planning" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(DUET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DUET_BUILD_TESTS "Build the test suite" ON)
+option(DUET_BUILD_BENCH "Build the benchmark programs" ON)
+
+find_program(DUET_CCACHE ccache)
+if(DUET_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${DUET_CCACHE})
+endif()
+
+if(DUET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings as errors on our own code only; third-party headers come in as SYSTEM.
+function(duet_target_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+# Where the shared benchmark data lives (../shared/data beside the project root).
+set(DUET_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Netlib/MIPLIB/TSPLIB data")
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(milp)
+add_subdirectory(geometry)
+add_subdirectory(core)
+add_subdirectory(planners)
+add_subdirectory(apps)
+if(DUET_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(DUET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+# Benchmark programs (see docs/benchmarks.md). Peers (CLP, CBC, GLPK, HiGHS) are
+# run as external processes by the scripts here, never linked.

@@ -1,0 +1,27 @@
+# Third-party dependencies, all Debian 12 packages (see ../shared/DESIGN.md §3).
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+
+# SuiteSparse 5.x ships no CMake config: find headers and libraries by hand.
+find_path(DUET_SUITESPARSE_INCLUDE_DIR NAMES klu.h umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+foreach(lib klu amd colamd btf umfpack suitesparseconfig)
+  string(TOUPPER ${lib} LIBU)
+  find_library(DUET_${LIBU}_LIBRARY NAMES ${lib} REQUIRED)
+  if(NOT TARGET SuiteSparse::${lib})
+    add_library(SuiteSparse::${lib} UNKNOWN IMPORTED)
+    set_target_properties(SuiteSparse::${lib} PROPERTIES
+      IMPORTED_LOCATION "${DUET_${LIBU}_LIBRARY}"
+      INTERFACE_INCLUDE_DIRECTORIES "${DUET_SUITESPARSE_INCLUDE_DIR}")
+  endif()
+endforeach()
+target_link_libraries(SuiteSparse::klu INTERFACE SuiteSparse::amd SuiteSparse::colamd SuiteSparse::btf SuiteSparse::suitesparseconfig)
+target_link_libraries(SuiteSparse::umfpack INTERFACE SuiteSparse::amd SuiteSparse::suitesparseconfig)
+
+if(DUET_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+endif()

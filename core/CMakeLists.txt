@@ -1,0 +1,9 @@
+# duet_core: problem and plan model, cost, file formats, task-level algorithms
+# (TOM, exact MILP, exhaustive search, baselines, lazy evaluation). Uses duet_milp.
+add_library(duet_core
+  src/version.cpp
+)
+target_include_directories(duet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duet_core PUBLIC duet_milp Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(duet_core PUBLIC DUET_VERSION="${PROJECT_VERSION}")
+duet_target_warnings(duet_core)

@@ -1,0 +1,3 @@
+namespace duet::core {
+const char* version() { return DUET_VERSION; }
+}  // namespace duet::core

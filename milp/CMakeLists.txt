@@ -1,0 +1,8 @@
+# duet_milp: LP dual simplex on a SuiteSparse LU, branch-and-cut, MPS I/O, TSP models.
+# Uses no other duet target.
+add_library(duet_milp
+  src/lp_model.cpp
+)
+target_include_directories(duet_milp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duet_milp PUBLIC fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)
+duet_target_warnings(duet_milp)

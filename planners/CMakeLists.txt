@@ -1,0 +1,8 @@
+# duet_planners: motion domains implementing core's MotionOracle (picker, later
+# Kuka), PRM roadmaps, dRRT*, two-disc coordination. Uses duet_core and duet_geometry.
+add_library(duet_planners
+  src/version.cpp
+)
+target_include_directories(duet_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duet_planners PUBLIC duet_core duet_geometry)
+duet_target_warnings(duet_planners)
