@@ -25,7 +25,18 @@ enum class LpStatus : std::uint8_t {
   iteration_limit,
   numerical_error,
 };
-std::string_view toString(LpStatus s);
+inline std::string_view toString(LpStatus s) {
+  switch (s) {
+    case LpStatus::not_solved: return "not_solved";
+    case LpStatus::optimal: return "optimal";
+    case LpStatus::infeasible: return "infeasible";
+    case LpStatus::unbounded: return "unbounded";
+    case LpStatus::time_limit: return "time_limit";
+    case LpStatus::iteration_limit: return "iteration_limit";
+    case LpStatus::numerical_error: return "numerical_error";
+  }
+  return "unknown";
+}
 
 /// Status of one variable (column, or the logical of a row) in a basis.
 enum class VarStatus : std::uint8_t {
