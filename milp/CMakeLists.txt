@@ -2,6 +2,8 @@
 # Uses no other duet target.
 add_library(duet_milp
   src/lp_model.cpp
+  src/tsp/cost_matrix.cpp
+  src/tsp/tsplib.cpp
 )
 target_include_directories(duet_milp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_milp PUBLIC fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)
