@@ -21,6 +21,15 @@ endforeach()
 target_link_libraries(SuiteSparse::klu INTERFACE SuiteSparse::amd SuiteSparse::colamd SuiteSparse::btf SuiteSparse::suitesparseconfig)
 target_link_libraries(SuiteSparse::umfpack INTERFACE SuiteSparse::amd SuiteSparse::suitesparseconfig)
 
+# LEMON 1.3 (weighted perfect matching) ships a config file with variables only.
+find_package(lemon CONFIG REQUIRED)
+if(NOT TARGET LEMON::lemon)
+  add_library(LEMON::lemon UNKNOWN IMPORTED)
+  set_target_properties(LEMON::lemon PROPERTIES
+    IMPORTED_LOCATION "${LEMON_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${LEMON_INCLUDE_DIRS}")
+endif()
+
 if(DUET_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)

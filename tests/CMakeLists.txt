@@ -1,3 +1,4 @@
 # Test suites, one folder per module. Tests that read ../shared/data get the
 # path through DUET_DATA_DIR and skip with a message where it is absent.
 add_subdirectory(milp)
+add_subdirectory(core)
