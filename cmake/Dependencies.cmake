@@ -34,3 +34,9 @@ if(DUET_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
 endif()
+
+# CGAL 5.5 is header-only; it needs GMP/MPFR for the exact kernel. Link
+# CGAL::CGAL PRIVATE and include CGAL headers only in the few .cpp files
+# that need them (see DESIGN.md §2: a CGAL translation unit is expensive).
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)

@@ -1,8 +1,17 @@
 # duet_geometry: planar geometry (CGAL inside .cpp files only), closest approach
 # of moving discs, later Bullet arm collision. Uses no other duet target.
+# CGAL appears in src/cgal_ops.cpp only (one heavy translation unit).
 add_library(duet_geometry
   src/version.cpp
+  src/cgal_ops.cpp
+  src/polygon.cpp
+  src/clearance.cpp
+  src/free_space.cpp
+  src/reach_region.cpp
 )
 target_include_directories(duet_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen)
+target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 duet_target_warnings(duet_geometry)
+# GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
+# traits object of Polygon_2::is_simple): not our code, silence it for this file.
+set_source_files_properties(src/cgal_ops.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

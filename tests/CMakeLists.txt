@@ -2,3 +2,5 @@
 # path through DUET_DATA_DIR and skip with a message where it is absent.
 add_subdirectory(milp)
 add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(planners)

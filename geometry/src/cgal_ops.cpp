@@ -1,0 +1,76 @@
+// The single CGAL translation unit of duet_geometry (see detail/cgal_ops.h).
+#include "detail/cgal_ops.h"
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/minkowski_sum_2.h>
+
+#include <iterator>
+
+namespace duet::geometry::detail {
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+using ExactPolygon = CGAL::Polygon_2<Epeck>;
+using ExactPolygonWithHoles = CGAL::Polygon_with_holes_2<Epeck>;
+
+ExactPolygon toExact(const Polygon& polygon) {
+  ExactPolygon out;
+  for (const Point2& v : polygon) out.push_back(Epeck::Point_2(v.x(), v.y()));
+  return out;
+}
+
+Polygon toDouble(const ExactPolygon& polygon) {
+  Polygon out;
+  out.reserve(polygon.size());
+  for (auto it = polygon.vertices_begin(); it != polygon.vertices_end(); ++it) {
+    out.emplace_back(CGAL::to_double(it->x()), CGAL::to_double(it->y()));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool cgalIsSimple(const Polygon& polygon) {
+  if (polygon.size() < 3) return false;
+  CGAL::Polygon_2<Epick> p;
+  for (const Point2& v : polygon) p.push_back(Epick::Point_2(v.x(), v.y()));
+  return p.is_simple();
+}
+
+std::vector<PolygonWithHoles> cgalGrowAndUnion(const std::vector<Polygon>& obstacles, const Polygon& shape) {
+  const ExactPolygon exact_shape = toExact(shape);
+  CGAL::Polygon_set_2<Epeck> grown_union;
+  for (const Polygon& obstacle : obstacles) {
+    if (shape.empty()) {
+      grown_union.join(toExact(obstacle));
+    } else {
+      grown_union.join(CGAL::minkowski_sum_2(toExact(obstacle), exact_shape));
+    }
+  }
+  std::vector<ExactPolygonWithHoles> parts;
+  grown_union.polygons_with_holes(std::back_inserter(parts));
+
+  std::vector<PolygonWithHoles> out;
+  out.reserve(parts.size());
+  for (const ExactPolygonWithHoles& part : parts) {
+    PolygonWithHoles region;
+    ExactPolygon outer = part.outer_boundary();
+    if (outer.orientation() == CGAL::CLOCKWISE) outer.reverse_orientation();
+    region.outer = toDouble(outer);
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
+      ExactPolygon hole = *h;
+      if (hole.orientation() == CGAL::COUNTERCLOCKWISE) hole.reverse_orientation();
+      region.holes.push_back(toDouble(hole));
+    }
+    out.push_back(std::move(region));
+  }
+  return out;
+}
+
+}  // namespace duet::geometry::detail

@@ -1,0 +1,238 @@
+#include "duet/geometry/free_space.h"
+
+#include "detail/cgal_ops.h"
+#include "duet/geometry/clearance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <sstream>
+#include <string>
+
+namespace duet::geometry {
+
+const char* toString(PathStatus status) {
+  switch (status) {
+    case PathStatus::kFound: return "found";
+    case PathStatus::kStartInCollision: return "start_in_collision";
+    case PathStatus::kGoalInCollision: return "goal_in_collision";
+    case PathStatus::kNoPath: return "no_path";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void checkFinite(const Point2& p, const char* what) {
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+    std::ostringstream os;
+    os << "geometry: shortestPath: " << what << " is not finite (" << p.x() << ", " << p.y() << ")";
+    throw GeometryError(os.str());
+  }
+}
+
+void validateOptions(const FreeSpaceOptions& o, double radius) {
+  auto fail = [](const std::string& field, double value, const char* need) {
+    std::ostringstream os;
+    os << "geometry: FreeSpace: " << field << " = " << value << " (" << need << ")";
+    throw GeometryError(os.str());
+  };
+  if (!(radius >= 0.0) || !std::isfinite(radius)) fail("radius", radius, "must be finite and >= 0");
+  if (o.circle_sides < 3) fail("options.circle_sides", o.circle_sides, "must be >= 3");
+  if (!(o.margin >= 0.0) || !std::isfinite(o.margin)) fail("options.margin", o.margin, "must be finite and >= 0");
+  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance)) {
+    fail("options.tolerance", o.tolerance, "must be finite and >= 0");
+  }
+}
+
+}  // namespace
+
+FreeSpace::FreeSpace(const std::vector<Polygon>& obstacles, double radius, FreeSpaceOptions options)
+    : radius_(radius), circumradius_(0.0), options_(options) {
+  validateOptions(options_, radius_);
+  obstacles_.reserve(obstacles.size());
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    obstacles_.push_back(normalizedPolygon(obstacles[i], "obstacles[" + std::to_string(i) + "]"));
+  }
+
+  // Circumscribed k-gon about the disc of radius r' = r + margin.
+  const double grown = radius_ + options_.margin;
+  Polygon shape;
+  if (grown > 0.0) {
+    const int k = options_.circle_sides;
+    circumradius_ = grown / std::cos(std::numbers::pi / k);
+    shape.reserve(static_cast<std::size_t>(k));
+    for (int i = 0; i < k; ++i) {
+      // Vertices at odd multiples of pi/k: for k divisible by 4 the edge normals include
+      // the axis directions, so axis-parallel obstacle sides grow by exactly r'.
+      const double theta = std::numbers::pi * (2 * i + 1) / k;
+      shape.emplace_back(circumradius_ * std::cos(theta), circumradius_ * std::sin(theta));
+    }
+  }
+  if (!obstacles_.empty()) grown_ = detail::cgalGrowAndUnion(obstacles_, shape);
+
+  // Graph vertices: convex corners of the region (left turns, region on the left).
+  auto addBoundary = [&](const Polygon& ring) {
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& prev = ring[(i + n - 1) % n];
+      const Point2& cur = ring[i];
+      const Point2& next = ring[(i + 1) % n];
+      if (cross2(cur - prev, next - cur) <= 0.0) continue;  // reflex or flat corner of the region
+      if (!isFree(cur)) continue;
+      vertices_.push_back(Vertex{cur, prev, next});
+    }
+  };
+  for (const PolygonWithHoles& region : grown_) {
+    addBoundary(region.outer);
+    for (const Polygon& hole : region.holes) addBoundary(hole);
+  }
+
+  adjacency_.assign(vertices_.size(), {});
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    for (std::size_t j = i + 1; j < vertices_.size(); ++j) {
+      const Point2& a = vertices_[i].p;
+      const Point2& b = vertices_[j].p;
+      if (!tangentAt(vertices_[i], b) || !tangentAt(vertices_[j], a)) continue;
+      if (!isSegmentFree(a, b)) continue;
+      const double length = (b - a).norm();
+      adjacency_[i].emplace_back(j, length);
+      adjacency_[j].emplace_back(i, length);
+    }
+  }
+}
+
+bool FreeSpace::tangentAt(const Vertex& v, const Point2& other) const {
+  // The line through v and `other` keeps both boundary neighbours of v on one side.
+  // Near-collinear neighbours (relative 1e-12) count as on the line.
+  const Point2 d = other - v.p;
+  const Point2 e_prev = v.prev - v.p;
+  const Point2 e_next = v.next - v.p;
+  const double eps = 1e-12 * d.norm();
+  double s_prev = cross2(d, e_prev);
+  double s_next = cross2(d, e_next);
+  if (std::abs(s_prev) <= eps * e_prev.norm()) s_prev = 0.0;
+  if (std::abs(s_next) <= eps * e_next.norm()) s_next = 0.0;
+  return !((s_prev > 0.0 && s_next < 0.0) || (s_prev < 0.0 && s_next > 0.0));
+}
+
+bool FreeSpace::isFree(const Point2& p) const { return pointClearance(obstacles_, p) >= radius_ - options_.tolerance; }
+
+bool FreeSpace::isSegmentFree(const Point2& a, const Point2& b) const {
+  return segmentClearance(obstacles_, a, b) >= radius_ - options_.tolerance;
+}
+
+bool FreeSpace::insideApproximation(const Point2& p) const {
+  for (const PolygonWithHoles& region : grown_) {
+    if (locatePoint(region.outer, p, 0.0) != PointLocation::kInside) continue;
+    bool in_hole = false;
+    for (const Polygon& hole : region.holes) {
+      if (locatePoint(hole, p, 0.0) != PointLocation::kOutside) in_hole = true;
+    }
+    if (!in_hole) return true;
+  }
+  return false;
+}
+
+std::size_t FreeSpace::graphEdgeCount() const {
+  std::size_t twice = 0;
+  for (const auto& list : adjacency_) twice += list.size();
+  return twice / 2;
+}
+
+DiscPath FreeSpace::shortestPath(const Point2& start, const Point2& goal) const {
+  checkFinite(start, "start");
+  checkFinite(goal, "goal");
+  DiscPath out;
+  if (!isFree(start)) {
+    out.status = PathStatus::kStartInCollision;
+    return out;
+  }
+  if (!isFree(goal)) {
+    out.status = PathStatus::kGoalInCollision;
+    return out;
+  }
+  if (start == goal) {
+    out.status = PathStatus::kFound;
+    out.waypoints = {start};
+    return out;
+  }
+  if (isSegmentFree(start, goal)) {
+    out.status = PathStatus::kFound;
+    out.waypoints = {start, goal};
+    out.length = (goal - start).norm();
+    return out;
+  }
+
+  // Nodes 0..V-1 are the graph vertices, V = start, V+1 = goal.
+  const std::size_t n = vertices_.size();
+  const std::size_t s = n;
+  const std::size_t g = n + 1;
+  std::vector<double> to_goal(n, -1.0);  // edge length to the goal, < 0 if none
+  for (std::size_t i = 0; i < n; ++i) {
+    // No tangency pruning for the query points: they may lie just inside the
+    // approximation (on the exact boundary), where the test is ill-conditioned.
+    if (isSegmentFree(vertices_[i].p, goal)) {
+      to_goal[i] = (goal - vertices_[i].p).norm();
+    }
+  }
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(n + 2, inf);
+  std::vector<std::size_t> parent(n + 2, n + 2);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  dist[s] = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (isSegmentFree(start, vertices_[i].p)) {
+      dist[i] = (vertices_[i].p - start).norm();
+      parent[i] = s;
+      heap.emplace(dist[i], i);
+    }
+  }
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[u]) continue;
+    if (u == g) break;
+    auto relax = [&](std::size_t v, double w) {
+      if (d + w < dist[v]) {
+        dist[v] = d + w;
+        parent[v] = u;
+        heap.emplace(dist[v], v);
+      }
+    };
+    for (const auto& [v, w] : adjacency_[u]) relax(v, w);
+    if (to_goal[u] >= 0.0) relax(g, to_goal[u]);
+  }
+  if (dist[g] == inf) {
+    out.status = PathStatus::kNoPath;
+    return out;
+  }
+  std::vector<Point2> reversed{goal};
+  for (std::size_t v = parent[g]; v != s; v = parent[v]) reversed.push_back(vertices_[v].p);
+  reversed.push_back(start);
+  out.waypoints.assign(reversed.rbegin(), reversed.rend());
+  out.status = PathStatus::kFound;
+  out.length = dist[g];
+  return out;
+}
+
+DiscPathPlanner::DiscPathPlanner(std::vector<Polygon> obstacles, FreeSpaceOptions options)
+    : obstacles_(std::move(obstacles)), options_(options) {
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    obstacles_[i] = normalizedPolygon(obstacles_[i], "obstacles[" + std::to_string(i) + "]");
+  }
+}
+
+const FreeSpace& DiscPathPlanner::freeSpace(double radius) {
+  auto it = cache_.find(radius);
+  if (it == cache_.end()) {
+    it = cache_.emplace(radius, std::make_unique<FreeSpace>(obstacles_, radius, options_)).first;
+  }
+  return *it->second;
+}
+
+}  // namespace duet::geometry

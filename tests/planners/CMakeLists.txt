@@ -1,0 +1,1 @@
+# Planner tests (two-disc coordination, later the picker MotionOracle).
