@@ -2,6 +2,7 @@
 # Kuka), PRM roadmaps, dRRT*, two-disc coordination. Uses duet_core and duet_geometry.
 add_library(duet_planners
   src/version.cpp
+  src/two_disc_coordination.cpp
 )
 target_include_directories(duet_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_planners PUBLIC duet_core duet_geometry)

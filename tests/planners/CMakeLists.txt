@@ -1,1 +1,8 @@
 # Planner tests (two-disc coordination, later the picker MotionOracle).
+add_executable(planners_tests
+  two_disc_coordination_test.cpp
+)
+target_link_libraries(planners_tests PRIVATE duet_planners Catch2::Catch2WithMain)
+target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
+duet_target_warnings(planners_tests)
+catch_discover_tests(planners_tests TEST_PREFIX "planners:" PROPERTIES LABELS "planners")
