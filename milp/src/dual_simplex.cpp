@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <cstdio>
 
 #include <fmt/format.h>
 
@@ -377,6 +378,22 @@ struct DualSimplex::Impl {
     }
   }
 
+  // Does row `pv` of the tableau (in row_alpha) prove that basic variable pv
+  // cannot reach its violated bound over the box of the nonbasic variables?
+  // x_pv = -sum_{j nonbasic} alpha_j x_j.
+  [[nodiscard]] bool rowProvesInfeasible(int pv, double s) const {
+    double reach = 0.0;  // s=+1: max of x_pv; s=-1: -(min of x_pv)
+    for (int j = 0; j < n + m; ++j) {
+      if (state[j] == VarStatus::basic) continue;
+      const double a = -s * row_alpha[j];
+      if (std::abs(a) < 1e-13) continue;
+      const double b = a > 0 ? up[j] : lo[j];
+      if (!finite(b)) return false;
+      reach += a * b;
+    }
+    return s > 0 ? reach < lo[pv] - opt.primal_feasibility_tol : reach < -up[pv] - opt.primal_feasibility_tol;
+  }
+
   // ------------------------------------------------------------------ dual simplex
   // Runs the dual simplex on the working bounds and costs from a dual feasible
   // basis (up to tolerances). Requires a valid factorisation, x and d.
@@ -391,6 +408,9 @@ struct DualSimplex::Impl {
     };
     std::vector<Cand> cand, group;
     std::vector<int> flips;
+    std::vector<char> rejected(static_cast<std::size_t>(m), 0);
+    int num_rejected = 0;
+    bool rejected_refactor = false;
     int retries = 0;
     while (true) {
       Outcome lim;
@@ -404,11 +424,23 @@ struct DualSimplex::Impl {
         if (x[v] < lo[v] - tol_p) inf = lo[v] - x[v];
         else if (x[v] > up[v] + tol_p) inf = x[v] - up[v];
         else continue;
+        if (num_rejected > 0 && rejected[p]) continue;
         const double w = opt.pricing == DualPricing::dantzig ? 1.0 : dse[p];
         const double score = inf * inf / w;
         if (score > best) { best = score; r = p; }
       }
-      if (r < 0) return Outcome::optimal;
+      if (r < 0) {
+        if (num_rejected == 0) return Outcome::optimal;
+        if (rejected_refactor) return Outcome::numerical_error;
+        rejected_refactor = true;  // refactorise once and try the rejected rows again
+        std::fill(rejected.begin(), rejected.end(), 0);
+        num_rejected = 0;
+        if (!refactor()) return Outcome::numerical_error;
+        computePrimal();
+        computeDual();
+        restoreDualFeasibility();
+        continue;
+      }
       const int pv = head[r];
       const double s = x[pv] < lo[pv] ? 1.0 : -1.0;
       const double bound = s > 0 ? lo[pv] : up[pv];
@@ -454,7 +486,7 @@ struct DualSimplex::Impl {
             if (!boxed(c.j)) all_boxed = false;
             else drop += c.absa * (up[c.j] - lo[c.j]);
           }
-        if (all_boxed && slope - drop > 0.0) {
+        if (all_boxed && slope - drop > opt.primal_feasibility_tol) {
           slope -= drop;
           for (const auto& c : group) flips.push_back(c.j);
           std::erase_if(cand, [&](const Cand& c) { return c.ratio <= tmax; });
@@ -474,12 +506,22 @@ struct DualSimplex::Impl {
           restoreDualFeasibility();
           continue;
         }
+        if (!rowProvesInfeasible(pv, s)) {
+          // round-off, not a proof: leave this row out of the pricing for now
+          rejected[r] = 1;
+          ++num_rejected;
+          continue;
+        }
         // Dual unbounded: primal infeasible. Farkas multipliers y = -s * rho.
         farkas.assign(static_cast<std::size_t>(m), 0.0);
         for (int i = 0; i < m; ++i) farkas[i] = -s * rho[i];
         return Outcome::infeasible;
       }
       retries = 0;
+      if (num_rejected > 0) {
+        std::fill(rejected.begin(), rejected.end(), 0);
+        num_rejected = 0;
+      }
       // ---- FTRAN entering column
       std::fill(alpha.begin(), alpha.end(), 0.0);
       addColumn(q, 1.0, alpha);
