@@ -60,6 +60,30 @@ struct DualSimplex::Impl {
   bool have_basis = false;
   detail::BasisFactor lu;
 
+  // ---- strict (unscaled) tolerances for the final polish: the scaled
+  // violation times pmul / dmul is the violation in the model's units.
+  bool strict = false;
+  std::vector<double> pmul, dmul;
+  void setupStrict() {
+    pmul.assign(static_cast<std::size_t>(n + m), 1.0);
+    dmul.assign(static_cast<std::size_t>(n + m), 1.0);
+    for (int v = 0; v < n + m; ++v) {
+      const double sc = v < n ? col_scale[v] : 1.0 / row_scale[v - n];
+      pmul[v] = sc;
+      dmul[v] = 1.0 / sc;
+    }
+  }
+  [[nodiscard]] double maxPrimalInfeasibilityUnscaled() const {
+    double mx = 0.0;
+    for (int p = 0; p < m; ++p) mx = std::max(mx, primalInfeasibility(head[p]) * pmul[head[p]]);
+    return mx;
+  }
+  [[nodiscard]] double maxDualInfeasibilityUnscaled() const {
+    double mx = 0.0;
+    for (int j = 0; j < n + m; ++j) mx = std::max(mx, dualInfeasibility(j) * dmul[j]);
+    return mx;
+  }
+
   // ---- per solve ----
   std::int64_t iter = 0;
   Clock::time_point t0;
@@ -268,6 +292,16 @@ struct DualSimplex::Impl {
     for (int p = 0; p < m; ++p) x[head[p]] = rhs[p];
   }
 
+  // One step of iterative refinement of x_B: r = -[A -I] x, x_B += B^-1 r.
+  void refinePrimal() {
+    auto& res = work_m;
+    res.assign(static_cast<std::size_t>(m), 0.0);
+    for (int j = 0; j < n + m; ++j)
+      if (x[j] != 0.0) addColumn(j, -x[j], res);
+    lu.ftran(res);
+    for (int p = 0; p < m; ++p) x[head[p]] += res[p];
+  }
+
   void computeDual() {
     auto& y = work_m2;
     y.assign(static_cast<std::size_t>(m), 0.0);
@@ -424,6 +458,7 @@ struct DualSimplex::Impl {
         if (x[v] < lo[v] - tol_p) inf = lo[v] - x[v];
         else if (x[v] > up[v] + tol_p) inf = x[v] - up[v];
         else continue;
+        if (strict && inf * pmul[v] <= tol_p) continue;
         if (num_rejected > 0 && rejected[p]) continue;
         const double w = opt.pricing == DualPricing::dantzig ? 1.0 : dse[p];
         const double score = inf * inf / w;
@@ -621,7 +656,7 @@ struct DualSimplex::Impl {
       double best = tol_d;
       double dir = 0.0;
       for (int j = 0; j < n + m; ++j) {
-        const double inf = dualInfeasibility(j);
+        const double inf = strict ? dualInfeasibility(j) * dmul[j] : dualInfeasibility(j);
         if (inf > best) { best = inf; q = j; }
       }
       if (q < 0) return Outcome::optimal;
@@ -867,6 +902,8 @@ LpResult DualSimplex::solve() {
     s.slackBasis();
   if (static_cast<int>(s.dse.size()) != s.m) s.dse.assign(static_cast<std::size_t>(s.m), 1.0);
 
+  s.setupStrict();
+  s.strict = false;
   Outcome out = s.run();
   // Accuracy check on a fresh factorisation; one more pass if it drifted.
   if (out == Outcome::optimal) {
@@ -874,12 +911,22 @@ LpResult DualSimplex::solve() {
       s.wcost = s.cost;
       if (!s.refactor()) { out = Outcome::numerical_error; break; }
       s.computePrimal();
+      s.refinePrimal();
       s.computeDual();
-      const bool pf = s.maxPrimalInfeasibility() <= s.opt.primal_feasibility_tol;
-      const bool df = s.maxDualInfeasibility() <= s.opt.dual_feasibility_tol;
+      // judged in the model's units (strict), not only on the scaled problem
+      const bool pf = s.maxPrimalInfeasibilityUnscaled() <= s.opt.primal_feasibility_tol &&
+                      s.maxPrimalInfeasibility() <= s.opt.primal_feasibility_tol;
+      const bool df = s.maxDualInfeasibilityUnscaled() <= s.opt.dual_feasibility_tol &&
+                      s.maxDualInfeasibility() <= s.opt.dual_feasibility_tol;
+      if (getenv("DUET_DEBUG"))
+        fprintf(stderr, "final pass %d: pinf %g/%g dinf %g/%g it %lld\n", pass, s.maxPrimalInfeasibility(),
+                s.maxPrimalInfeasibilityUnscaled(), s.maxDualInfeasibility(), s.maxDualInfeasibilityUnscaled(),
+                (long long)s.iter);
       if (pf && df) break;
+      s.strict = true;
       if (pf) { s.phase = "primal"; out = s.primalLoop(); }
       else { s.phase = "dual2"; s.restoreDualFeasibility(); out = s.dualLoop(); s.wcost = s.cost; }
+      s.strict = false;
       if (out != Outcome::optimal) break;
     }
   }

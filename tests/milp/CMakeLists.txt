@@ -2,6 +2,7 @@ add_executable(milp_tests
   lp_model_test.cpp
   mps_test.cpp
   dual_simplex_test.cpp
+  dual_simplex_netlib_test.cpp
 )
 target_link_libraries(milp_tests PRIVATE duet_milp Catch2::Catch2WithMain)
 target_compile_definitions(milp_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
