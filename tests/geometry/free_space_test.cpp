@@ -217,3 +217,28 @@ TEST_CASE("random scenes: every path is free and no shorter than the straight li
   }
   CHECK(found > 100);
 }
+
+TEST_CASE("inside an enclosed pocket: paths bend around an inner obstacle", "[geometry]") {
+  const double r = 0.1;
+  std::vector<Polygon> obstacles = room(0.15);
+  obstacles.push_back(box(-0.2, -0.6, 0.2, 0.6));  // pillar in the middle of the room
+  const FreeSpace space(obstacles, r);
+  REQUIRE(space.grownRegions().size() == 2);
+  const Point2 s(-0.6, 0.0);
+  const Point2 g(0.6, 0.0);
+  const DiscPath path = space.shortestPath(s, g);
+  checkValidPath(space, path, s, g);
+  // Exact optimum around the pillar (half-width 0.2, half-height 0.6): tangents to the
+  // corner circles, two arcs, the top side. Between the optima for r and R.
+  auto around = [&](double rr) {
+    const Point2 c(-0.2, 0.6);
+    const double dist = (s - c).norm();
+    const double tangent = std::sqrt(dist * dist - rr * rr);
+    const double phi = std::atan2(s.y() - c.y(), s.x() - c.x());
+    const double arc = phi - std::acos(rr / dist) + 2.0 * std::numbers::pi - std::numbers::pi / 2.0;
+    return 2.0 * (tangent + rr * arc) + 0.4;
+  };
+  CHECK(path.length >= around(r) - 1e-9);
+  CHECK(path.length <= around(space.circumradius()) + 1e-9);
+  CHECK(space.shortestPath(s, {2.0, 0.0}).status == PathStatus::kNoPath);
+}
