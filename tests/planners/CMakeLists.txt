@@ -1,6 +1,7 @@
 # Planner tests (two-disc coordination, later the picker MotionOracle).
 add_executable(planners_tests
   two_disc_coordination_test.cpp
+  disc_pair_motion_test.cpp
 )
 target_link_libraries(planners_tests PRIVATE duet_planners Catch2::Catch2WithMain)
 target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")

@@ -1,0 +1,31 @@
+#include "duet/planners/disc_pair_motion.h"
+
+namespace duet::planners {
+
+const char* toString(DiscPairStatus status) {
+  switch (status) {
+    case DiscPairStatus::kFound: return "found";
+    case DiscPairStatus::kNoPath: return "no_path";
+    case DiscPairStatus::kNoSchedule: return "no_schedule";
+  }
+  return "unknown";
+}
+
+DiscPairMotion planDiscPairMotion(geometry::DiscPathPlanner& planner, const std::array<Point2, 2>& starts,
+                                  const std::array<Point2, 2>& goals, const std::array<double, 2>& radii,
+                                  const TwoDiscCoordinator& coordinator) {
+  DiscPairMotion out;
+  for (int a = 0; a < 2; ++a) {
+    out.paths[a] = planner.shortestPath(radii[a], starts[a], goals[a]);
+    if (out.paths[a].status != geometry::PathStatus::kFound) {
+      out.status = DiscPairStatus::kNoPath;
+      return out;
+    }
+  }
+  out.coordination = coordinator.solve({out.paths[0].waypoints, out.paths[1].waypoints}, radii);
+  out.status = out.coordination.status == CoordinationStatus::kFound ? DiscPairStatus::kFound
+                                                                      : DiscPairStatus::kNoSchedule;
+  return out;
+}
+
+}  // namespace duet::planners
