@@ -9,7 +9,8 @@ add_library(duet_milp
   src/mps_writer.cpp
   src/basis_factor.cpp
   src/dual_simplex.cpp
-  src/tsp/separation.cpp
+  src/presolve.cpp
+  src/lp_solve.cpp
 )
 target_include_directories(duet_milp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_milp PUBLIC fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)

@@ -1,6 +1,7 @@
 add_executable(milp_tests
   lp_model_test.cpp
   mps_test.cpp
+  presolve_test.cpp
   dual_simplex_test.cpp
   dual_simplex_netlib_test.cpp
 )
@@ -13,9 +14,21 @@ catch_discover_tests(milp_tests TEST_PREFIX "milp:" PROPERTIES LABELS "milp")
 add_executable(tsp_tests
   tsplib_test.cpp
   exact_reference_test.cpp
-  separation_test.cpp
 )
 target_link_libraries(tsp_tests PRIVATE duet_milp Catch2::Catch2WithMain)
 target_compile_definitions(tsp_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
 duet_target_warnings(tsp_tests)
 catch_discover_tests(tsp_tests TEST_PREFIX "tsp:" PROPERTIES LABELS "milp")
+
+# Netlib acceptance (needs ../shared/data): CI runs the [netlib] subset
+# (label netlib); `make check-netlib` runs all 88 (label netlib-full, also full).
+add_executable(netlib_tests
+  netlib_test.cpp
+)
+target_link_libraries(netlib_tests PRIVATE duet_milp Catch2::Catch2WithMain)
+target_compile_definitions(netlib_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
+duet_target_warnings(netlib_tests)
+catch_discover_tests(netlib_tests TEST_SPEC "[netlib]" TEST_PREFIX "netlib:" TEST_LIST NETLIB_CI_TESTS
+  PROPERTIES LABELS "netlib")
+catch_discover_tests(netlib_tests TEST_SPEC "[netlib-full]" TEST_PREFIX "netlib-full:" TEST_LIST NETLIB_FULL_TESTS
+  PROPERTIES LABELS "netlib-full;full" TIMEOUT 900)

@@ -1,0 +1,40 @@
+// duet — one-call LP solve: optional presolve, the dual simplex, postsolve.
+//
+//   solveLp(P):  P --presolve--> P' --DualSimplex--> (x', y', B') --postsolve-->
+//                (x, y, B) --DualSimplex on P warm-started at B--> result
+//
+// The last step ("cleanup") normally takes no or few iterations: it checks
+// the postsolved basis on the original model with the simplex's own
+// tolerances, so the result has the same guarantees as solving P directly.
+// When presolve finds the model infeasible or unbounded, or the reduced solve
+// does not end optimal, P itself is solved from the slack basis so that the
+// answer carries its certificate for P (a Farkas vector or a primal ray).
+// Time limits cover all the steps together.
+#pragma once
+
+#include "duet/milp/dual_simplex.h"
+#include "duet/milp/lp_model.h"
+#include "duet/milp/presolve.h"
+
+namespace duet::milp {
+
+struct LpSolveOptions {
+  bool presolve = true;                  ///< run presolve before the simplex
+  PresolveOptions presolve_options{};
+  DualSimplex::Options simplex{};        ///< includes the time limit, iteration limit and log hook
+};
+
+struct LpSolveResult {
+  LpResult lp;                             ///< status, objective, solution for the ORIGINAL model
+  bool presolved = false;                  ///< whether the answer came through presolve
+  PresolveStatus presolve_status = PresolveStatus::reduced;
+  PresolveStats presolve{};                ///< what presolve removed (zero when off)
+  std::int64_t reduced_iterations = 0;     ///< iterations on the reduced model
+  std::int64_t cleanup_iterations = 0;     ///< iterations of the final solve on the original model
+};
+
+/// Solves `model` (throws ModelError if it is invalid). lp.iterations and
+/// lp.time_s cover all steps.
+[[nodiscard]] LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options = {});
+
+}  // namespace duet::milp

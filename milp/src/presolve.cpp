@@ -1,0 +1,700 @@
+// Light LP presolve and postsolve: see duet/milp/presolve.h.
+//
+// Notation in this file: everything is in minimisation form (cost_ = sign *
+// model cost, y = sign * model dual). A "stage" t is the model after t
+// reductions; each Step records what its postsolve needs, including snapshots
+// of the columns whose reduced costs it must evaluate in its own stage.
+#include "duet/milp/presolve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "duet/milp/errors.h"
+
+namespace duet::milp {
+namespace {
+
+using Entries = std::vector<std::pair<int, double>>;
+
+enum class StepKind : std::uint8_t {
+  empty_row,
+  drop_row,  // free or redundant row
+  empty_col,
+  fixed_col,
+  singleton_row,
+  forcing_row,
+  slack_col,
+  doubleton,
+};
+
+struct Step {
+  StepKind kind;
+  int row = -1;
+  int col = -1;
+  int col2 = -1;     // doubleton: eliminated column k
+  double a = 0.0;    // coefficient of col in row
+  double b = 0.0;    // doubleton: coefficient of col2
+  double rhs = 0.0;  // doubleton: equation right-hand side
+  double value = 0.0;
+  double cost = 0.0;   // stage cost of col
+  double cost2 = 0.0;  // stage cost of col2
+  double bl = 0.0, bu = 0.0;  // bounds of col before the step
+  double al = 0.0, au = 0.0;  // bounds of col after the step
+  double lk = 0.0, uk = 0.0;  // doubleton: bounds of col2
+  double rlo = 0.0, rup = 0.0;  // row bounds before the step
+  int side = 0;                 // forcing row: +1 activity at lower bound, -1 at upper
+  Entries snap{};               // entries of col (stage), or of row for slack_col
+  Entries snap2{};              // doubleton: entries of col2
+  std::vector<int> cols{};      // forcing row: its columns
+  std::vector<double> coefs{}, values{}, costs{}, lows{}, ups{};
+  std::vector<Entries> snaps{};
+};
+
+bool isFinite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+struct Presolve::Impl {
+  PresolveOptions opt;
+  LpModel original;
+  LpModel reduced;
+  PresolveStats stats;
+  double sign = 1.0;
+
+  // Working model (lazy deletion: an entry is live if its row and column are
+  // alive and its value is nonzero).
+  int m = 0, n = 0;
+  std::vector<Entries> rows, cols;
+  std::vector<double> rlo, rup, clo, cup, cost;
+  double offset = 0.0;
+  std::vector<char> row_alive, col_alive;
+  std::vector<int> row_len, col_len;
+  std::vector<Step> steps;
+  std::vector<int> row_map, col_map;  // reduced -> original
+
+  double tol(double bound) const { return opt.feasibility_tol * (1.0 + std::fabs(bound)); }
+
+  Entries liveCol(int j, int except_row = -1) const {
+    Entries e;
+    for (auto [i, v] : cols[j])
+      if (v != 0.0 && row_alive[i] && i != except_row) e.emplace_back(i, v);
+    return e;
+  }
+  Entries liveRow(int i, int except_col = -1) const {
+    Entries e;
+    for (auto [j, v] : rows[i])
+      if (v != 0.0 && col_alive[j] && j != except_col) e.emplace_back(j, v);
+    return e;
+  }
+
+  void killRow(int i) {
+    row_alive[i] = 0;
+    for (auto [j, v] : rows[i])
+      if (v != 0.0 && col_alive[j]) --col_len[j];
+    ++stats.rows_removed;
+  }
+  // Removes column j at value x: row bounds and offset absorb it.
+  void killColAt(int j, double x) {
+    col_alive[j] = 0;
+    for (auto [i, v] : cols[j]) {
+      if (v == 0.0 || !row_alive[i]) continue;
+      --row_len[i];
+      if (x != 0.0) {
+        if (isFinite(rlo[i])) rlo[i] -= v * x;
+        if (isFinite(rup[i])) rup[i] -= v * x;
+      }
+    }
+    offset += cost[j] * x;
+    ++stats.cols_removed;
+  }
+  // Removes column j without shifting anything (slack and doubleton columns).
+  void killColPlain(int j) {
+    col_alive[j] = 0;
+    for (auto [i, v] : cols[j])
+      if (v != 0.0 && row_alive[i]) --row_len[i];
+    ++stats.cols_removed;
+  }
+
+  // Adds delta to the entry (i, j), creating it if needed.
+  void addToEntry(int i, int j, double delta) {
+    for (auto& [jj, v] : rows[i]) {
+      if (jj != j) continue;
+      const double old = v;
+      double nv = old + delta;
+      if (std::fabs(nv) <= opt.zero_tol * std::max(std::fabs(old), std::fabs(delta))) nv = 0.0;
+      v = nv;
+      for (auto& [ii, w] : cols[j])
+        if (ii == i) w = nv;
+      if (old != 0.0 && nv == 0.0) --row_len[i], --col_len[j];
+      if (old == 0.0 && nv != 0.0) ++row_len[i], ++col_len[j];
+      return;
+    }
+    rows[i].emplace_back(j, delta);
+    cols[j].emplace_back(i, delta);
+    ++row_len[i];
+    ++col_len[j];
+  }
+
+  PresolveStatus run(const LpModel& model);
+  bool rowPass(int i, PresolveStatus& status);
+  bool colPass(int j, PresolveStatus& status);
+  bool doubleton(int i, PresolveStatus& status);
+  void buildReduced();
+  LpSolution postsolve(const LpSolution& s) const;
+};
+
+PresolveStatus Presolve::Impl::run(const LpModel& model) {
+  model.validate();
+  original = model;
+  stats = {};
+  steps.clear();
+  sign = model.sense == ObjSense::maximize ? -1.0 : 1.0;
+  m = model.numRows();
+  n = model.numCols();
+  rows.assign(static_cast<std::size_t>(m), {});
+  cols.assign(static_cast<std::size_t>(n), {});
+  for (int j = 0; j < n; ++j)
+    for (int k = model.a.start[j]; k < model.a.start[j + 1]; ++k) {
+      if (model.a.value[k] == 0.0) continue;
+      cols[j].emplace_back(model.a.index[k], model.a.value[k]);
+      rows[model.a.index[k]].emplace_back(j, model.a.value[k]);
+    }
+  rlo = model.row_lower;
+  rup = model.row_upper;
+  clo = model.col_lower;
+  cup = model.col_upper;
+  cost.resize(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) cost[j] = sign * model.cost[j];
+  offset = sign * model.offset;
+  row_alive.assign(static_cast<std::size_t>(m), 1);
+  col_alive.assign(static_cast<std::size_t>(n), 1);
+  row_len.resize(static_cast<std::size_t>(m));
+  col_len.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < m; ++i) row_len[i] = static_cast<int>(rows[i].size());
+  for (int j = 0; j < n; ++j) col_len[j] = static_cast<int>(cols[j].size());
+  stats.nonzeros_before = model.a.nonzeros();
+
+  PresolveStatus status = PresolveStatus::reduced;
+  for (int pass = 0; pass < opt.max_passes; ++pass) {
+    bool changed = false;
+    ++stats.passes;
+    for (int i = 0; i < m; ++i) {
+      if (!row_alive[i]) continue;
+      changed |= rowPass(i, status);
+      if (status != PresolveStatus::reduced) return status;
+    }
+    for (int j = 0; j < n; ++j) {
+      if (!col_alive[j]) continue;
+      changed |= colPass(j, status);
+      if (status != PresolveStatus::reduced) return status;
+    }
+    if (opt.doubleton_equations) {
+      for (int i = 0; i < m; ++i) {
+        if (!row_alive[i] || row_len[i] != 2 || rlo[i] != rup[i]) continue;
+        changed |= doubleton(i, status);
+        if (status != PresolveStatus::reduced) return status;
+      }
+    }
+    if (!changed) break;
+  }
+  buildReduced();
+  return status;
+}
+
+bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
+  if (row_len[i] == 0) {
+    if (rlo[i] > tol(rlo[i]) || rup[i] < -tol(rup[i])) {
+      status = PresolveStatus::infeasible;
+      return false;
+    }
+    steps.push_back(Step{.kind = StepKind::empty_row, .row = i});
+    killRow(i);
+    ++stats.empty_rows;
+    return true;
+  }
+  if (rlo[i] == -kInf && rup[i] == kInf) {
+    steps.push_back(Step{.kind = StepKind::drop_row, .row = i});
+    killRow(i);
+    ++stats.free_rows;
+    return true;
+  }
+  if (row_len[i] == 1 && opt.singleton_rows) {
+    const Entries e = liveRow(i);
+    const auto [j, a] = e.front();
+    double ilo = (a > 0 ? rlo[i] : rup[i]) / a;
+    double iup = (a > 0 ? rup[i] : rlo[i]) / a;
+    if (std::isnan(ilo)) ilo = -kInf;
+    if (std::isnan(iup)) iup = kInf;
+    double nl = std::max(clo[j], ilo);
+    double nu = std::min(cup[j], iup);
+    if (nl > nu + tol(nu)) {
+      status = PresolveStatus::infeasible;
+      return false;
+    }
+    if (nl > nu) {
+      // Within tolerance: keep the original bound where there is one.
+      if (nl == clo[j]) nu = nl;
+      else nl = nu;
+    }
+    Step s{.kind = StepKind::singleton_row, .row = i, .col = j, .a = a, .cost = cost[j]};
+    s.bl = clo[j];
+    s.bu = cup[j];
+    s.al = nl;
+    s.au = nu;
+    s.rlo = rlo[i];
+    s.rup = rup[i];
+    killRow(i);
+    s.snap = liveCol(j);
+    steps.push_back(std::move(s));
+    clo[j] = nl;
+    cup[j] = nu;
+    ++stats.singleton_rows;
+    return true;
+  }
+  if (!opt.forcing_rows) return false;
+  // Activity bounds.
+  double minact = 0.0, maxact = 0.0;
+  int mininf = 0, maxinf = 0;
+  const Entries e = liveRow(i);
+  for (auto [j, a] : e) {
+    const double lo = a > 0 ? clo[j] : cup[j];
+    const double up = a > 0 ? cup[j] : clo[j];
+    if (isFinite(lo)) minact += a * lo;
+    else ++mininf;
+    if (isFinite(up)) maxact += a * up;
+    else ++maxinf;
+  }
+  const double minA = mininf ? -kInf : minact;
+  const double maxA = maxinf ? kInf : maxact;
+  if (minA >= rlo[i] - tol(rlo[i]) && maxA <= rup[i] + tol(rup[i])) {
+    steps.push_back(Step{.kind = StepKind::drop_row, .row = i});
+    killRow(i);
+    ++stats.redundant_rows;
+    return true;
+  }
+  if (maxA < rlo[i] - tol(rlo[i]) || minA > rup[i] + tol(rup[i])) {
+    status = PresolveStatus::infeasible;
+    return false;
+  }
+  int side = 0;
+  if (isFinite(maxA) && maxA <= rlo[i] + tol(rlo[i])) side = +1;
+  else if (isFinite(minA) && minA >= rup[i] - tol(rup[i])) side = -1;
+  if (side == 0) return false;
+  Step s{.kind = StepKind::forcing_row, .row = i};
+  s.rlo = rlo[i];
+  s.rup = rup[i];
+  s.side = side;
+  killRow(i);
+  for (auto [j, a] : e) {
+    // side +1: the activity is at its maximum; -1: at its minimum.
+    const bool upper = (side > 0) == (a > 0);
+    const double x = upper ? cup[j] : clo[j];
+    s.cols.push_back(j);
+    s.coefs.push_back(a);
+    s.values.push_back(x);
+    s.costs.push_back(cost[j]);
+    s.lows.push_back(clo[j]);
+    s.ups.push_back(cup[j]);
+    s.snaps.push_back(liveCol(j));
+  }
+  steps.push_back(std::move(s));
+  const Step& st = steps.back();
+  for (std::size_t k = 0; k < st.cols.size(); ++k) killColAt(st.cols[k], st.values[k]);
+  ++stats.forcing_rows;
+  return true;
+}
+
+bool Presolve::Impl::colPass(int j, PresolveStatus& status) {
+  if (col_len[j] == 0) {
+    double x;
+    const double c = cost[j];
+    if (c > 0) {
+      if (!isFinite(clo[j])) {
+        status = PresolveStatus::unbounded_or_infeasible;
+        return false;
+      }
+      x = clo[j];
+    } else if (c < 0) {
+      if (!isFinite(cup[j])) {
+        status = PresolveStatus::unbounded_or_infeasible;
+        return false;
+      }
+      x = cup[j];
+    } else {
+      x = isFinite(clo[j]) ? clo[j] : isFinite(cup[j]) ? cup[j] : 0.0;
+    }
+    Step s{.kind = StepKind::empty_col, .col = j, .value = x, .cost = c};
+    s.bl = clo[j];
+    s.bu = cup[j];
+    steps.push_back(std::move(s));
+    killColAt(j, x);
+    ++stats.empty_cols;
+    return true;
+  }
+  if (clo[j] == cup[j]) {
+    Step s{.kind = StepKind::fixed_col, .col = j, .value = clo[j], .cost = cost[j]};
+    s.bl = s.bu = clo[j];
+    steps.push_back(std::move(s));
+    killColAt(j, clo[j]);
+    ++stats.fixed_cols;
+    return true;
+  }
+  if (col_len[j] == 1 && cost[j] == 0.0 && opt.slack_columns) {
+    const Entries e = liveCol(j);
+    const auto [i, a] = e.front();
+    const double t1 = a * clo[j], t2 = a * cup[j];
+    const double amin = std::min(t1, t2), amax = std::max(t1, t2);
+    Step s{.kind = StepKind::slack_col, .row = i, .col = j, .a = a};
+    s.bl = clo[j];
+    s.bu = cup[j];
+    s.rlo = rlo[i];
+    s.rup = rup[i];
+    s.snap = liveRow(i, j);
+    steps.push_back(std::move(s));
+    killColPlain(j);
+    rlo[i] = isFinite(rlo[i]) && isFinite(amax) ? rlo[i] - amax : -kInf;
+    rup[i] = isFinite(rup[i]) && isFinite(amin) ? rup[i] - amin : kInf;
+    ++stats.slack_cols;
+    return true;
+  }
+  return false;
+}
+
+bool Presolve::Impl::doubleton(int i, PresolveStatus& status) {
+  const Entries e = liveRow(i);
+  if (e.size() != 2) return false;
+  auto [j, a] = e[0];
+  auto [k, b] = e[1];
+  if (std::fabs(a) > std::fabs(b)) {
+    std::swap(j, k);
+    std::swap(a, b);
+  }
+  if (std::fabs(a) < opt.min_doubleton_ratio * std::fabs(b)) return false;
+  const double r = rlo[i];
+  // x_j = (r - b x_k) / a over x_k in [clo_k, cup_k].
+  auto through = [&](double xk) {
+    if (!isFinite(xk)) {
+      const double s = -(b / a) * (xk > 0 ? 1.0 : -1.0);
+      return s > 0 ? kInf : -kInf;
+    }
+    return (r - b * xk) / a;
+  };
+  const double t1 = through(clo[k]), t2 = through(cup[k]);
+  const double ilo = std::min(t1, t2), iup = std::max(t1, t2);
+  double nl = std::max(clo[j], ilo), nu = std::min(cup[j], iup);
+  if (nl > nu + tol(nu)) {
+    status = PresolveStatus::infeasible;
+    return false;
+  }
+  if (nl > nu) {
+    if (nl == clo[j]) nu = nl;
+    else nl = nu;
+  }
+  Step s{.kind = StepKind::doubleton, .row = i, .col = j, .col2 = k, .a = a, .b = b, .rhs = r};
+  s.cost = cost[j];
+  s.cost2 = cost[k];
+  s.bl = clo[j];
+  s.bu = cup[j];
+  s.al = nl;
+  s.au = nu;
+  s.lk = clo[k];
+  s.uk = cup[k];
+  s.snap = liveCol(j, i);
+  s.snap2 = liveCol(k, i);
+  killRow(i);
+  // Substitute x_k = r/b - (a/b) x_j.
+  const double q = a / b, p = r / b;
+  offset += cost[k] * p;
+  cost[j] -= cost[k] * q;
+  killColPlain(k);
+  for (auto [row, ev] : s.snap2) {
+    if (isFinite(rlo[row])) rlo[row] -= ev * p;
+    if (isFinite(rup[row])) rup[row] -= ev * p;
+    addToEntry(row, j, -ev * q);
+  }
+  clo[j] = nl;
+  cup[j] = nu;
+  steps.push_back(std::move(s));
+  ++stats.doubletons;
+  return true;
+}
+
+void Presolve::Impl::buildReduced() {
+  reduced = LpModel{};
+  reduced.name = original.name;
+  reduced.sense = original.sense;
+  reduced.objective_name = original.objective_name;
+  reduced.offset = sign * offset;
+  row_map.clear();
+  col_map.clear();
+  std::vector<int> new_row(static_cast<std::size_t>(m), -1);
+  for (int i = 0; i < m; ++i) {
+    if (!row_alive[i]) continue;
+    new_row[i] = static_cast<int>(row_map.size());
+    row_map.push_back(i);
+    reduced.row_lower.push_back(rlo[i]);
+    reduced.row_upper.push_back(rup[i]);
+    if (!original.row_names.empty()) reduced.row_names.push_back(original.row_names[i]);
+  }
+  reduced.a.rows = reduced.numRows();
+  for (int j = 0; j < n; ++j) {
+    if (!col_alive[j]) continue;
+    col_map.push_back(j);
+    reduced.cost.push_back(sign * cost[j]);
+    reduced.col_lower.push_back(clo[j]);
+    reduced.col_upper.push_back(cup[j]);
+    reduced.is_integer.push_back(original.is_integer[j]);
+    if (!original.col_names.empty()) reduced.col_names.push_back(original.col_names[j]);
+    for (auto [i, v] : cols[j]) {
+      if (v == 0.0 || !row_alive[i]) continue;
+      reduced.a.index.push_back(new_row[i]);
+      reduced.a.value.push_back(v);
+    }
+    reduced.a.start.push_back(static_cast<int>(reduced.a.index.size()));
+  }
+  reduced.a.cols = reduced.numCols();
+  stats.nonzeros_after = reduced.a.nonzeros();
+}
+
+LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
+  const int rm = reduced.numRows(), rn = reduced.numCols();
+  if (static_cast<int>(s.x.size()) != rn || static_cast<int>(s.row_dual.size()) != rm)
+    throw ModelError(fmt::format("postsolve: solution has {} values and {} duals, the reduced model {} columns "
+                                 "and {} rows",
+                                 s.x.size(), s.row_dual.size(), rn, rm));
+  const bool with_basis = !s.basis.empty() || rn + rm == 0;
+  if (with_basis && (static_cast<int>(s.basis.col_status.size()) != rn ||
+                     static_cast<int>(s.basis.row_status.size()) != rm))
+    throw ModelError("postsolve: basis sizes do not match the reduced model");
+  std::vector<double> x(static_cast<std::size_t>(n), 0.0), y(static_cast<std::size_t>(m), 0.0);
+  std::vector<VarStatus> cs(static_cast<std::size_t>(n), VarStatus::at_lower),
+      rs(static_cast<std::size_t>(m), VarStatus::basic);
+  for (int j = 0; j < rn; ++j) {
+    x[col_map[j]] = s.x[j];
+    if (with_basis) cs[col_map[j]] = s.basis.col_status[j];
+  }
+  for (int i = 0; i < rm; ++i) {
+    y[row_map[i]] = sign * s.row_dual[i];
+    if (with_basis) rs[row_map[i]] = s.basis.row_status[i];
+  }
+  auto dual = [&](double c, const Entries& col) {
+    double d = c;
+    for (auto [i, v] : col) d -= v * y[i];
+    return d;
+  };
+  auto rowStatus = [&](double lo, double up, bool at_lower) {
+    if (lo == up) return VarStatus::fixed;
+    return at_lower ? VarStatus::at_lower : VarStatus::at_upper;
+  };
+  // Side of a nonbasic column: -1 lower, +1 upper, 0 none (basic or free at zero).
+  auto sideOf = [&](VarStatus st, double d) {
+    switch (st) {
+      case VarStatus::at_lower: return -1;
+      case VarStatus::at_upper: return +1;
+      case VarStatus::fixed: return d >= 0 ? -1 : +1;
+      default: return 0;
+    }
+  };
+
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    const Step& st = *it;
+    switch (st.kind) {
+      case StepKind::empty_row:
+      case StepKind::drop_row:
+        y[st.row] = 0.0;
+        rs[st.row] = VarStatus::basic;
+        break;
+      case StepKind::empty_col: {
+        x[st.col] = st.value;
+        if (st.bl == st.bu) cs[st.col] = VarStatus::fixed;
+        else if (st.value == st.bl) cs[st.col] = VarStatus::at_lower;
+        else if (st.value == st.bu) cs[st.col] = VarStatus::at_upper;
+        else cs[st.col] = VarStatus::at_zero;
+        break;
+      }
+      case StepKind::fixed_col:
+        x[st.col] = st.value;
+        cs[st.col] = VarStatus::fixed;
+        break;
+      case StepKind::singleton_row: {
+        const int j = st.col, i = st.row;
+        y[i] = 0.0;
+        rs[i] = VarStatus::basic;
+        const double d = dual(st.cost, st.snap);
+        const int side = cs[j] == VarStatus::basic ? 0 : sideOf(cs[j], d);
+        const bool from_row = (side < 0 && st.al != st.bl) || (side > 0 && st.au != st.bu);
+        if (from_row) {
+          y[i] = d / st.a;
+          cs[j] = VarStatus::basic;
+          // x_j at its lower bound means a x_j at the row's lower bound when a > 0.
+          rs[i] = rowStatus(st.rlo, st.rup, (side < 0) == (st.a > 0));
+        } else if (side != 0) {
+          cs[j] = side < 0 ? (st.bl == st.bu ? VarStatus::fixed : VarStatus::at_lower)
+                           : (st.bl == st.bu ? VarStatus::fixed : VarStatus::at_upper);
+        }
+        break;
+      }
+      case StepKind::forcing_row: {
+        const int i = st.row;
+        double best = 0.0;
+        int arg = -1;
+        for (std::size_t k = 0; k < st.cols.size(); ++k) {
+          const int j = st.cols[k];
+          x[j] = st.values[k];
+          cs[j] = st.lows[k] == st.ups[k]         ? VarStatus::fixed
+                  : st.values[k] == st.lows[k]    ? VarStatus::at_lower
+                                                  : VarStatus::at_upper;
+          if (st.lows[k] == st.ups[k]) continue;
+          const double ratio = dual(st.costs[k], st.snaps[k]) / st.coefs[k];
+          if ((st.side > 0 && ratio > best) || (st.side < 0 && ratio < best)) {
+            best = ratio;
+            arg = static_cast<int>(k);
+          }
+        }
+        y[i] = best;
+        if (arg >= 0) {
+          cs[st.cols[arg]] = VarStatus::basic;
+          rs[i] = rowStatus(st.rlo, st.rup, st.side > 0);
+        } else {
+          rs[i] = VarStatus::basic;
+        }
+        break;
+      }
+      case StepKind::slack_col: {
+        const int i = st.row, j = st.col;
+        const double a = st.a;
+        double r = 0.0;
+        for (auto [jj, v] : st.snap) r += v * x[jj];
+        const double lo_x = st.bl, up_x = st.bu;
+        // Bound of x_j giving the max / min of a x_j.
+        const double x_for_max = a > 0 ? up_x : lo_x;
+        const double x_for_min = a > 0 ? lo_x : up_x;
+        VarStatus row_st = rs[i];
+        if (row_st == VarStatus::fixed) row_st = y[i] >= 0 ? VarStatus::at_lower : VarStatus::at_upper;
+        auto colStatusAt = [&](double v) {
+          if (lo_x == up_x) return VarStatus::fixed;
+          return v == lo_x ? VarStatus::at_lower : VarStatus::at_upper;
+        };
+        if (row_st == VarStatus::at_lower && isFinite(x_for_max)) {
+          x[j] = x_for_max;
+          cs[j] = colStatusAt(x[j]);
+          rs[i] = rowStatus(st.rlo, st.rup, true);
+        } else if (row_st == VarStatus::at_upper && isFinite(x_for_min)) {
+          x[j] = x_for_min;
+          cs[j] = colStatusAt(x[j]);
+          rs[i] = rowStatus(st.rlo, st.rup, false);
+        } else {
+          // Row basic: keep it basic if x_j can sit at a bound, else x_j is basic.
+          bool placed = false;
+          const bool free_col = !isFinite(lo_x) && !isFinite(up_x);
+          const double candidates[] = {free_col ? 0.0 : lo_x, free_col ? kInf : up_x};
+          for (double v : candidates) {
+            if (!isFinite(v)) continue;
+            const double act = r + a * v;
+            if (act >= st.rlo - tol(st.rlo) && act <= st.rup + tol(st.rup)) {
+              x[j] = v;
+              cs[j] = free_col ? VarStatus::at_zero : colStatusAt(v);
+              placed = true;
+              break;
+            }
+          }
+          if (!placed) {
+            const double target = (isFinite(st.rlo) && r + a * x_for_max >= st.rlo) || !isFinite(st.rup)
+                                      ? st.rlo
+                                      : st.rup;
+            x[j] = (target - r) / a;
+            cs[j] = VarStatus::basic;
+            rs[i] = rowStatus(st.rlo, st.rup, target == st.rlo);
+          }
+        }
+        break;
+      }
+      case StepKind::doubleton: {
+        const int i = st.row, j = st.col, k = st.col2;
+        x[k] = (st.rhs - st.a * x[j]) / st.b;
+        double yk = st.cost2;
+        for (auto [p, v] : st.snap2) yk -= v * y[p];
+        const double y_a = yk / st.b;  // makes d_k = 0
+        double dj = st.cost;
+        for (auto [p, v] : st.snap) dj -= v * y[p];
+        const double dj_stage = dj - st.a * y_a;  // d_j in the reduced stage
+        const int side = cs[j] == VarStatus::basic ? 0 : sideOf(cs[j], dj_stage);
+        const bool from_k = (side < 0 && st.al != st.bl) || (side > 0 && st.au != st.bu);
+        rs[i] = VarStatus::fixed;
+        if (!from_k) {
+          y[i] = y_a;
+          cs[k] = VarStatus::basic;
+          if (side != 0)
+            cs[j] = st.bl == st.bu ? VarStatus::fixed : side < 0 ? VarStatus::at_lower : VarStatus::at_upper;
+        } else {
+          y[i] = dj / st.a;  // makes d_j = 0
+          cs[j] = VarStatus::basic;
+          const double dl = isFinite(st.lk) ? std::fabs(x[k] - st.lk) : kInf;
+          const double du = isFinite(st.uk) ? std::fabs(x[k] - st.uk) : kInf;
+          if (st.lk == st.uk) {
+            x[k] = st.lk;
+            cs[k] = VarStatus::fixed;
+          } else if (dl <= du) {
+            x[k] = st.lk;
+            cs[k] = VarStatus::at_lower;
+          } else {
+            x[k] = st.uk;
+            cs[k] = VarStatus::at_upper;
+          }
+        }
+        break;
+      }
+    }
+  }
+
+  LpSolution out;
+  out.x = std::move(x);
+  out.row_activity = original.rowActivity(out.x);
+  out.row_dual.resize(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) out.row_dual[i] = sign * y[i];
+  out.col_dual.assign(original.cost.begin(), original.cost.end());
+  for (int j = 0; j < n; ++j)
+    for (int p = original.a.start[j]; p < original.a.start[j + 1]; ++p)
+      out.col_dual[j] -= original.a.value[p] * out.row_dual[original.a.index[p]];
+  if (with_basis) {
+    // Statuses relative to the original bounds.
+    for (int j = 0; j < n; ++j) {
+      if (cs[j] == VarStatus::basic) continue;
+      const double lo = original.col_lower[j], up = original.col_upper[j];
+      if (lo == up) cs[j] = VarStatus::fixed;
+      else if (!isFinite(lo) && !isFinite(up)) cs[j] = VarStatus::at_zero;
+      else if (cs[j] == VarStatus::fixed) cs[j] = std::fabs(out.x[j] - lo) <= std::fabs(out.x[j] - up)
+                                                      ? VarStatus::at_lower
+                                                      : VarStatus::at_upper;
+    }
+    for (int i = 0; i < m; ++i) {
+      if (rs[i] == VarStatus::basic) continue;
+      const double lo = original.row_lower[i], up = original.row_upper[i];
+      if (lo == up) rs[i] = VarStatus::fixed;
+      else if (rs[i] == VarStatus::fixed)
+        rs[i] = std::fabs(out.row_activity[i] - lo) <= std::fabs(out.row_activity[i] - up) ? VarStatus::at_lower
+                                                                                          : VarStatus::at_upper;
+    }
+    out.basis.col_status = std::move(cs);
+    out.basis.row_status = std::move(rs);
+  }
+  return out;
+}
+
+Presolve::Presolve(PresolveOptions options) : impl_(std::make_unique<Impl>()) { impl_->opt = options; }
+Presolve::~Presolve() = default;
+Presolve::Presolve(Presolve&&) noexcept = default;
+Presolve& Presolve::operator=(Presolve&&) noexcept = default;
+
+PresolveStatus Presolve::run(const LpModel& model) { return impl_->run(model); }
+const LpModel& Presolve::reduced() const { return impl_->reduced; }
+const PresolveStats& Presolve::stats() const { return impl_->stats; }
+int Presolve::originalRow(int i) const { return impl_->row_map.at(static_cast<std::size_t>(i)); }
+int Presolve::originalCol(int j) const { return impl_->col_map.at(static_cast<std::size_t>(j)); }
+LpSolution Presolve::postsolve(const LpSolution& solution) const { return impl_->postsolve(solution); }
+
+}  // namespace duet::milp
