@@ -9,6 +9,7 @@ add_library(duet_milp
   src/mps_writer.cpp
   src/basis_factor.cpp
   src/dual_simplex.cpp
+  src/tsp/separation.cpp
   src/presolve.cpp
   src/lp_solve.cpp
 )
