@@ -28,6 +28,11 @@ endif()
 # Warnings as errors on our own code only; third-party headers come in as SYSTEM.
 function(duet_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # GCC 12 reports false -Wrestrict errors inside libstdc++ for `"literal" + std::string`
+  # at -O2 (GCC bug 105651); the warning stays on for other compilers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # Where the shared benchmark data lives (../shared/data beside the project root).
@@ -39,6 +44,7 @@ add_subdirectory(milp)
 add_subdirectory(geometry)
 add_subdirectory(core)
 add_subdirectory(planners)
+add_subdirectory(check)
 add_subdirectory(apps)
 if(DUET_BUILD_BENCH)
   add_subdirectory(bench)

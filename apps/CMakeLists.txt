@@ -1,8 +1,12 @@
 # The `duet` command. Each subcommand lives in its own cmd_*.cpp and registers
-# itself through commands.h.
+# itself through commands.h (one add*Command line in main.cpp).
 add_executable(duet
   main.cpp
+  commands.cpp
+  cmd_check.cpp
+  cmd_generate.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(duet PRIVATE duet_core duet_planners duet_milp CLI11::CLI11 spdlog::spdlog fmt::fmt)
+target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json
+  CLI11::CLI11 spdlog::spdlog fmt::fmt)
 duet_target_warnings(duet)

@@ -1,16 +1,59 @@
-// Registration of the `duet` subcommands. Each cmd_*.cpp defines one
-// add*Command() that adds its subcommand (with --help) to the app and sets the
-// callback. A callback reports its outcome through the exit code it stores in
-// `exit_code`: 0 success, 1 a negative answer (e.g. an invalid plan), 2 bad input.
+// Registration of the `duet` subcommands.
+//
+// Each subcommand lives in its own cmd_<name>.cpp, which defines one
+//     void add<Name>Command(CLI::App& app, Commands& commands);
+// that adds the subcommand (its options, its --help text) to `app` and registers the
+// function that runs it. main.cpp calls every add*Command once (one line each), parses
+// the command line, sets up logging, and then runs the registered function of the
+// subcommand that was given. Options live in a std::shared_ptr captured by the runner.
+//
+// Exit codes: the runner returns 0 for success and 1 for a negative answer (e.g. an
+// invalid plan). Bad input is reported by throwing core::InputError (or
+// milp::ParseError): main prints its message once on stderr and exits with 2, and a
+// command must then have written nothing (write --out files with
+// core::writeFileAtomic, after all work is done). Anything else thrown is an internal
+// error (exit 3). Solver subcommands accept --json and then print exactly one JSON
+// object on stdout. Logging goes through spdlog's default logger (stderr).
 #pragma once
+
+#include <functional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 namespace duet::app {
 
 struct GlobalOptions {
-  int verbosity = 0;   ///< -v increments
-  bool quiet = false;  ///< --quiet
+  int verbosity = 0;   ///< -v increments: 0 warnings, 1 info, 2 debug, 3+ trace
+  bool quiet = false;  ///< --quiet: errors only
 };
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNegative = 1;  ///< the command ran; its answer is "no" (e.g. invalid plan)
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+/// The subcommands known to main and the function that runs each.
+class Commands {
+ public:
+  using Runner = std::function<int()>;
+  /// Register `run` for subcommand `sub` (a leaf: a subcommand without its own subcommands).
+  void add(CLI::App* sub, Runner run) { entries_.push_back({sub, std::move(run)}); }
+  /// Run the parsed leaf subcommand, mapping exceptions to exit codes (see above).
+  int runParsed() const;
+
+ private:
+  struct Entry {
+    CLI::App* sub;
+    Runner run;
+  };
+  std::vector<Entry> entries_;
+};
+
+void setupLogging(const GlobalOptions& global);
+
+// One line per subcommand file.
+void addCheckCommand(CLI::App& app, Commands& commands);
+void addGenerateCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

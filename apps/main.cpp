@@ -1,4 +1,6 @@
-#include <cstdio>
+// The `duet` command: parses the command line, sets up logging and runs one
+// subcommand (see commands.h for how subcommands are added).
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -12,9 +14,21 @@ int main(int argc, char** argv) {
   CLI::App app{"duet: fast, high-quality two-arm tabletop rearrangement planning"};
   app.set_version_flag("--version", std::string("duet ") + duet::core::version());
   duet::app::GlobalOptions global;
-  app.add_flag("-v,--verbose", global.verbosity, "More log output (repeat for more)");
+  app.add_flag("-v,--verbose", global.verbosity, "More log output on stderr (repeat for more)");
   app.add_flag("--quiet", global.quiet, "Only errors on stderr");
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  app.fallthrough();  // global flags also after the subcommand
+
+  duet::app::Commands commands;
+  duet::app::addCheckCommand(app, commands);
+  duet::app::addGenerateCommand(app, commands);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : duet::app::kExitBadInput;
+  }
+  duet::app::setupLogging(global);
+  return commands.runParsed();
 }

@@ -1,9 +1,18 @@
-# duet_core: problem and plan model, cost, file formats, task-level algorithms
-# (TOM, exact MILP, exhaustive search, baselines, lazy evaluation). Uses duet_milp.
+# duet_core: problem and plan model, cost, file formats, instance generator, and
+# later the task-level algorithms (TOM, exact MILP, exhaustive search, baselines,
+# lazy evaluation). Uses duet_milp only; knows no geometry (DESIGN §2).
 add_library(duet_core
   src/version.cpp
   src/matching.cpp
+  src/model.cpp
+  src/plan.cpp
+  src/solution.cpp
+  src/io.cpp
+  src/random.cpp
+  src/picker_generator.cpp
 )
+# The generator's output must not depend on the compiler contracting a*b+c into FMA.
+set_source_files_properties(src/picker_generator.cpp src/random.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(duet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_core PUBLIC duet_milp Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(duet_core PUBLIC DUET_VERSION="${PROJECT_VERSION}")

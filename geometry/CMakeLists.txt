@@ -8,6 +8,7 @@ add_library(duet_geometry
   src/clearance.cpp
   src/free_space.cpp
   src/reach_region.cpp
+  src/closest_approach.cpp
 )
 target_include_directories(duet_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

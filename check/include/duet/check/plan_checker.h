@@ -1,0 +1,61 @@
+// duet — the plan checker behind `duet check`: decides whether a solution is a valid
+// plan for its problem, independently of any solver.
+//
+// Rules (each violation names one; see docs/problem-format.md, "Checking"):
+//   [status]             the solution is not "solved" (there is no plan to check)
+//   [alternation]        operations are transit, transfer, ..., transfer, transit
+//                        (2m+1 of them; none at all only when there are no objects)
+//   [object-once]        every object is transferred exactly once
+//   [reach]              each object is transferred by an arm that reaches it
+//   [space]              no transfer has both arms idle; the paired space allows one
+//                        transfer with an idle arm, and only when n is odd
+//   [idle-at-home]       an idle arm stays at its home during the whole transfer
+//   [path-endpoints]     each path starts where the arm is and ends where the
+//                        operation leaves it (core::armEndpoints), within position_tol
+//   [timing]             waypoint times start at 0 and never decrease; no jump (two
+//                        waypoints at the same time at different positions)
+//   [cost]               recorded operation costs and total equal the recomputed
+//                        ones (paper Eq. 4, arc lengths of the paths) within cost_rel_tol
+//   [arm-collision]      picker: the arm discs never come closer than the sum of their
+//                        radii (touching is allowed)
+//   [obstacle-collision] picker: no arm disc ever overlaps an obstacle polygon
+//
+// Collisions are decided exactly: the two paths are cut at the union of their waypoint
+// times; on every piece both centres move linearly, and the minimum distance over the
+// piece is the minimum of a quadratic in t (geometry/closest_approach.h). An arm stays
+// at its last waypoint until the later arm's path ends. Against obstacles, each path
+// segment is tested by the exact segment-polygon distance. No sampling. Carried
+// objects are assumed to lie under the arm disc and are not tested separately.
+// Complexity O(total waypoints * (1 + obstacle vertices)).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "duet/core/model.h"
+#include "duet/core/solution.h"
+
+namespace duet::check {
+
+struct Violation {
+  std::string rule;     ///< e.g. "arm-collision" (printed as [arm-collision])
+  int operation = -1;   ///< operation index, -1 for the plan as a whole
+  std::string message;  ///< human-readable detail, names arms / objects / values
+};
+
+struct CheckOptions {
+  double cost_rel_tol = 1e-9;   ///< relative tolerance on costs (plus 1e-12 absolute)
+  double position_tol = 1e-9;   ///< metres: endpoint and idle-at-home comparisons
+  double clearance_tol = 1e-9;  ///< metres: allowed penetration before a collision counts
+};
+
+struct CheckReport {
+  std::vector<Violation> violations;
+  bool valid() const { return violations.empty(); }
+};
+
+/// Check `solution` against `problem` under all rules above.
+CheckReport checkSolution(const core::Problem& problem, const core::Solution& solution,
+                          const CheckOptions& options = {});
+
+}  // namespace duet::check

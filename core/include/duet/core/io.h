@@ -1,0 +1,51 @@
+// duet — reading and writing duet.problem/1 and duet.solution/1 files (JSON).
+// The formats are specified in docs/problem-format.md and docs/duet.schema.json.
+//
+// Readers validate completely and throw InputError naming the file, the JSON pointer
+// of the offending field and its value: malformed JSON (line, column), unknown
+// format version, missing / extra / mistyped fields, non-finite numbers, negative
+// radii, duplicate names, an object footprint not inside the table, two objects
+// whose start or goal footprints overlap (the instance would not be monotone), and an
+// object that no arm reaches. Whether an object's footprint meets an obstacle is a
+// geometric question answered by duet_check (check/problem_validation.h), which core
+// does not depend on; duet::check::readProblemFile runs both.
+//
+// Writers produce the canonical layout (stable key order, shortest round-trip
+// decimal form of every number), so equal models give byte-identical files.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "duet/core/errors.h"
+#include "duet/core/model.h"
+#include "duet/core/solution.h"
+
+namespace duet::core {
+
+inline constexpr const char* kProblemFormat = "duet.problem/1";
+inline constexpr const char* kSolutionFormat = "duet.solution/1";
+
+/// Parse a problem document; `file` names it in error messages.
+Problem parseProblem(std::string_view text, const std::string& file = "<problem>");
+/// Read and parse a problem file (InputError also when it cannot be opened).
+Problem readProblemFile(const std::filesystem::path& path);
+
+/// Parse a solution document for `problem` (object names are resolved against it).
+/// Structure and types are validated here; whether the plan is valid is the checker's
+/// business (duet check), so e.g. a wrong cost or a misplaced path is accepted.
+Solution parseSolution(std::string_view text, const Problem& problem, const std::string& file = "<solution>");
+Solution readSolutionFile(const std::filesystem::path& path, const Problem& problem);
+
+/// Canonical text of a problem / solution file, ending in a newline.
+std::string formatProblem(const Problem& problem);
+std::string formatSolution(const Solution& solution, const Problem& problem);
+
+/// Read a whole file (InputError naming it when it cannot be read).
+std::string readTextFile(const std::filesystem::path& path);
+/// Write `content` to `path` atomically: a temporary file in the same directory, then
+/// rename. On failure nothing is left behind and InputError names the path.
+void writeFileAtomic(const std::filesystem::path& path, std::string_view content);
+
+}  // namespace duet::core

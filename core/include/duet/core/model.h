@@ -1,0 +1,121 @@
+// duet — the rearrangement problem model (DESIGN §1, paper Section III, Def. 1).
+//
+// A Problem holds a table, two arms (arm 0, arm 1 in this fixed order), the objects
+// with their start and goal poses, static obstacles, and the cost coefficients of
+// paper Eq. 4. Units: lengths in metres (or any consistent length unit; the picker
+// examples use a unit table), angles in radians, costs in the user's cost unit.
+//
+// Frames and domains. The picker domain (the only one read so far) is planar: every
+// pose lives in the table's frame, an x-y plane, with an optional yaw about the
+// table normal. The later Kuka domain needs 3-D poses; Pose therefore carries a z
+// coordinate (0 for planar poses) and the Domain tag says how to interpret the
+// problem. A planar domain never reads or writes z.
+//
+// The model is plain data; readers (io.h) validate it. core knows no geometry
+// beyond the arithmetic on axis-aligned boxes and discs that validation needs.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace duet::core {
+
+/// Which robot / workspace model a problem is for. Only appended to.
+enum class Domain {
+  kPicker,  ///< planar disc pickers over a rectangular table (paper Section VIII-A)
+  kKuka,    ///< two 7-DOF arms (paper Section VIII-B); not readable yet
+};
+
+/// Name used in files: "picker", "kuka".
+const char* domainName(Domain domain);
+
+/// A point in the plane (table frame), metres.
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Point2&, const Point2&) = default;
+};
+
+/// Euclidean distance |a - b|.
+double distance(Point2 a, Point2 b);
+
+/// An object or arm pose. Planar domains use x, y and an optional yaw; z stays 0.
+struct Pose {
+  double x = 0.0;              ///< metres, table frame
+  double y = 0.0;              ///< metres, table frame
+  double z = 0.0;              ///< metres above the table; 0 in planar domains
+  std::optional<double> yaw;   ///< radians about the table normal, when given
+
+  Point2 planar() const { return {x, y}; }
+  friend bool operator==(const Pose&, const Pose&) = default;
+};
+
+/// An axis-aligned rectangle [min.x, max.x] x [min.y, max.y] (closed), metres.
+struct Box2 {
+  Point2 min;
+  Point2 max;
+  bool contains(Point2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  /// True when the closed disc of centre c and radius r lies inside the box.
+  bool containsDisc(Point2 c, double r) const {
+    return c.x - r >= min.x && c.x + r <= max.x && c.y - r >= min.y && c.y + r <= max.y;
+  }
+};
+
+/// The region an arm can pick from and place into. Everywhere by default; a
+/// rectangle now, room for a polygon later (append a member and a kind).
+struct Reach {
+  std::optional<Box2> box;  ///< no box: the arm reaches every pose
+  bool contains(Point2 p) const { return !box || box->contains(p); }
+};
+
+/// One arm. In the picker domain the arm is a disc of `radius` whose centre is the
+/// arm's configuration; its home (q_safe of the paper) is usually off the table.
+struct Arm {
+  std::string name;
+  Pose home;
+  double radius = 0.0;  ///< metres, >= 0
+  Reach reach;
+};
+
+/// One object to be moved once from `start` to `goal`. `radius` is the radius of the
+/// circular footprint on the table (metres, >= 0).
+struct Object {
+  std::string name;
+  Pose start;
+  Pose goal;
+  double radius = 0.0;
+};
+
+/// A static obstacle: a simple polygon in the table plane (vertices in order,
+/// either orientation, not closed: the last vertex connects to the first).
+struct Obstacle {
+  std::vector<Point2> polygon;
+};
+
+/// Cost coefficients of paper Eq. 4 (DESIGN §1): an arm's cost in an operation is
+/// `per_unit * arc length + pick_drop * (objects it transfers in the operation)`.
+struct Costs {
+  double per_unit = 1.0;   ///< cost per metre of configuration-space arc length, >= 0
+  double pick_drop = 0.0;  ///< cost of one pick-and-drop of one object, >= 0
+};
+
+inline constexpr int kNumArms = 2;
+
+/// A two-arm rearrangement problem (one file of format duet.problem/1).
+struct Problem {
+  Domain domain = Domain::kPicker;
+  Box2 table{{0.0, 0.0}, {1.0, 1.0}};
+  std::vector<Arm> arms;  ///< exactly kNumArms after reading: arm 0, arm 1
+  std::vector<Object> objects;
+  std::vector<Obstacle> obstacles;
+  Costs cost;
+
+  int numObjects() const { return static_cast<int>(objects.size()); }
+  /// Index of the object named `name`, or -1.
+  int objectIndex(const std::string& name) const;
+  /// An arm reaches an object when it reaches both the object's start and goal.
+  bool reaches(int arm, int object) const;
+};
+
+}  // namespace duet::core

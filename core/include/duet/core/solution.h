@@ -1,0 +1,80 @@
+// duet — solutions: what solvers return and what duet.solution/1 files hold.
+//
+// A Solution is a plan (its transfers) made concrete: for each of its operations
+// (transit, transfer, ..., transfer, transit; see plan.h) the timed path of each
+// arm, the operation's cost, and the total cost, plus the method, the plan space
+// it searched, a status and statistics.
+//
+// Paths. A path is a list of timed waypoints (t, q): t in seconds from the start of
+// the operation (the first waypoint has t = 0, times never decrease), q the arm's
+// configuration (the picker domain: the disc centre (x, y) in metres, table
+// frame). Motion between consecutive waypoints is linear in q and in t. An arm whose
+// path ends before the other arm's stays where its path ended until the operation
+// ends (at the later of the two last times). An arm that waits repeats its position.
+// A path's arc length is the sum of |q_{j+1} - q_j| (Euclidean, configuration space).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "duet/core/model.h"
+#include "duet/core/plan.h"
+
+namespace duet::core {
+
+/// What a method concluded. Only appended to.
+enum class SolveStatus {
+  kSolved,      ///< a complete plan is given
+  kNoPlan,      ///< the method found no plan (e.g. every candidate failed to plan)
+  kTimeLimit,   ///< stopped by the time limit without a plan
+  kInfeasible,  ///< proven: no plan exists in the searched space
+};
+const char* solveStatusName(SolveStatus status);  ///< "solved", "no_plan", "time_limit", "infeasible"
+std::optional<SolveStatus> parseSolveStatus(std::string_view name);
+
+struct Waypoint {
+  double t = 0.0;          ///< seconds from the operation's start
+  std::vector<double> q;   ///< configuration; picker: {x, y} in metres
+};
+
+/// One arm's part of one operation.
+struct ArmMotion {
+  int object = kIdle;           ///< transfers: the object carried, or kIdle; transits: kIdle
+  std::vector<Waypoint> path;   ///< at least one waypoint
+};
+
+struct Operation {
+  OperationKind kind = OperationKind::kTransit;
+  double cost = 0.0;  ///< as recorded by the method; duet check recomputes it
+  std::array<ArmMotion, kNumArms> arms;
+};
+
+struct Solution {
+  std::string method;                      ///< e.g. "tom", "milp", "exhaustive", "hand"
+  PlanSpace space = PlanSpace::kPaired;    ///< the plan space the method searched
+  SolveStatus status = SolveStatus::kSolved;
+  std::optional<double> cost;              ///< total cost; absent unless solved
+  std::vector<Operation> operations;
+  /// Named statistics in insertion order, e.g. {"time_s", 0.01}, {"planner_queries", 12}.
+  std::vector<std::pair<std::string, double>> stats;
+};
+
+/// Arc length of a path: sum of Euclidean distances between consecutive waypoints.
+double arcLength(const std::vector<Waypoint>& path);
+
+/// The plan (transfers) of a solution: the arms' objects of its transfer operations.
+Plan planOf(const Solution& solution);
+
+/// A picker-domain solution that moves each arm along the straight segment of every
+/// operation at `speed` metres per second (both arms start at t = 0; an arm that
+/// does not move has the single waypoint (0, position)). Costs are computed with
+/// planCost over straightLineLengths. Collisions are not considered: run the
+/// checker. Throws ModelError when planDefect(problem, plan, space) reports one.
+struct StraightLineOptions {
+  double speed = 1.0;  ///< metres per second, > 0
+};
+Solution straightLineSolution(const Problem& problem, const Plan& plan, PlanSpace space, std::string method,
+                              const StraightLineOptions& options = {});
+
+}  // namespace duet::core

@@ -1,0 +1,498 @@
+// Readers and writers of duet.problem/1 and duet.solution/1 (see io.h and
+// docs/problem-format.md).
+#include "duet/core/io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace duet::core {
+namespace {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+// Short JSON rendering of a value for messages.
+std::string render(const Json& j) {
+  std::string s = j.dump();
+  if (s.size() > 80) s = s.substr(0, 77) + "...";
+  return s;
+}
+
+std::string typeName(const Json& j) {
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_null()) return "null";
+  if (j.is_array()) return "an array";
+  return "an object";
+}
+
+// Walks a parsed document, throwing InputError with the file and JSON pointer.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& ptr, const std::string& what, const std::string& value = {}) const {
+    throw InputError(file_, ptr, what, value);
+  }
+  [[noreturn]] void failValue(const std::string& ptr, const std::string& what, const Json& j) const {
+    fail(ptr, what, render(j));
+  }
+
+  Json parse(std::string_view text) const {
+    try {
+      return Json::parse(text.begin(), text.end());
+    } catch (const Json::parse_error& e) {
+      // Translate the byte offset into line and column (1-based).
+      std::size_t line = 1, col = 1;
+      const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+      for (std::size_t i = 0; i < end; ++i) {
+        if (text[i] == '\n') {
+          ++line;
+          col = 1;
+        } else {
+          ++col;
+        }
+      }
+      std::string msg = e.what();
+      if (auto p = msg.find(": "); p != std::string::npos) msg = msg.substr(p + 2);  // drop "[json.exception...] parse error at line..."
+      if (auto p = msg.find(": "); msg.rfind("syntax error", 0) != 0 && p != std::string::npos) msg = msg.substr(p + 2);
+      throw InputError(file_, "", "malformed JSON at line " + std::to_string(line) + ", column " +
+                                      std::to_string(col) + ": " + msg);
+    }
+  }
+
+  void expectObject(const Json& j, const std::string& ptr) const {
+    if (!j.is_object()) failValue(ptr, "expected an object, got " + typeName(j), j);
+  }
+  // Reject fields other than `allowed` (an object is expected).
+  void onlyFields(const Json& j, const std::string& ptr, std::initializer_list<const char*> allowed) const {
+    expectObject(j, ptr);
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || it.key() == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        failValue(ptr + "/" + it.key(), "unknown field '" + it.key() + "' (allowed: " + list + ")", it.value());
+      }
+    }
+  }
+  const Json& required(const Json& j, const std::string& ptr, const char* key) const {
+    auto it = j.find(key);
+    if (it == j.end()) fail(ptr + "/" + key, std::string("missing required field '") + key + "'");
+    return *it;
+  }
+  const Json* optional(const Json& j, const char* key) const {
+    auto it = j.find(key);
+    return it == j.end() ? nullptr : &*it;
+  }
+  double number(const Json& j, const std::string& ptr) const {
+    if (!j.is_number()) failValue(ptr, "expected a number, got " + typeName(j), j);
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(ptr, "number is not finite", j.dump());
+    return v;
+  }
+  double nonNegative(const Json& j, const std::string& ptr, const char* what) const {
+    const double v = number(j, ptr);
+    if (v < 0.0) failValue(ptr, std::string("negative ") + what + " (must be >= 0)", j);
+    return v;
+  }
+  std::string string(const Json& j, const std::string& ptr) const {
+    if (!j.is_string()) failValue(ptr, "expected a string, got " + typeName(j), j);
+    return j.get<std::string>();
+  }
+  const Json& array(const Json& j, const std::string& ptr) const {
+    if (!j.is_array()) failValue(ptr, "expected an array, got " + typeName(j), j);
+    return j;
+  }
+  Point2 point(const Json& j, const std::string& ptr) const {
+    if (!j.is_array() || j.size() != 2) failValue(ptr, "expected a point [x, y]", j);
+    return {number(j[0], ptr + "/0"), number(j[1], ptr + "/1")};
+  }
+  // Planar pose [x, y] or [x, y, yaw].
+  Pose pose(const Json& j, const std::string& ptr) const {
+    if (!j.is_array() || j.size() < 2 || j.size() > 3) failValue(ptr, "expected a pose [x, y] or [x, y, yaw]", j);
+    Pose p;
+    p.x = number(j[0], ptr + "/0");
+    p.y = number(j[1], ptr + "/1");
+    if (j.size() == 3) p.yaw = number(j[2], ptr + "/2");
+    return p;
+  }
+  Box2 box(const Json& j, const std::string& ptr, const char* what) const {
+    onlyFields(j, ptr, {"min", "max"});
+    Box2 b{point(required(j, ptr, "min"), ptr + "/min"), point(required(j, ptr, "max"), ptr + "/max")};
+    if (b.min.x > b.max.x || b.min.y > b.max.y) failValue(ptr, std::string(what) + " has min > max", j);
+    return b;
+  }
+  void format(const Json& doc, const char* expected) const {
+    const Json& f = required(doc, "", "format");
+    const std::string s = string(f, "/format");
+    if (s != expected) {
+      const std::string family = std::string(expected).substr(0, std::string(expected).find('/'));
+      if (s.rfind(family + "/", 0) == 0) {
+        failValue("/format", "unsupported format version (this duet reads " + std::string(expected) + ")", f);
+      }
+      failValue("/format", std::string("not a ") + expected + " file", f);
+    }
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+std::string idx(const std::string& base, std::size_t i) { return base + "/" + std::to_string(i); }
+
+Problem problemFromJson(const Json& doc, const Reader& rd) {
+  rd.expectObject(doc, "");
+  rd.format(doc, kProblemFormat);
+  rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost"});
+  if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
+  Problem p;
+  const Json& dom = rd.required(doc, "", "domain");
+  const std::string d = rd.string(dom, "/domain");
+  if (d == "kuka") rd.failValue("/domain", "the kuka domain is not readable yet (only 'picker')", dom);
+  if (d != "picker") rd.failValue("/domain", "unknown domain (known: picker)", dom);
+  p.domain = Domain::kPicker;
+
+  p.table = rd.box(rd.required(doc, "", "table"), "/table", "table");
+  if (!(p.table.min.x < p.table.max.x && p.table.min.y < p.table.max.y)) {
+    rd.failValue("/table", "table has zero area", doc["table"]);
+  }
+
+  const Json& arms = rd.array(rd.required(doc, "", "arms"), "/arms");
+  if (arms.size() != kNumArms) rd.failValue("/arms", "expected exactly 2 arms", arms);
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    const std::string ptr = idx("/arms", i);
+    const Json& a = arms[i];
+    rd.onlyFields(a, ptr, {"name", "home", "radius", "reach"});
+    Arm arm;
+    arm.name = rd.string(rd.required(a, ptr, "name"), ptr + "/name");
+    if (arm.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
+    arm.home = rd.pose(rd.required(a, ptr, "home"), ptr + "/home");
+    arm.radius = rd.nonNegative(rd.required(a, ptr, "radius"), ptr + "/radius", "radius");
+    if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
+    p.arms.push_back(std::move(arm));
+  }
+  if (p.arms[0].name == p.arms[1].name) rd.fail("/arms/1/name", "duplicate arm name", "\"" + p.arms[1].name + "\"");
+
+  const Json& objs = rd.array(rd.required(doc, "", "objects"), "/objects");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    const std::string ptr = idx("/objects", i);
+    const Json& o = objs[i];
+    rd.onlyFields(o, ptr, {"name", "start", "goal", "radius"});
+    Object obj;
+    obj.name = rd.string(rd.required(o, ptr, "name"), ptr + "/name");
+    if (obj.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
+    if (!names.insert(obj.name).second) rd.fail(ptr + "/name", "duplicate object name", "\"" + obj.name + "\"");
+    obj.start = rd.pose(rd.required(o, ptr, "start"), ptr + "/start");
+    obj.goal = rd.pose(rd.required(o, ptr, "goal"), ptr + "/goal");
+    if (const Json* r = rd.optional(o, "radius")) obj.radius = rd.nonNegative(*r, ptr + "/radius", "radius");
+    for (const char* which : {"start", "goal"}) {
+      const Pose& q = std::string(which) == "start" ? obj.start : obj.goal;
+      if (!p.table.containsDisc(q.planar(), obj.radius)) {
+        rd.failValue(ptr + "/" + which, "object '" + obj.name + "' " + which + " footprint is not inside the table",
+                     o[which]);
+      }
+    }
+    p.objects.push_back(std::move(obj));
+  }
+
+  if (const Json* obs = rd.optional(doc, "obstacles")) {
+    rd.array(*obs, "/obstacles");
+    for (std::size_t i = 0; i < obs->size(); ++i) {
+      const std::string ptr = idx("/obstacles", i);
+      const Json& ob = (*obs)[i];
+      rd.onlyFields(ob, ptr, {"polygon"});
+      const Json& poly = rd.array(rd.required(ob, ptr, "polygon"), ptr + "/polygon");
+      if (poly.size() < 3) rd.failValue(ptr + "/polygon", "a polygon needs at least 3 vertices", poly);
+      Obstacle obstacle;
+      for (std::size_t k = 0; k < poly.size(); ++k) obstacle.polygon.push_back(rd.point(poly[k], idx(ptr + "/polygon", k)));
+      p.obstacles.push_back(std::move(obstacle));
+    }
+  }
+
+  if (const Json* c = rd.optional(doc, "cost")) {
+    rd.onlyFields(*c, "/cost", {"per_unit", "pick_drop"});
+    if (const Json* v = rd.optional(*c, "per_unit")) p.cost.per_unit = rd.nonNegative(*v, "/cost/per_unit", "cost");
+    if (const Json* v = rd.optional(*c, "pick_drop")) p.cost.pick_drop = rd.nonNegative(*v, "/cost/pick_drop", "cost");
+  }
+
+  // Monotonicity: footprints of different objects (starts and goals) must not overlap.
+  // Touching (distance == sum of radii) is allowed. O(n^2).
+  for (std::size_t i = 0; i < p.objects.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Object& a = p.objects[i];
+      const Object& b = p.objects[j];
+      for (int wa = 0; wa < 2; ++wa) {
+        for (int wb = 0; wb < 2; ++wb) {
+          const Pose& pa = wa == 0 ? a.start : a.goal;
+          const Pose& pb = wb == 0 ? b.start : b.goal;
+          // Squared distances: plain arithmetic, so the generator's test agrees exactly.
+          const double dx = pa.x - pb.x, dy = pa.y - pb.y, rr = a.radius + b.radius;
+          if (dx * dx + dy * dy < rr * rr) {
+            const double dist = std::sqrt(dx * dx + dy * dy);
+            const char* na = wa == 0 ? "start" : "goal";
+            const char* nb = wb == 0 ? "start" : "goal";
+            rd.failValue(idx("/objects", i) + "/" + na,
+                         "the " + std::string(na) + " footprint of object '" + a.name + "' overlaps the " + nb +
+                             " footprint of object '" + b.name + "' (centre distance " + std::to_string(dist) +
+                             " < " + std::to_string(a.radius + b.radius) + "): the instance is not monotone",
+                         doc["objects"][i][na]);
+          }
+        }
+      }
+    }
+  }
+  for (int i = 0; i < p.numObjects(); ++i) {
+    if (!p.reaches(0, i) && !p.reaches(1, i)) {
+      rd.fail(idx("/objects", static_cast<std::size_t>(i)),
+              "object '" + p.objects[static_cast<std::size_t>(i)].name +
+                  "' is reached by no arm (an arm must reach both its start and its goal)");
+    }
+  }
+  return p;
+}
+
+Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader& rd) {
+  rd.expectObject(doc, "");
+  rd.format(doc, kSolutionFormat);
+  rd.onlyFields(doc, "", {"format", "comment", "method", "space", "status", "cost", "operations", "stats"});
+  if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
+  Solution s;
+  s.method = rd.string(rd.required(doc, "", "method"), "/method");
+  const Json& sp = rd.required(doc, "", "space");
+  auto space = parsePlanSpace(rd.string(sp, "/space"));
+  if (!space) rd.failValue("/space", "unknown plan space (paired, general)", sp);
+  s.space = *space;
+  const Json& st = rd.required(doc, "", "status");
+  auto status = parseSolveStatus(rd.string(st, "/status"));
+  if (!status) rd.failValue("/status", "unknown status (solved, no_plan, time_limit, infeasible)", st);
+  s.status = *status;
+  if (const Json* c = rd.optional(doc, "cost"); c && !c->is_null()) s.cost = rd.number(*c, "/cost");
+  if (s.status == SolveStatus::kSolved && !s.cost) rd.fail("/cost", "a solved solution needs a cost");
+
+  const Json& ops = rd.array(rd.required(doc, "", "operations"), "/operations");
+  const std::size_t dim = 2;  // picker: configurations (x, y)
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const std::string ptr = idx("/operations", i);
+    const Json& o = ops[i];
+    rd.onlyFields(o, ptr, {"kind", "cost", "arms"});
+    Operation op;
+    const Json& kind = rd.required(o, ptr, "kind");
+    const std::string k = rd.string(kind, ptr + "/kind");
+    if (k == "transit") {
+      op.kind = OperationKind::kTransit;
+    } else if (k == "transfer") {
+      op.kind = OperationKind::kTransfer;
+    } else {
+      rd.failValue(ptr + "/kind", "unknown operation kind (transit, transfer)", kind);
+    }
+    op.cost = rd.number(rd.required(o, ptr, "cost"), ptr + "/cost");
+    const Json& arms = rd.array(rd.required(o, ptr, "arms"), ptr + "/arms");
+    if (arms.size() != kNumArms) rd.failValue(ptr + "/arms", "expected exactly 2 arms", arms);
+    for (std::size_t a = 0; a < kNumArms; ++a) {
+      const std::string aptr = idx(ptr + "/arms", a);
+      const Json& am = arms[a];
+      if (op.kind == OperationKind::kTransfer) {
+        rd.onlyFields(am, aptr, {"object", "path"});
+        const Json& obj = rd.required(am, aptr, "object");
+        if (!obj.is_null()) {
+          const std::string name = rd.string(obj, aptr + "/object");
+          const int index = problem.objectIndex(name);
+          if (index < 0) rd.failValue(aptr + "/object", "unknown object '" + name + "'", obj);
+          op.arms[a].object = index;
+        }
+      } else {
+        rd.onlyFields(am, aptr, {"path"});
+      }
+      const Json& path = rd.array(rd.required(am, aptr, "path"), aptr + "/path");
+      if (path.empty()) rd.failValue(aptr + "/path", "a path needs at least one waypoint", path);
+      for (std::size_t w = 0; w < path.size(); ++w) {
+        const std::string wptr = idx(aptr + "/path", w);
+        const Json& wp = path[w];
+        if (!wp.is_array() || wp.size() != dim + 1) rd.failValue(wptr, "expected a waypoint [t, x, y]", wp);
+        Waypoint waypoint;
+        waypoint.t = rd.number(wp[0], wptr + "/0");
+        for (std::size_t d = 0; d < dim; ++d) waypoint.q.push_back(rd.number(wp[d + 1], idx(wptr, d + 1)));
+        op.arms[a].path.push_back(std::move(waypoint));
+      }
+    }
+    s.operations.push_back(std::move(op));
+  }
+  if (const Json* stats = rd.optional(doc, "stats")) {
+    rd.expectObject(*stats, "/stats");
+    for (auto it = stats->begin(); it != stats->end(); ++it) {
+      s.stats.emplace_back(it.key(), rd.number(it.value(), "/stats/" + it.key()));
+    }
+  }
+  return s;
+}
+
+// Canonical layout: containers nested less than `expand_depth` deep are written one
+// member per line; deeper ones compactly on one line.
+void layout(const OrderedJson& j, int depth, int expand_depth, std::string& out) {
+  const bool container = j.is_object() || j.is_array();
+  if (!container || depth >= expand_depth || j.empty()) {
+    out += j.dump();
+    return;
+  }
+  const std::string indent(static_cast<std::size_t>(2 * (depth + 1)), ' ');
+  out += j.is_object() ? "{\n" : "[\n";
+  bool first = true;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!first) out += ",\n";
+    first = false;
+    out += indent;
+    if (j.is_object()) out += OrderedJson(it.key()).dump() + ": ";
+    layout(it.value(), depth + 1, expand_depth, out);
+  }
+  out += "\n" + std::string(static_cast<std::size_t>(2 * depth), ' ') + (j.is_object() ? "}" : "]");
+}
+
+OrderedJson poseJson(const Pose& p) {
+  OrderedJson a = OrderedJson::array({p.x, p.y});
+  if (p.yaw) a.push_back(*p.yaw);
+  return a;
+}
+OrderedJson pointJson(Point2 p) { return OrderedJson::array({p.x, p.y}); }
+OrderedJson boxJson(const Box2& b) { return OrderedJson{{"min", pointJson(b.min)}, {"max", pointJson(b.max)}}; }
+
+}  // namespace
+
+std::string readTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "", "cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path.string(), "", "error while reading the file");
+  return ss.str();
+}
+
+Problem parseProblem(std::string_view text, const std::string& file) {
+  Reader rd(file);
+  return problemFromJson(rd.parse(text), rd);
+}
+
+Problem readProblemFile(const std::filesystem::path& path) { return parseProblem(readTextFile(path), path.string()); }
+
+Solution parseSolution(std::string_view text, const Problem& problem, const std::string& file) {
+  Reader rd(file);
+  return solutionFromJson(rd.parse(text), problem, rd);
+}
+
+Solution readSolutionFile(const std::filesystem::path& path, const Problem& problem) {
+  return parseSolution(readTextFile(path), problem, path.string());
+}
+
+std::string formatProblem(const Problem& p) {
+  OrderedJson doc;
+  doc["format"] = kProblemFormat;
+  doc["domain"] = domainName(p.domain);
+  doc["table"] = boxJson(p.table);
+  OrderedJson arms = OrderedJson::array();
+  for (const Arm& a : p.arms) {
+    OrderedJson j{{"name", a.name}, {"home", poseJson(a.home)}, {"radius", a.radius}};
+    if (a.reach.box) j["reach"] = boxJson(*a.reach.box);
+    arms.push_back(std::move(j));
+  }
+  doc["arms"] = std::move(arms);
+  OrderedJson objs = OrderedJson::array();
+  for (const Object& o : p.objects) {
+    objs.push_back(
+        OrderedJson{{"name", o.name}, {"start", poseJson(o.start)}, {"goal", poseJson(o.goal)}, {"radius", o.radius}});
+  }
+  doc["objects"] = std::move(objs);
+  OrderedJson obs = OrderedJson::array();
+  for (const Obstacle& o : p.obstacles) {
+    OrderedJson poly = OrderedJson::array();
+    for (Point2 v : o.polygon) poly.push_back(pointJson(v));
+    obs.push_back(OrderedJson{{"polygon", std::move(poly)}});
+  }
+  doc["obstacles"] = std::move(obs);
+  doc["cost"] = OrderedJson{{"per_unit", p.cost.per_unit}, {"pick_drop", p.cost.pick_drop}};
+  std::string out;
+  layout(doc, 0, 2, out);
+  return out + "\n";
+}
+
+std::string formatSolution(const Solution& s, const Problem& problem) {
+  OrderedJson doc;
+  doc["format"] = kSolutionFormat;
+  doc["method"] = s.method;
+  doc["space"] = planSpaceName(s.space);
+  doc["status"] = solveStatusName(s.status);
+  doc["cost"] = s.cost ? OrderedJson(*s.cost) : OrderedJson(nullptr);
+  OrderedJson ops = OrderedJson::array();
+  for (const Operation& op : s.operations) {
+    OrderedJson arms = OrderedJson::array();
+    for (const ArmMotion& m : op.arms) {
+      OrderedJson path = OrderedJson::array();
+      for (const Waypoint& w : m.path) {
+        OrderedJson wp = OrderedJson::array({w.t});
+        for (double q : w.q) wp.push_back(q);
+        path.push_back(std::move(wp));
+      }
+      OrderedJson arm;
+      if (op.kind == OperationKind::kTransfer) {
+        if (m.object == kIdle) {
+          arm["object"] = nullptr;
+        } else if (m.object >= 0 && m.object < problem.numObjects()) {
+          arm["object"] = problem.objects[static_cast<std::size_t>(m.object)].name;
+        } else {
+          throw ModelError("formatSolution: object index " + std::to_string(m.object) + " out of range");
+        }
+      }
+      arm["path"] = std::move(path);
+      arms.push_back(std::move(arm));
+    }
+    ops.push_back(OrderedJson{{"kind", operationKindName(op.kind)}, {"cost", op.cost}, {"arms", std::move(arms)}});
+  }
+  doc["operations"] = std::move(ops);
+  OrderedJson stats = OrderedJson::object();
+  for (const auto& [k, v] : s.stats) stats[k] = v;
+  doc["stats"] = std::move(stats);
+  std::string out;
+  layout(doc, 0, 4, out);
+  return out + "\n";
+}
+
+void writeFileAtomic(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::string tmpl = (dir / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) throw InputError(path.string(), "", "cannot create a temporary file beside it");
+  ::fchmod(fd, 0644);  // mkstemp creates 0600; output files are ordinary readable files
+  std::size_t done = 0;
+  bool ok = true;
+  while (done < content.size()) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w <= 0) {
+      ok = false;
+      break;
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  ok = ::close(fd) == 0 && ok;
+  std::error_code ec;
+  if (ok) std::filesystem::rename(tmpl, path, ec);
+  if (!ok || ec) {
+    std::filesystem::remove(tmpl, ec);
+    throw InputError(path.string(), "", "cannot write the file");
+  }
+}
+
+}  // namespace duet::core

@@ -1,0 +1,46 @@
+#include "duet/core/model.h"
+
+#include <cmath>
+
+#include "duet/core/errors.h"
+
+namespace duet::core {
+
+InputError::InputError(std::string file, std::string pointer, std::string what, std::string value)
+    : std::runtime_error(file + (pointer.empty() ? std::string() : ": " + pointer) + ": " + what +
+                         (value.empty() ? std::string() : " (value " + value + ")")),
+      file_(std::move(file)),
+      pointer_(std::move(pointer)),
+      reason_(std::move(what)),
+      value_(std::move(value)) {}
+
+const char* domainName(Domain domain) {
+  switch (domain) {
+    case Domain::kPicker:
+      return "picker";
+    case Domain::kKuka:
+      return "kuka";
+  }
+  return "?";
+}
+
+double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+int Problem::objectIndex(const std::string& name) const {
+  for (int i = 0; i < numObjects(); ++i) {
+    if (objects[static_cast<std::size_t>(i)].name == name) return i;
+  }
+  return -1;
+}
+
+bool Problem::reaches(int arm, int object) const {
+  if (arm < 0 || arm >= static_cast<int>(arms.size()) || object < 0 || object >= numObjects()) {
+    throw ModelError("Problem::reaches: arm " + std::to_string(arm) + " or object " + std::to_string(object) +
+                     " out of range");
+  }
+  const Reach& r = arms[static_cast<std::size_t>(arm)].reach;
+  const Object& o = objects[static_cast<std::size_t>(object)];
+  return r.contains(o.start.planar()) && r.contains(o.goal.planar());
+}
+
+}  // namespace duet::core
