@@ -3,6 +3,7 @@
 #include "duet/core/io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -18,7 +19,7 @@
 namespace duet::core {
 namespace {
 
-using Json = nlohmann::json;
+using Json = nlohmann::ordered_json;  // keeps the order of stats
 using OrderedJson = nlohmann::ordered_json;
 
 // Short JSON rendering of a value for messages.
@@ -49,7 +50,41 @@ class Reader {
     fail(ptr, what, render(j));
   }
 
-  Json parse(std::string_view text) const {
+  // JSON has no literal for infinity, but a number like 1e999 overflows a double;
+  // nlohmann then throws without a position. Such a literal is replaced by a marker
+  // string and reported by number() with its JSON pointer.
+  static constexpr std::string_view kOverflowMarker = "__duet_overflow__";
+
+  Json parse(std::string_view original) const {
+    std::string text(original);
+    for (int round = 0; round < 1000; ++round) {
+      try {
+        return parseOnce(text);
+      } catch (const Json::out_of_range& e) {
+        const std::string msg = e.what();
+        const auto q0 = msg.find('\''), q1 = msg.rfind('\'');
+        if (e.id != 406 || q0 == std::string::npos || q1 <= q0) throw InputError(file_, "", "malformed JSON: " + msg);
+        const std::string literal = msg.substr(q0 + 1, q1 - q0 - 1);
+        const std::size_t at = findNumberToken(text, literal);
+        if (at == std::string::npos) throw InputError(file_, "", "number " + literal + " is not finite");
+        text.replace(at, literal.size(), "\"" + std::string(kOverflowMarker) + literal + "\"");
+      }
+    }
+    throw InputError(file_, "", "too many non-finite numbers");
+  }
+
+  // Position of `literal` as a whole token in `text`, or npos.
+  static std::size_t findNumberToken(const std::string& text, const std::string& literal) {
+    auto boundary = [](char c) { return c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' || std::isspace(static_cast<unsigned char>(c)); };
+    for (std::size_t at = text.find(literal); at != std::string::npos; at = text.find(literal, at + 1)) {
+      const bool left = at == 0 || boundary(text[at - 1]);
+      const bool right = at + literal.size() == text.size() || boundary(text[at + literal.size()]);
+      if (left && right) return at;
+    }
+    return std::string::npos;
+  }
+
+  Json parseOnce(std::string_view text) const {
     try {
       return Json::parse(text.begin(), text.end());
     } catch (const Json::parse_error& e) {
@@ -98,6 +133,9 @@ class Reader {
     return it == j.end() ? nullptr : &*it;
   }
   double number(const Json& j, const std::string& ptr) const {
+    if (j.is_string() && j.get_ref<const std::string&>().rfind(kOverflowMarker, 0) == 0) {
+      fail(ptr, "number is not finite (it overflows a double)", j.get<std::string>().substr(kOverflowMarker.size()));
+    }
     if (!j.is_number()) failValue(ptr, "expected a number, got " + typeName(j), j);
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(ptr, "number is not finite", j.dump());
