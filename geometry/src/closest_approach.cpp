@@ -68,11 +68,6 @@ TimedApproach closestApproach(const LinearMotion& a, const LinearMotion& b) {
   return {(d0 + s * w).norm(), lo + s};
 }
 
-double pointSegmentDistance(const Vec2& p, const Vec2& s0, const Vec2& s1) {
-  const double u = closestParam(p, s0, s1);
-  return (p - (s0 + u * (s1 - s0))).norm();
-}
-
 SegmentApproach segmentDistance(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
   const int o1 = orientation(p0, p1, q0);
   const int o2 = orientation(p0, p1, q1);
@@ -98,19 +93,7 @@ SegmentApproach segmentDistance(const Vec2& p0, const Vec2& p1, const Vec2& q0, 
 }
 
 bool pointInPolygon(const Vec2& p, const std::vector<Vec2>& polygon) {
-  const std::size_t n = polygon.size();
-  if (n == 0) return false;
-  bool inside = false;
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2& a = polygon[i];
-    const Vec2& b = polygon[j];
-    if (orientation(a, b, p) == 0 && onSegment(p, a, b)) return true;  // boundary
-    if ((a.y() > p.y()) != (b.y() > p.y())) {
-      const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-      if (p.x() < x) inside = !inside;
-    }
-  }
-  return inside;
+  return !polygon.empty() && locatePoint(polygon, p, 0.0) != PointLocation::kOutside;
 }
 
 SegmentApproach segmentPolygonDistance(const Vec2& p0, const Vec2& p1, const std::vector<Vec2>& polygon) {

@@ -25,9 +25,11 @@
 
 #include <Eigen/Core>
 
+#include "duet/geometry/polygon.h"
+
 namespace duet::geometry {
 
-using Vec2 = Eigen::Vector2d;
+using Vec2 = Point2;  ///< Eigen::Vector2d (polygon.h)
 
 /// A point moving linearly from `from` at time t0 to `to` at time t1 (t0 <= t1,
 /// seconds). When t0 == t1 the motion is the single instant t0 at `from`.
@@ -51,8 +53,7 @@ struct TimedApproach {
 /// intervals do not overlap or a motion has t1 < t0 or a non-finite value.
 TimedApproach closestApproach(const LinearMotion& a, const LinearMotion& b);
 
-/// Distance from point p to the closed segment [s0, s1] (a point when s0 == s1).
-double pointSegmentDistance(const Vec2& p, const Vec2& s0, const Vec2& s1);
+// pointSegmentDistance(p, a, b) comes from polygon.h.
 
 /// Distance between the closed segments [p0, p1] and [q0, q1] (0 when they meet),
 /// and the parameter u in [0, 1] along [p0, p1] of a closest point.
@@ -62,7 +63,7 @@ struct SegmentApproach {
 };
 SegmentApproach segmentDistance(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1);
 
-/// True when p lies in the closed polygon (interior or boundary).
+/// True when p lies in the closed polygon (interior or boundary, exact: no tolerance).
 bool pointInPolygon(const Vec2& p, const std::vector<Vec2>& polygon);
 
 /// Distance from the segment [p0, p1] to the closed polygon (0 when they meet), and
