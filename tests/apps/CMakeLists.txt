@@ -9,3 +9,14 @@ target_compile_definitions(apps_tests PRIVATE
 add_dependencies(apps_tests duet)
 duet_target_warnings(apps_tests)
 catch_discover_tests(apps_tests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
+
+# The bundled examples and the golden file against docs/duet.schema.json (skipped
+# when python3 or its jsonschema module is missing).
+find_program(DUET_PYTHON3 python3)
+if(DUET_PYTHON3)
+  file(GLOB duet_schema_files ${PROJECT_SOURCE_DIR}/examples/*.json ${PROJECT_SOURCE_DIR}/tests/core/data/*.json)
+  add_test(NAME apps:schema:examples
+    COMMAND ${DUET_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/validate-schema.py ${PROJECT_SOURCE_DIR}/docs/duet.schema.json
+            ${duet_schema_files})
+  set_tests_properties(apps:schema:examples PROPERTIES LABELS "apps" SKIP_RETURN_CODE 77)
+endif()
