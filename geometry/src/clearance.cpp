@@ -1,31 +1,21 @@
 #include "duet/geometry/clearance.h"
 
+#include "duet/geometry/closest_approach.h"
+
 #include <algorithm>
 #include <limits>
 
 namespace duet::geometry {
 
-double pointClearance(const std::vector<Polygon>& obstacles, const Point2& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Polygon& obstacle : obstacles) {
-    if (locatePoint(obstacle, p, 0.0) != PointLocation::kOutside) return 0.0;
-    const std::size_t n = obstacle.size();
-    for (std::size_t i = 0; i < n; ++i) best = std::min(best, pointSegmentDistance(p, obstacle[i], obstacle[(i + 1) % n]));
-  }
-  return best;
-}
+// Both reduce to the exact segment-polygon distance of closest_approach.h (a point
+// is a degenerate segment), so `duet check` and the planners agree on clearance.
+double pointClearance(const std::vector<Polygon>& obstacles, const Point2& p) { return segmentClearance(obstacles, p, p); }
 
 double segmentClearance(const std::vector<Polygon>& obstacles, const Point2& a, const Point2& b) {
   double best = std::numeric_limits<double>::infinity();
   for (const Polygon& obstacle : obstacles) {
-    // A segment that crosses no edge is either wholly inside or wholly outside.
-    if (locatePoint(obstacle, a, 0.0) != PointLocation::kOutside) return 0.0;
-    const std::size_t n = obstacle.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = segmentSegmentDistance(a, b, obstacle[i], obstacle[(i + 1) % n]);
-      if (d == 0.0) return 0.0;
-      best = std::min(best, d);
-    }
+    best = std::min(best, segmentPolygonDistance(a, b, obstacle).distance);
+    if (best == 0.0) break;
   }
   return best;
 }

@@ -118,10 +118,15 @@ bool FreeSpace::tangentAt(const Vertex& v, const Point2& other) const {
   return !((s_prev > 0.0 && s_next < 0.0) || (s_prev < 0.0 && s_next > 0.0));
 }
 
-bool FreeSpace::isFree(const Point2& p) const { return pointClearance(obstacles_, p) >= radius_ - options_.tolerance; }
+// Touching an obstacle is never free, also for r = 0 (where r - tolerance < 0).
+bool FreeSpace::isFree(const Point2& p) const {
+  const double c = pointClearance(obstacles_, p);
+  return c > 0.0 && c >= radius_ - options_.tolerance;
+}
 
 bool FreeSpace::isSegmentFree(const Point2& a, const Point2& b) const {
-  return segmentClearance(obstacles_, a, b) >= radius_ - options_.tolerance;
+  const double c = segmentClearance(obstacles_, a, b);
+  return c > 0.0 && c >= radius_ - options_.tolerance;
 }
 
 bool FreeSpace::insideApproximation(const Point2& p) const {

@@ -1,5 +1,7 @@
 #include "duet/planners/two_disc_coordination.h"
 
+#include "duet/geometry/closest_approach.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -178,17 +180,6 @@ bool CoordinationDiagram::isSegmentFree(const Eigen::Vector2d& from, const Eigen
 
 namespace {
 
-// Minimum over t in [0, 1] of |(p0 + t (p1 - p0)) - (q0 + t (q1 - q0))|: the closest
-// approach of two points moving linearly over a common time interval.
-double linearClosestApproach(const Point2& p0, const Point2& p1, const Point2& q0, const Point2& q1) {
-  const Point2 d0 = p0 - q0;
-  const Point2 dv = (p1 - p0) - (q1 - q0);
-  const double vv = dv.squaredNorm();
-  double t = 0.0;
-  if (vv > 0.0) t = std::clamp(-d0.dot(dv) / vv, 0.0, 1.0);
-  return std::min({(d0 + t * dv).norm(), d0.norm(), (d0 + dv).norm()});
-}
-
 Point2 positionAt(const TimedPath& path, double t) {
   if (t <= path.front().t) return path.front().p;
   if (t >= path.back().t) return path.back().p;
@@ -211,8 +202,9 @@ double minSeparation(const TimedPath& a, const TimedPath& b) {
   times.erase(std::unique(times.begin(), times.end()), times.end());
   double best = (positionAt(a, times.front()) - positionAt(b, times.front())).norm();
   for (std::size_t k = 0; k + 1 < times.size(); ++k) {
-    best = std::min(best, linearClosestApproach(positionAt(a, times[k]), positionAt(a, times[k + 1]),
-                                                positionAt(b, times[k]), positionAt(b, times[k + 1])));
+    const geometry::LinearMotion ma{positionAt(a, times[k]), positionAt(a, times[k + 1]), times[k], times[k + 1]};
+    const geometry::LinearMotion mb{positionAt(b, times[k]), positionAt(b, times[k + 1]), times[k], times[k + 1]};
+    best = std::min(best, geometry::closestApproach(ma, mb).distance);
   }
   return best;
 }

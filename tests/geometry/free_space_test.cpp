@@ -242,3 +242,14 @@ TEST_CASE("inside an enclosed pocket: paths bend around an inner obstacle", "[ge
   CHECK(path.length <= around(space.circumradius()) + 1e-9);
   CHECK(space.shortestPath(s, {2.0, 0.0}).status == PathStatus::kNoPath);
 }
+
+TEST_CASE("radius zero: paths go around obstacles, never through or along them", "[geometry]") {
+  const FreeSpace space({box(-0.5, -0.5, 0.5, 0.5)}, 0.0);
+  const DiscPath path = space.shortestPath({-1, 0}, {1, 0});
+  REQUIRE(path.status == PathStatus::kFound);
+  CHECK(polylineClearance(space.obstacles(), path.waypoints) > 0.0);
+  // Exact optimum for r = 0: (-1, 0) -> (-0.5, 0.5) -> (0.5, 0.5) -> (1, 0).
+  CHECK(path.length == Approx(2.0 * std::sqrt(0.5) + 1.0).margin(1e-6));
+  CHECK(path.length > 2.0 * std::sqrt(0.5) + 1.0);
+  CHECK(space.shortestPath({-0.5, 0.0}, {1, 0}).status == PathStatus::kStartInCollision);  // on the boundary
+}

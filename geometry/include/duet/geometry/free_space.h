@@ -100,9 +100,10 @@ class FreeSpace {
   /// The united approximated grown obstacles (outer CCW, holes CW).
   const std::vector<PolygonWithHoles>& grownRegions() const { return grown_; }
 
-  /// clearance(p) >= r - tolerance (exact test on the original obstacles).
+  /// clearance(p) >= r - tolerance and clearance(p) > 0 (exact test on the original
+  /// obstacles; touching an obstacle is never free, also for r = 0).
   bool isFree(const Point2& p) const;
-  /// segmentClearance(a, b) >= r - tolerance.
+  /// segmentClearance(a, b) >= r - tolerance and > 0.
   bool isSegmentFree(const Point2& a, const Point2& b) const;
   /// True iff p lies strictly inside the approximated grown region.
   bool insideApproximation(const Point2& p) const;

@@ -182,7 +182,8 @@ class CoordinationDiagram {
 
 /// Minimum centre distance between two timed piecewise-linear motions over the union of
 /// their time spans (each rests at its end points outside its own span), by the exact
-/// closest approach of two linearly moving points on every common time interval.
+/// closest approach of two linearly moving points on every common time interval
+/// (geometry::closestApproach, the routine `duet check` uses).
 double minSeparation(const TimedPath& a, const TimedPath& b);
 
 /// Finds a minimum-duration schedule (see the header comment).
