@@ -2,17 +2,23 @@
 # Uses no other duet target.
 add_library(duet_milp
   src/lp_model.cpp
-  src/tsp/cost_matrix.cpp
-  src/tsp/tsplib.cpp
-  src/tsp/exact_reference.cpp
   src/mps_reader.cpp
   src/mps_writer.cpp
   src/basis_factor.cpp
   src/dual_simplex.cpp
-  src/tsp/separation.cpp
   src/presolve.cpp
   src/lp_solve.cpp
 )
 target_include_directories(duet_milp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_milp PUBLIC fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)
 duet_target_warnings(duet_milp)
+
+# TSP building blocks (duet/milp/tsp): TSPLIB I/O, exact references, assignment
+# bound and heuristic, subtour separation.
+target_sources(duet_milp PRIVATE
+  src/tsp/cost_matrix.cpp
+  src/tsp/tsplib.cpp
+  src/tsp/exact_reference.cpp
+  src/tsp/separation.cpp
+  src/tsp/heuristic.cpp
+)
