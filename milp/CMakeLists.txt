@@ -4,6 +4,9 @@ add_library(duet_milp
   src/lp_model.cpp
   src/mps_reader.cpp
   src/mps_writer.cpp
+  src/mip/cuts.cpp
+  src/mip/presolve.cpp
+  src/mip/mip_solver.cpp
   src/basis_factor.cpp
   src/dual_simplex.cpp
   src/presolve.cpp

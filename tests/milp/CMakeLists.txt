@@ -34,3 +34,13 @@ catch_discover_tests(netlib_tests TEST_SPEC "[netlib]" TEST_PREFIX "netlib:" TES
   PROPERTIES LABELS "netlib")
 catch_discover_tests(netlib_tests TEST_SPEC "[netlib-full]" TEST_PREFIX "netlib-full:" TEST_LIST NETLIB_FULL_TESTS
   PROPERTIES LABELS "netlib-full;full" TIMEOUT 900)
+
+# Branch-and-cut: brute force, lazy-constraint TSPs, MIPLIB.
+add_executable(mip_tests
+  mip_random_test.cpp
+)
+target_link_libraries(mip_tests PRIVATE duet_milp Catch2::Catch2WithMain)
+target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/milp/src)
+target_compile_definitions(mip_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
+duet_target_warnings(mip_tests)
+catch_discover_tests(mip_tests TEST_PREFIX "mip:" PROPERTIES LABELS "milp")

@@ -1,0 +1,166 @@
+// duet — branch-and-cut solver for mixed-integer linear programmes.
+//
+// Problem (an LpModel, lp_model.h):
+//
+//     minimise (or maximise)  c^T x + offset
+//     s.t.   row_lower <= A x <= row_upper,   col_lower <= x <= col_upper,
+//            x_j integer for every j with is_integer[j],
+//            and every row family of the constraint handlers (constraint_handler.h).
+//
+// Method (docs/milp-engine.md has the details and the reasons):
+//  * light presolve: integer bounds rounded, activity-based bound tightening
+//    and coefficient tightening on integer columns, redundant rows removed
+//    (postsolve is the identity on x: no column is removed);
+//  * LP relaxations by the dual simplex (dual_simplex.h) on one LP object that
+//    keeps the cuts; a node LP is warm-started from its parent's basis (kept
+//    without copying when the child is processed right after its parent);
+//  * root cutting-plane rounds: Gomory mixed-integer cuts from the optimal
+//    tableau, lifted knapsack covers, the handlers' separate(); cut selection
+//    by efficacy  (violation / ||a||)  and parallelism  (|cos| < max_parallelism);
+//    numerical safety: coefficients below kTiny * max|a| dropped with a
+//    bound-safe rhs relaxation, cuts with dynamism max|a|/min|a| above
+//    max_cut_dynamism rejected; cuts in the LP that stay slack for
+//    cut_age_limit rounds leave the LP (aging);
+//  * tree search: best-bound node selection with plunging (the next node is a
+//    child of the last one while its bound is within plunge_gap_fraction of the
+//    gap) and depth-first until the first incumbent; a node stores its bound
+//    changes from the root, its local rows and a shared pointer to its parent's
+//    final basis, never a model copy;
+//  * branching: reliability branching (pseudo-costs; a candidate whose
+//    pseudo-costs have fewer than reliability observations in a direction is
+//    strong-branched with an iteration limit), or most fractional;
+//  * reduced-cost fixing at the root (global) and at nodes (local): for a
+//    nonbasic integer x_j at its lower bound with reduced cost d_j > 0,
+//    x_j <= l_j + floor((cutoff - z_LP) / d_j), symmetrically at the upper bound;
+//  * primal heuristics: simple rounding at every node, fractional diving at the
+//    root and every diving_frequency nodes, the user's start solution;
+//  * every candidate incumbent passes the model rows, bounds, integrality and
+//    every handler's check() before it is accepted.
+// The search is deterministic: the same model, handlers and options give the
+// same tree; time is only used to stop and to pace the log.
+//
+// Bound and gap: gap = |incumbent - bound| / max(|incumbent|, 1e-10) (0 when
+// both are equal, +inf without an incumbent). The search stops with status
+// optimal when incumbent - bound <= max(absolute_gap, relative_gap * |incumbent|).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "duet/milp/constraint_handler.h"
+#include "duet/milp/dual_simplex.h"
+#include "duet/milp/lp_model.h"
+
+namespace duet::milp {
+
+/// What the search concluded. Only appended to (DESIGN §4.2).
+enum class MipStatus : std::uint8_t {
+  not_solved,
+  optimal,      ///< incumbent proven optimal within the gap tolerances
+  infeasible,   ///< no integer point satisfies the model and the handlers
+  unbounded,    ///< the LP relaxation is unbounded (the MILP is unbounded or infeasible)
+  time_limit,   ///< stopped by Options::time_limit_s (incumbent, bound and gap are valid)
+  node_limit,   ///< stopped by Options::node_limit
+  numerical_error,  ///< an LP could not be solved and the search could not go on safely
+};
+[[nodiscard]] std::string_view toString(MipStatus status);
+
+enum class BranchingRule : std::uint8_t {
+  reliability,      ///< pseudo-costs initialised by strong branching
+  most_fractional,  ///< the integer column whose fraction is nearest 1/2
+};
+
+struct MipResult {
+  MipStatus status = MipStatus::not_solved;
+  bool has_solution = false;
+  std::vector<double> x;          ///< the incumbent (model space), when has_solution
+  double objective = kInf;        ///< incumbent objective, model sense (+/-inf without one)
+  double bound = -kInf;           ///< proven dual bound, model sense
+  double gap = kInf;              ///< relative gap, see the header comment
+  std::int64_t nodes = 0;         ///< nodes whose LP was solved
+  std::int64_t open_nodes = 0;    ///< nodes left when the search stopped
+  std::int64_t lp_iterations = 0; ///< simplex iterations, all LPs
+  std::int64_t cuts_added = 0;    ///< cutting planes added to the LP (Gomory, cover, handler cuts)
+  std::int64_t lazy_rows_added = 0;  ///< rows added by the handlers' check()
+  std::int64_t strong_branch_lps = 0;
+  int presolve_removed_rows = 0;
+  int presolve_tightened_bounds = 0;
+  double root_bound = -kInf;      ///< root LP bound after cuts, model sense
+  double time_s = 0.0;
+};
+
+class MipSolver {
+ public:
+  struct Options {
+    // ---- limits ----
+    double time_limit_s = 1e30;          ///< wall clock, seconds
+    std::int64_t node_limit = INT64_MAX; ///< nodes whose LP was solved
+    double relative_gap = 1e-6;          ///< stop when gap <= this
+    double absolute_gap = 1e-6;          ///< stop when incumbent - bound <= this (objective units)
+    // ---- tolerances ----
+    double feasibility_tol = 1e-6;       ///< row and bound violation allowed, times max(1, |bound|)
+    double integrality_tol = 1e-6;       ///< |x_j - round(x_j)| allowed for integer columns
+    // ---- presolve ----
+    bool presolve = true;
+    // ---- branching and node selection ----
+    BranchingRule branching = BranchingRule::reliability;
+    int reliability = 4;                 ///< pseudo-cost observations per direction before trusting it
+    int strong_branch_candidates = 8;    ///< candidates strong-branched per node at most
+    int strong_branch_iterations = 80;   ///< dual simplex iterations per strong-branching LP
+    int strong_branch_max_depth = 1000;  ///< no strong branching below this depth
+    double plunge_gap_fraction = 0.3;    ///< plunge while child bound <= best + f * (cutoff - best)
+    int max_plunge_depth = 1000000;      ///< consecutive plunge steps at most
+    std::int64_t max_open_nodes = 2000000;  ///< beyond this, depth-first only (memory bound)
+    // ---- cutting planes ----
+    int root_cut_rounds = 30;            ///< cut rounds at the root at most
+    bool gomory_cuts = true;
+    bool knapsack_cover_cuts = true;
+    int max_gomory_per_round = 100;
+    double min_cut_efficacy = 1e-4;      ///< violation / ||a|| at least this
+    double min_cut_violation = 1e-6;     ///< absolute violation at least this
+    double max_parallelism = 0.98;       ///< |cos| between two selected cuts at most
+    double max_cut_dynamism = 1e6;       ///< max|a| / min|a| at most
+    int cut_age_limit = 3;               ///< rounds a slack cut survives in the LP
+    double root_stall_improvement = 1e-4;  ///< stop cut rounds when the bound gains less (relative) over 3 rounds
+    /// Handlers' separate() at nodes whose depth is a multiple of this (0: root only).
+    int separation_frequency = 1;
+    int node_cut_rounds = 2;             ///< separation rounds at a tree node at most
+    // ---- heuristics ----
+    bool rounding_heuristic = true;
+    int diving_frequency = 100;          ///< fractional diving every this many nodes (0: root only, <0: never)
+    int diving_max_lp_iterations = 5000; ///< per dive
+    /// A start solution (model space, size numCols()); it is checked like any
+    /// candidate (rows, bounds, integrality, handlers) and used when feasible.
+    std::vector<double> start_solution;
+    // ---- LP ----
+    DualSimplex::Options lp{};
+    // ---- log ----
+    /// Receives the progress table, one line per call (header, a line about
+    /// every log_interval_s, a summary). Empty: silent.
+    std::function<void(std::string_view)> log;
+    double log_interval_s = 1.0;
+  };
+
+  MipSolver();
+  explicit MipSolver(Options options);
+
+  [[nodiscard]] Options& options() { return options_; }
+  [[nodiscard]] const Options& options() const { return options_; }
+
+  /// Adds a constraint handler; it is not owned and must outlive solve().
+  void addHandler(ConstraintHandler& handler);
+
+  /// Solves the model. Throws ModelError for an invalid model or options (a
+  /// start solution of the wrong size, negative limits) and when a handler
+  /// breaks its contract. Outcomes are MipResult::status.
+  [[nodiscard]] MipResult solve(const LpModel& model);
+
+ private:
+  Options options_;
+  std::vector<ConstraintHandler*> handlers_;
+};
+
+}  // namespace duet::milp

@@ -1,0 +1,90 @@
+// duet — cutting-plane math of the branch-and-cut solver (internal).
+//
+// All cuts are returned in the form  sum_k vals[k] * x[cols[k]] >= rhs  over
+// the structural columns.
+//
+// Gomory mixed-integer cut (Gomory 1960; Cornuejols 2008, "Valid inequalities
+// for mixed integer linear programs", Section 5.1). From an optimal tableau row
+//     x_b + sum_{k nonbasic} a_k t_k = beta,
+// where t_k >= 0 is the distance of nonbasic variable k from its active bound
+// (t_k = v_k - l_k at the lower bound, u_k - v_k at the upper bound), x_b
+// integer and f0 = beta - floor(beta) in (0, 1):
+//     sum_{k int, f_k <= f0} f_k / f0 t_k + sum_{k int, f_k > f0} (1 - f_k)/(1 - f0) t_k
+//   + sum_{k cont, a_k > 0} a_k / f0 t_k + sum_{k cont, a_k < 0} -a_k / (1 - f0) t_k  >= 1
+// with f_k = a_k - floor(a_k). Row logicals s_i = a_i^T x are substituted back
+// through their rows; a logical is integer when its row has integer
+// coefficients on integer columns only and the active bound is integral.
+// O(n + m + nnz of the substituted rows).
+//
+// Lifted knapsack cover (Balas 1975; Wolsey, Integer Programming, Ch. 9.3).
+// For a row sum_j a_j x_j <= b over binary columns (negative a_j complemented,
+// x_j -> 1 - x_j), a cover C with sum_C a_j > b gives sum_C x_j <= |C| - 1; it
+// is extended by every j with a_j >= max_C a_j. C is chosen greedily by
+// (1 - x*_j) / a_j and made minimal. O(k log k) for a row of length k.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "duet/milp/lp_solution.h"
+
+namespace duet::milp::mip {
+
+struct SparseRow {
+  std::vector<int> cols;
+  std::vector<double> vals;
+};
+
+/// sum vals x >= rhs.
+struct Cut {
+  std::vector<int> cols;
+  std::vector<double> vals;
+  double rhs = 0.0;
+};
+
+/// Everything GMI needs besides the tableau row. Arrays over n + m variables
+/// (structural columns, then the row logicals s_i = a_i^T x).
+struct TableauContext {
+  int n = 0;
+  int m = 0;
+  std::span<const double> lower;        ///< n + m
+  std::span<const double> upper;        ///< n + m
+  std::span<const VarStatus> status;    ///< n + m
+  std::span<const char> is_integer;     ///< n + m (logicals: integral rows)
+  std::span<const SparseRow> rows;      ///< m: row i over the structural columns
+  double min_fraction = 0.005;          ///< f0 must lie in [min_fraction, 1 - min_fraction]
+  double zero_tol = 1e-11;              ///< tableau entries below this are 0
+};
+
+/// GMI cut from tableau row `row` (n + m entries) of basic variable with
+/// value `beta`. Nullopt when f0 is too close to 0/1 or a free nonbasic
+/// variable has a nonzero entry.
+[[nodiscard]] std::optional<Cut> gomoryMixedInteger(std::span<const double> row, double beta,
+                                                    const TableauContext& ctx);
+
+/// Lifted cover cut for a row lower <= a^T x <= upper whose columns are all
+/// binary (bounds [0, 1]) and integer; tries the <= side and the >= side.
+/// Nullopt when the row does not qualify or no violated cover is found.
+[[nodiscard]] std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double upper,
+                                               std::span<const double> x, std::span<const double> col_lower,
+                                               std::span<const double> col_upper, std::span<const char> is_integer,
+                                               double min_violation);
+
+struct CutSafety {
+  double tiny = 1e-9;        ///< relative: |a_j| < tiny * max|a| is dropped
+  double max_dynamism = 1e6; ///< max|a| / min|a| at most
+};
+
+/// Drops tiny coefficients with a bound-safe relaxation of rhs, rejects
+/// (returns false) cuts with unbounded relaxations, too much dynamism or no
+/// coefficient left; scales the cut so that max|a| = 1.
+[[nodiscard]] bool makeCutSafe(Cut& cut, std::span<const double> col_lower, std::span<const double> col_upper,
+                               const CutSafety& safety);
+
+/// rhs - a^T x  (positive when x violates the cut).
+[[nodiscard]] double cutViolation(const Cut& cut, std::span<const double> x);
+/// Violation / ||a||_2.
+[[nodiscard]] double cutEfficacy(const Cut& cut, std::span<const double> x);
+
+}  // namespace duet::milp::mip
