@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -12,7 +11,6 @@
 #include <unordered_map>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "duet/milp/errors.h"
 #include "mip/cuts.h"
@@ -490,23 +488,9 @@ int Search::gomoryCuts(const LpResult& r, std::vector<Cut>& out) {
   for (const auto& [negd, p] : cand) {
     if (made >= opt_.max_gomory_per_round) break;
     const std::vector<double> row = lp_.tableauRow(p);
-    if (std::getenv("DUET_DEBUG_GMI")) {
-      double sum = 0.0;
-      for (int k = 0; k < n_; ++k) sum += row[k] * r.solution.x[k];
-      for (int i = 0; i < m; ++i) sum += row[n_ + i] * r.solution.row_activity[i];
-      fmt::print(stderr, "GMI pos {} var {} x {} residual {}\n", p, head[p], r.solution.x[head[p]], sum);
-      fmt::print(stderr, "costs {}\n", fmt::join(work_.cost, ","));
-      for (int i = 0; i < m; ++i) { fmt::print(stderr, "row {} [{}, {}]:", i, rows_[i].lower, rows_[i].upper); for (std::size_t e = 0; e < rows_[i].row.cols.size(); ++e) fmt::print(stderr, " {}*x{}", rows_[i].row.vals[e], rows_[i].row.cols[e]); fmt::print(stderr, "\n"); }
-      for (int k = 0; k < n_ + m; ++k) if (row[k] != 0) fmt::print(stderr, "  k {} coef {} status {} lo {} up {}\n", k, row[k], int(status[k]), lower[k], upper[k]);
-    }
     auto cut = mip::gomoryMixedInteger(row, r.solution.x[head[p]], ctx);
     if (!cut) continue;
     if (!mip::makeCutSafe(*cut, glb_, gub_, {1e-9, opt_.max_cut_dynamism})) continue;
-    if (std::getenv("DUET_DEBUG_GMI")) {
-      fmt::print(stderr, "cut rhs {}:", cut->rhs);
-      for (std::size_t e = 0; e < cut->cols.size(); ++e) fmt::print(stderr, " {}*x{}", cut->vals[e], cut->cols[e]);
-      fmt::print(stderr, "\n");
-    }
     out.push_back(std::move(*cut));
     ++made;
   }
@@ -821,7 +805,6 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
   for (;;) {
     if (timeUp()) return NodeOutcome::stopped;
     LpResult r = solveLp();
-    if (std::getenv("DUET_DEBUG_GMI")) fmt::print(stderr, "node {} depth {} lp {} obj {} rows {}\n", node.id, node.depth, toString(r.status), r.objective, rows_.size());
     if (r.status == LpStatus::time_limit) return NodeOutcome::stopped;
     if (!counted) {
       ++res_.nodes;
