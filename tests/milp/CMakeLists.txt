@@ -45,3 +45,13 @@ target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/milp/src)
 target_compile_definitions(mip_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
 duet_target_warnings(mip_tests)
 catch_discover_tests(mip_tests TEST_PREFIX "mip:" PROPERTIES LABELS "milp")
+
+# MIPLIB 3: a CI subset (label miplib) and all 54 (labels miplib-full;full, up to 600 s each).
+add_executable(mip_miplib_tests
+  mip_miplib_test.cpp
+)
+target_link_libraries(mip_miplib_tests PRIVATE duet_milp Catch2::Catch2WithMain)
+target_compile_definitions(mip_miplib_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
+duet_target_warnings(mip_miplib_tests)
+catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib]" TEST_PREFIX "miplib:" PROPERTIES LABELS "miplib")
+catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib-full]" TEST_PREFIX "miplib-full:" PROPERTIES LABELS "miplib-full;full" TIMEOUT 900)

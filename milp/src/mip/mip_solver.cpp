@@ -119,6 +119,9 @@ class Search {
   /// when the candidate became the incumbent or was feasible.
   bool tryCandidate(std::vector<double> x, CandidateSource src, int depth, RowList* local_out, bool* rows_added);
   bool modelFeasible(const std::vector<double>& x) const;
+  /// The LP optimum over the continuous columns with the integer columns
+  /// fixed at x's rounded values (the LP is restored afterwards).
+  std::optional<std::vector<double>> polish(const std::vector<double>& x);
 
   // ---------- nodes ----------
   enum class NodeOutcome { pruned, branched, stopped, unbounded };
@@ -136,6 +139,7 @@ class Search {
   double pseudoCost(int j, int dir) const;
 
   double bestBound(double current) const;
+  int maxCutLength() const { return static_cast<int>(opt_.max_cut_density * n_) + 10; }
 
   const MipSolver::Options& opt_;
   const std::vector<ConstraintHandler*>& handlers_;
@@ -153,6 +157,8 @@ class Search {
   int num_local_in_lp_ = 0;
   std::shared_ptr<const RowList> lp_local_rows_;
   bool objective_integral_ = false;
+  bool has_continuous_ = false;
+  double unresolved_bound_ = kInf;  ///< smallest LP bound of a node given up for numerical reasons
   std::vector<int> up_locks_, down_locks_;
 
   bool has_incumbent_ = false;
@@ -274,6 +280,7 @@ void Search::buildWork() {
   n_ = work_.numCols();
   if (work_.is_integer.size() != static_cast<std::size_t>(n_)) work_.is_integer.assign(static_cast<std::size_t>(n_), 0);
   is_int_ = work_.is_integer;
+  has_continuous_ = std::find(is_int_.begin(), is_int_.end(), char{0}) != is_int_.end();
 }
 
 // =====================================================================
@@ -303,7 +310,15 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
       if (std::abs(x[j] - std::round(x[j])) > opt_.integrality_tol) return false;
       x[j] = std::round(x[j]);
     }
-  if (!modelFeasible(x)) return false;
+  if (!modelFeasible(x)) {
+    if (!has_continuous_) return false;
+    auto y = polish(x);
+    if (!y) return false;
+    for (int j = 0; j < n_; ++j)
+      if (is_int_[j]) (*y)[j] = x[j];
+    if (!modelFeasible(*y)) return false;
+    x = std::move(*y);
+  }
   const double obj_model = orig_.objectiveValue(x);
   const double obj = sense_ * obj_model;
   if (has_incumbent_ && obj >= incumbent_obj_ && src != CandidateSource::lp) return false;
@@ -356,6 +371,33 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
     logLine(src == CandidateSource::lp ? 'L' : src == CandidateSource::user ? 'U' : 'H', true);
   }
   return true;
+}
+
+std::optional<std::vector<double>> Search::polish(const std::vector<double>& x) {
+  const Basis b0 = lp_.basis();
+  const std::vector<double> lb0 = cur_lb_, ub0 = cur_ub_;
+  std::vector<double> lb = glb_, ub = gub_;
+  for (int j = 0; j < n_; ++j)
+    if (is_int_[j]) {
+      const double v = std::clamp(std::round(x[j]), glb_[j], gub_[j]);
+      lb[j] = ub[j] = v;
+    }
+  const int saved_local = num_local_in_lp_;
+  auto saved_rows = lp_local_rows_;
+  removeLocalRows();  // local rows of the current node do not bind a global candidate
+  setLpBounds(lb, ub);
+  const std::int64_t saved_limit = lp_.options().iteration_limit;
+  lp_.options().iteration_limit = std::max<std::int64_t>(1000, 2 * (n_ + static_cast<std::int64_t>(rows_.size())));
+  LpResult r = lp_.solve();
+  res_.lp_iterations += r.iterations;
+  lp_.options().iteration_limit = saved_limit;
+  setLpBounds(lb0, ub0);
+  if (saved_local > 0) installLocalRows(saved_rows);
+  if (b0.col_status.size() == static_cast<std::size_t>(n_) && b0.row_status.size() == rows_.size()) lp_.setBasis(b0);
+  else restoreBasis(b0);
+  lp_state_changed_ = true;
+  if (r.status != LpStatus::optimal) return std::nullopt;
+  return r.solution.x;
 }
 
 // =====================================================================
@@ -491,6 +533,7 @@ int Search::gomoryCuts(const LpResult& r, std::vector<Cut>& out) {
     auto cut = mip::gomoryMixedInteger(row, r.solution.x[head[p]], ctx);
     if (!cut) continue;
     if (!mip::makeCutSafe(*cut, glb_, gub_, {1e-9, opt_.max_cut_dynamism})) continue;
+    if (static_cast<int>(cut->cols.size()) > maxCutLength()) continue;
     out.push_back(std::move(*cut));
     ++made;
   }
@@ -738,7 +781,7 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
 }
 
 double Search::bestBound(double current) const {
-  double b = current;
+  double b = std::min(current, unresolved_bound_);
   if (!open_.empty()) b = std::min(b, open_.begin()->bound);
   if (has_incumbent_) b = std::min(b, incumbent_obj_);
   return b;
@@ -871,8 +914,9 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       }
       // integral and accepted (or numerically unusable): nothing left below this node
       if (!has_incumbent_ || r.objective < incumbent_obj_ - gapTol(incumbent_obj_)) {
-        // the LP point failed the model check at tolerance: try its unrounded self once more
-        if (!modelFeasible(x)) incomplete_ = true;
+        // the integral LP point failed the model check at tolerance (and its
+        // polished version too): the node's bound stays in the result
+        unresolved_bound_ = std::min(unresolved_bound_, r.objective);
       }
       return NodeOutcome::pruned;
     }
@@ -921,7 +965,7 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
               }
             }
             if (!parallel) chosen.push_back(k);
-            if (chosen.size() >= 200) break;
+            if (static_cast<int>(chosen.size()) >= opt_.max_cuts_per_round) break;
           }
           for (std::size_t k : chosen) {
             addLpRow(SparseRow{cand[k].cols, cand[k].vals}, cand[k].rhs, kInf, RowKind::cut);
@@ -940,21 +984,21 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       if (opt_.diving_frequency >= 0 &&
           (root || (opt_.diving_frequency > 0 && res_.nodes % opt_.diving_frequency == 0))) {
         divingHeuristic(node, node.depth);
-        if (has_incumbent_ && r.objective >= cutoff()) return NodeOutcome::pruned;
-        if (lp_state_changed_) continue;  // the LP must be back at this node's optimum
       }
+      if (has_incumbent_ && r.objective >= cutoff()) return NodeOutcome::pruned;
+      if (lp_state_changed_) continue;  // the LP must be back at this node's optimum
     }
     // reduced-cost fixing
     if (has_incumbent_) {
       const std::size_t before = node.changes.size();
       reducedCostFixing(r, root, &node);
       if (root) {
-        bool changed = false;
-        for (int j = 0; j < n_; ++j)
-          if (glb_[j] != cur_lb_[j] || gub_[j] != cur_ub_[j]) changed = true;
-        if (changed) {
-          setLpBounds(glb_, gub_);
+        std::vector<double> nlb = glb_, nub = gub_;
+        for (const BoundChange& c : node.changes) {
+          nlb[c.col] = std::max(nlb[c.col], c.lower);
+          nub[c.col] = std::min(nub[c.col], c.upper);
         }
+        setLpBounds(nlb, nub);
       } else if (node.changes.size() != before) {
         std::vector<double> nlb = cur_lb_, nub = cur_ub_;
         for (std::size_t k = before; k < node.changes.size(); ++k) {
@@ -1226,8 +1270,11 @@ MipResult Search::run() {
     if (!next) current_bound_ = kInf;
   }
   current_bound_ = kInf;
-  if (!has_incumbent_) return finish(incomplete_ ? MipStatus::numerical_error : MipStatus::infeasible);
-  if (incomplete_) return finish(MipStatus::numerical_error);
+  if (!has_incumbent_) {
+    return finish(incomplete_ || std::isfinite(unresolved_bound_) ? MipStatus::numerical_error : MipStatus::infeasible);
+  }
+  if (incomplete_ || incumbent_obj_ - std::min(incumbent_obj_, unresolved_bound_) > gapTol(incumbent_obj_))
+    return finish(MipStatus::numerical_error);
   return finish(MipStatus::optimal);
 }
 

@@ -119,6 +119,8 @@ class MipSolver {
     bool gomory_cuts = true;
     bool knapsack_cover_cuts = true;
     int max_gomory_per_round = 100;
+    int max_cuts_per_round = 50;         ///< generic cuts added per round at most
+    double max_cut_density = 0.3;        ///< generic cuts with more than this * n + 10 entries are dropped
     double min_cut_efficacy = 1e-4;      ///< violation / ||a|| at least this
     double min_cut_violation = 1e-6;     ///< absolute violation at least this
     double max_parallelism = 0.98;       ///< |cos| between two selected cuts at most
