@@ -55,5 +55,6 @@ void setupLogging(const GlobalOptions& global);
 // One line per subcommand file.
 void addCheckCommand(CLI::App& app, Commands& commands);
 void addGenerateCommand(CLI::App& app, Commands& commands);
+void addMilpCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   duet::app::Commands commands;
   duet::app::addCheckCommand(app, commands);
   duet::app::addGenerateCommand(app, commands);
+  duet::app::addMilpCommand(app, commands);
 
   try {
     app.parse(argc, argv);

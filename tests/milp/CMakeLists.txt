@@ -53,5 +53,5 @@ add_executable(mip_miplib_tests
 target_link_libraries(mip_miplib_tests PRIVATE duet_milp Catch2::Catch2WithMain)
 target_compile_definitions(mip_miplib_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
 duet_target_warnings(mip_miplib_tests)
-catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib]" TEST_PREFIX "miplib:" PROPERTIES LABELS "miplib")
-catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib-full]" TEST_PREFIX "miplib-full:" PROPERTIES LABELS "miplib-full;full" TIMEOUT 900)
+catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib]" TEST_PREFIX "miplib:" TEST_LIST MIPLIB_CI_TESTS PROPERTIES LABELS "miplib")
+catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib-full]" TEST_PREFIX "miplib-full:" TEST_LIST MIPLIB_FULL_TESTS PROPERTIES LABELS "miplib-full;full" TIMEOUT 900)
