@@ -40,6 +40,10 @@ set(DUET_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Netlib/MIPLIB
 
 include(cmake/Dependencies.cmake)
 
+if(DUET_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(milp)
 add_subdirectory(geometry)
 add_subdirectory(core)
@@ -50,6 +54,5 @@ if(DUET_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(DUET_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

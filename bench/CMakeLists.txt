@@ -6,3 +6,12 @@ target_link_libraries(duet_bench_tsp_heuristic PRIVATE duet_milp)
 target_compile_definitions(duet_bench_tsp_heuristic PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}"
   DUET_BENCH_VERSION="${PROJECT_VERSION}")
 duet_target_warnings(duet_bench_tsp_heuristic)
+
+add_executable(theory_check theory_check.cpp)
+target_link_libraries(theory_check PRIVATE duet_core)
+duet_target_warnings(theory_check)
+if(DUET_BUILD_TESTS)
+  # Paper Lemma 5 / Theorem 2 figures (0.663, 0.636) within 0.01: an independent reference.
+  add_test(NAME bench:theory_check COMMAND theory_check --samples 200000 --verify --csv ${CMAKE_BINARY_DIR}/theory_check.csv)
+  set_tests_properties(bench:theory_check PROPERTIES LABELS "bench")
+endif()
