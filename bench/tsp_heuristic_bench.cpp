@@ -47,10 +47,10 @@ int main(int argc, char** argv) {
     out.open(csv);
     out << "# duet " << DUET_BENCH_VERSION << " host " << host << " seed " << seed << " time_limit_s " << time_limit
         << "\n";
-    out << "set,name,nodes,optimum,ap_bound,patched,length,gap_percent,kicks,time_s\n";
+    out << "set,name,nodes,optimum,ap_bound,patched,length,gap_percent,kicks,best_time_s,time_s\n";
   }
-  std::printf("%-6s %-10s %5s %9s %9s %9s %9s %7s %8s %7s\n", "set", "name", "n", "optimum", "AP", "patched",
-              "length", "gap%", "kicks", "time");
+  std::printf("%-6s %-10s %5s %9s %9s %9s %9s %7s %8s %7s %7s\n", "set", "name", "n", "optimum", "AP", "patched",
+              "length", "gap%", "kicks", "t_best", "time");
   double sum_time = 0.0;
   for (const auto& [set, ext] : {std::pair<std::string, std::string>{"atsp", ".atsp"}, {"tsp", ".tsp"}}) {
     std::ifstream tsv(data + "/tsplib-" + set + "/optima.tsv");
@@ -71,11 +71,12 @@ int main(int argc, char** argv) {
       const auto r = AtspHeuristic::solve(p.cost, {.time_limit_s = time_limit, .max_kicks = 1000000000, .seed = seed});
       const double gap = 100.0 * (r.length - opt) / opt;
       sum_time += r.time_s;
-      std::printf("%-6s %-10s %5d %9.0f %9.0f %9.0f %9.0f %7.2f %8lld %7.3f\n", set.c_str(), name.c_str(), nodes, opt,
-                  r.ap_bound, r.patched_length, r.length, gap, static_cast<long long>(r.kicks), r.time_s);
+      std::printf("%-6s %-10s %5d %9.0f %9.0f %9.0f %9.0f %7.2f %8lld %7.3f %7.3f\n", set.c_str(), name.c_str(), nodes,
+                  opt, r.ap_bound, r.patched_length, r.length, gap, static_cast<long long>(r.kicks), r.best_time_s,
+                  r.time_s);
       if (out) {
         out << set << ',' << name << ',' << nodes << ',' << opt << ',' << r.ap_bound << ',' << r.patched_length << ','
-            << r.length << ',' << gap << ',' << r.kicks << ',' << r.time_s << "\n";
+            << r.length << ',' << gap << ',' << r.kicks << ',' << r.best_time_s << ',' << r.time_s << "\n";
       }
     }
   }

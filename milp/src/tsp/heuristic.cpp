@@ -385,20 +385,38 @@ AtspHeuristic::Result runSearch(const CostMatrix& cost, const FiniteCosts& d, st
   Search s(d, o.candidates, cost.isSymmetric());
   s.setOrder(std::move(order));
   s.optimize({});
+  r.best_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::vector<int> best = s.order();
   double best_len = s.length();
   std::mt19937_64 rng(o.seed);
   std::vector<int> saved;
+  std::int64_t stall = 0;
+  const std::int64_t stall_limit = std::max<std::int64_t>(o.restart_after_kicks, 1);
   while (r.kicks < max_kicks && Clock::now() < deadline && d.n >= 5) {
+    if (stall >= stall_limit) {
+      // Escape the basin: several kicks in a row, accepted whatever they cost.
+      std::vector<int> touched;
+      for (int k = 0; k < o.restart_kicks; ++k) {
+        const auto t = s.kick(rng, o.kick_segment);
+        touched.insert(touched.end(), t.begin(), t.end());
+      }
+      s.optimize(touched);
+      ++r.kicks;
+      stall = 0;
+      continue;
+    }
     saved = s.order();
     const double saved_len = s.length();
     const std::vector<int> touched = s.kick(rng, o.kick_segment);
     s.optimize(touched);
     ++r.kicks;
+    ++stall;
     if (s.length() <= saved_len + kRelativeTolerance * std::fabs(saved_len)) {
       if (s.length() < best_len - kRelativeTolerance * std::fabs(best_len)) {
         best = s.order();
         best_len = s.length();
+        stall = 0;
+        r.best_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
       }
     } else {
       s.setOrder(saved);

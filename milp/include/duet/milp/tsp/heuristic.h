@@ -29,7 +29,10 @@
 //        symmetric, 2-opt (segment reversal) moves are also used.
 //      - kicks: random reversal-free 4-change A B C D E -> A D C B E on three
 //        short consecutive segments (lengths 1..kick_segment), accepted when the
-//        locally optimal result is not longer than the current tour.
+//        locally optimal result is not longer than the current tour;
+//      - restarts: after restart_after_kicks kicks without a new best tour,
+//        restart_kicks kicks in a row are applied and kept whatever they cost
+//        (the best tour is kept aside).
 // Instances of at most Options::exact_max_nodes nodes are solved exactly by
 // Held-Karp instead (the tour is then optimal). Works for symmetric matrices
 // through the same API. The result is a
@@ -80,6 +83,8 @@ class AtspHeuristic {
     int candidates = 10;              ///< out-arcs per node in the candidate lists
     int kick_segment = 30;            ///< maximum length of a kicked segment, nodes
     std::uint64_t seed = 1;           ///< random seed of the kicks
+    std::int64_t restart_after_kicks = 2000;  ///< kicks without a new best before a restart perturbation
+    int restart_kicks = 4;            ///< kicks applied (unconditionally) by a restart perturbation
     /// Instances with at most this many nodes are solved exactly by Held-Karp
     /// (O(2^n n^2): about 0.25 M steps at 12 nodes); 0 = always the heuristic.
     int exact_max_nodes = 12;
@@ -93,6 +98,7 @@ class AtspHeuristic {
     double patched_length = kForbidden;  ///< length after patching, before local search
     std::int64_t kicks = 0;           ///< ILS kicks performed
     double time_s = 0.0;              ///< total wall-clock time, seconds
+    double best_time_s = 0.0;         ///< wall-clock time at which the returned tour was found, seconds
   };
 
   /// Throws ModelError on bad options or matrix entries.
