@@ -84,6 +84,7 @@ TEST_CASE("Directed SEC separation matches brute force over all subsets", "[milp
   std::mt19937 rng(77);
   int violated = 0;
   int clean = 0;
+  int balanced_runs = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int n = 2 + trial % 9;  // 2..10
     const SupportGraph g = randomPoint(n, rng);
@@ -91,6 +92,17 @@ TEST_CASE("Directed SEC separation matches brute force over all subsets", "[milp
     DirectedSubtourSeparator::Options o;
     o.root = static_cast<int>(rng() % static_cast<unsigned>(n));
     o.stop_after_components = trial % 2 == 0;
+    bool balanced = true;  // in-degree = out-degree everywhere (no noise arc)
+    {
+      std::vector<double> bal(static_cast<std::size_t>(n), 0.0);
+      for (const auto& a : g.arcs) {
+        bal[static_cast<std::size_t>(a.tail)] += a.value;
+        bal[static_cast<std::size_t>(a.head)] -= a.value;
+      }
+      for (double b : bal) balanced = balanced && std::fabs(b) < 1e-12;
+    }
+    o.balanced_point = balanced && trial % 4 < 2;
+    if (o.balanced_point) ++balanced_runs;
     const auto cuts = DirectedSubtourSeparator::separate(g, o);
     INFO("trial " << trial << " n " << n << " brute force " << bf);
     const double threshold = o.rhs - o.violation_tolerance;
@@ -107,6 +119,7 @@ TEST_CASE("Directed SEC separation matches brute force over all subsets", "[milp
   }
   CHECK(violated > 50);
   CHECK(clean > 50);
+  CHECK(balanced_runs > 50);
 }
 
 TEST_CASE("Directed SEC separation with several violated sets, without the components pass", "[milp][tsp][separation]") {

@@ -412,6 +412,7 @@ std::vector<SubtourCut> DirectedSubtourSeparator::separate(const SupportGraph& g
   for (int t = 0; t < g.n; ++t) {
     if (t == o.root) continue;
     for (const auto& [s, sink] : {std::pair{o.root, t}, std::pair{t, o.root}}) {
+      if (o.balanced_point && s != o.root) continue;
       const double flow = net.maxFlow(s, sink, threshold);
       if (flow >= threshold - kResidualEps) continue;
       const std::vector<char> in = net.sourceSide(s);

@@ -106,6 +106,11 @@ class DirectedSubtourSeparator {
     double support_tolerance = 1e-9;     ///< arcs at or below this value are not support
     int max_cuts = 64;                   ///< at most this many sets, most violated first
     bool stop_after_components = true;   ///< skip the flows when components gave cuts
+    /// The point satisfies x(delta+(v)) = x(delta-(v)) at every node (as the
+    /// ATSP LP does through its degree rows). Then x(delta+(S)) = x(delta+(V \ S))
+    /// for every S, so the root -> t flows find every violated set (as S or as
+    /// its complement) and the t -> root flows are skipped: half the work.
+    bool balanced_point = false;
   };
   /// Throws ModelError on a bad graph (node ids, negative / non-finite values) or options.
   [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g, const Options& options);
