@@ -284,6 +284,7 @@ TEST_CASE("options variants give the same optima", "[milp][mip]") {
   plain.presolve = false;
   plain.gomory_cuts = false;
   plain.knapsack_cover_cuts = false;
+  plain.mir_cuts = false;
   plain.rounding_heuristic = false;
   plain.diving_frequency = -1;
   for (int t = 0; t < 40; ++t) {

@@ -158,6 +158,152 @@ std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double uppe
   return std::nullopt;
 }
 
+std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, double upper, std::span<const double> x,
+                                        std::span<const double> col_lower, std::span<const double> col_upper,
+                                        std::span<const char> is_integer, double min_violation) {
+  const std::size_t k = row.cols.size();
+  if (k < 2) return std::nullopt;
+  bool has_int = false;
+  for (int j : row.cols) has_int = has_int || is_integer[j];
+  if (!has_int) return std::nullopt;
+  std::optional<Cut> best;
+  double best_eff = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const double b0 = side == 0 ? upper : -lower;
+    if (!std::isfinite(b0)) continue;
+    const double sg = side == 0 ? 1.0 : -1.0;
+    // substituted row: sum_int at_j z_j - s <= beta, s = sum_{cont, c<0} |c| y
+    double beta = b0;
+    std::vector<double> at(k, 0.0);      // integer coefficient on z (0 for continuous)
+    std::vector<double> zval(k, 0.0);    // z* value
+    std::vector<double> sc(k, 0.0);      // |c| for continuous terms kept in s
+    std::vector<char> comp(k, 0);        // 1: complemented at the upper bound
+    double s_val = 0.0;
+    bool ok = true;
+    for (std::size_t e = 0; e < k && ok; ++e) {
+      const int j = row.cols[e];
+      const double a = sg * row.vals[e];
+      const double l = col_lower[j], u = col_upper[j];
+      const bool use_upper = std::isfinite(u) && (!std::isfinite(l) || x[j] > 0.5 * (l + u));
+      if (!std::isfinite(l) && !std::isfinite(u)) {
+        ok = false;
+        break;
+      }
+      comp[e] = use_upper ? 1 : 0;
+      if (is_integer[j]) {
+        // x = l + z  or  x = u - z
+        if (use_upper) {
+          beta -= a * u;
+          at[e] = -a;
+          zval[e] = u - x[j];
+        } else {
+          beta -= a * l;
+          at[e] = a;
+          zval[e] = x[j] - l;
+        }
+      } else {
+        // x = l + y (coef a on y)  or  x = u - y (coef -a on y)
+        const double c = use_upper ? -a : a;
+        beta -= a * (use_upper ? u : l);
+        const double y = use_upper ? u - x[j] : x[j] - l;
+        if (c < 0) {
+          sc[e] = -c;
+          s_val += -c * y;
+        }
+      }
+    }
+    if (!ok) continue;
+    // divisors
+    std::vector<double> deltas;
+    for (std::size_t e = 0; e < k; ++e) {
+      const int j = row.cols[e];
+      if (at[e] == 0.0 || !is_integer[j]) continue;
+      if (zval[e] <= 1e-6 || zval[e] >= col_upper[j] - col_lower[j] - 1e-6) continue;
+      const double d = std::abs(at[e]);
+      if (d > 1e-6 && std::find(deltas.begin(), deltas.end(), d) == deltas.end()) deltas.push_back(d);
+      if (deltas.size() >= 8) break;
+    }
+    deltas.push_back(1.0);
+    auto tryDelta = [&](double delta, double& eff_out) -> std::optional<Cut> {
+      const double bd = beta / delta;
+      const double f = bd - std::floor(bd);
+      if (f < 0.05 || f > 0.95) return std::nullopt;
+      // cut (in z, s):  sum g_e z_e - s / (delta (1 - f)) <= floor(bd); map back to x
+      std::vector<double> coef_x(k, 0.0);
+      double rhs = std::floor(bd);
+      double act = 0.0;
+      for (std::size_t e = 0; e < k; ++e) {
+        const int j = row.cols[e];
+        if (is_integer[j]) {
+          const double q = at[e] / delta;
+          const double fq = q - std::floor(q);
+          const double g = std::floor(q) + std::max(0.0, fq - f) / (1.0 - f);
+          act += g * zval[e];
+          // z = x - l  or  z = u - x
+          if (comp[e]) {
+            rhs -= g * col_upper[j];
+            coef_x[e] = -g;
+          } else {
+            rhs += g * col_lower[j];
+            coef_x[e] = g;
+          }
+        } else if (sc[e] > 0) {
+          const double g = -sc[e] / (delta * (1.0 - f));  // coefficient on y
+          // y = x - l  or  y = u - x
+          if (comp[e]) {
+            rhs -= g * col_upper[j];
+            coef_x[e] = -g;
+          } else {
+            rhs += g * col_lower[j];
+            coef_x[e] = g;
+          }
+        }
+      }
+      act -= s_val / (delta * (1.0 - f));
+      const double viol = act - std::floor(bd);
+      if (viol <= min_violation) return std::nullopt;
+      Cut cut;  // sum coef_x x <= rhs  ->  -sum coef_x x >= -rhs
+      double nrm = 0.0;
+      for (std::size_t e = 0; e < k; ++e)
+        if (coef_x[e] != 0.0) {
+          cut.cols.push_back(row.cols[e]);
+          cut.vals.push_back(-coef_x[e]);
+          nrm += coef_x[e] * coef_x[e];
+        }
+      if (cut.cols.empty() || nrm <= 0.0) return std::nullopt;
+      cut.rhs = -rhs;
+      eff_out = viol / std::sqrt(nrm);
+      return cut;
+    };
+    double best_delta = 0.0, side_best = 0.0;
+    std::optional<Cut> side_cut;
+    for (double d : deltas) {
+      double eff = 0.0;
+      auto c = tryDelta(d, eff);
+      if (c && eff > side_best) {
+        side_best = eff;
+        side_cut = std::move(c);
+        best_delta = d;
+      }
+    }
+    if (side_cut) {
+      for (double div : {2.0, 4.0, 8.0}) {
+        double eff = 0.0;
+        auto c = tryDelta(best_delta / div, eff);
+        if (c && eff > side_best) {
+          side_best = eff;
+          side_cut = std::move(c);
+        }
+      }
+    }
+    if (side_cut && side_best > best_eff) {
+      best_eff = side_best;
+      best = std::move(side_cut);
+    }
+  }
+  return best;
+}
+
 bool makeCutSafe(Cut& cut, std::span<const double> col_lower, std::span<const double> col_upper,
                  const CutSafety& safety) {
   if (!std::isfinite(cut.rhs)) return false;

@@ -71,6 +71,23 @@ struct TableauContext {
                                                std::span<const double> col_upper, std::span<const char> is_integer,
                                                double min_violation);
 
+/// Complemented mixed-integer rounding cut (Marchand & Wolsey 2001) from one
+/// row lower <= a^T x <= upper (each finite side is tried as a "<=" row).
+/// Continuous columns are substituted by their distance to the nearer finite
+/// bound (y >= 0; terms with positive coefficient are dropped, the others form
+/// s >= 0), integer columns by their distance to the nearer finite bound
+/// (z >= 0). For a divisor delta > 0 taken from the integer coefficients
+/// (and delta/2, /4, /8 of the best) and f = frac(beta / delta) in
+/// [0.05, 0.95], the MIR inequality
+///     sum_j (floor(a_j/delta) + max(0, frac(a_j/delta) - f)/(1 - f)) z_j
+///       - s / (delta (1 - f))  <=  floor(beta / delta)
+/// is valid; the most violated one (by efficacy) is returned, mapped back to x.
+/// O(k * #divisors) for a row of length k.
+[[nodiscard]] std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, double upper,
+                                                      std::span<const double> x, std::span<const double> col_lower,
+                                                      std::span<const double> col_upper,
+                                                      std::span<const char> is_integer, double min_violation);
+
 struct CutSafety {
   double tiny = 1e-9;        ///< relative: |a_j| < tiny * max|a| is dropped
   double max_dynamism = 1e6; ///< max|a| / min|a| at most

@@ -110,7 +110,6 @@ class Search {
   void setLpBounds(const std::vector<double>& lb, const std::vector<double>& ub);
   void removeLocalRows();
   void installLocalRows(const std::shared_ptr<const RowList>& rows);
-  Basis globalBasis() const;
   void restoreBasis(const Basis& b);
 
   // ---------- candidates ----------
@@ -132,7 +131,7 @@ class Search {
   void ageCuts(const LpResult& r);
   void reducedCostFixing(const LpResult& r, bool global, Node* node);
   void roundingHeuristic(const std::vector<double>& x, int depth);
-  void divingHeuristic(const Node& node, int depth);
+  void divingHeuristic(const LpResult& r0, int depth);
   int chooseBranch(Node& node, const LpResult& r, const std::vector<int>& frac, bool& node_infeasible,
                    bool& tightened, double& down_bound, double& up_bound);
   void updatePseudoCost(const Node& node, double obj);
@@ -229,13 +228,6 @@ void Search::installLocalRows(const std::shared_ptr<const RowList>& rows) {
     ++num_local_in_lp_;
   }
   lp_local_rows_ = rows;
-}
-
-Basis Search::globalBasis() const {
-  Basis b = lp_.basis();
-  const int g = static_cast<int>(rows_.size()) - num_local_in_lp_;
-  if (static_cast<int>(b.row_status.size()) > g) b.row_status.resize(static_cast<std::size_t>(g));
-  return b;
 }
 
 void Search::restoreBasis(const Basis& stored) {
@@ -422,15 +414,14 @@ void Search::roundingHeuristic(const std::vector<double>& x, int depth) {
   tryCandidate(std::move(y), CandidateSource::heuristic, depth, nullptr, nullptr);
 }
 
-void Search::divingHeuristic(const Node& node, int depth) {
+void Search::divingHeuristic(const LpResult& r0, int depth) {
   const Basis b0 = lp_.basis();
   const std::vector<double> lb0 = cur_lb_, ub0 = cur_ub_;
   std::vector<double> lb = cur_lb_, ub = cur_ub_;
   std::int64_t iters = 0;
   const std::int64_t saved_limit = lp_.options().iteration_limit;
   lp_.options().iteration_limit = opt_.diving_max_lp_iterations;
-  LpResult r = lp_.solve();  // re-solve (cheap, the basis is optimal)
-  iters += r.iterations;
+  LpResult r = r0;
   for (int step = 0; step < 2 * n_ + 10 && r.status == LpStatus::optimal; ++step) {
     if (iters > opt_.diving_max_lp_iterations || timeUp()) break;
     if (has_incumbent_ && r.objective >= cutoff()) break;
@@ -477,7 +468,6 @@ void Search::divingHeuristic(const Node& node, int depth) {
       iters += r.iterations;
     }
   }
-  (void)node;
   res_.lp_iterations += iters;
   lp_.options().iteration_limit = saved_limit;
   setLpBounds(lb0, ub0);
@@ -543,8 +533,17 @@ int Search::gomoryCuts(const LpResult& r, std::vector<Cut>& out) {
 void Search::coverCuts(const std::vector<double>& x, std::vector<Cut>& out) {
   for (const LpRow& row : rows_) {
     if (row.kind != RowKind::model) continue;
-    auto cut = mip::knapsackCover(row.row, row.lower, row.upper, x, glb_, gub_, is_int_, opt_.min_cut_violation);
-    if (cut) out.push_back(std::move(*cut));
+    if (opt_.knapsack_cover_cuts) {
+      auto cut = mip::knapsackCover(row.row, row.lower, row.upper, x, glb_, gub_, is_int_, opt_.min_cut_violation);
+      if (cut) {
+        out.push_back(std::move(*cut));
+        continue;
+      }
+    }
+    if (opt_.mir_cuts) {
+      auto cut = mip::mixedIntegerRounding(row.row, row.lower, row.upper, x, glb_, gub_, is_int_, opt_.min_cut_violation);
+      if (cut && mip::makeCutSafe(*cut, glb_, gub_, {1e-9, opt_.max_cut_dynamism})) out.push_back(std::move(*cut));
+    }
   }
 }
 
@@ -697,7 +696,6 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
   double best_score = -ranked.front().first;
   if (node.depth > opt_.strong_branch_max_depth) return best;
   // strong branching on unreliable candidates among the best ranked
-  const Basis b0 = lp_.basis();
   const std::int64_t saved_limit = lp_.options().iteration_limit;
   lp_.options().iteration_limit = opt_.strong_branch_iterations;
   int done = 0;
@@ -719,8 +717,7 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
     for (int k = 0; k < 2; ++k) {
       if (k == 0) lp_.setColBounds(j, cur_lb_[j], std::floor(x[j]));
       else lp_.setColBounds(j, std::ceil(x[j]), cur_ub_[j]);
-      lp_.setBasis(b0);
-      LpResult s = lp_.solve();
+      LpResult s = lp_.solve();  // warm from the last basis: dual feasible for every bound choice
       res_.lp_iterations += s.iterations;
       ++res_.strong_branch_lps;
       lp_.setColBounds(j, cur_lb_[j], cur_ub_[j]);
@@ -757,10 +754,7 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
     }
   }
   lp_.options().iteration_limit = saved_limit;
-  if (sb_used) {
-    lp_.setBasis(b0);
-    lp_state_changed_ = true;
-  }
+  if (sb_used) lp_state_changed_ = true;
   if (node_infeasible || tightened) return -1;
   // re-rank with the updated pseudo-costs; a strong-branched winner keeps its exact bounds
   best_score = -1.0;
@@ -931,7 +925,7 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
         if (root) {
           // tableau access needs the factorised basis of r: before any row changes
           if (opt_.gomory_cuts && rows_.size() == r.solution.basis.row_status.size()) gomoryCuts(r, cand);
-          if (opt_.knapsack_cover_cuts) coverCuts(x, cand);
+          if (opt_.knapsack_cover_cuts || opt_.mir_cuts) coverCuts(x, cand);
         }
         added += separate(x, r.objective, node.depth, rounds, root, &node);
         if (root) {
@@ -980,13 +974,15 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
     // heuristics
     if (!heuristics_done) {
       heuristics_done = true;
+      const std::size_t rows_before_heuristics = rows_.size();
       if (opt_.rounding_heuristic) roundingHeuristic(x, node.depth);
       if (opt_.diving_frequency >= 0 &&
           (root || (opt_.diving_frequency > 0 && res_.nodes % opt_.diving_frequency == 0))) {
-        divingHeuristic(node, node.depth);
+        divingHeuristic(r, node.depth);
       }
       if (has_incumbent_ && r.objective >= cutoff()) return NodeOutcome::pruned;
-      if (lp_state_changed_) continue;  // the LP must be back at this node's optimum
+      // rows added by the handlers during the heuristics: re-solve with them
+      if (rows_.size() != rows_before_heuristics) continue;
     }
     // reduced-cost fixing
     if (has_incumbent_) {
@@ -1022,7 +1018,11 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       setLpBounds(nlb, nub);
       continue;
     }
-    auto basis = std::make_shared<const Basis>(globalBasis());
+    // children start from this node's optimal basis (global rows only)
+    Basis nb = r.solution.basis;
+    const std::size_t g = rows_.size() - static_cast<std::size_t>(num_local_in_lp_);
+    if (nb.row_status.size() > g) nb.row_status.resize(g);
+    auto basis = std::make_shared<const Basis>(std::move(nb));
     const double xv = x[j];
     for (int k = 0; k < 2; ++k) {
       Node c;

@@ -15,7 +15,8 @@
 //    keeps the cuts; a node LP is warm-started from its parent's basis (kept
 //    without copying when the child is processed right after its parent);
 //  * root cutting-plane rounds: Gomory mixed-integer cuts from the optimal
-//    tableau, lifted knapsack covers, the handlers' separate(); cut selection
+//    tableau, lifted knapsack covers, c-MIR on single rows, the handlers'
+//    separate(); cut selection
 //    by efficacy  (violation / ||a||)  and parallelism  (|cos| < max_parallelism);
 //    numerical safety: coefficients below kTiny * max|a| dropped with a
 //    bound-safe rhs relaxation, cuts with dynamism max|a|/min|a| above
@@ -118,6 +119,7 @@ class MipSolver {
     int root_cut_rounds = 30;            ///< cut rounds at the root at most
     bool gomory_cuts = true;
     bool knapsack_cover_cuts = true;
+    bool mir_cuts = true;                ///< c-MIR on single model rows
     int max_gomory_per_round = 100;
     int max_cuts_per_round = 50;         ///< generic cuts added per round at most
     double max_cut_density = 0.3;        ///< generic cuts with more than this * n + 10 entries are dropped
