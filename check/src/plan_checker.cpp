@@ -20,13 +20,16 @@ Vec2 toVec(const core::Pose& p) { return Vec2(p.x, p.y); }
 std::string show(const Vec2& v) { return fmt::format("({:.9g}, {:.9g})", v.x(), v.y()); }
 
 // Position of a piecewise-linear path at time t, for t inside piece `j` = [t_j, t_{j+1}].
+// Queries must come in increasing time order (the cursor only moves forward), so a
+// sweep over all pieces costs O(waypoints) in total.
 struct PathCursor {
   const std::vector<core::Waypoint>* path;
+  std::size_t hint = 0;
   // Linear motion of the path over [lo, hi] (lo < hi), holding the last position after its end.
-  geometry::LinearMotion over(double lo, double hi) const {
+  geometry::LinearMotion over(double lo, double hi) {
     const auto& p = *path;
     const double mid = 0.5 * (lo + hi);
-    for (std::size_t j = 0; j + 1 < p.size(); ++j) {
+    for (std::size_t& j = hint; j + 1 < p.size(); ++j) {
       if (p[j].t <= mid && mid <= p[j + 1].t && p[j + 1].t > p[j].t) {
         const geometry::LinearMotion seg{toVec(p[j].q), toVec(p[j + 1].q), p[j].t, p[j + 1].t};
         return {seg.at(lo), seg.at(hi), lo, hi};
@@ -216,8 +219,8 @@ class Checker {
       if (times.size() == 1) {
         worst = {(toVec(p0.front().q) - toVec(p1.front().q)).norm(), times[0]};
       }
+      PathCursor c0{&p0}, c1{&p1};
       for (std::size_t k = 0; k + 1 < times.size(); ++k) {
-        const PathCursor c0{&p0}, c1{&p1};
         const geometry::TimedApproach a = geometry::closestApproach(c0.over(times[k], times[k + 1]),
                                                                     c1.over(times[k], times[k + 1]));
         if (a.distance < worst.distance) worst = a;

@@ -131,73 +131,77 @@ TEST_CASE("cli: duet check accepts the hand-made plan (idle transfers, pick_drop
   CHECK(Json::parse(js.out)["valid"] == true);
 }
 
-TEST_CASE("cli: duet check rejects one mutant per rule, naming the rule", "[apps][check]") {
+// --- duet check: one mutant of the hand-made plan per rule ------------------------
+
+namespace {
+
+// Mutate the hand-made solution (and optionally the problem), run duet check, expect
+// exit 1 and the rule named in the output.
+template <typename Mutate>
+void expectRule(const std::string& rule, Mutate mutate, const Json& problem = example("picker-6.json")) {
   Scratch s;
-  const Json good = example("picker-6.solution.json");
-  auto expectRule = [&](const Json& solution, const std::string& rule, const Json& problem = example("picker-6.json")) {
-    const Run r = checkSolution(s, solution, problem);
-    INFO("rule " << rule << "\n" << r.out << r.err);
-    CHECK(r.code == 1);
-    CHECK(has(r.out, "[" + rule + "]"));
-    CHECK(has(r.out, "INVALID"));
-  };
-  Json m;
+  Json m = example("picker-6.solution.json");
+  mutate(m);
+  const Run r = checkSolution(s, m, problem);
+  INFO("rule " << rule << "\n" << r.out << r.err);
+  CHECK(r.code == 1);
+  CHECK(has(r.out, "[" + rule + "]"));
+  CHECK(has(r.out, "INVALID"));
+}
 
-  m = good;  // object f is carried instead of... e twice, f never
-  m["operations"][7]["arms"][1]["object"] = "e";
-  expectRule(m, "object-once");
+}  // namespace
 
-  m = good;  // the final transit home is missing
-  m["operations"].erase(8);
-  expectRule(m, "alternation");
-
-  m = good;  // the idle right arm in operation 5 is not at home
-  m["operations"][5]["arms"][1]["path"] = Json::parse("[[0, 1.05, 0.5]]");
-  expectRule(m, "idle-at-home");
-
-  m = good;  // transit 0 brings the left arm next to a's start, not onto it
-  m["operations"][0]["arms"][0]["path"][1][1] = 0.12;
-  expectRule(m, "path-endpoints");
-
-  m = good;  // a recorded operation cost (and the total) is off by 0.01
-  m["operations"][3]["cost"] = m["operations"][3]["cost"].get<double>() + 0.01;
-  m["cost"] = m["cost"].get<double>() + 0.01;
-  expectRule(m, "cost");
-
-  m = good;  // total alone wrong by a relative 1e-6
-  m["cost"] = m["cost"].get<double>() * (1 + 1e-6);
-  expectRule(m, "cost");
-
-  m = good;  // the right arm detours past the left arm's position while the left waits at a's goal
-  m["operations"][1]["arms"][1]["path"] = Json::parse("[[0, 0.9, 0.2], [0.4, 0.32, 0.3], [0.8, 0.7, 0.3]]");
-  expectRule(m, "arm-collision");
-
-  m = good;  // the left arm's detour in transit 2 goes through the obstacle
-  m["operations"][2]["arms"][0]["path"][1] = Json::parse("[0.3, 0.5, 0.5]");
-  expectRule(m, "obstacle-collision");
-
-  m = good;  // times go backwards
-  m["operations"][1]["arms"][1]["path"][1][0] = -1.0;
-  expectRule(m, "timing");
-
-  m = good;  // two transfers with an idle arm are not in the paired space (n = 6 is even)
-  m["space"] = "paired";
-  expectRule(m, "space");
-
-  m = good;
-  m["status"] = "time_limit";
-  expectRule(m, "status");
-
-  // [reach]: the left arm may not reach object a (x <= 0.15 is outside its reach); the
-  // right arm still reaches every object, so the problem itself is valid.
+TEST_CASE("check mutant: [object-once] e carried twice, f never", "[apps][check]") {
+  expectRule("object-once", [](Json& m) { m["operations"][7]["arms"][1]["object"] = "e"; });
+}
+TEST_CASE("check mutant: [alternation] the final transit home is missing", "[apps][check]") {
+  expectRule("alternation", [](Json& m) { m["operations"].erase(8); });
+}
+TEST_CASE("check mutant: [idle-at-home] the idle right arm is not at home", "[apps][check]") {
+  expectRule("idle-at-home", [](Json& m) { m["operations"][5]["arms"][1]["path"] = Json::parse("[[0, 1.05, 0.5]]"); });
+}
+TEST_CASE("check mutant: [path-endpoints] transit 0 stops next to a's start", "[apps][check]") {
+  expectRule("path-endpoints", [](Json& m) { m["operations"][0]["arms"][0]["path"][1][1] = 0.12; });
+}
+TEST_CASE("check mutant: [cost] an operation cost and the total are off by 0.01", "[apps][check]") {
+  expectRule("cost", [](Json& m) {
+    m["operations"][3]["cost"] = m["operations"][3]["cost"].get<double>() + 0.01;
+    m["cost"] = m["cost"].get<double>() + 0.01;
+  });
+}
+TEST_CASE("check mutant: [cost] the total alone is off by a relative 1e-6", "[apps][check]") {
+  expectRule("cost", [](Json& m) { m["cost"] = m["cost"].get<double>() * (1 + 1e-6); });
+}
+TEST_CASE("check mutant: [arm-collision] the right arm detours past the waiting left arm", "[apps][check]") {
+  // The left arm reaches a's goal (0.3, 0.3) at t = 0.22 and stays; the right arm passes
+  // (0.32, 0.3) at t = 0.4: centre distance 0.02 < 0.04.
+  expectRule("arm-collision", [](Json& m) {
+    m["operations"][1]["arms"][1]["path"] = Json::parse("[[0, 0.9, 0.2], [0.4, 0.32, 0.3], [0.8, 0.7, 0.3]]");
+  });
+}
+TEST_CASE("check mutant: [obstacle-collision] the detour of transit 2 crosses the obstacle", "[apps][check]") {
+  expectRule("obstacle-collision", [](Json& m) { m["operations"][2]["arms"][0]["path"][1] = Json::parse("[0.3, 0.5, 0.5]"); });
+}
+TEST_CASE("check mutant: [timing] time goes backwards", "[apps][check]") {
+  expectRule("timing", [](Json& m) { m["operations"][1]["arms"][1]["path"][1][0] = -1.0; });
+}
+TEST_CASE("check mutant: [space] two half-idle transfers are not paired for even n", "[apps][check]") {
+  expectRule("space", [](Json& m) { m["space"] = "paired"; });
+}
+TEST_CASE("check mutant: [status] a time_limit solution has no plan", "[apps][check]") {
+  expectRule("status", [](Json& m) { m["status"] = "time_limit"; });
+}
+TEST_CASE("check mutant: [reach] the left arm no longer reaches a", "[apps][check]") {
+  // x <= 0.15 is outside the left arm's reach; the right arm still reaches every object,
+  // so the problem itself is valid.
   Json limited = example("picker-6.json");
   limited["arms"][0]["reach"] = Json::parse(R"({"min": [0.15, 0], "max": [1, 1]})");
-  expectRule(good, "reach", limited);
+  expectRule("reach", [](Json&) {}, limited);
 }
 
 TEST_CASE("cli: a lone arm collision is found exactly, not by sampling", "[apps][check]") {
-  // Two arms swap sides along the same horizontal line; the crossing instant is not a
-  // waypoint time of either path, so only an exact computation sees it.
+  // The right arm detours below the line the left arm crawls along; the closest moment
+  // is not a waypoint time of either path, so only an exact computation sees it.
   Scratch s;
   const Json problem = Json::parse(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
     "arms": [{"name": "l", "home": [-0.1, 0.5], "radius": 0.01}, {"name": "r", "home": [1.1, 0.5], "radius": 0.01}],
@@ -222,124 +226,132 @@ TEST_CASE("cli: a lone arm collision is found exactly, not by sampling", "[apps]
   CHECK_FALSE(has(clear.out, "[arm-collision]"));
 }
 
-TEST_CASE("cli: reader errors exit 2 with one message naming the field or object", "[apps][reader]") {
+// --- reader errors: exit 2, one message naming the field or object -----------------
+
+namespace {
+
+template <typename Mutate>
+void expectProblemError(std::initializer_list<std::string> parts, Mutate mutate) {
   Scratch s;
-  const Json good = example("picker-6.json");
-  auto expectProblemError = [&](const Json& problem, std::initializer_list<std::string> parts) {
-    const Run r = checkProblem(s, problem);
-    INFO(r.err);
-    requireBadInput(r);
-    for (const std::string& part : parts) CHECK(has(r.err, part));
-  };
-  Json m;
-
-  {  // malformed JSON: line and column
-    const fs::path pf = s.write("broken.json", std::string("{\n  \"format\": \"duet.problem/1\",\n  \"domain\" \"picker\"\n}\n"));
-    const Run r = s.duet("check " + q(pf) + " " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json"));
-    requireBadInput(r);
-    CHECK(has(r.err, "broken.json"));
-    CHECK(has(r.err, "line 3"));
-    CHECK(has(r.err, "column"));
-  }
-  m = good;
-  m["format"] = "duet.problem/2";
-  expectProblemError(m, {"/format", "duet.problem/2", "version"});
-  m = good;
-  m["arms"][0].erase("radius");
-  expectProblemError(m, {"problem.json", "/arms/0/radius", "missing"});
-  m = good;
-  m["objects"][0]["colour"] = "red";
-  expectProblemError(m, {"/objects/0/colour", "unknown field"});
-  m = good;
-  m["objects"][1]["radius"] = "big";
-  expectProblemError(m, {"/objects/1/radius", "expected a number", "\"big\""});
-  {  // non-finite number: JSON has no NaN/Inf literals, but 1e999 overflows to infinity
-    std::string text = good.dump(1);
-    const std::string from = "\"per_unit\": 1.0";
-    REQUIRE(text.find(from) != std::string::npos);
-    text.replace(text.find(from), from.size(), "\"per_unit\": 1e999");
-    const fs::path pf = s.write("inf.json", text);
-    const Run r = s.duet("check " + q(pf) + " " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json"));
-    requireBadInput(r);
-    CHECK(has(r.err, "/cost/per_unit"));
-    CHECK(has(r.err, "not finite"));
-  }
-  m = good;
-  m["objects"][2]["radius"] = -0.01;
-  expectProblemError(m, {"/objects/2/radius", "negative", "-0.01"});
-  m = good;
-  m["objects"][3]["name"] = "a";
-  expectProblemError(m, {"/objects/3/name", "duplicate", "\"a\""});
-  m = good;
-  m["arms"][1]["name"] = "left";
-  expectProblemError(m, {"/arms/1/name", "duplicate"});
-  m = good;
-  m["objects"][0]["start"] = Json::array({1.5, 0.2});
-  expectProblemError(m, {"/objects/0/start", "'a'", "not inside the table"});
-  m = good;
-  m["objects"][0]["start"] = Json::array({0.005, 0.2});  // centre inside, footprint (r = 0.02) not
-  expectProblemError(m, {"/objects/0/start", "'a'", "table"});
-  m = good;
-  m["objects"][0]["goal"] = Json::array({0.5, 0.5});
-  expectProblemError(m, {"/objects/0/goal", "'a'", "obstacle"});
-  m = good;
-  m["objects"][0]["goal"] = Json::array({0.44, 0.5});  // centre outside, footprint overlaps the obstacle
-  expectProblemError(m, {"/objects/0/goal", "'a'", "obstacle"});
-  m = good;
-  m["objects"][1]["start"] = Json::array({0.12, 0.21});  // b's start overlaps a's start
-  expectProblemError(m, {"/objects/1/start", "'a'", "'b'", "monotone"});
-  m = good;
-  m["objects"][4]["goal"] = Json::array({0.31, 0.69});  // e's goal overlaps c's goal
-  expectProblemError(m, {"/objects/4/goal", "'e'", "'c'", "goal footprint"});
-  m = good;
-  m["arms"][0]["reach"] = Json::parse(R"({"min": [0, 0], "max": [0.5, 1]})");
-  m["arms"][1]["reach"] = Json::parse(R"({"min": [0.5, 0], "max": [1, 1]})");
-  m["objects"][4]["goal"] = Json::array({0.6, 0.9});  // e goes from the left half to the right half
-  expectProblemError(m, {"/objects/4", "'e'", "no arm"});
-  m = good;
-  m["obstacles"][0]["polygon"] = Json::parse("[[0, 0], [1, 1]]");
-  expectProblemError(m, {"/obstacles/0/polygon", "3 vertices"});
-  m = good;
-  m["domain"] = "kuka";
-  expectProblemError(m, {"/domain", "kuka"});
-  m = good;
-  m.erase("objects");
-  expectProblemError(m, {"/objects", "missing"});
-
-  {  // unreadable file
-    const Run r = s.duet("check " + q(s.path("nope.json")) + " " + q(s.path("nope2.json")));
-    requireBadInput(r);
-    CHECK(has(r.err, "nope.json"));
-  }
+  Json m = example("picker-6.json");
+  mutate(m);
+  const Run r = checkProblem(s, m);
+  INFO(r.err);
+  requireBadInput(r);
+  CHECK(has(r.err, "problem.json"));
+  for (const std::string& part : parts) CHECK(has(r.err, part));
 }
 
-TEST_CASE("cli: solution reader errors exit 2 naming the field", "[apps][reader]") {
+// Replace `from` by `to` in the text of the hand-made problem and run duet check on it.
+Run checkProblemText(const Scratch& s, const std::string& from, const std::string& to) {
+  std::string text = example("picker-6.json").dump(1);
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const fs::path pf = s.write("text.json", text);
+  return s.duet("check " + q(pf) + " " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json"));
+}
+
+template <typename Mutate>
+void expectSolutionError(std::initializer_list<std::string> parts, Mutate mutate) {
   Scratch s;
-  const Json good = example("picker-6.solution.json");
-  auto expectSolutionError = [&](const Json& solution, std::initializer_list<std::string> parts) {
-    const Run r = checkSolution(s, solution);
-    INFO(r.err);
-    requireBadInput(r);
-    for (const std::string& part : parts) CHECK(has(r.err, part));
-  };
-  Json m = good;
-  m["operations"][1]["arms"][0]["object"] = "zz";
-  expectSolutionError(m, {"solution.json", "/operations/1/arms/0/object", "unknown object 'zz'"});
-  m = good;
-  m["format"] = "duet.solution/9";
-  expectSolutionError(m, {"/format", "version"});
-  m = good;
-  m["operations"][0]["arms"][0]["path"][1] = Json::parse("[0.3, 0.1]");
-  expectSolutionError(m, {"/operations/0/arms/0/path/1", "[t, x, y]"});
-  m = good;
-  m["operations"][1]["arms"][1].erase("object");
-  expectSolutionError(m, {"/operations/1/arms/1/object", "missing"});
-  m = good;
-  m["operations"][0]["arms"][0]["object"] = "a";
-  expectSolutionError(m, {"/operations/0/arms/0/object", "unknown field"});
-  m = good;
-  m["space"] = "anything";
-  expectSolutionError(m, {"/space"});
+  Json m = example("picker-6.solution.json");
+  mutate(m);
+  const Run r = checkSolution(s, m);
+  INFO(r.err);
+  requireBadInput(r);
+  CHECK(has(r.err, "solution.json"));
+  for (const std::string& part : parts) CHECK(has(r.err, part));
+}
+
+}  // namespace
+
+TEST_CASE("reader: malformed JSON names line and column", "[apps][reader]") {
+  Scratch s;
+  const fs::path pf = s.write("broken.json", std::string("{\n  \"format\": \"duet.problem/1\",\n  \"domain\" \"picker\"\n}\n"));
+  const Run r = s.duet("check " + q(pf) + " " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json"));
+  requireBadInput(r);
+  CHECK(has(r.err, "broken.json"));
+  CHECK(has(r.err, "line 3"));
+  CHECK(has(r.err, "column"));
+}
+TEST_CASE("reader: unknown format version", "[apps][reader]") {
+  expectProblemError({"/format", "duet.problem/2", "version"}, [](Json& m) { m["format"] = "duet.problem/2"; });
+}
+TEST_CASE("reader: missing field", "[apps][reader]") {
+  expectProblemError({"/arms/0/radius", "missing"}, [](Json& m) { m["arms"][0].erase("radius"); });
+  expectProblemError({"/objects", "missing"}, [](Json& m) { m.erase("objects"); });
+}
+TEST_CASE("reader: extra field", "[apps][reader]") {
+  expectProblemError({"/objects/0/colour", "unknown field"}, [](Json& m) { m["objects"][0]["colour"] = "red"; });
+}
+TEST_CASE("reader: mistyped field", "[apps][reader]") {
+  expectProblemError({"/objects/1/radius", "expected a number", "\"big\""}, [](Json& m) { m["objects"][1]["radius"] = "big"; });
+  expectProblemError({"/obstacles/0/polygon", "3 vertices"},
+                     [](Json& m) { m["obstacles"][0]["polygon"] = Json::parse("[[0, 0], [1, 1]]"); });
+}
+TEST_CASE("reader: non-finite number", "[apps][reader]") {
+  // JSON has no NaN/Inf literals, but 1e999 overflows a double to infinity.
+  Scratch s;
+  const Run r = checkProblemText(s, "\"per_unit\": 1.0", "\"per_unit\": 1e999");
+  requireBadInput(r);
+  CHECK(has(r.err, "/cost/per_unit"));
+  CHECK(has(r.err, "not finite"));
+  CHECK(has(r.err, "1e999"));
+}
+TEST_CASE("reader: negative radius", "[apps][reader]") {
+  expectProblemError({"/objects/2/radius", "negative", "-0.01"}, [](Json& m) { m["objects"][2]["radius"] = -0.01; });
+}
+TEST_CASE("reader: duplicate names", "[apps][reader]") {
+  expectProblemError({"/objects/3/name", "duplicate", "\"a\""}, [](Json& m) { m["objects"][3]["name"] = "a"; });
+  expectProblemError({"/arms/1/name", "duplicate"}, [](Json& m) { m["arms"][1]["name"] = "left"; });
+}
+TEST_CASE("reader: object outside the table", "[apps][reader]") {
+  expectProblemError({"/objects/0/start", "'a'", "not inside the table"},
+                     [](Json& m) { m["objects"][0]["start"] = Json::array({1.5, 0.2}); });
+  // Centre on the table, footprint (r = 0.02) not.
+  expectProblemError({"/objects/0/start", "'a'", "table"}, [](Json& m) { m["objects"][0]["start"] = Json::array({0.005, 0.2}); });
+}
+TEST_CASE("reader: object inside an obstacle", "[apps][reader]") {
+  expectProblemError({"/objects/0/goal", "'a'", "obstacle"}, [](Json& m) { m["objects"][0]["goal"] = Json::array({0.5, 0.5}); });
+  // Centre outside, footprint overlapping the obstacle's edge x = 0.45.
+  expectProblemError({"/objects/0/goal", "'a'", "obstacle"}, [](Json& m) { m["objects"][0]["goal"] = Json::array({0.44, 0.5}); });
+}
+TEST_CASE("reader: overlapping footprints (not monotone) name both objects", "[apps][reader]") {
+  expectProblemError({"/objects/1/start", "'a'", "'b'", "monotone"},
+                     [](Json& m) { m["objects"][1]["start"] = Json::array({0.12, 0.21}); });  // b's start on a's start
+  expectProblemError({"/objects/4/goal", "'e'", "'c'", "goal footprint"},
+                     [](Json& m) { m["objects"][4]["goal"] = Json::array({0.31, 0.69}); });  // e's goal on c's goal
+}
+TEST_CASE("reader: an object that no arm reaches is named", "[apps][reader]") {
+  expectProblemError({"/objects/4", "'e'", "no arm"}, [](Json& m) {
+    m["arms"][0]["reach"] = Json::parse(R"({"min": [0, 0], "max": [0.5, 1]})");
+    m["arms"][1]["reach"] = Json::parse(R"({"min": [0.5, 0], "max": [1, 1]})");
+    m["objects"][4]["goal"] = Json::array({0.6, 0.9});  // e goes from the left half to the right half
+  });
+}
+TEST_CASE("reader: reserved or unknown domain", "[apps][reader]") {
+  expectProblemError({"/domain", "kuka"}, [](Json& m) { m["domain"] = "kuka"; });
+  expectProblemError({"/domain", "unknown"}, [](Json& m) { m["domain"] = "mars"; });
+}
+TEST_CASE("reader: unreadable file", "[apps][reader]") {
+  Scratch s;
+  const Run r = s.duet("check " + q(s.path("nope.json")) + " " + q(s.path("nope2.json")));
+  requireBadInput(r);
+  CHECK(has(r.err, "nope.json"));
+}
+TEST_CASE("reader: solution naming an unknown object", "[apps][reader]") {
+  expectSolutionError({"/operations/1/arms/0/object", "unknown object 'zz'"},
+                      [](Json& m) { m["operations"][1]["arms"][0]["object"] = "zz"; });
+}
+TEST_CASE("reader: solution format version, waypoint shape, object fields, space", "[apps][reader]") {
+  expectSolutionError({"/format", "version"}, [](Json& m) { m["format"] = "duet.solution/9"; });
+  expectSolutionError({"/operations/0/arms/0/path/1", "[t, x, y]"},
+                      [](Json& m) { m["operations"][0]["arms"][0]["path"][1] = Json::parse("[0.3, 0.1]"); });
+  expectSolutionError({"/operations/1/arms/1/object", "missing"}, [](Json& m) { m["operations"][1]["arms"][1].erase("object"); });
+  expectSolutionError({"/operations/0/arms/0/object", "unknown field"},
+                      [](Json& m) { m["operations"][0]["arms"][0]["object"] = "a"; });
+  expectSolutionError({"/space"}, [](Json& m) { m["space"] = "anything"; });
+  expectSolutionError({"/cost", "solved"}, [](Json& m) { m.erase("cost"); });
 }
 
 TEST_CASE("cli: zero objects is valid (the plan is empty)", "[apps][check]") {

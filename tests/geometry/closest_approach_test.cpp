@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include "duet/geometry/closest_approach.h"
@@ -93,4 +95,56 @@ TEST_CASE("segment distances and polygons", "[geometry][closest-approach]") {
   const std::vector<Vec2> ell{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
   CHECK_FALSE(pointInPolygon({1.5, 1.5}, ell));
   CHECK(segmentPolygonDistance({1.5, 1.5}, {1.5, 1.5}, ell).distance == Approx(0.5));
+}
+
+TEST_CASE("closest approach agrees with a dense brute-force reference", "[geometry][closest-approach]") {
+  // Deterministic pseudo-random motions (a small LCG, no library RNG). The exact minimum
+  // can never exceed a sampled distance, and the sampled minimum exceeds it by at most
+  // the relative speed times half the sampling step.
+  std::uint64_t state = 12345;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const LinearMotion a{{next(), next()}, {next(), next()}, next(), 1.0 + next()};
+    const LinearMotion b{{next(), next()}, {next(), next()}, next(), 1.0 + next()};
+    const TimedApproach r = closestApproach(a, b);
+    const double lo = std::max(a.t0, b.t0), hi = std::min(a.t1, b.t1);
+    const int steps = 4000;
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= steps; ++k) {
+      const double t = lo + (hi - lo) * k / steps;
+      sampled = std::min(sampled, (a.at(t) - b.at(t)).norm());
+    }
+    const double speed = ((a.to - a.from) / (a.t1 - a.t0) - (b.to - b.from) / (b.t1 - b.t0)).norm();
+    REQUIRE(r.distance <= sampled + 1e-12);
+    REQUIRE(sampled - r.distance <= speed * (hi - lo) / steps + 1e-12);
+    REQUIRE(r.time >= lo);
+    REQUIRE(r.time <= hi);
+    REQUIRE((a.at(r.time) - b.at(r.time)).norm() == Approx(r.distance).margin(1e-12));
+  }
+}
+
+TEST_CASE("segment-polygon distance agrees with a brute-force reference", "[geometry][closest-approach]") {
+  std::uint64_t state = 777;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const std::vector<Vec2> ell{{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.45}, {0.45, 0.45}, {0.45, 0.7}, {0.3, 0.7}};
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 p0(next(), next()), p1(next(), next());
+    const SegmentApproach r = segmentPolygonDistance(p0, p1, ell);
+    double sampled = std::numeric_limits<double>::infinity();
+    const int steps = 2000;
+    for (int k = 0; k <= steps; ++k) {
+      const Vec2 p = p0 + (p1 - p0) * (static_cast<double>(k) / steps);
+      double d = pointInPolygon(p, ell) ? 0.0 : std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0, j = ell.size() - 1; i < ell.size(); j = i++) d = std::min(d, pointSegmentDistance(p, ell[j], ell[i]));
+      sampled = std::min(sampled, d);
+    }
+    REQUIRE(r.distance <= sampled + 1e-12);
+    REQUIRE(sampled - r.distance <= (p1 - p0).norm() / steps + 1e-12);
+  }
 }
