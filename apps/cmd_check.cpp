@@ -29,8 +29,10 @@ std::string objectLabel(const core::Problem& p, int o) { return o == core::kIdle
 // A readable table of the plan: one line per operation.
 void printPlan(const core::Problem& p, const core::Solution& s, const std::string& problem_file,
                const std::string& solution_file) {
-  fmt::print("problem   {}: {} domain, {} objects, {} obstacles, arms '{}' and '{}', per_unit {}, pick_drop {}\n",
-             problem_file, core::domainName(p.domain), p.numObjects(), p.obstacles.size(), p.arms[0].name,
+  auto plural = [](std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); };
+  fmt::print("problem   {}: {} domain, {}, {}, arms '{}' and '{}', per_unit {}, pick_drop {}\n", problem_file,
+             core::domainName(p.domain), plural(p.objects.size(), "object"), plural(p.obstacles.size(), "obstacle"),
+             p.arms[0].name,
              p.arms[1].name, p.cost.per_unit, p.cost.pick_drop);
   fmt::print("solution  {}: method '{}', {} space, status {}, {} operations, cost {}\n", solution_file, s.method,
              core::planSpaceName(s.space), core::solveStatusName(s.status), s.operations.size(),
