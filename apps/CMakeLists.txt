@@ -6,6 +6,7 @@ add_executable(duet
   cmd_check.cpp
   cmd_generate.cpp
   cmd_milp.cpp
+  cmd_lp.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json

@@ -56,5 +56,6 @@ void setupLogging(const GlobalOptions& global);
 void addCheckCommand(CLI::App& app, Commands& commands);
 void addGenerateCommand(CLI::App& app, Commands& commands);
 void addMilpCommand(CLI::App& app, Commands& commands);
+void addLpCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   duet::app::addCheckCommand(app, commands);
   duet::app::addGenerateCommand(app, commands);
   duet::app::addMilpCommand(app, commands);
+  duet::app::addLpCommand(app, commands);
 
   try {
     app.parse(argc, argv);
