@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <cstdio>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -63,6 +64,8 @@ struct DualSimplex::Impl {
   // ---- strict (unscaled) tolerances for the final polish: the scaled
   // violation times pmul / dmul is the violation in the model's units.
   bool strict = false;
+  double max_shift = 0.0, max_shift2 = 0.0;
+  int num_shift = 0;
   std::vector<double> pmul, dmul;
   void setupStrict() {
     pmul.assign(static_cast<std::size_t>(n + m), 1.0);
@@ -318,20 +321,42 @@ struct DualSimplex::Impl {
   }
 
   // pivot row alpha_j = rho^T a_j for all j (dense result in row_alpha, size n+m)
+  // Nonzeros of row_alpha are listed in row_nz; row_alpha is zero elsewhere.
   void pivotRow(const std::vector<double>& rho) {
-    row_alpha.assign(static_cast<std::size_t>(n + m), 0.0);
+    if (row_alpha.size() != static_cast<std::size_t>(n + m)) {
+      row_alpha.assign(static_cast<std::size_t>(n + m), 0.0);
+      row_nz.clear();
+    }
+    for (int j : row_nz) row_alpha[j] = 0.0;
+    row_nz.clear();
     int nz = 0;
     for (int i = 0; i < m; ++i) nz += rho[i] != 0.0;
     if (nz * 10 < m) {
       for (int i = 0; i < m; ++i) {
         const double ri = rho[i];
         if (ri == 0.0) continue;
-        for (int k = r_start[i]; k < r_start[i + 1]; ++k) row_alpha[r_index[k]] += ri * r_value[k];
+        for (int k = r_start[i]; k < r_start[i + 1]; ++k) {
+          const int j = r_index[k];
+          if (row_alpha[j] == 0.0) row_nz.push_back(j);
+          row_alpha[j] += ri * r_value[k];
+          if (row_alpha[j] == 0.0) row_alpha[j] = 1e-300;  // keep the list consistent on cancellation
+        }
         row_alpha[n + i] = -ri;
+        row_nz.push_back(n + i);
       }
     } else {
-      for (int j = 0; j < n; ++j) row_alpha[j] = dotColumn(j, rho);
-      for (int i = 0; i < m; ++i) row_alpha[n + i] = -rho[i];
+      for (int j = 0; j < n; ++j) {
+        const double v = dotColumn(j, rho);
+        if (v != 0.0) {
+          row_alpha[j] = v;
+          row_nz.push_back(j);
+        }
+      }
+      for (int i = 0; i < m; ++i)
+        if (rho[i] != 0.0) {
+          row_alpha[n + i] = -rho[i];
+          row_nz.push_back(n + i);
+        }
     }
   }
 
@@ -369,6 +394,11 @@ struct DualSimplex::Impl {
   }
 
   // returns a limit outcome or optimal(=continue)
+  void debugPhase(const char* what) const {
+    if (std::getenv("DUET_DEBUG"))
+      std::fprintf(stderr, "  %-12s it %lld  pinf %.3g dinf %.3g  t %.2f shifts %d max %.3g %.3g\n", what, static_cast<long long>(iter),
+                   maxPrimalInfeasibility(), maxDualInfeasibility(), elapsed(), num_shift, max_shift, max_shift2);
+  }
   bool limitHit(Outcome& out) {
     if (iter >= opt.iteration_limit) { out = Outcome::iteration_limit; return true; }
     if ((iter & 7) == 0 && elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
@@ -386,6 +416,8 @@ struct DualSimplex::Impl {
         state[j] = d[j] >= 0.0 ? VarStatus::at_lower : VarStatus::at_upper;
         flipped = true;
       } else {
+        max_shift = std::max(max_shift, std::abs(d[j]));
+        ++num_shift;
         wcost[j] -= d[j];
         d[j] = 0.0;
       }
@@ -401,14 +433,11 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n; ++j) {
       if (lo[j] == up[j]) continue;
       const double xi = (base + 1e-7 * std::abs(cost[j])) * (1.0 + u(rng));
-      VarStatus s = state[j];
-      if (s == VarStatus::at_lower) wcost[j] += xi;
-      else if (s == VarStatus::at_upper) wcost[j] -= xi;
-      else if (s == VarStatus::basic) {
-        if (finite(lo[j]) && !finite(up[j])) wcost[j] += xi;
-        else if (!finite(lo[j]) && finite(up[j])) wcost[j] -= xi;
-        else if (boxed(j)) wcost[j] += (u(rng) < 0.5 ? xi : -xi);
-      }
+      // Only nonbasic costs move, so y = B^-T c_B and the other d_j stay
+      // unchanged; the perturbation widens the dual feasible margin.
+      const VarStatus s = state[j];
+      if (s == VarStatus::at_lower) { wcost[j] += xi; d[j] += xi; }
+      else if (s == VarStatus::at_upper) { wcost[j] -= xi; d[j] -= xi; }
     }
   }
 
@@ -487,7 +516,7 @@ struct DualSimplex::Impl {
       pivotRow(rho);
       // ---- candidates
       cand.clear();
-      for (int j = 0; j < n + m; ++j) {
+      for (int j : row_nz) {
         const VarStatus st = state[j];
         if (st == VarStatus::basic || st == VarStatus::fixed) continue;
         const double aj = row_alpha[j];
@@ -577,13 +606,14 @@ struct DualSimplex::Impl {
       }
       // ---- dual update
       if (dualInfeasibility(q) > 0.0) {  // Harris may pick a slightly infeasible d_q: shift it to zero
+        max_shift2 = std::max(max_shift2, std::abs(d[q]));
         wcost[q] -= d[q];
         d[q] = 0.0;
       }
       const double theta_d = d[q] / aq_row;
       if (theta_d != 0.0)
-        for (int j = 0; j < n + m; ++j)
-          if (state[j] != VarStatus::basic && row_alpha[j] != 0.0) d[j] -= theta_d * row_alpha[j];
+        for (int j : row_nz)
+          if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
       d[q] = 0.0;
       d[pv] = -theta_d;
       // ---- bound flips
@@ -724,8 +754,8 @@ struct DualSimplex::Impl {
       lu.btran(rho);
       pivotRow(rho);
       const double theta_d = d[q] / alpha[r];
-      for (int j = 0; j < n + m; ++j)
-        if (state[j] != VarStatus::basic && row_alpha[j] != 0.0) d[j] -= theta_d * row_alpha[j];
+      for (int j : row_nz)
+        if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
       d[q] = 0.0;
       d[pv] = -theta_d;
       head[r] = q;
@@ -793,7 +823,7 @@ struct DualSimplex::Impl {
   }
 
   // Full solve on the current basis. Fills farkas / ray on infeasible / unbounded.
-  Outcome run() {
+  Outcome run(bool warm) {
     wcost = cost;
     lo = lo0;
     up = up0;
@@ -805,7 +835,8 @@ struct DualSimplex::Impl {
     computeDual();
     const double ptol = opt.primal_feasibility_tol;
     // Primal feasible but not dual feasible (cost change, new columns): primal simplex.
-    if (maxPrimalInfeasibility() <= ptol && maxDualInfeasibility() > opt.dual_feasibility_tol) {
+    // (Only for warm starts: from the slack basis the dual simplex is the better engine.)
+    if (warm && maxPrimalInfeasibility() <= ptol && maxDualInfeasibility() > opt.dual_feasibility_tol) {
       phase = "primal";
       Outcome out = primalLoop();
       if (out != Outcome::optimal) return out;
@@ -820,16 +851,15 @@ struct DualSimplex::Impl {
       if (!dual_feasible) return feasibilityThenPrimal();
     }
     phase = "dual2";
-    if (opt.perturbation) {
-      perturbCosts();
-      computeDual();
-      restoreDualFeasibility();
-    }
+    if (opt.perturbation) perturbCosts();
+    debugPhase("dual2 start");
     Outcome out = dualLoop();
+    debugPhase("dual2 end");
     if (out != Outcome::optimal) return out;
     // remove perturbation and shifts; finish with the primal simplex
     wcost = cost;
     computeDual();
+    debugPhase("unperturbed");
     if (maxDualInfeasibility() > opt.dual_feasibility_tol) {
       phase = "primal";
       out = primalLoop();
@@ -847,11 +877,7 @@ struct DualSimplex::Impl {
     useTrueBounds();
     computePrimal();
     computeDual();
-    if (opt.perturbation) {
-      perturbCosts();
-      computeDual();
-      restoreDualFeasibility();
-    }
+    if (opt.perturbation) perturbCosts();
     Outcome out = dualLoop();
     if (out != Outcome::optimal) return out;
     wcost = cost;
@@ -898,13 +924,14 @@ LpResult DualSimplex::solve() {
   s.farkas.clear();
   s.ray.clear();
   if (s.dirty) s.rebuild();
-  if (!s.have_basis || static_cast<int>(s.head.size()) != s.m || static_cast<int>(s.state.size()) != s.n + s.m)
-    s.slackBasis();
+  const bool warm =
+      s.have_basis && static_cast<int>(s.head.size()) == s.m && static_cast<int>(s.state.size()) == s.n + s.m;
+  if (!warm) s.slackBasis();
   if (static_cast<int>(s.dse.size()) != s.m) s.dse.assign(static_cast<std::size_t>(s.m), 1.0);
 
   s.setupStrict();
   s.strict = false;
-  Outcome out = s.run();
+  Outcome out = s.run(warm);
   // Accuracy check on a fresh factorisation; one more pass if it drifted.
   if (out == Outcome::optimal) {
     for (int pass = 0; pass < 3; ++pass) {
