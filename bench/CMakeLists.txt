@@ -15,3 +15,8 @@ if(DUET_BUILD_TESTS)
   add_test(NAME bench:theory_check COMMAND theory_check --samples 200000 --verify --csv ${CMAKE_BINARY_DIR}/theory_check.csv)
   set_tests_properties(bench:theory_check PROPERTIES LABELS "bench")
 endif()
+
+# KLU versus UMFPACK on optimal Netlib bases (docs/lp-engine.md, "Choice of the LU").
+add_executable(duet_bench_lu_choice lu_choice.cpp)
+target_link_libraries(duet_bench_lu_choice PRIVATE duet_milp SuiteSparse::klu SuiteSparse::umfpack)
+duet_target_warnings(duet_bench_lu_choice)
