@@ -75,6 +75,27 @@ std::vector<BasisFactor::Singular> BasisFactor::factorize(const ColumnSource& co
 void BasisFactor::ftran(std::vector<double>& rhs) const {
   if (m_ == 0) return;
   klu_solve(symbolic_, numeric_, m_, 1, rhs.data(), const_cast<klu_common*>(&common_));
+  applyEtas(rhs);
+}
+
+void BasisFactor::ftranMany(std::vector<double>* const* rhs, int count) const {
+  if (m_ == 0 || count == 0) return;
+  if (count == 1) {
+    ftran(*rhs[0]);
+    return;
+  }
+  const auto m = static_cast<std::size_t>(m_);
+  pack_.resize(m * static_cast<std::size_t>(count));
+  for (int c = 0; c < count; ++c) std::copy(rhs[c]->begin(), rhs[c]->end(), pack_.begin() + static_cast<std::ptrdiff_t>(m * c));
+  klu_solve(symbolic_, numeric_, m_, count, pack_.data(), const_cast<klu_common*>(&common_));
+  for (int c = 0; c < count; ++c) {
+    std::copy(pack_.begin() + static_cast<std::ptrdiff_t>(m * c), pack_.begin() + static_cast<std::ptrdiff_t>(m * (c + 1)),
+              rhs[c]->begin());
+    applyEtas(*rhs[c]);
+  }
+}
+
+void BasisFactor::applyEtas(std::vector<double>& rhs) const {
   const int ne = numUpdates();
   for (int e = 0; e < ne; ++e) {
     const int r = eta_row_[e];

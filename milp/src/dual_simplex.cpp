@@ -331,7 +331,7 @@ struct DualSimplex::Impl {
     row_nz.clear();
     int nz = 0;
     for (int i = 0; i < m; ++i) nz += rho[i] != 0.0;
-    if (nz * 10 < m) {
+    if (nz * 3 < m) {
       for (int i = 0; i < m; ++i) {
         const double ri = rho[i];
         if (ri == 0.0) continue;
@@ -346,6 +346,7 @@ struct DualSimplex::Impl {
       }
     } else {
       for (int j = 0; j < n; ++j) {
+        if (state[j] == VarStatus::basic) continue;  // only nonbasic entries are used
         const double v = dotColumn(j, rho);
         if (v != 0.0) {
           row_alpha[j] = v;
@@ -587,9 +588,25 @@ struct DualSimplex::Impl {
         num_rejected = 0;
       }
       // ---- FTRAN entering column
+      // (with the DSE vector tau = B^-1 rho and the bound-flip column in the same sweep)
       std::fill(alpha.begin(), alpha.end(), 0.0);
       addColumn(q, 1.0, alpha);
-      lu.ftran(alpha);
+      {
+        std::vector<double>* many[3];
+        int count = 0;
+        many[count++] = &alpha;
+        const bool want_tau = opt.pricing == DualPricing::steepest_edge;
+        if (want_tau) {
+          tau = rho;
+          many[count++] = &tau;
+        }
+        if (!flips.empty()) {
+          std::fill(flipcol.begin(), flipcol.end(), 0.0);
+          for (int j : flips) addColumn(j, state[j] == VarStatus::at_lower ? up[j] - lo[j] : lo[j] - up[j], flipcol);
+          many[count++] = &flipcol;
+        }
+        lu.ftranMany(many, count);
+      }
       const double arq = alpha[r];
       const double aq_row = row_alpha[q];
       if (std::abs(arq - aq_row) > 1e-7 * (1.0 + std::abs(arq)) || std::abs(arq) < 1e-12) {
@@ -618,14 +635,10 @@ struct DualSimplex::Impl {
       d[pv] = -theta_d;
       // ---- bound flips
       if (!flips.empty()) {
-        std::fill(flipcol.begin(), flipcol.end(), 0.0);
         for (int j : flips) {
-          const double old = x[j];
           state[j] = state[j] == VarStatus::at_lower ? VarStatus::at_upper : VarStatus::at_lower;
           x[j] = nonbasicValue(j);
-          addColumn(j, x[j] - old, flipcol);
         }
-        lu.ftran(flipcol);
         for (int p = 0; p < m; ++p) x[head[p]] -= flipcol[p];
       }
       // ---- primal update
@@ -638,8 +651,6 @@ struct DualSimplex::Impl {
       if (opt.pricing == DualPricing::steepest_edge) {
         double wr = 0.0;
         for (double v : rho) wr += v * v;
-        tau = rho;
-        lu.ftran(tau);
         for (int p = 0; p < m; ++p) {
           if (p == r || alpha[p] == 0.0) continue;
           const double ratio = alpha[p] / arq;

@@ -44,6 +44,9 @@ class BasisFactor {
 
   /// rhs <- B^-1 rhs (dense, size m).
   void ftran(std::vector<double>& rhs) const;
+  /// Several FTRANs in one pass over the LU factors (KLU solves up to 4
+  /// right-hand sides per sweep). Each vector is dense, size m.
+  void ftranMany(std::vector<double>* const* rhs, int count) const;
   /// rhs <- B^-T rhs (dense, size m).
   void btran(std::vector<double>& rhs) const;
   /// Records the basis change at position r; alpha = B^-1 a_q (before the change).
@@ -66,6 +69,8 @@ class BasisFactor {
   std::vector<int> eta_start_{0};
   std::vector<int> eta_index_;
   std::vector<double> eta_value_;
+  void applyEtas(std::vector<double>& rhs) const;
+  mutable std::vector<double> pack_;
 };
 
 }  // namespace duet::milp::detail
