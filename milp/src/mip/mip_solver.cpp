@@ -157,6 +157,8 @@ class Search {
   std::shared_ptr<const RowList> lp_local_rows_;
   bool objective_integral_ = false;
   bool has_continuous_ = false;
+  std::vector<char> row_pure_int_;  ///< rows of the user's model over integer columns only
+  std::int64_t sb_iterations_ = 0;  ///< simplex iterations spent in strong branching
   double unresolved_bound_ = kInf;  ///< smallest LP bound of a node given up for numerical reasons
   std::vector<int> up_locks_, down_locks_;
 
@@ -304,6 +306,12 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
     }
   if (!modelFeasible(x)) {
     if (!has_continuous_) return false;
+    // polishing cannot repair a row over integer columns only
+    const std::vector<double> act = orig_.rowActivity(x);
+    for (int i = 0; i < orig_.numRows(); ++i)
+      if (row_pure_int_[i] && (act[i] < orig_.row_lower[i] - rowTol(orig_.row_lower[i]) ||
+                               act[i] > orig_.row_upper[i] + rowTol(orig_.row_upper[i])))
+        return false;
     auto y = polish(x);
     if (!y) return false;
     for (int j = 0; j < n_; ++j)
@@ -695,6 +703,11 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
   int best = ranked.front().second;
   double best_score = -ranked.front().first;
   if (node.depth > opt_.strong_branch_max_depth) return best;
+  // strong-branching effort stays below a fraction of the other LP work
+  const double other = static_cast<double>(res_.lp_iterations - sb_iterations_);
+  if (static_cast<double>(sb_iterations_) > opt_.strong_branch_effort * other + 10.0 * opt_.strong_branch_iterations *
+                                                                                    opt_.strong_branch_candidates)
+    return best;
   // strong branching on unreliable candidates among the best ranked
   const std::int64_t saved_limit = lp_.options().iteration_limit;
   lp_.options().iteration_limit = opt_.strong_branch_iterations;
@@ -719,6 +732,7 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
       else lp_.setColBounds(j, std::ceil(x[j]), cur_ub_[j]);
       LpResult s = lp_.solve();  // warm from the last basis: dual feasible for every bound choice
       res_.lp_iterations += s.iterations;
+      sb_iterations_ += s.iterations;
       ++res_.strong_branch_lps;
       lp_.setColBounds(j, cur_lb_[j], cur_ub_[j]);
       infeas[k] = s.status == LpStatus::infeasible || (s.status == LpStatus::optimal && s.objective >= co);
@@ -754,7 +768,11 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
     }
   }
   lp_.options().iteration_limit = saved_limit;
-  if (sb_used) lp_state_changed_ = true;
+  if (sb_used) {
+    // back to the node's optimal basis: the child processed next starts from it
+    if (r.solution.basis.row_status.size() == rows_.size()) lp_.setBasis(r.solution.basis);
+    lp_state_changed_ = true;
+  }
   if (node_infeasible || tightened) return -1;
   // re-rank with the updated pseudo-costs; a strong-branched winner keeps its exact bounds
   best_score = -1.0;
@@ -1125,6 +1143,10 @@ MipResult Search::run() {
     }
   }
   if (work_.offset != std::round(work_.offset)) objective_integral_ = false;
+  row_pure_int_.assign(static_cast<std::size_t>(orig_.numRows()), 1);
+  for (int j = 0; j < n_; ++j)
+    if (!is_int_[j])
+      for (int e = orig_.a.start[j]; e < orig_.a.start[j + 1]; ++e) row_pure_int_[orig_.a.index[e]] = 0;
   // locks
   up_locks_.assign(static_cast<std::size_t>(n_), 0);
   down_locks_.assign(static_cast<std::size_t>(n_), 0);

@@ -112,6 +112,9 @@ class MipSolver {
     int strong_branch_candidates = 8;    ///< candidates strong-branched per node at most
     int strong_branch_iterations = 80;   ///< dual simplex iterations per strong-branching LP
     int strong_branch_max_depth = 1000;  ///< no strong branching below this depth
+    /// Strong branching pauses while its iterations exceed this fraction of all
+    /// other simplex iterations (plus a start budget of ten nodes' worth).
+    double strong_branch_effort = 0.5;
     double plunge_gap_fraction = 0.3;    ///< plunge while child bound <= best + f * (cutoff - best)
     int max_plunge_depth = 1000000;      ///< consecutive plunge steps at most
     std::int64_t max_open_nodes = 2000000;  ///< beyond this, depth-first only (memory bound)
