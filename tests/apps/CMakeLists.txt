@@ -13,7 +13,11 @@ catch_discover_tests(apps_tests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
 
 # The bundled examples and the golden file against docs/duet.schema.json (skipped
 # when python3 or its jsonschema module is missing).
-find_program(DUET_PYTHON3 python3)
+# Debian's interpreter: it sees python3-jsonschema (the pyenv python3 first on PATH does not).
+find_program(DUET_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DUET_PYTHON3)
+  find_program(DUET_PYTHON3 python3)
+endif()
 if(DUET_PYTHON3)
   file(GLOB duet_schema_files ${PROJECT_SOURCE_DIR}/examples/*.json ${PROJECT_SOURCE_DIR}/tests/core/data/*.json)
   add_test(NAME apps:schema:examples
