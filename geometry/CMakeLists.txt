@@ -15,4 +15,10 @@ target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 duet_target_warnings(duet_geometry)
 # GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
 # traits object of Polygon_2::is_simple): not our code, silence it for this file.
-set_source_files_properties(src/cgal_ops.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+set(DUET_CGAL_TU_OPTIONS -Wno-maybe-uninitialized)
+# UBSan's vptr check reports CGAL's arrangement iterators' downcasts (Arr_face to Face),
+# a known false positive (CGAL issues #5241, #9140): off for this file only.
+if(DUET_SANITIZE)
+  list(APPEND DUET_CGAL_TU_OPTIONS -fno-sanitize=vptr)
+endif()
+set_source_files_properties(src/cgal_ops.cpp PROPERTIES COMPILE_OPTIONS "${DUET_CGAL_TU_OPTIONS}")
