@@ -13,9 +13,10 @@ configure:
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on a bundled example.
+# The main job on a bundled example: every method on one problem, side by side
+# (a few seconds).
 run: build
-	$(BUILD)/bin/duet check examples/picker-6.json examples/picker-6.solution.json
+	$(BUILD)/bin/duet compare examples/picker-6.json --time-limit 10
 
 # The whole test suite that CI runs (everything but the long 'full' label).
 test: build

@@ -7,6 +7,10 @@ add_executable(duet
   cmd_generate.cpp
   cmd_milp.cpp
   cmd_lp.cpp
+  cmd_solve.cpp
+  cmd_compare.cpp
+  method_run.cpp
+  collision_checked_oracle.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json

@@ -57,5 +57,7 @@ void addCheckCommand(CLI::App& app, Commands& commands);
 void addGenerateCommand(CLI::App& app, Commands& commands);
 void addMilpCommand(CLI::App& app, Commands& commands);
 void addLpCommand(CLI::App& app, Commands& commands);
+void addSolveCommand(CLI::App& app, Commands& commands);
+void addCompareCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   duet::app::addGenerateCommand(app, commands);
   duet::app::addMilpCommand(app, commands);
   duet::app::addLpCommand(app, commands);
+  duet::app::addSolveCommand(app, commands);
+  duet::app::addCompareCommand(app, commands);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,11 @@ add_library(duet_core
   src/io.cpp
   src/random.cpp
   src/picker_generator.cpp
+  src/motion_oracle.cpp
+  src/motion_costs.cpp
+  src/tour_solver.cpp
+  src/transfer_graph.cpp
+  src/rearrangement.cpp
 )
 # The generator's output must not depend on the compiler contracting a*b+c into FMA.
 set_source_files_properties(src/picker_generator.cpp src/random.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

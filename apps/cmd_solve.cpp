@@ -1,0 +1,111 @@
+// duet solve PROBLEM: plan a rearrangement with one task-level method (core/
+// rearrangement.h) on the straight-line picker oracle with exact collision tests
+// (collision_checked_oracle.h). Every plan written is checked by the independent
+// plan checker first (the code behind `duet check`).
+// Exit 0 with a plan, 1 when the method found none (status says why), 2 bad input.
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "commands.h"
+#include "duet/check/problem_validation.h"
+#include "duet/core/errors.h"
+#include "duet/core/io.h"
+#include "method_run.h"
+
+namespace duet::app {
+namespace {
+
+struct SolveCommandOptions {
+  std::string problem;
+  std::string method = "tom";
+  bool lazy = false;
+  std::string space = "general";
+  double time_limit_s = 300.0;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool json = false;
+};
+
+int runSolve(const SolveCommandOptions& o) {
+  const core::Problem problem = check::readProblemFile(o.problem);
+  MethodRequest request;
+  request.method = o.method;
+  request.evaluation = o.lazy ? core::Evaluation::kLazy : core::Evaluation::kEager;
+  const auto space = core::parsePlanSpace(o.space);
+  if (!space) throw core::InputError("duet solve", "", "--space must be paired or general", o.space);
+  request.space = *space;
+  request.time_limit_s = o.time_limit_s;
+  request.seed = o.seed;
+  const MethodRun run = runMethod(problem, request, "duet solve --method");
+  const core::SolveResult& r = run.result;
+  if (r.status == core::SolveStatus::kSolved && !run.check.valid()) {
+    // Our own plan failed the independent checker: a bug, never written out.
+    const check::Violation& v = run.check.violations.front();
+    throw std::logic_error(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}", o.method,
+                                       v.operation, v.rule, v.message));
+  }
+  if (!o.out.empty()) {
+    core::writeFileAtomic(o.out, core::formatSolution(run.solution, problem));
+    spdlog::info("wrote {}", o.out);
+  }
+  const bool solved = r.status == core::SolveStatus::kSolved;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["status"] = core::solveStatusName(r.status);
+    j["method"] = o.method;
+    j["evaluation"] = core::evaluationName(r.evaluation);
+    j["space"] = core::planSpaceName(r.space);
+    j["cost"] = solved ? nlohmann::ordered_json(r.cost) : nlohmann::ordered_json(nullptr);
+    j["planner_queries"] = r.planner_queries;
+    j["failed_queries"] = r.failed_queries;
+    j["time_s"] = r.time_s;
+    j["combinatorial_time_s"] = r.combinatorialTime();
+    j["planning_time_s"] = r.planning_time_s;
+    j["rounds"] = r.rounds;
+    j["tour_optimal"] = r.tour_optimal;
+    j["transfers"] = r.plan.transfers.size();
+    if (!solved) j["message"] = r.message;
+    fmt::print("{}\n", j.dump());
+  } else {
+    fmt::print("{}{} ({} space): {}", o.lazy ? "lazy " : "", o.method, core::planSpaceName(r.space),
+               core::solveStatusName(r.status));
+    if (solved) {
+      fmt::print(", cost {:.6f}, {} transfers{}", r.cost, r.plan.transfers.size(),
+                 r.tour_optimal ? "" : " (ordering not proven optimal)");
+    } else {
+      fmt::print(": {}", r.message);
+    }
+    fmt::print("\n  planner queries {} ({} failed), {} round{}, time {:.3f} s (planning {:.3f} s)\n", r.planner_queries,
+               r.failed_queries, r.rounds, r.rounds == 1 ? "" : "s", r.time_s, r.planning_time_s);
+  }
+  return solved ? kExitOk : kExitNegative;
+}
+
+}  // namespace
+
+void addSolveCommand(CLI::App& app, Commands& commands) {
+  auto opts = std::make_shared<SolveCommandOptions>();
+  CLI::App* sub = app.add_subcommand("solve", "Plan a two-arm rearrangement (exit 0 plan found, 1 none, 2 bad input)");
+  sub->add_option("problem", opts->problem, "Problem file (duet.problem/1)")->required();
+  sub->add_option("--method,-m", opts->method, "tom | milp | exhaustive | random | single")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"tom", "milp", "exhaustive", "random", "single"}));
+  sub->add_flag("--lazy", opts->lazy, "Lazy evaluation (paper Algorithm 2): search on estimates, plan the candidate");
+  sub->add_option("--space", opts->space, "Plan space: paired (the paper's) or general (idle transfers anywhere)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paired", "general"}));
+  sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit, seconds")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
+  sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");
+  sub->add_flag("--json", opts->json, "Print one JSON object: status, method, space, cost, planner_queries, time_s, ...");
+  commands.add(sub, [opts] { return runSolve(*opts); });
+}
+
+}  // namespace duet::app

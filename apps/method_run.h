@@ -1,0 +1,36 @@
+// Shared by `duet solve` and `duet compare`: run one task-level method on a problem
+// with the commands' oracle (collision_checked_oracle.h) and check the result with
+// the independent plan checker (what `duet check` runs).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "duet/check/plan_checker.h"
+#include "duet/core/rearrangement.h"
+
+namespace duet::app {
+
+struct MethodRequest {
+  std::string method = "tom";  ///< tom | exhaustive | random | single (milp: not available yet)
+  core::Evaluation evaluation = core::Evaluation::kEager;
+  core::PlanSpace space = core::PlanSpace::kGeneral;
+  double time_limit_s = 300.0;  ///< seconds
+  std::uint64_t seed = 1;       ///< random split
+};
+
+struct MethodRun {
+  core::SolveResult result;
+  core::Solution solution;       ///< what --out writes
+  check::CheckReport check;      ///< of `solution` when solved
+};
+
+/// The method names `duet solve --method` accepts.
+inline constexpr const char* kMethodNames[] = {"tom", "milp", "exhaustive", "random", "single"};
+
+/// Run `request` on `problem`. Throws core::InputError (field `what`) for an unknown
+/// or unavailable method or one that refuses the instance (e.g. exhaustive search
+/// beyond its size limit).
+MethodRun runMethod(const core::Problem& problem, const MethodRequest& request, const std::string& what);
+
+}  // namespace duet::app

@@ -1,0 +1,211 @@
+// duet — the task-level rearrangement methods (paper Sections IV-VI, VIII) and the
+// driver that runs them eagerly or with lazy evaluation (Algorithm 2).
+//
+// Every method is a RearrangementMethod: given a MotionCosts view (motion_costs.h:
+// planned or estimated costs, +infinity for impossible / blocked / failed motions) it
+// proposes one candidate plan. The driver solveRearrangement
+//   * eager (paper's "single shot"): runs the method once on planned costs (every
+//     cost the method reads is a counted planner query) and returns its plan;
+//   * lazy (Algorithm 2): runs the method on estimated costs, then plans the candidate
+//     with the oracle in execution order  M(S -> w_1), T(w_1), M(w_1 -> w_2), ...,
+//     T(w_m), M(w_m -> S);  the first motion that fails is added to the blocked set E_b
+//     and the method runs again, until a candidate plans completely, the method has no
+//     candidate left, or the time limit ends. Motions planned once are reused (the
+//     oracle caches them) and, in later rounds, enter the costs with their real value.
+//
+// Methods (docs/methods.md):
+//   tom         Tour Over Matching (Algorithm 1): minimum-cost transfer set by perfect
+//               matching (transfer_graph.h), then an optimal tour over the transit
+//               graph of the matched transfers plus S (Eq. 10) by TourSolver. Eager
+//               TOM with even n in the paired space asks exactly nP2 + (n/2 + 1)P2
+//               queries (Eq. 12's denominator). When no tour avoids the forbidden
+//               transits, the iterative TOM (Section VI) temporarily blocks, within the
+//               matching, the matched pair whose transits failed most, and matches
+//               again, so that other assignments are explored.
+//   exhaustive  exact over the plan space: a memoised dynamic programme over (set of
+//               moved objects, last transfer), equivalent to the search tree of Fig. 3
+//               with every distinct motion evaluated once. Eager, even n, paired space:
+//               exactly Eq. 6 queries, nP2 + nP2 (n-2)P2 + 2 nP2. O(2^n T^2) time,
+//               O(2^n T) memory for T possible transfers.
+//   random      random split (Section VIII): each object to a random arm that reaches
+//               it (a balanced split in the paired space), pairs and order at random.
+//               Redraws (up to max_draws) a candidate that uses an impossible / failed
+//               motion.
+//   single      the single-arm optimum (paper's [1]): one arm does everything, an ATSP
+//               over S and the objects with c(u, v) = cost(M(u -> v)) + cost(T(v)); the
+//               better of the arms that reach every object, else kInfeasible. Its plans
+//               are in the general space whatever space was asked for.
+//
+// Exactness: exhaustive is exact over its space (under the costs it saw); TOM's tour is
+// optimal over its matching when the TourSolver proves it (reported in
+// SolveResult::tour_optimal). With lazy evaluation no method is exact any more (paper
+// Section VI): the result is the first candidate that plans.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "duet/core/motion_costs.h"
+#include "duet/core/plan.h"
+#include "duet/core/solution.h"
+#include "duet/core/tour_solver.h"
+#include "duet/core/transfer_graph.h"
+
+namespace duet::core {
+
+/// A point in time after which work should stop (steady clock).
+class Deadline {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// `seconds` from now; +infinity (or any non-finite / huge value): never.
+  explicit Deadline(double seconds);
+  bool expired() const { return limited_ && Clock::now() >= at_; }
+
+ private:
+  Clock::time_point at_{};
+  bool limited_ = false;
+};
+
+/// One candidate of a method.
+struct Candidate {
+  SolveStatus status = SolveStatus::kNoPlan;  ///< kSolved when `plan` holds a candidate
+  Plan plan;
+  double cost = kNoMotion;      ///< Eq. 4 cost under the costs the method saw
+  bool tour_optimal = false;    ///< the ordering stage was solved to proven optimality
+  std::string message;          ///< why there is no candidate, when there is none
+};
+
+class RearrangementMethod {
+ public:
+  virtual ~RearrangementMethod() = default;
+  /// Short name used in files and tables ("tom", "exhaustive", ...).
+  virtual std::string name() const = 0;
+  /// The space the method's plans belong to when `requested` was asked for.
+  virtual PlanSpace searchedSpace(PlanSpace requested) const { return requested; }
+  /// The next candidate under `costs`. Called once eagerly, or repeatedly by lazy
+  /// evaluation with more motions blocked each time; a method may keep state between
+  /// calls (the iterative TOM's temporary blocks, the random generator).
+  virtual Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) = 0;
+};
+
+// --------------------------------------------------------------------------------------
+// The methods.
+
+class TomMethod : public RearrangementMethod {
+ public:
+  struct Options {
+    TourSolver::Options tour;       ///< tour stage (start is set by TOM)
+    int max_matching_retries = 1000;  ///< iterative TOM: temporary pair blocks at most
+  };
+  TomMethod() : TomMethod(Options{}) {}
+  explicit TomMethod(const Options& options) : options_(options) {}
+  std::string name() const override { return "tom"; }
+  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+
+ private:
+  Options options_;
+  std::vector<PairBlock> temporary_;
+};
+
+class ExhaustiveMethod : public RearrangementMethod {
+ public:
+  struct Options {
+    int max_objects = 14;  ///< refuse larger n (memory 2^n T doubles); ModelError beyond
+  };
+  ExhaustiveMethod() : ExhaustiveMethod(Options{}) {}
+  explicit ExhaustiveMethod(const Options& options) : options_(options) {}
+  std::string name() const override { return "exhaustive"; }
+  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+
+ private:
+  Options options_;
+};
+
+class RandomSplitMethod : public RearrangementMethod {
+ public:
+  struct Options {
+    std::uint64_t seed = 1;  ///< generator seed (random.h, identical on every machine)
+    int max_draws = 100;     ///< candidates drawn per proposal before giving up
+  };
+  RandomSplitMethod() : RandomSplitMethod(Options{}) {}
+  explicit RandomSplitMethod(const Options& options);
+  std::string name() const override { return "random"; }
+  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+
+ private:
+  Options options_;
+  std::uint64_t state_;
+};
+
+class SingleArmMethod : public RearrangementMethod {
+ public:
+  struct Options {
+    TourSolver::Options tour;  ///< ATSP over S and the objects (start is set here)
+  };
+  SingleArmMethod() : SingleArmMethod(Options{}) {}
+  explicit SingleArmMethod(const Options& options) : options_(options) {}
+  std::string name() const override { return "single"; }
+  PlanSpace searchedSpace(PlanSpace) const override { return PlanSpace::kGeneral; }
+  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+
+ private:
+  Options options_;
+};
+
+/// The method named `name` ("tom", "exhaustive", "random", "single"), or nullptr.
+/// `seed` feeds the random split.
+std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed);
+
+// --------------------------------------------------------------------------------------
+// The driver.
+
+enum class Evaluation {
+  kEager,  ///< plan every motion the method looks at (paper: single shot)
+  kLazy,   ///< Algorithm 2: search on estimates, plan the candidate, block failures
+};
+const char* evaluationName(Evaluation e);  ///< "eager", "lazy"
+
+struct SolveOptions {
+  PlanSpace space = PlanSpace::kGeneral;
+  Evaluation evaluation = Evaluation::kEager;
+  double time_limit_s = 300.0;      ///< seconds of wall time (checked between steps), > 0
+  int max_lazy_rounds = 1000000;    ///< lazy evaluation: candidates tried at most
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kNoPlan;
+  std::string method;
+  PlanSpace space = PlanSpace::kGeneral;  ///< the space searched
+  Evaluation evaluation = Evaluation::kEager;
+  Plan plan;                  ///< valid when solved: planDefect(problem, plan, space) is nullopt
+  double cost = kNoMotion;    ///< Eq. 4 cost of the planned motions (planCost), when solved
+  bool tour_optimal = false;  ///< see Candidate::tour_optimal (last candidate)
+  std::string message;        ///< why there is no plan
+  int rounds = 0;             ///< candidates proposed (1 eagerly)
+  std::size_t blocked_transfers = 0;
+  std::size_t blocked_transits = 0;
+  std::int64_t planner_queries = 0;  ///< distinct planner queries during this solve
+  std::int64_t failed_queries = 0;
+  double time_s = 0.0;        ///< wall time of the whole solve
+  double planning_time_s = 0.0;  ///< of which inside the planner
+  double combinatorialTime() const { return time_s - planning_time_s; }
+};
+
+/// Run `method` on `oracle`'s problem (see the header comment). Throws ModelError for
+/// invalid options. A space with no plan on reach grounds gives kInfeasible.
+SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options);
+
+/// The solution file content of a result: for a solved result every operation with the
+/// oracle's paths (all of them planned already, no new queries) and Eq. 4 costs, and
+/// statistics time_s, combinatorial_time_s, planning_time_s, planner_queries, rounds.
+Solution toSolution(MotionOracle& oracle, const SolveResult& result);
+
+/// Eq. 4 lengths of every operation of `plan` from the oracle's answers (each motion
+/// is queried, cached ones are reused). nullopt when one of them fails.
+std::optional<std::vector<OperationLengths>> plannedLengths(MotionOracle& oracle, const Plan& plan);
+
+}  // namespace duet::core

@@ -1,0 +1,186 @@
+#include "duet/core/motion_oracle.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "duet/core/errors.h"
+
+namespace duet::core {
+
+double operationCost(const Costs& costs, const OperationLengths& length, std::array<int, kNumArms> picks) {
+  double worst = 0.0;
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    const auto a = static_cast<std::size_t>(arm);
+    worst = std::max(worst, armOperationCost(costs, length[a], picks[a]));
+  }
+  return worst;
+}
+
+double transferCost(const Costs& costs, const Transfer& t, const OperationLengths& length) {
+  return operationCost(costs, length, {t.idle(0) ? 0 : 1, t.idle(1) ? 0 : 1});
+}
+
+double transitCost(const Costs& costs, const OperationLengths& length) { return operationCost(costs, length, {0, 0}); }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+MotionOracle::MotionOracle(const Problem& problem) : problem_(problem) {
+  if (problem.arms.size() != static_cast<std::size_t>(kNumArms)) {
+    throw ModelError("MotionOracle: the problem must have exactly 2 arms, it has " +
+                     std::to_string(problem.arms.size()));
+  }
+}
+
+void MotionOracle::validate(const Transfer& t, const char* what) const {
+  for (int o : t.object) {
+    if (o != kIdle && (o < 0 || o >= problem_.numObjects())) {
+      throw ModelError(std::string("MotionOracle::") + what + ": object index " + std::to_string(o) + " out of range (" +
+                       std::to_string(problem_.numObjects()) + " objects)");
+    }
+  }
+}
+
+std::uint64_t MotionOracle::key(const Transfer& t) const {
+  const auto stride = static_cast<std::uint64_t>(problem_.numObjects()) + 1;
+  return static_cast<std::uint64_t>(t.object[0] + 1) * stride + static_cast<std::uint64_t>(t.object[1] + 1);
+}
+
+const Pose& MotionOracle::standAt(const Transfer& t, int arm, bool before) const {
+  const int o = t.object[static_cast<std::size_t>(arm)];
+  if (o == kIdle) return problem_.arms[static_cast<std::size_t>(arm)].home;
+  const Object& obj = problem_.objects[static_cast<std::size_t>(o)];
+  return before ? obj.start : obj.goal;
+}
+
+MotionResult MotionOracle::transfer(const Transfer& t) {
+  validate(t, "transfer");
+  if (t == kHome) throw ModelError("MotionOracle::transfer: a transfer with both arms idle is not a motion query");
+  const std::uint64_t k = key(t);
+  if (auto it = transfers_.find(k); it != transfers_.end()) return it->second;
+  const auto t0 = Clock::now();
+  const MotionResult r = computeTransfer(t);
+  stats_.planning_time_s += secondsSince(t0);
+  ++stats_.transfer_queries;
+  if (!r.planned()) ++stats_.failed_queries;
+  transfers_.emplace(k, r);
+  return r;
+}
+
+MotionResult MotionOracle::transit(const Transfer& from, const Transfer& to) {
+  validate(from, "transit");
+  validate(to, "transit");
+  if (from == kHome && to == kHome) throw ModelError("MotionOracle::transit: home -> home is not a motion query");
+  const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
+  const std::uint64_t k = key(from) * stride + key(to);
+  if (auto it = transits_.find(k); it != transits_.end()) return it->second;
+  const auto t0 = Clock::now();
+  const MotionResult r = computeTransit(from, to);
+  stats_.planning_time_s += secondsSince(t0);
+  ++stats_.transit_queries;
+  if (!r.planned()) ++stats_.failed_queries;
+  transits_.emplace(k, r);
+  return r;
+}
+
+const MotionResult* MotionOracle::cachedTransfer(const Transfer& t) const {
+  validate(t, "cachedTransfer");
+  auto it = transfers_.find(key(t));
+  return it == transfers_.end() ? nullptr : &it->second;
+}
+
+const MotionResult* MotionOracle::cachedTransit(const Transfer& from, const Transfer& to) const {
+  validate(from, "cachedTransit");
+  validate(to, "cachedTransit");
+  const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
+  auto it = transits_.find(key(from) * stride + key(to));
+  return it == transits_.end() ? nullptr : &it->second;
+}
+
+OperationLengths MotionOracle::estimateTransfer(const Transfer& t) {
+  validate(t, "estimateTransfer");
+  ++stats_.estimates;
+  return computeTransferEstimate(t);
+}
+
+OperationLengths MotionOracle::estimateTransit(const Transfer& from, const Transfer& to) {
+  validate(from, "estimateTransit");
+  validate(to, "estimateTransit");
+  ++stats_.estimates;
+  return computeTransitEstimate(from, to);
+}
+
+OperationPaths MotionOracle::transferPaths(const Transfer& t) {
+  if (!transfer(t).planned()) throw ModelError("MotionOracle::transferPaths: the transfer failed to plan");
+  return computeTransferPaths(t);
+}
+
+OperationPaths MotionOracle::transitPaths(const Transfer& from, const Transfer& to) {
+  if (!transit(from, to).planned()) throw ModelError("MotionOracle::transitPaths: the transit failed to plan");
+  return computeTransitPaths(from, to);
+}
+
+// ---------------------------------------------------------------------------------------
+// Straight-line oracle.
+
+StraightLineOracle::StraightLineOracle(const Problem& problem, const Options& options)
+    : MotionOracle(problem), options_(options) {
+  if (!(options.speed > 0.0) || !std::isfinite(options.speed)) {
+    throw ModelError("StraightLineOracle: speed must be positive and finite, got " + std::to_string(options.speed));
+  }
+}
+
+OperationLengths StraightLineOracle::segmentLengths(const std::array<const Pose*, kNumArms>& from,
+                                                    const std::array<const Pose*, kNumArms>& to) const {
+  OperationLengths l{};
+  for (std::size_t a = 0; a < static_cast<std::size_t>(kNumArms); ++a) {
+    l[a] = distance(from[a]->planar(), to[a]->planar());
+  }
+  return l;
+}
+
+OperationPaths StraightLineOracle::segmentPaths(const std::array<const Pose*, kNumArms>& from,
+                                                const std::array<const Pose*, kNumArms>& to) const {
+  const OperationLengths l = segmentLengths(from, to);
+  OperationPaths paths;
+  for (std::size_t a = 0; a < static_cast<std::size_t>(kNumArms); ++a) {
+    paths[a].push_back({0.0, {from[a]->x, from[a]->y}});
+    if (l[a] > 0.0) paths[a].push_back({l[a] / options_.speed, {to[a]->x, to[a]->y}});
+  }
+  return paths;
+}
+
+MotionResult StraightLineOracle::computeTransfer(const Transfer& t) {
+  return {MotionStatus::kPlanned, computeTransferEstimate(t)};
+}
+
+MotionResult StraightLineOracle::computeTransit(const Transfer& from, const Transfer& to) {
+  return {MotionStatus::kPlanned, computeTransitEstimate(from, to)};
+}
+
+OperationLengths StraightLineOracle::computeTransferEstimate(const Transfer& t) {
+  return segmentLengths({&standAt(t, 0, true), &standAt(t, 1, true)}, {&standAt(t, 0, false), &standAt(t, 1, false)});
+}
+
+OperationLengths StraightLineOracle::computeTransitEstimate(const Transfer& from, const Transfer& to) {
+  return segmentLengths({&standAt(from, 0, false), &standAt(from, 1, false)},
+                        {&standAt(to, 0, true), &standAt(to, 1, true)});
+}
+
+OperationPaths StraightLineOracle::computeTransferPaths(const Transfer& t) {
+  return segmentPaths({&standAt(t, 0, true), &standAt(t, 1, true)}, {&standAt(t, 0, false), &standAt(t, 1, false)});
+}
+
+OperationPaths StraightLineOracle::computeTransitPaths(const Transfer& from, const Transfer& to) {
+  return segmentPaths({&standAt(from, 0, false), &standAt(from, 1, false)},
+                      {&standAt(to, 0, true), &standAt(to, 1, true)});
+}
+
+}  // namespace duet::core

@@ -1,0 +1,499 @@
+#include "duet/core/rearrangement.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "duet/core/errors.h"
+#include "duet/core/random.h"
+
+namespace duet::core {
+
+Deadline::Deadline(double seconds) {
+  if (std::isfinite(seconds) && seconds < 1e9) {
+    limited_ = true;
+    at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
+  }
+}
+
+const char* evaluationName(Evaluation e) { return e == Evaluation::kEager ? "eager" : "lazy"; }
+
+namespace {
+
+Candidate noCandidate(SolveStatus status, std::string message) {
+  Candidate c;
+  c.status = status;
+  c.message = std::move(message);
+  return c;
+}
+
+Candidate solvedCandidate(Plan plan, double cost, bool tour_optimal) {
+  Candidate c;
+  c.status = SolveStatus::kSolved;
+  c.plan = std::move(plan);
+  c.cost = cost;
+  c.tour_optimal = tour_optimal;
+  return c;
+}
+
+// Eq. 4 cost of a whole plan under `costs` (+inf when a motion is unusable).
+double planCostUnder(MotionCosts& costs, const Plan& plan) {
+  if (plan.transfers.empty()) return 0.0;
+  double total = 0.0;
+  Transfer prev = kHome;
+  for (const Transfer& t : plan.transfers) {
+    total += costs.transit(prev, t);
+    if (!std::isfinite(total)) return kNoMotion;
+    total += costs.transfer(t);
+    if (!std::isfinite(total)) return kNoMotion;
+    prev = t;
+  }
+  total += costs.transit(prev, kHome);
+  return total;
+}
+
+}  // namespace
+
+// --------------------------------------------------------------------------------------
+// TOM (Algorithm 1) with the iterative pair blocks of Section VI.
+
+Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+  for (int attempt = 0;; ++attempt) {
+    if (deadline.expired()) return noCandidate(SolveStatus::kTimeLimit, "time limit during TOM");
+    const TransferMatching match = matchTransfers(costs, space, temporary_);
+    if (!match.found) {
+      return noCandidate(SolveStatus::kNoPlan,
+                         temporary_.empty()
+                             ? "no perfect matching of the transfer graph avoids the impossible and failed transfers"
+                             : "no perfect matching avoids the failed transfers and the " +
+                                   std::to_string(temporary_.size()) + " pairs blocked after failed tours");
+    }
+    const auto m = static_cast<int>(match.transfers.size());
+    if (m == 0) return solvedCandidate(Plan{}, 0.0, true);
+    // Transit graph (Eq. 10): vertex 0 = S, vertex a = matched transfer a - 1.
+    const auto vertex = [&](int a) -> const Transfer& { return a == 0 ? kHome : match.transfers[static_cast<std::size_t>(a - 1)]; };
+    milp::tsp::CostMatrix c(m + 1);
+    for (int a = 0; a <= m; ++a) {
+      for (int b = 0; b <= m; ++b) {
+        if (a != b) c(a, b) = costs.transit(vertex(a), vertex(b));
+      }
+    }
+    TourSolver::Options tour_options = options_.tour;
+    tour_options.start = 0;
+    const TourResult tour = TourSolver::solve(c, tour_options);
+    if (tour.hasTour()) {
+      Plan plan;
+      for (std::size_t k = 1; k < tour.tour.size(); ++k) plan.transfers.push_back(vertex(tour.tour[k]));
+      return solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
+    }
+    if (attempt >= options_.max_matching_retries) {
+      return noCandidate(SolveStatus::kNoPlan, "no tour over the matched transfers avoids the failed transits (" +
+                                                   std::to_string(attempt) + " re-matchings)");
+    }
+    // Block, within the matching, the matched transfer with the most unusable transits.
+    int worst = 1, worst_count = -1;
+    for (int a = 1; a <= m; ++a) {
+      int count = 0;
+      for (int b = 0; b <= m; ++b) {
+        if (b == a) continue;
+        count += std::isfinite(c(a, b)) ? 0 : 1;
+        count += std::isfinite(c(b, a)) ? 0 : 1;
+      }
+      if (count > worst_count) {
+        worst = a;
+        worst_count = count;
+      }
+    }
+    const Transfer& w = vertex(worst);
+    temporary_.push_back(w.idle(0) ? PairBlock{w.object[1], kIdle}
+                                   : (w.idle(1) ? PairBlock{w.object[0], kIdle} : PairBlock{w.object[0], w.object[1]}));
+  }
+}
+
+// --------------------------------------------------------------------------------------
+// Exhaustive search: memoised DP over (moved objects, last transfer).
+
+namespace {
+
+class ExhaustiveSearch {
+ public:
+  ExhaustiveSearch(MotionCosts& costs, PlanSpace space, const Deadline& deadline)
+      : costs_(costs), space_(space), deadline_(deadline), n_(costs.problem().numObjects()) {
+    for (const Transfer& t : possibleTransfers(costs.problem(), space)) {
+      const double c = costs.transfer(t);
+      if (!std::isfinite(c)) continue;
+      transfers_.push_back(t);
+      transfer_cost_.push_back(c);
+      std::uint32_t mask = 0;
+      for (int o : t.object) {
+        if (o != kIdle) mask |= 1u << o;
+      }
+      mask_.push_back(mask);
+      idle_.push_back(t.idle(0) || t.idle(1));
+    }
+    t_ = static_cast<int>(transfers_.size());
+    const std::size_t states = (std::size_t{1} << n_) * static_cast<std::size_t>(t_ + 1);
+    value_.assign(states, std::nan(""));
+    choice_.assign(states, -1);
+    transit_.assign(static_cast<std::size_t>(t_ + 1) * static_cast<std::size_t>(t_ + 1), std::nan(""));
+  }
+
+  Candidate run() {
+    const double best = solve(0, t_);
+    if (timed_out_) return noCandidate(SolveStatus::kTimeLimit, "time limit during exhaustive search");
+    if (!std::isfinite(best)) {
+      return noCandidate(SolveStatus::kNoPlan, "no plan of the space avoids the impossible and failed motions");
+    }
+    Plan plan;
+    std::uint32_t mask = 0;
+    int last = t_;
+    while (mask != full()) {
+      const int k = choice_[index(mask, last)];
+      plan.transfers.push_back(transfers_[static_cast<std::size_t>(k)]);
+      mask |= mask_[static_cast<std::size_t>(k)];
+      last = k;
+    }
+    return solvedCandidate(std::move(plan), best, true);
+  }
+
+ private:
+  std::uint32_t full() const { return n_ == 0 ? 0u : static_cast<std::uint32_t>((std::uint64_t{1} << n_) - 1); }
+  std::size_t index(std::uint32_t mask, int last) const {
+    return static_cast<std::size_t>(mask) * static_cast<std::size_t>(t_ + 1) + static_cast<std::size_t>(last);
+  }
+  const Transfer& vertex(int k) const { return k == t_ ? kHome : transfers_[static_cast<std::size_t>(k)]; }
+  double transit(int from, int to) {
+    double& v = transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) + static_cast<std::size_t>(to)];
+    if (std::isnan(v)) v = costs_.transit(vertex(from), vertex(to));
+    return v;
+  }
+
+  // Least cost to finish from state (mask moved, arms where transfer `last` left them).
+  double solve(std::uint32_t mask, int last) {
+    if (mask == full()) return n_ == 0 ? 0.0 : transit(last, t_);
+    double& memo = value_[index(mask, last)];
+    if (!std::isnan(memo)) return memo;
+    if ((++calls_ & 1023u) == 0 && deadline_.expired()) timed_out_ = true;
+    if (timed_out_) return kNoMotion;
+    const int remaining = n_ - std::popcount(mask);
+    const bool idle_allowed = space_ == PlanSpace::kGeneral || remaining % 2 == 1;
+    double best = kNoMotion;
+    int arg = -1;
+    for (int k = 0; k < t_; ++k) {
+      if ((mask_[static_cast<std::size_t>(k)] & mask) != 0) continue;
+      if (idle_[static_cast<std::size_t>(k)] && !idle_allowed) continue;
+      const double move = transit(last, k);
+      if (!std::isfinite(move)) continue;
+      const double rest = solve(mask | mask_[static_cast<std::size_t>(k)], k);
+      const double total = move + transfer_cost_[static_cast<std::size_t>(k)] + rest;
+      if (total < best) {
+        best = total;
+        arg = k;
+      }
+    }
+    if (timed_out_) return kNoMotion;
+    memo = best;
+    choice_[index(mask, last)] = arg;
+    return best;
+  }
+
+  MotionCosts& costs_;
+  PlanSpace space_;
+  const Deadline& deadline_;
+  int n_;
+  int t_ = 0;
+  std::vector<Transfer> transfers_;
+  std::vector<double> transfer_cost_;
+  std::vector<std::uint32_t> mask_;
+  std::vector<char> idle_;
+  std::vector<double> value_;
+  std::vector<int> choice_;
+  std::vector<double> transit_;
+  std::uint64_t calls_ = 0;
+  bool timed_out_ = false;
+};
+
+}  // namespace
+
+Candidate ExhaustiveMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+  const int n = costs.problem().numObjects();
+  if (n > options_.max_objects || n > 30) {
+    throw ModelError("exhaustive search: " + std::to_string(n) + " objects exceed max_objects = " +
+                     std::to_string(options_.max_objects) + " (memory grows as 2^n n^2)");
+  }
+  return ExhaustiveSearch(costs, space, deadline).run();
+}
+
+// --------------------------------------------------------------------------------------
+// Random split.
+
+RandomSplitMethod::RandomSplitMethod(const Options& options) : options_(options), state_(options.seed) {}
+
+Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+  const Problem& p = costs.problem();
+  const int n = p.numObjects();
+  if (n == 0) return solvedCandidate(Plan{}, 0.0, false);
+  // A fresh generator per proposal, seeded from a SplitMix64 stream of the seed, so
+  // that every lazy round draws new candidates and results are reproducible.
+  Xoshiro256 rng(splitMix64(state_));
+  const auto below = [&rng](int k) { return std::min(k - 1, static_cast<int>(rng.uniform01() * k)); };
+  const auto shuffle = [&](auto& v) {
+    for (int i = static_cast<int>(v.size()) - 1; i > 0; --i) std::swap(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>(below(i + 1))]);
+  };
+  std::vector<int> only0, only1, both;
+  for (int i = 0; i < n; ++i) {
+    const bool r0 = p.reaches(0, i), r1 = p.reaches(1, i);
+    (r0 && r1 ? both : (r0 ? only0 : only1)).push_back(i);
+  }
+  for (int draw = 0; draw < options_.max_draws; ++draw) {
+    if (deadline.expired()) return noCandidate(SolveStatus::kTimeLimit, "time limit during random split");
+    std::vector<int> arm0 = only0, arm1 = only1, shared = both;
+    shuffle(shared);
+    if (space == PlanSpace::kPaired) {
+      std::vector<int> shares;
+      for (int k0 : {n / 2, (n + 1) / 2}) {
+        if (static_cast<int>(only0.size()) <= k0 && k0 <= n - static_cast<int>(only1.size()) &&
+            std::find(shares.begin(), shares.end(), k0) == shares.end()) {
+          shares.push_back(k0);
+        }
+      }
+      if (shares.empty()) return noCandidate(SolveStatus::kInfeasible, "no balanced split respects the reach");
+      const int k0 = shares[static_cast<std::size_t>(below(static_cast<int>(shares.size())))];
+      const auto take = static_cast<std::size_t>(k0) - only0.size();
+      arm0.insert(arm0.end(), shared.begin(), shared.begin() + static_cast<std::ptrdiff_t>(take));
+      arm1.insert(arm1.end(), shared.begin() + static_cast<std::ptrdiff_t>(take), shared.end());
+    } else {
+      for (int o : shared) (rng.uniform01() < 0.5 ? arm0 : arm1).push_back(o);
+    }
+    shuffle(arm0);
+    shuffle(arm1);
+    Plan plan;
+    for (std::size_t k = 0; k < std::max(arm0.size(), arm1.size()); ++k) {
+      plan.transfers.push_back(Transfer{{k < arm0.size() ? arm0[k] : kIdle, k < arm1.size() ? arm1[k] : kIdle}});
+    }
+    shuffle(plan.transfers);
+    const double cost = planCostUnder(costs, plan);
+    if (std::isfinite(cost)) return solvedCandidate(std::move(plan), cost, false);
+  }
+  return noCandidate(SolveStatus::kNoPlan, "none of " + std::to_string(options_.max_draws) +
+                                               " random splits avoids the impossible and failed motions");
+}
+
+// --------------------------------------------------------------------------------------
+// Single arm.
+
+Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const Deadline& deadline) {
+  const Problem& p = costs.problem();
+  const int n = p.numObjects();
+  if (n == 0) return solvedCandidate(Plan{}, 0.0, true);
+  Candidate best = noCandidate(SolveStatus::kInfeasible, "no arm reaches every object");
+  for (int arm = 0; arm < kNumArms; ++arm) {
+    bool all = true;
+    for (int o = 0; o < n && all; ++o) all = p.reaches(arm, o);
+    if (!all) continue;
+    if (deadline.expired()) return noCandidate(SolveStatus::kTimeLimit, "time limit during the single-arm tour");
+    if (best.status == SolveStatus::kInfeasible) best = noCandidate(SolveStatus::kNoPlan, "no single-arm tour avoids the failed motions");
+    const auto vertex = [arm](int v) {
+      Transfer t = kHome;
+      if (v > 0) t.object[static_cast<std::size_t>(arm)] = v - 1;
+      return t;
+    };
+    milp::tsp::CostMatrix c(n + 1);
+    for (int v = 1; v <= n; ++v) {
+      const double carry = costs.transfer(vertex(v));
+      for (int u = 0; u <= n; ++u) {
+        if (u != v) c(u, v) = std::isfinite(carry) ? carry + costs.transit(vertex(u), vertex(v)) : kNoMotion;
+      }
+    }
+    for (int u = 1; u <= n; ++u) c(u, 0) = costs.transit(vertex(u), kHome);
+    TourSolver::Options tour_options = options_.tour;
+    tour_options.start = 0;
+    const TourResult tour = TourSolver::solve(c, tour_options);
+    if (!tour.hasTour() || !(tour.length < best.cost)) continue;
+    Plan plan;
+    for (std::size_t k = 1; k < tour.tour.size(); ++k) plan.transfers.push_back(vertex(tour.tour[k]));
+    best = solvedCandidate(std::move(plan), tour.length, tour.status == TourStatus::kOptimal);
+  }
+  return best;
+}
+
+std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed) {
+  if (name == "tom") return std::make_unique<TomMethod>();
+  if (name == "exhaustive") return std::make_unique<ExhaustiveMethod>();
+  if (name == "random") return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = seed});
+  if (name == "single") return std::make_unique<SingleArmMethod>();
+  return nullptr;
+}
+
+// --------------------------------------------------------------------------------------
+// Driver.
+
+std::optional<std::vector<OperationLengths>> plannedLengths(MotionOracle& oracle, const Plan& plan) {
+  std::vector<OperationLengths> lengths;
+  if (plan.transfers.empty()) return lengths;
+  Transfer prev = kHome;
+  for (const Transfer& t : plan.transfers) {
+    const MotionResult move = oracle.transit(prev, t);
+    if (!move.planned()) return std::nullopt;
+    lengths.push_back(move.length);
+    const MotionResult carry = oracle.transfer(t);
+    if (!carry.planned()) return std::nullopt;
+    lengths.push_back(carry.length);
+    prev = t;
+  }
+  const MotionResult back = oracle.transit(prev, kHome);
+  if (!back.planned()) return std::nullopt;
+  lengths.push_back(back.length);
+  return lengths;
+}
+
+namespace {
+
+// Plan the candidate's motions in execution order (Algorithm 2, lines 4-11). Returns
+// true when all planned; otherwise the first failure is blocked.
+bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, const Deadline& deadline, bool& timed_out) {
+  Transfer prev = kHome;
+  for (std::size_t i = 0; i <= plan.transfers.size(); ++i) {
+    if (deadline.expired()) {
+      timed_out = true;
+      return false;
+    }
+    const Transfer next = i < plan.transfers.size() ? plan.transfers[i] : kHome;
+    if (!oracle.transit(prev, next).planned()) {
+      blocks.blockTransit(prev, next);
+      return false;
+    }
+    if (i == plan.transfers.size()) break;
+    if (!oracle.transfer(next).planned()) {
+      blocks.blockTransfer(next);
+      return false;
+    }
+    prev = next;
+  }
+  return true;
+}
+
+}  // namespace
+
+SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options) {
+  if (!(options.time_limit_s > 0.0) || std::isnan(options.time_limit_s)) {
+    throw ModelError("solveRearrangement: time_limit_s must be positive, got " + std::to_string(options.time_limit_s));
+  }
+  if (options.max_lazy_rounds < 1) {
+    throw ModelError("solveRearrangement: max_lazy_rounds must be >= 1, got " + std::to_string(options.max_lazy_rounds));
+  }
+  const auto t0 = Deadline::Clock::now();
+  const OracleStats before = oracle.stats();
+  const Problem& problem = oracle.problem();
+  SolveResult r;
+  r.method = method.name();
+  r.space = method.searchedSpace(options.space);
+  r.evaluation = options.evaluation;
+  const auto finish = [&](SolveResult& res) {
+    res.time_s = std::chrono::duration<double>(Deadline::Clock::now() - t0).count();
+    res.planner_queries = oracle.stats().queries() - before.queries();
+    res.failed_queries = oracle.stats().failed_queries - before.failed_queries;
+    res.planning_time_s = oracle.stats().planning_time_s - before.planning_time_s;
+    return res;
+  };
+  if (auto why = spaceInfeasibility(problem, r.space)) {
+    r.status = SolveStatus::kInfeasible;
+    r.message = *why;
+    return finish(r);
+  }
+  const Deadline deadline(options.time_limit_s);
+  MotionBlocks blocks;
+  const bool lazy = options.evaluation == Evaluation::kLazy;
+  MotionCosts costs(oracle, lazy ? CostMode::kEstimated : CostMode::kPlanned, &blocks);
+  Candidate cand;
+  bool done = false;
+  while (!done) {
+    if (r.rounds >= (lazy ? options.max_lazy_rounds : 1)) {
+      r.status = SolveStatus::kNoPlan;
+      r.message = "no candidate planned within " + std::to_string(r.rounds) + " lazy rounds";
+      break;
+    }
+    if (deadline.expired()) {
+      r.status = SolveStatus::kTimeLimit;
+      r.message = "time limit reached after " + std::to_string(r.rounds) + " candidates";
+      break;
+    }
+    cand = method.propose(costs, r.space, deadline);
+    ++r.rounds;
+    r.tour_optimal = cand.tour_optimal;
+    if (cand.status != SolveStatus::kSolved) {
+      r.status = cand.status;
+      r.message = cand.message;
+      break;
+    }
+    if (auto defect = planDefect(problem, cand.plan, r.space)) {
+      throw std::logic_error("method '" + r.method + "' proposed an invalid plan: " + *defect);
+    }
+    bool timed_out = false;
+    if (planInOrder(oracle, cand.plan, blocks, deadline, timed_out)) {
+      done = true;
+    } else if (timed_out) {
+      r.status = SolveStatus::kTimeLimit;
+      r.message = "time limit while planning a candidate";
+      break;
+    } else if (!lazy) {
+      r.status = SolveStatus::kNoPlan;
+      r.message = "the candidate uses a motion that failed to plan";
+      break;
+    }
+  }
+  r.blocked_transfers = blocks.numTransfers();
+  r.blocked_transits = blocks.numTransits();
+  if (done) {
+    const auto lengths = plannedLengths(oracle, cand.plan);  // all cached: no new queries
+    if (!lengths) throw std::logic_error("solveRearrangement: a planned candidate lost a motion");
+    r.status = SolveStatus::kSolved;
+    r.plan = cand.plan;
+    r.cost = planCost(problem.cost, r.plan, *lengths).total;
+  }
+  return finish(r);
+}
+
+Solution toSolution(MotionOracle& oracle, const SolveResult& result) {
+  const Problem& problem = oracle.problem();
+  Solution s;
+  s.method = result.evaluation == Evaluation::kLazy ? "lazy-" + result.method : result.method;
+  s.space = result.space;
+  s.status = result.status;
+  if (result.status == SolveStatus::kSolved) {
+    const auto lengths = plannedLengths(oracle, result.plan);
+    if (!lengths) throw ModelError("toSolution: the plan uses a motion that failed to plan");
+    const PlanCost cost = planCost(problem.cost, result.plan, *lengths);
+    s.cost = cost.total;
+    const Plan& plan = result.plan;
+    for (int op = 0; op < plan.numOperations(); ++op) {
+      Operation o;
+      o.kind = operationKindAt(op);
+      o.cost = cost.operation[static_cast<std::size_t>(op)];
+      const int i = op / 2;
+      OperationPaths paths;
+      if (o.kind == OperationKind::kTransfer) {
+        const Transfer& t = plan.transfers[static_cast<std::size_t>(i)];
+        paths = oracle.transferPaths(t);
+        for (int arm = 0; arm < kNumArms; ++arm) o.arms[static_cast<std::size_t>(arm)].object = t.object[static_cast<std::size_t>(arm)];
+      } else {
+        const Transfer from = i == 0 ? kHome : plan.transfers[static_cast<std::size_t>(i - 1)];
+        const Transfer to = i == static_cast<int>(plan.transfers.size()) ? kHome : plan.transfers[static_cast<std::size_t>(i)];
+        paths = oracle.transitPaths(from, to);
+      }
+      for (int arm = 0; arm < kNumArms; ++arm) o.arms[static_cast<std::size_t>(arm)].path = std::move(paths[static_cast<std::size_t>(arm)]);
+      s.operations.push_back(std::move(o));
+    }
+  }
+  s.stats = {{"time_s", result.time_s},
+             {"combinatorial_time_s", result.combinatorialTime()},
+             {"planning_time_s", result.planning_time_s},
+             {"planner_queries", static_cast<double>(result.planner_queries)},
+             {"failed_queries", static_cast<double>(result.failed_queries)},
+             {"rounds", static_cast<double>(result.rounds)}};
+  return s;
+}
+
+}  // namespace duet::core

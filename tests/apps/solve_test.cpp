@@ -1,0 +1,137 @@
+// `duet solve` and `duet compare` end to end on the bundled examples: the JSON summary,
+// the written solution passing `duet check` (a separate process reading the file), the
+// statuses for a space with no plan and for the MILP that is not there yet, and the
+// compare table / CSV.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Scratch {
+ public:
+  Scratch() {
+    std::string tmpl = (fs::temp_directory_path() / "duet-solve-test-XXXXXX").string();
+    REQUIRE(::mkdtemp(tmpl.data()) != nullptr);
+    dir_ = tmpl;
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path operator/(const std::string& name) const { return dir_ / name; }
+
+  Result duet(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string cmd = std::string("'") + DUET_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+std::string example(const std::string& name) { return std::string("'") + DUET_EXAMPLES_DIR + "/" + name + "'"; }
+
+}  // namespace
+
+TEST_CASE("duet solve writes solutions that duet check accepts", "[apps][solve]") {
+  Scratch s;
+  for (const std::string ex : {"picker-6.json", "picker-7-odd.json", "picker-10-split-reach.json", "picker-12-obstacles.json"}) {
+    for (const std::string method : {"tom", "random", "single", "exhaustive"}) {
+      if (method == "exhaustive" && ex == "picker-12-obstacles.json") continue;  // keep CI short
+      for (const std::string lazy : {"", " --lazy"}) {
+        INFO(ex << " " << method << lazy);
+        const fs::path sol = s / "out.solution.json";
+        fs::remove(sol);
+        const Result r = s.duet("solve " + example(ex) + " --method " + method + lazy + " --json --out '" + sol.string() + "'");
+        const Json j = Json::parse(r.out);
+        for (const char* key : {"status", "method", "space", "cost", "planner_queries", "time_s"}) CHECK(j.contains(key));
+        CHECK(j["method"] == method);
+        if (j["status"] == "solved") {
+          CHECK(r.code == 0);
+          CHECK(j["cost"].is_number());
+          CHECK(j["planner_queries"].get<long>() > 0);
+          const Result c = s.duet("check " + example(ex) + " '" + sol.string() + "' --brief");
+          CHECK(c.code == 0);
+          CHECK(c.out.find("OK") != std::string::npos);
+        } else {
+          // No plan (e.g. the single arm with split reach, or every candidate collides):
+          // a negative answer with a reason, never a crash.
+          CHECK(r.code == 1);
+          CHECK(j["message"].is_string());
+          CHECK(j["cost"].is_null());
+          if (method == "tom" || method == "exhaustive") CHECK(ex != "picker-6.json");
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("duet solve statuses and errors", "[apps][solve]") {
+  Scratch s;
+  const Result milp = s.duet("solve " + example("picker-6.json") + " --method milp");
+  CHECK(milp.code == 2);
+  CHECK(milp.err.find("not available yet") != std::string::npos);
+  const Result bad = s.duet("solve " + example("picker-6.json") + " --method nope");
+  CHECK(bad.code == 2);
+  // Unbalanced reach in the paired space: a clear status, nothing written.
+  const Result gen = s.duet("generate picker -n 4 --seed 2 --radius 0 --out '" + (s / "p.json").string() + "'");
+  REQUIRE(gen.code == 0);
+  Json p = Json::parse(slurp(s / "p.json"));
+  // Arm 1 reaches only a corner that no object uses: arm 0 must carry all 4 objects.
+  p["arms"][1]["reach"] = Json{{"min", {0.0, 0.0}}, {"max", {0.001, 0.001}}};
+  std::ofstream(s / "q.json") << p.dump(1);
+  const Result r = s.duet("solve '" + (s / "q.json").string() + "' --space paired --json");
+  if (r.code == 2) {
+    WARN("problem edit rejected by the reader: " << r.err);
+  } else {
+    CHECK(r.code == 1);
+    const Json j = Json::parse(r.out);
+    CHECK(j["status"] == "infeasible");
+    CHECK(j["cost"].is_null());
+    const Result g = s.duet("solve '" + (s / "q.json").string() + "' --space general --json");
+    CHECK(g.code == 0);
+  }
+}
+
+TEST_CASE("duet compare prints a table and a CSV", "[apps][compare]") {
+  Scratch s;
+  const Result r = s.duet("compare " + example("picker-6.json") + " --csv '" + (s / "t.csv").string() + "'");
+  CHECK(r.code == 0);
+  for (const char* m : {"tom", "lazy-tom", "exhaustive", "random", "single"}) CHECK(r.out.find(m) != std::string::npos);
+  const std::string csv = slurp(s / "t.csv");
+  CHECK(csv.find("method,status,cost,ratio,planner_queries,combinatorial_time_s,planning_time_s,check") != std::string::npos);
+  CHECK(csv.find("\nexhaustive,solved,") != std::string::npos);
+  CHECK(csv.find("INVALID") == std::string::npos);
+}
