@@ -164,6 +164,7 @@ Outcome run(const core::Problem& p, const std::string& method, PlanSpace space, 
 
 void battery(int n, std::uint64_t seed, bool split) {
   const core::Problem p = instance(n, seed, split);
+  const double general_brute = n <= 6 ? bruteForceOptimum(p, PlanSpace::kGeneral) : kInf;
   for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
     INFO("n = " << n << ", seed " << seed << ", split " << split << ", space " << core::planSpaceName(space));
     const bool infeasible = core::spaceInfeasibility(p, space).has_value();
@@ -183,7 +184,7 @@ void battery(int n, std::uint64_t seed, bool split) {
     CHECK(ex.valid);
     const double opt = ex.result.cost;
     const bool brute = space == PlanSpace::kPaired ? n <= 8 : n <= 6;
-    if (brute) CHECK(relClose(opt, bruteForceOptimum(p, space)));
+    if (brute) CHECK(relClose(opt, space == PlanSpace::kGeneral ? general_brute : bruteForceOptimum(p, space)));
 
     const Outcome tom = run(p, "tom", space, core::Evaluation::kEager);
     REQUIRE(tom.result.status == SolveStatus::kSolved);
@@ -217,7 +218,7 @@ void battery(int n, std::uint64_t seed, bool split) {
           }
           REQUIRE(o.result.status == SolveStatus::kSolved);
           CHECK(o.result.space == PlanSpace::kGeneral);
-          if (n <= 6) CHECK(o.result.cost >= bruteForceOptimum(p, PlanSpace::kGeneral) - 1e-9);
+          if (n <= 6) CHECK(o.result.cost >= general_brute - 1e-9);
         } else {
           REQUIRE(o.result.status == SolveStatus::kSolved);
           CHECK(o.result.cost >= opt - 1e-9 * std::max(1.0, opt));
