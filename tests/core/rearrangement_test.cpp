@@ -392,7 +392,9 @@ TEST_CASE("tour solver: exact and heuristic tours are valid", "[core][tour]") {
     CHECK(milp::tsp::isHamiltonianCycle(n, r.tour));
     CHECK(r.tour.front() == 2);
     CHECK(relClose(r.length, milp::tsp::tourLength(c, r.tour)));
-    CHECK((r.status == core::TourStatus::kOptimal) == (n <= 15));
+    if (n <= 15) CHECK(r.status == core::TourStatus::kOptimal);
+    CHECK(r.lower_bound <= r.length + 1e-9);
+    if (r.status == core::TourStatus::kOptimal) CHECK(relClose(r.lower_bound, r.length));
     if (n <= 15) {
       // The heuristic never beats the proven optimum.
       const core::TourResult h = core::TourSolver::solve(c, {.start = 2, .exact_max_nodes = 1});

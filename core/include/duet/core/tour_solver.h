@@ -10,16 +10,18 @@
 // This is a seam: today it dispatches
 //   * n <= exact_max_nodes (default 15): the Held-Karp dynamic programme of
 //     milp/tsp/exact_reference.h, O(2^n n^2) — optimal, or proven infeasible;
-//   * larger n: a local-search heuristic (nearest-neighbour construction, then
-//     asymmetric 2-opt with O(1) segment-reversal deltas from prefix sums of the
-//     forward and backward arc costs, and Or-opt moves of segments of 1-3 nodes,
-//     first improvement, until a local optimum or max_passes), O(n^2) per pass.
-//     Forbidden arcs get the cost M = 1 + n * (largest finite cost) during the search;
-//     a final tour still using one is reported kNotFound (not proven infeasible).
+//   * larger n: milp/tsp/heuristic.h's AtspHeuristic (assignment-problem cycle cover
+//     patched into a tour, then iterated reversal-free 3-opt local search with kicks),
+//     with a kick budget (deterministic) and a wall-time cap. Its assignment bound is
+//     reported as lower_bound; a tour whose length meets it is proven optimal, an
+//     infeasible assignment problem proves that no tour exists, and a heuristic that
+//     finds no finite tour reports kNotFound (not a proof).
 // The status says honestly whether the tour is proven optimal. When the exact ATSP
 // solver on the branch-and-cut engine lands, the large case switches to it
 // (exact_max_nodes then only selects the faster method).
 #pragma once
+
+#include <cstdint>
 
 #include "duet/milp/tsp/cost_matrix.h"
 
@@ -37,6 +39,7 @@ struct TourResult {
   TourStatus status = TourStatus::kNotFound;
   milp::tsp::Tour tour;                    ///< starts at `start`; empty unless optimal / feasible
   double length = milp::tsp::kForbidden;  ///< closed tour length; +inf without a tour
+  double lower_bound = 0.0;                ///< a proven lower bound on the optimum (= length when optimal)
   bool hasTour() const { return status == TourStatus::kOptimal || status == TourStatus::kFeasible; }
 };
 
@@ -45,7 +48,8 @@ class TourSolver {
   struct Options {
     int start = 0;             ///< node the tour starts at
     int exact_max_nodes = 15;  ///< Held-Karp up to this many nodes (memory 2^(n-1) n doubles)
-    int max_passes = 1000;     ///< heuristic: improvement passes at most
+    std::int64_t heuristic_max_kicks = 2000;  ///< heuristic: iterated-local-search kicks at most
+    double heuristic_time_limit_s = 2.0;      ///< heuristic: wall-time cap, seconds (> 0)
   };
   /// Throws milp::ModelError for an empty matrix, a start out of range or NaN / -inf.
   static TourResult solve(const milp::tsp::CostMatrix& cost, const Options& options);
