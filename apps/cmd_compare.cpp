@@ -72,10 +72,24 @@ int runCompare(const CompareCommandOptions& o) {
     request.space = *space;
     request.time_limit_s = o.time_limit_s;
     request.seed = o.seed;
-    const MethodRun run = runMethod(problem, request, "duet compare --methods");
-    const core::SolveResult& r = run.result;
+    if (request.method != "milp" && !core::makeMethod(request.method, request.seed)) {
+      throw core::InputError("duet compare --methods", "", "unknown method (expected tom, milp, exhaustive, random or single, optionally prefixed lazy-)", name);
+    }
     Row row;
     row.method = name;
+    MethodRun run;
+    try {
+      run = runMethod(problem, request, "duet compare --methods");
+    } catch (const core::InputError& e) {
+      // The method refuses this instance (e.g. exhaustive search beyond its size
+      // limit, or the MILP that is not there yet): a row saying so, not an abort.
+      row.status = "skipped";
+      row.check = "-";
+      row.note = e.reason();
+      rows.push_back(row);
+      continue;
+    }
+    const core::SolveResult& r = run.result;
     row.status = core::solveStatusName(r.status);
     if (r.status == core::SolveStatus::kSolved) {
       row.cost = r.cost;

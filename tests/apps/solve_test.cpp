@@ -135,3 +135,15 @@ TEST_CASE("duet compare prints a table and a CSV", "[apps][compare]") {
   CHECK(csv.find("\nexhaustive,solved,") != std::string::npos);
   CHECK(csv.find("INVALID") == std::string::npos);
 }
+
+TEST_CASE("duet compare reports methods that refuse an instance as skipped", "[apps][compare]") {
+  Scratch s;
+  const Result r = s.duet("compare " + example("picker-24.json") + " --methods tom,exhaustive,milp --csv '" +
+                          (s / "t.csv").string() + "'");
+  CHECK(r.code == 0);
+  const std::string csv = slurp(s / "t.csv");
+  CHECK(csv.find("\ntom,solved,") != std::string::npos);
+  CHECK(csv.find("\nexhaustive,skipped,") != std::string::npos);
+  CHECK(csv.find("\nmilp,skipped,") != std::string::npos);
+  CHECK(s.duet("compare " + example("picker-6.json") + " --methods tom,nope").code == 2);
+}
