@@ -129,7 +129,8 @@ double minCut(const Edges& g, std::span<const double> x, std::vector<char>& side
 
 class SubtourHandler final : public ConstraintHandler {
  public:
-  SubtourHandler(const Edges& g, bool separating) : g_(g), separating_(separating) {}
+  SubtourHandler(const Edges& g, bool separating, RowScope scope = RowScope::global)
+      : g_(g), separating_(separating), scope_(scope) {}
   std::string name() const override { return "subtour"; }
   std::vector<ConstraintRow> check(const CheckContext& ctx) override {
     ++checks;
@@ -141,6 +142,7 @@ class SubtourHandler final : public ConstraintHandler {
       std::vector<char> in(static_cast<std::size_t>(g_.n), 0);
       for (int v = 0; v < g_.n; ++v) in[v] = comp[v] == k;
       rows.push_back(cutRow(g_, in));
+      rows.back().scope = scope_;
     }
     return rows;
   }
@@ -149,13 +151,16 @@ class SubtourHandler final : public ConstraintHandler {
     std::vector<char> side;
     const double v = minCut(g_, ctx.x, side);
     if (v >= 2.0 - 1e-6) return {};
-    return {cutRow(g_, side)};
+    ConstraintRow r = cutRow(g_, side);
+    r.scope = scope_;
+    return {r};
   }
   int checks = 0;
 
  private:
   const Edges& g_;
   bool separating_;
+  RowScope scope_;
 };
 
 /// Independent check: x is the incidence vector of a Hamiltonian cycle.
@@ -226,6 +231,29 @@ TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", 
   WARN("TSP 8-12 nodes, 40 instances: " << nodes_check << " nodes with check() only, " << nodes_sep
                                         << " with separate() too");
   CHECK(nodes_sep <= nodes_check);
+}
+
+TEST_CASE("rows marked local give the same optima", "[milp][mip][lazy]") {
+  // Subtour rows are globally valid; marking them local exercises the
+  // local-row bookkeeping (install / remove per node, basis padding).
+  std::mt19937 rng(77);
+  for (int t = 0; t < 16; ++t) {
+    const int n = 8 + t % 4;
+    const tsp::CostMatrix c = randomSymmetric(n, rng, t % 2);
+    const double ref = tsp::HeldKarp::solve(c).length;
+    const Edges g = completeGraph(n);
+    const LpModel m = degreeModel(g, c);
+    SubtourHandler h(g, t % 2 == 0, RowScope::local);
+    MipSolver::Options opt;
+    opt.gomory_cuts = false;
+    MipSolver solver(opt);
+    solver.addHandler(h);
+    const MipResult r = solver.solve(m);
+    INFO("instance " << t << " status " << toString(r.status));
+    REQUIRE(r.status == MipStatus::optimal);
+    CHECK(isTour(g, r.x));
+    CHECK(r.objective == Approx(ref).margin(1e-6));
+  }
 }
 
 TEST_CASE("lazy rows keep a node alive: the first integral LP point is a set of subtours", "[milp][mip][lazy]") {
