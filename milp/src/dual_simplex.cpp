@@ -5,8 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <random>
-#include <cstdio>
-#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -64,8 +62,6 @@ struct DualSimplex::Impl {
   // ---- strict (unscaled) tolerances for the final polish: the scaled
   // violation times pmul / dmul is the violation in the model's units.
   bool strict = false;
-  double max_shift = 0.0, max_shift2 = 0.0;
-  int num_shift = 0;
   std::vector<double> pmul, dmul;
   void setupStrict() {
     pmul.assign(static_cast<std::size_t>(n + m), 1.0);
@@ -395,11 +391,6 @@ struct DualSimplex::Impl {
   }
 
   // returns a limit outcome or optimal(=continue)
-  void debugPhase(const char* what) const {
-    if (std::getenv("DUET_DEBUG"))
-      std::fprintf(stderr, "  %-12s it %lld  pinf %.3g dinf %.3g  t %.2f shifts %d max %.3g %.3g\n", what, static_cast<long long>(iter),
-                   maxPrimalInfeasibility(), maxDualInfeasibility(), elapsed(), num_shift, max_shift, max_shift2);
-  }
   bool limitHit(Outcome& out) {
     if (iter >= opt.iteration_limit) { out = Outcome::iteration_limit; return true; }
     if ((iter & 7) == 0 && elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
@@ -417,8 +408,6 @@ struct DualSimplex::Impl {
         state[j] = d[j] >= 0.0 ? VarStatus::at_lower : VarStatus::at_upper;
         flipped = true;
       } else {
-        max_shift = std::max(max_shift, std::abs(d[j]));
-        ++num_shift;
         wcost[j] -= d[j];
         d[j] = 0.0;
       }
@@ -623,7 +612,6 @@ struct DualSimplex::Impl {
       }
       // ---- dual update
       if (dualInfeasibility(q) > 0.0) {  // Harris may pick a slightly infeasible d_q: shift it to zero
-        max_shift2 = std::max(max_shift2, std::abs(d[q]));
         wcost[q] -= d[q];
         d[q] = 0.0;
       }
@@ -863,14 +851,11 @@ struct DualSimplex::Impl {
     }
     phase = "dual2";
     if (opt.perturbation) perturbCosts();
-    debugPhase("dual2 start");
     Outcome out = dualLoop();
-    debugPhase("dual2 end");
     if (out != Outcome::optimal) return out;
     // remove perturbation and shifts; finish with the primal simplex
     wcost = cost;
     computeDual();
-    debugPhase("unperturbed");
     if (maxDualInfeasibility() > opt.dual_feasibility_tol) {
       phase = "primal";
       out = primalLoop();
@@ -956,10 +941,6 @@ LpResult DualSimplex::solve() {
                       s.maxPrimalInfeasibility() <= s.opt.primal_feasibility_tol;
       const bool df = s.maxDualInfeasibilityUnscaled() <= s.opt.dual_feasibility_tol &&
                       s.maxDualInfeasibility() <= s.opt.dual_feasibility_tol;
-      if (getenv("DUET_DEBUG"))
-        fprintf(stderr, "final pass %d: pinf %g/%g dinf %g/%g it %lld\n", pass, s.maxPrimalInfeasibility(),
-                s.maxPrimalInfeasibilityUnscaled(), s.maxDualInfeasibility(), s.maxDualInfeasibilityUnscaled(),
-                (long long)s.iter);
       if (pf && df) break;
       s.strict = true;
       if (pf) { s.phase = "primal"; out = s.primalLoop(); }

@@ -158,14 +158,16 @@ class DualSimplex {
   /// Variables basic in each position of the basis: k < numCols() is column k,
   /// numCols() + i is the logical of row i (s_i = a_i^T x).
   [[nodiscard]] std::vector<int> basicVariables() const;
-  /// Row `position` of the tableau B^-1 [A -I] in the unscaled variables
-  /// (x; s) with s = A x: entry k (0 <= k < numCols() + numRows()) is the
-  /// coefficient of variable k, so that x_basic + sum_{k nonbasic}
-  /// coef_k * v_k = 0 ... expressed as: sum_k coef_k v_k = 0 over all variables
-  /// with coef = 1 for the basic variable itself.
+  /// Row `position` of the tableau B^-1 [A -I] in the model's units, over
+  /// all variables v = (x; s) with s = A x (entry k < numCols() is column k,
+  /// entry numCols() + i the row activity of row i). The returned coef
+  /// satisfies  sum_k coef_k v_k = 0  for every v with A x = s; coef is 1 on
+  /// the basic variable of `position` and 0 on the other basic variables.
+  /// O(m + nnz touched). Throws ModelError before a solve or after a change.
   [[nodiscard]] std::vector<double> tableauRow(int position) const;
-  /// Solves B w = a for a column a of [A -I] given densely in unscaled row space; returns w
-  /// indexed by basis position, in unscaled variables.
+  /// Solves B w = rhs (rhs dense, size numRows(), in the model's row units);
+  /// w is indexed by basis position, in the units of the basic variables.
+  /// For the column a_j of a nonbasic structural, w is the tableau column.
   [[nodiscard]] std::vector<double> solveBasis(std::span<const double> rhs) const;
 
  private:
