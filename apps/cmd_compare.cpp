@@ -34,6 +34,7 @@ struct CompareCommandOptions {
   std::string space = "general";
   double time_limit_s = 60.0;
   std::uint64_t seed = 1;
+  std::string planner = "fast";
   std::string csv;
 };
 
@@ -72,6 +73,7 @@ int runCompare(const CompareCommandOptions& o) {
     request.space = *space;
     request.time_limit_s = o.time_limit_s;
     request.seed = o.seed;
+    request.planner = o.planner;
     if (request.method != "milp" && !core::makeMethod(request.method, request.seed)) {
       throw core::InputError("duet compare --methods", "", "unknown method (expected tom, milp, exhaustive, random or single, optionally prefixed lazy-)", name);
     }
@@ -147,6 +149,9 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
       ->delimiter(',');
   sub->add_option("--space", opts->space, "Plan space: paired or general")->capture_default_str()->check(CLI::IsMember({"paired", "general"}));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit per method, seconds")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--planner", opts->planner, "Motion planner: fast | straight (see duet solve --help)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "straight"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv, "Also write the table as CSV to this file (atomically)");
   commands.add(sub, [opts] { return runCompare(*opts); });

@@ -29,6 +29,7 @@ struct SolveCommandOptions {
   std::string space = "general";
   double time_limit_s = 300.0;
   std::uint64_t seed = 1;
+  std::string planner = "fast";
   std::string out;
   bool json = false;
 };
@@ -43,6 +44,7 @@ int runSolve(const SolveCommandOptions& o) {
   request.space = *space;
   request.time_limit_s = o.time_limit_s;
   request.seed = o.seed;
+  request.planner = o.planner;
   const MethodRun run = runMethod(problem, request, "duet solve --method");
   const core::SolveResult& r = run.result;
   if (r.status == core::SolveStatus::kSolved && !run.check.valid()) {
@@ -102,6 +104,11 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str()
       ->check(CLI::IsMember({"paired", "general"}));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit, seconds")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--planner", opts->planner,
+                  "Motion planner: fast (shortest paths among obstacles, time-coordinated) | straight "
+                  "(straight segments, colliding motions fail)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fast", "straight"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");
   sub->add_flag("--json", opts->json, "Print one JSON object: status, method, space, cost, planner_queries, time_s, ...");

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <vector>
 
+#include "duet/core/errors.h"
 #include "duet/geometry/closest_approach.h"
+#include "duet/planners/picker_oracle.h"
 
 namespace duet::app {
 namespace {
@@ -63,6 +65,19 @@ core::MotionResult CollisionCheckedStraightLineOracle::computeTransfer(const cor
 core::MotionResult CollisionCheckedStraightLineOracle::computeTransit(const core::Transfer& from,
                                                                       const core::Transfer& to) {
   return checked(core::StraightLineOracle::computeTransit(from, to), computeTransitPaths(from, to));
+}
+
+std::unique_ptr<core::MotionOracle> makeCommandOracle(const core::Problem& problem, const std::string& planner,
+                                                      const std::string& what) {
+  if (planner == "straight") return std::make_unique<CollisionCheckedStraightLineOracle>(problem);
+  if (planner == "fast") {
+    try {
+      return std::make_unique<planners::PickerOracle>(problem);
+    } catch (const core::ModelError& e) {
+      throw core::InputError(what, "", e.what(), planner);
+    }
+  }
+  throw core::InputError(what, "", "unknown planner (expected fast or straight)", planner);
 }
 
 }  // namespace duet::app

@@ -14,6 +14,9 @@
 // one. Estimates stay the straight-line lengths: a lower bound for any planner.
 #pragma once
 
+#include <memory>
+#include <string>
+
 #include "duet/core/motion_oracle.h"
 
 namespace duet::app {
@@ -30,5 +33,16 @@ class CollisionCheckedStraightLineOracle : public core::StraightLineOracle {
  private:
   core::MotionResult checked(core::MotionResult straight, const core::OperationPaths& paths) const;
 };
+
+/// The planner names `--planner` accepts: "fast" (planners::PickerOracle: shortest
+/// paths among the obstacles, coordinated in time; the default) and "straight" (the
+/// collision-checked straight-line oracle above).
+inline constexpr const char* kPlannerNames[] = {"fast", "straight"};
+
+/// The oracle named `planner` for `problem` (which must outlive it). Throws
+/// core::InputError (field `what`) for an unknown name or a problem the planner cannot
+/// take (e.g. invalid obstacle polygons).
+std::unique_ptr<core::MotionOracle> makeCommandOracle(const core::Problem& problem, const std::string& planner,
+                                                      const std::string& what);
 
 }  // namespace duet::app

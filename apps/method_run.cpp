@@ -14,7 +14,8 @@ MethodRun runMethod(const core::Problem& problem, const MethodRequest& request, 
     throw core::InputError(what, "", "unknown method (expected tom, milp, exhaustive, random or single)",
                            request.method);
   }
-  CollisionCheckedStraightLineOracle oracle(problem);
+  const std::unique_ptr<core::MotionOracle> oracle_owner = makeCommandOracle(problem, request.planner, what);
+  core::MotionOracle& oracle = *oracle_owner;
   MethodRun run;
   try {
     run.result = core::solveRearrangement(

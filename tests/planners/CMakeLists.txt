@@ -2,8 +2,9 @@
 add_executable(planners_tests
   two_disc_coordination_test.cpp
   disc_pair_motion_test.cpp
+  picker_oracle_test.cpp
 )
-target_link_libraries(planners_tests PRIVATE duet_planners Catch2::Catch2WithMain)
+target_link_libraries(planners_tests PRIVATE duet_planners duet_check Catch2::Catch2WithMain)
 target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
 duet_target_warnings(planners_tests)
 catch_discover_tests(planners_tests TEST_PREFIX "planners:" PROPERTIES LABELS "planners")

@@ -1,0 +1,92 @@
+#pragma once
+// The picker domain's MotionOracle (issue 7, item 3): core's query interface
+// (core/motion_oracle.h) answered by the real planar geometry.
+//
+// Each arm is a disc of radius r_k (Problem::arms[k].radius) among the problem's
+// polygonal obstacles. A transfer or transit moves arm k from p_k to q_k (the poses
+// given by MotionOracle::standAt). It is planned by planDiscPairMotion
+// (disc_pair_motion.h): each disc takes its shortest path among the obstacles grown
+// by its radius (geometry/free_space.h; one free space per radius, built once), and
+// the two are coordinated in time along those paths (two_disc_coordination.h, whose
+// schedule is verified by the exact closest-approach test). So
+//
+//   length_k = L_k = |shortest path of disc k from p_k to q_k|,
+//   cost     = Eq. 4 of the two lengths (core::operationCost); waiting is free.
+//
+// Estimates. estimate_k = L_k as well: the same shortest-path lengths, without the
+// coordination. Since the planned lengths ARE these lengths, the estimate never
+// exceeds the planned result (admissible, and exact whenever the motion plans).
+// When an arm has no shortest path (an endpoint in collision or unreachable) the
+// estimate falls back to the Euclidean distance |q_k - p_k| (a lower bound on any
+// path). Shortest paths are cached per (arm, start, goal), so an estimate costs one
+// visibility-graph query the first time and a map look-up afterwards.
+//
+// Failures. When a disc has no path (DiscPairStatus::kNoPath) or the two discs cannot
+// be coordinated along their paths (kNoSchedule), the query returns
+// MotionStatus::kFailed (never throws); lazy evaluation then blocks that edge.
+// lastFailure() says why the most recent failed query failed (diagnostics).
+//
+// Paths. The coordinated timed paths (both arms share the time stamps, t from 0 to
+// the schedule's duration; an arm that does not move is a single waypoint) are kept
+// per query and returned by transferPaths / transitPaths. Their arc lengths equal the
+// reported lengths. Speed: CoordinationOptions::max_speed (metres per second).
+//
+// Complexity: per distinct query two shortest-path queries (cached) and one
+// coordination (two_disc_coordination.h); the free space of each radius is built on
+// first use (O(V^2 E), free_space.h).
+#include "duet/core/motion_oracle.h"
+#include "duet/geometry/free_space.h"
+#include "duet/planners/disc_pair_motion.h"
+#include "duet/planners/two_disc_coordination.h"
+
+#include <array>
+#include <map>
+#include <string>
+#include <tuple>
+
+namespace duet::planners {
+
+class PickerOracle : public core::MotionOracle {
+ public:
+  struct Options {
+    geometry::FreeSpaceOptions free_space;  ///< disc approximation of the grown obstacles
+    CoordinationOptions coordination;       ///< time coordination (speed, grid step, ...)
+  };
+  /// `problem` must outlive the oracle. Throws core::ModelError when the problem is
+  /// not a picker problem or an obstacle polygon is invalid (message names the field).
+  PickerOracle(const core::Problem& problem, const Options& options);
+  explicit PickerOracle(const core::Problem& problem) : PickerOracle(problem, Options{}) {}
+
+  /// Why the last failed query failed ("" before any failure), e.g.
+  /// "transfer (0, 3): no_schedule (blocked)".
+  const std::string& lastFailure() const { return last_failure_; }
+
+ protected:
+  core::MotionResult computeTransfer(const core::Transfer& t) override;
+  core::MotionResult computeTransit(const core::Transfer& from, const core::Transfer& to) override;
+  core::OperationLengths computeTransferEstimate(const core::Transfer& t) override;
+  core::OperationLengths computeTransitEstimate(const core::Transfer& from, const core::Transfer& to) override;
+  core::OperationPaths computeTransferPaths(const core::Transfer& t) override;
+  core::OperationPaths computeTransitPaths(const core::Transfer& from, const core::Transfer& to) override;
+
+ private:
+  using Endpoints = std::array<const core::Pose*, core::kNumArms>;
+  using Key = std::array<int, 4>;
+  static Key transferKey(const core::Transfer& t);
+  static Key transitKey(const core::Transfer& from, const core::Transfer& to);
+
+  /// Shortest path of arm `arm` between two poses (cached).
+  const geometry::DiscPath& armPath(int arm, const core::Pose& from, const core::Pose& to);
+  core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
+  core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to, const std::string& what);
+  core::OperationPaths pathsOf(const Key& key) const;
+
+  Options options_;
+  geometry::DiscPathPlanner planner_;
+  TwoDiscCoordinator coordinator_;
+  std::map<std::tuple<int, double, double, double, double>, geometry::DiscPath> arm_paths_;
+  std::map<Key, core::OperationPaths> paths_;  ///< planned queries only
+  std::string last_failure_;
+};
+
+}  // namespace duet::planners

@@ -1,0 +1,143 @@
+#include "duet/planners/picker_oracle.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "duet/check/plan_checker.h"
+#include "duet/core/errors.h"
+#include "duet/core/picker_generator.h"
+#include "duet/core/rearrangement.h"
+
+using namespace duet;
+
+namespace {
+
+double waypointLength(const std::vector<core::Waypoint>& path) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) s += std::hypot(path[i].q[0] - path[i - 1].q[0], path[i].q[1] - path[i - 1].q[1]);
+  return s;
+}
+
+core::Pose at(double x, double y) {
+  core::Pose p;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+
+core::Problem generated(int n, int obstacles, std::uint64_t seed) {
+  core::PickerGeneratorOptions gen;
+  gen.objects = n;
+  gen.obstacles = obstacles;
+  gen.arm_radius = 0.02;
+  gen.seed = seed;
+  return core::generatePicker(gen);
+}
+
+}  // namespace
+
+TEST_CASE("picker oracle: lazy TOM plans pass the exact checker", "[planners][picker_oracle]") {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const int n = 4 + static_cast<int>(seed);
+    const int k = 1 + static_cast<int>(seed % 2);
+    INFO("n = " << n << ", obstacles = " << k << ", seed = " << seed);
+    const core::Problem problem = generated(n, k, seed);
+    REQUIRE(problem.obstacles.size() == static_cast<std::size_t>(k));
+    planners::PickerOracle oracle(problem);
+    auto method = core::makeMethod("tom", 1);
+    REQUIRE(method);
+    const core::SolveResult r = core::solveRearrangement(
+        oracle, *method, {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
+    REQUIRE(r.status == core::SolveStatus::kSolved);
+    const core::Solution solution = core::toSolution(oracle, r);
+    const check::CheckReport report = check::checkSolution(problem, solution);
+    INFO((report.violations.empty() ? std::string() : report.violations.front().message));
+    CHECK(report.valid());
+    // The plan's cost is at least the plain straight-line cost of the same plan
+    // (shortest paths among obstacles are never shorter than segments).
+    core::StraightLineOracle straight(problem);
+    const auto lengths = core::plannedLengths(straight, r.plan);
+    REQUIRE(lengths);
+    CHECK(r.cost >= core::planCost(problem.cost, r.plan, *lengths).total - 1e-9);
+  }
+}
+
+TEST_CASE("picker oracle: estimates never exceed the planned lengths", "[planners][picker_oracle]") {
+  const core::Problem problem = generated(5, 2, 11);
+  planners::PickerOracle oracle(problem);
+  std::vector<core::Transfer> transfers;
+  for (int a = core::kIdle; a < problem.numObjects(); ++a) {
+    for (int b = core::kIdle; b < problem.numObjects(); ++b) {
+      if (a == b) continue;  // also skips both idle
+      transfers.push_back(core::Transfer{{a, b}});
+    }
+  }
+  int planned = 0;
+  const auto checkQuery = [&](const core::OperationLengths& est, const core::MotionResult& res,
+                              const core::OperationPaths* paths) {
+    if (!res.planned()) return;
+    ++planned;
+    for (std::size_t k = 0; k < 2; ++k) {
+      CHECK(est[k] <= res.length[k] + 1e-12);
+      if (paths) CHECK(waypointLength((*paths)[k]) == Approx(res.length[k]).margin(1e-9));
+    }
+  };
+  for (const core::Transfer& t : transfers) {
+    const core::OperationLengths est = oracle.estimateTransfer(t);
+    const core::MotionResult res = oracle.transfer(t);
+    const core::OperationPaths paths = res.planned() ? oracle.transferPaths(t) : core::OperationPaths{};
+    checkQuery(est, res, res.planned() ? &paths : nullptr);
+    // Transits out of home and back.
+    checkQuery(oracle.estimateTransit(core::kHome, t), oracle.transit(core::kHome, t), nullptr);
+    checkQuery(oracle.estimateTransit(t, core::kHome), oracle.transit(t, core::kHome), nullptr);
+  }
+  CHECK(planned > 0);
+}
+
+TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported failed", "[planners][picker_oracle]") {
+  core::Problem p;
+  p.arms = {core::Arm{}, core::Arm{}};
+  p.arms[0].name = "a0";
+  p.arms[0].home = at(-0.2, 0.5);
+  p.arms[0].radius = 0.02;
+  p.arms[1].name = "a1";
+  p.arms[1].home = at(1.2, 0.5);
+  p.arms[1].radius = 0.02;
+  // Arm 1 "carries" o1 without moving it, standing on arm 0's only (straight) path.
+  p.objects = {core::Object{"o0", at(0.2, 0.5), at(0.8, 0.5), 0.01}, core::Object{"o1", at(0.5, 0.5), at(0.5, 0.5), 0.01}};
+  planners::PickerOracle oracle(p);
+  const core::Transfer both{{0, 1}};
+  CHECK(oracle.estimateTransfer(both)[0] == Approx(0.6));
+  const core::MotionResult r = oracle.transfer(both);
+  CHECK(r.status == core::MotionStatus::kFailed);
+  CHECK(oracle.stats().failed_queries == 1);
+  CHECK(oracle.lastFailure().find("no_schedule") != std::string::npos);
+  CHECK_THROWS_AS(oracle.transferPaths(both), core::ModelError);
+  // Alone, arm 0 can carry o0.
+  CHECK(oracle.transfer(core::Transfer{{0, core::kIdle}}).planned());
+}
+
+TEST_CASE("picker oracle: paths bend around an obstacle", "[planners][picker_oracle]") {
+  core::Problem p;
+  p.arms = {core::Arm{}, core::Arm{}};
+  p.arms[0].name = "a0";
+  p.arms[0].home = at(-0.2, 0.2);
+  p.arms[0].radius = 0.02;
+  p.arms[1].name = "a1";
+  p.arms[1].home = at(1.2, 0.9);
+  p.arms[1].radius = 0.02;
+  p.objects = {core::Object{"o0", at(0.2, 0.5), at(0.8, 0.5), 0.01}};
+  p.obstacles = {core::Obstacle{{{0.45, 0.3}, {0.55, 0.3}, {0.55, 0.7}, {0.45, 0.7}}}};
+  planners::PickerOracle oracle(p);
+  const core::Transfer t{{0, core::kIdle}};
+  const core::MotionResult r = oracle.transfer(t);
+  REQUIRE(r.planned());
+  // Around the grown box corner (0.45 - r', 0.3 - r') ... : strictly longer than 0.6, at most
+  // the polygonal detour via the points grown by the circumradius.
+  CHECK(r.length[0] > 0.6 + 1e-3);
+  const double R = 0.02 / std::cos(M_PI / 32) + 1e-6;
+  const double detour = 2 * std::hypot(0.25 + R, 0.2 + R) + 0.1;
+  CHECK(r.length[0] <= detour);
+  CHECK(oracle.estimateTransfer(t)[0] == Approx(r.length[0]).margin(1e-12));
+}
