@@ -74,7 +74,7 @@ int runCompare(const CompareCommandOptions& o) {
     request.time_limit_s = o.time_limit_s;
     request.seed = o.seed;
     request.planner = o.planner;
-    if (request.method != "milp" && !core::makeMethod(request.method, request.seed)) {
+    if (!core::makeMethod(request.method, request.seed)) {
       throw core::InputError("duet compare --methods", "", "unknown method (expected tom, milp, exhaustive, random or single, optionally prefixed lazy-)", name);
     }
     Row row;
@@ -84,7 +84,7 @@ int runCompare(const CompareCommandOptions& o) {
       run = runMethod(problem, request, "duet compare --methods");
     } catch (const core::InputError& e) {
       // The method refuses this instance (e.g. exhaustive search beyond its size
-      // limit, or the MILP that is not there yet): a row saying so, not an abort.
+      // limit): a row saying so, not an abort.
       row.status = "skipped";
       row.check = "-";
       row.note = e.reason();

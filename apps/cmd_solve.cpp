@@ -17,6 +17,9 @@
 #include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
+#include "collision_checked_oracle.h"
+#include "duet/core/rearrangement_milp.h"
+#include "duet/milp/mps.h"
 #include "method_run.h"
 
 namespace duet::app {
@@ -32,6 +35,7 @@ struct SolveCommandOptions {
   std::string planner = "fast";
   std::string out;
   bool json = false;
+  std::string export_mps;
 };
 
 int runSolve(const SolveCommandOptions& o) {
@@ -45,6 +49,20 @@ int runSolve(const SolveCommandOptions& o) {
   request.time_limit_s = o.time_limit_s;
   request.seed = o.seed;
   request.planner = o.planner;
+  if (!o.export_mps.empty()) {
+    if (o.method != "milp") throw core::InputError("duet solve --export-mps", "", "needs --method milp", o.method);
+    // The model of core/rearrangement_milp.h with MTZ subtour rows, on the command's
+    // oracle with planned costs (the same costs the eager MILP solves on).
+    const std::unique_ptr<core::MotionOracle> export_oracle = makeCommandOracle(problem, o.planner, "duet solve --planner");
+    core::MotionCosts costs(*export_oracle, core::CostMode::kPlanned);
+    const core::RearrangementMilp m = core::buildRearrangementMilp(costs, *space, core::SubtourFormulation::kCompactMtz);
+    if (!m.infeasible.empty()) {
+      spdlog::warn("no model written to {}: {}", o.export_mps, m.infeasible);
+    } else {
+      milp::writeMps(m.model, o.export_mps, {.format = milp::MpsFormat::free});
+      spdlog::info("wrote {} ({} rows, {} columns)", o.export_mps, m.model.numRows(), m.model.numCols());
+    }
+  }
   const MethodRun run = runMethod(problem, request, "duet solve --method");
   const core::SolveResult& r = run.result;
   if (r.status == core::SolveStatus::kSolved && !run.check.valid()) {
@@ -112,6 +130,8 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");
   sub->add_flag("--json", opts->json, "Print one JSON object: status, method, space, cost, planner_queries, time_s, ...");
+  sub->add_option("--export-mps", opts->export_mps,
+                  "With --method milp: write the MILP (Eqs. A-I, MTZ subtour rows) as free MPS for other solvers");
   commands.add(sub, [opts] { return runSolve(*opts); });
 }
 

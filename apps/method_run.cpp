@@ -6,9 +6,6 @@
 namespace duet::app {
 
 MethodRun runMethod(const core::Problem& problem, const MethodRequest& request, const std::string& what) {
-  if (request.method == "milp") {
-    throw core::InputError(what, "", "the MILP method (paper Section IV-B) is not available yet", "milp");
-  }
   std::unique_ptr<core::RearrangementMethod> method = core::makeMethod(request.method, request.seed);
   if (!method) {
     throw core::InputError(what, "", "unknown method (expected tom, milp, exhaustive, random or single)",

@@ -12,7 +12,7 @@
 namespace duet::app {
 
 struct MethodRequest {
-  std::string method = "tom";  ///< tom | exhaustive | random | single (milp: not available yet)
+  std::string method = "tom";  ///< tom | milp | exhaustive | random | single
   core::Evaluation evaluation = core::Evaluation::kEager;
   core::PlanSpace space = core::PlanSpace::kGeneral;
   double time_limit_s = 300.0;  ///< seconds

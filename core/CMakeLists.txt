@@ -15,6 +15,7 @@ add_library(duet_core
   src/tour_solver.cpp
   src/transfer_graph.cpp
   src/rearrangement.cpp
+  src/rearrangement_milp.cpp
 )
 # The generator's output must not depend on the compiler contracting a*b+c into FMA.
 set_source_files_properties(src/picker_generator.cpp src/random.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -8,6 +8,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/core/random.h"
+#include "duet/core/rearrangement_milp.h"
 
 namespace duet::core {
 
@@ -322,6 +323,7 @@ Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const Deadline
 std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed) {
   if (name == "tom") return std::make_unique<TomMethod>();
   if (name == "exhaustive") return std::make_unique<ExhaustiveMethod>();
+  if (name == "milp") return std::make_unique<MilpMethod>();
   if (name == "random") return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = seed});
   if (name == "single") return std::make_unique<SingleArmMethod>();
   return nullptr;

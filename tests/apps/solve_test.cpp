@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -100,9 +102,20 @@ TEST_CASE("duet solve writes solutions that duet check accepts", "[apps][solve]"
 
 TEST_CASE("duet solve statuses and errors", "[apps][solve]") {
   Scratch s;
-  const Result milp = s.duet("solve " + example("picker-6.json") + " --method milp");
-  CHECK(milp.code == 2);
-  CHECK(milp.err.find("not available yet") != std::string::npos);
+  // The MILP and exhaustive search are both exact over the space: equal costs; the
+  // exported MTZ model is readable MPS.
+  const std::string mps = (s / "m.mps").string();
+  const Result milp = s.duet("solve " + example("picker-6.json") + " --method milp --json --export-mps '" + mps + "'");
+  const Result exh = s.duet("solve " + example("picker-6.json") + " --method exhaustive --json");
+  REQUIRE(milp.code == exh.code);
+  if (milp.code == 0) {
+    const Json jm = Json::parse(milp.out), je = Json::parse(exh.out);
+    CHECK(std::abs(jm["cost"].get<double>() - je["cost"].get<double>()) <= 1e-9 * std::max(1.0, je["cost"].get<double>()));
+    CHECK(jm["tour_optimal"].get<bool>());
+  }
+  CHECK(slurp(s / "m.mps").find("ROWS") != std::string::npos);
+  const Result not_milp = s.duet("solve " + example("picker-6.json") + " --method tom --export-mps '" + mps + "'");
+  CHECK(not_milp.code == 2);
   const Result bad = s.duet("solve " + example("picker-6.json") + " --method nope");
   CHECK(bad.code == 2);
   // Unbalanced reach in the paired space: a clear status, nothing written.

@@ -4,6 +4,7 @@ add_executable(core_tests
   io_test.cpp
   generator_test.cpp
   rearrangement_test.cpp
+  rearrangement_milp_test.cpp
 )
 target_link_libraries(core_tests PRIVATE duet_core duet_check Catch2::Catch2WithMain)
 target_compile_definitions(core_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}"

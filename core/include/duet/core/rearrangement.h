@@ -42,7 +42,9 @@
 // Section VI): the result is the first candidate that plans.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -64,6 +66,11 @@ class Deadline {
   /// `seconds` from now; +infinity (or any non-finite / huge value): never.
   explicit Deadline(double seconds);
   bool expired() const { return limited_ && Clock::now() >= at_; }
+  /// Seconds left (>= 0), +infinity when unlimited.
+  double remainingSeconds() const {
+    if (!limited_) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(at_ - Clock::now()).count());
+  }
 
  private:
   Clock::time_point at_{};
@@ -156,7 +163,8 @@ class SingleArmMethod : public RearrangementMethod {
   Options options_;
 };
 
-/// The method named `name` ("tom", "exhaustive", "random", "single"), or nullptr.
+/// The method named `name` ("tom", "milp", "exhaustive", "random", "single"), or
+/// nullptr. "milp" is MilpMethod (rearrangement_milp.h).
 /// `seed` feeds the random split.
 std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed);
 
