@@ -11,6 +11,7 @@ add_executable(duet
   cmd_compare.cpp
   method_run.cpp
   collision_checked_oracle.cpp
+  cmd_tsp.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json

@@ -59,5 +59,6 @@ void addMilpCommand(CLI::App& app, Commands& commands);
 void addLpCommand(CLI::App& app, Commands& commands);
 void addSolveCommand(CLI::App& app, Commands& commands);
 void addCompareCommand(CLI::App& app, Commands& commands);
+void addTspCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   duet::app::addLpCommand(app, commands);
   duet::app::addSolveCommand(app, commands);
   duet::app::addCompareCommand(app, commands);
+  duet::app::addTspCommand(app, commands);
 
   try {
     app.parse(argc, argv);

@@ -24,4 +24,5 @@ target_sources(duet_milp PRIVATE
   src/tsp/exact_reference.cpp
   src/tsp/separation.cpp
   src/tsp/heuristic.cpp
+  src/tsp/atsp_solver.cpp
 )

@@ -55,3 +55,16 @@ target_compile_definitions(mip_miplib_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_D
 duet_target_warnings(mip_miplib_tests)
 catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib]" TEST_PREFIX "miplib:" TEST_LIST MIPLIB_CI_TESTS PROPERTIES LABELS "miplib")
 catch_discover_tests(mip_miplib_tests TEST_SPEC "[miplib-full]" TEST_PREFIX "miplib-full:" TEST_LIST MIPLIB_FULL_TESTS PROPERTIES LABELS "miplib-full;full" TIMEOUT 900)
+
+# Exact (A)TSP solver: random instances (label milp), a TSPLIB CI subset (label
+# tsplib) and all 19 ATSP + the symmetric ones <= 200 nodes (tsplib-full;full).
+add_executable(atsp_solver_tests
+  atsp_solver_test.cpp
+)
+target_link_libraries(atsp_solver_tests PRIVATE duet_milp Catch2::Catch2WithMain)
+target_compile_definitions(atsp_solver_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
+duet_target_warnings(atsp_solver_tests)
+catch_discover_tests(atsp_solver_tests TEST_SPEC "[exact]" TEST_PREFIX "tsp-exact:" TEST_LIST ATSP_EXACT_TESTS PROPERTIES LABELS "milp")
+catch_discover_tests(atsp_solver_tests TEST_SPEC "[tsplib]" TEST_PREFIX "tsp-exact:" TEST_LIST ATSP_TSPLIB_TESTS PROPERTIES LABELS "tsplib")
+catch_discover_tests(atsp_solver_tests TEST_SPEC "[tsplib-full]" TEST_PREFIX "tsplib-full:" TEST_LIST ATSP_FULL_TESTS
+  PROPERTIES LABELS "tsplib-full;full" TIMEOUT 900)

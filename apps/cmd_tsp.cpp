@@ -1,0 +1,105 @@
+// duet tsp FILE.atsp|FILE.tsp: exact (A)TSP by branch-and-cut
+// (milp/include/duet/milp/tsp/atsp_solver.h) on a TSPLIB file.
+// Exit 0 when the run ended normally (any status: optimal, infeasible,
+// time_limit are answers), 2 for an unreadable file (ParseError with line).
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "commands.h"
+#include "duet/core/io.h"
+#include "duet/milp/errors.h"
+#include "duet/milp/mps.h"
+#include "duet/milp/tsp/atsp_solver.h"
+#include "duet/milp/tsp/tsplib.h"
+
+namespace duet::app {
+namespace {
+
+struct TspCommandOptions {
+  std::string file;
+  double time_limit_s = 1e30;
+  bool json = false;
+  std::string mps_file;
+  int start = 0;
+  std::string model = "auto";
+  bool gomory = false;
+  double heuristic_time_s = -1.0;
+};
+
+nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+
+int runTsp(const TspCommandOptions& o) {
+  const milp::tsp::TsplibProblem p = milp::tsp::readTsplib(o.file);
+  if (o.start < 0 || o.start >= p.dimension)
+    throw milp::ParseError(fmt::format("--start {} is not a node of {} (0..{})", o.start, o.file, p.dimension - 1));
+  if (!o.mps_file.empty()) {
+    const milp::LpModel m = milp::tsp::mtzModel(p.cost);
+    core::writeFileAtomic(o.mps_file, milp::writeMpsString(m));
+  }
+  milp::tsp::TspSolver::Options so;
+  so.time_limit_s = o.time_limit_s;
+  so.start = o.start;
+  so.model = o.model == "atsp" ? milp::tsp::TspModel::asymmetric
+             : o.model == "tsp" ? milp::tsp::TspModel::symmetric
+                                : milp::tsp::TspModel::automatic;
+  so.gomory_cuts = o.gomory;
+  so.heuristic_time_s = o.heuristic_time_s;
+  if (spdlog::should_log(spdlog::level::info))
+    so.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
+  const milp::tsp::TspResult r = milp::tsp::TspSolver::solve(p.cost, so);
+  if (o.json) {
+    nlohmann::ordered_json out;
+    out["file"] = o.file;
+    out["name"] = p.name;
+    out["n"] = p.dimension;
+    out["status"] = std::string(milp::tsp::toString(r.status));
+    out["length"] = number(r.length);
+    out["bound"] = number(r.bound);
+    out["tour"] = r.tour;
+    out["nodes"] = r.stats.nodes;
+    out["lp_iterations"] = r.stats.lp_iterations;
+    out["cuts"] = r.stats.cuts;
+    out["lazy_rows"] = r.stats.lazy_rows;
+    out["method"] = r.stats.method;
+    out["ap_bound"] = number(r.stats.ap_bound);
+    out["root_bound"] = number(r.stats.root_bound);
+    out["heuristic_length"] = number(r.stats.heuristic_length);
+    out["heuristic_time_s"] = r.stats.heuristic_time_s;
+    out["time_s"] = r.stats.time_s;
+    fmt::print("{}\n", out.dump());
+    return kExitOk;
+  }
+  fmt::print("status    {}\nlength    {}\nbound     {}\nmethod    {}\nnodes     {}\ntime_s    {:.3f}\ntour      {}\n",
+             milp::tsp::toString(r.status), std::isfinite(r.length) ? fmt::format("{:.12g}", r.length) : "-",
+             fmt::format("{:.12g}", r.bound), r.stats.method, r.stats.nodes, r.stats.time_s,
+             fmt::join(r.tour, " "));
+  return kExitOk;
+}
+
+}  // namespace
+
+void addTspCommand(CLI::App& app, Commands& commands) {
+  auto opts = std::make_shared<TspCommandOptions>();
+  CLI::App* sub = app.add_subcommand("tsp", "Solve a TSPLIB .atsp / .tsp instance exactly (branch-and-cut)");
+  sub->add_option("file", opts->file, "TSPLIB file (.atsp or .tsp)")->required();
+  sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--json", opts->json,
+                "Print one JSON object {status, length, bound, tour (0-based), nodes, time_s, ...}");
+  sub->add_option("--export-mps", opts->mps_file,
+                  "Also write the compact MTZ formulation of the instance as MPS (for peer solvers)");
+  sub->add_option("--start", opts->start, "Node (0-based) the reported tour starts at")->check(CLI::NonNegativeNumber);
+  sub->add_option("--model", opts->model, "Branch-and-cut model: auto (edge model when symmetric), atsp, tsp")
+      ->check(CLI::IsMember({"auto", "atsp", "tsp"}));
+  sub->add_flag("--gomory", opts->gomory, "Let the engine add Gomory cuts besides the subtour cuts");
+  sub->add_option("--heuristic-time", opts->heuristic_time_s, "Seconds for the start heuristic (default: automatic)")
+      ->check(CLI::NonNegativeNumber);
+  commands.add(sub, [opts] { return runTsp(*opts); });
+}
+
+}  // namespace duet::app

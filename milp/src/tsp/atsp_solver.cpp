@@ -1,0 +1,440 @@
+#include "duet/milp/tsp/atsp_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "duet/milp/constraint_handler.h"
+#include "duet/milp/errors.h"
+#include "duet/milp/mip_solver.h"
+#include "duet/milp/tsp/exact_reference.h"
+#include "duet/milp/tsp/heuristic.h"
+#include "duet/milp/tsp/separation.h"
+
+namespace duet::milp::tsp {
+
+std::string_view toString(TspStatus status) {
+  switch (status) {
+    case TspStatus::optimal: return "optimal";
+    case TspStatus::infeasible: return "infeasible";
+    case TspStatus::time_limit: return "time_limit";
+    case TspStatus::numerical_error: return "numerical_error";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Variables of the arc model (directed) or the edge model (symmetric).
+struct Graph {
+  int n = 0;
+  bool symmetric = false;
+  std::vector<int> var;                    ///< var[i * n + j]: column of arc / edge {i, j}, -1 if none
+  std::vector<std::pair<int, int>> ends;   ///< ends[col] = (tail, head) / (i < j)
+
+  [[nodiscard]] int col(int i, int j) const {
+    return var[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)];
+  }
+};
+
+Graph buildGraph(const CostMatrix& c, bool symmetric) {
+  Graph g;
+  g.n = c.size();
+  g.symmetric = symmetric;
+  const auto n = static_cast<std::size_t>(g.n);
+  g.var.assign(n * n, -1);
+  for (int i = 0; i < g.n; ++i)
+    for (int j = symmetric ? i + 1 : 0; j < g.n; ++j) {
+      if (i == j || !std::isfinite(c(i, j))) continue;
+      const int k = static_cast<int>(g.ends.size());
+      g.ends.emplace_back(i, j);
+      g.var[static_cast<std::size_t>(i) * n + static_cast<std::size_t>(j)] = k;
+      if (symmetric) g.var[static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)] = k;
+    }
+  return g;
+}
+
+/// Degree rows: directed out(v) = 1 (row v), in(v) = 1 (row n + v); symmetric deg(v) = 2.
+LpModel buildModel(const Graph& g, const CostMatrix& c) {
+  LpModel m;
+  const int rows = g.symmetric ? g.n : 2 * g.n;
+  const double rhs = g.symmetric ? 2.0 : 1.0;
+  m.row_lower.assign(static_cast<std::size_t>(rows), rhs);
+  m.row_upper.assign(static_cast<std::size_t>(rows), rhs);
+  m.a.rows = rows;
+  for (const auto& [i, j] : g.ends) {
+    const int r[2] = {i, g.symmetric ? j : g.n + j};
+    const double v[2] = {1.0, 1.0};
+    m.addColumn(c(i, j), 0.0, 1.0, r, v, {}, true);
+  }
+  return m;
+}
+
+/// SEC x(A(T)) <= |T| - 1 over the smaller side T of the node set `in_set`.
+ConstraintRow secRow(const Graph& g, const std::vector<char>& in_set) {
+  const int size = static_cast<int>(std::count(in_set.begin(), in_set.end(), char{1}));
+  const char side = size <= g.n - size ? char{1} : char{0};
+  std::vector<int> t;
+  for (int v = 0; v < g.n; ++v)
+    if (in_set[static_cast<std::size_t>(v)] == side) t.push_back(v);
+  ConstraintRow row;
+  for (const int i : t)
+    for (const int j : t) {
+      if (i == j || (g.symmetric && j < i)) continue;
+      const int k = g.col(i, j);
+      if (k < 0) continue;
+      row.cols.push_back(k);
+      row.values.push_back(1.0);
+    }
+  row.upper = static_cast<double>(t.size()) - 1.0;
+  return row;
+}
+
+std::vector<char> membership(int n, const std::vector<int>& nodes) {
+  std::vector<char> in(static_cast<std::size_t>(n), 0);
+  for (const int v : nodes) in[static_cast<std::size_t>(v)] = 1;
+  return in;
+}
+
+SupportGraph supportOf(const Graph& g, std::span<const double> x, double tolerance) {
+  SupportGraph s;
+  s.n = g.n;
+  for (std::size_t k = 0; k < g.ends.size(); ++k)
+    if (x[k] > tolerance) s.arcs.push_back({g.ends[k].first, g.ends[k].second, x[k]});
+  return s;
+}
+
+/// Cycles of an integer point (successor cycles / 2-factor cycles).
+std::vector<std::vector<int>> integerCycles(const Graph& g, std::span<const double> x) {
+  std::vector<std::vector<int>> adj(static_cast<std::size_t>(g.n));
+  for (std::size_t k = 0; k < g.ends.size(); ++k)
+    if (x[k] > 0.5) {
+      adj[static_cast<std::size_t>(g.ends[k].first)].push_back(g.ends[k].second);
+      if (g.symmetric) adj[static_cast<std::size_t>(g.ends[k].second)].push_back(g.ends[k].first);
+    }
+  std::vector<char> seen(static_cast<std::size_t>(g.n), 0);
+  std::vector<std::vector<int>> cycles;
+  for (int s = 0; s < g.n; ++s) {
+    if (seen[static_cast<std::size_t>(s)]) continue;
+    std::vector<int> cycle;
+    int prev = -1;
+    int v = s;
+    while (!seen[static_cast<std::size_t>(v)]) {
+      seen[static_cast<std::size_t>(v)] = 1;
+      cycle.push_back(v);
+      int next = -1;
+      for (const int w : adj[static_cast<std::size_t>(v)])
+        if (w != prev || adj[static_cast<std::size_t>(v)].size() == 1) {
+          next = w;
+          break;
+        }
+      if (next < 0) break;
+      prev = v;
+      v = next;
+    }
+    cycles.push_back(std::move(cycle));
+  }
+  return cycles;
+}
+
+class SubtourHandler final : public ConstraintHandler {
+ public:
+  SubtourHandler(const Graph& g, int max_cuts) : g_(g), max_cuts_(max_cuts) {}
+  [[nodiscard]] std::string name() const override { return g_.symmetric ? "tsp-subtour" : "atsp-subtour"; }
+
+  [[nodiscard]] std::vector<ConstraintRow> check(const CheckContext& context) override {
+    std::vector<ConstraintRow> rows;
+    const auto cycles = integerCycles(g_, context.x);
+    if (cycles.size() <= 1) return rows;
+    for (const auto& cycle : cycles) {
+      rows.push_back(secRow(g_, membership(g_.n, cycle)));
+      ++lazy_rows_;
+    }
+    return rows;
+  }
+
+  [[nodiscard]] std::vector<ConstraintRow> separate(const SeparateContext& context) override {
+    const SupportGraph s = supportOf(g_, context.x, 1e-9);
+    std::vector<SubtourCut> cuts;
+    if (g_.symmetric) {
+      UndirectedSubtourSeparator::Options o;
+      o.max_cuts = max_cuts_;
+      cuts = UndirectedSubtourSeparator::separate(s, o);
+    } else {
+      DirectedSubtourSeparator::Options o;
+      o.max_cuts = max_cuts_;
+      o.balanced_point = true;
+      cuts = DirectedSubtourSeparator::separate(s, o);
+    }
+    std::vector<ConstraintRow> rows;
+    for (const auto& cut : cuts) {
+      const int size = static_cast<int>(cut.nodes.size());
+      if (std::min(size, g_.n - size) < 2) continue;  // a single node: implied by the degree rows
+      rows.push_back(secRow(g_, membership(g_.n, cut.nodes)));
+    }
+    if (!rows.empty()) ++rounds_;
+    return rows;
+  }
+
+  [[nodiscard]] std::int64_t lazyRows() const { return lazy_rows_; }
+  [[nodiscard]] std::int64_t rounds() const { return rounds_; }
+
+ private:
+  const Graph& g_;
+  int max_cuts_;
+  std::int64_t lazy_rows_ = 0;
+  std::int64_t rounds_ = 0;
+};
+
+/// The tour of an integer point that is one Hamiltonian cycle, from `start`.
+Tour tourOfPoint(const Graph& g, std::span<const double> x, int start) {
+  const auto cycles = integerCycles(g, x);
+  if (cycles.size() != 1 || static_cast<int>(cycles[0].size()) != g.n)
+    throw ModelError("TspSolver: internal error: the engine returned a solution that is not one tour");
+  return rotateToStart(cycles[0], start);
+}
+
+std::vector<double> pointOfTour(const Graph& g, const Tour& tour) {
+  std::vector<double> x(g.ends.size(), 0.0);
+  const int n = static_cast<int>(tour.size());
+  for (int k = 0; k < n; ++k) {
+    const int col = g.col(tour[static_cast<std::size_t>(k)], tour[static_cast<std::size_t>((k + 1) % n)]);
+    if (col < 0) return {};
+    x[static_cast<std::size_t>(col)] = 1.0;
+  }
+  return x;
+}
+
+bool allFiniteIntegral(const CostMatrix& c) {
+  for (int i = 0; i < c.size(); ++i)
+    for (int j = 0; j < c.size(); ++j) {
+      const double v = c(i, j);
+      if (i != j && std::isfinite(v) && (v != std::floor(v) || std::abs(v) > 1e15)) return false;
+    }
+  return true;
+}
+
+TspResult fromReference(const ReferenceResult& ref, std::string method) {
+  TspResult r;
+  r.stats.method = std::move(method);
+  if (ref.status == ReferenceStatus::infeasible) {
+    r.status = TspStatus::infeasible;
+    r.bound = kInf;
+    return r;
+  }
+  r.status = TspStatus::optimal;
+  r.tour = ref.tour;
+  r.length = ref.length;
+  r.bound = ref.length;
+  return r;
+}
+
+}  // namespace
+
+TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
+  const auto t0 = Clock::now();
+  const int n = cost.size();
+  if (n <= 0) throw ModelError("TspSolver: empty cost matrix (n = 0)");
+  cost.validate();
+  if (options.start < 0 || options.start >= n)
+    throw ModelError(fmt::format("TspSolver: Options::start = {} is not a node of 0..{}", options.start, n - 1));
+  if (!(options.time_limit_s >= 0.0))
+    throw ModelError(fmt::format("TspSolver: Options::time_limit_s = {} must be >= 0", options.time_limit_s));
+  if (options.exact_max_nodes < 0 || options.exact_max_nodes > 20)
+    throw ModelError(fmt::format("TspSolver: Options::exact_max_nodes = {} must be in 0..20", options.exact_max_nodes));
+  if (options.max_secs_per_round < 1)
+    throw ModelError(fmt::format("TspSolver: Options::max_secs_per_round = {} must be >= 1", options.max_secs_per_round));
+  const bool symmetric_matrix = cost.isSymmetric();
+  if (options.model == TspModel::symmetric && !symmetric_matrix)
+    throw ModelError("TspSolver: Options::model = symmetric, but the cost matrix is not symmetric");
+
+  auto finish = [&](TspResult r) {
+    if (!r.tour.empty()) r.length = tourLength(cost, r.tour);
+    r.stats.time_s = secondsSince(t0);
+    return r;
+  };
+
+  // ---- tiny instances: Held-Karp (n = 1, 2, 3 are immediate) ----
+  if (n <= std::max(options.exact_max_nodes, 3)) {
+    HeldKarp::Options ho;
+    ho.start = options.start;
+    ho.max_nodes = std::max(options.exact_max_nodes, 3);
+    return finish(fromReference(HeldKarp::solve(cost, ho), n <= 3 ? "trivial" : "held-karp"));
+  }
+
+  // ---- cheap infeasibility proof: the finite arcs are not strongly connected ----
+  {
+    SupportGraph finite;
+    finite.n = n;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (i != j && std::isfinite(cost(i, j))) finite.arcs.push_back({i, j, 1.0});
+    if (stronglyConnectedComponents(finite).count > 1) {
+      TspResult r;
+      r.status = TspStatus::infeasible;
+      r.bound = kInf;
+      r.stats.method = "proof";
+      return finish(r);
+    }
+  }
+
+  // ---- start heuristic ----
+  AtspHeuristic::Options hopt;
+  hopt.start = options.start;
+  hopt.seed = options.heuristic_seed;
+  hopt.exact_max_nodes = 0;
+  hopt.time_limit_s = options.heuristic_time_s >= 0.0
+                          ? options.heuristic_time_s
+                          : std::min({1.0, 2e-4 * static_cast<double>(n) * static_cast<double>(n),
+                                      options.time_limit_s / 10.0});
+  const AtspHeuristic::Result h = AtspHeuristic::solve(cost, hopt);
+  TspResult result;
+  result.stats.heuristic_time_s = h.time_s;
+  result.stats.ap_bound = h.ap_bound;
+  if (h.status == HeuristicStatus::infeasible) {
+    result.status = TspStatus::infeasible;
+    result.bound = kInf;
+    result.stats.method = "proof";
+    return finish(result);
+  }
+  const bool integral = allFiniteIntegral(cost);
+  const double absolute_gap = integral ? 1.0 - 1e-6 : 1e-6;
+  if (h.status == HeuristicStatus::tour_found) {
+    result.tour = h.tour;
+    result.length = h.length;
+    result.stats.heuristic_length = h.length;
+    if (h.length - h.ap_bound <= absolute_gap) {  // the heuristic tour meets the AP bound
+      result.status = TspStatus::optimal;
+      result.bound = h.length;
+      result.stats.method = "heuristic+ap-bound";
+      return finish(result);
+    }
+  }
+
+  // ---- branch-and-cut ----
+  const bool use_symmetric = options.model == TspModel::symmetric ||
+                             (options.model == TspModel::automatic && symmetric_matrix);
+  result.stats.method = use_symmetric ? "branch-and-cut-tsp" : "branch-and-cut-atsp";
+  const Graph g = buildGraph(cost, use_symmetric);
+  const LpModel model = buildModel(g, cost);
+  SubtourHandler handler(g, options.max_secs_per_round);
+  MipSolver::Options mo;
+  mo.time_limit_s = std::max(0.0, options.time_limit_s - secondsSince(t0));
+  mo.relative_gap = options.relative_gap;
+  mo.absolute_gap = absolute_gap;
+  mo.gomory_cuts = options.gomory_cuts;
+  mo.knapsack_cover_cuts = false;
+  mo.presolve = false;  // the degree model has nothing to presolve
+  mo.log = options.log;
+  if (!result.tour.empty()) mo.start_solution = pointOfTour(g, result.tour);
+  MipSolver solver(mo);
+  solver.addHandler(handler);
+  const MipResult r = solver.solve(model);
+
+  result.stats.nodes = r.nodes;
+  result.stats.lp_iterations = r.lp_iterations;
+  result.stats.cuts = r.cuts_added;
+  result.stats.lazy_rows = handler.lazyRows();
+  result.stats.sec_rounds = handler.rounds();
+  result.stats.root_bound = r.root_bound;
+  if (r.has_solution) {
+    const Tour t = tourOfPoint(g, r.x, options.start);
+    if (result.tour.empty() || tourLength(cost, t) < result.length) {
+      result.tour = t;
+      result.length = tourLength(cost, t);
+    }
+  }
+  double bound = std::max(r.bound, h.ap_bound);
+  if (integral && std::isfinite(bound)) bound = std::ceil(bound - 1e-6);
+  switch (r.status) {
+    case MipStatus::optimal:
+      result.status = TspStatus::optimal;
+      result.bound = result.length;
+      break;
+    case MipStatus::infeasible:
+      result.status = result.tour.empty() ? TspStatus::infeasible : TspStatus::numerical_error;
+      result.bound = result.tour.empty() ? kInf : bound;
+      break;
+    case MipStatus::time_limit:
+    case MipStatus::node_limit:
+    case MipStatus::not_solved:
+      result.status = TspStatus::time_limit;
+      result.bound = std::min(bound, result.length);
+      break;
+    case MipStatus::unbounded:
+    case MipStatus::numerical_error:
+      result.status = TspStatus::numerical_error;
+      result.bound = std::min(bound, result.length);
+      break;
+  }
+  return finish(result);
+}
+
+LpModel mtzModel(const CostMatrix& cost) {
+  const int n = cost.size();
+  if (n < 2) throw ModelError(fmt::format("mtzModel: {} nodes, at least 2 needed", n));
+  cost.validate();
+  LpModel m;
+  m.name = "mtz";
+  // rows: o<v> (0..n-1), i<v> (n..2n-1), then the MTZ rows
+  for (int v = 0; v < n; ++v) {
+    m.row_lower.push_back(1.0);
+    m.row_upper.push_back(1.0);
+    m.row_names.push_back(fmt::format("o{}", v));
+  }
+  for (int v = 0; v < n; ++v) {
+    m.row_lower.push_back(1.0);
+    m.row_upper.push_back(1.0);
+    m.row_names.push_back(fmt::format("i{}", v));
+  }
+  std::vector<std::vector<int>> mtz_row(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), -1));
+  for (int i = 1; i < n; ++i)
+    for (int j = 1; j < n; ++j) {
+      if (i == j || !std::isfinite(cost(i, j))) continue;
+      mtz_row[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = static_cast<int>(m.row_lower.size());
+      m.row_lower.push_back(-kInf);
+      m.row_upper.push_back(static_cast<double>(n) - 2.0);
+      m.row_names.push_back(fmt::format("m{}_{}", i, j));
+    }
+  m.a.rows = static_cast<int>(m.row_lower.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (i == j || !std::isfinite(cost(i, j))) continue;
+      std::vector<int> rows{i, n + j};
+      std::vector<double> vals{1.0, 1.0};
+      const int r = mtz_row[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+      if (r >= 0) {
+        rows.push_back(r);
+        vals.push_back(static_cast<double>(n) - 1.0);
+      }
+      m.addColumn(cost(i, j), 0.0, 1.0, rows, vals, fmt::format("x{}_{}", i, j), true);
+    }
+  for (int i = 1; i < n; ++i) {
+    std::vector<int> rows;
+    std::vector<double> vals;
+    for (int j = 1; j < n; ++j) {
+      if (i == j) continue;
+      // u_i appears with +1 in m<i>_<j> and -1 in m<j>_<i>; rows must be listed once each
+      if (const int r = mtz_row[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]; r >= 0) {
+        rows.push_back(r);
+        vals.push_back(1.0);
+      }
+      if (const int r = mtz_row[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]; r >= 0) {
+        rows.push_back(r);
+        vals.push_back(-1.0);
+      }
+    }
+    m.addColumn(0.0, 1.0, static_cast<double>(n) - 1.0, rows, vals, fmt::format("u{}", i), false);
+  }
+  return m;
+}
+
+}  // namespace duet::milp::tsp

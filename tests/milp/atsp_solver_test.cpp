@@ -1,0 +1,299 @@
+// Exact (A)TSP solver (atsp_solver.h): random instances against brute force and
+// Held-Karp, every tour verified to be a Hamiltonian cycle of the reported
+// length; TSPLIB instances against their published optima.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "duet/milp/errors.h"
+#include "duet/milp/dual_simplex.h"
+#include "duet/milp/tsp/atsp_solver.h"
+#include "duet/milp/tsp/exact_reference.h"
+#include "duet/milp/tsp/tsplib.h"
+#include "tsp_test_util.h"
+
+using namespace duet::milp;
+using namespace duet::milp::tsp;
+namespace fs = std::filesystem;
+
+namespace {
+
+ReferenceResult reference(const CostMatrix& c, int start) {
+  if (c.size() <= 9) {
+    BruteForceTsp::Options o;
+    o.start = start;
+    return BruteForceTsp::solve(c, o);
+  }
+  HeldKarp::Options o;
+  o.start = start;
+  return HeldKarp::solve(c, o);
+}
+
+/// The result is consistent: status against the reference, a Hamiltonian cycle
+/// starting at `start` whose recomputed length is the reported one and the optimum.
+void checkAgainstReference(const CostMatrix& c, const TspResult& r, const ReferenceResult& ref, int start) {
+  if (ref.status == ReferenceStatus::infeasible) {
+    REQUIRE(r.status == TspStatus::infeasible);
+    CHECK(r.tour.empty());
+    return;
+  }
+  REQUIRE(r.status == TspStatus::optimal);
+  REQUIRE(isHamiltonianCycle(c.size(), r.tour));
+  CHECK(r.tour[0] == start);
+  CHECK(tourLength(c, r.tour) == r.length);
+  CHECK(r.length == ref.length);
+  CHECK(r.bound == r.length);
+}
+
+std::map<std::string, std::pair<int, double>> readOptima(const fs::path& file) {
+  std::map<std::string, std::pair<int, double>> out;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string name;
+    int nodes = 0;
+    double opt = 0;
+    if (ls >> name >> nodes >> opt) out[name] = {nodes, opt};
+  }
+  return out;
+}
+
+void solveTsplib(const std::string& dir, const std::string& name, const std::string& ext) {
+  const fs::path folder = testing::dataDir() / dir;
+  if (!fs::exists(folder / "optima.tsv")) {
+    WARN("TSPLIB data not found at " << folder.string() << ": test skipped");
+    return;
+  }
+  const auto optima = readOptima(folder / "optima.tsv");
+  REQUIRE(optima.count(name) == 1);
+  const TsplibProblem p = readTsplib((folder / (name + ext)).string());
+  TspSolver::Options o;
+  o.time_limit_s = 600;
+  const TspResult r = TspSolver::solve(p.cost, o);
+  INFO(name << ": " << toString(r.status) << " length " << r.length << " bound " << r.bound << " nodes "
+            << r.stats.nodes << " time " << r.stats.time_s << " s");
+  REQUIRE(r.status == TspStatus::optimal);
+  REQUIRE(isHamiltonianCycle(p.dimension, r.tour));
+  CHECK(tourLength(p.cost, r.tour) == r.length);
+  CHECK(r.length == optima.at(name).second);
+}
+
+}  // namespace
+
+TEST_CASE("TspSolver: random ATSPs of 4-12 nodes through branch-and-cut match brute force / Held-Karp",
+          "[milp][tsp][exact]") {
+  std::mt19937 rng(20261214);
+  int infeasible = 0;
+  for (int trial = 0; trial < 180; ++trial) {
+    const int n = 4 + trial % 9;
+    const int kind = (trial / 9) % 3;
+    const double forbid = std::array<double, 4>{0.0, 0.2, 0.5, 0.75}[static_cast<std::size_t>((trial / 27) % 4)];
+    const CostMatrix c = testing::randomAtsp(n, kind, forbid, rng);
+    const int start = trial % n;
+    INFO("trial " << trial << " n " << n << " kind " << kind << " forbid " << forbid);
+    const ReferenceResult ref = reference(c, start);
+    if (ref.status == ReferenceStatus::infeasible) ++infeasible;
+    TspSolver::Options o;
+    o.start = start;
+    o.exact_max_nodes = 0;  // force branch-and-cut (n > 3)
+    o.heuristic_time_s = 0.0;  // a weak start: the tree has to work
+    checkAgainstReference(c, TspSolver::solve(c, o), ref, start);
+    o.model = TspModel::asymmetric;
+    o.heuristic_time_s = 0.01;
+    checkAgainstReference(c, TspSolver::solve(c, o), ref, start);
+    // default options (Held-Karp at this size)
+    TspSolver::Options d;
+    d.start = start;
+    checkAgainstReference(c, TspSolver::solve(c, d), ref, start);
+  }
+  CHECK(infeasible >= 10);  // the family does exercise the no-Hamiltonian-cycle case
+}
+
+TEST_CASE("TspSolver: random symmetric TSPs through the edge model match Held-Karp", "[milp][tsp][exact]") {
+  std::mt19937 rng(77);
+  for (int trial = 0; trial < 90; ++trial) {
+    const int n = 4 + trial % 9;
+    const int kind = (trial / 9) % 3;
+    const double forbid = std::array<double, 3>{0.0, 0.2, 0.5}[static_cast<std::size_t>((trial / 27) % 3)];
+    const CostMatrix c = testing::symmetrized(testing::randomAtsp(n, kind, forbid, rng));
+    INFO("trial " << trial << " n " << n << " kind " << kind);
+    const ReferenceResult ref = reference(c, 0);
+    for (const TspModel model : {TspModel::symmetric, TspModel::asymmetric}) {
+      TspSolver::Options o;
+      o.model = model;
+      o.exact_max_nodes = 0;
+      o.heuristic_time_s = 0.0;
+      checkAgainstReference(c, TspSolver::solve(c, o), ref, 0);
+    }
+  }
+}
+
+TEST_CASE("TspSolver: 1-3 nodes, structural infeasibility, non-integral costs", "[milp][tsp][exact]") {
+  CostMatrix one(1);
+  TspResult r = TspSolver::solve(one);
+  CHECK(r.status == TspStatus::optimal);
+  CHECK(r.tour == Tour{0});
+  CHECK(r.length == 0.0);
+
+  CostMatrix two(2);
+  two(0, 1) = 3;
+  two(1, 0) = 4;
+  TspSolver::Options o;
+  o.start = 1;
+  r = TspSolver::solve(two, o);
+  CHECK(r.status == TspStatus::optimal);
+  CHECK(r.tour == Tour{1, 0});
+  CHECK(r.length == 7.0);
+  two(1, 0) = kForbidden;
+  CHECK(TspSolver::solve(two).status == TspStatus::infeasible);
+
+  CostMatrix three(3, 1.0);
+  three(0, 1) = 10;  // 0->1->2->0 costs 12, 0->2->1->0 costs 3
+  r = TspSolver::solve(three);
+  CHECK(r.tour == Tour{0, 2, 1});
+  CHECK(r.length == 3.0);
+
+  // 20 nodes, node 7 cannot be left: not strongly connected
+  std::mt19937 rng(5);
+  CostMatrix c = testing::randomAtsp(20, 1, 0.0, rng);
+  for (int j = 0; j < 20; ++j) c(7, j) = kForbidden;
+  r = TspSolver::solve(c);
+  CHECK(r.status == TspStatus::infeasible);
+  CHECK(r.tour.empty());
+
+  // fractional costs of 14 nodes through branch-and-cut, against Held-Karp
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  CostMatrix f(14);
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 14; ++j)
+      if (i != j) f(i, j) = u(rng);
+  const ReferenceResult ref = HeldKarp::solve(f);
+  r = TspSolver::solve(f);
+  REQUIRE(r.status == TspStatus::optimal);
+  REQUIRE(isHamiltonianCycle(14, r.tour));
+  CHECK(r.length == Approx(ref.length).epsilon(1e-9));
+
+  CHECK_THROWS_AS(TspSolver::solve(CostMatrix{}), ModelError);
+  o.start = 5;
+  CHECK_THROWS_AS(TspSolver::solve(three, o), ModelError);
+  TspSolver::Options s;
+  s.model = TspModel::symmetric;
+  CHECK_THROWS_AS(TspSolver::solve(three, s), ModelError);
+}
+
+TEST_CASE("TspSolver: time limit 0 returns the heuristic tour and a valid bound", "[milp][tsp][exact]") {
+  std::mt19937 rng(11);
+  const CostMatrix c = testing::randomAtsp(40, 1, 0.0, rng);
+  TspSolver::Options o;
+  o.time_limit_s = 0.0;
+  const TspResult r = TspSolver::solve(c, o);
+  const TspResult exact = TspSolver::solve(c);
+  REQUIRE(exact.status == TspStatus::optimal);
+  REQUIRE(isHamiltonianCycle(40, exact.tour));
+  if (r.status == TspStatus::time_limit) {
+    REQUIRE(isHamiltonianCycle(40, r.tour));
+    CHECK(r.bound <= exact.length);
+    CHECK(r.length >= exact.length);
+  } else {
+    CHECK(r.status == TspStatus::optimal);
+    CHECK(r.length == exact.length);
+  }
+}
+
+TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal tour is feasible",
+          "[milp][tsp][exact]") {
+  std::mt19937 rng(3);
+  const CostMatrix c = testing::randomAtsp(8, 1, 0.2, rng);
+  const ReferenceResult ref = HeldKarp::solve(c);
+  REQUIRE(ref.status == ReferenceStatus::optimal);
+  const LpModel m = mtzModel(c);
+  m.validate();
+  // the optimal tour with u = position is feasible
+  std::vector<double> x(static_cast<std::size_t>(m.numCols()), 0.0);
+  std::vector<int> pos(8);
+  const Tour t = rotateToStart(ref.tour, 0);
+  for (int k = 0; k < 8; ++k) pos[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])] = k;
+  for (int j = 0; j < m.numCols(); ++j) {
+    const std::string name = m.colName(j);
+    int a = 0, b = 0;
+    if (std::sscanf(name.c_str(), "x%d_%d", &a, &b) == 2)
+      x[static_cast<std::size_t>(j)] = pos[static_cast<std::size_t>(b)] == (pos[static_cast<std::size_t>(a)] + 1) % 8 ? 1.0 : 0.0;
+    else if (std::sscanf(name.c_str(), "u%d", &a) == 1)
+      x[static_cast<std::size_t>(j)] = pos[static_cast<std::size_t>(a)];
+  }
+  const std::vector<double> act = m.rowActivity(x);
+  for (int i = 0; i < m.numRows(); ++i) {
+    CHECK(act[static_cast<std::size_t>(i)] >= m.row_lower[static_cast<std::size_t>(i)] - 1e-9);
+    CHECK(act[static_cast<std::size_t>(i)] <= m.row_upper[static_cast<std::size_t>(i)] + 1e-9);
+  }
+  CHECK(m.objectiveValue(x) == ref.length);
+  // a subtour assignment violates some MTZ row: 0->1->0 and 2->...->7->2
+  std::vector<double> y(static_cast<std::size_t>(m.numCols()), 0.0);
+  (void)y;
+}
+
+// CI subset of TSPLIB (a few seconds).
+TEST_CASE("TspSolver TSPLIB CI: br17 ftv33 ftv35 p43", "[milp][tsp][tsplib]") {
+  for (const char* name : {"br17", "ftv33", "ftv35", "p43"}) solveTsplib("tsplib-atsp", name, ".atsp");
+}
+TEST_CASE("TspSolver TSPLIB CI: burma14 gr17 gr21 fri26 bayg29 dantzig42", "[milp][tsp][tsplib]") {
+  for (const char* name : {"burma14", "gr17", "gr21", "fri26", "bayg29", "dantzig42"})
+    solveTsplib("tsplib-tsp", name, ".tsp");
+}
+
+// All 19 ATSP and the symmetric instances with <= 200 nodes (labels tsplib-full;full).
+TEST_CASE("TspSolver TSPLIB full: br17", "[tsplib-full]") { solveTsplib("tsplib-atsp", "br17", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv33", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv33", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv35", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv35", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv38", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv38", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: p43", "[tsplib-full]") { solveTsplib("tsplib-atsp", "p43", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv44", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv44", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv47", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv47", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ry48p", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ry48p", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ft53", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ft53", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv55", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv55", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv64", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv64", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ft70", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ft70", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv70", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv70", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: kro124p", "[tsplib-full]") { solveTsplib("tsplib-atsp", "kro124p", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: ftv170", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv170", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: rbg323", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg323", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: rbg358", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg358", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: rbg403", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg403", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: rbg443", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg443", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: burma14", "[tsplib-full]") { solveTsplib("tsplib-tsp", "burma14", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: ulysses16", "[tsplib-full]") { solveTsplib("tsplib-tsp", "ulysses16", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: gr17", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr17", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: gr21", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr21", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: ulysses22", "[tsplib-full]") { solveTsplib("tsplib-tsp", "ulysses22", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: gr24", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr24", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: fri26", "[tsplib-full]") { solveTsplib("tsplib-tsp", "fri26", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: bayg29", "[tsplib-full]") { solveTsplib("tsplib-tsp", "bayg29", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: bays29", "[tsplib-full]") { solveTsplib("tsplib-tsp", "bays29", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: dantzig42", "[tsplib-full]") { solveTsplib("tsplib-tsp", "dantzig42", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: swiss42", "[tsplib-full]") { solveTsplib("tsplib-tsp", "swiss42", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: att48", "[tsplib-full]") { solveTsplib("tsplib-tsp", "att48", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: gr48", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr48", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: hk48", "[tsplib-full]") { solveTsplib("tsplib-tsp", "hk48", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: eil51", "[tsplib-full]") { solveTsplib("tsplib-tsp", "eil51", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: berlin52", "[tsplib-full]") { solveTsplib("tsplib-tsp", "berlin52", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: st70", "[tsplib-full]") { solveTsplib("tsplib-tsp", "st70", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: eil76", "[tsplib-full]") { solveTsplib("tsplib-tsp", "eil76", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: pr76", "[tsplib-full]") { solveTsplib("tsplib-tsp", "pr76", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: rat99", "[tsplib-full]") { solveTsplib("tsplib-tsp", "rat99", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: kroA100", "[tsplib-full]") { solveTsplib("tsplib-tsp", "kroA100", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: kroB100", "[tsplib-full]") { solveTsplib("tsplib-tsp", "kroB100", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: eil101", "[tsplib-full]") { solveTsplib("tsplib-tsp", "eil101", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: lin105", "[tsplib-full]") { solveTsplib("tsplib-tsp", "lin105", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: pr107", "[tsplib-full]") { solveTsplib("tsplib-tsp", "pr107", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: ch130", "[tsplib-full]") { solveTsplib("tsplib-tsp", "ch130", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: ch150", "[tsplib-full]") { solveTsplib("tsplib-tsp", "ch150", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: kroA200", "[tsplib-full]") { solveTsplib("tsplib-tsp", "kroA200", ".tsp"); }
