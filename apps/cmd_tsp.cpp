@@ -29,6 +29,7 @@ struct TspCommandOptions {
   int start = 0;
   std::string model = "auto";
   bool gomory = false;
+  bool no_blossoms = false;
   double heuristic_time_s = -1.0;
 };
 
@@ -49,6 +50,7 @@ int runTsp(const TspCommandOptions& o) {
              : o.model == "tsp" ? milp::tsp::TspModel::symmetric
                                 : milp::tsp::TspModel::automatic;
   so.gomory_cuts = o.gomory;
+  so.blossom_cuts = !o.no_blossoms;
   so.heuristic_time_s = o.heuristic_time_s;
   if (spdlog::should_log(spdlog::level::info))
     so.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
@@ -66,6 +68,7 @@ int runTsp(const TspCommandOptions& o) {
     out["lp_iterations"] = r.stats.lp_iterations;
     out["cuts"] = r.stats.cuts;
     out["lazy_rows"] = r.stats.lazy_rows;
+    out["blossoms"] = r.stats.blossoms;
     out["method"] = r.stats.method;
     out["ap_bound"] = number(r.stats.ap_bound);
     out["root_bound"] = number(r.stats.root_bound);
@@ -97,6 +100,7 @@ void addTspCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--model", opts->model, "Branch-and-cut model: auto (edge model when symmetric), atsp, tsp")
       ->check(CLI::IsMember({"auto", "atsp", "tsp"}));
   sub->add_flag("--gomory", opts->gomory, "Let the engine add Gomory cuts besides the subtour cuts");
+  sub->add_flag("--no-blossoms", opts->no_blossoms, "Symmetric model: no blossom (2-matching) cuts");
   sub->add_option("--heuristic-time", opts->heuristic_time_s, "Seconds for the start heuristic (default: automatic)")
       ->check(CLI::NonNegativeNumber);
   commands.add(sub, [opts] { return runTsp(*opts); });

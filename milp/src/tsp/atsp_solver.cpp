@@ -147,7 +147,7 @@ std::vector<std::vector<int>> integerCycles(const Graph& g, std::span<const doub
 
 class SubtourHandler final : public ConstraintHandler {
  public:
-  SubtourHandler(const Graph& g, int max_cuts) : g_(g), max_cuts_(max_cuts) {}
+  SubtourHandler(const Graph& g, int max_cuts, bool blossoms) : g_(g), max_cuts_(max_cuts), blossoms_(blossoms) {}
   [[nodiscard]] std::string name() const override { return g_.symmetric ? "tsp-subtour" : "atsp-subtour"; }
 
   [[nodiscard]] std::vector<ConstraintRow> check(const CheckContext& context) override {
@@ -180,9 +180,89 @@ class SubtourHandler final : public ConstraintHandler {
       if (std::min(size, g_.n - size) < 2) continue;  // a single node: implied by the degree rows
       rows.push_back(secRow(g_, membership(g_.n, cut.nodes)));
     }
+    if (g_.symmetric && blossoms_) {
+      auto b = blossomRows(context.x);
+      blossom_rows_ += static_cast<std::int64_t>(b.size());
+      for (auto& row : b) rows.push_back(std::move(row));
+    }
     if (!rows.empty()) ++rounds_;
     return rows;
   }
+
+  /// Fast blossom heuristic (Padberg-Hong odd components): the handles H are
+  /// the connected components of the fractional edges (eps < x_e < 1 - eps);
+  /// the teeth F are the edges of value ~1 leaving H. With |F| odd >= 3 and
+  /// pairwise disjoint teeth, the 2-matching inequality
+  ///     x(E(H)) + x(F) <= |H| + (|F| - 1) / 2
+  /// is valid for every tour; it is returned when x violates it.
+  [[nodiscard]] std::vector<ConstraintRow> blossomRows(std::span<const double> x) const {
+    constexpr double kEps = 1e-6;
+    const int n = g_.n;
+    std::vector<int> parent(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v) parent[static_cast<std::size_t>(v)] = v;
+    auto find = [&](int v) {
+      while (parent[static_cast<std::size_t>(v)] != v) {
+        parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+        v = parent[static_cast<std::size_t>(v)];
+      }
+      return v;
+    };
+    std::vector<char> fractional_node(static_cast<std::size_t>(n), 0);
+    for (std::size_t k = 0; k < g_.ends.size(); ++k)
+      if (x[k] > kEps && x[k] < 1.0 - kEps) {
+        const auto [a, b] = g_.ends[k];
+        fractional_node[static_cast<std::size_t>(a)] = fractional_node[static_cast<std::size_t>(b)] = 1;
+        parent[static_cast<std::size_t>(find(a))] = find(b);
+      }
+    std::vector<std::vector<int>> comps(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v)
+      if (fractional_node[static_cast<std::size_t>(v)]) comps[static_cast<std::size_t>(find(v))].push_back(v);
+    std::vector<ConstraintRow> rows;
+    std::vector<char> in_h(static_cast<std::size_t>(n), 0);
+    std::vector<char> used_outside(static_cast<std::size_t>(n), 0);
+    for (const auto& h : comps) {
+      if (h.size() < 3 || static_cast<int>(h.size()) > n - 3) continue;
+      for (const int v : h) in_h[static_cast<std::size_t>(v)] = 1;
+      double lhs = 0.0;
+      std::vector<int> teeth;
+      bool disjoint = true;
+      for (std::size_t k = 0; k < g_.ends.size(); ++k) {
+        const auto [a, b] = g_.ends[k];
+        const bool ia = in_h[static_cast<std::size_t>(a)] != 0, ib = in_h[static_cast<std::size_t>(b)] != 0;
+        if (ia && ib) {
+          lhs += x[k];
+        } else if ((ia || ib) && x[k] >= 1.0 - kEps) {
+          const int out = ia ? b : a;
+          if (used_outside[static_cast<std::size_t>(out)]) disjoint = false;
+          used_outside[static_cast<std::size_t>(out)] = 1;
+          teeth.push_back(static_cast<int>(k));
+          lhs += x[k];
+        }
+      }
+      for (const int k : teeth) {
+        const auto [a, b] = g_.ends[static_cast<std::size_t>(k)];
+        used_outside[static_cast<std::size_t>(in_h[static_cast<std::size_t>(a)] ? b : a)] = 0;
+      }
+      const double rhs = static_cast<double>(h.size()) + static_cast<double>(teeth.size() / 2);
+      if (disjoint && teeth.size() >= 3 && teeth.size() % 2 == 1 && lhs > rhs + 1e-4) {
+        ConstraintRow row;
+        for (std::size_t k = 0; k < g_.ends.size(); ++k)
+          if (in_h[static_cast<std::size_t>(g_.ends[k].first)] && in_h[static_cast<std::size_t>(g_.ends[k].second)]) {
+            row.cols.push_back(static_cast<int>(k));
+            row.values.push_back(1.0);
+          }
+        for (const int k : teeth) {
+          row.cols.push_back(k);
+          row.values.push_back(1.0);
+        }
+        row.upper = rhs;
+        rows.push_back(std::move(row));
+      }
+      for (const int v : h) in_h[static_cast<std::size_t>(v)] = 0;
+    }
+    return rows;
+  }
+  [[nodiscard]] std::int64_t blossomCount() const { return blossom_rows_; }
 
   [[nodiscard]] std::int64_t lazyRows() const { return lazy_rows_; }
   [[nodiscard]] std::int64_t rounds() const { return rounds_; }
@@ -190,6 +270,8 @@ class SubtourHandler final : public ConstraintHandler {
  private:
   const Graph& g_;
   int max_cuts_;
+  bool blossoms_;
+  std::int64_t blossom_rows_ = 0;
   std::int64_t lazy_rows_ = 0;
   std::int64_t rounds_ = 0;
 };
@@ -325,7 +407,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   result.stats.method = use_symmetric ? "branch-and-cut-tsp" : "branch-and-cut-atsp";
   const Graph g = buildGraph(cost, use_symmetric);
   const LpModel model = buildModel(g, cost);
-  SubtourHandler handler(g, options.max_secs_per_round);
+  SubtourHandler handler(g, options.max_secs_per_round, options.blossom_cuts);
   MipSolver::Options mo;
   mo.time_limit_s = std::max(0.0, options.time_limit_s - secondsSince(t0));
   mo.relative_gap = options.relative_gap;
@@ -344,6 +426,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   result.stats.cuts = r.cuts_added;
   result.stats.lazy_rows = handler.lazyRows();
   result.stats.sec_rounds = handler.rounds();
+  result.stats.blossoms = handler.blossomCount();
   result.stats.root_bound = r.root_bound;
   if (r.has_solution) {
     const Tour t = tourOfPoint(g, r.x, options.start);

@@ -24,6 +24,11 @@
 //    violated SEC); separate() runs the connected-components pass and then the
 //    min-cut routines of separation.h (Dinic flows root <-> t for the ATSP,
 //    Stoer-Wagner phase cuts for the TSP), several violated sets per round.
+//    For the edge model separate() also returns violated blossom (2-matching)
+//    inequalities  x(E(H)) + x(F) <= |H| + (|F|-1)/2  (|F| odd >= 3, disjoint
+//    teeth) found by the odd-component heuristic: H = a connected component of
+//    the fractional edges, F = the edges of value 1 leaving H. Measured: pr76
+//    from time limit (root bound 105120) to optimal in 14 s (root 106312).
 //    A SEC is always written in the inside form x(A(T)) <= |T| - 1 over the
 //    smaller side T of the cut (at most min(|S|, n-|S|)^2 entries, never more
 //    than the cut form).
@@ -72,7 +77,8 @@ struct TspStatistics {
   std::int64_t lp_iterations = 0; ///< simplex iterations
   std::int64_t cuts = 0;          ///< cutting planes added (SECs from separate(), Gomory, ...)
   std::int64_t lazy_rows = 0;     ///< SECs added by check() on integer candidates
-  std::int64_t sec_rounds = 0;    ///< separate() calls that returned at least one SEC
+  std::int64_t sec_rounds = 0;    ///< separate() calls that returned at least one row
+  std::int64_t blossoms = 0;      ///< blossom inequalities returned by separate()
   double ap_bound = -kInf;        ///< assignment lower bound (asymmetric relaxation)
   double root_bound = -kInf;      ///< root LP bound after cuts
   double heuristic_length = kInf; ///< length of the start tour
@@ -99,6 +105,9 @@ class TspSolver {
     double heuristic_time_s = -1.0;
     std::uint64_t heuristic_seed = 1;
     int max_secs_per_round = 64;        ///< violated sets returned per separate() call at most
+    /// Symmetric model: also separate blossom (2-matching) inequalities by the
+    /// odd-component heuristic (see atsp_solver.cpp).
+    bool blossom_cuts = true;
     bool gomory_cuts = false;           ///< let the engine add Gomory cuts too (measured: SECs suffice)
     double relative_gap = 1e-9;         ///< stop when (incumbent - bound) / incumbent <= this
     /// Receives the engine's progress lines; empty: silent.
