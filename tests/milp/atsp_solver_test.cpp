@@ -241,11 +241,11 @@ TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal to
 }
 
 // CI subset of TSPLIB (a few seconds).
-TEST_CASE("TspSolver TSPLIB CI: br17 ftv33 ftv35 p43", "[milp][tsp][tsplib]") {
-  for (const char* name : {"br17", "ftv33", "ftv35", "p43"}) solveTsplib("tsplib-atsp", name, ".atsp");
+TEST_CASE("TspSolver TSPLIB CI: br17 ftv33 ftv35 ftv38 ft53", "[milp][tsp][tsplib]") {
+  for (const char* name : {"br17", "ftv33", "ftv35", "ftv38", "ft53"}) solveTsplib("tsplib-atsp", name, ".atsp");
 }
-TEST_CASE("TspSolver TSPLIB CI: burma14 gr17 gr21 fri26 bayg29 dantzig42", "[milp][tsp][tsplib]") {
-  for (const char* name : {"burma14", "gr17", "gr21", "fri26", "bayg29", "dantzig42"})
+TEST_CASE("TspSolver TSPLIB CI: burma14 gr17 gr21 fri26 bayg29 dantzig42 att48", "[milp][tsp][tsplib]") {
+  for (const char* name : {"burma14", "gr17", "gr21", "fri26", "bayg29", "dantzig42", "att48"})
     solveTsplib("tsplib-tsp", name, ".tsp");
 }
 
