@@ -3,8 +3,7 @@
 // per checker rule (exit 1, the rule named), and `duet generate` determinism.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "cli_harness.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,56 +18,18 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using duet_cli_test::q;
+using duet_cli_test::Run;
+using duet_cli_test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A scratch directory for one test case, removed afterwards.
-class Scratch {
+// The scratch directory, with JSON documents written as files too.
+class Scratch : public duet_cli_test::Scratch {
  public:
-  Scratch() {
-    std::string tmpl = (fs::temp_directory_path() / "duet-cli-test-XXXXXX").string();
-    REQUIRE(::mkdtemp(tmpl.data()) != nullptr);
-    dir_ = tmpl;
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path path(const std::string& name) const { return dir_ / name; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
-    return path(name);
-  }
+  using duet_cli_test::Scratch::write;
   fs::path write(const std::string& name, const Json& j) const { return write(name, j.dump(1)); }
-
-  Run duet(const std::string& args) const {
-    const std::string cmd = std::string("'") + DUET_BINARY + "' " + args + " >'" + path("stdout").string() + "' 2>'" +
-                            path("stderr").string() + "'";
-    const int status = std::system(cmd.c_str());
-    Run r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(path("stdout"));
-    r.err = slurp(path("stderr"));
-    return r;
-  }
-
- private:
-  fs::path dir_;
 };
 
 Json example(const std::string& name) { return Json::parse(slurp(fs::path(DUET_EXAMPLES_DIR) / name)); }
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 // `duet check` of a (possibly mutated) problem against the hand-made solution.
 Run checkProblem(const Scratch& s, const Json& problem) {

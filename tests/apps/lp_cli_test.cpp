@@ -2,8 +2,7 @@
 // parse error naming file, line and token, and silence under --quiet.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "cli_harness.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -19,44 +18,9 @@ using Json = nlohmann::json;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-class Dir {
- public:
-  Dir() {
-    std::string t = (fs::temp_directory_path() / "duet-lp-test-XXXXXX").string();
-    REQUIRE(::mkdtemp(t.data()) != nullptr);
-    dir_ = t;
-  }
-  ~Dir() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path path(const std::string& n) const { return dir_ / n; }
-  fs::path write(const std::string& n, const std::string& text) const {
-    std::ofstream(path(n)) << text;
-    return path(n);
-  }
-  Run duet(const std::string& args) const {
-    const std::string cmd = std::string("'") + DUET_BINARY + "' " + args + " >'" + path("out").string() + "' 2>'" +
-                            path("err").string() + "'";
-    const int st = std::system(cmd.c_str());
-    return Run{WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(path("out")), slurp(path("err"))};
-  }
-
- private:
-  fs::path dir_;
-};
+using duet_cli_test::Run;
+using duet_cli_test::slurp;
+using Dir = duet_cli_test::Scratch;
 
 // min x + 2y  s.t.  x + y >= 3,  0 <= x <= 2,  y >= 0:  optimum x = 2, y = 1, objective 4.
 const char* kLp =
