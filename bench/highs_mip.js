@@ -1,4 +1,4 @@
-// Runs HiGHS (npm package `highs`, WebAssembly, one thread) as a MILP solver on
+// Runs HiGHS (npm package `highs`: WebAssembly, always single-threaded; it refuses a `threads` option) as a MILP solver on
 // one MPS file; prints one JSON object {status, objective, bound, time_s, version}.
 // time_s covers the MPS load and the solve (not node start-up or module loading).
 // Usage: node highs_mip.js FILE.mps TIME_LIMIT_S   (HIGHS_JS: path of the package)
@@ -14,7 +14,7 @@ const kStatus = {7: "optimal", 8: "infeasible", 13: "time_limit"};
   const t0 = process.hrtime.bigint();
   const model = highs.createModel({format: "mps", data});
   try {
-    model.options.set({output_flag: false, time_limit: Number(limit), threads: 1});
+    model.options.set({output_flag: false, time_limit: Number(limit)});
     model.run();
     const t1 = process.hrtime.bigint();
     const code = model.getModelStatus();
