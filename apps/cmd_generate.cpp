@@ -1,5 +1,7 @@
 // duet generate picker: random monotone picker instances (core/picker_generator.h),
 // identical for the same options on every machine. Writes to stdout or --out.
+// Poses are kept reachable from the arms' homes in the free space of the arm disc
+// (planners/picker_reachability.h, passed to core as the pose_reachable hook).
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -13,6 +15,7 @@
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "duet/core/picker_generator.h"
+#include "duet/planners/picker_reachability.h"
 
 namespace duet::app {
 namespace {
@@ -27,6 +30,8 @@ int runGeneratePicker(const GeneratePickerCommandOptions& o) {
   core::PickerGeneratorOptions gen = o.gen;
   gen.table_width = o.table[0];
   gen.table_height = o.table[1];
+  // Every pose must be connected to the homes of the arms that reach it (planners/picker_reachability.h).
+  gen.pose_reachable = planners::pickerReachabilityHook();
   core::Problem problem;
   try {
     problem = core::generatePicker(gen);
@@ -61,7 +66,7 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--object-radius", g.object_radius, "Object footprint radius, metres")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--obstacles", g.obstacles, "Number of rectangular obstacles")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--obstacles", g.obstacles, "Number of random polygonal obstacles (convex and non-convex)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--table", opts->table, "Table width and height, metres")->expected(2)->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--per-unit", g.per_unit, "Cost per metre of arm motion")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--pick-drop", g.pick_drop, "Cost of one pick-and-drop")->capture_default_str()->check(CLI::NonNegativeNumber);
