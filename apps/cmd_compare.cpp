@@ -35,6 +35,7 @@ struct CompareCommandOptions {
   double time_limit_s = 60.0;
   std::uint64_t seed = 1;
   std::string planner = "fast";
+  std::string tour = "auto";
   std::string csv;
 };
 
@@ -74,6 +75,7 @@ int runCompare(const CompareCommandOptions& o) {
     request.time_limit_s = o.time_limit_s;
     request.seed = o.seed;
     request.planner = o.planner;
+    request.tour = core::parseTourMethod(o.tour).value_or(core::TourMethod::kAuto);
     if (!core::makeMethod(request.method, request.seed)) {
       throw core::InputError("duet compare --methods", "", "unknown method (expected tom, milp, exhaustive, random or single, optionally prefixed lazy-)", name);
     }
@@ -152,6 +154,7 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--planner", opts->planner, "Motion planner: fast | straight (see duet solve --help)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fast", "straight"}));
+  sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv, "Also write the table as CSV to this file (atomically)");
   commands.add(sub, [opts] { return runCompare(*opts); });

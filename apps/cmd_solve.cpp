@@ -33,6 +33,7 @@ struct SolveCommandOptions {
   double time_limit_s = 300.0;
   std::uint64_t seed = 1;
   std::string planner = "fast";
+  std::string tour = "auto";
   std::string out;
   bool json = false;
   std::string export_mps;
@@ -49,6 +50,7 @@ int runSolve(const SolveCommandOptions& o) {
   request.time_limit_s = o.time_limit_s;
   request.seed = o.seed;
   request.planner = o.planner;
+  request.tour = core::parseTourMethod(o.tour).value_or(core::TourMethod::kAuto);
   if (!o.export_mps.empty()) {
     if (o.method != "milp") throw core::InputError("duet solve --export-mps", "", "needs --method milp", o.method);
     // The model of core/rearrangement_milp.h with MTZ subtour rows, on the command's
@@ -90,6 +92,7 @@ int runSolve(const SolveCommandOptions& o) {
     j["planning_time_s"] = r.planning_time_s;
     j["rounds"] = r.rounds;
     j["tour_optimal"] = r.tour_optimal;
+    if (!r.tour_method.empty()) j["tour_method"] = r.tour_method;
     j["transfers"] = r.plan.transfers.size();
     if (!solved) j["message"] = r.message;
     fmt::print("{}\n", j.dump());
@@ -127,6 +130,7 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
                   "(straight segments, colliding motions fail)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fast", "straight"}));
+  sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");
   sub->add_flag("--json", opts->json, "Print one JSON object: status, method, space, cost, planner_queries, time_s, ...");

@@ -6,7 +6,7 @@
 namespace duet::app {
 
 MethodRun runMethod(const core::Problem& problem, const MethodRequest& request, const std::string& what) {
-  std::unique_ptr<core::RearrangementMethod> method = core::makeMethod(request.method, request.seed);
+  std::unique_ptr<core::RearrangementMethod> method = core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour});
   if (!method) {
     throw core::InputError(what, "", "unknown method (expected tom, milp, exhaustive, random or single)",
                            request.method);

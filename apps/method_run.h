@@ -18,7 +18,13 @@ struct MethodRequest {
   double time_limit_s = 300.0;  ///< seconds
   std::uint64_t seed = 1;       ///< random split
   std::string planner = "fast"; ///< motion planner: fast | straight (collision_checked_oracle.h)
+  core::TourMethod tour = core::TourMethod::kAuto;  ///< tour stage of tom / single (tour_solver.h)
 };
+
+/// The help text of the commands' --tour option.
+inline constexpr const char* kTourOptionHelp =
+    "Tour stage of tom and single: auto (proven optimal by branch-and-cut up to 600 tour vertices, "
+    "heuristic above) | exact (always branch-and-cut, within the time limit) | heuristic";
 
 struct MethodRun {
   core::SolveResult result;

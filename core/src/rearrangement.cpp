@@ -83,11 +83,14 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline
     }
     TourSolver::Options tour_options = options_.tour;
     tour_options.start = 0;
+    tour_options.time_limit_s = std::max(1e-3, std::min(tour_options.time_limit_s, deadline.remainingSeconds()));
     const TourResult tour = TourSolver::solve(c, tour_options);
     if (tour.hasTour()) {
       Plan plan;
       for (std::size_t k = 1; k < tour.tour.size(); ++k) plan.transfers.push_back(vertex(tour.tour[k]));
-      return solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
+      Candidate cand = solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
+      cand.tour_method = tour.method;
+      return cand;
     }
     if (attempt >= options_.max_matching_retries) {
       return noCandidate(SolveStatus::kNoPlan, "no tour over the matched transfers avoids the failed transits (" +
@@ -311,21 +314,24 @@ Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const Deadline
     for (int u = 1; u <= n; ++u) c(u, 0) = costs.transit(vertex(u), kHome);
     TourSolver::Options tour_options = options_.tour;
     tour_options.start = 0;
+    tour_options.time_limit_s = std::max(1e-3, std::min(tour_options.time_limit_s, deadline.remainingSeconds()));
     const TourResult tour = TourSolver::solve(c, tour_options);
     if (!tour.hasTour() || !(tour.length < best.cost)) continue;
     Plan plan;
     for (std::size_t k = 1; k < tour.tour.size(); ++k) plan.transfers.push_back(vertex(tour.tour[k]));
     best = solvedCandidate(std::move(plan), tour.length, tour.status == TourStatus::kOptimal);
+    best.tour_method = tour.method;
   }
   return best;
 }
 
-std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed) {
-  if (name == "tom") return std::make_unique<TomMethod>();
+std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed,
+                                                const TourSolver::Options& tour) {
+  if (name == "tom") return std::make_unique<TomMethod>(TomMethod::Options{.tour = tour});
   if (name == "exhaustive") return std::make_unique<ExhaustiveMethod>();
   if (name == "milp") return std::make_unique<MilpMethod>();
   if (name == "random") return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = seed});
-  if (name == "single") return std::make_unique<SingleArmMethod>();
+  if (name == "single") return std::make_unique<SingleArmMethod>(SingleArmMethod::Options{.tour = tour});
   return nullptr;
 }
 
@@ -425,6 +431,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
     cand = method.propose(costs, r.space, deadline);
     ++r.rounds;
     r.tour_optimal = cand.tour_optimal;
+    r.tour_method = cand.tour_method;
     if (cand.status != SolveStatus::kSolved) {
       r.status = cand.status;
       r.message = cand.message;

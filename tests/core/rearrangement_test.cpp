@@ -1,11 +1,14 @@
-// Task-level methods (core/rearrangement.h) on `duet generate picker` instances with
-// r = 0 and no obstacles, straight-line oracle, against independent references:
+// Task-level methods (core/rearrangement.h, core/rearrangement_milp.h) on `duet
+// generate picker` instances with r = 0 and no obstacles, straight-line oracle, against
+// independent references (rearrangement_test_util.h):
 //  * a brute-force enumeration of every plan of the space, costed by core::planCost
-//    over core::straightLineLengths (not by the oracle, not by the DP);
+//    over core::straightLineLengths (not by the oracle, not by the DP or the MILP);
 //  * a brute-force minimum-weight perfect matching of the transfer graph;
 //  * the plan checker (check/plan_checker.h, what `duet check` runs) on every solution;
-//  * the query counts of paper Eqs. 6 and 12.
-// The big sweep (n = 1..8, 50 seeds, both spaces, with and without split reach) is
+//  * the query counts of paper Eqs. 6 and 12;
+//  * Held-Karp for the tour stage.
+// The acceptance sweep (n = 1..8, 50 seeds, both spaces, with and without split reach:
+// exhaustive = MILP, TOM >= optimum, TOM's transfers = brute-force matching) is
 // labelled `full`; CI runs a few seeds of the same battery.
 #include <catch2/catch.hpp>
 
@@ -20,6 +23,8 @@
 #include "duet/core/motion_oracle.h"
 #include "duet/core/picker_generator.h"
 #include "duet/core/rearrangement.h"
+#include "duet/core/rearrangement_milp.h"
+#include "rearrangement_test_util.h"
 #include "test_oracles.h"
 
 using namespace duet;
@@ -30,66 +35,18 @@ using core::Transfer;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::bruteForceOptimum;
+using test::eq6Queries;
+using test::kInf;
+using test::Outcome;
+using test::permutations;
+using test::relClose;
 
-core::Problem instance(int n, std::uint64_t seed, bool split) {
-  core::PickerGeneratorOptions g;
-  g.objects = n;
-  g.seed = seed;
-  g.arm_radius = 0.0;
-  g.object_radius = 0.01;
-  g.split_reach = split;
-  g.pick_drop = seed % 2 == 0 ? 0.0 : 0.05;  // with and without pick/drop cost
-  return core::generatePicker(g);
-}
+core::Problem instance(int n, std::uint64_t seed, bool split) { return test::pickerInstance(n, seed, split); }
 
-double permutations(int n, int k) {
-  double p = 1.0;
-  for (int i = 0; i < k; ++i) p *= n - i;
-  return n >= k ? p : 0.0;
-}
-
-bool relClose(double a, double b, double rel = 1e-9) { return std::abs(a - b) <= rel * std::max({1.0, std::abs(a), std::abs(b)}); }
-
-// Eq. 4 cost of a plan by the foundation's code, independently of the oracle.
-double referenceCost(const core::Problem& p, const core::Plan& plan) {
-  return core::planCost(p.cost, plan, core::straightLineLengths(p, plan)).total;
-}
-
-// Minimum over every plan of the space, by plain enumeration of transfer sequences.
-double bruteForceOptimum(const core::Problem& p, PlanSpace space) {
-  const int n = p.numObjects();
-  if (n == 0) return 0.0;
-  std::vector<char> moved(static_cast<std::size_t>(n), 0);
-  core::Plan plan;
-  double best = kInf;
-  int idle_used = 0;
-  std::function<void(int)> rec = [&](int left) {
-    if (left == 0) {
-      best = std::min(best, referenceCost(p, plan));
-      return;
-    }
-    for (int a = -1; a < n; ++a) {
-      if (a >= 0 && (moved[static_cast<std::size_t>(a)] || !p.reaches(0, a))) continue;
-      for (int b = -1; b < n; ++b) {
-        if (b >= 0 && (b == a || moved[static_cast<std::size_t>(b)] || !p.reaches(1, b))) continue;
-        if (a < 0 && b < 0) continue;
-        const bool idle = a < 0 || b < 0;
-        if (idle && space == PlanSpace::kPaired && idle_used >= n % 2) continue;
-        if (a >= 0) moved[static_cast<std::size_t>(a)] = 1;
-        if (b >= 0) moved[static_cast<std::size_t>(b)] = 1;
-        idle_used += idle ? 1 : 0;
-        plan.transfers.push_back(Transfer{{a, b}});
-        rec(left - (idle ? 1 : 2));
-        plan.transfers.pop_back();
-        idle_used -= idle ? 1 : 0;
-        if (a >= 0) moved[static_cast<std::size_t>(a)] = 0;
-        if (b >= 0) moved[static_cast<std::size_t>(b)] = 0;
-      }
-    }
-  };
-  rec(n);
-  return best;
+Outcome run(const core::Problem& p, const std::string& method, PlanSpace space, core::Evaluation eval,
+            core::MotionOracle* oracle_in = nullptr) {
+  return test::runMethod(p, method, space, eval, oracle_in);
 }
 
 // Eq. 4 cost of one transfer, from the geometry directly.
@@ -136,32 +93,6 @@ double planTransferCost(const core::Problem& p, const core::Plan& plan) {
   return s;
 }
 
-struct Outcome {
-  core::SolveResult result;
-  bool valid = false;  // solution passes the checker (when solved)
-};
-
-Outcome run(const core::Problem& p, const std::string& method, PlanSpace space, core::Evaluation eval,
-            core::MotionOracle* oracle_in = nullptr) {
-  core::StraightLineOracle own(p);
-  core::MotionOracle& oracle = oracle_in ? *oracle_in : own;
-  auto m = core::makeMethod(method, 7);
-  REQUIRE(m);
-  Outcome o;
-  o.result = core::solveRearrangement(oracle, *m, {.space = space, .evaluation = eval, .time_limit_s = 60.0});
-  if (o.result.status == SolveStatus::kSolved) {
-    const core::Solution s = core::toSolution(oracle, o.result);
-    const check::CheckReport report = check::checkSolution(p, s);
-    if (!report.valid()) {
-      for (const auto& v : report.violations) WARN(method << ": op " << v.operation << " [" << v.rule << "] " << v.message);
-    }
-    o.valid = report.valid();
-    CHECK(!core::planDefect(p, o.result.plan, o.result.space));
-    CHECK(relClose(o.result.cost, referenceCost(p, o.result.plan)));
-  }
-  return o;
-}
-
 void battery(int n, std::uint64_t seed, bool split) {
   const core::Problem p = instance(n, seed, split);
   const double general_brute = n <= 6 ? bruteForceOptimum(p, PlanSpace::kGeneral) : kInf;
@@ -171,8 +102,9 @@ void battery(int n, std::uint64_t seed, bool split) {
     const Outcome ex = run(p, "exhaustive", space, core::Evaluation::kEager);
     if (infeasible) {
       // Every method says so with a clear status, eagerly and lazily.
-      for (const char* m : {"exhaustive", "tom", "random"}) {
+      for (const char* m : {"exhaustive", "milp", "tom", "random"}) {
         for (auto e : {core::Evaluation::kEager, core::Evaluation::kLazy}) {
+          INFO(m << " " << core::evaluationName(e));
           const Outcome o = run(p, m, space, e);
           CHECK(o.result.status == SolveStatus::kInfeasible);
           CHECK(!o.result.message.empty());
@@ -186,6 +118,13 @@ void battery(int n, std::uint64_t seed, bool split) {
     const bool brute = space == PlanSpace::kPaired ? n <= 8 : n <= 6;
     if (brute) CHECK(relClose(opt, space == PlanSpace::kGeneral ? general_brute : bruteForceOptimum(p, space)));
 
+    // The MILP (Eqs. A-I, lazy subtour rows) proves the same optimum.
+    const Outcome mi = run(p, "milp", space, core::Evaluation::kEager);
+    REQUIRE(mi.result.status == SolveStatus::kSolved);
+    CHECK(mi.valid);
+    CHECK(mi.result.tour_optimal);
+    CHECK(relClose(mi.result.cost, opt));
+
     const Outcome tom = run(p, "tom", space, core::Evaluation::kEager);
     REQUIRE(tom.result.status == SolveStatus::kSolved);
     CHECK(tom.valid);
@@ -195,14 +134,15 @@ void battery(int n, std::uint64_t seed, bool split) {
     }
     if (space == PlanSpace::kPaired && n % 2 == 0 && !split && n >= 2) {
       // Eq. 6 and Eq. 12's denominator.
-      const double eq6 = permutations(n, 2) + permutations(n, 2) * permutations(n - 2, 2) + 2 * permutations(n, 2);
-      CHECK(static_cast<double>(ex.result.planner_queries) == eq6);
+      CHECK(static_cast<double>(ex.result.planner_queries) == eq6Queries(n));
+      CHECK(static_cast<double>(mi.result.planner_queries) == eq6Queries(n));
       CHECK(static_cast<double>(tom.result.planner_queries) == permutations(n, 2) + permutations(n / 2 + 1, 2));
       const Outcome lazy_tom = run(p, "tom", space, core::Evaluation::kLazy);
       CHECK(lazy_tom.result.planner_queries < tom.result.planner_queries);
     }
-    for (const char* m : {"tom", "exhaustive", "random", "single"}) {
+    for (const char* m : {"tom", "exhaustive", "milp", "random", "single"}) {
       for (auto e : {core::Evaluation::kEager, core::Evaluation::kLazy}) {
+        if (std::string(m) == "milp" && e == core::Evaluation::kEager) continue;  // mi above
         INFO(m << " " << core::evaluationName(e));
         const Outcome o = run(p, m, space, e);
         if (std::string(m) == "single") {
@@ -224,8 +164,8 @@ void battery(int n, std::uint64_t seed, bool split) {
           CHECK(o.result.cost >= opt - 1e-9 * std::max(1.0, opt));
         }
         CHECK(o.valid);
-        // Straight-line estimates are exact, so lazy exhaustive is exact too.
-        if (std::string(m) == "exhaustive") CHECK(relClose(o.result.cost, opt));
+        // Straight-line estimates are exact, so lazy exhaustive and lazy MILP are exact too.
+        if (std::string(m) == "exhaustive" || std::string(m) == "milp") CHECK(relClose(o.result.cost, opt));
       }
     }
   }
@@ -257,8 +197,10 @@ TEST_CASE("query counts of Eqs. 6 and 12 for even n", "[core][rearrangement]") {
     const Outcome ex = run(p, "exhaustive", PlanSpace::kPaired, core::Evaluation::kEager);
     const Outcome tom = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kEager);
     const Outcome lazy = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kLazy);
+    const Outcome mi = run(p, "milp", PlanSpace::kPaired, core::Evaluation::kEager);
     const double np2 = permutations(n, 2);
     CHECK(static_cast<double>(ex.result.planner_queries) == np2 + np2 * permutations(n - 2, 2) + 2 * np2);
+    CHECK(mi.result.planner_queries == ex.result.planner_queries);
     CHECK(static_cast<double>(tom.result.planner_queries) == np2 + permutations(n / 2 + 1, 2));
     // Lazy TOM plans one candidate: n/2 transfers and n/2 + 1 transits.
     CHECK(lazy.result.planner_queries == n + 1);
@@ -276,7 +218,8 @@ TEST_CASE("the paired space with unbalanced reach has no plan", "[core][rearrang
   p.objects[3].start.x = p.objects[3].start.y = 0.0;
   p.objects[3].goal.x = p.objects[3].goal.y = 0.0;
   REQUIRE(core::spaceInfeasibility(p, PlanSpace::kPaired));
-  for (const char* m : {"tom", "exhaustive", "random"}) {
+  for (const char* m : {"tom", "exhaustive", "milp", "random"}) {
+    INFO(m);
     CHECK(run(p, m, PlanSpace::kPaired, core::Evaluation::kEager).result.status == SolveStatus::kInfeasible);
     CHECK(run(p, m, PlanSpace::kPaired, core::Evaluation::kLazy).result.status == SolveStatus::kInfeasible);
     const Outcome general = run(p, m, PlanSpace::kGeneral, core::Evaluation::kEager);
@@ -288,18 +231,7 @@ TEST_CASE("the paired space with unbalanced reach has no plan", "[core][rearrang
   CHECK(run(p, "single", PlanSpace::kGeneral, core::Evaluation::kEager).result.status == SolveStatus::kInfeasible);
 }
 
-namespace {
-
-bool usesFailedMotion(const test::FailingOracle& oracle, const core::Plan& plan) {
-  Transfer prev = core::kHome;
-  for (const Transfer& t : plan.transfers) {
-    if (oracle.fails(prev, t) || oracle.fails(t)) return true;
-    prev = t;
-  }
-  return !plan.transfers.empty() && oracle.fails(prev, core::kHome);
-}
-
-}  // namespace
+using test::usesFailedMotion;
 
 TEST_CASE("lazy evaluation with 20% of the motions failing", "[core][rearrangement][lazy]") {
   int solved = 0, total = 0;
@@ -377,29 +309,135 @@ TEST_CASE("iterative TOM explores another matching when no tour exists", "[core]
   }
 }
 
-TEST_CASE("tour solver: exact and heuristic tours are valid", "[core][tour]") {
-  for (int n : {5, 12, 15, 16, 30, 80}) {
-    milp::tsp::CostMatrix c(n);
-    std::uint64_t s = static_cast<std::uint64_t>(n);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        c(i, j) = i == j ? 0.0 : static_cast<double>(s >> 40) / 16777216.0;
-      }
-    }
-    const core::TourResult r = core::TourSolver::solve(c, {.start = 2});
-    REQUIRE(r.hasTour());
-    CHECK(milp::tsp::isHamiltonianCycle(n, r.tour));
-    CHECK(r.tour.front() == 2);
-    CHECK(relClose(r.length, milp::tsp::tourLength(c, r.tour)));
-    if (n <= 15) CHECK(r.status == core::TourStatus::kOptimal);
-    CHECK(r.lower_bound <= r.length + 1e-9);
-    if (r.status == core::TourStatus::kOptimal) CHECK(relClose(r.lower_bound, r.length));
-    if (n <= 15) {
-      // The heuristic never beats the proven optimum.
-      const core::TourResult h = core::TourSolver::solve(c, {.start = 2, .exact_max_nodes = 1});
-      REQUIRE(h.hasTour());
-      CHECK(h.length >= r.length - 1e-9);
+namespace {
+
+// A random dense ATSP matrix (deterministic LCG), entries in [0, 1).
+milp::tsp::CostMatrix randomMatrix(int n, std::uint64_t seed) {
+  milp::tsp::CostMatrix c(n);
+  std::uint64_t s = seed;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      s = s * 6364136223846793005ull + 1442695040888963407ull;
+      c(i, j) = i == j ? 0.0 : static_cast<double>(s >> 40) / 16777216.0;
     }
   }
+  return c;
+}
+
+void checkTour(const milp::tsp::CostMatrix& c, const core::TourResult& r, int start) {
+  REQUIRE(r.hasTour());
+  CHECK(milp::tsp::isHamiltonianCycle(c.size(), r.tour));
+  CHECK(r.tour.front() == start);
+  CHECK(relClose(r.length, milp::tsp::tourLength(c, r.tour)));
+  CHECK(r.lower_bound <= r.length + 1e-9);
+  if (r.status == core::TourStatus::kOptimal) CHECK(relClose(r.lower_bound, r.length));
+}
+
+// The three paths of TourSolver at a size Held-Karp still solves: Held-Karp itself,
+// heuristic + branch-and-cut (exact_max_nodes = 1 forces it past Held-Karp), and the
+// heuristic alone.
+core::TourResult heldKarp(const milp::tsp::CostMatrix& c, int start) {
+  return core::TourSolver::solve(c, {.start = start, .exact_max_nodes = 15});
+}
+core::TourResult branchAndCut(const milp::tsp::CostMatrix& c, int start) {
+  return core::TourSolver::solve(c, {.start = start, .method = core::TourMethod::kExact, .exact_max_nodes = 1});
+}
+core::TourResult heuristicOnly(const milp::tsp::CostMatrix& c, int start) {
+  return core::TourSolver::solve(c, {.start = start, .method = core::TourMethod::kHeuristic, .exact_max_nodes = 1});
+}
+
+}  // namespace
+
+TEST_CASE("tour solver: branch-and-cut and heuristic paths against Held-Karp, 13-15 nodes", "[core][tour]") {
+  int by_branch_and_cut = 0;
+  for (int n : {13, 14, 15}) {
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      milp::tsp::CostMatrix c = randomMatrix(n, seed * 1000 + static_cast<std::uint64_t>(n));
+      if (seed % 3 == 0) {  // forbid a third of the arcs (the tour must avoid them)
+        std::uint64_t s = seed;
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            s = s * 6364136223846793005ull + 1442695040888963407ull;
+            if (i != j && (s >> 33) % 3 == 0) c(i, j) = milp::tsp::kForbidden;
+          }
+        }
+      }
+      if (seed % 3 == 1) {  // integral costs with ties
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) c(i, j) = std::floor(c(i, j) * 5.0);
+        }
+      }
+      INFO("n = " << n << ", seed " << seed);
+      const int start = static_cast<int>(seed) % n;
+      const core::TourResult hk = heldKarp(c, start);
+      if (hk.status == core::TourStatus::kInfeasible) {
+        CHECK(branchAndCut(c, start).status == core::TourStatus::kInfeasible);
+        continue;
+      }
+      REQUIRE(hk.status == core::TourStatus::kOptimal);
+      CHECK(hk.method == "held-karp");
+      checkTour(c, hk, start);
+      const core::TourResult bc = branchAndCut(c, start);
+      REQUIRE(bc.status == core::TourStatus::kOptimal);
+      checkTour(c, bc, start);
+      CHECK(relClose(bc.length, hk.length));
+      by_branch_and_cut += bc.method == "branch-and-cut" ? 1 : 0;
+      const core::TourResult h = heuristicOnly(c, start);
+      checkTour(c, h, start);
+      CHECK(h.length >= hk.length - 1e-9);
+      CHECK(h.nodes == 0);
+    }
+  }
+  CHECK(by_branch_and_cut > 0);  // not every tour was proven by the assignment bound alone
+}
+
+TEST_CASE("tour solver: no tour avoids the forbidden arcs", "[core][tour]") {
+  for (int n : {14, 20, 40}) {
+    INFO("n = " << n);
+    // Two cliques {0..h-1} and {h-1..n-1} sharing node h-1: strongly connected and with
+    // a finite cycle cover (no assignment-bound proof), yet every Hamiltonian cycle
+    // would pass the shared node twice.
+    const int h = n / 2;
+    milp::tsp::CostMatrix bowtie = randomMatrix(n, static_cast<std::uint64_t>(n));
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const bool left = i < h && j < h, right = i >= h - 1 && j >= h - 1;
+        if (i != j && !left && !right) bowtie(i, j) = milp::tsp::kForbidden;
+      }
+    }
+    // Node 3 has no way out: the assignment problem proves it.
+    milp::tsp::CostMatrix sink = randomMatrix(n, static_cast<std::uint64_t>(n) + 1);
+    for (int j = 0; j < n; ++j) {
+      if (j != 3) sink(3, j) = milp::tsp::kForbidden;
+    }
+    for (const milp::tsp::CostMatrix* c : {&bowtie, &sink}) {
+      if (n <= 15) CHECK(heldKarp(*c, 0).status == core::TourStatus::kInfeasible);
+      const core::TourResult bc = branchAndCut(*c, 0);
+      CHECK(bc.status == core::TourStatus::kInfeasible);
+      CHECK(bc.tour.empty());
+      const core::TourResult h = heuristicOnly(*c, 0);
+      CHECK(!h.hasTour());  // the heuristic finds none either (kNotFound, or kInfeasible when proven)
+    }
+  }
+}
+
+TEST_CASE("tour solver: larger tours, default options, and a spent time limit", "[core][tour]") {
+  for (int n : {16, 30, 80, 120}) {
+    INFO("n = " << n);
+    const milp::tsp::CostMatrix c = randomMatrix(n, static_cast<std::uint64_t>(n));
+    const core::TourResult r = core::TourSolver::solve(c, {.start = 2});
+    checkTour(c, r, 2);
+    CHECK(r.status == core::TourStatus::kOptimal);  // auto: exact up to branch_and_cut_max_nodes
+    const core::TourResult h = heuristicOnly(c, 2);
+    checkTour(c, h, 2);
+    CHECK(h.length >= r.length - 1e-9);
+    // With (almost) no time the branch-and-cut cannot run: the heuristic's tour with
+    // the assignment bound, not claimed optimal unless the bound proves it.
+    const core::TourResult t = core::TourSolver::solve(c, {.start = 2, .time_limit_s = 1e-9});
+    checkTour(c, t, 2);
+    CHECK(t.length >= r.length - 1e-9);
+    CHECK(t.lower_bound <= r.length + 1e-9);
+    if (t.status == core::TourStatus::kOptimal) CHECK(relClose(t.length, r.length));
+  }
+  CHECK_THROWS(core::TourSolver::solve(randomMatrix(5, 1), {.time_limit_s = 0.0}));
 }

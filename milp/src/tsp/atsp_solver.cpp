@@ -334,6 +334,9 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
     throw ModelError(fmt::format("TspSolver: Options::exact_max_nodes = {} must be in 0..20", options.exact_max_nodes));
   if (options.max_secs_per_round < 1)
     throw ModelError(fmt::format("TspSolver: Options::max_secs_per_round = {} must be >= 1", options.max_secs_per_round));
+  if (!options.start_tour.empty() &&
+      (!isHamiltonianCycle(n, options.start_tour) || !std::isfinite(tourLength(cost, options.start_tour))))
+    throw ModelError("TspSolver: Options::start_tour is not a Hamiltonian cycle of finite length");
   const bool symmetric_matrix = cost.isSymmetric();
   if (options.model == TspModel::symmetric && !symmetric_matrix)
     throw ModelError("TspSolver: Options::model = symmetric, but the cost matrix is not symmetric");
@@ -377,7 +380,24 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
                           ? options.heuristic_time_s
                           : std::min({1.0, 2e-4 * static_cast<double>(n) * static_cast<double>(n),
                                       options.time_limit_s / 10.0});
-  const AtspHeuristic::Result h = AtspHeuristic::solve(cost, hopt);
+  AtspHeuristic::Result h;
+  if (options.start_tour.empty()) {
+    h = AtspHeuristic::solve(cost, hopt);
+  } else {
+    // The caller's tour replaces the heuristic; the assignment bound is still needed
+    // (infeasibility proof, early optimality, bound).
+    const auto th = Clock::now();
+    const AssignmentResult ap = AssignmentSolver::solve(cost);
+    h.ap_bound = ap.cost;
+    if (ap.status == AssignmentStatus::infeasible) {
+      h.status = HeuristicStatus::infeasible;
+    } else {
+      h.status = HeuristicStatus::tour_found;
+      h.tour = rotateToStart(options.start_tour, options.start);
+      h.length = tourLength(cost, h.tour);
+    }
+    h.time_s = secondsSince(th);
+  }
   TspResult result;
   result.stats.heuristic_time_s = h.time_s;
   result.stats.ap_bound = h.ap_bound;

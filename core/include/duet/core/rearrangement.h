@@ -83,6 +83,7 @@ struct Candidate {
   Plan plan;
   double cost = kNoMotion;      ///< Eq. 4 cost under the costs the method saw
   bool tour_optimal = false;    ///< the ordering stage was solved to proven optimality
+  std::string tour_method;      ///< TourResult::method of the tour stage (tom, single), else empty
   std::string message;          ///< why there is no candidate, when there is none
 };
 
@@ -165,8 +166,10 @@ class SingleArmMethod : public RearrangementMethod {
 
 /// The method named `name` ("tom", "milp", "exhaustive", "random", "single"), or
 /// nullptr. "milp" is MilpMethod (rearrangement_milp.h).
-/// `seed` feeds the random split.
-std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed);
+/// `seed` feeds the random split; `tour` configures the tour stage of TOM and of the
+/// single-arm baseline (its start node is set by the method).
+std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed,
+                                                const TourSolver::Options& tour = {});
 
 // --------------------------------------------------------------------------------------
 // The driver.
@@ -192,6 +195,7 @@ struct SolveResult {
   Plan plan;                  ///< valid when solved: planDefect(problem, plan, space) is nullopt
   double cost = kNoMotion;    ///< Eq. 4 cost of the planned motions (planCost), when solved
   bool tour_optimal = false;  ///< see Candidate::tour_optimal (last candidate)
+  std::string tour_method;    ///< see Candidate::tour_method (last candidate)
   std::string message;        ///< why there is no plan
   int rounds = 0;             ///< candidates proposed (1 eagerly)
   std::size_t blocked_transfers = 0;

@@ -7,21 +7,29 @@
 // over Hamiltonian cycles whose arcs all have finite cost (+infinity = forbidden arc:
 // a blocked or failed transit).
 //
-// This is a seam: today it dispatches
+// Method, by size (TourSolver::Options):
 //   * n <= exact_max_nodes (default 15): the Held-Karp dynamic programme of
 //     milp/tsp/exact_reference.h, O(2^n n^2) — optimal, or proven infeasible;
-//   * larger n: milp/tsp/heuristic.h's AtspHeuristic (assignment-problem cycle cover
-//     patched into a tour, then iterated reversal-free 3-opt local search with kicks),
-//     with a kick budget (deterministic) and a wall-time cap. Its assignment bound is
-//     reported as lower_bound; a tour whose length meets it is proven optimal, an
-//     infeasible assignment problem proves that no tour exists, and a heuristic that
-//     finds no finite tour reports kNotFound (not a proof).
-// The status says honestly whether the tour is proven optimal. When the exact ATSP
-// solver on the branch-and-cut engine lands, the large case switches to it
-// (exact_max_nodes then only selects the faster method).
+//   * larger n: first milp/tsp/heuristic.h's AtspHeuristic (assignment-problem cycle
+//     cover patched into a tour, then iterated reversal-free 3-opt with kicks; a kick
+//     budget, deterministic, and a wall-time cap). A tour whose length meets the
+//     assignment bound is proven optimal, an infeasible assignment problem proves that
+//     no tour exists. Otherwise, when method = kExact, or kAuto and
+//     n <= branch_and_cut_max_nodes, the exact ATSP solver milp/tsp/atsp_solver.h
+//     (TspSolver: branch-and-cut with lazy subtour constraints) is started from the
+//     heuristic tour with the time that is left of time_limit_s. It ends kOptimal
+//     (proven), kInfeasible (proven), or at the time limit with the best tour
+//     (kFeasible) and its proven bound.
+//   * method = kHeuristic never runs the branch-and-cut: the heuristic tour is kFeasible
+//     unless the assignment bound proves it optimal; a heuristic that finds no finite
+//     tour reports kNotFound (not a proof).
+// The status says honestly whether the tour is proven optimal.
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
 
 #include "duet/milp/tsp/cost_matrix.h"
 
@@ -40,18 +48,38 @@ struct TourResult {
   milp::tsp::Tour tour;                    ///< starts at `start`; empty unless optimal / feasible
   double length = milp::tsp::kForbidden;  ///< closed tour length; +inf without a tour
   double lower_bound = 0.0;                ///< a proven lower bound on the optimum (= length when optimal)
+  /// How the result was obtained: "held-karp", "heuristic", "heuristic+ap-bound",
+  /// "branch-and-cut".
+  std::string method;
+  std::int64_t nodes = 0;  ///< branch-and-cut nodes (0 without the branch-and-cut)
   bool hasTour() const { return status == TourStatus::kOptimal || status == TourStatus::kFeasible; }
 };
+
+/// Which tours above exact_max_nodes are proven by the branch-and-cut.
+enum class TourMethod {
+  kAuto,       ///< exact up to branch_and_cut_max_nodes nodes, heuristic above
+  kExact,      ///< always the branch-and-cut (within time_limit_s)
+  kHeuristic,  ///< never the branch-and-cut
+};
+const char* tourMethodName(TourMethod method);  ///< "auto", "exact", "heuristic"
+/// Parses "auto", "exact", "heuristic"; nullopt otherwise.
+std::optional<TourMethod> parseTourMethod(std::string_view text);
 
 class TourSolver {
  public:
   struct Options {
     int start = 0;             ///< node the tour starts at
+    TourMethod method = TourMethod::kAuto;
     int exact_max_nodes = 15;  ///< Held-Karp up to this many nodes (memory 2^(n-1) n doubles)
+    /// kAuto: branch-and-cut up to this many nodes (TOM: 2 x this many objects);
+    /// see docs/methods.md for the measurements behind the default.
+    int branch_and_cut_max_nodes = 600;
+    double time_limit_s = 1e30;  ///< wall time of the whole tour solve, seconds (> 0)
     std::int64_t heuristic_max_kicks = 2000;  ///< heuristic: iterated-local-search kicks at most
     double heuristic_time_limit_s = 2.0;      ///< heuristic: wall-time cap, seconds (> 0)
   };
-  /// Throws milp::ModelError for an empty matrix, a start out of range or NaN / -inf.
+  /// Throws milp::ModelError for an empty matrix, a start out of range, NaN / -inf or
+  /// a non-positive time limit.
   static TourResult solve(const milp::tsp::CostMatrix& cost, const Options& options);
   static TourResult solve(const milp::tsp::CostMatrix& cost) { return solve(cost, Options{}); }
 };

@@ -103,6 +103,11 @@ class TspSolver {
     int exact_max_nodes = 12;           ///< Held-Karp up to this many nodes (at most 20)
     /// Seconds for the start heuristic; < 0: automatic, min(1, 2e-4 n^2, time_limit / 10).
     double heuristic_time_s = -1.0;
+    /// A start incumbent from the caller (e.g. core's TourSolver, which has run the
+    /// heuristic already): when it is a Hamiltonian cycle of finite length, the start
+    /// heuristic is skipped (only the assignment bound is computed) and this tour is
+    /// the first incumbent. Empty: run the heuristic. Any other tour: ModelError.
+    Tour start_tour;
     std::uint64_t heuristic_seed = 1;
     int max_secs_per_round = 64;        ///< violated sets returned per separate() call at most
     /// Symmetric model: also separate blossom (2-matching) inequalities by the
