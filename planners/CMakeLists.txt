@@ -6,6 +6,10 @@ add_library(duet_planners
   src/disc_pair_motion.cpp
   src/picker_oracle.cpp
   src/picker_reachability.cpp
+  src/box_space.cpp
+  src/roadmap.cpp
+  src/drrt.cpp
+  src/picker_space.cpp
 )
 target_include_directories(duet_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_planners PUBLIC duet_core duet_geometry)

@@ -1,0 +1,142 @@
+#pragma once
+// dRRT*: anytime, informed search over the implicit tensor product of two arms'
+// roadmaps (issue 8, item 3; Shome, Solovey, Dobson, Halperin, Bekris, Autonomous
+// Robots 2019). Generic over the configuration space (config_space.h).
+//
+// The tensor roadmap. Its vertices are pairs (v0, v1) of roadmap vertices; (u0, u1)
+// and (v0, v1) are adjacent when, for each arm, u_k == v_k (the arm stays) or u_k - v_k
+// is a roadmap edge, and not both arms stay. The composite edge moves both arms
+// synchronously along their roadmap edges (ArmPairSpace::pairEdgeValid). It is valid
+// when every moving arm's roadmap edge is valid (checked lazily, roadmap.h) and the
+// arms do not collide on it. The product is never built: neighbours are enumerated.
+//
+// Cost (paper Eq. 4). A tree node carries the vector g = (L0, L1) of the two arms'
+// arc lengths from the start; the cost of a path is max(L0, L1), the Eq. 4 cost of the
+// operation, and an arm that waits adds nothing. Max-of-sums is not additive over
+// edges, so the tree uses two rules that keep every node's cost from ever increasing:
+//   * best parent: a new node takes, among its tensor neighbours already in the tree,
+//     the one minimising key(g_parent + edge) = (max(L0, L1), L0 + L1) lexicographic,
+//     whose composite edge is valid (candidates tried in key order);
+//   * rewiring: a tree neighbour w is re-parented through the new node only when the
+//     new vector is componentwise <= g_w with a smaller sum (Pareto improvement); the
+//     improvement is propagated to w's subtree, so all costs there decrease too (an
+//     ancestor can never satisfy this, so no cycles arise).
+// The returned cost is exactly max(L0, L1) of the returned path (a dominated-rewiring
+// search is a heuristic for the non-additive objective, not a label-setting optimum).
+//
+// Heuristic. Per arm a Dijkstra table from the arm's goal vertex (roadmap.h):
+// h_k(v) = roadmap distance to the goal (a lower bound on any roadmap walk; edges
+// found invalid are excluded when the table is recomputed). The lower bound of a
+// node is f = max(g0 + h0, g1 + h1); nodes with f >= best cost are not added
+// (pruning), and the search stops early when the best cost reaches
+// max(h0(start0), h1(start1)) (optimal over the roadmaps).
+//
+// Expansion (one iteration).
+//   * Informed: if the last iteration added or improved a node whose heuristic
+//     max(h0, h1) is below its parent's, expand from it toward the goal: each arm steps to
+//     the next vertex of its shortest path to its goal (an arm at its goal stays).
+//   * Otherwise: draw a random composite sample (each arm from its space's sampler),
+//     take the tree node nearest to it (composite Euclidean metric over the arms'
+//     distances; linear scan) and apply the direction oracle: each arm steps to the
+//     roadmap neighbour whose direction is closest in angle to its sample, or stays
+//     with probability stay_probability.
+//   * The step's target q_new gets its best parent (as above), is added (or
+//     re-parented when already in the tree and the new vector dominates), and its tree
+//     neighbours are rewired through it.
+// The best solution is kept as an explicit path; it only changes when a strictly
+// cheaper one is found, so the reported cost never increases with more iterations.
+//
+// Sweeps and convergence certificate. An iteration changes the tree only when some
+// tensor neighbour q of a tree node c can be added through c (bound < best, valid
+// edge) or its vector improved through c (Pareto, valid edge): an open pair (c, q).
+// After convergence_check iterations without a change the search switches to sweeps:
+// it collects all open pairs (O(T deg0 deg1)) and expands them, lowest bound first, as
+// if the direction oracle had proposed q from c, then collects again. When no open
+// pair is left no iteration could change anything: the search stops with
+// converged = true (more time would return the same path). With convergence_check = 0
+// it runs random / informed iterations only, until the limits.
+//
+// Limits: the time limit (default 3 s, as in the paper) and an iteration limit
+// (deterministic runs: with a time limit the iteration count depends on the machine).
+// The same roadmaps, query and seed with an iteration limit and no time limit give the
+// same path. Fixed arms (fixed[k]) never leave their start (start must equal goal):
+// an idle arm stays. Complexity per iteration: O(T) for the nearest tree node (T tree
+// nodes) plus O(deg0 * deg1 log) for the tensor neighbourhood.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "duet/core/solution.h"
+#include "duet/planners/config_space.h"
+#include "duet/planners/roadmap.h"
+
+namespace duet::planners {
+
+struct DrrtOptions {
+  double time_limit_s = 3.0;   ///< wall-clock limit per query; <= 0: none (then max_iterations > 0)
+  long max_iterations = 0;     ///< 0: unlimited
+  std::uint64_t seed = 1;      ///< random expansion
+  bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
+  /// After this many iterations without a change of the tree, switch to sweeps of the
+  /// open pairs and stop when none is left (see the header comment); 0: never.
+  long convergence_check = 2000;
+  double stay_probability = 0.1;    ///< random expansion: chance that an arm stays
+  std::array<bool, 2> fixed{false, false};  ///< an arm that must stay at its start
+};
+
+/// Outcome (append only).
+enum class DrrtStatus {
+  kFound,            ///< a path was found (the best within the limits)
+  kNotFound,         ///< no path within the limits
+  kInvalidEndpoint,  ///< a start or goal vertex is invalid, or the arms collide there
+  kUnreachable,      ///< some arm's goal is not connected to its start in its roadmap
+};
+const char* toString(DrrtStatus status);
+
+struct DrrtResult {
+  DrrtStatus status = DrrtStatus::kNotFound;
+  /// Composite vertices from start to goal (roadmap vertex of arm 0, of arm 1).
+  std::vector<std::array<int, 2>> path;
+  std::array<double, 2> lengths{0.0, 0.0};  ///< arc length of each arm along path
+  double cost = 0.0;                        ///< max(lengths): the Eq. 4 length of the operation
+  double lower_bound = 0.0;                 ///< max_k h_k(start_k)
+  long iterations = 0;
+  long first_solution_iteration = -1;
+  bool converged = false;  ///< stopped by the convergence certificate
+  double time_s = 0.0;
+  std::size_t tree_size = 0;
+  /// (iteration, cost) at every improvement of the best solution.
+  std::vector<std::pair<long, double>> improvements;
+};
+
+class DrrtPlanner {
+ public:
+  /// Roadmaps and space must outlive the planner; the roadmaps' lazy edge states are
+  /// updated by the search (so later queries reuse the checks).
+  DrrtPlanner(Roadmap& arm0, Roadmap& arm1, const ArmPairSpace& space);
+
+  /// Plans from composite vertex `start` to `goal`. Throws std::invalid_argument on
+  /// vertex indices out of range, bad options or a fixed arm with start != goal.
+  DrrtResult plan(const std::array<int, 2>& start, const std::array<int, 2>& goal, const DrrtOptions& options);
+
+  /// Dijkstra table of arm `arm` from vertex `v` (computed on first use, cached;
+  /// recomputed when edges were found invalid since).
+  const ShortestPathTable& table(int arm, int v);
+
+  Roadmap& roadmap(int arm) { return *roadmaps_[static_cast<std::size_t>(arm)]; }
+
+ private:
+  std::array<Roadmap*, 2> roadmaps_;
+  const ArmPairSpace& space_;
+  std::array<std::map<int, ShortestPathTable>, 2> tables_;
+  std::array<std::map<int, std::size_t>, 2> table_checks_;  // invalid-edge count when built
+};
+
+/// Timed waypoints of a composite path: arm k moves along its roadmap states; both arms
+/// share the time stamps, each composite edge lasting max(l0, l1) / speed (the longer
+/// motion at full speed). Interior waypoints where an arm does not move are dropped.
+std::array<std::vector<core::Waypoint>, 2> timedPaths(const Roadmap& arm0, const Roadmap& arm1,
+                                                      const std::vector<std::array<int, 2>>& path, double speed);
+
+}  // namespace duet::planners
