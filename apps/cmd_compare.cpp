@@ -151,9 +151,9 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
       ->delimiter(',');
   sub->add_option("--space", opts->space, "Plan space: paired or general")->capture_default_str()->check(CLI::IsMember({"paired", "general"}));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit per method, seconds")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--planner", opts->planner, "Motion planner: fast | straight (see duet solve --help)")
+  sub->add_option("--planner", opts->planner, "Motion planner: fast | fast-only | drrt | straight (see duet solve --help)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fast", "straight"}));
+      ->check(CLI::IsMember({"fast", "fast-only", "drrt", "straight"}));
   sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv, "Also write the table as CSV to this file (atomically)");

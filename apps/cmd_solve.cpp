@@ -126,10 +126,11 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       ->check(CLI::IsMember({"paired", "general"}));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit, seconds")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--planner", opts->planner,
-                  "Motion planner: fast (shortest paths among obstacles, time-coordinated) | straight "
-                  "(straight segments, colliding motions fail)")
+                  "Motion planner: fast (shortest paths among obstacles, time-coordinated; dRRT* where that "
+                  "fails) | fast-only (no dRRT* fallback) | drrt (dRRT* on PRM* roadmaps for every operation, "
+                  "3 s per query) | straight (straight segments, colliding motions fail)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fast", "straight"}));
+      ->check(CLI::IsMember({"fast", "fast-only", "drrt", "straight"}));
   sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");

@@ -70,14 +70,17 @@ core::MotionResult CollisionCheckedStraightLineOracle::computeTransit(const core
 std::unique_ptr<core::MotionOracle> makeCommandOracle(const core::Problem& problem, const std::string& planner,
                                                       const std::string& what) {
   if (planner == "straight") return std::make_unique<CollisionCheckedStraightLineOracle>(problem);
-  if (planner == "fast") {
+  if (planner == "fast" || planner == "fast-only" || planner == "drrt") {
+    planners::PickerOracle::Options options;
+    options.drrt_fallback = planner == "fast";
+    if (planner == "drrt") options.planner = planners::PickerOracle::Options::Planner::kDrrt;
     try {
-      return std::make_unique<planners::PickerOracle>(problem);
+      return std::make_unique<planners::PickerOracle>(problem, options);
     } catch (const core::ModelError& e) {
       throw core::InputError(what, "", e.what(), planner);
     }
   }
-  throw core::InputError(what, "", "unknown planner (expected fast or straight)", planner);
+  throw core::InputError(what, "", "unknown planner (expected fast, fast-only, drrt or straight)", planner);
 }
 
 }  // namespace duet::app

@@ -35,9 +35,11 @@ class CollisionCheckedStraightLineOracle : public core::StraightLineOracle {
 };
 
 /// The planner names `--planner` accepts: "fast" (planners::PickerOracle: shortest
-/// paths among the obstacles, coordinated in time; the default) and "straight" (the
-/// collision-checked straight-line oracle above).
-inline constexpr const char* kPlannerNames[] = {"fast", "straight"};
+/// paths among the obstacles, coordinated in time, dRRT* where the coordination fails;
+/// the default), "fast-only" (the same without the dRRT* fallback), "drrt" (dRRT* for
+/// every operation, planners/drrt.h) and "straight" (the collision-checked
+/// straight-line oracle above).
+inline constexpr const char* kPlannerNames[] = {"fast", "fast-only", "drrt", "straight"};
 
 /// The oracle named `planner` for `problem` (which must outlive it). Throws
 /// core::InputError (field `what`) for an unknown name or a problem the planner cannot

@@ -1,5 +1,6 @@
 #include "duet/planners/picker_oracle.h"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <utility>
@@ -92,6 +93,15 @@ const geometry::DiscPath& PickerOracle::armPath(int arm, const core::Pose& from,
 
 core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpoints& to) {
   core::OperationLengths out{0.0, 0.0};
+  if (options_.planner == Options::Planner::kDrrt) {
+    ensureRoadmaps();
+    for (int a = 0; a < core::kNumArms; ++a) {
+      const auto k = static_cast<std::size_t>(a);
+      const double d = drrt_->table(a, vertexOf(a, *to[k])).dist[static_cast<std::size_t>(vertexOf(a, *from[k]))];
+      out[k] = d < kUnreachable ? d : core::distance(from[k]->planar(), to[k]->planar());
+    }
+    return out;
+  }
   for (int a = 0; a < core::kNumArms; ++a) {
     const auto k = static_cast<std::size_t>(a);
     const geometry::DiscPath& p = armPath(a, *from[k], *to[k]);
@@ -101,14 +111,92 @@ core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpo
   return out;
 }
 
+void PickerOracle::ensureRoadmaps() {
+  if (drrt_) return;
+  const core::Problem& pr = problem();
+  geometry::Point2 lo(pr.table.min.x, pr.table.min.y), hi(pr.table.max.x, pr.table.max.y);
+  const auto include = [&](double x, double y) {
+    lo = lo.cwiseMin(geometry::Point2(x, y));
+    hi = hi.cwiseMax(geometry::Point2(x, y));
+  };
+  for (const core::Arm& a : pr.arms) include(a.home.x, a.home.y);
+  for (const core::Obstacle& o : pr.obstacles)
+    for (const core::Point2& v : o.polygon) include(v.x, v.y);
+  const geometry::Point2 margin(0.1, 0.1);
+  for (int k = 0; k < 2; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    arm_spaces_[kk] = std::make_unique<PickerArmSpace>(planner_.obstacles(), pr.arms[kk].radius, lo - margin, hi + margin);
+    std::vector<State> special;
+    const auto add = [&](const core::Pose& p) {
+      State q(2);
+      q << p.x, p.y;
+      special.push_back(q);
+    };
+    add(pr.arms[kk].home);
+    for (const core::Object& o : pr.objects) {
+      add(o.start);
+      add(o.goal);
+    }
+    PrmOptions prm = options_.prm;
+    prm.seed = options_.prm.seed + static_cast<std::uint64_t>(k);
+    prm.lazy = false;
+    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(*arm_spaces_[kk], special, prm));
+    for (std::size_t i = 0; i < special.size(); ++i)
+      special_[kk][{special[i][0], special[i][1]}] = roadmaps_[kk]->specialVertex(i);
+  }
+  pair_space_ = std::make_unique<PickerPairSpace>(*arm_spaces_[0], *arm_spaces_[1]);
+  drrt_ = std::make_unique<DrrtPlanner>(*roadmaps_[0], *roadmaps_[1], *pair_space_);
+}
+
+const Roadmap& PickerOracle::roadmap(int arm) {
+  ensureRoadmaps();
+  return *roadmaps_[static_cast<std::size_t>(arm)];
+}
+
+int PickerOracle::vertexOf(int arm, const core::Pose& p) const {
+  const auto& m = special_[static_cast<std::size_t>(arm)];
+  const auto it = m.find({p.x, p.y});
+  if (it == m.end()) throw core::ModelError("PickerOracle: pose is not a roadmap vertex");
+  return it->second;
+}
+
+core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from, const Endpoints& to, bool transfer,
+                                          const std::string& what) {
+  ensureRoadmaps();
+  const std::array<int, 2> start{vertexOf(0, *from[0]), vertexOf(1, *from[1])};
+  const std::array<int, 2> goal{vertexOf(0, *to[0]), vertexOf(1, *to[1])};
+  DrrtOptions opt = options_.drrt;
+  // In a transfer, an idle arm stays at home.
+  if (transfer) {
+    for (std::size_t k = 0; k < 2; ++k) opt.fixed[k] = key[k] == core::kIdle;
+  }
+  ++drrt_queries_;
+  const DrrtResult r = drrt_->plan(start, goal, opt);
+  if (r.status != DrrtStatus::kFound) {
+    last_failure_ = what + ": drrt " + toString(r.status);
+    return {core::MotionStatus::kFailed, {0.0, 0.0}};
+  }
+  ++drrt_successes_;
+  paths_[key] = timedPaths(*roadmaps_[0], *roadmaps_[1], r.path, options_.coordination.max_speed);
+  return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
+}
+
 core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, const Endpoints& to,
                                       const std::string& what) {
+  const bool transfer = key[2] == kNotATransit;
+  if (options_.planner == Options::Planner::kDrrt) return planDrrt(key, from, to, transfer, what);
   const std::array<Point2, 2> starts{planar(*from[0]), planar(*from[1])};
   const std::array<Point2, 2> goals{planar(*to[0]), planar(*to[1])};
   const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
   const DiscPairMotion m = planDiscPairMotion(planner_, starts, goals, radii, coordinator_);
   if (m.status != DiscPairStatus::kFound) {
     last_failure_ = what + ": " + describe(m);
+    if (m.status == DiscPairStatus::kNoSchedule && options_.drrt_fallback) {
+      const std::string fast_failure = last_failure_;
+      const core::MotionResult r = planDrrt(key, from, to, transfer, what);
+      if (!r.planned()) last_failure_ = fast_failure + "; " + last_failure_;
+      return r;
+    }
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   paths_[key] = {toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};

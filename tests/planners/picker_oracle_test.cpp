@@ -106,7 +106,9 @@ TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported fail
   p.arms[1].radius = 0.02;
   // Arm 1 "carries" o1 without moving it, standing on arm 0's only (straight) path.
   p.objects = {core::Object{"o0", at(0.2, 0.5), at(0.8, 0.5), 0.01}, core::Object{"o1", at(0.5, 0.5), at(0.5, 0.5), 0.01}};
-  planners::PickerOracle oracle(p);
+  planners::PickerOracle::Options no_fallback;
+  no_fallback.drrt_fallback = false;
+  planners::PickerOracle oracle(p, no_fallback);
   const core::Transfer both{{0, 1}};
   CHECK(oracle.estimateTransfer(both)[0] == Approx(0.6));
   const core::MotionResult r = oracle.transfer(both);

@@ -34,13 +34,35 @@
 // Complexity: per distinct query two shortest-path queries (cached) and one
 // coordination (two_disc_coordination.h); the free space of each radius is built on
 // first use (O(V^2 E), free_space.h).
+//
+// dRRT* (issue 8, drrt.h; docs/drrt.md). Options::planner selects:
+//   kFast (default)  the above; when the coordination along the two shortest paths
+//                    fails (kNoSchedule) and drrt_fallback is set, the operation is
+//                    planned by dRRT* instead (the arms may then leave their shortest
+//                    paths, e.g. one waits in a side pocket). Estimates unchanged.
+//   kDrrt            every operation by dRRT* (as the paper does). Estimates are the
+//                    roadmap shortest-path lengths from the Dijkstra tables, a lower
+//                    bound on the length of any roadmap walk, hence on dRRT*'s result.
+// Roadmaps: one PRM* per arm (planners/roadmap.h) over PickerArmSpace (exact clearance),
+// built on first use and reused by every query; special vertices are the arm's home
+// and every object's start and goal; all edges are validated once (cheap here: one
+// exact segment clearance each), so results do not depend on the query order. The
+// sampling box is the bounding box of table, homes and obstacles grown by 0.1 m.
+// In a transfer an idle arm is fixed (it stays at home). The returned timed paths
+// share time stamps per composite edge (drrt.h, timedPaths) at max_speed. A failed
+// dRRT* query (no path within the time limit) is a failed motion.
 #include "duet/core/motion_oracle.h"
 #include "duet/geometry/free_space.h"
 #include "duet/planners/disc_pair_motion.h"
+#include "duet/planners/drrt.h"
+#include "duet/planners/picker_space.h"
+#include "duet/planners/roadmap.h"
 #include "duet/planners/two_disc_coordination.h"
 
 #include <array>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -51,6 +73,16 @@ class PickerOracle : public core::MotionOracle {
   struct Options {
     geometry::FreeSpaceOptions free_space;  ///< disc approximation of the grown obstacles
     CoordinationOptions coordination;       ///< time coordination (speed, grid step, ...)
+    enum class Planner { kFast, kDrrt };
+    Planner planner = Planner::kFast;
+    bool drrt_fallback = true;  ///< kFast: dRRT* when the coordination fails
+    DrrtOptions drrt;           ///< per query (time limit 3 s by default)
+    PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
+    static PrmOptions defaultPrm() {
+      PrmOptions p;
+      p.vertices = 1500;
+      return p;
+    }
   };
   /// `problem` must outlive the oracle. Throws core::ModelError when the problem is
   /// not a picker problem or an obstacle polygon is invalid (message names the field).
@@ -60,6 +92,12 @@ class PickerOracle : public core::MotionOracle {
   /// Why the last failed query failed ("" before any failure), e.g.
   /// "transfer (0, 3): no_schedule (blocked)".
   const std::string& lastFailure() const { return last_failure_; }
+
+  /// dRRT* queries made (fallbacks included) and how many found a path.
+  int drrtQueries() const { return drrt_queries_; }
+  int drrtSuccesses() const { return drrt_successes_; }
+  /// The roadmap of arm k (built on first call).
+  const Roadmap& roadmap(int arm);
 
  protected:
   core::MotionResult computeTransfer(const core::Transfer& t) override;
@@ -80,6 +118,11 @@ class PickerOracle : public core::MotionOracle {
   core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
   core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to, const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
+  /// Builds both roadmaps and the dRRT* planner on first use.
+  void ensureRoadmaps();
+  int vertexOf(int arm, const core::Pose& p) const;
+  core::MotionResult planDrrt(const Key& key, const Endpoints& from, const Endpoints& to, bool transfer,
+                              const std::string& what);
 
   Options options_;
   geometry::DiscPathPlanner planner_;
@@ -87,6 +130,14 @@ class PickerOracle : public core::MotionOracle {
   std::map<std::tuple<int, double, double, double, double>, geometry::DiscPath> arm_paths_;
   std::map<Key, core::OperationPaths> paths_;  ///< planned queries only
   std::string last_failure_;
+  // dRRT*: spaces, roadmaps (built on first use) and the planner over them.
+  std::array<std::unique_ptr<PickerArmSpace>, 2> arm_spaces_;
+  std::unique_ptr<PickerPairSpace> pair_space_;
+  std::array<std::unique_ptr<Roadmap>, 2> roadmaps_;
+  std::unique_ptr<DrrtPlanner> drrt_;
+  std::array<std::map<std::pair<double, double>, int>, 2> special_;  // (x, y) -> vertex
+  int drrt_queries_ = 0;
+  int drrt_successes_ = 0;
 };
 
 }  // namespace duet::planners
