@@ -12,6 +12,8 @@ add_executable(duet
   method_run.cpp
   collision_checked_oracle.cpp
   cmd_tsp.cpp
+  cmd_render.cpp
+  plan_render.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json

@@ -60,5 +60,6 @@ void addLpCommand(CLI::App& app, Commands& commands);
 void addSolveCommand(CLI::App& app, Commands& commands);
 void addCompareCommand(CLI::App& app, Commands& commands);
 void addTspCommand(CLI::App& app, Commands& commands);
+void addRenderCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   duet::app::addSolveCommand(app, commands);
   duet::app::addCompareCommand(app, commands);
   duet::app::addTspCommand(app, commands);
+  duet::app::addRenderCommand(app, commands);
 
   try {
     app.parse(argc, argv);

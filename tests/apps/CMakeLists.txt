@@ -26,3 +26,11 @@ if(DUET_PYTHON3)
             ${duet_schema_files})
   set_tests_properties(apps:schema:examples PROPERTIES LABELS "apps" SKIP_RETURN_CODE 77)
 endif()
+
+# duet render: the SVG parses as XML and has one motion path per arm per operation;
+# the HTML holds it and no external asset (tests/apps/check_render.py).
+if(DUET_PYTHON3)
+  add_test(NAME apps:render:svg-html
+    COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_render.py $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(apps:render:svg-html PROPERTIES LABELS "apps")
+endif()
