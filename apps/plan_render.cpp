@@ -71,7 +71,7 @@ Frame frameOf(const core::Problem& p, const core::Solution& s, const RenderOptio
       }
     }
   }
-  const double margin = 0.04 * std::max(hi_x - lo_x, hi_y - lo_y);
+  const double margin = 0.08 * std::max(hi_x - lo_x, hi_y - lo_y);  // room for the home labels
   lo_x -= margin;
   lo_y -= margin;
   hi_x += margin;
@@ -81,7 +81,7 @@ Frame frameOf(const core::Problem& p, const core::Solution& s, const RenderOptio
   f.max_y = hi_y;
   f.scale = o.width_px / (hi_x - lo_x);
   f.width = o.width_px;
-  f.height = (hi_y - lo_y) * f.scale + 70.0;  // room for the legend below
+  f.height = (hi_y - lo_y) * f.scale + 84.0;  // room for the legend below
   return f;
 }
 
@@ -213,7 +213,7 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
   }
   svg += "</g>\n<g class=\"op-labels\">\n" + labels + "</g>\n";
   // Legend.
-  const double ly = f.height - 52;
+  const double ly = f.height - 68;
   svg += "<g class=\"legend\">\n";
   svg += fmt::format("<text x=\"10\" y=\"{:.2f}\">{}</text>\n", ly,
                      xmlEscape(fmt::format("{}method {}, {} space, status {}, {} operations{}",
@@ -226,10 +226,10 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
                        10.0 + 120 * a, ly + 9, kArmColour[a], 24.0 + 120 * a, ly + 18, kArmColour[a],
                        xmlEscape(p.arms[static_cast<std::size_t>(a)].name));
   }
-  svg += fmt::format("<text x=\"250\" y=\"{:.2f}\">solid: transfer, dashed: transit, numbers: operation order</text>\n",
-                     ly + 18);
+  svg += fmt::format("<text x=\"10\" y=\"{:.2f}\">solid: transfer, dashed: transit, numbers: operation order</text>\n",
+                     ly + 36);
   svg += fmt::format("<text x=\"10\" y=\"{:.2f}\" fill=\"#555\">filled disc: object start, ring: goal, "
-                     "dotted: obstacles grown by the arm radius (as planned)</text>\n", ly + 36);
+                     "dotted: obstacles grown by the arm radius</text>\n", ly + 54);
   svg += "</g>\n</svg>\n";
   return svg;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """End-to-end test of `duet render` (run by ctest): for each bundled problem, plan it
-(or take its bundled solution), render the SVG and the HTML animation, and check
+(or take its bundled solution; duet check must accept it), render the SVG and the HTML animation, and check
   * the SVG parses as XML (xml.etree), its root is <svg>;
   * it has exactly one <path class="motion ..."> per arm per operation, with data-op
     and data-arm naming each (op, arm) pair once, and the number of operations equals
@@ -55,6 +55,7 @@ def main():
     duet, examples = sys.argv[1], sys.argv[2]
     tmp = tempfile.mkdtemp(prefix="duet-render-test-")
     cases = [("picker-6.json", "picker-6.solution.json"), ("picker-12-obstacles.json", None),
+             ("picker-10-polygons.json", "picker-10-polygons.solution.json"),
              ("picker-10-split-reach.json", None)]
     for prob_name, sol_name in cases:
         prob = os.path.join(examples, prob_name)
@@ -64,6 +65,8 @@ def main():
             sol = os.path.join(tmp, prob_name + ".solution.json")
             subprocess.run([duet, "--quiet", "solve", prob, "--method", "tom", "--lazy", "--out", sol], check=True,
                            stdout=subprocess.DEVNULL)
+        if subprocess.run([duet, "check", "--brief", prob, sol], stdout=subprocess.DEVNULL).returncode != 0:
+            fail(f"duet check rejects {sol}")
         svg = os.path.join(tmp, prob_name + ".svg")
         html = os.path.join(tmp, prob_name + ".html")
         r = subprocess.run([duet, "render", prob, sol, "--svg", svg, "--html", html], capture_output=True, text=True)

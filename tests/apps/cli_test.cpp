@@ -61,7 +61,7 @@ TEST_CASE("cli: --version and --help of every subcommand", "[apps][cli]") {
   Run v = s.duet("--version");
   CHECK(v.code == 0);
   CHECK(has(v.out, "duet "));
-  for (const char* sub : {"check", "generate", "generate picker"}) {
+  for (const char* sub : {"check", "generate", "generate picker", "render"}) {
     Run h = s.duet(std::string(sub) + " --help");
     INFO(sub);
     CHECK(h.code == 0);
@@ -345,6 +345,31 @@ TEST_CASE("cli: duet generate is deterministic and writes atomically", "[apps][g
   for (const auto& e : fs::directory_iterator(s.path(""))) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
   // Bad option values are rejected by the command line parser with exit 2.
   CHECK(s.duet("generate picker -n -3 -s 1").code == 2);
+}
+
+TEST_CASE("cli: duet render writes both files, and nothing on bad input", "[apps][render]") {
+  Scratch s;
+  const std::string prob = q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.json");
+  const std::string sol = q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json");
+  const Run ok = s.duet("render " + prob + " " + sol + " --svg " + q(s.path("a.svg")) + " --html " + q(s.path("a.html")));
+  INFO(ok.err);
+  REQUIRE(ok.code == 0);
+  CHECK(has(slurp(s.path("a.svg")), "<svg"));
+  CHECK(has(slurp(s.path("a.html")), "<script>"));
+  // Nothing requested: exit 2.
+  requireBadInput(s.duet("render " + prob + " " + sol));
+  // A solution that does not belong to the problem (unknown object names): exit 2, no file.
+  const Run bad = s.duet("render " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-24.json") + " " + sol + " --svg " +
+                         q(s.path("b.svg")));
+  requireBadInput(bad);
+  CHECK_FALSE(fs::exists(s.path("b.svg")));
+  // A waypoint that is not a planar configuration: exit 2 naming the operation, no file.
+  Json broken = example("picker-6.solution.json");
+  broken["operations"][1]["arms"][0]["path"][0] = Json::array({0.0, 0.1});
+  const Run wp = s.duet("render " + prob + " " + q(s.write("broken.json", broken)) + " --svg " + q(s.path("c.svg")));
+  requireBadInput(wp);
+  CHECK_FALSE(fs::exists(s.path("c.svg")));
+  CHECK(s.duet("render " + prob + " " + q(s.path("missing.json")) + " --svg " + q(s.path("d.svg"))).code == 2);
 }
 
 TEST_CASE("cli: bundled examples are valid problems", "[apps][examples]") {
