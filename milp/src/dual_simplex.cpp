@@ -58,6 +58,10 @@ struct DualSimplex::Impl {
   std::vector<double> x, d, dse;
   bool have_basis = false;
   detail::BasisFactor lu;
+  // lu (with its etas) factorises the basis in `head` of the current scaled
+  // matrix. Bound and cost changes keep it; basis, row and column changes and
+  // rebuilds of the scaled copy end it.
+  bool lu_current = false;
 
   // ---- strict (unscaled) tolerances for the final polish: the scaled
   // violation times pmul / dmul is the violation in the model's units.
@@ -199,6 +203,7 @@ struct DualSimplex::Impl {
       up0[n + i] = model.row_upper[i] * row_scale[i];
     }
     dirty = false;
+    lu_current = false;
   }
 
   void slackBasis() {
@@ -211,6 +216,7 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n; ++j) state[j] = VarStatus::at_lower;
     dse.assign(static_cast<std::size_t>(m), 1.0);
     have_basis = true;
+    lu_current = false;
   }
 
   // Nonbasic status consistent with the working bounds, keeping the side when possible.
@@ -253,9 +259,13 @@ struct DualSimplex::Impl {
   // ------------------------------------------------------------------ factorisation
   // Factorises, replacing dependent columns by logicals. Returns false if hopeless.
   bool refactor() {
+    lu_current = false;
     for (int attempt = 0; attempt < 20; ++attempt) {
       auto bad = lu.factorize(columns(), head);
-      if (bad.empty()) return true;
+      if (bad.empty()) {
+        lu_current = true;
+        return true;
+      }
       std::vector<char> row_used(static_cast<std::size_t>(m), 0);
       for (int p = 0; p < m; ++p)
         if (head[p] >= n) row_used[head[p] - n] = 1;
@@ -829,7 +839,8 @@ struct DualSimplex::Impl {
     x.assign(static_cast<std::size_t>(n + m), 0.0);
     d.assign(static_cast<std::size_t>(n + m), 0.0);
     for (int j = 0; j < n + m; ++j) fixNonbasicStatus(j);
-    if (!refactor()) return Outcome::numerical_error;
+    // a warm start after bound or cost changes keeps the factorisation
+    if (!(warm && lu_current && lu.valid()) && !refactor()) return Outcome::numerical_error;
     computePrimal();
     computeDual();
     const double ptol = opt.primal_feasibility_tol;
@@ -903,6 +914,7 @@ void DualSimplex::load(const LpModel& model) {
   s.scale_valid = false;
   s.dirty = true;
   s.have_basis = false;
+  s.lu_current = false;
   s.lu.invalidate();
 }
 
@@ -932,7 +944,11 @@ LpResult DualSimplex::solve() {
   if (out == Outcome::optimal) {
     for (int pass = 0; pass < 3; ++pass) {
       s.wcost = s.cost;
-      if (!s.refactor()) { out = Outcome::numerical_error; break; }
+      // a fresh factorisation (no eta since) needs no second one
+      if (!(s.lu_current && s.lu.valid() && s.lu.numUpdates() == 0) && !s.refactor()) {
+        out = Outcome::numerical_error;
+        break;
+      }
       s.computePrimal();
       s.refinePrimal();
       s.computeDual();
@@ -1219,6 +1235,7 @@ void DualSimplex::setBasis(const Basis& b) {
     }
   s.dse.assign(static_cast<std::size_t>(m), 1.0);
   s.have_basis = true;
+  s.lu_current = false;
 }
 
 std::vector<int> DualSimplex::basicVariables() const { return impl_->head; }

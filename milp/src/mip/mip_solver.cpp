@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -121,6 +122,11 @@ class Search {
   /// The LP optimum over the continuous columns with the integer columns
   /// fixed at x's rounded values (the LP is restored afterwards).
   std::optional<std::vector<double>> polish(const std::vector<double>& x);
+  /// Hash of the integer part of x (x's integer entries are exact integers).
+  std::uint64_t integerHash(const std::vector<double>& x) const;
+  /// Parent changes plus one, each column at most once with its tightest
+  /// bounds, columns at their global bounds left out.
+  std::vector<BoundChange> childChanges(const std::vector<BoundChange>& parent, const BoundChange& extra);
 
   // ---------- nodes ----------
   enum class NodeOutcome { pruned, branched, stopped, unbounded };
@@ -161,6 +167,11 @@ class Search {
   std::int64_t sb_iterations_ = 0;  ///< simplex iterations spent in strong branching
   double unresolved_bound_ = kInf;  ///< smallest LP bound of a node given up for numerical reasons
   std::vector<int> up_locks_, down_locks_;
+  /// Integer assignments of heuristic candidates already polished (the
+  /// polish LP is not repeated for them; bounded, cleared when full).
+  std::unordered_set<std::uint64_t> polished_;
+  std::int64_t polish_iterations_ = 0;  ///< simplex iterations spent polishing heuristic points
+  std::vector<int> change_pos_;  ///< scratch of childChanges, -1 everywhere between calls
 
   bool has_incumbent_ = false;
   double incumbent_obj_ = kInf;  ///< internal
@@ -312,6 +323,15 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
       if (row_pure_int_[i] && (act[i] < orig_.row_lower[i] - rowTol(orig_.row_lower[i]) ||
                                act[i] > orig_.row_upper[i] + rowTol(orig_.row_upper[i])))
         return false;
+    if (src == CandidateSource::heuristic) {
+      // polishing heuristic points stays below a tenth of the LP work
+      if (static_cast<double>(polish_iterations_) >
+          0.1 * static_cast<double>(res_.lp_iterations - polish_iterations_) + 10000.0)
+        return false;
+      // heuristics at nearby nodes often round to the same assignment
+      if (polished_.size() > 200000) polished_.clear();
+      if (!polished_.insert(integerHash(x)).second) return false;
+    }
     auto y = polish(x);
     if (!y) return false;
     for (int j = 0; j < n_; ++j)
@@ -373,6 +393,43 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
   return true;
 }
 
+std::uint64_t Search::integerHash(const std::vector<double>& x) const {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (int j = 0; j < n_; ++j) {
+    if (!is_int_[j]) continue;
+    const auto v = static_cast<std::int64_t>(x[j]);
+    h ^= static_cast<std::uint64_t>(v) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::vector<BoundChange> Search::childChanges(const std::vector<BoundChange>& parent, const BoundChange& extra) {
+  if (change_pos_.size() != static_cast<std::size_t>(n_)) change_pos_.assign(static_cast<std::size_t>(n_), -1);
+  std::vector<BoundChange> out;
+  out.reserve(parent.size() + 1);
+  auto add = [&](const BoundChange& c) {
+    int& p = change_pos_[c.col];
+    if (p < 0) {
+      p = static_cast<int>(out.size());
+      out.push_back(c);
+    } else {
+      out[p].lower = std::max(out[p].lower, c.lower);
+      out[p].upper = std::min(out[p].upper, c.upper);
+    }
+  };
+  for (const BoundChange& c : parent) add(c);
+  add(extra);
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    change_pos_[out[k].col] = -1;
+    if (out[k].lower <= glb_[out[k].col] && out[k].upper >= gub_[out[k].col]) continue;
+    out[w++] = out[k];
+  }
+  out.resize(w);
+  return out;
+}
+
 std::optional<std::vector<double>> Search::polish(const std::vector<double>& x) {
   const Basis b0 = lp_.basis();
   const std::vector<double> lb0 = cur_lb_, ub0 = cur_ub_;
@@ -390,6 +447,7 @@ std::optional<std::vector<double>> Search::polish(const std::vector<double>& x) 
   lp_.options().iteration_limit = std::max<std::int64_t>(1000, 2 * (n_ + static_cast<std::int64_t>(rows_.size())));
   LpResult r = lp_.solve();
   res_.lp_iterations += r.iterations;
+  polish_iterations_ += r.iterations;
   lp_.options().iteration_limit = saved_limit;
   setLpBounds(lb0, ub0);
   if (saved_local > 0) installLocalRows(saved_rows);
@@ -1047,9 +1105,8 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       c.id = next_id_++;
       c.depth = node.depth + 1;
       c.bound = std::max(node.bound, k == 0 ? dn_bound : up_bound);
-      c.changes = node.changes;
-      if (k == 0) c.changes.push_back({j, cur_lb_[j], std::floor(xv)});
-      else c.changes.push_back({j, std::ceil(xv), cur_ub_[j]});
+      c.changes = childChanges(node.changes, k == 0 ? BoundChange{j, cur_lb_[j], std::floor(xv)}
+                                                    : BoundChange{j, std::ceil(xv), cur_ub_[j]});
       c.local_rows = node.local_rows;
       c.basis = basis;
       c.branch_col = j;
