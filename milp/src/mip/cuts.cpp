@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "duet/milp/lp_model.h"
@@ -158,6 +159,277 @@ std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double uppe
   return std::nullopt;
 }
 
+namespace {
+
+// How a continuous column is written as a nonnegative variable y.
+enum class ContBound : std::uint8_t { lower, upper, vlb, vub };
+
+// c-MIR on one aggregated "<=" row  sum_k vals[k] x_{cols[k]} <= beta
+// (cols distinct). See cuts.h (mixedIntegerRounding, aggregatedMir).
+class CmirBuilder {
+ public:
+  CmirBuilder(std::span<const double> x, std::span<const double> lo, std::span<const double> up,
+              std::span<const char> is_int, std::span<const VariableBound> vlb, std::span<const VariableBound> vub)
+      : x_(x), lo_(lo), up_(up), int_(is_int), vlb_(vlb), vub_(vub) {}
+
+  // Best cut (by efficacy) with violation above min_violation, or nullopt.
+  std::optional<Cut> run(std::span<const int> cols, std::span<const double> vals, double beta, double min_violation,
+                         double& efficacy) {
+    efficacy = 0.0;
+    if (!substitute(cols, vals, beta)) return std::nullopt;
+    if (zcol_.empty()) return std::nullopt;
+    // divisors: integer coefficients of columns strictly inside their bounds
+    std::vector<double> deltas;
+    for (std::size_t e = 0; e < zcol_.size() && deltas.size() < 8; ++e) {
+      const int j = zcol_[e];
+      const double d = std::abs(zcoef_[e]);
+      if (zval_[e] <= 1e-6 || zval_[e] >= up_[j] - lo_[j] - 1e-6 || d <= 1e-6) continue;
+      if (std::find(deltas.begin(), deltas.end(), d) == deltas.end()) deltas.push_back(d);
+    }
+    if (std::find(deltas.begin(), deltas.end(), 1.0) == deltas.end()) deltas.push_back(1.0);
+    double best_eff = 0.0, best_delta = 0.0;
+    for (double d : deltas) {
+      const double e = evaluate(d, min_violation);
+      if (e > best_eff) {
+        best_eff = e;
+        best_delta = d;
+      }
+    }
+    if (best_delta <= 0.0) return std::nullopt;
+    for (double div : {2.0, 4.0, 8.0}) {
+      const double e = evaluate(best_delta / div, min_violation);
+      if (e > best_eff) {
+        best_eff = e;
+        best_delta /= div;
+      }
+    }
+    // complementation of integer columns that are not at a bound, one at a time
+    int tried = 0;
+    for (std::size_t e = 0; e < zcol_.size() && tried < 20; ++e) {
+      const int j = zcol_[e];
+      if (!std::isfinite(lo_[j]) || !std::isfinite(up_[j])) continue;
+      if (zval_[e] <= 1e-6 || zval_[e] >= up_[j] - lo_[j] - 1e-6) continue;
+      ++tried;
+      flip(e);
+      const double v = evaluate(best_delta, min_violation);
+      if (v > best_eff * (1.0 + 1e-9)) best_eff = v;
+      else flip(e);
+    }
+    if (best_eff <= 0.0) return std::nullopt;
+    efficacy = best_eff;
+    return build(best_delta);
+  }
+
+ private:
+  std::span<const double> x_, lo_, up_;
+  std::span<const char> int_;
+  std::span<const VariableBound> vlb_, vub_;
+  // substituted row: sum zcoef z - sum scoef y_s (+ dropped y >= 0 terms) <= beta_
+  double beta_ = 0.0;
+  std::vector<int> zcol_;
+  std::vector<double> zcoef_, zval_;
+  std::vector<char> zcomp_;  // 1: z = u - x, 0: z = x - l
+  std::vector<int> scol_;
+  std::vector<double> scoef_;  // |coefficient| > 0 of y in the row (its coefficient is -scoef)
+  std::vector<ContBound> skind_;
+  double s_val_ = 0.0;
+  std::vector<double> dense_;
+  std::vector<int> dense_nz_;
+
+  double ensureDense(int j) {
+    if (dense_.size() < x_.size()) dense_.assign(x_.size(), 0.0);
+    return dense_[j];
+  }
+  void addDense(int j, double v) {
+    ensureDense(j);
+    if (dense_[j] == 0.0) dense_nz_.push_back(j);
+    dense_[j] += v;
+    if (dense_[j] == 0.0) dense_[j] = 1e-300;  // keep it listed
+  }
+
+  bool substitute(std::span<const int> cols, std::span<const double> vals, double beta) {
+    zcol_.clear();
+    zcoef_.clear();
+    zval_.clear();
+    zcomp_.clear();
+    scol_.clear();
+    scoef_.clear();
+    skind_.clear();
+    s_val_ = 0.0;
+    beta_ = beta;
+    for (int j : dense_nz_) dense_[j] = 0.0;
+    dense_nz_.clear();
+    // continuous columns first: their variable bounds move weight onto integer columns
+    for (std::size_t e = 0; e < cols.size(); ++e) {
+      const int j = cols[e];
+      const double a = vals[e];
+      if (int_[j]) {
+        addDense(j, a);
+        continue;
+      }
+      if (a == 0.0) continue;
+      // candidate bounds and their distances at x*
+      double best = kInf;
+      ContBound kind = ContBound::lower;
+      auto consider = [&](ContBound k, double dist) {
+        if (dist < best - 1e-9) {
+          best = dist;
+          kind = k;
+        }
+      };
+      if (!vlb_.empty() && vlb_[j].col >= 0) consider(ContBound::vlb, x_[j] - vlb_[j].coef * x_[vlb_[j].col]);
+      if (!vub_.empty() && vub_[j].col >= 0) consider(ContBound::vub, vub_[j].coef * x_[vub_[j].col] - x_[j]);
+      if (std::isfinite(lo_[j])) consider(ContBound::lower, x_[j] - lo_[j]);
+      if (std::isfinite(up_[j])) consider(ContBound::upper, up_[j] - x_[j]);
+      if (!std::isfinite(best)) return false;  // free column
+      double ycoef = 0.0;
+      switch (kind) {
+        case ContBound::lower:  // x = l + y
+          beta_ -= a * lo_[j];
+          ycoef = a;
+          break;
+        case ContBound::upper:  // x = u - y
+          beta_ -= a * up_[j];
+          ycoef = -a;
+          break;
+        case ContBound::vlb:  // x = c x_k + y
+          addDense(vlb_[j].col, a * vlb_[j].coef);
+          ycoef = a;
+          break;
+        case ContBound::vub:  // x = c x_k - y
+          addDense(vub_[j].col, a * vub_[j].coef);
+          ycoef = -a;
+          break;
+      }
+      if (ycoef < 0.0) {  // y >= 0 terms with a positive coefficient are dropped (relaxation)
+        scol_.push_back(j);
+        scoef_.push_back(-ycoef);
+        skind_.push_back(kind);
+        s_val_ += -ycoef * std::max(0.0, best);
+      }
+    }
+    for (int j : dense_nz_) {
+      const double a = dense_[j];
+      if (std::abs(a) < 1e-12) {
+        // negligible: relax it away with the bounds
+        const double worst = std::min(a * lo_[j], a * up_[j]);
+        if (!std::isfinite(worst)) return false;
+        beta_ -= worst;
+        continue;
+      }
+      const double l = lo_[j], u = up_[j];
+      if (!std::isfinite(l) && !std::isfinite(u)) return false;
+      const bool comp = std::isfinite(u) && (!std::isfinite(l) || x_[j] > 0.5 * (l + u));
+      zcol_.push_back(j);
+      zcoef_.push_back(comp ? -a : a);
+      zval_.push_back(comp ? u - x_[j] : x_[j] - l);
+      zcomp_.push_back(comp ? 1 : 0);
+      beta_ -= a * (comp ? u : l);
+    }
+    return std::isfinite(beta_);
+  }
+
+  void flip(std::size_t e) {
+    const int j = zcol_[e];
+    // a x = a l + a z (z = x - l)  <->  a u - a z' (z' = u - x)
+    const double a = zcomp_[e] ? -zcoef_[e] : zcoef_[e];
+    beta_ += a * (zcomp_[e] ? up_[j] : lo_[j]);
+    zcomp_[e] ^= 1;
+    zcoef_[e] = -zcoef_[e];
+    zval_[e] = zcomp_[e] ? up_[j] - x_[j] : x_[j] - lo_[j];
+    beta_ -= a * (zcomp_[e] ? up_[j] : lo_[j]);
+  }
+
+  // F_f(q) of the MIR function
+  static double mirCoef(double q, double f) {
+    const double fq = q - std::floor(q);
+    return std::floor(q) + std::max(0.0, fq - f) / (1.0 - f);
+  }
+
+  // Efficacy of the cut for divisor delta (0 when invalid or not violated).
+  double evaluate(double delta, double min_violation) {
+    const double bd = beta_ / delta;
+    if (!std::isfinite(bd) || std::abs(bd) > 1e9) return 0.0;
+    const double f = bd - std::floor(bd);
+    if (f < 0.05 || f > 0.95) return 0.0;
+    double act = 0.0;
+    for (std::size_t e = 0; e < zcol_.size(); ++e) act += mirCoef(zcoef_[e] / delta, f) * zval_[e];
+    act -= s_val_ / (delta * (1.0 - f));
+    const double viol = act - std::floor(bd);
+    if (viol <= min_violation) return 0.0;
+    // norm in x space
+    const Cut c = build(delta);
+    double nrm = 0.0;
+    for (double v : c.vals) nrm += v * v;
+    if (nrm <= 0.0) return 0.0;
+    // the violation in x space equals the one in (z, y) space up to round-off
+    return viol / std::sqrt(nrm);
+  }
+
+  // The cut for divisor delta in x space, as sum vals x >= rhs.
+  Cut build(double delta) {
+    const double bd = beta_ / delta;
+    const double f = bd - std::floor(bd);
+    std::vector<int> nz;
+    ensureDense(0);
+    std::vector<double>& acc = dense_;
+    for (int j : dense_nz_) acc[j] = 0.0;
+    dense_nz_.clear();
+    double rhs = std::floor(bd);  // sum coef x <= rhs
+    auto add = [&](int j, double v) {
+      if (v == 0.0) return;
+      addDense(j, v);
+    };
+    for (std::size_t e = 0; e < zcol_.size(); ++e) {
+      const int j = zcol_[e];
+      const double g = mirCoef(zcoef_[e] / delta, f);
+      if (g == 0.0) continue;
+      if (zcomp_[e]) {  // z = u - x
+        rhs -= g * up_[j];
+        add(j, -g);
+      } else {  // z = x - l
+        rhs += g * lo_[j];
+        add(j, g);
+      }
+    }
+    for (std::size_t e = 0; e < scol_.size(); ++e) {
+      const int j = scol_[e];
+      const double h = -scoef_[e] / (delta * (1.0 - f));  // coefficient of y
+      switch (skind_[e]) {
+        case ContBound::lower:  // y = x - l
+          add(j, h);
+          rhs += h * lo_[j];
+          break;
+        case ContBound::upper:  // y = u - x
+          add(j, -h);
+          rhs -= h * up_[j];
+          break;
+        case ContBound::vlb:  // y = x - c x_k
+          add(j, h);
+          add(vlb_[j].col, -h * vlb_[j].coef);
+          break;
+        case ContBound::vub:  // y = c x_k - x
+          add(j, -h);
+          add(vub_[j].col, h * vub_[j].coef);
+          break;
+      }
+    }
+    Cut cut;  // -sum coef x >= -rhs
+    for (int j : dense_nz_) {
+      const double v = acc[j];
+      acc[j] = 0.0;
+      if (std::abs(v) < 1e-200) continue;
+      cut.cols.push_back(j);
+      cut.vals.push_back(-v);
+    }
+    dense_nz_.clear();
+    cut.rhs = -rhs;
+    return cut;
+  }
+};
+
+}  // namespace
+
 std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, double upper, std::span<const double> x,
                                         std::span<const double> col_lower, std::span<const double> col_upper,
                                         std::span<const char> is_integer, double min_violation) {
@@ -166,142 +438,170 @@ std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, doub
   bool has_int = false;
   for (int j : row.cols) has_int = has_int || is_integer[j];
   if (!has_int) return std::nullopt;
+  CmirBuilder b(x, col_lower, col_upper, is_integer, {}, {});
   std::optional<Cut> best;
   double best_eff = 0.0;
+  std::vector<double> vals(k);
   for (int side = 0; side < 2; ++side) {
     const double b0 = side == 0 ? upper : -lower;
     if (!std::isfinite(b0)) continue;
     const double sg = side == 0 ? 1.0 : -1.0;
-    // substituted row: sum_int at_j z_j - s <= beta, s = sum_{cont, c<0} |c| y
-    double beta = b0;
-    std::vector<double> at(k, 0.0);      // integer coefficient on z (0 for continuous)
-    std::vector<double> zval(k, 0.0);    // z* value
-    std::vector<double> sc(k, 0.0);      // |c| for continuous terms kept in s
-    std::vector<char> comp(k, 0);        // 1: complemented at the upper bound
-    double s_val = 0.0;
-    bool ok = true;
-    for (std::size_t e = 0; e < k && ok; ++e) {
-      const int j = row.cols[e];
-      const double a = sg * row.vals[e];
-      const double l = col_lower[j], u = col_upper[j];
-      const bool use_upper = std::isfinite(u) && (!std::isfinite(l) || x[j] > 0.5 * (l + u));
-      if (!std::isfinite(l) && !std::isfinite(u)) {
-        ok = false;
-        break;
-      }
-      comp[e] = use_upper ? 1 : 0;
-      if (is_integer[j]) {
-        // x = l + z  or  x = u - z
-        if (use_upper) {
-          beta -= a * u;
-          at[e] = -a;
-          zval[e] = u - x[j];
-        } else {
-          beta -= a * l;
-          at[e] = a;
-          zval[e] = x[j] - l;
-        }
-      } else {
-        // x = l + y (coef a on y)  or  x = u - y (coef -a on y)
-        const double c = use_upper ? -a : a;
-        beta -= a * (use_upper ? u : l);
-        const double y = use_upper ? u - x[j] : x[j] - l;
-        if (c < 0) {
-          sc[e] = -c;
-          s_val += -c * y;
-        }
-      }
-    }
-    if (!ok) continue;
-    // divisors
-    std::vector<double> deltas;
-    for (std::size_t e = 0; e < k; ++e) {
-      const int j = row.cols[e];
-      if (at[e] == 0.0 || !is_integer[j]) continue;
-      if (zval[e] <= 1e-6 || zval[e] >= col_upper[j] - col_lower[j] - 1e-6) continue;
-      const double d = std::abs(at[e]);
-      if (d > 1e-6 && std::find(deltas.begin(), deltas.end(), d) == deltas.end()) deltas.push_back(d);
-      if (deltas.size() >= 8) break;
-    }
-    deltas.push_back(1.0);
-    auto tryDelta = [&](double delta, double& eff_out) -> std::optional<Cut> {
-      const double bd = beta / delta;
-      const double f = bd - std::floor(bd);
-      if (f < 0.05 || f > 0.95) return std::nullopt;
-      // cut (in z, s):  sum g_e z_e - s / (delta (1 - f)) <= floor(bd); map back to x
-      std::vector<double> coef_x(k, 0.0);
-      double rhs = std::floor(bd);
-      double act = 0.0;
-      for (std::size_t e = 0; e < k; ++e) {
-        const int j = row.cols[e];
-        if (is_integer[j]) {
-          const double q = at[e] / delta;
-          const double fq = q - std::floor(q);
-          const double g = std::floor(q) + std::max(0.0, fq - f) / (1.0 - f);
-          act += g * zval[e];
-          // z = x - l  or  z = u - x
-          if (comp[e]) {
-            rhs -= g * col_upper[j];
-            coef_x[e] = -g;
-          } else {
-            rhs += g * col_lower[j];
-            coef_x[e] = g;
-          }
-        } else if (sc[e] > 0) {
-          const double g = -sc[e] / (delta * (1.0 - f));  // coefficient on y
-          // y = x - l  or  y = u - x
-          if (comp[e]) {
-            rhs -= g * col_upper[j];
-            coef_x[e] = -g;
-          } else {
-            rhs += g * col_lower[j];
-            coef_x[e] = g;
-          }
-        }
-      }
-      act -= s_val / (delta * (1.0 - f));
-      const double viol = act - std::floor(bd);
-      if (viol <= min_violation) return std::nullopt;
-      Cut cut;  // sum coef_x x <= rhs  ->  -sum coef_x x >= -rhs
-      double nrm = 0.0;
-      for (std::size_t e = 0; e < k; ++e)
-        if (coef_x[e] != 0.0) {
-          cut.cols.push_back(row.cols[e]);
-          cut.vals.push_back(-coef_x[e]);
-          nrm += coef_x[e] * coef_x[e];
-        }
-      if (cut.cols.empty() || nrm <= 0.0) return std::nullopt;
-      cut.rhs = -rhs;
-      eff_out = viol / std::sqrt(nrm);
-      return cut;
-    };
-    double best_delta = 0.0, side_best = 0.0;
-    std::optional<Cut> side_cut;
-    for (double d : deltas) {
-      double eff = 0.0;
-      auto c = tryDelta(d, eff);
-      if (c && eff > side_best) {
-        side_best = eff;
-        side_cut = std::move(c);
-        best_delta = d;
-      }
-    }
-    if (side_cut) {
-      for (double div : {2.0, 4.0, 8.0}) {
-        double eff = 0.0;
-        auto c = tryDelta(best_delta / div, eff);
-        if (c && eff > side_best) {
-          side_best = eff;
-          side_cut = std::move(c);
-        }
-      }
-    }
-    if (side_cut && side_best > best_eff) {
-      best_eff = side_best;
-      best = std::move(side_cut);
+    for (std::size_t e = 0; e < k; ++e) vals[e] = sg * row.vals[e];
+    double eff = 0.0;
+    auto cut = b.run(row.cols, vals, b0, min_violation, eff);
+    if (cut && eff > best_eff) {
+      best_eff = eff;
+      best = std::move(cut);
     }
   }
   return best;
+}
+
+void detectVariableBounds(std::span<const SparseRow> rows, std::span<const double> lower,
+                          std::span<const double> upper, std::span<const double> col_lower,
+                          std::span<const double> col_upper, std::span<const char> is_integer,
+                          std::vector<VariableBound>& vlb, std::vector<VariableBound>& vub) {
+  const std::size_t n = col_lower.size();
+  vlb.assign(n, VariableBound{});
+  vub.assign(n, VariableBound{});
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const SparseRow& r = rows[i];
+    if (r.cols.size() != 2) continue;
+    for (int t = 0; t < 2; ++t) {
+      const int j = r.cols[t], k = r.cols[1 - t];
+      const double a = r.vals[t], b = r.vals[1 - t];
+      if (is_integer[j] || !is_integer[k] || col_lower[k] != 0.0 || col_upper[k] != 1.0 || a == 0.0) continue;
+      // a x_j + b x_k <= 0  ->  x_j <= (-b/a) x_k (a > 0) or x_j >= (-b/a) x_k (a < 0)
+      const double c = -b / a;
+      if (!std::isfinite(c)) continue;
+      if (upper[i] == 0.0) {
+        if (a > 0 && vub[j].col < 0) vub[j] = {k, c};
+        if (a < 0 && vlb[j].col < 0) vlb[j] = {k, c};
+      }
+      if (lower[i] == 0.0) {  // a x_j + b x_k >= 0
+        if (a > 0 && vlb[j].col < 0) vlb[j] = {k, c};
+        if (a < 0 && vub[j].col < 0) vub[j] = {k, c};
+      }
+    }
+  }
+}
+
+std::vector<Cut> aggregatedMir(const AggregationContext& ctx) {
+  std::vector<Cut> out;
+  const std::size_t n = ctx.x.size();
+  const int m = static_cast<int>(ctx.rows.size());
+  CmirBuilder builder(ctx.x, ctx.col_lower, ctx.col_upper, ctx.is_integer, ctx.vlb, ctx.vub);
+  // distance of a continuous column to its nearest (variable) bound at x*
+  auto boundDistance = [&](int j) {
+    double d = kInf;
+    if (std::isfinite(ctx.col_lower[j])) d = std::min(d, ctx.x[j] - ctx.col_lower[j]);
+    if (std::isfinite(ctx.col_upper[j])) d = std::min(d, ctx.col_upper[j] - ctx.x[j]);
+    if (!ctx.vlb.empty() && ctx.vlb[j].col >= 0) d = std::min(d, ctx.x[j] - ctx.vlb[j].coef * ctx.x[ctx.vlb[j].col]);
+    if (!ctx.vub.empty() && ctx.vub[j].col >= 0) d = std::min(d, ctx.vub[j].coef * ctx.x[ctx.vub[j].col] - ctx.x[j]);
+    return std::max(0.0, d);
+  };
+  std::vector<double> act(static_cast<std::size_t>(m), 0.0);
+  std::vector<char> has_cont(static_cast<std::size_t>(m), 0);
+  for (int i = 0; i < m; ++i) {
+    const SparseRow& r = ctx.rows[i];
+    for (std::size_t e = 0; e < r.cols.size(); ++e) {
+      act[i] += r.vals[e] * ctx.x[r.cols[e]];
+      if (!ctx.is_integer[r.cols[e]]) has_cont[i] = 1;
+    }
+  }
+  auto slack = [&](int i, int sign) {  // of the "<=" side: sign +1 upper, -1 lower
+    return sign > 0 ? ctx.upper[i] - act[i] : act[i] - ctx.lower[i];
+  };
+  auto tight = [&](int i, int sign) {
+    const double b = sign > 0 ? ctx.upper[i] : ctx.lower[i];
+    return std::isfinite(b) && slack(i, sign) <= 1e-6 * std::max(1.0, std::abs(b));
+  };
+  std::vector<double> agg(n, 0.0);
+  std::vector<int> agg_nz;
+  std::vector<char> in_nz(n, 0);
+  std::vector<int> used;
+  std::vector<int> cols;
+  std::vector<double> vals;
+  int starts = 0;
+  for (int i0 = 0; i0 < m && starts < ctx.max_start_rows; ++i0) {
+    if (!has_cont[i0]) continue;  // rows over integer columns only: single-row c-MIR
+    for (int sign : {1, -1}) {
+      if (!tight(i0, sign)) continue;
+      ++starts;
+      // agg := sign * row i0
+      for (int j : agg_nz) {
+        agg[j] = 0.0;
+        in_nz[j] = 0;
+      }
+      agg_nz.clear();
+      used.clear();
+      double beta = 0.0;
+      auto addRow = [&](int i, double lambda) {
+        const SparseRow& r = ctx.rows[i];
+        for (std::size_t e = 0; e < r.cols.size(); ++e) {
+          const int j = r.cols[e];
+          if (!in_nz[j]) {
+            in_nz[j] = 1;
+            agg_nz.push_back(j);
+          }
+          agg[j] += lambda * r.vals[e];
+        }
+        beta += lambda * (lambda > 0 ? ctx.upper[i] : ctx.lower[i]);
+        used.push_back(i);
+      };
+      addRow(i0, sign);
+      for (int stage = 0; stage < ctx.max_aggregation; ++stage) {
+        cols.clear();
+        vals.clear();
+        for (int j : agg_nz)
+          if (agg[j] != 0.0) {
+            cols.push_back(j);
+            vals.push_back(agg[j]);
+          }
+        if (cols.size() > ctx.max_length) break;
+        double eff = 0.0;
+        auto cut = builder.run(cols, vals, beta, ctx.min_violation, eff);
+        if (cut && eff >= ctx.min_efficacy) {
+          // guard against round-off in the aggregation: relax the rhs slightly
+          cut->rhs -= 1e-9 * std::max(1.0, std::abs(cut->rhs));
+          out.push_back(std::move(*cut));
+          break;
+        }
+        if (stage + 1 >= ctx.max_aggregation) break;
+        // eliminate the continuous column farthest from its bounds through a tight row
+        int best_j = -1;
+        double best_d = 1e-6;
+        for (int j : cols) {
+          if (ctx.is_integer[j]) continue;
+          const double d = boundDistance(j);
+          if (d > best_d) {
+            best_d = d;
+            best_j = j;
+          }
+        }
+        if (best_j < 0) break;
+        int best_row = -1;
+        double best_lambda = 0.0;
+        std::size_t best_len = SIZE_MAX;
+        for (int e = ctx.col_start[best_j]; e < ctx.col_start[best_j + 1]; ++e) {
+          const int i = ctx.col_index[e];
+          const double a = ctx.col_value[e];
+          if (a == 0.0 || std::find(used.begin(), used.end(), i) != used.end()) continue;
+          const double lambda = -agg[best_j] / a;
+          if (!tight(i, lambda > 0 ? 1 : -1)) continue;
+          if (ctx.rows[i].cols.size() < best_len) {
+            best_len = ctx.rows[i].cols.size();
+            best_row = i;
+            best_lambda = lambda;
+          }
+        }
+        if (best_row < 0) break;
+        addRow(best_row, best_lambda);
+        agg[best_j] = 0.0;  // eliminated exactly
+      }
+    }
+  }
+  return out;
 }
 
 bool makeCutSafe(Cut& cut, std::span<const double> col_lower, std::span<const double> col_upper,

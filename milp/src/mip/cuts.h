@@ -23,6 +23,7 @@
 // (1 - x*_j) / a_j and made minimal. O(k log k) for a row of length k.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -87,6 +88,58 @@ struct TableauContext {
                                                       std::span<const double> x, std::span<const double> col_lower,
                                                       std::span<const double> col_upper,
                                                       std::span<const char> is_integer, double min_violation);
+
+/// A variable bound of a continuous column x_j through a binary column:
+/// x_j <= coef * x_col (upper) or x_j >= coef * x_col (lower). col < 0: none.
+struct VariableBound {
+  int col = -1;
+  double coef = 0.0;
+};
+
+/// Finds variable bounds among two-term rows  a x_j + b x_k <= 0  (or >= 0)
+/// with x_j continuous and x_k binary; the first one found per column wins.
+/// vlb and vub get one entry per column.
+void detectVariableBounds(std::span<const SparseRow> rows, std::span<const double> lower,
+                          std::span<const double> upper, std::span<const double> col_lower,
+                          std::span<const double> col_upper, std::span<const char> is_integer,
+                          std::vector<VariableBound>& vlb, std::vector<VariableBound>& vub);
+
+/// Input of aggregatedMir: the model rows (row-wise and column-wise), the LP
+/// point and the global bounds.
+struct AggregationContext {
+  std::span<const SparseRow> rows;   ///< model rows
+  std::span<const double> lower;     ///< row lower bounds
+  std::span<const double> upper;     ///< row upper bounds
+  std::span<const int> col_start;    ///< column-wise copy of the same rows (CSC)
+  std::span<const int> col_index;
+  std::span<const double> col_value;
+  std::span<const double> x;
+  std::span<const double> col_lower;
+  std::span<const double> col_upper;
+  std::span<const char> is_integer;
+  std::span<const VariableBound> vlb;  ///< empty or one per column
+  std::span<const VariableBound> vub;
+  int max_aggregation = 5;     ///< rows in one aggregation at most
+  int max_start_rows = 1000;   ///< starting row sides tried at most
+  std::size_t max_length = 1000;  ///< aggregated rows longer than this are given up
+  double min_violation = 1e-6;
+  double min_efficacy = 1e-4;
+};
+
+/// Aggregated c-MIR (Marchand & Wolsey 2001). From every row side that is
+/// tight at x* and has a continuous column, rows are summed (positive
+/// multipliers on "<=" sides) along a path: the continuous column farthest
+/// from its bounds (simple or variable) is eliminated through another tight
+/// row containing it, the shortest one, up to max_aggregation rows. After
+/// each step the aggregate gets the c-MIR treatment: continuous columns are
+/// written as y >= 0 from their nearest bound, variable bounds included
+/// (x_j = c x_k - y moves c a_j onto the binary x_k), integer columns are
+/// complemented to the nearer bound; divisors are the integer coefficients
+/// of columns strictly inside their bounds and 1, then the best divided by
+/// 2, 4, 8; then complementing single integer columns is tried. The first
+/// violated cut of a path (efficacy at least min_efficacy) is kept.
+/// O(start rows * max_aggregation * (aggregate length * divisors)).
+[[nodiscard]] std::vector<Cut> aggregatedMir(const AggregationContext& ctx);
 
 struct CutSafety {
   double tiny = 1e-9;        ///< relative: |a_j| < tiny * max|a| is dropped

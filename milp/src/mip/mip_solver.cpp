@@ -170,6 +170,10 @@ class Search {
   /// Integer assignments of heuristic candidates already polished (the
   /// polish LP is not repeated for them; bounded, cleared when full).
   std::unordered_set<std::uint64_t> polished_;
+  // aggregated c-MIR: the model rows (row- and column-wise) and variable bounds
+  std::vector<SparseRow> model_rows_;
+  std::vector<double> model_lower_, model_upper_;
+  std::vector<mip::VariableBound> vlb_, vub_;
   std::int64_t polish_iterations_ = 0;  ///< simplex iterations spent polishing heuristic points
   std::vector<int> change_pos_;  ///< scratch of childChanges, -1 everywhere between calls
 
@@ -610,6 +614,29 @@ void Search::coverCuts(const std::vector<double>& x, std::vector<Cut>& out) {
       auto cut = mip::mixedIntegerRounding(row.row, row.lower, row.upper, x, glb_, gub_, is_int_, opt_.min_cut_violation);
       if (cut && mip::makeCutSafe(*cut, glb_, gub_, {1e-9, opt_.max_cut_dynamism})) out.push_back(std::move(*cut));
     }
+  }
+  if (opt_.aggregated_mir_cuts && has_continuous_ && opt_.mir_max_aggregation > 0) {
+    mip::AggregationContext ctx;
+    ctx.rows = model_rows_;
+    ctx.lower = model_lower_;
+    ctx.upper = model_upper_;
+    ctx.col_start = work_.a.start;
+    ctx.col_index = work_.a.index;
+    ctx.col_value = work_.a.value;
+    ctx.x = x;
+    ctx.col_lower = glb_;
+    ctx.col_upper = gub_;
+    ctx.is_integer = is_int_;
+    ctx.vlb = vlb_;
+    ctx.vub = vub_;
+    ctx.max_aggregation = opt_.mir_max_aggregation;
+    ctx.max_length = static_cast<std::size_t>(maxCutLength());
+    ctx.min_violation = opt_.min_cut_violation;
+    ctx.min_efficacy = opt_.min_cut_efficacy;
+    for (Cut& c : mip::aggregatedMir(ctx))
+      if (mip::makeCutSafe(c, glb_, gub_, {1e-9, opt_.max_cut_dynamism}) &&
+          static_cast<int>(c.cols.size()) <= maxCutLength())
+        out.push_back(std::move(c));
   }
 }
 
@@ -1240,9 +1267,13 @@ MipResult Search::run() {
         r.cols.push_back(at.index[e]);
         r.vals.push_back(at.value[e]);
       }
+      model_rows_.push_back(r);
       LpRow row{r, work_.row_lower[i], work_.row_upper[i], RowKind::model, rowIsIntegral(r, 0, 0), 0};
       rows_.push_back(std::move(row));
     }
+    model_lower_ = work_.row_lower;
+    model_upper_ = work_.row_upper;
+    mip::detectVariableBounds(model_rows_, model_lower_, model_upper_, glb_, gub_, is_int_, vlb_, vub_);
   }
   cur_lb_ = glb_;
   cur_ub_ = gub_;

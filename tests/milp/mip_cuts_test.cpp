@@ -1,0 +1,154 @@
+// Validity of the c-MIR cuts (single-row and aggregated with variable-bound
+// substitution) on small random fixed-charge models. A cut is valid when no
+// mixed-integer feasible point violates it: every binary assignment is
+// enumerated and the cut's left-hand side is minimised over the continuous
+// columns by the dual simplex (an LP per assignment).
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "duet/milp/dual_simplex.h"
+#include "duet/milp/lp_model.h"
+#include "mip/cuts.h"
+
+namespace {
+
+using namespace duet::milp;
+using duet::milp::mip::Cut;
+using duet::milp::mip::SparseRow;
+
+/// Fixed-charge flow: a small random digraph with supplies and demands, flow
+/// x_e in [0, U_e] with x_e <= U_e y_e (y_e binary), equality conservation,
+/// cost = flow costs + fixed costs; optionally a budget row over the y.
+LpModel fixedCharge(std::mt19937& rng, int nodes, int arcs) {
+  std::uniform_int_distribution<int> node(0, nodes - 1), cap(3, 12), fixed(5, 40), var(1, 6), dem(1, 6);
+  LpModel m;
+  std::vector<std::pair<int, int>> arc;
+  while (static_cast<int>(arc.size()) < arcs) {
+    const int u = node(rng), v = node(rng);
+    if (u == v || std::find(arc.begin(), arc.end(), std::make_pair(u, v)) != arc.end()) continue;
+    arc.emplace_back(u, v);
+  }
+  // balance: node 0 supplies, the others demand d_v
+  std::vector<double> b(static_cast<std::size_t>(nodes), 0.0);
+  double total = 0.0;
+  for (int v = 1; v < nodes; ++v) {
+    b[v] = -dem(rng);
+    total -= b[v];
+  }
+  b[0] = total;
+  for (int v = 0; v < nodes; ++v) m.addRow(-b[v], -b[v], {}, {});  // inflow - outflow = -b_v
+  const int first_vub = nodes;
+  for (int e = 0; e < arcs; ++e) m.addRow(-kInf, 0.0, {}, {});
+  for (int e = 0; e < arcs; ++e) {
+    const double u = cap(rng);
+    const int rows[3] = {arc[e].first, arc[e].second, first_vub + e};
+    const double vals[3] = {-1.0, 1.0, 1.0};
+    m.addColumn(var(rng), 0.0, u, rows, vals);  // x_e
+  }
+  for (int e = 0; e < arcs; ++e) {
+    const int rows[1] = {first_vub + e};
+    const double u = m.col_upper[e];
+    const double vals[1] = {-u};
+    m.addColumn(fixed(rng), 0.0, 1.0, rows, vals, {}, true);  // y_e
+  }
+  return m;
+}
+
+std::vector<SparseRow> rowsOf(const LpModel& m) {
+  std::vector<SparseRow> rows(static_cast<std::size_t>(m.numRows()));
+  for (int j = 0; j < m.numCols(); ++j)
+    for (int e = m.a.start[j]; e < m.a.start[j + 1]; ++e) {
+      rows[m.a.index[e]].cols.push_back(j);
+      rows[m.a.index[e]].vals.push_back(m.a.value[e]);
+    }
+  return rows;
+}
+
+/// Smallest value of the cut's left-hand side over the mixed-integer points
+/// (+inf when there is none), minus its rhs.
+double worstSlack(const LpModel& m, const Cut& cut) {
+  std::vector<int> ints;
+  for (int j = 0; j < m.numCols(); ++j)
+    if (m.is_integer[j]) ints.push_back(j);
+  double worst = kInf;
+  const int k = static_cast<int>(ints.size());
+  for (long mask = 0; mask < (1L << k); ++mask) {
+    LpModel lp = m;
+    lp.is_integer.assign(static_cast<std::size_t>(m.numCols()), 0);
+    std::fill(lp.cost.begin(), lp.cost.end(), 0.0);
+    for (std::size_t e = 0; e < cut.cols.size(); ++e) lp.cost[cut.cols[e]] += cut.vals[e];
+    for (int t = 0; t < k; ++t) lp.col_lower[ints[t]] = lp.col_upper[ints[t]] = (mask >> t) & 1;
+    DualSimplex s;
+    s.load(lp);
+    const LpResult r = s.solve();
+    if (r.status == LpStatus::infeasible) continue;
+    REQUIRE(r.status == LpStatus::optimal);
+    worst = std::min(worst, r.objective - cut.rhs);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("c-MIR: single-row and aggregated cuts are valid on random fixed-charge flows") {
+  std::mt19937 rng(20261214);
+  int single = 0, aggregated = 0, violated = 0;
+  for (int inst = 0; inst < 40; ++inst) {
+    const int nodes = 3 + inst % 3, arcs = 5 + inst % 3;
+    const LpModel m = fixedCharge(rng, nodes, arcs);
+    DualSimplex s;
+    s.load(m);
+    const LpResult r = s.solve();
+    if (r.status != LpStatus::optimal) continue;
+    const std::vector<double>& x = r.solution.x;
+    const std::vector<SparseRow> rows = rowsOf(m);
+    std::vector<Cut> cuts;
+    for (int i = 0; i < m.numRows(); ++i) {
+      auto c = mip::mixedIntegerRounding(rows[i], m.row_lower[i], m.row_upper[i], x, m.col_lower, m.col_upper,
+                                         m.is_integer, 1e-6);
+      if (c) {
+        cuts.push_back(*c);
+        ++single;
+      }
+    }
+    std::vector<mip::VariableBound> vlb, vub;
+    mip::detectVariableBounds(rows, m.row_lower, m.row_upper, m.col_lower, m.col_upper, m.is_integer, vlb, vub);
+    // every flow column has its x_e <= U_e y_e bound
+    for (int e = 0; e < arcs; ++e) {
+      REQUIRE(vub[e].col == arcs + e);
+      REQUIRE(vub[e].coef == Approx(m.col_upper[e]));
+    }
+    mip::AggregationContext ctx;
+    ctx.rows = rows;
+    ctx.lower = m.row_lower;
+    ctx.upper = m.row_upper;
+    ctx.col_start = m.a.start;
+    ctx.col_index = m.a.index;
+    ctx.col_value = m.a.value;
+    ctx.x = x;
+    ctx.col_lower = m.col_lower;
+    ctx.col_upper = m.col_upper;
+    ctx.is_integer = m.is_integer;
+    ctx.vlb = vlb;
+    ctx.vub = vub;
+    for (Cut& c : mip::aggregatedMir(ctx)) {
+      cuts.push_back(c);
+      ++aggregated;
+    }
+    for (const Cut& c : cuts) {
+      // the LP point violates it ...
+      if (mip::cutViolation(c, x) > 1e-7) ++violated;
+      // ... and no mixed-integer point does
+      INFO("instance " << inst << ", cut with " << c.cols.size() << " terms, rhs " << c.rhs);
+      REQUIRE(worstSlack(m, c) >= -1e-6 * std::max(1.0, std::abs(c.rhs)));
+    }
+  }
+  INFO("single-row cuts " << single << ", aggregated cuts " << aggregated);
+  CAPTURE(single, aggregated);
+  CHECK(aggregated > 0);
+  CHECK(violated == single + aggregated);
+}
