@@ -3,7 +3,7 @@
 objects, 10 instances each (seeds 1..10), arm radius 0.02, 2 obstacles:
 
     duet generate picker --objects n --seed s --radius 0.02 --obstacles 2
-    duet compare P --methods tom,lazy-tom,random,single --planner fast --time-limit 60 --csv C
+    duet compare P --methods tom,lazy-tom,random,single --planner PL --time-limit 60 --csv C   (PL: --planner, default fast)
 
 and tabulates, per n, the mean cost of each method, its mean ratio to TOM's cost on the
 same instance, and the mean time split into the combinatorial part (matching, tours,
@@ -32,10 +32,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--duet", default="build/bin/duet")
     ap.add_argument("--out", default="bench/out/picker_compare.csv")
+    ap.add_argument("--planner", default="fast", help="duet --planner value (fast, fast-only, drrt, straight)")
     ap.add_argument("--limit", type=float, default=60.0)
     a = ap.parse_args()
     duet = os.path.abspath(a.duet)
     version = subprocess.run([duet, "--version"], capture_output=True, text=True).stdout.strip()
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    version += f" (git {commit or 'unknown'})"
     work = tempfile.mkdtemp(prefix="picker_compare_")
     rows = []
     for n in (8, 16, 24):
@@ -44,7 +47,7 @@ def main():
             out = os.path.join(work, f"n{n}-s{s}.csv")
             subprocess.run([duet, "generate", "picker", "--objects", str(n), "--seed", str(s), "--radius", "0.02",
                             "--obstacles", "2", "--out", prob], check=True)
-            subprocess.run([duet, "--quiet", "compare", prob, "--methods", ",".join(METHODS), "--planner", "fast",
+            subprocess.run([duet, "--quiet", "compare", prob, "--methods", ",".join(METHODS), "--planner", a.planner,
                             "--time-limit", str(a.limit), "--csv", out], check=True, capture_output=True)
             with open(out) as f:
                 text = "".join(l for l in f if not l.startswith("#"))
@@ -57,7 +60,7 @@ def main():
     tmp = a.out + ".tmp"
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(tmp, "w", newline="") as f:
-        f.write(f"# duet picker compare; {version}; host {platform.node()}; limit {a.limit} s; radius 0.02; "
+        f.write(f"# duet picker compare; {version}; host {platform.node()}; limit {a.limit} s; planner {a.planner}; radius 0.02; "
                 f"2 obstacles; {time.strftime('%Y-%m-%d %H:%M:%S')}\n")
         w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         w.writeheader()

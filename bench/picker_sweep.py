@@ -8,7 +8,7 @@ Grid (300 instances, in this order; instance i = 1..300 gets seed i):
         objects n in 4, 8, 12, 16, 20, 24
           repetition 1..5
   duet generate picker --objects n --seed i --radius r --obstacles K
-  duet solve P --method tom --lazy --planner fast --time-limit 60 --json --out S
+  duet solve P --method tom --lazy --planner PL --time-limit 60 --json --out S   (PL: --planner, default fast)
   duet check P S --json
 
 Writes one CSV row per instance (bench/out/picker_sweep.csv by default) with the duet
@@ -44,11 +44,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--duet", default="build/bin/duet")
     ap.add_argument("--out", default="bench/out/picker_sweep.csv")
+    ap.add_argument("--planner", default="fast", help="duet --planner value (fast, fast-only, drrt, straight)")
     ap.add_argument("--limit", type=float, default=60.0, help="time limit per solve, seconds")
     ap.add_argument("--only", type=int, default=0, help="run only the first N instances")
     a = ap.parse_args()
     duet = os.path.abspath(a.duet)
     version = subprocess.run([duet, "--version"], capture_output=True, text=True).stdout.strip()
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    version += f" (git {commit or 'unknown'})"
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     rows = []
     work = tempfile.mkdtemp(prefix="picker_sweep_")
@@ -66,7 +69,7 @@ def main():
             rows.append(row)
             continue
         t0 = time.time()
-        s = subprocess.run([duet, "solve", prob, "--method", "tom", "--lazy", "--planner", "fast", "--time-limit",
+        s = subprocess.run([duet, "solve", prob, "--method", "tom", "--lazy", "--planner", a.planner, "--time-limit",
                             str(a.limit), "--json", "--out", sol], capture_output=True, text=True)
         row["wall_s"] = round(time.time() - t0, 3)
         try:
@@ -100,7 +103,7 @@ def main():
     tmp = a.out + ".tmp"
     with open(tmp, "w", newline="") as f:
         f.write(f"# duet picker sweep; {version}; host {platform.node()}; limit {a.limit} s; "
-                f"lazy TOM, planner fast; {time.strftime('%Y-%m-%d %H:%M:%S')}; total {total:.1f} s\n")
+                f"lazy TOM, planner {a.planner}; {time.strftime('%Y-%m-%d %H:%M:%S')}; total {total:.1f} s\n")
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
         for row in rows:
