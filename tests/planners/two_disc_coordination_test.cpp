@@ -1,5 +1,7 @@
 #include "duet/planners/two_disc_coordination.h"
 
+#include "duet/geometry/closest_approach.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -41,6 +43,25 @@ Point2 sampleAt(const TimedPath& path, double t) {
   return path.back().p;
 }
 
+// Exact least distance of the two timed paths, independent of the planner's own
+// minSeparation: on every interval between consecutive waypoint times of either path
+// both discs move linearly, and geometry::closestApproach (the routine duet check uses)
+// gives the exact minimum there.
+double exactMinSeparation(const TimedPath& a, const TimedPath& b, double duration) {
+  std::vector<double> times{0.0, duration};
+  for (const TimedPoint& w : a) times.push_back(w.t);
+  for (const TimedPoint& w : b) times.push_back(w.t);
+  std::sort(times.begin(), times.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+    const double t0 = times[k], t1 = times[k + 1];
+    const duet::geometry::LinearMotion ma{sampleAt(a, t0), sampleAt(a, t1), t0, t1};
+    const duet::geometry::LinearMotion mb{sampleAt(b, t0), sampleAt(b, t1), t0, t1};
+    best = std::min(best, duet::geometry::closestApproach(ma, mb).distance);
+  }
+  return best;
+}
+
 // Certificate of a found schedule, independent of the planner's own checks: end points,
 // monotone time, speed limit, positions on the input paths in order, arc length kept,
 // and separation by dense sampling in time.
@@ -78,6 +99,15 @@ void checkSchedule(const CoordinationResult& r, const std::array<Path, 2>& paths
   }
   CHECK(sampled >= d - 1e-12);
   CHECK(r.min_separation <= sampled + 1e-12);
+  // Exact collision check, and the Eq. 4 motion cost: the longer arc length is the longer
+  // of the two input (shortest) paths, whatever the waiting.
+  const double exact = exactMinSeparation(r.paths[0], r.paths[1], r.duration);
+  CHECK(exact >= d - 1e-12);
+  CHECK(exact <= sampled + 1e-12);
+  std::array<double, 2> arc{0.0, 0.0};
+  for (int a = 0; a < 2; ++a)
+    for (std::size_t k = 0; k + 1 < r.paths[a].size(); ++k) arc[a] += (r.paths[a][k + 1].p - r.paths[a][k].p).norm();
+  CHECK(std::max(arc[0], arc[1]) == Approx(std::max(polylineLength(paths[0]), polylineLength(paths[1]))).margin(1e-9));
 }
 
 }  // namespace
