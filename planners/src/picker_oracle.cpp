@@ -8,22 +8,12 @@
 
 #include "duet/core/errors.h"
 #include "duet/geometry/polygon.h"
+#include "duet/planners/picker_reachability.h"
 
 namespace duet::planners {
 namespace {
 
 constexpr int kNotATransit = std::numeric_limits<int>::min();
-
-std::vector<geometry::Polygon> obstaclesOf(const core::Problem& problem) {
-  std::vector<geometry::Polygon> out;
-  out.reserve(problem.obstacles.size());
-  for (const core::Obstacle& o : problem.obstacles) {
-    geometry::Polygon poly;
-    for (const core::Point2& v : o.polygon) poly.emplace_back(v.x, v.y);
-    out.push_back(std::move(poly));
-  }
-  return out;
-}
 
 Point2 planar(const core::Pose& p) { return Point2(p.x, p.y); }
 
@@ -54,7 +44,7 @@ std::string describe(const DiscPairMotion& m) {
 PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
     : core::MotionOracle(problem),
       options_(options),
-      planner_(obstaclesOf(problem), options.free_space),
+      planner_(obstaclePolygons(problem), options.free_space),
       coordinator_(options.coordination) {
   if (problem.domain != core::Domain::kPicker) {
     throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") + core::domainName(problem.domain) +
