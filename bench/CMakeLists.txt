@@ -20,3 +20,8 @@ endif()
 add_executable(duet_bench_lu_choice lu_choice.cpp)
 target_link_libraries(duet_bench_lu_choice PRIVATE duet_milp SuiteSparse::klu SuiteSparse::umfpack)
 duet_target_warnings(duet_bench_lu_choice)
+
+# dRRT* against the fast two-disc planner (docs/benchmarks.md, "dRRT*").
+add_executable(duet_bench_drrt drrt_bench.cpp)
+target_link_libraries(duet_bench_drrt PRIVATE duet_planners)
+duet_target_warnings(duet_bench_drrt)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <queue>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,7 @@ struct Node {
   Vec e{0.0, 0.0};  // arm lengths of the edge from the parent
   Vec g{0.0, 0.0};  // arm lengths from the start
   std::vector<int> children;
+  int version = 0;  // bumped whenever g changes (stale heap entries are skipped)
 };
 
 std::pair<double, double> keyOf(const Vec& g) { return {std::max(g[0], g[1]), g[0] + g[1]}; }
@@ -118,7 +120,7 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
   const auto idOf = [&](const std::array<int, 2>& q) { return static_cast<std::int64_t>(q[0]) * n1 + q[1]; };
   std::vector<Node> nodes;
   std::unordered_map<std::int64_t, int> index;
-  nodes.push_back({start, -1, {0.0, 0.0}, {0.0, 0.0}, {}});
+  nodes.push_back({start, -1, {0.0, 0.0}, {0.0, 0.0}, {}, 0});
   index.emplace(idOf(start), 0);
 
   const auto hOf = [&](int k, int v) { return h[static_cast<std::size_t>(k)]->dist[static_cast<std::size_t>(v)]; };
@@ -140,6 +142,14 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
       if (edge[k] >= 0 && !rm[k]->checkEdge(edge[k])) return false;
     return space_.pairEdgeValid(stateOf(0, from[0]), stateOf(0, to[0]), stateOf(1, from[1]), stateOf(1, to[1]));
   };
+  // Best-first frontier: (bound f, node, version), lowest f first.
+  struct Entry {
+    double f;
+    int node;
+    int version;
+    bool operator>(const Entry& o) const { return f > o.f || (f == o.f && node > o.node); }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> frontier;
   // Re-parent node n under p (edge lengths e) and push the new lengths down its subtree.
   const auto reparent = [&](int n, int p, const Vec& e) {
     Node& node = nodes[static_cast<std::size_t>(n)];
@@ -157,6 +167,8 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
       Node& cn = nodes[static_cast<std::size_t>(c)];
       const Node& pn = nodes[static_cast<std::size_t>(cn.parent)];
       cn.g = {pn.g[0] + cn.e[0], pn.g[1] + cn.e[1]};
+      ++cn.version;
+      frontier.push({bound(cn.v, cn.g), c, cn.version});
       for (int ch : cn.children) stack.push_back(ch);
     }
   };
@@ -168,58 +180,90 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
   std::array<std::vector<Move>, 2> mv;
   std::vector<Candidate> cands;
   const auto target_id = idOf(goal);
-  // Open pairs (c, q): q a tensor neighbour of tree node c that could be added through c
-  // (bound < best) or improved through c (Pareto), with a valid edge c-q. None: no
-  // iteration can change the tree any more (the convergence certificate).
-  std::vector<std::pair<double, std::pair<int, std::array<int, 2>>>> open;
-  const auto collectOpen = [&] {
-    open.clear();
+  // Best-first expansion of tree node c: every tensor neighbour q whose bound through c
+  // is below the best cost is added with parent c, or re-parented to c when that is a
+  // Pareto improvement (valid edges only).
+  const auto expand = [&](int c) {
     std::array<std::vector<Move>, 2> m;
-    for (std::size_t c = 0; c < nodes.size(); ++c) {
-      const Node& cn = nodes[c];
-      moves(0, cn.v[0], m[0]);
-      moves(1, cn.v[1], m[1]);
-      for (const Move& m0 : m[0]) {
-        for (const Move& m1 : m[1]) {
-          if (m0.edge < 0 && m1.edge < 0) continue;
-          const std::array<int, 2> q{m0.to, m1.to};
-          if (hOf(0, q[0]) == kUnreachable || hOf(1, q[1]) == kUnreachable) continue;
-          const Vec g{cn.g[0] + m0.length, cn.g[1] + m1.length};
-          const auto w = index.find(idOf(q));
-          const double f = bound(q, g);
-          const bool is_open =
-              w == index.end() ? f < best - eps : dominates(g, nodes[static_cast<std::size_t>(w->second)].g);
-          if (is_open && edgeValid(cn.v, q, {m0.edge, m1.edge})) open.push_back({f, {static_cast<int>(c), q}});
+    const std::array<int, 2> cv = nodes[static_cast<std::size_t>(c)].v;
+    moves(0, cv[0], m[0]);
+    moves(1, cv[1], m[1]);
+    for (const Move& m0 : m[0]) {
+      for (const Move& m1 : m[1]) {
+        if (m0.edge < 0 && m1.edge < 0) continue;
+        const std::array<int, 2> q{m0.to, m1.to};
+        const Vec& gc = nodes[static_cast<std::size_t>(c)].g;
+        const Vec g{gc[0] + m0.length, gc[1] + m1.length};
+        if (!(bound(q, g) < best - eps)) continue;
+        const auto w = index.find(idOf(q));
+        if (w != index.end() && !dominates(g, nodes[static_cast<std::size_t>(w->second)].g)) continue;
+        if (!edgeValid(cv, q, {m0.edge, m1.edge})) continue;
+        int qn = w == index.end() ? -1 : w->second;
+        if (qn < 0) {
+          qn = static_cast<int>(nodes.size());
+          nodes.push_back({q, -1, {0.0, 0.0}, {0.0, 0.0}, {}, 0});
+          index.emplace(idOf(q), qn);
         }
+        reparent(qn, c, {m0.length, m1.length});
       }
     }
-    // Expanded from the back: lowest bound first.
-    std::sort(open.begin(), open.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   };
-  bool sweeping = false;
-  long last_change = 0;
+  // The unexpanded node of lowest bound below best, or -1 (stale entries dropped).
+  const auto nextFrontier = [&] {
+    while (!frontier.empty()) {
+      const Entry e = frontier.top();
+      if (!(e.f < best - eps)) {
+        frontier = {};  // everything left is >= best
+        return -1;
+      }
+      if (e.version == nodes[static_cast<std::size_t>(e.node)].version) return e.node;
+      frontier.pop();
+    }
+    return -1;
+  };
+  frontier.push({bound(start, {0.0, 0.0}), 0, 0});
   long it = 0;
+  // Keeps the best solution: the target node's current vector when it is cheaper.
+  const auto checkTarget = [&] {
+    const auto t = index.find(target_id);
+    if (t != index.end()) {
+      const Node& tn = nodes[static_cast<std::size_t>(t->second)];
+      const double cost = std::max(tn.g[0], tn.g[1]);
+      if (cost < best - eps) {
+        best = cost;
+        r.lengths = tn.g;
+        r.cost = cost;
+        r.path.clear();
+        for (int n = t->second; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent)
+          r.path.push_back(nodes[static_cast<std::size_t>(n)].v);
+        std::reverse(r.path.begin(), r.path.end());
+        if (r.first_solution_iteration < 0) r.first_solution_iteration = it;
+        r.improvements.emplace_back(it, cost);
+      }
+    }
+  };
   for (;; ++it) {
     if (options.max_iterations > 0 && it >= options.max_iterations) break;
-    if (options.time_limit_s > 0.0 && ((it & 15) == 0 || sweeping) && elapsed() >= options.time_limit_s) break;
-    if (options.stop_at_lower_bound && best <= r.lower_bound + eps * std::max(1.0, r.lower_bound)) break;
-    if (options.convergence_check > 0 && open.empty() && last < 0 &&
-        (sweeping || it - last_change >= options.convergence_check)) {
-      sweeping = true;
-      collectOpen();
-      if (open.empty()) {
-        r.converged = true;
-        break;
-      }
+    if (options.time_limit_s > 0.0 && elapsed() >= options.time_limit_s) break;
+    if (options.stop_at_lower_bound && best <= r.lower_bound + eps * std::max(1.0, r.lower_bound)) {
+      r.converged = true;  // optimal over the roadmaps
+      break;
     }
-
+    // Certificate: every tree node with bound < best has been expanded.
+    const int fnode = nextFrontier();
+    if (fnode < 0 && options.certify) {
+      r.converged = true;
+      break;
+    }
     std::array<int, 2> q_new{};
     int near = -1;
-    if (!open.empty() && last < 0) {
-      near = open.back().second.first;
-      q_new = open.back().second.second;
-      open.pop_back();
-    } else if (last >= 0) {
+    if (last < 0 && fnode >= 0 && rng.uniform01() < options.best_first_probability) {
+      frontier.pop();
+      expand(fnode);
+      checkTarget();
+      continue;
+    }
+    if (last >= 0) {
       near = last;
       // Refresh the tables if edges were found invalid since they were built.
       h = {&table(0, goal[0]), &table(1, goal[1])};
@@ -299,11 +343,10 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
       }
     }
     if (chosen < 0) continue;
-    last_change = it;
     int qn = existing;
     if (qn < 0) {
       qn = static_cast<int>(nodes.size());
-      nodes.push_back({q_new, -1, {0.0, 0.0}, {0.0, 0.0}, {}});
+      nodes.push_back({q_new, -1, {0.0, 0.0}, {0.0, 0.0}, {}, 0});
       index.emplace(idOf(q_new), qn);
     }
     reparent(qn, cands[static_cast<std::size_t>(chosen)].node, cands[static_cast<std::size_t>(chosen)].e);
@@ -320,22 +363,7 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
       reparent(c.node, qn, c.e);
     }
 
-    const auto t = index.find(target_id);
-    if (t != index.end()) {
-      const Node& tn = nodes[static_cast<std::size_t>(t->second)];
-      const double cost = std::max(tn.g[0], tn.g[1]);
-      if (cost < best - eps) {
-        best = cost;
-        r.lengths = tn.g;
-        r.cost = cost;
-        r.path.clear();
-        for (int n = t->second; n >= 0; n = nodes[static_cast<std::size_t>(n)].parent)
-          r.path.push_back(nodes[static_cast<std::size_t>(n)].v);
-        std::reverse(r.path.begin(), r.path.end());
-        if (r.first_solution_iteration < 0) r.first_solution_iteration = it;
-        r.improvements.emplace_back(it, cost);
-      }
-    }
+    checkTarget();
   }
   r.iterations = it;
   r.tree_size = nodes.size();

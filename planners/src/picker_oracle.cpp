@@ -1,6 +1,7 @@
 #include "duet/planners/picker_oracle.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
@@ -127,11 +128,32 @@ void PickerOracle::ensureRoadmaps() {
       add(o.start);
       add(o.goal);
     }
+    const std::size_t n_special = special.size();
+    // Boundary samples: points every boundary_spacing metres along the boundaries of the
+    // grown obstacles (free-space approximation of the arm's radius), where narrow
+    // passages are; kept when exactly valid.
+    if (options_.boundary_spacing > 0.0) {
+      const auto walk = [&](const geometry::Polygon& poly) {
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+          const geometry::Point2& a = poly[i];
+          const geometry::Point2& b = poly[(i + 1) % poly.size()];
+          const int steps = static_cast<int>(std::floor((b - a).norm() / options_.boundary_spacing));
+          for (int j = 0; j <= steps; ++j) {
+            State q = a + (b - a) * (steps == 0 ? 0.0 : static_cast<double>(j) / (steps + 1));
+            if (arm_spaces_[kk]->stateValid(q)) special.push_back(q);
+          }
+        }
+      };
+      for (const geometry::PolygonWithHoles& region : planner_.freeSpace(pr.arms[kk].radius).grownRegions()) {
+        walk(region.outer);
+        for (const geometry::Polygon& h : region.holes) walk(h);
+      }
+    }
     PrmOptions prm = options_.prm;
     prm.seed = options_.prm.seed + static_cast<std::uint64_t>(k);
     prm.lazy = false;
     roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(*arm_spaces_[kk], special, prm));
-    for (std::size_t i = 0; i < special.size(); ++i)
+    for (std::size_t i = 0; i < n_special; ++i)
       special_[kk][{special[i][0], special[i][1]}] = roadmaps_[kk]->specialVertex(i);
   }
   pair_space_ = std::make_unique<PickerPairSpace>(*arm_spaces_[0], *arm_spaces_[1]);
@@ -161,7 +183,8 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
     for (std::size_t k = 0; k < 2; ++k) opt.fixed[k] = key[k] == core::kIdle;
   }
   ++drrt_queries_;
-  const DrrtResult r = drrt_->plan(start, goal, opt);
+  last_drrt_ = drrt_->plan(start, goal, opt);
+  const DrrtResult& r = last_drrt_;
   if (r.status != DrrtStatus::kFound) {
     last_failure_ = what + ": drrt " + toString(r.status);
     return {core::MotionStatus::kFailed, {0.0, 0.0}};

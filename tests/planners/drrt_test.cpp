@@ -281,9 +281,11 @@ TEST_CASE("dRRT*: cost never increases with more iterations; paths valid", "[pla
   opt.seed = 12;
   const planners::PrmOptions opt1 = opt;
   opt.seed = 11;
+  for (double best_first : {0.3, 0.95}) {
   double previous = std::numeric_limits<double>::infinity();
   bool found_before = false;
-  for (long iters : {20L, 50L, 100L, 200L, 400L, 800L, 1600L}) {
+  int found_runs = 0;
+  for (long iters : {20L, 50L, 100L, 200L, 400L, 800L, 1600L, 2400L, 3200L}) {
     planners::Roadmap r0 = planners::buildPrm(w.space, special, opt);
     planners::Roadmap r1 = planners::buildPrm(w.space, special, opt1);
     planners::DrrtPlanner planner(r0, r1, w.pair);
@@ -294,11 +296,13 @@ TEST_CASE("dRRT*: cost never increases with more iterations; paths valid", "[pla
     d.max_iterations = iters;
     d.seed = 4;
     d.stop_at_lower_bound = false;
+    d.best_first_probability = best_first;
     const planners::DrrtResult r = planner.plan(start, goal, d);
-    INFO("iterations " << iters);
+    INFO("best-first " << best_first << ", iterations " << iters);
     if (found_before) REQUIRE(r.status == planners::DrrtStatus::kFound);
     if (r.status != planners::DrrtStatus::kFound) continue;
     found_before = true;
+    ++found_runs;
     CHECK(r.cost <= previous);
     CHECK(r.cost >= r.lower_bound - 1e-12);
     CHECK(r.cost == Approx(std::max(r.lengths[0], r.lengths[1])).epsilon(1e-15));
@@ -326,7 +330,8 @@ TEST_CASE("dRRT*: cost never increases with more iterations; paths valid", "[pla
       CHECK(arc == Approx(r.lengths[static_cast<std::size_t>(k)]).epsilon(1e-12));
     }
   }
-  CHECK(found_before);
+  CHECK(found_runs >= 2);
+  }
 }
 
 TEST_CASE("dRRT*: a fixed arm stays; bad queries", "[planners][drrt]") {

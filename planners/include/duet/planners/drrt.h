@@ -46,15 +46,18 @@
 // The best solution is kept as an explicit path; it only changes when a strictly
 // cheaper one is found, so the reported cost never increases with more iterations.
 //
-// Sweeps and convergence certificate. An iteration changes the tree only when some
-// tensor neighbour q of a tree node c can be added through c (bound < best, valid
-// edge) or its vector improved through c (Pareto, valid edge): an open pair (c, q).
-// After convergence_check iterations without a change the search switches to sweeps:
-// it collects all open pairs (O(T deg0 deg1)) and expands them, lowest bound first, as
-// if the direction oracle had proposed q from c, then collects again. When no open
-// pair is left no iteration could change anything: the search stops with
-// converged = true (more time would return the same path). With convergence_check = 0
-// it runs random / informed iterations only, until the limits.
+// Best-first expansions and convergence certificate. Every node whose vector is set or
+// changed enters a frontier ordered by its bound f. With probability
+// best_first_probability (when no informed step is pending) an iteration instead
+// pops the frontier's lowest-f node c and relaxes all its tensor neighbours q: q is
+// added with parent c when its bound through c is below the best cost, or re-parented
+// to c on a Pareto improvement (valid edges only) -- an A*-like sweep that finds the
+// waiting manoeuvres (one arm into a side pocket) that random expansion rarely
+// proposes. Since the Dijkstra heuristics are consistent, a neighbour's bound is never
+// below its parent's; so when no frontier node with f < best is left, no iteration
+// could add a node that improves the best cost: the search stops with converged = true
+// (with a solution: the best path is final for these roadmaps; without one: no path
+// exists in the tensor roadmap).
 //
 // Limits: the time limit (default 3 s, as in the paper) and an iteration limit
 // (deterministic runs: with a time limit the iteration count depends on the machine).
@@ -78,9 +81,10 @@ struct DrrtOptions {
   long max_iterations = 0;     ///< 0: unlimited
   std::uint64_t seed = 1;      ///< random expansion
   bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
-  /// After this many iterations without a change of the tree, switch to sweeps of the
-  /// open pairs and stop when none is left (see the header comment); 0: never.
-  long convergence_check = 2000;
+  /// Share of iterations that expand the tree node of lowest bound (see the header).
+  double best_first_probability = 0.95;
+  /// Stop when the convergence certificate holds (see the header comment).
+  bool certify = true;
   double stay_probability = 0.1;    ///< random expansion: chance that an arm stays
   std::array<bool, 2> fixed{false, false};  ///< an arm that must stay at its start
 };

@@ -45,7 +45,10 @@
 //                    bound on the length of any roadmap walk, hence on dRRT*'s result.
 // Roadmaps: one PRM* per arm (planners/roadmap.h) over PickerArmSpace (exact clearance),
 // built on first use and reused by every query; special vertices are the arm's home
-// and every object's start and goal; all edges are validated once (cheap here: one
+// and every object's start and goal, plus boundary samples (points every
+// boundary_spacing m along the boundary of the arm's grown obstacles, free_space.h,
+// kept when exactly valid: they put vertices into corridors and pockets that uniform
+// sampling rarely hits); all edges are validated once (cheap here: one
 // exact segment clearance each), so results do not depend on the query order. The
 // sampling box is the bounding box of table, homes and obstacles grown by 0.1 m.
 // In a transfer an idle arm is fixed (it stays at home). The returned timed paths
@@ -78,6 +81,9 @@ class PickerOracle : public core::MotionOracle {
     bool drrt_fallback = true;  ///< kFast: dRRT* when the coordination fails
     DrrtOptions drrt;           ///< per query (time limit 3 s by default)
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
+    /// Extra roadmap vertices every this many metres along the grown obstacles'
+    /// boundaries (narrow passages); 0: none.
+    double boundary_spacing = 0.02;
     static PrmOptions defaultPrm() {
       PrmOptions p;
       p.vertices = 1500;
@@ -96,6 +102,8 @@ class PickerOracle : public core::MotionOracle {
   /// dRRT* queries made (fallbacks included) and how many found a path.
   int drrtQueries() const { return drrt_queries_; }
   int drrtSuccesses() const { return drrt_successes_; }
+  /// The result of the most recent dRRT* query (diagnostics; empty before any).
+  const DrrtResult& lastDrrt() const { return last_drrt_; }
   /// The roadmap of arm k (built on first call).
   const Roadmap& roadmap(int arm);
 
@@ -138,6 +146,7 @@ class PickerOracle : public core::MotionOracle {
   std::array<std::map<std::pair<double, double>, int>, 2> special_;  // (x, y) -> vertex
   int drrt_queries_ = 0;
   int drrt_successes_ = 0;
+  DrrtResult last_drrt_;
 };
 
 }  // namespace duet::planners

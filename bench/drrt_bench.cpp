@@ -1,0 +1,257 @@
+// Benchmark of dRRT* against the fast two-disc planner on single two-disc operations
+// (issue 8; results in docs/benchmarks.md, "dRRT*").
+//
+//   duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V]
+//                   [--long-subset K] [--long-runs R] [--long-time S] [--best-first P]
+//                   [--csv FILE]
+//
+// Queries: N transfers (o0 by arm 0, o1 by arm 1) on generated picker instances with
+// 1-4 obstacles (arm radius 0.02 or 0.04, six objects, seed 100 + i), and M corridor
+// swaps: a corridor barely wider than the disc with a side pocket, the two arms
+// swapping its ends (random corridor position, length, width and pocket). For each:
+//   fast   PickerOracle without fallback (shortest paths + time coordination);
+//   drrt   PickerOracle --planner drrt, time limit S per query (roadmaps, built once
+//          per instance, are timed separately);
+// every dRRT* path is checked with the exact tests of `duet check` (closest approach of
+// the discs, segment clearance to the obstacles). For the first K queries (corridors
+// first) R further runs with other roadmap and dRRT* seeds and --long-time each give
+// the best known cost; the ratio of the S-second cost to it is reported.
+// Wall and CPU seconds are both reported (the machine is shared).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "duet/core/picker_generator.h"
+#include "duet/core/random.h"
+#include "duet/geometry/clearance.h"
+#include "duet/planners/picker_oracle.h"
+#include "duet/planners/picker_reachability.h"
+#include "duet/planners/two_disc_coordination.h"
+
+using namespace duet;
+
+namespace {
+
+core::Pose at(double x, double y) {
+  core::Pose p;
+  p.x = x;
+  p.y = y;
+  return p;
+}
+
+core::Obstacle rect(double x0, double y0, double x1, double y1) {
+  return core::Obstacle{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+}
+
+core::Problem corridor(std::uint64_t seed) {
+  core::Xoshiro256 rng(seed);
+  const double r = 0.02;
+  const double c = rng.uniform(0.35, 0.65);
+  const double x0 = rng.uniform(0.25, 0.35), x1 = rng.uniform(0.65, 0.75);
+  const double w = r + rng.uniform(0.004, 0.012);  // half width: one disc only
+  const double pw = r + rng.uniform(0.01, 0.02);   // pocket half width
+  const double depth = 2.0 * r + rng.uniform(0.03, 0.06);
+  const double xp = rng.uniform(x0 + pw + 0.05, x1 - pw - 0.05);
+  const bool up = rng.uniform01() < 0.5;
+  core::Problem p;
+  p.arms = {core::Arm{}, core::Arm{}};
+  p.arms[0].name = "a0";
+  p.arms[0].home = at(-0.1, 0.5);
+  p.arms[0].radius = r;
+  p.arms[1].name = "a1";
+  p.arms[1].home = at(1.1, 0.5);
+  p.arms[1].radius = r;
+  p.objects = {core::Object{"o0", at(x0 - 0.1, c), at(x1 + 0.1, c), 0.01},
+               core::Object{"o1", at(x1 + 0.05, c), at(x0 - 0.05, c), 0.01}};
+  const double lo = c - w, hi = c + w, top = c + 0.3, bottom = c - 0.3;
+  if (up) {
+    p.obstacles = {rect(x0, bottom, x1, lo), rect(x0, hi, xp - pw, top), rect(xp + pw, hi, x1, top),
+                   rect(xp - pw, hi + depth, xp + pw, top)};
+  } else {
+    p.obstacles = {rect(x0, hi, x1, top), rect(x0, bottom, xp - pw, lo), rect(xp + pw, bottom, x1, lo),
+                   rect(xp - pw, bottom, xp + pw, lo - depth)};
+  }
+  return p;
+}
+
+core::Problem randomInstance(int i) {
+  core::PickerGeneratorOptions gen;
+  gen.objects = 6;
+  gen.obstacles = 1 + i % 4;
+  gen.arm_radius = i % 2 == 0 ? 0.02 : 0.04;
+  gen.seed = 100 + static_cast<std::uint64_t>(i);
+  return core::generatePicker(gen);
+}
+
+double cpuNow() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+planners::TimedPath timed(const std::vector<core::Waypoint>& w) {
+  planners::TimedPath out;
+  for (const core::Waypoint& p : w) out.push_back({p.t, planners::Point2(p.q[0], p.q[1])});
+  return out;
+}
+
+// The exact checks of `duet check` on one operation.
+bool exactValid(const core::Problem& p, const core::OperationPaths& paths) {
+  if (planners::minSeparation(timed(paths[0]), timed(paths[1])) < p.arms[0].radius + p.arms[1].radius - 1e-9) return false;
+  const auto obstacles = planners::obstaclePolygons(p);
+  for (std::size_t k = 0; k < 2; ++k) {
+    std::vector<geometry::Point2> poly;
+    for (const core::Waypoint& w : paths[k]) poly.emplace_back(w.q[0], w.q[1]);
+    if (geometry::polylineClearance(obstacles, poly) < p.arms[k].radius - 1e-9) return false;
+  }
+  return true;
+}
+
+struct DrrtRun {
+  bool ok = false;
+  double cost = 0.0, wall = 0.0, cpu = 0.0, roadmap_wall = 0.0;
+  long iterations = 0;
+  double lower_bound = 0.0;
+  bool converged = false, valid = true;
+};
+
+double g_best_first = 0.95;
+
+DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::uint64_t seed) {
+  planners::PickerOracle::Options opt;
+  opt.drrt.best_first_probability = g_best_first;
+  opt.planner = planners::PickerOracle::Options::Planner::kDrrt;
+  opt.drrt.time_limit_s = time_limit;
+  opt.drrt.seed = seed;
+  opt.prm.vertices = vertices;
+  opt.prm.seed = 1 + 2 * (seed - 1);
+  planners::PickerOracle oracle(p, opt);
+  DrrtRun out;
+  const double w0 = wallNow();
+  oracle.roadmap(0);
+  out.roadmap_wall = wallNow() - w0;
+  const core::Transfer t{{0, 1}};
+  const double w1 = wallNow(), c1 = cpuNow();
+  const core::MotionResult m = oracle.transfer(t);
+  out.wall = wallNow() - w1;
+  out.cpu = cpuNow() - c1;
+  out.ok = m.planned();
+  out.iterations = oracle.lastDrrt().iterations;
+  out.lower_bound = oracle.lastDrrt().lower_bound;
+  out.converged = oracle.lastDrrt().converged;
+  if (out.ok) {
+    out.cost = std::max(m.length[0], m.length[1]);
+    out.valid = exactValid(p, oracle.transferPaths(t));
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n_random = 70, n_corridor = 30, vertices = 1500, long_subset = 10, long_runs = 3;
+  double time_limit = 3.0, long_time = 10.0;
+  std::string csv = "bench/out/drrt.csv";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << "duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V] [--long-subset K]\n"
+                   "                [--long-runs R] [--long-time S] [--best-first P] [--csv FILE]   (see the source header)\n";
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "duet_bench_drrt: option " << a << " needs a value\n";
+      return 2;
+    }
+    const std::string v = argv[++i];
+    try {
+      if (a == "--random") n_random = std::stoi(v);
+      else if (a == "--corridors") n_corridor = std::stoi(v);
+      else if (a == "--time-limit") time_limit = std::stod(v);
+      else if (a == "--vertices") vertices = std::stoi(v);
+      else if (a == "--long-subset") long_subset = std::stoi(v);
+      else if (a == "--long-runs") long_runs = std::stoi(v);
+      else if (a == "--long-time") long_time = std::stod(v);
+      else if (a == "--csv") csv = v;
+      else if (a == "--best-first") g_best_first = std::stod(v);
+      else {
+        std::cerr << "duet_bench_drrt: unknown option " << a << "\n";
+        return 2;
+      }
+    } catch (const std::exception&) {
+      std::cerr << "duet_bench_drrt: bad value for " << a << ": " << v << "\n";
+      return 2;
+    }
+  }
+  std::ofstream out(csv);
+  if (!out) {
+    std::cerr << "duet_bench_drrt: cannot write " << csv << "\n";
+    return 2;
+  }
+  out << "query,kind,fast_ok,fast_cost,fast_wall_s,drrt_ok,drrt_cost,drrt_wall_s,drrt_cpu_s,iterations,converged,"
+         "valid,roadmap_wall_s,best_long,ratio,shortest_paths_max,roadmap_lower_bound\n";
+  int fast_ok = 0, drrt_ok = 0, both = 0, fast_above = 0, invalid = 0, converged = 0;
+  double max_wall = 0.0, max_cpu = 0.0, max_ratio = 0.0, sum_ratio = 0.0, min_fast_over_drrt = 1e300;
+  int ratios = 0, corridor_ok = 0;
+  const int total = n_random + n_corridor;
+  for (int q = 0; q < total; ++q) {
+    const bool is_corridor = q < n_corridor;
+    const core::Problem p = is_corridor ? corridor(static_cast<std::uint64_t>(q + 1)) : randomInstance(q - n_corridor);
+    planners::PickerOracle::Options fo;
+    fo.drrt_fallback = false;
+    planners::PickerOracle fast(p, fo);
+    const double w0 = wallNow();
+    const core::MotionResult fm = fast.transfer(core::Transfer{{0, 1}});
+    const double fast_wall = wallNow() - w0;
+    const double fast_cost = fm.planned() ? std::max(fm.length[0], fm.length[1]) : 0.0;
+    const core::OperationLengths sp = fast.estimateTransfer(core::Transfer{{0, 1}});
+    const DrrtRun d = runDrrt(p, time_limit, vertices, 1);
+    fast_ok += fm.planned();
+    drrt_ok += d.ok;
+    corridor_ok += is_corridor && d.ok;
+    invalid += d.ok && !d.valid;
+    converged += d.converged;
+    max_wall = std::max(max_wall, d.wall);
+    max_cpu = std::max(max_cpu, d.cpu);
+    if (fm.planned() && d.ok) {
+      ++both;
+      fast_above += fast_cost > d.cost * (1.0 + 1e-9);
+      min_fast_over_drrt = std::min(min_fast_over_drrt, d.cost / fast_cost);
+    }
+    double best_long = 0.0, ratio = 0.0;
+    if (q < long_subset && d.ok) {
+      best_long = d.cost;
+      for (int run = 0; run < long_runs; ++run) {
+        const DrrtRun l = runDrrt(p, long_time, vertices, static_cast<std::uint64_t>(2 + run));
+        if (l.ok && l.valid) best_long = std::min(best_long, l.cost);
+      }
+      ratio = d.cost / best_long;
+      max_ratio = std::max(max_ratio, ratio);
+      sum_ratio += ratio;
+      ++ratios;
+    }
+    char line[640];
+    std::snprintf(line, sizeof line, "%d,%s,%d,%.9f,%.4f,%d,%.9f,%.4f,%.4f,%ld,%d,%d,%.3f,%.9f,%.6f,%.9f,%.9f", q,
+                  is_corridor ? "corridor" : "random", fm.planned() ? 1 : 0, fast_cost, fast_wall, d.ok ? 1 : 0, d.cost,
+                  d.wall, d.cpu, d.iterations, d.converged ? 1 : 0, d.valid ? 1 : 0, d.roadmap_wall, best_long, ratio,
+                  std::max(sp[0], sp[1]), d.lower_bound);
+    out << line << "\n";
+    std::cout << line << std::endl;
+  }
+  std::printf("\nqueries %d (%d corridor swaps, %d random)\n", total, n_corridor, n_random);
+  std::printf("fast planner: %d/%d planned\n", fast_ok, total);
+  std::printf("dRRT* (%.1f s): %d/%d planned (corridors %d/%d), %d converged (certificate), %d invalid paths\n",
+              time_limit, drrt_ok, total, corridor_ok, n_corridor, converged, invalid);
+  std::printf("dRRT* per query: max wall %.3f s, max CPU %.3f s\n", max_wall, max_cpu);
+  std::printf("both planned %d: fast cost above dRRT* in %d; min dRRT*/fast cost %.9f\n", both, fast_above,
+              both ? min_fast_over_drrt : 0.0);
+  if (ratios)
+    std::printf("cost vs best of %d runs x %.0f s (first %d queries): mean ratio %.5f, max %.5f\n", long_runs + 1,
+                long_time, ratios, sum_ratio / ratios, max_ratio);
+  return 0;
+}
