@@ -5,7 +5,8 @@
 //                   [--long-subset K] [--long-runs R] [--long-time S] [--best-first P]
 //                   [--csv FILE]
 //
-// Queries: N transfers (o0 by arm 0, o1 by arm 1) on generated picker instances with
+// Queries: N transfers (o_i by arm 0, o_j by arm 1: the first pair whose start and goal
+// configurations are collision-free) on generated picker instances with
 // 1-4 obstacles (arm radius 0.02 or 0.04, six objects, seed 100 + i), and M corridor
 // swaps: a corridor barely wider than the disc with a side pocket, the two arms
 // swapping its ends (random corridor position, length, width and pocket). For each:
@@ -117,10 +118,33 @@ struct DrrtRun {
   double cost = 0.0, wall = 0.0, cpu = 0.0, roadmap_wall = 0.0;
   long iterations = 0;
   double lower_bound = 0.0;
+  const char* status = "";
   bool converged = false, valid = true;
 };
 
-double g_best_first = 0.95;
+double g_best_first = 1.0;
+
+// The first transfer (i, j) whose start and goal configurations are collision-free
+// (discs apart, each clear of the obstacles), so that a motion can exist.
+core::Transfer feasibleTransfer(const core::Problem& p) {
+  const auto obstacles = planners::obstaclePolygons(p);
+  const double d = p.arms[0].radius + p.arms[1].radius;
+  const auto clear = [&](const core::Pose& q, int k) {
+    return geometry::pointClearance(obstacles, {q.x, q.y}) >= p.arms[static_cast<std::size_t>(k)].radius;
+  };
+  const int n = static_cast<int>(p.objects.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const core::Object& a = p.objects[static_cast<std::size_t>(i)];
+      const core::Object& b = p.objects[static_cast<std::size_t>(j)];
+      if (i == j || core::distance(a.start.planar(), b.start.planar()) < d ||
+          core::distance(a.goal.planar(), b.goal.planar()) < d)
+        continue;
+      if (clear(a.start, 0) && clear(a.goal, 0) && clear(b.start, 1) && clear(b.goal, 1)) return core::Transfer{{i, j}};
+    }
+  }
+  return core::Transfer{{0, 1}};
+}
 
 DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::uint64_t seed) {
   planners::PickerOracle::Options opt;
@@ -135,7 +159,7 @@ DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::ui
   const double w0 = wallNow();
   oracle.roadmap(0);
   out.roadmap_wall = wallNow() - w0;
-  const core::Transfer t{{0, 1}};
+  const core::Transfer t = feasibleTransfer(p);
   const double w1 = wallNow(), c1 = cpuNow();
   const core::MotionResult m = oracle.transfer(t);
   out.wall = wallNow() - w1;
@@ -143,6 +167,7 @@ DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::ui
   out.ok = m.planned();
   out.iterations = oracle.lastDrrt().iterations;
   out.lower_bound = oracle.lastDrrt().lower_bound;
+  out.status = planners::toString(oracle.lastDrrt().status);
   out.converged = oracle.lastDrrt().converged;
   if (out.ok) {
     out.cost = std::max(m.length[0], m.length[1]);
@@ -194,7 +219,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   out << "query,kind,fast_ok,fast_cost,fast_wall_s,drrt_ok,drrt_cost,drrt_wall_s,drrt_cpu_s,iterations,converged,"
-         "valid,roadmap_wall_s,best_long,ratio,shortest_paths_max,roadmap_lower_bound\n";
+         "valid,roadmap_wall_s,best_long,ratio,shortest_paths_max,roadmap_lower_bound,drrt_status\n";
   int fast_ok = 0, drrt_ok = 0, both = 0, fast_above = 0, invalid = 0, converged = 0;
   double max_wall = 0.0, max_cpu = 0.0, max_ratio = 0.0, sum_ratio = 0.0, min_fast_over_drrt = 1e300;
   int ratios = 0, corridor_ok = 0;
@@ -206,10 +231,11 @@ int main(int argc, char** argv) {
     fo.drrt_fallback = false;
     planners::PickerOracle fast(p, fo);
     const double w0 = wallNow();
-    const core::MotionResult fm = fast.transfer(core::Transfer{{0, 1}});
+    const core::Transfer query = feasibleTransfer(p);
+    const core::MotionResult fm = fast.transfer(query);
     const double fast_wall = wallNow() - w0;
     const double fast_cost = fm.planned() ? std::max(fm.length[0], fm.length[1]) : 0.0;
-    const core::OperationLengths sp = fast.estimateTransfer(core::Transfer{{0, 1}});
+    const core::OperationLengths sp = fast.estimateTransfer(query);
     const DrrtRun d = runDrrt(p, time_limit, vertices, 1);
     fast_ok += fm.planned();
     drrt_ok += d.ok;
@@ -236,10 +262,10 @@ int main(int argc, char** argv) {
       ++ratios;
     }
     char line[640];
-    std::snprintf(line, sizeof line, "%d,%s,%d,%.9f,%.4f,%d,%.9f,%.4f,%.4f,%ld,%d,%d,%.3f,%.9f,%.6f,%.9f,%.9f", q,
+    std::snprintf(line, sizeof line, "%d,%s,%d,%.9f,%.4f,%d,%.9f,%.4f,%.4f,%ld,%d,%d,%.3f,%.9f,%.6f,%.9f,%.9f,%s", q,
                   is_corridor ? "corridor" : "random", fm.planned() ? 1 : 0, fast_cost, fast_wall, d.ok ? 1 : 0, d.cost,
                   d.wall, d.cpu, d.iterations, d.converged ? 1 : 0, d.valid ? 1 : 0, d.roadmap_wall, best_long, ratio,
-                  std::max(sp[0], sp[1]), d.lower_bound);
+                  std::max(sp[0], sp[1]), d.lower_bound, d.status);
     out << line << "\n";
     std::cout << line << std::endl;
   }

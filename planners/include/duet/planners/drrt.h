@@ -82,7 +82,7 @@ struct DrrtOptions {
   std::uint64_t seed = 1;      ///< random expansion
   bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
   /// Share of iterations that expand the tree node of lowest bound (see the header).
-  double best_first_probability = 0.95;
+  double best_first_probability = 1.0;
   /// Stop when the convergence certificate holds (see the header comment).
   bool certify = true;
   double stay_probability = 0.1;    ///< random expansion: chance that an arm stays
