@@ -78,7 +78,8 @@ TEST_CASE("picker dRRT*: corridor swap fails for the fast planner, the fallback 
   CHECK(fast.lastFailure().find("no_schedule") != std::string::npos);
 
   planners::PickerOracle::Options opt;
-  opt.drrt.time_limit_s = 2.0;
+  opt.drrt.time_limit_s = 0.0;  // deterministic: iteration limit only
+  opt.drrt.max_iterations = 20000;
   planners::PickerOracle oracle(p, opt);
   const core::MotionResult r = oracle.transfer(swap);
   INFO(oracle.lastFailure());
@@ -105,7 +106,8 @@ TEST_CASE("picker dRRT*: --planner drrt plans pass the exact checker", "[planner
     const core::Problem problem = core::generatePicker(gen);
     planners::PickerOracle::Options opt;
     opt.planner = planners::PickerOracle::Options::Planner::kDrrt;
-    opt.drrt.time_limit_s = 0.5;
+    opt.drrt.time_limit_s = 0.0;  // deterministic: iteration limit only
+    opt.drrt.max_iterations = 20000;
     planners::PickerOracle oracle(problem, opt);
     auto method = core::makeMethod("tom", 1);
     const core::SolveResult r = core::solveRearrangement(
