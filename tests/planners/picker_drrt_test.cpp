@@ -9,6 +9,7 @@
 #include "duet/core/rearrangement.h"
 #include "duet/geometry/clearance.h"
 #include "duet/planners/picker_oracle.h"
+#include "duet/planners/picker_reachability.h"
 #include "duet/planners/two_disc_coordination.h"
 
 using namespace duet;
@@ -46,23 +47,13 @@ planners::TimedPath timed(const std::vector<core::Waypoint>& w) {
   return out;
 }
 
-std::vector<geometry::Polygon> polygons(const core::Problem& p) {
-  std::vector<geometry::Polygon> out;
-  for (const core::Obstacle& o : p.obstacles) {
-    geometry::Polygon poly;
-    for (const core::Point2& v : o.polygon) poly.emplace_back(v.x, v.y);
-    out.push_back(poly);
-  }
-  return out;
-}
-
 // Exact tests of the checker on one operation's paths: arm discs apart, obstacles clear.
 void requireCollisionFree(const core::Problem& p, const core::OperationPaths& paths) {
   CHECK(planners::minSeparation(timed(paths[0]), timed(paths[1])) >= p.arms[0].radius + p.arms[1].radius - 1e-9);
   for (int k = 0; k < 2; ++k) {
     std::vector<geometry::Point2> poly;
     for (const core::Waypoint& w : paths[static_cast<std::size_t>(k)]) poly.emplace_back(w.q[0], w.q[1]);
-    CHECK(geometry::polylineClearance(polygons(p), poly) >= p.arms[static_cast<std::size_t>(k)].radius - 1e-9);
+    CHECK(geometry::polylineClearance(planners::obstaclePolygons(p), poly) >= p.arms[static_cast<std::size_t>(k)].radius - 1e-9);
   }
 }
 
