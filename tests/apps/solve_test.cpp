@@ -146,3 +146,33 @@ TEST_CASE("duet solve --planner fast|straight: written plans pass duet check", "
   }
   CHECK(s.duet("solve '" + pb.string() + "' --planner nosuch").code == 2);
 }
+
+TEST_CASE("duet solve --tour auto|exact|heuristic: the exact tour is never longer", "[apps][solve][tour]") {
+  Scratch s;
+  const fs::path pb = s / "tour.problem.json";
+  // 40 objects: about 20 matched transfers, past Held-Karp's 15 tour vertices.
+  REQUIRE(s.duet("generate picker -n 40 --radius 0 -s 3 -o '" + pb.string() + "'").code == 0);
+  Json by[3];
+  const std::string names[3] = {"auto", "exact", "heuristic"};
+  for (int k = 0; k < 3; ++k) {
+    INFO("--tour " << names[k]);
+    const fs::path sol = s / "tour.solution.json";
+    fs::remove(sol);
+    const Result r = s.duet("solve '" + pb.string() + "' --method tom --planner straight --tour " + names[k] +
+                            " --json -o '" + sol.string() + "'");
+    REQUIRE(r.code == 0);
+    by[k] = Json::parse(r.out);
+    REQUIRE(by[k].contains("tour_method"));
+    CHECK(s.duet("check '" + pb.string() + "' '" + sol.string() + "' --brief").code == 0);
+  }
+  const std::string exact_method = by[1]["tour_method"].get<std::string>();
+  CHECK((exact_method == "branch-and-cut" || exact_method == "heuristic+ap-bound"));
+  CHECK(by[1]["tour_optimal"].get<bool>());
+  CHECK(by[0]["tour_optimal"].get<bool>());  // auto: exact at this size
+  CHECK(std::abs(by[0]["cost"].get<double>() - by[1]["cost"].get<double>()) <= 1e-9 * by[1]["cost"].get<double>());
+  const std::string heuristic_method = by[2]["tour_method"].get<std::string>();
+  CHECK((heuristic_method == "heuristic" || heuristic_method == "heuristic+ap-bound"));
+  CHECK(by[2]["cost"].get<double>() >= by[1]["cost"].get<double>() - 1e-9 * by[1]["cost"].get<double>());
+  CHECK(s.duet("solve '" + pb.string() + "' --tour nosuch").code == 2);
+  CHECK(s.duet("compare '" + pb.string() + "' --methods tom --planner straight --tour heuristic").code == 0);
+}

@@ -1,0 +1,85 @@
+#!/bin/sh
+# Scale benchmark of the rearrangement methods (issue 6 acceptance, docs/benchmarks.md).
+#   bench/rearrangement_scale.sh tom  BUILD_DIR            TOM, whole `duet solve` command
+#   bench/rearrangement_scale.sh milp BUILD_DIR [LIMIT]    MILP, then CBC and HiGHS on its export
+# Instances: `duet generate picker -n N --seed S --radius 0` (n > 500 also with
+# --object-radius 0.004: 1000 footprints of radius 0.01 do not fit on the unit table),
+# straight-line planner, general space (the default), eager.
+# tom:  NS (default "24 200 1000") x SEEDS (default "1 2 3"); wall and user CPU time of
+#       the whole command by /usr/bin/time; TSV bench/out/scale_tom.tsv.
+# milp: NS (default "10 12") x SEEDS (default "1 2 3"), LIMIT seconds (default 300)
+#       each for duet (--time-limit), CBC (`cbc F.mps -threads 1 -sec LIMIT -solve`) and
+#       HiGHS (node bench/highs_mip.js F.mps LIMIT; HIGHS_JS: path of the npm `highs`
+#       package) on the model duet exports (--export-mps: Eqs. A-I with MTZ subtour
+#       rows); TSV bench/out/scale_milp.tsv. SKIP_PEERS=1 runs duet only.
+# OUT=FILE.tsv writes elsewhere. Run one at a time (nice -n 5 on a shared machine).
+set -eu
+mode=${1:?usage: rearrangement_scale.sh tom|milp BUILD_DIR [LIMIT]}
+build=${2:?usage: rearrangement_scale.sh tom|milp BUILD_DIR [LIMIT]}
+limit=${3:-300}
+here=$(cd "$(dirname "$0")" && pwd)
+out="$here/out"; mkdir -p "$out"
+duet="$build/bin/duet"
+[ -x "$duet" ] || { echo "no $duet (build the duet target first)" >&2; exit 2; }
+
+generate() {  # n seed file
+  extra=""
+  [ "$1" -gt 500 ] && extra="--object-radius 0.004"
+  # shellcheck disable=SC2086
+  "$duet" --quiet generate picker -n "$1" --seed "$2" --radius 0 $extra -o "$3"
+}
+field() {  # json-text key...
+  printf '%s' "$1" | python3 -c 'import json,sys
+d=json.load(sys.stdin)
+print("\t".join(str(d.get(k, "-")) for k in sys.argv[1:]))' "$@"
+}
+
+case "$mode" in
+tom)
+  tsv=${OUT:-"$out/scale_tom.tsv"}
+  printf 'n\tseed\tstatus\tcost\tqueries\ttour_optimal\ttour_method\tsolve_s\twall_s\tuser_s\n' > "$tsv"
+  for n in ${NS:-24 200 1000}; do
+    for s in ${SEEDS:-1 2 3}; do
+      p="$out/scale-tom-$n-$s.json"
+      generate "$n" "$s" "$p"
+      /usr/bin/time -f '%e %U' -o "$out/.time" "$duet" --quiet solve "$p" --method tom --planner straight --json \
+        > "$out/.json" || true
+      j=$(cat "$out/.json")
+      line=$(field "$j" status cost planner_queries tour_optimal tour_method time_s)
+      set -- $(cat "$out/.time")
+      printf '%s\t%s\t%s\t%s\t%s\n' "$n" "$s" "$line" "$1" "$2" | tee -a "$tsv"
+    done
+  done
+  ;;
+milp)
+  tsv=${OUT:-"$out/scale_milp.tsv"}
+  printf 'n\tseed\tduet_status\tduet_cost\tduet_optimal\tduet_s\tcbc_status\tcbc_obj\tcbc_s\thighs_status\thighs_obj\thighs_s\n' > "$tsv"
+  for n in ${NS:-10 12}; do
+    for s in ${SEEDS:-1 2 3}; do
+      p="$out/scale-milp-$n-$s.json"
+      mps="$out/scale-milp-$n-$s.mps"
+      generate "$n" "$s" "$p"
+      j=$("$duet" --quiet solve "$p" --method milp --planner straight --time-limit "$limit" --export-mps "$mps" --json || true)
+      dline=$(field "$j" status cost tour_optimal time_s)
+      cline="-\t-\t-"; hline="-\t-\t-"
+      if [ -z "${SKIP_PEERS:-}" ]; then
+        t0=$(date +%s.%N)
+        cbc_log=$(timeout $((limit + 60)) cbc "$mps" -threads 1 -sec "$limit" -solve 2>&1 || true)
+        t1=$(date +%s.%N)
+        cbc_status=$(printf '%s\n' "$cbc_log" | grep -m1 '^Result - ' | sed 's/^Result - //; s/ /_/g')
+        cbc_obj=$(printf '%s\n' "$cbc_log" | grep -m1 '^Objective value:' | awk '{print $3}')
+        cline=$(printf '%s\t%s\t%s' "${cbc_status:-none}" "${cbc_obj:--}" "$(python3 -c "print('%.2f' % ($t1 - $t0))")")
+        h=$(timeout $((limit + 60)) node "$here/highs_mip.js" "$mps" "$limit" || true)
+        hline=$(printf '%s' "$h" | python3 -c 'import json,sys
+try:
+    d=json.load(sys.stdin); print(d.get("status"), d.get("objective"), "%.2f" % d.get("time_s", 0), sep="\t")
+except Exception:
+    print("error\t-\t-")')
+      fi
+      printf '%s\t%s\t%s\t%b\t%s\n' "$n" "$s" "$dline" "$cline" "$hline" | tee -a "$tsv"
+    done
+  done
+  ;;
+*)
+  echo "unknown mode '$mode' (expected tom or milp)" >&2; exit 2 ;;
+esac
