@@ -6,12 +6,14 @@
 # --object-radius 0.004: 1000 footprints of radius 0.01 do not fit on the unit table),
 # straight-line planner, general space (the default), eager.
 # tom:  NS (default "24 200 1000") x SEEDS (default "1 2 3"); wall and user CPU time of
-#       the whole command by /usr/bin/time; TSV bench/out/scale_tom.tsv.
+#       the whole command (date +%s.%N around it; user CPU by /usr/bin/time), best of
+#       REPEAT (default 3) runs; TSV bench/out/scale_tom.tsv.
 # milp: NS (default "10 12") x SEEDS (default "1 2 3"), LIMIT seconds (default 300)
 #       each for duet (--time-limit), CBC (`cbc F.mps -threads 1 -sec LIMIT -solve`) and
 #       HiGHS (node bench/highs_mip.js F.mps LIMIT; HIGHS_JS: path of the npm `highs`
 #       package) on the model duet exports (--export-mps: Eqs. A-I with MTZ subtour
-#       rows); TSV bench/out/scale_milp.tsv. SKIP_PEERS=1 runs duet only.
+#       rows); TSV bench/out/scale_milp.tsv. SKIP_PEERS=1 runs duet only, SKIP_DUET=1
+#       the peers only, SKIP_CBC=1 HiGHS only (of the peers).
 # OUT=FILE.tsv writes elsewhere. Run one at a time (nice -n 5 on a shared machine).
 set -eu
 mode=${1:?usage: rearrangement_scale.sh tom|milp BUILD_DIR [LIMIT]}
@@ -20,6 +22,9 @@ limit=${3:-300}
 here=$(cd "$(dirname "$0")" && pwd)
 out="$here/out"; mkdir -p "$out"
 duet="$build/bin/duet"
+# The npm `highs` package as bench/lp_netlib.py installs it, unless HIGHS_JS says otherwise.
+[ -n "${HIGHS_JS:-}" ] || [ ! -d "$HOME/.cache/duet-bench/node_modules/highs" ] ||
+  export HIGHS_JS="$HOME/.cache/duet-bench/node_modules/highs"
 [ -x "$duet" ] || { echo "no $duet (build the duet target first)" >&2; exit 2; }
 
 generate() {  # n seed file
@@ -29,7 +34,8 @@ generate() {  # n seed file
   "$duet" --quiet generate picker -n "$1" --seed "$2" --radius 0 $extra -o "$3"
 }
 field() {  # json-text key...
-  printf '%s' "$1" | python3 -c 'import json,sys
+  text=$1; shift
+  printf '%s' "$text" | python3 -c 'import json,sys
 d=json.load(sys.stdin)
 print("\t".join(str(d.get(k, "-")) for k in sys.argv[1:]))' "$@"
 }
@@ -42,12 +48,21 @@ tom)
     for s in ${SEEDS:-1 2 3}; do
       p="$out/scale-tom-$n-$s.json"
       generate "$n" "$s" "$p"
-      /usr/bin/time -f '%e %U' -o "$out/.time" "$duet" --quiet solve "$p" --method tom --planner straight --json \
-        > "$out/.json" || true
-      j=$(cat "$out/.json")
-      line=$(field "$j" status cost planner_queries tour_optimal tour_method time_s)
-      set -- $(cat "$out/.time")
-      printf '%s\t%s\t%s\t%s\t%s\n' "$n" "$s" "$line" "$1" "$2" | tee -a "$tsv"
+      # REPEAT runs (default 3); the row keeps the one with the least wall time.
+      best=""
+      for _ in $(seq "${REPEAT:-3}"); do
+        t0=$(date +%s.%N)
+        /usr/bin/time -f '%U' -o "$out/.time" "$duet" --quiet solve "$p" --method tom --planner straight --json \
+          > "$out/.json" || true
+        t1=$(date +%s.%N)
+        wall=$(python3 -c "print('%.3f' % ($t1 - $t0))")
+        if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $wall < $best else 1)"; then
+          best=$wall
+          line=$(field "$(cat "$out/.json")" status cost planner_queries tour_optimal tour_method time_s)
+          user=$(cat "$out/.time")
+        fi
+      done
+      printf '%s\t%s\t%s\t%s\t%s\n' "$n" "$s" "$line" "$best" "$user" | tee -a "$tsv"
     done
   done
   ;;
@@ -59,12 +74,17 @@ milp)
       p="$out/scale-milp-$n-$s.json"
       mps="$out/scale-milp-$n-$s.mps"
       generate "$n" "$s" "$p"
-      j=$("$duet" --quiet solve "$p" --method milp --planner straight --time-limit "$limit" --export-mps "$mps" --json || true)
-      dline=$(field "$j" status cost tour_optimal time_s)
-      cline="-\t-\t-"; hline="-\t-\t-"
+      if [ -n "${SKIP_DUET:-}" ]; then  # only export the model (the solve stops at once)
+        "$duet" --quiet solve "$p" --method milp --planner straight --time-limit 0.001 --export-mps "$mps" > /dev/null || true
+        dline=$(printf -- '-\t-\t-\t-')
+      else
+        j=$("$duet" --quiet solve "$p" --method milp --planner straight --time-limit "$limit" --export-mps "$mps" --json || true)
+        dline=$(field "$j" status cost tour_optimal time_s)
+      fi
+      cline=$(printf -- '-\t-\t-'); hline=$cline; cbc_log=""
       if [ -z "${SKIP_PEERS:-}" ]; then
         t0=$(date +%s.%N)
-        cbc_log=$(timeout $((limit + 60)) cbc "$mps" -threads 1 -sec "$limit" -solve 2>&1 || true)
+        [ -n "${SKIP_CBC:-}" ] || cbc_log=$(timeout $((limit + 60)) cbc "$mps" -threads 1 -sec "$limit" -solve 2>&1 || true)
         t1=$(date +%s.%N)
         cbc_status=$(printf '%s\n' "$cbc_log" | grep -m1 '^Result - ' | sed 's/^Result - //; s/ /_/g')
         cbc_obj=$(printf '%s\n' "$cbc_log" | grep -m1 '^Objective value:' | awk '{print $3}')

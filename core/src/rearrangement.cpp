@@ -360,11 +360,13 @@ std::optional<std::vector<OperationLengths>> plannedLengths(MotionOracle& oracle
 namespace {
 
 // Plan the candidate's motions in execution order (Algorithm 2, lines 4-11). Returns
-// true when all planned; otherwise the first failure is blocked.
-bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, const Deadline& deadline, bool& timed_out) {
+// true when all planned; otherwise the first failure is blocked. `deadline` may be
+// null: eagerly, every motion of a candidate was planned (and cached) while the method
+// read its costs, so a candidate found just before the time limit is not thrown away.
+bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, const Deadline* deadline, bool& timed_out) {
   Transfer prev = kHome;
   for (std::size_t i = 0; i <= plan.transfers.size(); ++i) {
-    if (deadline.expired()) {
+    if (deadline && deadline->expired()) {
       timed_out = true;
       return false;
     }
@@ -441,7 +443,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
       throw std::logic_error("method '" + r.method + "' proposed an invalid plan: " + *defect);
     }
     bool timed_out = false;
-    if (planInOrder(oracle, cand.plan, blocks, deadline, timed_out)) {
+    if (planInOrder(oracle, cand.plan, blocks, lazy ? &deadline : nullptr, timed_out)) {
       done = true;
     } else if (timed_out) {
       r.status = SolveStatus::kTimeLimit;
