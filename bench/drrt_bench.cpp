@@ -4,6 +4,7 @@
 //   duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V]
 //                   [--long-subset K] [--long-runs R] [--long-time S] [--best-first P]
 //                   [--csv FILE]
+//   duet_bench_drrt --knn N     kd-tree vs brute-force k nearest (N points, d = 2, 7)
 //
 // Queries: N transfers (o_i by arm 0, o_j by arm 1: the first pair whose start and goal
 // configurations are collision-free) on generated picker instances with
@@ -33,6 +34,7 @@
 #include "duet/geometry/clearance.h"
 #include "duet/planners/picker_oracle.h"
 #include "duet/planners/picker_reachability.h"
+#include "duet/planners/roadmap.h"
 #include "duet/planners/two_disc_coordination.h"
 
 using namespace duet;
@@ -176,6 +178,30 @@ DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::ui
   return out;
 }
 
+// k-nearest queries of every point among n uniform points in [0, 1]^d (PRM* k), by the
+// kd-tree and by brute force; prints both times and checks that the answers agree.
+int knnBench(int n, int d) {
+  core::Xoshiro256 rng(9);
+  std::vector<planners::State> pts;
+  for (int i = 0; i < n; ++i) {
+    planners::State p(d);
+    for (int j = 0; j < d; ++j) p[j] = rng.uniform01();
+    pts.push_back(p);
+  }
+  const int k = planners::prmStarK(n, d) + 1;
+  const double c0 = cpuNow();
+  const planners::KdTree tree(pts);
+  std::vector<std::vector<int>> a;
+  for (const auto& p : pts) a.push_back(tree.nearest(p, k));
+  const double c1 = cpuNow();
+  std::vector<std::vector<int>> b;
+  for (const auto& p : pts) b.push_back(planners::bruteForceNearest(pts, p, k));
+  const double c2 = cpuNow();
+  std::printf("knn n=%d d=%d k=%d: kd-tree (build + %d queries) %.4f s CPU, brute force %.4f s CPU, answers %s\n", n, d,
+              k, n, c1 - c0, c2 - c1, a == b ? "equal" : "DIFFER");
+  return a == b ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,7 +212,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::cout << "duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V] [--long-subset K]\n"
-                   "                [--long-runs R] [--long-time S] [--best-first P] [--csv FILE]   (see the source header)\n";
+                   "                [--long-runs R] [--long-time S] [--best-first P] [--csv FILE]\n"
+                   "duet_bench_drrt --knn N   (kd-tree against brute-force k nearest, N points, d = 2 and 7)\n";
       return 0;
     }
     if (i + 1 >= argc) {
@@ -204,6 +231,7 @@ int main(int argc, char** argv) {
       else if (a == "--long-time") long_time = std::stod(v);
       else if (a == "--csv") csv = v;
       else if (a == "--best-first") g_best_first = std::stod(v);
+      else if (a == "--knn") return knnBench(std::stoi(v), 2) | knnBench(std::stoi(v), 7);
       else {
         std::cerr << "duet_bench_drrt: unknown option " << a << "\n";
         return 2;

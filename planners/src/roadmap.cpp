@@ -172,12 +172,16 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
   std::vector<State> points;
   points.reserve(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) points.push_back(rm.state(v));
-  const KdTree tree(points);
+  // The kd-tree for low dimensions; brute force above 4, where it measured faster
+  // (docs/benchmarks.md, "k nearest"). Both give the same neighbours in the same order.
+  const bool use_tree = d <= 4;
+  const KdTree tree(use_tree ? points : std::vector<State>{});
   // Symmetric k-nearest relation: edge u - v when either is among the other's k nearest.
   std::vector<std::vector<int>> nbrs(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
     if (!rm.vertexValid(v)) continue;
-    for (int u : tree.nearest(rm.state(v), k + 1)) {
+    const std::vector<int> near = use_tree ? tree.nearest(rm.state(v), k + 1) : bruteForceNearest(points, rm.state(v), k + 1);
+    for (int u : near) {
       if (u == v || !rm.vertexValid(u)) continue;
       nbrs[static_cast<std::size_t>(std::min(u, v))].push_back(std::max(u, v));
     }

@@ -123,19 +123,19 @@ TEST_CASE("duet compare reports methods that refuse an instance as skipped", "[a
   CHECK(s.duet("compare " + example("picker-6.json") + " --methods tom,nope").code == 2);
 }
 
-TEST_CASE("duet solve --planner fast|straight: written plans pass duet check", "[apps][solve][planner]") {
+TEST_CASE("duet solve --planner fast|fast-only|drrt|straight: written plans pass duet check", "[apps][solve][planner]") {
   Scratch s;
   const fs::path pb = s / "gen.problem.json";
   for (const std::string seed : {"5", "6"}) {
     REQUIRE(s.duet("generate picker -n 6 --obstacles 2 --radius 0.02 -s " + seed + " -o '" + pb.string() + "'").code == 0);
-    for (const std::string planner : {"fast", "straight"}) {
+    for (const std::string planner : {"fast", "fast-only", "drrt", "straight"}) {
       INFO("seed " << seed << ", planner " << planner);
       const fs::path sol = s / "gen.solution.json";
       fs::remove(sol);
       const Result r = s.duet("solve '" + pb.string() + "' --lazy --planner " + planner + " --json -o '" + sol.string() + "'");
       REQUIRE((r.code == 0 || r.code == 1));
       if (r.code == 1) {
-        // The straight-line planner may find no plan among obstacles; fast must.
+        // The straight-line planner may find no plan among obstacles; the others must.
         CHECK(planner == "straight");
         continue;
       }

@@ -386,3 +386,24 @@ TEST_CASE("PRM and dRRT*: same seed, same roadmap and path", "[planners][drrt]")
   CHECK(run(7) == run(7));
   CHECK(std::get<0>(run(7)) != std::get<0>(run(8)));
 }
+
+TEST_CASE("PRM*: edges are exactly the symmetric k-nearest relation (d = 2 kd-tree, d = 7 brute force)", "[planners][prm]") {
+  for (int d : {2, 7}) {
+    const planners::BoxArmSpace space(State::Zero(d), State::Ones(d), {});
+    planners::PrmOptions opt;
+    opt.vertices = 120;
+    opt.seed = 21;
+    const planners::Roadmap rm = planners::buildPrm(space, {}, opt);
+    std::vector<State> pts;
+    for (int v = 0; v < rm.vertexCount(); ++v) pts.push_back(rm.state(v));
+    std::set<std::pair<int, int>> expected, actual;
+    for (int v = 0; v < rm.vertexCount(); ++v) {
+      for (int u : planners::bruteForceNearest(pts, pts[static_cast<std::size_t>(v)], rm.connectionK() + 1))
+        if (u != v) expected.insert({std::min(u, v), std::max(u, v)});
+      for (const auto& a : rm.arcs(v)) actual.insert({std::min(a.to, v), std::max(a.to, v)});
+    }
+    INFO("d = " << d);
+    CHECK(actual == expected);
+    CHECK(rm.edgeCount() == expected.size());
+  }
+}

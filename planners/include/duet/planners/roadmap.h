@@ -7,8 +7,8 @@
 // cleanly). Then states are drawn from the space's sampler with a seeded Xoshiro256
 // until `vertices` valid random states are found (invalid draws are discarded; at
 // most `vertices * max_draw_factor` draws). Every vertex is joined to its k nearest
-// vertices (a kd-tree of our own, KdTree below; the neighbour relation is made
-// symmetric), where for PRM*
+// vertices (a kd-tree of our own, KdTree below, for d <= 4; brute force above, which
+// measured faster at d = 7; the neighbour relation is made symmetric), where for PRM*
 //
 //     k = ceil( e (1 + 1/d) ln n ),     n = number of vertices, d = dimension,
 //
