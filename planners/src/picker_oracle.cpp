@@ -204,7 +204,10 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
   const DiscPairMotion m = planDiscPairMotion(planner_, starts, goals, radii, coordinator_);
   if (m.status != DiscPairStatus::kFound) {
     last_failure_ = what + ": " + describe(m);
-    if (m.status == DiscPairStatus::kNoSchedule && options_.drrt_fallback) {
+    // Discs that overlap at the start or the goal admit no motion at all: not retried.
+    const NoScheduleReason why = m.coordination.reason;
+    const bool endpoints_clash = why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose;
+    if (m.status == DiscPairStatus::kNoSchedule && !endpoints_clash && options_.drrt_fallback) {
       const std::string fast_failure = last_failure_;
       const core::MotionResult r = planDrrt(key, from, to, transfer, what);
       if (!r.planned()) last_failure_ = fast_failure + "; " + last_failure_;

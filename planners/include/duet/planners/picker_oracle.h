@@ -37,7 +37,8 @@
 //
 // dRRT* (issue 8, drrt.h; docs/drrt.md). Options::planner selects:
 //   kFast (default)  the above; when the coordination along the two shortest paths
-//                    fails (kNoSchedule) and drrt_fallback is set, the operation is
+//                    fails (kNoSchedule, other than discs overlapping at the start or
+//                    at the goal) and drrt_fallback is set, the operation is
 //                    planned by dRRT* instead (the arms may then leave their shortest
 //                    paths, e.g. one waits in a side pocket). Estimates unchanged.
 //   kDrrt            every operation by dRRT* (as the paper does). Estimates are the
