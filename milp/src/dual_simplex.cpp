@@ -839,8 +839,14 @@ struct DualSimplex::Impl {
     x.assign(static_cast<std::size_t>(n + m), 0.0);
     d.assign(static_cast<std::size_t>(n + m), 0.0);
     for (int j = 0; j < n + m; ++j) fixNonbasicStatus(j);
-    // a warm start after bound or cost changes keeps the factorisation
-    if (!(warm && lu_current && lu.valid()) && !refactor()) return Outcome::numerical_error;
+    // A warm start after bound or cost changes keeps the factorisation, but only a
+    // fresh one (no eta since, as the accuracy pass of an optimal solve leaves it).
+    // Keeping one with etas (after an infeasible or iteration-limited solve, as in
+    // strong branching) made the rearrangement MILP of `duet generate picker -n 8
+    // --seed 49 --radius 0 --pick-drop 0.05` (general space) stall: 1.2 s with a
+    // refactorisation, no plan in 120 s without (cause not yet found).
+    const bool keep_lu = warm && lu_current && lu.valid() && lu.numUpdates() == 0;
+    if (!keep_lu && !refactor()) return Outcome::numerical_error;
     computePrimal();
     computeDual();
     const double ptol = opt.primal_feasibility_tol;
