@@ -122,6 +122,10 @@ class Search {
   /// The LP optimum over the continuous columns with the integer columns
   /// fixed at x's rounded values (the LP is restored afterwards).
   std::optional<std::vector<double>> polish(const std::vector<double>& x);
+  /// r's activity at x; throws ModelError naming the handler when r is malformed
+  /// (`what` is "row" for lazy rows, "cut" for separated ones).
+  double handlerRowActivity(const ConstraintHandler& h, const ConstraintRow& r, const std::vector<double>& x,
+                            const char* what) const;
   /// Hash of the integer part of x (x's integer entries are exact integers).
   std::uint64_t integerHash(const std::vector<double>& x) const;
   /// Parent changes plus one, each column at most once with its tightest
@@ -354,16 +358,7 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
     feasible = false;
     bool violated = false;
     for (ConstraintRow& r : rows) {
-      if (r.cols.size() != r.values.size())
-        throw ModelError(fmt::format("constraint handler '{}': row with {} columns and {} values", h->name(),
-                                     r.cols.size(), r.values.size()));
-      double act = 0.0;
-      for (std::size_t e = 0; e < r.cols.size(); ++e) {
-        if (r.cols[e] < 0 || r.cols[e] >= n_)
-          throw ModelError(fmt::format("constraint handler '{}': column {} out of range [0, {})", h->name(),
-                                       r.cols[e], n_));
-        act += r.values[e] * x[r.cols[e]];
-      }
+      const double act = handlerRowActivity(*h, r, x, "row");
       if (act < r.lower - rowTol(r.lower) || act > r.upper + rowTol(r.upper)) violated = true;
       if (r.scope == RowScope::local && local_out) {
         local_out->push_back(r);
@@ -395,6 +390,20 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
     logLine(src == CandidateSource::lp ? 'L' : src == CandidateSource::user ? 'U' : 'H', true);
   }
   return true;
+}
+
+double Search::handlerRowActivity(const ConstraintHandler& h, const ConstraintRow& r, const std::vector<double>& x,
+                                  const char* what) const {
+  if (r.cols.size() != r.values.size())
+    throw ModelError(fmt::format("constraint handler '{}': {} with {} columns and {} values", h.name(), what,
+                                 r.cols.size(), r.values.size()));
+  double act = 0.0;
+  for (std::size_t e = 0; e < r.cols.size(); ++e) {
+    if (r.cols[e] < 0 || r.cols[e] >= n_)
+      throw ModelError(fmt::format("constraint handler '{}': column {} out of range [0, {})", h.name(), r.cols[e], n_));
+    act += r.values[e] * x[r.cols[e]];
+  }
+  return act;
 }
 
 std::uint64_t Search::integerHash(const std::vector<double>& x) const {
@@ -674,15 +683,7 @@ int Search::separate(const std::vector<double>& x, double obj, int depth, int ro
     SeparateContext ctx{x, toModel(obj), depth, round};
     std::vector<ConstraintRow> rows = h->separate(ctx);
     for (ConstraintRow& r : rows) {
-      if (r.cols.size() != r.values.size())
-        throw ModelError(fmt::format("constraint handler '{}': cut with {} columns and {} values", h->name(),
-                                     r.cols.size(), r.values.size()));
-      double act = 0.0;
-      for (std::size_t e = 0; e < r.cols.size(); ++e) {
-        if (r.cols[e] < 0 || r.cols[e] >= n_)
-          throw ModelError(fmt::format("constraint handler '{}': column {} out of range", h->name(), r.cols[e]));
-        act += r.values[e] * x[r.cols[e]];
-      }
+      const double act = handlerRowActivity(*h, r, x, "cut");
       const double viol = std::max(r.lower - act, act - r.upper);
       if (!(viol > opt_.min_cut_violation)) continue;
       if (r.scope == RowScope::local && !root && node) {
