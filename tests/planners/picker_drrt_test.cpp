@@ -16,12 +16,7 @@ using namespace duet;
 
 namespace {
 
-core::Pose at(double x, double y) {
-  core::Pose p;
-  p.x = x;
-  p.y = y;
-  return p;
-}
+core::Pose at(double x, double y) { return core::Pose::onTable(x, y); }
 
 core::Obstacle rect(double x0, double y0, double x1, double y1) { return core::Obstacle{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}; }
 

@@ -19,12 +19,7 @@ double waypointLength(const std::vector<core::Waypoint>& path) {
   return s;
 }
 
-core::Pose at(double x, double y) {
-  core::Pose p;
-  p.x = x;
-  p.y = y;
-  return p;
-}
+core::Pose at(double x, double y) { return core::Pose::onTable(x, y); }
 
 core::Problem generated(int n, int obstacles, std::uint64_t seed) {
   core::PickerGeneratorOptions gen;

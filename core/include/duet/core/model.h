@@ -48,6 +48,13 @@ struct Pose {
   std::optional<double> yaw;   ///< radians about the table normal, when given
 
   Point2 planar() const { return {x, y}; }
+  /// A pose on the table plane (z = 0, no yaw), for planar domains and tests.
+  static Pose onTable(double x, double y) {
+    Pose p;
+    p.x = x;
+    p.y = y;
+    return p;
+  }
   friend bool operator==(const Pose&, const Pose&) = default;
 };
 
