@@ -3,11 +3,28 @@
 // Usage: node highs_solve.mjs FILE.mps TIME_LIMIT_S
 // The package is installed by bench/milp/run_peers.sh (npm install highs into
 // bench/milp/node_modules); it is a benchmark peer only, never linked into duet.
-import { readFileSync } from "node:fs";
+import { existsSync, readFileSync } from "node:fs";
 import loadHighs from "highs";
 
 const [file, limit] = process.argv.slice(2);
 const highs = await loadHighs();
+// V8 compiles WebAssembly functions lazily on first call, which added 1-1.5 s to
+// the first solve of a process (p0033: 1.7 s cold, 0.4 s warm, 2026-12-15). Solving
+// MIPLIB's p0033 first, untimed, compiles the MIP code paths (presolve, cuts,
+// branching) so that HiGHS's figure is the solve alone. A tiny LP-format model did
+// not help: presolve solved it without reaching that code.
+{
+  const warmFile = new URL("../../../shared/data/miplib/p0033.mps", import.meta.url);
+  if (existsSync(warmFile)) {
+    const warm = highs.createModel({ format: "mps", data: readFileSync(warmFile, "utf8") });
+    try {
+      warm.options.set({ output_flag: false });
+      warm.run();
+    } finally {
+      warm.dispose();
+    }
+  }
+}
 const data = readFileSync(file, "utf8");
 const model = highs.createModel({ format: "mps", data });
 try {

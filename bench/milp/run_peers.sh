@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # MIPLIB 3 peer benchmark: duet, CBC and HiGHS on the same files in one run.
 #
-#   bench/milp/run_peers.sh [--limit S] [--instances "p0033 egout ..."] [--out FILE.csv] [--duet PATH]
+#   bench/milp/run_peers.sh [--limit S] [--instances "p0033 egout ..."] [--out FILE.csv] [--duet PATH] [--jobs N]
 #
+# --jobs N splits the instances round-robin over N workers that run side by side
+# (each worker runs duet, CBC and HiGHS on its instance one after the other, so at
+# most N solver processes run at once; use N <= the number of cores) and writes
+# one CSV with all rows.
 # Defaults: 300 s per instance and solver, all instances of
 # ../shared/data/miplib/optima.tsv, bench/milp/results/miplib-<date>.csv.
 # Peers run as external processes only (never linked): CBC as
@@ -21,12 +25,14 @@ limit=300
 instances=""
 out=""
 duet="$root/build/bin/duet"
+jobs=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --limit) limit="$2"; shift 2 ;;
     --instances) instances="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --duet) duet="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -38,6 +44,28 @@ if [ ! -d "$here/node_modules/highs" ]; then
 fi
 [ -n "$instances" ] || instances="$(tail -n +2 "$data/optima.tsv" | cut -f1 | tr '\n' ' ')"
 [ -n "$out" ] || { mkdir -p "$here/results"; out="$here/results/miplib-$(date -u +%Y%m%dT%H%M%S).csv"; }
+case "$jobs" in ''|*[!0-9]*|0) echo "--jobs needs a positive integer, got '$jobs'" >&2; exit 2 ;; esac
+if [ "$jobs" -gt 1 ]; then
+  parts=()
+  pids=()
+  for k in $(seq 0 $((jobs - 1))); do
+    mine="$(echo $instances | tr ' ' '\n' | awk -v k="$k" -v n="$jobs" 'NF && (NR - 1) % n == k' | tr '\n' ' ')"
+    [ -n "$mine" ] || continue
+    part="$out.part$k"
+    parts+=("$part")
+    "$0" --limit "$limit" --instances "$mine" --out "$part" --duet "$duet" --jobs 1 >/dev/null &
+    pids+=("$!")
+  done
+  status=0
+  for p in "${pids[@]}"; do wait "$p" || status=1; done
+  [ "$status" -eq 0 ] || { echo "a worker failed; partial results in ${parts[*]}" >&2; exit 1; }
+  head -1 "${parts[0]}" > "$out.tmp"
+  for part in "${parts[@]}"; do tail -n +2 "$part" >> "$out.tmp"; done
+  mv "$out.tmp" "$out"
+  rm -f "${parts[@]}"
+  echo "$out"
+  exit 0
+fi
 version="$("$duet" --version 2>/dev/null | head -1 | tr ',' ' ')"
 host="$(hostname)"
 when="$(date -u +%Y-%m-%dT%H:%M:%SZ)"
