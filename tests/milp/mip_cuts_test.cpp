@@ -23,8 +23,8 @@ using duet::milp::mip::SparseRow;
 /// Fixed-charge flow: a small random digraph with supplies and demands, flow
 /// x_e in [0, U_e] with x_e <= U_e y_e (y_e binary), equality conservation,
 /// cost = flow costs + fixed costs; optionally a budget row over the y.
-LpModel fixedCharge(std::mt19937& rng, int nodes, int arcs) {
-  std::uniform_int_distribution<int> node(0, nodes - 1), cap(3, 12), fixed(5, 40), var(1, 6), dem(1, 6);
+LpModel fixedCharge(std::mt19937& rng, int nodes, int arcs, int cap_lo = 3, int cap_hi = 12) {
+  std::uniform_int_distribution<int> node(0, nodes - 1), cap(cap_lo, cap_hi), fixed(5, 40), var(1, 6), dem(1, 6);
   LpModel m;
   std::vector<std::pair<int, int>> arc;
   while (static_cast<int>(arc.size()) < arcs) {
@@ -92,35 +92,38 @@ double worstSlack(const LpModel& m, const Cut& cut) {
   return worst;
 }
 
-}  // namespace
-
-TEST_CASE("c-MIR: single-row and aggregated cuts are valid on random fixed-charge flows") {
-  std::mt19937 rng(20261214);
+struct CutCounts {
   int single = 0, aggregated = 0, violated = 0;
-  for (int inst = 0; inst < 40; ++inst) {
-    const int nodes = 3 + inst % 3, arcs = 5 + inst % 3;
-    const LpModel m = fixedCharge(rng, nodes, arcs);
+  int narrow = 0;  ///< aggregated cuts at the same points with max_fraction 0.95
+};
+
+/// Separates single-row and aggregated c-MIR cuts at the LP optimum of m, adds
+/// them as rows and repeats (`rounds` LP points in all); every cut must be
+/// violated by its LP point and valid for every mixed-integer point of m.
+void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n) {
+  const std::vector<SparseRow> rows = rowsOf(m);
+  std::vector<mip::VariableBound> vlb, vub;
+  mip::detectVariableBounds(rows, m.row_lower, m.row_upper, m.col_lower, m.col_upper, m.is_integer, vlb, vub);
+  // every flow column has its x_e <= U_e y_e bound
+  for (int e = 0; e < arcs; ++e) {
+    REQUIRE(vub[e].col == arcs + e);
+    REQUIRE(vub[e].coef == Approx(m.col_upper[e]));
+  }
+  LpModel lp = m;
+  for (int round = 0; round < rounds; ++round) {
     DualSimplex s;
-    s.load(m);
+    s.load(lp);
     const LpResult r = s.solve();
-    if (r.status != LpStatus::optimal) continue;
+    if (r.status != LpStatus::optimal) return;
     const std::vector<double>& x = r.solution.x;
-    const std::vector<SparseRow> rows = rowsOf(m);
     std::vector<Cut> cuts;
     for (int i = 0; i < m.numRows(); ++i) {
       auto c = mip::mixedIntegerRounding(rows[i], m.row_lower[i], m.row_upper[i], x, m.col_lower, m.col_upper,
                                          m.is_integer, 1e-6);
       if (c) {
         cuts.push_back(*c);
-        ++single;
+        ++n.single;
       }
-    }
-    std::vector<mip::VariableBound> vlb, vub;
-    mip::detectVariableBounds(rows, m.row_lower, m.row_upper, m.col_lower, m.col_upper, m.is_integer, vlb, vub);
-    // every flow column has its x_e <= U_e y_e bound
-    for (int e = 0; e < arcs; ++e) {
-      REQUIRE(vub[e].col == arcs + e);
-      REQUIRE(vub[e].coef == Approx(m.col_upper[e]));
     }
     mip::AggregationContext ctx;
     ctx.rows = rows;
@@ -137,18 +140,49 @@ TEST_CASE("c-MIR: single-row and aggregated cuts are valid on random fixed-charg
     ctx.vub = vub;
     for (Cut& c : mip::aggregatedMir(ctx)) {
       cuts.push_back(c);
-      ++aggregated;
+      ++n.aggregated;
     }
+    ctx.max_fraction = 0.95;
+    n.narrow += static_cast<int>(mip::aggregatedMir(ctx).size());
     for (const Cut& c : cuts) {
       // the LP point violates it ...
-      if (mip::cutViolation(c, x) > 1e-7) ++violated;
+      if (mip::cutViolation(c, x) > 1e-7) ++n.violated;
       // ... and no mixed-integer point does
-      INFO("instance " << inst << ", cut with " << c.cols.size() << " terms, rhs " << c.rhs);
+      INFO("round " << round << ", cut with " << c.cols.size() << " terms, rhs " << c.rhs);
       REQUIRE(worstSlack(m, c) >= -1e-6 * std::max(1.0, std::abs(c.rhs)));
+      lp.addRow(c.rhs, kInf, c.cols, c.vals);
     }
+    if (cuts.empty()) return;
   }
-  INFO("single-row cuts " << single << ", aggregated cuts " << aggregated);
-  CAPTURE(single, aggregated);
-  CHECK(aggregated > 0);
-  CHECK(violated == single + aggregated);
+}
+
+}  // namespace
+
+TEST_CASE("c-MIR: single-row and aggregated cuts are valid on random fixed-charge flows") {
+  std::mt19937 rng(20261214);
+  CutCounts n;
+  for (int inst = 0; inst < 40; ++inst) {
+    const int nodes = 3 + inst % 3, arcs = 5 + inst % 3;
+    checkCutRounds(fixedCharge(rng, nodes, arcs), arcs, 3, n);
+  }
+  INFO("single-row cuts " << n.single << ", aggregated cuts " << n.aggregated);
+  CAPTURE(n.single, n.aggregated);
+  CHECK(n.aggregated > 0);
+  CHECK(n.violated == n.single + n.aggregated);
+}
+
+TEST_CASE("c-MIR: cuts are valid when capacities are large against the demands (f close to 1)") {
+  // capacities 40..100 against demands 1..6: frac(beta / U) is about 1 - d / U
+  std::mt19937 rng(20261215);
+  CutCounts n;
+  for (int inst = 0; inst < 30; ++inst) {
+    const int nodes = 3 + inst % 3, arcs = 5 + inst % 3;
+    checkCutRounds(fixedCharge(rng, nodes, arcs, 40, 100), arcs, 3, n);
+  }
+  INFO("single-row cuts " << n.single << ", aggregated cuts " << n.aggregated << ", with f <= 0.95 only "
+                           << n.narrow);
+  CAPTURE(n.single, n.aggregated, n.narrow);
+  // the cuts with f in (0.95, 0.999] are among those checked
+  CHECK(n.aggregated > n.narrow);
+  CHECK(n.violated == n.single + n.aggregated);
 }

@@ -12,6 +12,9 @@ namespace duet::milp::mip {
 
 namespace {
 double frac(double v) { return v - std::floor(v); }
+// Smallest f = frac(beta / delta) for which a c-MIR cut is built (small f:
+// weak cuts); the largest is kMirMaxFraction (cuts.h).
+constexpr double kMirMinFraction = 0.05;
 bool isIntegral(double v) { return std::isfinite(v) && std::abs(v - std::round(v)) <= 1e-9; }
 }  // namespace
 
@@ -169,8 +172,9 @@ enum class ContBound : std::uint8_t { lower, upper, vlb, vub };
 class CmirBuilder {
  public:
   CmirBuilder(std::span<const double> x, std::span<const double> lo, std::span<const double> up,
-              std::span<const char> is_int, std::span<const VariableBound> vlb, std::span<const VariableBound> vub)
-      : x_(x), lo_(lo), up_(up), int_(is_int), vlb_(vlb), vub_(vub) {}
+              std::span<const char> is_int, std::span<const VariableBound> vlb, std::span<const VariableBound> vub,
+              double max_fraction)
+      : x_(x), lo_(lo), up_(up), int_(is_int), vlb_(vlb), vub_(vub), max_fraction_(max_fraction) {}
 
   // Best cut (by efficacy) with violation above min_violation, or nullopt.
   std::optional<Cut> run(std::span<const int> cols, std::span<const double> vals, double beta, double min_violation,
@@ -224,6 +228,7 @@ class CmirBuilder {
   std::span<const double> x_, lo_, up_;
   std::span<const char> int_;
   std::span<const VariableBound> vlb_, vub_;
+  double max_fraction_;
   // substituted row: sum zcoef z - sum scoef y_s (+ dropped y >= 0 terms) <= beta_
   double beta_ = 0.0;
   std::vector<int> zcol_;
@@ -351,7 +356,7 @@ class CmirBuilder {
     const double bd = beta_ / delta;
     if (!std::isfinite(bd) || std::abs(bd) > 1e9) return 0.0;
     const double f = bd - std::floor(bd);
-    if (f < 0.05 || f > 0.95) return 0.0;
+    if (f < kMirMinFraction || f > max_fraction_) return 0.0;
     double act = 0.0;
     for (std::size_t e = 0; e < zcol_.size(); ++e) act += mirCoef(zcoef_[e] / delta, f) * zval_[e];
     act -= s_val_ / (delta * (1.0 - f));
@@ -438,7 +443,7 @@ std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, doub
   bool has_int = false;
   for (int j : row.cols) has_int = has_int || is_integer[j];
   if (!has_int) return std::nullopt;
-  CmirBuilder b(x, col_lower, col_upper, is_integer, {}, {});
+  CmirBuilder b(x, col_lower, col_upper, is_integer, {}, {}, kMirMaxFraction);
   std::optional<Cut> best;
   double best_eff = 0.0;
   std::vector<double> vals(k);
@@ -490,7 +495,7 @@ std::vector<Cut> aggregatedMir(const AggregationContext& ctx) {
   std::vector<Cut> out;
   const std::size_t n = ctx.x.size();
   const int m = static_cast<int>(ctx.rows.size());
-  CmirBuilder builder(ctx.x, ctx.col_lower, ctx.col_upper, ctx.is_integer, ctx.vlb, ctx.vub);
+  CmirBuilder builder(ctx.x, ctx.col_lower, ctx.col_upper, ctx.is_integer, ctx.vlb, ctx.vub, ctx.max_fraction);
   // distance of a continuous column to its nearest (variable) bound at x*
   auto boundDistance = [&](int j) {
     double d = kInf;

@@ -32,6 +32,13 @@
 
 namespace duet::milp::mip {
 
+/// Largest f = frac(beta / delta) for which a c-MIR cut is built (the
+/// smallest is 0.05). f close to 1 gives large continuous coefficients
+/// 1 / (delta (1 - f)), which makeCutSafe's dynamism check bounds; rows with a
+/// small rhs against a big-M coefficient (demand d against x <= U y,
+/// f = 1 - d / U) need it: with 0.95, fixnet6's node rows gave no cut.
+inline constexpr double kMirMaxFraction = 0.999;
+
 struct SparseRow {
   std::vector<int> cols;
   std::vector<double> vals;
@@ -79,7 +86,7 @@ struct TableauContext {
 /// s >= 0), integer columns by their distance to the nearer finite bound
 /// (z >= 0). For a divisor delta > 0 taken from the integer coefficients
 /// (and delta/2, /4, /8 of the best) and f = frac(beta / delta) in
-/// [0.05, 0.95], the MIR inequality
+/// [0.05, 0.999], the MIR inequality
 ///     sum_j (floor(a_j/delta) + max(0, frac(a_j/delta) - f)/(1 - f)) z_j
 ///       - s / (delta (1 - f))  <=  floor(beta / delta)
 /// is valid; the most violated one (by efficacy) is returned, mapped back to x.
@@ -124,6 +131,7 @@ struct AggregationContext {
   std::size_t max_length = 1000;  ///< aggregated rows longer than this are given up
   double min_violation = 1e-6;
   double min_efficacy = 1e-4;
+  double max_fraction = kMirMaxFraction;  ///< largest frac(beta / delta) used
 };
 
 /// Aggregated c-MIR (Marchand & Wolsey 2001). From every row side that is
