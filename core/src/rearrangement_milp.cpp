@@ -1,6 +1,8 @@
 #include "duet/core/rearrangement_milp.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 #include <utility>
 
@@ -104,7 +106,36 @@ class SubtourHandler final : public milp::ConstraintHandler {
   std::vector<std::vector<int>> out_, in_;
 };
 
+// The columns of the tour S -> plan -> S, or empty when an arc of it is not in the model.
+std::vector<double> tourColumns(const RearrangementMilp& m, const Plan& plan) {
+  std::map<std::pair<int, int>, int> arc_index;
+  for (std::size_t j = 0; j < m.arcs.size(); ++j) arc_index.emplace(m.arcs[j], static_cast<int>(j));
+  std::map<std::array<int, kNumArms>, int> vertex_index;
+  for (std::size_t v = 1; v < m.vertices.size(); ++v) vertex_index.emplace(m.vertices[v].object, static_cast<int>(v));
+  std::vector<double> x(static_cast<std::size_t>(m.model.numCols()), 0.0);
+  int prev = 0;
+  auto step = [&](int next) {
+    const auto it = arc_index.find({prev, next});
+    if (it == arc_index.end()) return false;
+    x[static_cast<std::size_t>(it->second)] = 1.0;
+    prev = next;
+    return true;
+  };
+  for (const Transfer& t : plan.transfers) {
+    const auto it = vertex_index.find(t.object);
+    if (it == vertex_index.end() || !step(it->second)) return {};
+  }
+  if (!step(0)) return {};
+  return x;
+}
+
 }  // namespace
+
+milp::MipSolver::Options defaultMilpSolverOptions() {
+  milp::MipSolver::Options o;
+  o.plunge_gap_fraction = 0.0;
+  return o;
+}
 
 RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, SubtourFormulation subtours) {
   RearrangementMilp r;
@@ -222,6 +253,12 @@ Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const Deadlin
   SubtourHandler handler(m, options_.separate_fractional);
   milp::MipSolver::Options so = options_.solver;
   so.time_limit_s = std::min(so.time_limit_s, deadline.remainingSeconds());
+  if (options_.start_from_tom && so.start_solution.empty()) {
+    // Every cost TOM reads was read by buildRearrangementMilp already.
+    TomMethod tom;
+    const Candidate start = tom.propose(costs, space, deadline);
+    if (start.status == SolveStatus::kSolved) so.start_solution = tourColumns(m, start.plan);
+  }
   milp::MipSolver solver(so);
   solver.addHandler(handler);
   const milp::MipResult res = solver.solve(m.model);

@@ -61,11 +61,24 @@ struct RearrangementMilp {
 /// Builds the model under `costs` (queries every cost it needs, see the header).
 RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, SubtourFormulation subtours);
 
+/// The branch-and-cut options MilpMethod uses by default: the engine's defaults with
+/// pure best-bound node selection (plunge_gap_fraction = 0). Why: the LP relaxation of
+/// this model is massively dual degenerate (many arcs of equal reduced cost), so the
+/// bound of a down-branch x_e = 0 rarely moves; a plunge then always stays within the
+/// plunging threshold and dives thousands of nodes deep without an integer point or a
+/// better bound (n = 12, seed 3: 1400 nodes at the root bound in 120 s; best bound:
+/// proven in 120 nodes).
+milp::MipSolver::Options defaultMilpSolverOptions();
+
 class MilpMethod : public RearrangementMethod {
  public:
   struct Options {
-    milp::MipSolver::Options solver;  ///< time_limit_s is capped by the Deadline
+    milp::MipSolver::Options solver = defaultMilpSolverOptions();  ///< time_limit_s is capped by the Deadline
     bool separate_fractional = true;  ///< SubtourHandler::separate on fractional points
+    /// Run TOM (eager, same costs: no query the model did not make) first and give its
+    /// plan to the branch-and-cut as the start solution. Without an incumbent the engine
+    /// searches depth-first, which on this model dives without end (n = 12, seed 5).
+    bool start_from_tom = true;
     int max_objects = 14;  ///< refuse larger n (O(n^4) arcs and transit queries): ModelError
   };
   MilpMethod() : MilpMethod(Options{}) {}
