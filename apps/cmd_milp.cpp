@@ -29,6 +29,9 @@ struct MilpCommandOptions {
   bool most_fractional = false;
   bool no_cuts = false;
   bool no_presolve = false;
+  bool no_rens = false;
+  int rins_frequency = milp::MipSolver::Options{}.rins_frequency;
+  int diving_frequency = milp::MipSolver::Options{}.diving_frequency;
 };
 
 /// JSON cannot hold infinities: they become null.
@@ -48,6 +51,9 @@ int runMilp(const MilpCommandOptions& o) {
     opt.knapsack_cover_cuts = false;
   }
   opt.presolve = !o.no_presolve;
+  opt.rens = !o.no_rens;
+  opt.rins_frequency = o.rins_frequency;
+  opt.diving_frequency = o.diving_frequency;
   // The progress table goes to stderr unless --quiet (stdout stays for the answer / JSON).
   if (spdlog::should_log(spdlog::level::warn))
     opt.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
@@ -98,6 +104,11 @@ void addMilpCommand(CLI::App& app, Commands& commands) {
   sub->add_flag("--most-fractional", opts->most_fractional, "Branch on the most fractional column (default: reliability)");
   sub->add_flag("--no-cuts", opts->no_cuts, "No Gomory or cover cuts");
   sub->add_flag("--no-presolve", opts->no_presolve, "Skip the MIP presolve");
+  sub->add_flag("--no-rens", opts->no_rens, "No RENS sub-MIP at the root");
+  sub->add_option("--rins-frequency", opts->rins_frequency,
+                  fmt::format("RINS sub-MIP every N nodes, -1: never (default {})", opts->rins_frequency));
+  sub->add_option("--diving-frequency", opts->diving_frequency,
+                  fmt::format("A dive every N nodes, 0: root only, -1: never (default {})", opts->diving_frequency));
   commands.add(sub, [opts] { return runMilp(*opts); });
 }
 

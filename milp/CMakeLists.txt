@@ -5,6 +5,7 @@ add_library(duet_milp
   src/mps_reader.cpp
   src/mps_writer.cpp
   src/mip/cuts.cpp
+  src/mip/heuristics.cpp
   src/mip/presolve.cpp
   src/mip/mip_solver.cpp
   src/basis_factor.cpp

@@ -371,3 +371,47 @@ TEST_CASE("limits stop the search with a valid bound", "[milp][mip]") {
     if (r.has_solution) CHECK(feasible(m, r.x));
   }
 }
+
+TEST_CASE("RENS and RINS at every node give the same optima", "[milp][mip]") {
+  // The sub-MIP heuristics forced everywhere (no minimum fixing rate, no
+  // effort budget), rounding and diving off: every heuristic incumbent comes
+  // from a restricted sub-model whose solution is expanded back.
+  std::mt19937 rng(16);
+  MipSolver::Options opt = quiet();
+  opt.rounding_heuristic = false;
+  opt.diving_frequency = -1;
+  opt.rins_frequency = 1;
+  opt.sub_mip_min_fixed = 0.0;
+  opt.sub_mip_effort = 1e9;
+  for (int t = 0; t < 80; ++t) {
+    const LpModel m = t % 4 == 0   ? randomKnapsack(rng)
+                      : t % 4 == 1 ? randomAssignment(rng)
+                      : t % 4 == 2 ? randomSetCover(rng)
+                                   : randomGeneral(rng, t % 8 == 3);
+    checkAgainstBruteForce(m, opt, t);
+  }
+}
+
+TEST_CASE("an objective cutoff keeps only strictly better solutions", "[milp][mip]") {
+  std::mt19937 rng(17);
+  int tried = 0;
+  for (int t = 0; t < 60; ++t) {
+    const LpModel m = t % 2 ? randomKnapsack(rng) : randomGeneral(rng, t % 4 == 0);
+    const std::optional<double> ref = bruteForce(m);
+    if (!ref) continue;
+    ++tried;
+    const double worse = m.sense == ObjSense::minimize ? 0.5 : -0.5;
+    MipSolver::Options opt = quiet();
+    opt.objective_cutoff = *ref + worse;  // the optimum is strictly better
+    const MipResult a = MipSolver(opt).solve(m);
+    INFO("instance " << t << " ref " << *ref << " status " << toString(a.status));
+    REQUIRE(a.status == MipStatus::optimal);
+    CHECK(a.objective == Approx(*ref).margin(1e-6));
+    CHECK(feasible(m, a.x));
+    opt.objective_cutoff = *ref;  // nothing is strictly better than the optimum
+    const MipResult b = MipSolver(opt).solve(m);
+    CHECK(b.status == MipStatus::infeasible);
+    CHECK_FALSE(b.has_solution);
+  }
+  CHECK(tried > 30);
+}

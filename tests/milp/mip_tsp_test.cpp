@@ -1,9 +1,12 @@
 // Lazy constraints: symmetric TSPs with only the degree rows in the model and
 // subtour elimination as a constraint handler, against Held-Karp.
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -137,7 +140,10 @@ class SubtourHandler final : public ConstraintHandler {
     int count = 0;
     const std::vector<int> comp = components(g_, ctx.x, 0.5, count);
     std::vector<ConstraintRow> rows;
-    if (count == 1) return rows;
+    if (count == 1) {
+      approved.emplace_back(ctx.x.begin(), ctx.x.end());
+      return rows;
+    }
     for (int k = 0; k < count; ++k) {
       std::vector<char> in(static_cast<std::size_t>(g_.n), 0);
       for (int v = 0; v < g_.n; ++v) in[v] = comp[v] == k;
@@ -156,6 +162,7 @@ class SubtourHandler final : public ConstraintHandler {
     return {r};
   }
   int checks = 0;
+  std::vector<std::vector<double>> approved;  ///< every candidate check() accepted
 
  private:
   const Edges& g_;
@@ -215,6 +222,8 @@ TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", 
       // no heuristics either: every tour must come from a node LP
       opt.rounding_heuristic = false;
       opt.diving_frequency = -1;
+      opt.rens = false;
+      opt.rins_frequency = -1;
       MipSolver solver(opt);
       solver.addHandler(h);
       const MipResult r = solver.solve(m);
@@ -231,6 +240,47 @@ TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", 
   WARN("TSP 8-12 nodes, 40 instances: " << nodes_check << " nodes with check() only, " << nodes_sep
                                         << " with separate() too");
   CHECK(nodes_sep <= nodes_check);
+}
+
+TEST_CASE("RENS and RINS sub-MIPs on lazy TSPs: only tours that check() approved are returned", "[milp][mip][lazy]") {
+  // Only the sub-MIP heuristics produce heuristic candidates here (forced at
+  // every node); they run in the full column space with the handler, and the
+  // parent checks what they return once more.
+  // No generic cuts and check() only, so that the root LP is fractional.
+  std::mt19937 rng(4242);
+  int with_heuristic_incumbent = 0;
+  for (int t = 0; t < 20; ++t) {
+    const int n = 10 + t % 5;
+    const tsp::CostMatrix c = randomSymmetric(n, rng, t % 2);
+    const double ref = tsp::HeldKarp::solve(c).length;
+    const Edges g = completeGraph(n);
+    const LpModel m = degreeModel(g, c);
+    SubtourHandler h(g, false);
+    MipSolver::Options opt;
+    opt.gomory_cuts = false;
+    opt.knapsack_cover_cuts = false;
+    opt.mir_cuts = false;
+    opt.aggregated_mir_cuts = false;
+    opt.rounding_heuristic = false;
+    opt.diving_frequency = -1;
+    opt.rins_frequency = 1;
+    opt.sub_mip_min_fixed = 0.0;
+    opt.sub_mip_effort = 1e9;
+    std::string log;
+    opt.log = [&log](std::string_view s) { log.append(s).push_back('\n'); };
+    MipSolver solver(opt);
+    solver.addHandler(h);
+    const MipResult r = solver.solve(m);
+    INFO("instance " << t << " n " << n << " status " << toString(r.status));
+    REQUIRE(r.status == MipStatus::optimal);
+    CHECK(isTour(g, r.x));
+    CHECK(r.objective == Approx(ref).margin(1e-6));
+    CHECK(std::find(h.approved.begin(), h.approved.end(), r.x) != h.approved.end());
+    if (log.find("\n  H ") != std::string::npos) ++with_heuristic_incumbent;
+    if (std::getenv("DUET_TEST_LOG")) std::fprintf(stderr, "%s", log.c_str());
+  }
+  WARN("TSP 10-14 nodes, 20 instances: " << with_heuristic_incumbent << " with an incumbent from RENS / RINS");
+  CHECK(with_heuristic_incumbent > 0);
 }
 
 TEST_CASE("rows marked local give the same optima", "[milp][mip][lazy]") {

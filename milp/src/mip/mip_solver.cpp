@@ -15,6 +15,7 @@
 
 #include "duet/milp/errors.h"
 #include "mip/cuts.h"
+#include "mip/heuristics.h"
 #include "mip/presolve.h"
 
 namespace duet::milp {
@@ -89,10 +90,10 @@ class Search {
   bool timeUp() const { return elapsed() >= opt_.time_limit_s; }
   double gapTol(double inc) const { return std::max(opt_.absolute_gap, opt_.relative_gap * std::abs(inc)); }
   double cutoff() const {
-    if (!has_incumbent_) return kInf;
+    if (!has_incumbent_) return ext_cutoff_;
     double d = gapTol(incumbent_obj_);
     if (objective_integral_) d = std::max(d, 1.0 - std::min(0.1, 1e-6 * std::max(1.0, std::abs(incumbent_obj_))));
-    return incumbent_obj_ - d;
+    return std::min(ext_cutoff_, incumbent_obj_ - d);
   }
   double toModel(double internal) const { return sense_ * internal; }
   double rowTol(double b) const { return opt_.feasibility_tol * std::max(1.0, std::abs(b)); }
@@ -141,7 +142,13 @@ class Search {
   void ageCuts(const LpResult& r);
   void reducedCostFixing(const LpResult& r, bool global, Node* node);
   void roundingHeuristic(const std::vector<double>& x, int depth);
-  void divingHeuristic(const LpResult& r0, int depth);
+  void divingHeuristic(const LpResult& r0, int depth, mip::DiveRule rule);
+  /// The dives of a node: at the root one of each rule, in the tree the next
+  /// rule of the rotation.
+  void dives(const LpResult& r, int depth, bool root);
+  /// RENS (root) and RINS (tree) on the LP point x of a node (heuristics.h).
+  void subMipHeuristics(const LpResult& r, int depth, bool root);
+  void runSubMip(bool rins, const LpResult& r, int depth);
   int chooseBranch(Node& node, const LpResult& r, const std::vector<int>& frac, bool& node_infeasible,
                    bool& tightened, double& down_bound, double& up_bound);
   void updatePseudoCost(const Node& node, double obj);
@@ -171,6 +178,8 @@ class Search {
   std::int64_t sb_iterations_ = 0;  ///< simplex iterations spent in strong branching
   double unresolved_bound_ = kInf;  ///< smallest LP bound of a node given up for numerical reasons
   std::vector<int> up_locks_, down_locks_;
+  std::vector<int> col_length_;  ///< model rows per column
+  std::uint64_t dive_count_ = 0;  ///< dives in the tree (rotation of the rules)
   /// Integer assignments of heuristic candidates already polished (the
   /// polish LP is not repeated for them; bounded, cleared when full).
   std::unordered_set<std::uint64_t> polished_;
@@ -180,6 +189,12 @@ class Search {
   std::vector<mip::VariableBound> vlb_, vub_;
   std::int64_t polish_iterations_ = 0;  ///< simplex iterations spent polishing heuristic points
   std::vector<int> change_pos_;  ///< scratch of childChanges, -1 everywhere between calls
+
+  double ext_cutoff_ = kInf;  ///< Options::objective_cutoff, internal
+  std::int64_t sub_iterations_ = 0;  ///< simplex iterations of the RENS / RINS sub-MIPs
+  std::int64_t next_rins_node_ = 0;
+  int rins_backoff_ = 1;
+  std::unordered_set<std::uint64_t> sub_mip_tried_;  ///< restrictions already solved (hash of the fixings)
 
   bool has_incumbent_ = false;
   double incumbent_obj_ = kInf;  ///< internal
@@ -334,7 +349,7 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
     if (src == CandidateSource::heuristic) {
       // polishing heuristic points stays below a tenth of the LP work
       if (static_cast<double>(polish_iterations_) >
-          0.1 * static_cast<double>(res_.lp_iterations - polish_iterations_) + 10000.0)
+          0.1 * static_cast<double>(res_.lp_iterations - polish_iterations_ - sub_iterations_) + 10000.0)
         return false;
       // heuristics at nearby nodes often round to the same assignment
       if (polished_.size() > 200000) polished_.clear();
@@ -350,6 +365,7 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
   const double obj_model = orig_.objectiveValue(x);
   const double obj = sense_ * obj_model;
   if (has_incumbent_ && obj >= incumbent_obj_ && src != CandidateSource::lp) return false;
+  if (obj >= ext_cutoff_) return false;
   bool feasible = true;
   for (ConstraintHandler* h : handlers_) {
     CheckContext ctx{x, obj_model, src, depth};
@@ -493,7 +509,23 @@ void Search::roundingHeuristic(const std::vector<double>& x, int depth) {
   tryCandidate(std::move(y), CandidateSource::heuristic, depth, nullptr, nullptr);
 }
 
-void Search::divingHeuristic(const LpResult& r0, int depth) {
+void Search::dives(const LpResult& r, int depth, bool root) {
+  using mip::DiveRule;
+  static constexpr DiveRule kRotation[] = {DiveRule::fractional, DiveRule::coefficient, DiveRule::vector_length,
+                                           DiveRule::guided, DiveRule::pseudo_cost};
+  if (root) {
+    for (DiveRule rule : {DiveRule::fractional, DiveRule::coefficient, DiveRule::vector_length}) {
+      divingHeuristic(r, depth, rule);
+      if (r.objective >= cutoff()) return;
+    }
+    return;
+  }
+  DiveRule rule = kRotation[dive_count_++ % std::size(kRotation)];
+  if (rule == DiveRule::guided && !has_incumbent_) rule = kRotation[dive_count_++ % std::size(kRotation)];
+  divingHeuristic(r, depth, rule);
+}
+
+void Search::divingHeuristic(const LpResult& r0, int depth, mip::DiveRule rule) {
   const Basis b0 = lp_.basis();
   const std::vector<double> lb0 = cur_lb_, ub0 = cur_ub_;
   std::vector<double> lb = cur_lb_, ub = cur_ub_;
@@ -501,24 +533,25 @@ void Search::divingHeuristic(const LpResult& r0, int depth) {
   const std::int64_t saved_limit = lp_.options().iteration_limit;
   lp_.options().iteration_limit = opt_.diving_max_lp_iterations;
   LpResult r = r0;
+  std::vector<double> psc_down, psc_up;
+  if (rule == mip::DiveRule::pseudo_cost) {
+    psc_down.resize(static_cast<std::size_t>(n_));
+    psc_up.resize(static_cast<std::size_t>(n_));
+    for (int j = 0; j < n_; ++j) {
+      psc_down[j] = pseudoCost(j, -1);
+      psc_up[j] = pseudoCost(j, +1);
+    }
+  }
   for (int step = 0; step < 2 * n_ + 10 && r.status == LpStatus::optimal; ++step) {
     if (iters > opt_.diving_max_lp_iterations || timeUp()) break;
-    if (has_incumbent_ && r.objective >= cutoff()) break;
+    if (r.objective >= cutoff()) break;
     const std::vector<double>& x = r.solution.x;
-    int best = -1;
-    double best_f = 2.0;
-    for (int j = 0; j < n_; ++j) {
-      if (!is_int_[j]) continue;
-      const double f = x[j] - std::floor(x[j]);
-      const double d = std::min(f, 1 - f);
-      if (d <= opt_.integrality_tol) continue;
-      // prefer columns that can be rounded safely, then small fractionality
-      const double score = d + ((down_locks_[j] == 0 || up_locks_[j] == 0) ? 0.0 : 0.5);
-      if (score < best_f) {
-        best_f = score;
-        best = j;
-      }
-    }
+    const mip::DiveInputs in{x,           is_int_,   down_locks_,
+                             up_locks_,   work_.cost, col_length_,
+                             has_incumbent_ ? &incumbent_ : nullptr,
+                             &psc_down,   &psc_up,   opt_.integrality_tol};
+    const mip::DiveChoice choice = mip::chooseDive(rule, in);
+    const int best = choice.col;
     if (best < 0) {
       bool added = false;
       tryCandidate(x, CandidateSource::heuristic, depth, nullptr, &added);
@@ -528,7 +561,7 @@ void Search::divingHeuristic(const LpResult& r0, int depth) {
       continue;
     }
     const double v = x[best];
-    const bool down = (v - std::floor(v)) < 0.5 ? true : false;
+    const bool down = !choice.up;
     if (down) ub[best] = std::floor(v);
     else lb[best] = std::ceil(v);
     setLpBounds(lb, ub);
@@ -555,6 +588,66 @@ void Search::divingHeuristic(const LpResult& r0, int depth) {
   else
     restoreBasis(b0);
   lp_state_changed_ = true;
+}
+
+void Search::subMipHeuristics(const LpResult& r, int depth, bool root) {
+  if (root && opt_.rens) runSubMip(false, r, depth);
+  if (opt_.rins_frequency >= 0 && has_incumbent_ && (root || res_.nodes >= next_rins_node_)) {
+    const double before = incumbent_obj_;
+    runSubMip(true, r, depth);
+    // the interval doubles after each RINS that found nothing better (at most 64x), and resets on success
+    rins_backoff_ = incumbent_obj_ < before ? 1 : std::min(64, 2 * rins_backoff_);
+    next_rins_node_ = res_.nodes + static_cast<std::int64_t>(std::max(1, opt_.rins_frequency)) * rins_backoff_;
+  }
+}
+
+void Search::runSubMip(bool rins, const LpResult& r, int depth) {
+  const std::vector<double>& x = r.solution.x;
+  const bool have_dj = r.solution.col_dual.size() == static_cast<std::size_t>(n_);
+  const auto num_int = std::count(is_int_.begin(), is_int_.end(), char{1});
+  // narrow restriction first, then (when it is proven to hold nothing better) the wide one
+  for (int wide = 0; wide < (have_dj ? 2 : 1); ++wide) {
+    if (timeUp()) return;
+    const double other = static_cast<double>(res_.lp_iterations - sub_iterations_);
+    if (static_cast<double>(sub_iterations_) > opt_.sub_mip_effort * other + 10000.0) return;
+    std::vector<double> lb = glb_, ub = gub_;
+    const std::vector<double>* dj = wide ? &r.solution.col_dual : nullptr;
+    const int fixed = rins ? mip::rinsBounds(x, incumbent_, is_int_, lb, ub, opt_.integrality_tol, dj)
+                           : mip::rensBounds(x, is_int_, lb, ub, opt_.integrality_tol, dj);
+    if (static_cast<double>(fixed) < opt_.sub_mip_min_fixed * static_cast<double>(num_int)) return;
+    if (fixed == num_int && !has_continuous_) return;  // a single point: rounding already tried it
+    // the same restriction (fixings and bounds of the integer columns) is solved once
+    std::uint64_t h = rins ? 0x52494e53ULL : 0x52454e53ULL;
+    for (int j = 0; j < n_; ++j) {
+      if (!is_int_[j] || (lb[j] == glb_[j] && ub[j] == gub_[j])) continue;
+      h ^= static_cast<std::uint64_t>(j) * 0x9e3779b97f4a7c15ULL +
+           static_cast<std::uint64_t>(static_cast<std::int64_t>(lb[j])) +
+           (static_cast<std::uint64_t>(static_cast<std::int64_t>(ub[j])) << 20) + (h << 6) + (h >> 2);
+      h *= 1099511628211ULL;
+    }
+    if (!sub_mip_tried_.insert(h).second) continue;
+    std::vector<mip::RowRef> rows;
+    const std::size_t g = rows_.size() - static_cast<std::size_t>(num_local_in_lp_);
+    rows.reserve(g);
+    for (std::size_t i = 0; i < g; ++i) rows.push_back({&rows_[i].row, rows_[i].lower, rows_[i].upper});
+    const mip::SubModel sub =
+        mip::buildSubModel(work_.cost, work_.offset, is_int_, lb, ub, rows, !handlers_.empty(), opt_.feasibility_tol);
+    MipResult s;
+    if (sub.infeasible) {
+      s.status = MipStatus::infeasible;
+    } else {
+      s = mip::solveSubMip(sub, opt_, handlers_, opt_.sub_mip_node_limit, opt_.time_limit_s - elapsed(), cutoff());
+      res_.lp_iterations += s.lp_iterations;
+      sub_iterations_ += s.lp_iterations;
+    }
+    if (s.has_solution || depth == 0)
+      log(fmt::format("  {}{}: {} of {} integer columns fixed, sub-MIP {} columns, {} nodes, {}{}",
+                      rins ? "rins" : "rens", wide ? " (wide)" : "", fixed, num_int, sub.model.numCols(), s.nodes,
+                      toString(s.status),
+                      s.has_solution ? fmt::format(", objective {:.9g}", toModel(s.objective)) : std::string()));
+    if (s.has_solution) tryCandidate(sub.expand(s.x), CandidateSource::heuristic, depth, nullptr, nullptr);
+    if (s.status != MipStatus::infeasible) return;
+  }
 }
 
 // =====================================================================
@@ -711,7 +804,7 @@ int Search::separate(const std::vector<double>& x, double obj, int depth, int ro
 // =====================================================================
 
 void Search::reducedCostFixing(const LpResult& r, bool global, Node* node) {
-  if (!has_incumbent_) return;
+  if (!std::isfinite(cutoff())) return;
   const double gap = cutoff() - r.objective;
   if (!(gap >= 0) || !std::isfinite(gap)) return;
   const auto& d = r.solution.col_dual;
@@ -790,7 +883,7 @@ int Search::chooseBranch(Node& node, const LpResult& r, const std::vector<int>& 
   double best_score = -ranked.front().first;
   if (node.depth > opt_.strong_branch_max_depth) return best;
   // strong-branching effort stays below a fraction of the other LP work
-  const double other = static_cast<double>(res_.lp_iterations - sb_iterations_);
+  const double other = static_cast<double>(res_.lp_iterations - sb_iterations_ - sub_iterations_);
   if (static_cast<double>(sb_iterations_) > opt_.strong_branch_effort * other + 10.0 * opt_.strong_branch_iterations *
                                                                                     opt_.strong_branch_candidates)
     return best;
@@ -1011,7 +1104,8 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
         continue;  // re-solve the node with the lazy rows
       }
       // integral and accepted (or numerically unusable): nothing left below this node
-      if (!has_incumbent_ || r.objective < incumbent_obj_ - gapTol(incumbent_obj_)) {
+      if ((!has_incumbent_ || r.objective < incumbent_obj_ - gapTol(incumbent_obj_)) &&
+          (!std::isfinite(ext_cutoff_) || r.objective < ext_cutoff_ - gapTol(ext_cutoff_))) {
         // the integral LP point failed the model check at tolerance (and its
         // polished version too): the node's bound stays in the result
         unresolved_bound_ = std::min(unresolved_bound_, r.objective);
@@ -1082,14 +1176,15 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       if (opt_.rounding_heuristic) roundingHeuristic(x, node.depth);
       if (opt_.diving_frequency >= 0 &&
           (root || (opt_.diving_frequency > 0 && res_.nodes % opt_.diving_frequency == 0))) {
-        divingHeuristic(r, node.depth);
+        dives(r, node.depth, root);
       }
-      if (has_incumbent_ && r.objective >= cutoff()) return NodeOutcome::pruned;
+      subMipHeuristics(r, node.depth, root);
+      if (r.objective >= cutoff()) return NodeOutcome::pruned;
       // rows added by the handlers during the heuristics: re-solve with them
       if (rows_.size() != rows_before_heuristics) continue;
     }
     // reduced-cost fixing
-    if (has_incumbent_) {
+    if (std::isfinite(cutoff())) {
       const std::size_t before = node.changes.size();
       reducedCostFixing(r, root, &node);
       if (root) {
@@ -1162,6 +1257,7 @@ MipResult Search::run() {
   if (opt_.time_limit_s < 0 || opt_.node_limit < 0 || opt_.relative_gap < 0 || opt_.absolute_gap < 0)
     throw ModelError("MipSolver::Options: time_limit_s, node_limit, relative_gap and absolute_gap must be >= 0");
   buildWork();
+  if (std::isfinite(opt_.objective_cutoff)) ext_cutoff_ = sense_ * opt_.objective_cutoff;
   logHeader();
   auto finish = [&](MipStatus st) {
     res_.status = st;
@@ -1243,6 +1339,8 @@ MipResult Search::run() {
       if ((a > 0 && has_up) || (a < 0 && has_lo)) ++up_locks_[j];
       if ((a > 0 && has_lo) || (a < 0 && has_up)) ++down_locks_[j];
     }
+  col_length_.assign(static_cast<std::size_t>(n_), 0);
+  for (int j = 0; j < n_; ++j) col_length_[j] = work_.a.start[j + 1] - work_.a.start[j];
   for (int k = 0; k < 2; ++k) {
     psc_sum_[k].assign(static_cast<std::size_t>(n_), 0.0);
     psc_cnt_[k].assign(static_cast<std::size_t>(n_), 0);

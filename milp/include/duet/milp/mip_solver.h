@@ -34,7 +34,9 @@
 //    nonbasic integer x_j at its lower bound with reduced cost d_j > 0,
 //    x_j <= l_j + floor((cutoff - z_LP) / d_j), symmetrically at the upper bound;
 //  * primal heuristics: simple rounding at every node, fractional diving at the
-//    root and every diving_frequency nodes, the user's start solution;
+//    root and every diving_frequency nodes, RENS at the root and RINS in the
+//    tree (sub-MIPs solved by this engine with a node limit), the user's start
+//    solution;
 //  * every candidate incumbent passes the model rows, bounds, integrality and
 //    every handler's check() before it is accepted.
 // The search is deterministic: the same model, handlers and options give the
@@ -141,6 +143,28 @@ class MipSolver {
     bool rounding_heuristic = true;
     int diving_frequency = 100;          ///< fractional diving every this many nodes (0: root only, <0: never)
     int diving_max_lp_iterations = 5000; ///< per dive
+    /// RENS at the root: integer columns integral in the root LP point fixed,
+    /// the others bounded by floor/ceil, the restriction solved as a sub-MIP.
+    bool rens = true;
+    /// RINS at the root and every this many nodes while there is an incumbent
+    /// (the interval doubles after each RINS that finds nothing better, up to
+    /// 64 times, and resets when one does); < 0: never. Integer columns on
+    /// which the incumbent and the node LP point agree are fixed; the rest is
+    /// a sub-MIP.
+    int rins_frequency = 100;
+    std::int64_t sub_mip_node_limit = 500;  ///< nodes per RENS / RINS sub-MIP
+    /// A RENS / RINS restriction is solved only when it fixes at least this
+    /// fraction of the integer columns.
+    double sub_mip_min_fixed = 0.3;
+    /// Sub-MIPs pause while their simplex iterations exceed this fraction of
+    /// all other simplex iterations (plus a start budget of 10000; the first
+    /// sub-MIP always runs).
+    double sub_mip_effort = 0.3;
+    /// Only solutions with an objective strictly better than this (model
+    /// sense: below it when minimising, above when maximising) are accepted,
+    /// and nodes whose bound is not better are pruned. Without such a
+    /// solution the status is infeasible. An infinite value: no cutoff.
+    double objective_cutoff = kInf;
     /// A start solution (model space, size numCols()); it is checked like any
     /// candidate (rows, bounds, integrality, handlers) and used when feasible.
     std::vector<double> start_solution;
