@@ -174,7 +174,6 @@ RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, Su
   const int row_in0 = nv;
   const int row_obj0 = 2 * nv;
   const bool idle_row = space == PlanSpace::kPaired && n % 2 == 1;
-  const int nrows = row_obj0 + n + (idle_row ? 1 : 0);
   for (int v = 0; v < nv; ++v) {
     model.row_lower.push_back(0.0);
     model.row_upper.push_back(0.0);
@@ -195,7 +194,28 @@ RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, Su
     model.row_upper.push_back(1.0);
     model.row_names.push_back("one_idle");
   }
-  model.a.rows = nrows;
+  // MTZ (export only): one row per arc between transfers, after the rows above. The rows
+  // are declared first and filled column by column (LpModel::addRow would copy the whole
+  // matrix per row: minutes at n = 13).
+  const bool mtz = subtours == SubtourFormulation::kCompactMtz && n > 0;
+  std::vector<int> mtz_row(r.arcs.size(), -1);
+  std::vector<std::vector<int>> order_rows(static_cast<std::size_t>(nv));
+  std::vector<std::vector<double>> order_vals(static_cast<std::size_t>(nv));
+  if (mtz) {
+    for (std::size_t j = 0; j < r.arcs.size(); ++j) {
+      const auto [a, b] = r.arcs[j];
+      if (a == 0 || b == 0) continue;
+      mtz_row[j] = model.numRows();
+      model.row_lower.push_back(-milp::kInf);
+      model.row_upper.push_back(static_cast<double>(n - 1));
+      model.row_names.push_back("mtz_" + std::to_string(j));
+      order_rows[static_cast<std::size_t>(a)].push_back(mtz_row[j]);
+      order_vals[static_cast<std::size_t>(a)].push_back(1.0);
+      order_rows[static_cast<std::size_t>(b)].push_back(mtz_row[j]);
+      order_vals[static_cast<std::size_t>(b)].push_back(-1.0);
+    }
+  }
+  model.a.rows = model.numRows();
   for (std::size_t j = 0; j < r.arcs.size(); ++j) {
     const auto [u, v] = r.arcs[j];
     const Transfer& b = r.vertices[static_cast<std::size_t>(v)];
@@ -213,19 +233,16 @@ RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, Su
         vals.push_back(1.0);
       }
     }
+    if (mtz_row[j] >= 0) {
+      rows.push_back(mtz_row[j]);
+      vals.push_back(static_cast<double>(n));
+    }
     model.addColumn(arc_cost[j], 0.0, 1.0, rows, vals, "x_" + std::to_string(u) + "_" + std::to_string(v), true);
   }
-  if (subtours == SubtourFormulation::kCompactMtz && n > 0) {
-    const int first_order = model.numCols();
+  if (mtz) {
     for (int v = 1; v < nv; ++v) {
-      model.addColumn(0.0, 1.0, static_cast<double>(n), {}, {}, "u_" + std::to_string(v), false);
-    }
-    for (std::size_t j = 0; j < r.arcs.size(); ++j) {
-      const auto [a, b] = r.arcs[j];
-      if (a == 0 || b == 0) continue;
-      const int cols[] = {first_order + a - 1, first_order + b - 1, static_cast<int>(j)};
-      const double vals[] = {1.0, -1.0, static_cast<double>(n)};
-      model.addRow(-milp::kInf, static_cast<double>(n - 1), cols, vals, "mtz_" + std::to_string(j));
+      model.addColumn(0.0, 1.0, static_cast<double>(n), order_rows[static_cast<std::size_t>(v)],
+                      order_vals[static_cast<std::size_t>(v)], "u_" + std::to_string(v), false);
     }
   }
   return r;

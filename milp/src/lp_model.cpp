@@ -62,33 +62,44 @@ int LpModel::addRow(double lower, double upper, std::span<const int> cols, std::
                     std::string row_name) {
   if (cols.size() != values.size()) throw ModelError("addRow: cols and values differ in size");
   const int i = numRows();
-  std::vector<int> count(static_cast<std::size_t>(numCols()), 0);
   for (int c : cols) {
     if (c < 0 || c >= numCols()) throw ModelError(fmt::format("addRow: column index {} out of range", c));
-    ++count[c];
   }
-  // Rebuild the CSC with the new entries at the end of their columns.
-  std::vector<int> new_start(a.start.size(), 0);
-  for (int j = 0; j < numCols(); ++j) new_start[j + 1] = new_start[j] + (a.start[j + 1] - a.start[j]) + count[j];
-  std::vector<int> idx(static_cast<std::size_t>(new_start.back()));
-  std::vector<double> val(idx.size());
-  std::vector<int> fill(static_cast<std::size_t>(numCols()));
-  for (int j = 0; j < numCols(); ++j) {
-    int p = new_start[j];
-    for (int k = a.start[j]; k < a.start[j + 1]; ++k, ++p) {
-      idx[p] = a.index[k];
-      val[p] = a.value[k];
+  // The new entries go to the end of their columns, in place: the entries behind each
+  // touched column move right by the number of new entries before them (one pass from
+  // the back, no reallocation while the vectors' capacity lasts; a copy of the whole
+  // matrix per row made cut-heavy searches spend most of their time here).
+  std::vector<int> order(cols.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return cols[x] < cols[y]; });
+  const std::size_t old_nnz = a.index.size();
+  a.index.resize(old_nnz + cols.size());
+  a.value.resize(old_nnz + cols.size());
+  std::size_t end = old_nnz;  // old end of the block behind the current touched column
+  for (std::size_t q = order.size(); q > 0;) {
+    // entries of the touched column cols[order[first..q)]
+    const int j = cols[order[q - 1]];
+    std::size_t first = q - 1;
+    while (first > 0 && cols[order[first - 1]] == j) --first;
+    const auto tail = static_cast<std::size_t>(a.start[j + 1]);  // old end of column j
+    std::copy_backward(a.index.begin() + static_cast<std::ptrdiff_t>(tail), a.index.begin() + static_cast<std::ptrdiff_t>(end),
+                       a.index.begin() + static_cast<std::ptrdiff_t>(end + q));
+    std::copy_backward(a.value.begin() + static_cast<std::ptrdiff_t>(tail), a.value.begin() + static_cast<std::ptrdiff_t>(end),
+                       a.value.begin() + static_cast<std::ptrdiff_t>(end + q));
+    for (std::size_t k = first; k < q; ++k) {
+      a.index[tail + k] = i;
+      a.value[tail + k] = values[static_cast<std::size_t>(order[k])];
     }
-    fill[j] = p;
+    end = tail;
+    q = first;
   }
-  for (std::size_t k = 0; k < cols.size(); ++k) {
-    const int p = fill[cols[k]]++;
-    idx[p] = i;
-    val[p] = values[k];
+  for (std::size_t k = 0, shift = 0; k <= static_cast<std::size_t>(numCols()); ++k) {
+    // start[k] grows by the number of new entries in columns < k
+    if (k > 0) {
+      while (shift < order.size() && cols[order[shift]] == static_cast<int>(k) - 1) ++shift;
+    }
+    a.start[k] += static_cast<int>(shift);
   }
-  a.start = std::move(new_start);
-  a.index = std::move(idx);
-  a.value = std::move(val);
   if (!row_names.empty() || !row_name.empty()) {
     for (int r = static_cast<int>(row_names.size()); r < i; ++r) row_names.push_back(rowName(r));
     row_names.push_back(row_name.empty() ? fmt::format("R{}", i) : std::move(row_name));
