@@ -202,6 +202,22 @@ tsp::CostMatrix randomSymmetric(int n, std::mt19937& rng, int kind) {
   return c;
 }
 
+/// A random symmetric TSP as the degree model, with its Held-Karp optimum.
+struct LazyTsp {
+  Edges g;
+  LpModel m;
+  double ref = 0.0;
+};
+
+LazyTsp randomLazyTsp(int n, std::mt19937& rng, int kind) {
+  const tsp::CostMatrix c = randomSymmetric(n, rng, kind);
+  LazyTsp t;
+  t.ref = tsp::HeldKarp::solve(c).length;
+  t.g = completeGraph(n);
+  t.m = degreeModel(t.g, c);
+  return t;
+}
+
 }  // namespace
 
 TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", "[milp][mip][lazy]") {
@@ -209,10 +225,7 @@ TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", 
   std::int64_t nodes_check = 0, nodes_sep = 0;
   for (int t = 0; t < 40; ++t) {
     const int n = 8 + t % 5;
-    const tsp::CostMatrix c = randomSymmetric(n, rng, t % 2);
-    const double ref = tsp::HeldKarp::solve(c).length;
-    const Edges g = completeGraph(n);
-    const LpModel m = degreeModel(g, c);
+    const auto [g, m, ref] = randomLazyTsp(n, rng, t % 2);
     for (int sep = 0; sep < 2; ++sep) {
       SubtourHandler h(g, sep == 1);
       MipSolver::Options opt;
@@ -251,10 +264,7 @@ TEST_CASE("RENS and RINS sub-MIPs on lazy TSPs: only tours that check() approved
   int with_heuristic_incumbent = 0;
   for (int t = 0; t < 20; ++t) {
     const int n = 10 + t % 5;
-    const tsp::CostMatrix c = randomSymmetric(n, rng, t % 2);
-    const double ref = tsp::HeldKarp::solve(c).length;
-    const Edges g = completeGraph(n);
-    const LpModel m = degreeModel(g, c);
+    const auto [g, m, ref] = randomLazyTsp(n, rng, t % 2);
     SubtourHandler h(g, false);
     MipSolver::Options opt;
     opt.gomory_cuts = false;

@@ -57,6 +57,7 @@ SubModel buildSubModel(const std::vector<double>& cost, double offset, const std
       continue;
     }
     const int i = static_cast<int>(m.row_lower.size());
+    s.rows.push_back(static_cast<int>(&r - rows.data()));
     m.row_lower.push_back(std::isfinite(r.lower) ? r.lower - shift : r.lower);
     m.row_upper.push_back(std::isfinite(r.upper) ? r.upper - shift : r.upper);
     for (std::size_t e = 0; e < r.row->cols.size(); ++e) {
@@ -179,7 +180,7 @@ DiveChoice chooseDive(DiveRule rule, const DiveInputs& in) {
 
 MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
                       const std::vector<ConstraintHandler*>& handlers, std::int64_t node_limit,
-                      double time_limit_s, double cutoff) {
+                      double time_limit_s, double cutoff, const Basis& parent_basis) {
   MipSolver::Options o = parent;
   o.node_limit = node_limit;
   o.time_limit_s = std::max(0.0, time_limit_s);
@@ -188,6 +189,20 @@ MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
   o.rens = false;
   o.rins_frequency = -1;
   o.objective_cutoff = cutoff;
+  o.start_basis = {};
+  if (parent_basis.col_status.size() == sub.fixed.size()) {
+    // the parent's basis on the kept columns and rows; fixed columns leave it
+    // (a basis with too few basic variables is repaired by the LP)
+    Basis& b = o.start_basis;
+    for (int j : sub.cols)
+      b.col_status.push_back(std::isnan(sub.fixed[j]) || parent_basis.col_status[j] != VarStatus::basic
+                                 ? parent_basis.col_status[j]
+                                 : VarStatus::at_lower);
+    for (int i : sub.rows)
+      b.row_status.push_back(static_cast<std::size_t>(i) < parent_basis.row_status.size() ? parent_basis.row_status[i]
+                                                                                          : VarStatus::basic);
+    o.presolve = false;
+  }
   MipSolver solver(o);
   const bool same_space = sub.cols.size() == sub.fixed.size();
   if (same_space)

@@ -84,6 +84,7 @@ struct SubModel {
   LpModel model;
   std::vector<int> cols;      ///< sub-model column -> problem column
   std::vector<double> fixed;  ///< per problem column: its value when fixed, else NaN
+  std::vector<int> rows;      ///< sub-model row -> index into the rows given to buildSubModel
   bool infeasible = false;    ///< a row with only fixed columns is violated
   /// The problem's x from a point of the sub-model.
   [[nodiscard]] std::vector<double> expand(const std::vector<double>& sub_x) const;
@@ -118,8 +119,11 @@ int rensBounds(const std::vector<double>& lp_x, const std::vector<char>& is_int,
 /// node and time limits, silent, no start solution, no sub-MIP heuristics,
 /// objective cutoff `cutoff` (minimisation form, as the sub-model). The
 /// handlers are passed on only when the sub-model keeps all columns.
+/// `parent_basis` (over the problem's columns and the rows given to
+/// buildSubModel, or empty) starts the root LP: the sub-MIP skips its
+/// presolve then, so that its rows stay those of the basis.
 [[nodiscard]] MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
                                     const std::vector<ConstraintHandler*>& handlers, std::int64_t node_limit,
-                                    double time_limit_s, double cutoff);
+                                    double time_limit_s, double cutoff, const Basis& parent_basis);
 
 }  // namespace duet::milp::mip

@@ -615,6 +615,10 @@ void Search::runSubMip(bool rins, const LpResult& r, int depth) {
     const int fixed = rins ? mip::rinsBounds(x, incumbent_, is_int_, lb, ub, opt_.integrality_tol, dj)
                            : mip::rensBounds(x, is_int_, lb, ub, opt_.integrality_tol, dj);
     if (static_cast<double>(fixed) < opt_.sub_mip_min_fixed * static_cast<double>(num_int)) return;
+    // continuous columns count too: a restriction that leaves most of the LP is about as slow as the problem
+    int free_cols = 0;
+    for (int j = 0; j < n_; ++j) free_cols += lb[j] < ub[j] ? 1 : 0;
+    if (static_cast<double>(free_cols) > (1.0 - opt_.sub_mip_min_fixed) * static_cast<double>(n_)) return;
     if (fixed == num_int && !has_continuous_) return;  // a single point: rounding already tried it
     // the same restriction (fixings and bounds of the integer columns) is solved once
     std::uint64_t h = rins ? 0x52494e53ULL : 0x52454e53ULL;
@@ -636,7 +640,8 @@ void Search::runSubMip(bool rins, const LpResult& r, int depth) {
     if (sub.infeasible) {
       s.status = MipStatus::infeasible;
     } else {
-      s = mip::solveSubMip(sub, opt_, handlers_, opt_.sub_mip_node_limit, opt_.time_limit_s - elapsed(), cutoff());
+      s = mip::solveSubMip(sub, opt_, handlers_, opt_.sub_mip_node_limit, opt_.time_limit_s - elapsed(), cutoff(),
+                           lp_.basis());
       res_.lp_iterations += s.lp_iterations;
       sub_iterations_ += s.lp_iterations;
     }
@@ -1358,6 +1363,10 @@ MipResult Search::run() {
     cols_only.a.start.assign(static_cast<std::size_t>(n_) + 1, 0);
     // load the model with its rows and mirror them
     lp_.load(work_);
+    if (opt_.start_basis.col_status.size() == static_cast<std::size_t>(n_) &&
+        opt_.start_basis.row_status.size() == static_cast<std::size_t>(work_.numRows()) &&
+        res_.presolve_removed_rows == 0)
+      lp_.setBasis(opt_.start_basis);
     const SparseMatrix at = work_.a.transposed();
     rows_.clear();
     for (int i = 0; i < work_.numRows(); ++i) {

@@ -154,7 +154,7 @@ class MipSolver {
     int rins_frequency = 100;
     std::int64_t sub_mip_node_limit = 500;  ///< nodes per RENS / RINS sub-MIP
     /// A RENS / RINS restriction is solved only when it fixes at least this
-    /// fraction of the integer columns.
+    /// fraction of the integer columns and of all columns.
     double sub_mip_min_fixed = 0.3;
     /// Sub-MIPs pause while their simplex iterations exceed this fraction of
     /// all other simplex iterations (plus a start budget of 10000; the first
@@ -168,6 +168,9 @@ class MipSolver {
     /// A start solution (model space, size numCols()); it is checked like any
     /// candidate (rows, bounds, integrality, handlers) and used when feasible.
     std::vector<double> start_solution;
+    /// A basis (columns, then rows of the model) for the root LP; used only
+    /// when its sizes match and presolve removes no row.
+    Basis start_basis;
     // ---- LP ----
     DualSimplex::Options lp{};
     // ---- log ----
