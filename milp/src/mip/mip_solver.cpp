@@ -140,6 +140,9 @@ class Search {
   int gomoryCuts(const LpResult& r, std::vector<Cut>& out);
   void coverCuts(const std::vector<double>& x, std::vector<Cut>& out);
   void ageCuts(const LpResult& r);
+  int cleanupRootCuts(const LpResult& r);
+  /// Deletes rows (ascending indices, no local rows in the LP) from the LP and rows_.
+  void deleteLpRows(const std::vector<int>& del);
   void reducedCostFixing(const LpResult& r, bool global, Node* node);
   void roundingHeuristic(const std::vector<double>& x, int depth);
   void divingHeuristic(const LpResult& r0, int depth, mip::DiveRule rule);
@@ -167,6 +170,9 @@ class Search {
   int n_ = 0;
   std::vector<char> is_int_;
   std::vector<double> glb_, gub_;  ///< global bounds
+  /// Bounds implied by the rows (presolve), for bound substitution in c-MIR
+  /// only: the LP keeps glb_ / gub_ (implied bounds make it more degenerate).
+  std::vector<double> implied_lb_, implied_ub_;
   std::vector<double> cur_lb_, cur_ub_;  ///< bounds in the LP
   DualSimplex lp_;
   std::vector<LpRow> rows_;  ///< mirror of the LP rows
@@ -708,6 +714,12 @@ int Search::gomoryCuts(const LpResult& r, std::vector<Cut>& out) {
 }
 
 void Search::coverCuts(const std::vector<double>& x, std::vector<Cut>& out) {
+  // bounds for c-MIR's bound substitution: global bounds and implied ones
+  std::vector<double> lb(glb_), ub(gub_);
+  for (int j = 0; j < n_; ++j) {
+    lb[j] = std::max(lb[j], implied_lb_[j]);
+    ub[j] = std::min(ub[j], implied_ub_[j]);
+  }
   for (const LpRow& row : rows_) {
     if (row.kind != RowKind::model) continue;
     if (opt_.knapsack_cover_cuts) {
@@ -718,8 +730,8 @@ void Search::coverCuts(const std::vector<double>& x, std::vector<Cut>& out) {
       }
     }
     if (opt_.mir_cuts) {
-      auto cut = mip::mixedIntegerRounding(row.row, row.lower, row.upper, x, glb_, gub_, is_int_, opt_.min_cut_violation);
-      if (cut && mip::makeCutSafe(*cut, glb_, gub_, {1e-9, opt_.max_cut_dynamism})) out.push_back(std::move(*cut));
+      auto cut = mip::mixedIntegerRounding(row.row, row.lower, row.upper, x, lb, ub, is_int_, opt_.min_cut_violation);
+      if (cut && mip::makeCutSafe(*cut, lb, ub, {1e-9, opt_.max_cut_dynamism})) out.push_back(std::move(*cut));
     }
   }
   if (opt_.aggregated_mir_cuts && has_continuous_ && opt_.mir_max_aggregation > 0) {
@@ -731,8 +743,8 @@ void Search::coverCuts(const std::vector<double>& x, std::vector<Cut>& out) {
     ctx.col_index = work_.a.index;
     ctx.col_value = work_.a.value;
     ctx.x = x;
-    ctx.col_lower = glb_;
-    ctx.col_upper = gub_;
+    ctx.col_lower = lb;
+    ctx.col_upper = ub;
     ctx.is_integer = is_int_;
     ctx.vlb = vlb_;
     ctx.vub = vub_;
@@ -741,7 +753,7 @@ void Search::coverCuts(const std::vector<double>& x, std::vector<Cut>& out) {
     ctx.min_violation = opt_.min_cut_violation;
     ctx.min_efficacy = opt_.min_cut_efficacy;
     for (Cut& c : mip::aggregatedMir(ctx))
-      if (mip::makeCutSafe(c, glb_, gub_, {1e-9, opt_.max_cut_dynamism}) &&
+      if (mip::makeCutSafe(c, lb, ub, {1e-9, opt_.max_cut_dynamism}) &&
           static_cast<int>(c.cols.size()) <= maxCutLength())
         out.push_back(std::move(c));
   }
@@ -761,6 +773,10 @@ void Search::ageCuts(const LpResult& r) {
     if (row.age > opt_.cut_age_limit) del.push_back(i);
   }
   if (del.empty() || num_local_in_lp_ > 0) return;
+  deleteLpRows(del);
+}
+
+void Search::deleteLpRows(const std::vector<int>& del) {
   lp_.deleteRows(del);
   std::vector<LpRow> kept;
   std::size_t d = 0;
@@ -772,6 +788,23 @@ void Search::ageCuts(const LpResult& r) {
     kept.push_back(std::move(rows_[i]));
   }
   rows_ = std::move(kept);
+}
+
+// At the end of the root cut rounds the cuts that are slack (basic) at the
+// root's LP optimum leave the LP: they do not support the root bound and
+// would slow every node LP down. Returns the number of rows deleted.
+int Search::cleanupRootCuts(const LpResult& r) {
+  if (num_local_in_lp_ > 0) return 0;
+  std::vector<int> del;
+  for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
+    if (rows_[i].kind != RowKind::cut) continue;
+    if (static_cast<std::size_t>(i) < r.solution.basis.row_status.size() &&
+        r.solution.basis.row_status[i] == VarStatus::basic)
+      del.push_back(i);
+  }
+  if (del.empty()) return 0;
+  deleteLpRows(del);
+  return static_cast<int>(del.size());
 }
 
 int Search::separate(const std::vector<double>& x, double obj, int depth, int round, bool root, Node* node) {
@@ -1041,6 +1074,7 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
                                      : 0);
   bool heuristics_done = false;
   bool counted = false;
+  bool root_cuts_pending = false;  // root cuts added since the last cleanup
   for (;;) {
     if (timeUp()) return NodeOutcome::stopped;
     LpResult r = solveLp();
@@ -1084,7 +1118,7 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
     }
     node.bound = std::max(node.bound, r.objective);
     current_bound_ = node.bound;
-    if (root) res_.root_bound = toModel(r.objective);
+    if (root) res_.root_bound = toModel(node.bound);  // best root LP bound (the cut cleanup may lower the LP)
     if (r.objective >= cutoff()) return NodeOutcome::pruned;
     const std::vector<double>& x = r.solution.x;
     std::vector<int> frac;
@@ -1168,10 +1202,19 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
             addLpRow(SparseRow{cand[k].cols, cand[k].vals}, cand[k].rhs, kInf, RowKind::cut);
             ++added;
           }
+          if (!chosen.empty()) root_cuts_pending = true;
           res_.cuts_added += static_cast<std::int64_t>(chosen.size());
         }
         ++rounds;
         if (added > 0) continue;
+      }
+    }
+    // the root's cut rounds are over (for now): the slack cuts leave the LP
+    if (root && root_cuts_pending) {
+      root_cuts_pending = false;
+      if (cleanupRootCuts(r) > 0) {
+        stall = 3;  // no new round at the same point (it would find the same cuts)
+        continue;
       }
     }
     // heuristics
@@ -1297,7 +1340,7 @@ MipResult Search::run() {
   };
 
   if (opt_.presolve) {
-    const mip::PresolveStats ps = mip::presolveMip(work_, opt_.feasibility_tol);
+    const mip::PresolveStats ps = mip::presolveMip(work_, opt_.feasibility_tol, &implied_lb_, &implied_ub_);
     res_.presolve_removed_rows = ps.removed_rows;
     res_.presolve_tightened_bounds = ps.tightened_bounds;
     if (ps.infeasible && handlers_.empty()) {
@@ -1305,8 +1348,9 @@ MipResult Search::run() {
       return finish(MipStatus::infeasible);
     }
     if (ps.infeasible) return finish(MipStatus::infeasible);
-    log(fmt::format("presolve: {} rows removed, {} bounds and {} coefficients tightened", ps.removed_rows,
-                    ps.tightened_bounds, ps.tightened_coefficients));
+    log(fmt::format("presolve: {} rows removed, {} bounds and {} coefficients tightened, {} implied continuous "
+                    "bounds kept",
+                    ps.removed_rows, ps.tightened_bounds, ps.tightened_coefficients, ps.applied_continuous_bounds));
   }
   glb_ = work_.col_lower;
   gub_ = work_.col_upper;
@@ -1318,6 +1362,8 @@ MipResult Search::run() {
     }
   work_.col_lower = glb_;
   work_.col_upper = gub_;
+  if (implied_lb_.size() != glb_.size()) implied_lb_ = glb_;
+  if (implied_ub_.size() != gub_.size()) implied_ub_ = gub_;
   // objective integrality
   objective_integral_ = true;
   for (int j = 0; j < n_; ++j) {

@@ -9,19 +9,22 @@
 //
 // Method (docs/milp-engine.md has the details and the reasons):
 //  * light presolve: integer bounds rounded, activity-based bound tightening
-//    and coefficient tightening on integer columns, redundant rows removed
-//    (postsolve is the identity on x: no column is removed);
+//    (continuous columns too, by a clear margin) and coefficient tightening on
+//    binary columns (x <= U y with an implied x <= u < U becomes x <= u y),
+//    redundant rows removed (postsolve is the identity on x: no column is
+//    removed);
 //  * LP relaxations by the dual simplex (dual_simplex.h) on one LP object that
 //    keeps the cuts; a node LP is warm-started from its parent's basis (kept
 //    without copying when the child is processed right after its parent);
 //  * root cutting-plane rounds: Gomory mixed-integer cuts from the optimal
-//    tableau, lifted knapsack covers, c-MIR on single rows, the handlers'
-//    separate(); cut selection
+//    tableau, lifted knapsack covers, c-MIR on single and on aggregated rows,
+//    the handlers' separate(); cut selection
 //    by efficacy  (violation / ||a||)  and parallelism  (|cos| < max_parallelism);
 //    numerical safety: coefficients below kTiny * max|a| dropped with a
 //    bound-safe rhs relaxation, cuts with dynamism max|a|/min|a| above
 //    max_cut_dynamism rejected; cuts in the LP that stay slack for
-//    cut_age_limit rounds leave the LP (aging);
+//    cut_age_limit rounds leave the LP (aging); when the root rounds end, the
+//    cuts slack at the root's LP optimum leave the LP too;
 //  * tree search: best-bound node selection with plunging (the next node is a
 //    child of the last one while its bound is within plunge_gap_fraction of the
 //    gap) and depth-first until the first incumbent; a node stores its bound
