@@ -371,7 +371,8 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
   const double obj_model = orig_.objectiveValue(x);
   const double obj = sense_ * obj_model;
   if (has_incumbent_ && obj >= incumbent_obj_ && src != CandidateSource::lp) return false;
-  if (obj >= ext_cutoff_) return false;
+  // strictly better than the external cutoff, beyond round-off in the objective
+  if (obj >= ext_cutoff_ - 1e-9 * std::max(1.0, std::abs(ext_cutoff_))) return false;
   bool feasible = true;
   for (ConstraintHandler* h : handlers_) {
     CheckContext ctx{x, obj_model, src, depth};
