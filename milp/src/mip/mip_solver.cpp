@@ -119,7 +119,8 @@ class Search {
   /// to the LP (global; local ones to `local_out` when given). Returns true
   /// when the candidate became the incumbent or was feasible.
   bool tryCandidate(std::vector<double> x, CandidateSource src, int depth, RowList* local_out, bool* rows_added);
-  bool modelFeasible(const std::vector<double>& x) const;
+  /// Rows and bounds within `scale` times the feasibility tolerance, integers exact.
+  bool modelFeasible(const std::vector<double>& x, double scale = 1.0) const;
   /// The LP optimum over the continuous columns with the integer columns
   /// fixed at x's rounded values (the LP is restored afterwards).
   std::optional<std::vector<double>> polish(const std::vector<double>& x);
@@ -321,17 +322,17 @@ void Search::buildWork() {
 // candidates
 // =====================================================================
 
-bool Search::modelFeasible(const std::vector<double>& x) const {
+bool Search::modelFeasible(const std::vector<double>& x, double scale) const {
   for (int j = 0; j < n_; ++j) {
     if (!std::isfinite(x[j])) return false;
-    if (x[j] < orig_.col_lower[j] - rowTol(orig_.col_lower[j])) return false;
-    if (x[j] > orig_.col_upper[j] + rowTol(orig_.col_upper[j])) return false;
+    if (x[j] < orig_.col_lower[j] - scale * rowTol(orig_.col_lower[j])) return false;
+    if (x[j] > orig_.col_upper[j] + scale * rowTol(orig_.col_upper[j])) return false;
     if (is_int_[j] && x[j] != std::round(x[j])) return false;
   }
   const std::vector<double> act = orig_.rowActivity(x);
   for (int i = 0; i < orig_.numRows(); ++i) {
-    if (act[i] < orig_.row_lower[i] - rowTol(orig_.row_lower[i])) return false;
-    if (act[i] > orig_.row_upper[i] + rowTol(orig_.row_upper[i])) return false;
+    if (act[i] < orig_.row_lower[i] - scale * rowTol(orig_.row_lower[i])) return false;
+    if (act[i] > orig_.row_upper[i] + scale * rowTol(orig_.row_upper[i])) return false;
   }
   return true;
 }
@@ -368,11 +369,30 @@ bool Search::tryCandidate(std::vector<double> x, CandidateSource src, int depth,
     if (!modelFeasible(*y)) return false;
     x = std::move(*y);
   }
-  const double obj_model = orig_.objectiveValue(x);
-  const double obj = sense_ * obj_model;
+  double obj_model = orig_.objectiveValue(x);
+  double obj = sense_ * obj_model;
   if (has_incumbent_ && obj >= incumbent_obj_ && src != CandidateSource::lp) return false;
   // strictly better than the external cutoff, beyond round-off in the objective
-  if (obj >= ext_cutoff_ - 1e-9 * std::max(1.0, std::abs(ext_cutoff_))) return false;
+  const auto beyond_cutoff = [&] { return obj >= ext_cutoff_ - 1e-9 * std::max(1.0, std::abs(ext_cutoff_)); };
+  if (beyond_cutoff()) return false;
+  if (has_continuous_ && (!has_incumbent_ || obj < incumbent_obj_) && !modelFeasible(x, 1e-3)) {
+    // Feasible only within the tolerance (typically: integers rounded from
+    // x_j = 1 - 1e-7 with large coefficients, continuous columns unchanged),
+    // so the objective may be better than any exactly feasible point's. The
+    // continuous columns from the LP with the integers fixed give an honest
+    // point and objective (mas76: 40004.959 instead of the optimum 40005.054).
+    if (auto y = polish(x)) {
+      for (int j = 0; j < n_; ++j)
+        if (is_int_[j]) (*y)[j] = x[j];
+      if (modelFeasible(*y)) {
+        x = std::move(*y);
+        obj_model = orig_.objectiveValue(x);
+        obj = sense_ * obj_model;
+        if (has_incumbent_ && obj >= incumbent_obj_ && src != CandidateSource::lp) return false;
+        if (beyond_cutoff()) return false;
+      }
+    }
+  }
   bool feasible = true;
   for (ConstraintHandler* h : handlers_) {
     CheckContext ctx{x, obj_model, src, depth};
