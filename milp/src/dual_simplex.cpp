@@ -19,6 +19,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kAuxFreeBound = 1000.0;  // dual phase 1 box of a free variable
 constexpr double kMinWeight = 1e-6;       // floor of the steepest-edge weights
+constexpr double kFactorResidualTol = 1e-9;  // relative residual a kept factorisation must meet
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -317,6 +318,51 @@ struct DualSimplex::Impl {
     for (int p = 0; p < m; ++p) y[p] = wcost[head[p]];
     lu.btran(y);
     for (int j = 0; j < n + m; ++j) d[j] = state[j] == VarStatus::basic ? 0.0 : wcost[j] - dotColumn(j, y);
+  }
+
+  // Residual check of the factorisation, right after computePrimal() and
+  // computeDual(): the primal residual max_i |([A -I] x)_i| and the dual one
+  // max_p |a_{head[p]}^T y - wcost_{head[p]}| (y = work_m2), each relative to
+  // 1 + the largest term of its sum. A kept factorisation with etas is used only
+  // while both stay below kFactorResidualTol; that is independent of where the
+  // etas came from (this solve or an earlier one).
+  [[nodiscard]] bool factorAccurate() {
+    auto& res = work_m;
+    res.assign(static_cast<std::size_t>(m), 0.0);
+    double big = 0.0;
+    for (int j = 0; j < n + m; ++j) {
+      const double xj = x[j];
+      if (xj == 0.0) continue;
+      if (j < n) {
+        for (int k = a_start[j]; k < a_start[j + 1]; ++k) {
+          const double t = a_value[k] * xj;
+          res[a_index[k]] += t;
+          big = std::max(big, std::abs(t));
+        }
+      } else {
+        res[j - n] -= xj;
+        big = std::max(big, std::abs(xj));
+      }
+    }
+    double worst = 0.0;
+    for (double r : res) worst = std::max(worst, std::abs(r));
+    if (!(worst <= kFactorResidualTol * (1.0 + big))) return false;
+    const auto& y = work_m2;
+    for (int p = 0; p < m; ++p) {
+      const int v = head[p];
+      double s = -wcost[v], t = std::abs(wcost[v]);
+      if (v < n) {
+        for (int k = a_start[v]; k < a_start[v + 1]; ++k) {
+          s += a_value[k] * y[a_index[k]];
+          t = std::max(t, std::abs(a_value[k] * y[a_index[k]]));
+        }
+      } else {
+        s -= y[v - n];
+        t = std::max(t, std::abs(y[v - n]));
+      }
+      if (!(std::abs(s) <= kFactorResidualTol * (1.0 + t))) return false;
+    }
+    return true;
   }
 
   std::vector<double> duals() {
@@ -839,16 +885,21 @@ struct DualSimplex::Impl {
     x.assign(static_cast<std::size_t>(n + m), 0.0);
     d.assign(static_cast<std::size_t>(n + m), 0.0);
     for (int j = 0; j < n + m; ++j) fixNonbasicStatus(j);
-    // A warm start after bound or cost changes keeps the factorisation, but only a
-    // fresh one (no eta since, as the accuracy pass of an optimal solve leaves it).
-    // Keeping one with etas (after an infeasible or iteration-limited solve, as in
-    // strong branching) made the rearrangement MILP of `duet generate picker -n 8
-    // --seed 49 --radius 0 --pick-drop 0.05` (general space) stall: 1.2 s with a
-    // refactorisation, no plan in 120 s without (cause not yet found).
-    const bool keep_lu = warm && lu_current && lu.valid() && lu.numUpdates() == 0;
+    // A warm start after bound or cost changes keeps the factorisation with its
+    // etas (the matrix and the basis are those it factorises: every row, column or
+    // basis change clears lu_current). A kept factorisation with etas must pass the
+    // residual check, else it is refactorised. (docs/lp-engine.md: the search for
+    // a factorisation defect behind the n = 8 seed 49 rearrangement stall found
+    // none; that stall is a search effect.)
+    const bool keep_lu = warm && lu_current && lu.valid();
     if (!keep_lu && !refactor()) return Outcome::numerical_error;
     computePrimal();
     computeDual();
+    if (keep_lu && lu.numUpdates() > 0 && !factorAccurate()) {
+      if (!refactor()) return Outcome::numerical_error;
+      computePrimal();
+      computeDual();
+    }
     const double ptol = opt.primal_feasibility_tol;
     // Primal feasible but not dual feasible (cost change, new columns): primal simplex.
     // (Only for warm starts: from the slack basis the dual simplex is the better engine.)
@@ -950,14 +1001,24 @@ LpResult DualSimplex::solve() {
   if (out == Outcome::optimal) {
     for (int pass = 0; pass < 3; ++pass) {
       s.wcost = s.cost;
-      // a fresh factorisation (no eta since) needs no second one
-      if (!(s.lu_current && s.lu.valid() && s.lu.numUpdates() == 0) && !s.refactor()) {
+      // x and d are recomputed from the factorisation, which is refactorised only
+      // when it is not current or when one with etas fails the residual check
+      const bool keep = s.lu_current && s.lu.valid();
+      if (!keep && !s.refactor()) {
         out = Outcome::numerical_error;
         break;
       }
       s.computePrimal();
-      s.refinePrimal();
       s.computeDual();
+      if (keep && s.lu.numUpdates() > 0 && !s.factorAccurate()) {
+        if (!s.refactor()) {
+          out = Outcome::numerical_error;
+          break;
+        }
+        s.computePrimal();
+        s.computeDual();
+      }
+      s.refinePrimal();
       // judged in the model's units (strict), not only on the scaled problem
       const bool pf = s.maxPrimalInfeasibilityUnscaled() <= s.opt.primal_feasibility_tol &&
                       s.maxPrimalInfeasibility() <= s.opt.primal_feasibility_tol;
@@ -1248,7 +1309,8 @@ std::vector<int> DualSimplex::basicVariables() const { return impl_->head; }
 
 std::vector<double> DualSimplex::tableauRow(int position) const {
   auto& s = *impl_;
-  if (!s.lu.valid() || s.dirty) throw ModelError("DualSimplex::tableauRow: no factorised basis (solve first)");
+  if (!s.lu.valid() || !s.lu_current || s.dirty)
+    throw ModelError("DualSimplex::tableauRow: no factorised basis (solve first)");
   if (position < 0 || position >= s.m)
     throw ModelError(fmt::format("DualSimplex::tableauRow: position {} out of range", position));
   std::vector<double> rho(static_cast<std::size_t>(s.m), 0.0);
@@ -1268,7 +1330,8 @@ std::vector<double> DualSimplex::tableauRow(int position) const {
 
 std::vector<double> DualSimplex::solveBasis(std::span<const double> rhs) const {
   auto& s = *impl_;
-  if (!s.lu.valid() || s.dirty) throw ModelError("DualSimplex::solveBasis: no factorised basis (solve first)");
+  if (!s.lu.valid() || !s.lu_current || s.dirty)
+    throw ModelError("DualSimplex::solveBasis: no factorised basis (solve first)");
   if (static_cast<int>(rhs.size()) != s.m)
     throw ModelError(fmt::format("DualSimplex::solveBasis: rhs has size {}, expected {}", rhs.size(), s.m));
   std::vector<double> w(static_cast<std::size_t>(s.m));

@@ -4,8 +4,11 @@ add_executable(milp_tests
   presolve_test.cpp
   dual_simplex_test.cpp
   dual_simplex_netlib_test.cpp
+  basis_factor_test.cpp
 )
-target_link_libraries(milp_tests PRIVATE duet_milp Catch2::Catch2WithMain)
+target_link_libraries(milp_tests PRIVATE duet_milp SuiteSparse::klu Catch2::Catch2WithMain)
+# basis_factor_test.cpp tests the internal LU (milp/src/detail/basis_factor.h)
+target_include_directories(milp_tests PRIVATE ${PROJECT_SOURCE_DIR}/milp/src)
 target_compile_definitions(milp_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
 duet_target_warnings(milp_tests)
 catch_discover_tests(milp_tests TEST_PREFIX "milp:" PROPERTIES LABELS "milp")

@@ -348,6 +348,36 @@ TEST_CASE("DualSimplex: tableau rows and basis solves satisfy B^-1 B = I", "[mil
     for (int q = 0; q < m; ++q) CHECK(w[q] == Approx(q == p ? 1.0 : 0.0).margin(1e-9));
     break;
   }
+  // After setBasis the factorisation of the old basis must not be used with the new
+  // basis header: solveBasis either refuses (no factorised basis) or solves B w = rhs
+  // for the basis now in basicVariables().
+  Basis slack;
+  slack.col_status.assign(static_cast<std::size_t>(n), VarStatus::at_lower);
+  slack.row_status.assign(static_cast<std::size_t>(m), VarStatus::basic);
+  s.setBasis(slack);
+  const auto head2 = s.basicVariables();
+  std::vector<double> rhs(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) rhs[i] = 1.0 + i % 3;
+  bool refused = false;
+  std::vector<double> w;
+  try {
+    w = s.solveBasis(rhs);
+  } catch (const ModelError&) {
+    refused = true;
+  }
+  if (!refused) {
+    std::vector<double> bw(static_cast<std::size_t>(m), 0.0);
+    for (int p = 0; p < m; ++p) {
+      const int v = head2[p];
+      if (v < n) {
+        for (int k = lp.a.start[v]; k < lp.a.start[v + 1]; ++k) bw[lp.a.index[k]] += lp.a.value[k] * w[p];
+      } else {
+        bw[v - n] -= w[p];
+      }
+    }
+    for (int i = 0; i < m; ++i) CHECK(bw[i] == Approx(rhs[i]).margin(1e-9));
+  }
+  CHECK_THROWS_AS(s.tableauRow(0), ModelError);
 }
 
 TEST_CASE("DualSimplex: limits and misuse", "[milp][simplex]") {
@@ -365,4 +395,103 @@ TEST_CASE("DualSimplex: limits and misuse", "[milp][simplex]") {
   s.options().iteration_limit = INT64_MAX;
   CHECK_THROWS_AS(s.setColBounds(1000, 0, 1), ModelError);
   CHECK_THROWS_AS(s.setColBounds(0, 2, 1), ModelError);
+}
+
+// Long warm-start sequences, as in branch-and-cut: bound changes (branching),
+// iteration-limited solves that leave the factorisation with etas (strong
+// branching, diving), added and deleted rows (cuts, lazy rows) and cost changes,
+// all on one DualSimplex object. Every answer is certified and compared with a
+// fresh solver on the same modified model.
+TEST_CASE("DualSimplex: warm-start sequences with kept factorisations give certified answers",
+          "[milp][simplex][warm]") {
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int certified = 0, limited = 0, changed_rows = 0;
+  for (int inst = 0; inst < 60; ++inst) {
+    const LpModel lp0 = randomLp(rng, inst % 2 == 0 ? 0 : 3, 25);
+    DualSimplex s;
+    s.load(lp0);
+    LpResult last = s.solve();
+    std::vector<int> added;  // indices of rows added by the sequence
+    for (int step = 0; step < 40; ++step) {
+      const LpModel& cur = s.model();
+      const int n = cur.numCols();
+      const double t = u(rng);
+      if (t < 0.45 && n > 0) {
+        // branching-like bound change around the last point, or back to the original box
+        const int j = static_cast<int>(u(rng) * n) % n;
+        double lo = lp0.col_lower[j], up = lp0.col_upper[j];
+        if (u(rng) < 0.75 && last.solution.x.size() == static_cast<std::size_t>(n)) {
+          const double v = std::floor(last.solution.x[j] + 0.5 * u(rng));
+          if (u(rng) < 0.5) up = std::max(lo, std::min(up, v));
+          else lo = std::min(up, std::max(lo, v));
+        }
+        s.setColBounds(j, lo, up);
+      } else if (t < 0.6 && n > 0 && last.status == LpStatus::optimal) {
+        // a cut through (or just beyond) the last optimum
+        std::vector<int> cols;
+        std::vector<double> vals;
+        double act = 0.0;
+        for (int j = 0; j < n; ++j)
+          if (u(rng) < 0.4) {
+            const double a = std::round(-3 + 6 * u(rng));
+            if (a == 0.0) continue;
+            cols.push_back(j);
+            vals.push_back(a);
+            act += a * last.solution.x[j];
+          }
+        if (!cols.empty()) {
+          added.push_back(s.addRow(-kInf, std::floor(act - 0.25 * u(rng)), cols, vals));
+          ++changed_rows;
+        }
+      } else if (t < 0.7 && !added.empty()) {
+        const int k = static_cast<int>(u(rng) * static_cast<double>(added.size())) % static_cast<int>(added.size());
+        const int row = added[static_cast<std::size_t>(k)];
+        const int del[] = {row};
+        s.deleteRows(del);
+        added.erase(added.begin() + k);
+        for (int& r : added)
+          if (r > row) --r;
+        ++changed_rows;
+      } else if (t < 0.75 && n > 0) {
+        const int j = static_cast<int>(u(rng) * n) % n;
+        s.setCost(j, std::round(-6 + 12 * u(rng)));
+      }
+      // a short iteration-limited solve now and then (leaves etas behind)
+      if (u(rng) < 0.4) {
+        s.options().iteration_limit = 1 + static_cast<int>(u(rng) * 4);
+        const LpResult part = s.solve();
+        s.options().iteration_limit = INT64_MAX;
+        if (part.status == LpStatus::iteration_limit) ++limited;
+      }
+      last = s.solve();
+      DualSimplex fresh;
+      fresh.load(s.model());
+      const LpResult ref = fresh.solve();
+      INFO("instance " << inst << " step " << step << " warm " << toString(last.status) << " fresh "
+                       << toString(ref.status));
+      REQUIRE(last.status == ref.status);
+      if (last.status == LpStatus::optimal) {
+        const auto c = checkOptimal(s.model(), last);
+        INFO(c.why);
+        CHECK(c.ok);
+        CHECK(last.objective == Approx(ref.objective).epsilon(1e-7).margin(1e-7));
+      } else if (last.status == LpStatus::infeasible) {
+        const auto c = checkInfeasible(s.model(), last);
+        INFO(c.why);
+        CHECK(c.ok);
+      } else if (last.status == LpStatus::unbounded) {
+        const auto c = checkUnbounded(s.model(), last);
+        INFO(c.why);
+        CHECK(c.ok);
+      } else {
+        FAIL("unexpected status " << toString(last.status));
+      }
+      ++certified;
+    }
+  }
+  INFO("certified " << certified << " iteration-limited " << limited << " row changes " << changed_rows);
+  CHECK(certified == 60 * 40);
+  CHECK(limited > 50);
+  CHECK(changed_rows > 100);
 }

@@ -163,11 +163,13 @@ class DualSimplex {
   /// entry numCols() + i the row activity of row i). The returned coef
   /// satisfies  sum_k coef_k v_k = 0  for every v with A x = s; coef is 1 on
   /// the basic variable of `position` and 0 on the other basic variables.
-  /// O(m + nnz touched). Throws ModelError before a solve or after a change.
+  /// O(m + nnz touched). Throws ModelError before a solve or after a change of
+  /// the rows, columns or basis (setBasis) since the last solve.
   [[nodiscard]] std::vector<double> tableauRow(int position) const;
   /// Solves B w = rhs (rhs dense, size numRows(), in the model's row units);
   /// w is indexed by basis position, in the units of the basic variables.
   /// For the column a_j of a nonbasic structural, w is the tableau column.
+  /// Throws ModelError when tableauRow would.
   [[nodiscard]] std::vector<double> solveBasis(std::span<const double> rhs) const;
 
  private:
