@@ -885,13 +885,14 @@ struct DualSimplex::Impl {
     x.assign(static_cast<std::size_t>(n + m), 0.0);
     d.assign(static_cast<std::size_t>(n + m), 0.0);
     for (int j = 0; j < n + m; ++j) fixNonbasicStatus(j);
-    // A warm start after bound or cost changes keeps the factorisation with its
-    // etas (the matrix and the basis are those it factorises: every row, column or
-    // basis change clears lu_current). A kept factorisation with etas must pass the
-    // residual check, else it is refactorised. (docs/lp-engine.md: the search for
-    // a factorisation defect behind the n = 8 seed 49 rearrangement stall found
-    // none; that stall is a search effect.)
-    const bool keep_lu = warm && lu_current && lu.valid();
+    // A warm start after bound or cost changes keeps the factorisation (the matrix
+    // and the basis are those it factorises: every row, column or basis change
+    // clears lu_current): a fresh one always, one with etas if
+    // keep_factor_updates and it passes the residual check, else it is
+    // refactorised. (docs/lp-engine.md: the search for a factorisation defect
+    // behind the n = 8 seed 49 rearrangement stall found none; that stall is a
+    // search effect.)
+    const bool keep_lu = warm && lu_current && lu.valid() && (opt.keep_factor_updates || lu.numUpdates() == 0);
     if (!keep_lu && !refactor()) return Outcome::numerical_error;
     computePrimal();
     computeDual();
@@ -1003,7 +1004,7 @@ LpResult DualSimplex::solve() {
       s.wcost = s.cost;
       // x and d are recomputed from the factorisation, which is refactorised only
       // when it is not current or when one with etas fails the residual check
-      const bool keep = s.lu_current && s.lu.valid();
+      const bool keep = s.lu_current && s.lu.valid() && (s.opt.keep_factor_updates || s.lu.numUpdates() == 0);
       if (!keep && !s.refactor()) {
         out = Outcome::numerical_error;
         break;

@@ -404,12 +404,16 @@ TEST_CASE("DualSimplex: limits and misuse", "[milp][simplex]") {
 // fresh solver on the same modified model.
 TEST_CASE("DualSimplex: warm-start sequences with kept factorisations give certified answers",
           "[milp][simplex][warm]") {
+  const bool keep = GENERATE(true, false);  // Options::keep_factor_updates
+  INFO("keep_factor_updates " << keep);
   std::mt19937_64 rng(4242);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int certified = 0, limited = 0, changed_rows = 0;
   for (int inst = 0; inst < 60; ++inst) {
     const LpModel lp0 = randomLp(rng, inst % 2 == 0 ? 0 : 3, 25);
-    DualSimplex s;
+    DualSimplex::Options o;
+    o.keep_factor_updates = keep;
+    DualSimplex s(o);
     s.load(lp0);
     LpResult last = s.solve();
     std::vector<int> added;  // indices of rows added by the sequence

@@ -105,6 +105,13 @@ class DualSimplex {
     double time_limit_s = 1e30;            ///< wall-clock limit of one solve(), seconds
     std::int64_t iteration_limit = INT64_MAX;  ///< simplex iterations of one solve()
     int refactor_interval = 100;           ///< LU refactorisation after this many updates
+    /// Keep a factorisation that has etas across solves (warm start after bound or
+    /// cost changes, and in the final accuracy pass) when it passes the residual
+    /// check; false: only an eta-free one is kept. Off by default: on, branch-and-cut
+    /// is faster per node but follows a different (round-off) path, and the
+    /// rearrangement MILP of n = 8 seed 49 then happens to end without incumbent
+    /// (docs/lp-engine.md, "Residual check").
+    bool keep_factor_updates = false;
     bool scaling = true;                   ///< geometric + equilibration scaling of A
     bool perturbation = true;              ///< random cost perturbation in dual phase 2
     DualPricing pricing = DualPricing::steepest_edge;
