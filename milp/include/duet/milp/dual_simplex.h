@@ -106,12 +106,10 @@ class DualSimplex {
     std::int64_t iteration_limit = INT64_MAX;  ///< simplex iterations of one solve()
     int refactor_interval = 100;           ///< LU refactorisation after this many updates
     /// Keep a factorisation that has etas across solves (warm start after bound or
-    /// cost changes, and in the final accuracy pass) when it passes the residual
-    /// check; false: only an eta-free one is kept. Off by default: on, branch-and-cut
-    /// is faster per node but follows a different (round-off) path, and the
-    /// rearrangement MILP of n = 8 seed 49 then happens to end without incumbent
-    /// (docs/lp-engine.md, "Residual check").
-    bool keep_factor_updates = false;
+    /// cost changes, and in the final accuracy pass) while it passes the residual
+    /// check (docs/lp-engine.md, "Residual check"); false: only an eta-free one is
+    /// kept, any other is refactorised (the behaviour before 2026-12-15).
+    bool keep_factor_updates = true;
     bool scaling = true;                   ///< geometric + equilibration scaling of A
     bool perturbation = true;              ///< random cost perturbation in dual phase 2
     DualPricing pricing = DualPricing::steepest_edge;
