@@ -13,6 +13,7 @@
 #include "duet/milp/dual_simplex.h"
 #include "duet/milp/lp_model.h"
 #include "mip/cuts.h"
+#include "mip/presolve.h"
 
 namespace {
 
@@ -99,13 +100,20 @@ struct CutCounts {
 
 /// Separates single-row and aggregated c-MIR cuts at the LP optimum of m, adds
 /// them as rows and repeats (`rounds` LP points in all); every cut must be
-/// violated by its LP point and valid for every mixed-integer point of m.
-void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n) {
+/// violated by its LP point and valid for every mixed-integer point of
+/// `original` (m itself when null). `lb` / `ub`: the column bounds the
+/// separators use (m's when null), e.g. the implied bounds of presolve.
+void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n, const LpModel* original = nullptr,
+                    const std::vector<double>* lb = nullptr, const std::vector<double>* ub = nullptr) {
+  const LpModel& ref = original ? *original : m;
+  const std::vector<double>& col_lower = lb ? *lb : m.col_lower;
+  const std::vector<double>& col_upper = ub ? *ub : m.col_upper;
   const std::vector<SparseRow> rows = rowsOf(m);
   std::vector<mip::VariableBound> vlb, vub;
-  mip::detectVariableBounds(rows, m.row_lower, m.row_upper, m.col_lower, m.col_upper, m.is_integer, vlb, vub);
-  // every flow column has its x_e <= U_e y_e bound
-  for (int e = 0; e < arcs; ++e) {
+  mip::detectVariableBounds(rows, m.row_lower, m.row_upper, col_lower, col_upper, m.is_integer, vlb, vub);
+  // every flow column has its x_e <= U_e y_e bound (presolve may tighten,
+  // remove or fix them)
+  for (int e = 0; e < arcs && !original; ++e) {
     REQUIRE(vub[e].col == arcs + e);
     REQUIRE(vub[e].coef == Approx(m.col_upper[e]));
   }
@@ -118,7 +126,7 @@ void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n) {
     const std::vector<double>& x = r.solution.x;
     std::vector<Cut> cuts;
     for (int i = 0; i < m.numRows(); ++i) {
-      auto c = mip::mixedIntegerRounding(rows[i], m.row_lower[i], m.row_upper[i], x, m.col_lower, m.col_upper,
+      auto c = mip::mixedIntegerRounding(rows[i], m.row_lower[i], m.row_upper[i], x, col_lower, col_upper,
                                          m.is_integer, 1e-6);
       if (c) {
         cuts.push_back(*c);
@@ -133,8 +141,8 @@ void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n) {
     ctx.col_index = m.a.index;
     ctx.col_value = m.a.value;
     ctx.x = x;
-    ctx.col_lower = m.col_lower;
-    ctx.col_upper = m.col_upper;
+    ctx.col_lower = col_lower;
+    ctx.col_upper = col_upper;
     ctx.is_integer = m.is_integer;
     ctx.vlb = vlb;
     ctx.vub = vub;
@@ -149,7 +157,7 @@ void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n) {
       if (mip::cutViolation(c, x) > 1e-7) ++n.violated;
       // ... and no mixed-integer point does
       INFO("round " << round << ", cut with " << c.cols.size() << " terms, rhs " << c.rhs);
-      REQUIRE(worstSlack(m, c) >= -1e-6 * std::max(1.0, std::abs(c.rhs)));
+      REQUIRE(worstSlack(ref, c) >= -1e-6 * std::max(1.0, std::abs(c.rhs)));
       lp.addRow(c.rhs, kInf, c.cols, c.vals);
     }
     if (cuts.empty()) return;
@@ -184,5 +192,29 @@ TEST_CASE("c-MIR: cuts are valid when capacities are large against the demands (
   CAPTURE(n.single, n.aggregated, n.narrow);
   // the cuts with f in (0.95, 0.999] are among those checked
   CHECK(n.aggregated > n.narrow);
+  CHECK(n.violated == n.single + n.aggregated);
+}
+
+TEST_CASE("c-MIR: cuts from the presolved model with its implied bounds are valid for the original model") {
+  // as in the solver: rows after presolve's coefficient tightening, bound
+  // substitution with the implied bounds of the continuous columns
+  std::mt19937 rng(20261216);
+  CutCounts n;
+  int implied = 0;
+  for (int inst = 0; inst < 30; ++inst) {
+    const int nodes = 3 + inst % 3, arcs = 5 + inst % 3;
+    const LpModel m = fixedCharge(rng, nodes, arcs, 20, 60);
+    LpModel pre = m;
+    std::vector<double> lb, ub;
+    const mip::PresolveStats st = mip::presolveMip(pre, 1e-9, &lb, &ub);
+    if (st.infeasible) continue;
+    for (int j = 0; j < m.numCols(); ++j)
+      if (!m.is_integer[j] && ub[j] < m.col_upper[j]) ++implied;
+    checkCutRounds(pre, arcs, 3, n, &m, &lb, &ub);
+  }
+  INFO("single-row cuts " << n.single << ", aggregated cuts " << n.aggregated << ", implied bounds " << implied);
+  CAPTURE(n.single, n.aggregated, implied);
+  CHECK(implied > 0);
+  CHECK(n.aggregated > 0);
   CHECK(n.violated == n.single + n.aggregated);
 }
