@@ -32,7 +32,7 @@ struct MilpCommandOptions {
   bool no_rens = false;
   int rins_frequency = milp::MipSolver::Options{}.rins_frequency;
   int diving_frequency = milp::MipSolver::Options{}.diving_frequency;
-  bool no_lp_keep_etas = false;
+  bool lp_keep_etas = false;
 };
 
 /// JSON cannot hold infinities: they become null.
@@ -55,7 +55,7 @@ int runMilp(const MilpCommandOptions& o) {
   opt.rens = !o.no_rens;
   opt.rins_frequency = o.rins_frequency;
   opt.diving_frequency = o.diving_frequency;
-  opt.lp.keep_factor_updates = !o.no_lp_keep_etas;
+  opt.lp.keep_factor_updates = o.lp_keep_etas;
   // The progress table goes to stderr unless --quiet (stdout stays for the answer / JSON).
   if (spdlog::should_log(spdlog::level::warn))
     opt.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
@@ -111,9 +111,9 @@ void addMilpCommand(CLI::App& app, Commands& commands) {
                   fmt::format("RINS sub-MIP every N nodes, -1: never (default {})", opts->rins_frequency));
   sub->add_option("--diving-frequency", opts->diving_frequency,
                   fmt::format("A dive every N nodes, 0: root only, -1: never (default {})", opts->diving_frequency));
-  sub->add_flag("--no-lp-keep-etas", opts->no_lp_keep_etas,
-                "The LP refactorises its LU at a warm start and in its final check whenever the LU has "
-                "eta updates (default: it keeps it while a residual check passes)");
+  sub->add_flag("--lp-keep-etas", opts->lp_keep_etas,
+                "The LP keeps its LU with eta updates across node LPs and in its final check while a "
+                "residual check passes (default: it refactorises an LU that has etas)");
   commands.add(sub, [opts] { return runMilp(*opts); });
 }
 

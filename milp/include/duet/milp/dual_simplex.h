@@ -108,8 +108,10 @@ class DualSimplex {
     /// Keep a factorisation that has etas across solves (warm start after bound or
     /// cost changes, and in the final accuracy pass) while it passes the residual
     /// check (docs/lp-engine.md, "Residual check"); false: only an eta-free one is
-    /// kept, any other is refactorised (the behaviour before 2026-12-15).
-    bool keep_factor_updates = true;
+    /// kept, any other is refactorised. Off by default: it saves refactorisations
+    /// but changes round-off, and with it the branch-and-cut path (docs/benchmarks.md:
+    /// bell5 much slower, 10teams faster); not yet measured on the regression set.
+    bool keep_factor_updates = false;
     bool scaling = true;                   ///< geometric + equilibration scaling of A
     bool perturbation = true;              ///< random cost perturbation in dual phase 2
     DualPricing pricing = DualPricing::steepest_edge;
