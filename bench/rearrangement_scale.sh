@@ -21,6 +21,7 @@ build=${2:?usage: rearrangement_scale.sh tom|milp BUILD_DIR [LIMIT]}
 limit=${3:-300}
 here=$(cd "$(dirname "$0")" && pwd)
 out="$here/out"; mkdir -p "$out"
+. "$here/peer_mip.sh"
 duet="$build/bin/duet"
 # The npm `highs` package as bench/lp_netlib.py installs it, unless HIGHS_JS says otherwise.
 [ -n "${HIGHS_JS:-}" ] || [ ! -d "$HOME/.cache/duet-bench/node_modules/highs" ] ||
@@ -81,20 +82,10 @@ milp)
         j=$("$duet" --quiet solve "$p" --method milp --planner straight --time-limit "$limit" --export-mps "$mps" --json || true)
         dline=$(field "$j" status cost tour_optimal time_s)
       fi
-      cline=$(printf -- '-\t-\t-'); hline=$cline; cbc_log=""
+      cline=$(printf -- '-\t-\t-'); hline=$cline
       if [ -z "${SKIP_PEERS:-}" ]; then
-        t0=$(date +%s.%N)
-        [ -n "${SKIP_CBC:-}" ] || cbc_log=$(timeout $((limit + 60)) cbc "$mps" -threads 1 -sec "$limit" -solve 2>&1 || true)
-        t1=$(date +%s.%N)
-        cbc_status=$(printf '%s\n' "$cbc_log" | grep -m1 '^Result - ' | sed 's/^Result - //; s/ /_/g')
-        cbc_obj=$(printf '%s\n' "$cbc_log" | grep -m1 '^Objective value:' | awk '{print $3}')
-        cline=$(printf '%s\t%s\t%s' "${cbc_status:-none}" "${cbc_obj:--}" "$(python3 -c "print('%.2f' % ($t1 - $t0))")")
-        h=$(timeout $((limit + 60)) node "$here/highs_mip.js" "$mps" "$limit" || true)
-        hline=$(printf '%s' "$h" | python3 -c 'import json,sys
-try:
-    d=json.load(sys.stdin); print(d.get("status"), d.get("objective"), "%.2f" % d.get("time_s", 0), sep="\t")
-except Exception:
-    print("error\t-\t-")')
+        [ -n "${SKIP_CBC:-}" ] || cline=$(peer_cbc "$mps" "$limit")
+        hline=$(peer_highs "$mps" "$limit")
       fi
       printf '%s\t%s\t%s\t%b\t%s\n' "$n" "$s" "$dline" "$cline" "$hline" | tee -a "$tsv"
     done

@@ -12,6 +12,7 @@ limit=${2:-300}
 here=$(cd "$(dirname "$0")" && pwd)
 data="$here/../../shared/data/tsplib-atsp"
 out="$here/out"; mkdir -p "$out"
+. "$here/peer_mip.sh"
 tsv=${OUT:-"$out/tsp_peers.tsv"}
 printf 'name\toptimum\tduet_status\tduet_length\tduet_s\tcbc_status\tcbc_obj\tcbc_s\thighs_status\thighs_obj\thighs_s\n' > "$tsv"
 tail -n +2 "$data/optima.tsv" | while read -r name nodes opt; do
@@ -21,17 +22,7 @@ tail -n +2 "$data/optima.tsv" | while read -r name nodes opt; do
   mps="$out/$name.mps"
   d=$("$build/bin/duet" --quiet tsp "$data/$name.atsp" --json --time-limit "$limit" --export-mps "$mps")
   dline=$(printf '%s' "$d" | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d["status"], d["length"], "%.2f" % d["time_s"], sep="\t")')
-  t0=$(date +%s.%N)
-  cbc_log=$(timeout $((limit + 60)) cbc "$mps" -threads 1 -sec "$limit" -solve 2>&1 || true)
-  t1=$(date +%s.%N)
-  cbc_status=$(printf '%s\n' "$cbc_log" | grep -m1 '^Result - ' | sed 's/^Result - //; s/ /_/g')
-  cbc_obj=$(printf '%s\n' "$cbc_log" | grep -m1 '^Objective value:' | awk '{print $3}')
-  cbc_s=$(python3 -c "print('%.2f' % ($t1 - $t0))")
-  h=$(timeout $((limit + 60)) node "$here/highs_mip.js" "$mps" "$limit" || true)
-  hline=$(printf '%s' "$h" | python3 -c 'import json,sys
-try:
-    d=json.load(sys.stdin); print(d.get("status"), d.get("objective"), "%.2f" % d.get("time_s", 0), sep="\t")
-except Exception:
-    print("error\t-\t-")')
-  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$opt" "$dline" "${cbc_status:-none}" "${cbc_obj:--}" "$cbc_s" "$hline" | tee -a "$tsv"
+  cline=$(peer_cbc "$mps" "$limit")
+  hline=$(peer_highs "$mps" "$limit")
+  printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$opt" "$dline" "$cline" "$hline" | tee -a "$tsv"
 done

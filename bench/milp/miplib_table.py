@@ -4,13 +4,28 @@
 A run counts as solved when the solver reports optimal and its objective is
 within 1e-6 (relative, at least 1e-6 absolute) of the manifest optimum.
 Unsolved runs count as the time limit in the shifted geometric mean
-(shift 10 s), reported as a ratio to CBC.
+(shift 10 s), reported as a ratio to CBC. An unsolved cell shows the status
+and, when the solver reported both an incumbent and a bound, the final gap
+|objective - bound| / max(|objective|, 1e-9); a run that claims optimal with
+an objective off the manifest optimum is shown as WRONG.
 
 Usage: bench/milp/miplib_table.py results.csv
 """
 import csv
 import math
 import sys
+
+
+def unsolved(r):
+    """Status (and final gap when known) of a run that did not solve."""
+    if r["status"] == "optimal":
+        return f"WRONG {r['objective']}"
+    try:
+        obj, bound = float(r["objective"]), float(r["bound"])
+    except ValueError:
+        return r["status"]
+    gap = abs(obj - bound) / max(abs(obj), 1e-9)
+    return f"{r['status']}, gap {100.0 * gap:.2f}%"
 
 
 def main(path):
@@ -49,7 +64,7 @@ def main(path):
                 cells.append("-")
                 continue
             ok, t, r = table[i][s]
-            cells.append(f"{float(r['time_s']):.1f}" if ok else f"({r['status']})")
+            cells.append(f"{float(r['time_s']):.1f}" if ok else f"({unsolved(r)})")
         print(f"| {i} | " + " | ".join(cells) + " |")
 
 
