@@ -15,6 +15,7 @@
 // beyond the arithmetic on axis-aligned boxes and discs that validation needs.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +25,7 @@ namespace duet::core {
 /// Which robot / workspace model a problem is for. Only appended to.
 enum class Domain {
   kPicker,  ///< planar disc pickers over a rectangular table (paper Section VIII-A)
-  kKuka,    ///< two 7-DOF arms (paper Section VIII-B); not readable yet
+  kKuka,    ///< two 7-DOF arms (paper Section VIII-B)
 };
 
 /// Name used in files: "picker", "kuka".
@@ -78,26 +79,45 @@ struct Reach {
 
 /// One arm. In the picker domain the arm is a disc of `radius` whose centre is the
 /// arm's configuration; its home (q_safe of the paper) is usually off the table.
+/// In the Kuka domain the arm is a 7-DOF LBR iiwa (geometry/kuka_arm.h) mounted at
+/// `base` (x, y, z metres in the table frame, yaw radians about z, 0 when absent);
+/// its home is the joint vector `home_joints` (7 angles, radians) and `home` is the
+/// tool point at those joints (written by the generator, checked by the reader).
 struct Arm {
   std::string name;
   Pose home;
   double radius = 0.0;  ///< metres, >= 0
   Reach reach;
+  Pose base;                        ///< Kuka: the arm's base frame; unused in the picker domain
+  std::vector<double> home_joints;  ///< Kuka: q_safe, 7 radians; empty in the picker domain
 };
 
 /// One object to be moved once from `start` to `goal`. `radius` is the radius of the
-/// circular footprint on the table (metres, >= 0).
+/// circular footprint on the table (metres, >= 0). In the Kuka domain objects are
+/// cuboids of extents `size` (x, y, z in the object's frame, metres), resting on the
+/// table: pose z is the height of the object's bottom face (0 on the table), pose yaw
+/// its rotation about z; `radius` is then the radius of the footprint's circumscribed
+/// circle (what monotonicity checks use).
 struct Object {
   std::string name;
   Pose start;
   Pose goal;
   double radius = 0.0;
+  std::array<double, 3> size{0.0, 0.0, 0.0};  ///< Kuka: cuboid extents, metres; unused in the picker domain
 };
 
 /// A static obstacle: a simple polygon in the table plane (vertices in order,
 /// either orientation, not closed: the last vertex connects to the first).
 struct Obstacle {
   std::vector<Point2> polygon;
+};
+
+/// A static obstacle of the Kuka domain: a cuboid of extents `size` (metres) whose
+/// centre is at `centre` (table frame, metres; z above the table top) rotated by
+/// `centre.yaw` about z.
+struct Block {
+  Pose centre;
+  std::array<double, 3> size{0.0, 0.0, 0.0};
 };
 
 /// Cost coefficients of paper Eq. 4 (DESIGN §1): an arm's cost in an operation is
@@ -115,7 +135,8 @@ struct Problem {
   Box2 table{{0.0, 0.0}, {1.0, 1.0}};
   std::vector<Arm> arms;  ///< exactly kNumArms after reading: arm 0, arm 1
   std::vector<Object> objects;
-  std::vector<Obstacle> obstacles;
+  std::vector<Obstacle> obstacles;  ///< picker domain
+  std::vector<Block> blocks;        ///< Kuka domain
   Costs cost;
 
   int numObjects() const { return static_cast<int>(objects.size()); }
