@@ -31,7 +31,8 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
                const std::string& solution_file) {
   auto plural = [](std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); };
   fmt::print("problem   {}: {} domain, {}, {}, arms '{}' and '{}', per_unit {}, pick_drop {}\n", problem_file,
-             core::domainName(p.domain), plural(p.objects.size(), "object"), plural(p.obstacles.size(), "obstacle"),
+             core::domainName(p.domain), plural(p.objects.size(), "object"),
+             p.domain == core::Domain::kKuka ? plural(p.blocks.size(), "block") : plural(p.obstacles.size(), "obstacle"),
              p.arms[0].name,
              p.arms[1].name, p.cost.per_unit, p.cost.pick_drop);
   fmt::print("solution  {}: method '{}', {} space, status {}, {} operations, cost {}\n", solution_file, s.method,

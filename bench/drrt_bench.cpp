@@ -65,8 +65,8 @@ core::Problem corridor(std::uint64_t seed) {
   p.arms[1].name = "a1";
   p.arms[1].home = at(1.1, 0.5);
   p.arms[1].radius = r;
-  p.objects = {core::Object{"o0", at(x0 - 0.1, c), at(x1 + 0.1, c), 0.01},
-               core::Object{"o1", at(x1 + 0.05, c), at(x0 - 0.05, c), 0.01}};
+  p.objects = {core::Object::picker("o0", at(x0 - 0.1, c), at(x1 + 0.1, c), 0.01),
+               core::Object::picker("o1", at(x1 + 0.05, c), at(x0 - 0.05, c), 0.01)};
   const double lo = c - w, hi = c + w, top = c + 0.3, bottom = c - 0.3;
   if (up) {
     p.obstacles = {rect(x0, bottom, x1, lo), rect(x0, hi, xp - pw, top), rect(xp + pw, hi, x1, top),

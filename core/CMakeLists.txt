@@ -1,4 +1,4 @@
-# duet_core: problem and plan model, cost, file formats, instance generator, and
+# duet_core: problem and plan model, cost, file formats, instance generators, and
 # later the task-level algorithms (TOM, exact MILP, exhaustive search, baselines,
 # lazy evaluation). Uses duet_milp only; knows no geometry (DESIGN §2).
 add_library(duet_core
@@ -10,6 +10,7 @@ add_library(duet_core
   src/io.cpp
   src/random.cpp
   src/picker_generator.cpp
+  src/kuka_generator.cpp
   src/motion_oracle.cpp
   src/motion_costs.cpp
   src/tour_solver.cpp
@@ -18,7 +19,8 @@ add_library(duet_core
   src/rearrangement_milp.cpp
 )
 # The generator's output must not depend on the compiler contracting a*b+c into FMA.
-set_source_files_properties(src/picker_generator.cpp src/random.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(src/picker_generator.cpp src/kuka_generator.cpp src/random.cpp src/model.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(duet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_core PUBLIC duet_milp Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(duet_core PUBLIC DUET_VERSION="${PROJECT_VERSION}")

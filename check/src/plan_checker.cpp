@@ -16,6 +16,12 @@ using core::OperationKind;
 using geometry::Vec2;
 
 Vec2 toVec(const std::vector<double>& q) { return q.size() >= 2 ? Vec2(q[0], q[1]) : Vec2::Zero(); }
+// Euclidean distance of two configurations (any dimension; the picker's is 2).
+double qDistance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t d = 0; d < a.size() && d < b.size(); ++d) s += (a[d] - b[d]) * (a[d] - b[d]);
+  return std::sqrt(s);
+}
 Vec2 toVec(const core::Pose& p) { return Vec2(p.x, p.y); }
 std::string show(const Vec2& v) { return fmt::format("({:.9g}, {:.9g})", v.x(), v.y()); }
 
@@ -54,11 +60,16 @@ class Checker {
     const bool structured = checkAlternation();
     checkObjects();
     checkTiming();
-    if (structured) checkEndpoints();
+    const bool picker = pb_.domain == core::Domain::kPicker;
+    if (picker && structured) checkEndpoints();
     checkCosts();
-    if (pb_.domain == core::Domain::kPicker) {
+    if (picker) {
       checkArmCollisions();
       checkObstacles();
+    } else {
+      add("domain", -1,
+          "kuka plans cannot be checked yet (joint limits, grasp ends and collisions need the arm model of "
+          "geometry/kuka_arm.h)");
     }
     std::stable_sort(report_.violations.begin(), report_.violations.end(),
                      [](const Violation& a, const Violation& b) { return a.operation < b.operation; });
@@ -138,7 +149,7 @@ class Checker {
           if (path[j].t < path[j - 1].t) {
             add("timing", i, fmt::format("arm '{}': waypoint {} has t = {:.9g} < {:.9g} of waypoint {}", armName(arm), j,
                                          path[j].t, path[j - 1].t, j - 1));
-          } else if (path[j].t == path[j - 1].t && (toVec(path[j].q) - toVec(path[j - 1].q)).norm() > opt_.position_tol) {
+          } else if (path[j].t == path[j - 1].t && qDistance(path[j].q, path[j - 1].q) > opt_.position_tol) {
             add("timing", i, fmt::format("arm '{}': waypoints {} and {} have the same time {:.9g} but different positions "
                                          "(a jump)", armName(arm), j - 1, j, path[j].t));
           }

@@ -1,12 +1,54 @@
 #include "duet/check/problem_validation.h"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
 
 namespace duet::check {
 
+namespace {
+
+// Kuka: no object footprint (its circumscribed circle, at the object's height range)
+// may meet a block (a cuboid turned by its yaw). Touching is allowed.
+void validateBlocks(const core::Problem& problem, const std::string& file) {
+  for (std::size_t i = 0; i < problem.objects.size(); ++i) {
+    const core::Object& o = problem.objects[i];
+    for (const char* which : {"start", "goal"}) {
+      const core::Pose& q = std::string(which) == "start" ? o.start : o.goal;
+      for (std::size_t k = 0; k < problem.blocks.size(); ++k) {
+        const core::Block& b = problem.blocks[k];
+        const double hz = 0.5 * b.size[2];
+        const bool heights_meet = q.z < b.centre.z + hz && b.centre.z - hz < q.z + o.size[2];
+        if (!heights_meet) continue;
+        // The footprint centre in the block's frame, then its distance to the block's rectangle.
+        const double yaw = b.centre.yaw.value_or(0.0), c = std::cos(yaw), s = std::sin(yaw);
+        const double dx = q.x - b.centre.x, dy = q.y - b.centre.y;
+        const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+        const double ex = std::max(std::abs(lx) - 0.5 * b.size[0], 0.0), ey = std::max(std::abs(ly) - 0.5 * b.size[1], 0.0);
+        const double d = std::hypot(ex, ey);
+        if (d < o.radius) {
+          throw core::InputError(file, "/objects/" + std::to_string(i) + "/" + which,
+                                 "the " + std::string(which) + " footprint of object '" + o.name + "' meets block " +
+                                     std::to_string(k) + " (distance " + std::to_string(d) + " < footprint radius " +
+                                     std::to_string(o.radius) + ")",
+                                 "{x: " + std::to_string(q.x) + ", y: " + std::to_string(q.y) + "}");
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void validateProblemGeometry(const core::Problem& problem, const std::string& file) {
+  if (problem.domain == core::Domain::kKuka) {
+    validateBlocks(problem, file);
+    return;
+  }
   std::vector<std::vector<geometry::Vec2>> polygons;
   for (const core::Obstacle& ob : problem.obstacles) {
     std::vector<geometry::Vec2> poly;

@@ -3,6 +3,7 @@
 #include "duet/core/io.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -167,6 +168,55 @@ class Reader {
     if (j.size() == 3) p.yaw = number(j[2], ptr + "/2");
     return p;
   }
+  // Kuka pose {"x", "y", "z", "yaw"}: x and y required, z and yaw default 0 (yaw is
+  // always set, so that the canonical text writes it).
+  Pose pose3(const Json& j, const std::string& ptr) const {
+    if (!j.is_object()) failValue(ptr, "expected a pose {\"x\": .., \"y\": .., \"z\": .., \"yaw\": ..}", j);
+    onlyFields(j, ptr, {"x", "y", "z", "yaw"});
+    Pose p;
+    p.x = number(required(j, ptr, "x"), ptr + "/x");
+    p.y = number(required(j, ptr, "y"), ptr + "/y");
+    if (const Json* z = optional(j, "z")) p.z = number(*z, ptr + "/z");
+    p.yaw = 0.0;
+    if (const Json* yaw = optional(j, "yaw")) p.yaw = number(*yaw, ptr + "/yaw");
+    return p;
+  }
+  // A point [x, y, z].
+  Point3 point3(const Json& j, const std::string& ptr) const {
+    if (!j.is_array() || j.size() != 3) failValue(ptr, "expected a point [x, y, z]", j);
+    return {number(j[0], ptr + "/0"), number(j[1], ptr + "/1"), number(j[2], ptr + "/2")};
+  }
+  // Cuboid extents [sx, sy, sz], each > 0.
+  std::array<double, 3> size3(const Json& j, const std::string& ptr, const char* what) const {
+    if (!j.is_array() || j.size() != 3) failValue(ptr, std::string("expected the ") + what + " size [sx, sy, sz]", j);
+    std::array<double, 3> s{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      s[k] = number(j[k], idxPtr(ptr, k));
+      if (!(s[k] > 0.0)) failValue(idxPtr(ptr, k), std::string(what) + " extent must be > 0", j[k]);
+    }
+    return s;
+  }
+  // Seven joint angles (radians) within the LBR iiwa limits.
+  std::vector<double> joints(const Json& j, const std::string& ptr) const {
+    if (!j.is_array() || j.size() != static_cast<std::size_t>(kKukaJoints)) {
+      failValue(ptr, "expected 7 joint angles [q1, ..., q7] (radians)", j);
+    }
+    std::vector<double> q;
+    for (std::size_t k = 0; k < j.size(); ++k) {
+      const double v = number(j[k], idxPtr(ptr, k));
+      const double limit = kukaJointLimit(static_cast<int>(k));
+      if (v < -limit || v > limit) {
+        failValue(idxPtr(ptr, k),
+                  "joint " + std::to_string(k + 1) + " angle outside the iiwa limit +-" +
+                      std::to_string(static_cast<int>(kKukaJointLimitsDeg[k])) + " deg (+-" + std::to_string(limit) +
+                      " rad)",
+                  j[k]);
+      }
+      q.push_back(v);
+    }
+    return q;
+  }
+  static std::string idxPtr(const std::string& base, std::size_t i) { return base + "/" + std::to_string(i); }
   Box2 box(const Json& j, const std::string& ptr, const char* what) const {
     onlyFields(j, ptr, {"min", "max"});
     Box2 b{point(required(j, ptr, "min"), ptr + "/min"), point(required(j, ptr, "max"), ptr + "/max")};
@@ -193,17 +243,51 @@ class Reader {
 
 std::string idx(const std::string& base, std::size_t i) { return base + "/" + std::to_string(i); }
 
+// Picker arm: name, home pose [x, y(, yaw)], disc radius, optional reach.
+Arm pickerArm(const Json& a, const std::string& ptr, const Reader& rd) {
+  rd.onlyFields(a, ptr, {"name", "home", "radius", "reach"});
+  Arm arm;
+  arm.name = rd.string(rd.required(a, ptr, "name"), ptr + "/name");
+  if (arm.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
+  arm.home = rd.pose(rd.required(a, ptr, "home"), ptr + "/home");
+  arm.radius = rd.nonNegative(rd.required(a, ptr, "radius"), ptr + "/radius", "radius");
+  if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
+  return arm;
+}
+
+// Kuka arm: name, base pose, home joints, home tool point, optional reach.
+Arm kukaArm(const Json& a, const std::string& ptr, const Reader& rd) {
+  rd.onlyFields(a, ptr, {"name", "base", "home_joints", "home", "reach"});
+  Arm arm;
+  arm.name = rd.string(rd.required(a, ptr, "name"), ptr + "/name");
+  if (arm.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
+  arm.base = rd.pose3(rd.required(a, ptr, "base"), ptr + "/base");
+  arm.home_joints = rd.joints(rd.required(a, ptr, "home_joints"), ptr + "/home_joints");
+  const Point3 home = rd.point3(rd.required(a, ptr, "home"), ptr + "/home");
+  arm.home = Pose{home.x, home.y, home.z, std::nullopt};
+  if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
+  return arm;
+}
+
 Problem problemFromJson(const Json& doc, const Reader& rd) {
   rd.expectObject(doc, "");
   rd.format(doc, kProblemFormat);
-  rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost"});
+  const Json* dom_field = rd.optional(doc, "domain");
+  const bool kuka = dom_field && dom_field->is_string() && dom_field->get<std::string>() == "kuka";
+  if (kuka && rd.optional(doc, "obstacles")) {
+    rd.failValue("/obstacles", "the kuka domain has no polygon obstacles (its obstacles are 'blocks')", doc["obstacles"]);
+  }
+  if (kuka) {
+    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "blocks", "cost"});
+  } else {
+    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost"});
+  }
   if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
   Problem p;
   const Json& dom = rd.required(doc, "", "domain");
   const std::string d = rd.string(dom, "/domain");
-  if (d == "kuka") rd.failValue("/domain", "the kuka domain is not readable yet (only 'picker')", dom);
-  if (d != "picker") rd.failValue("/domain", "unknown domain (known: picker)", dom);
-  p.domain = Domain::kPicker;
+  if (d != "picker" && d != "kuka") rd.failValue("/domain", "unknown domain (known: picker, kuka)", dom);
+  p.domain = kuka ? Domain::kKuka : Domain::kPicker;
 
   p.table = rd.box(rd.required(doc, "", "table"), "/table", "table");
   if (!(p.table.min.x < p.table.max.x && p.table.min.y < p.table.max.y)) {
@@ -214,15 +298,7 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
   if (arms.size() != kNumArms) rd.failValue("/arms", "expected exactly 2 arms", arms);
   for (std::size_t i = 0; i < arms.size(); ++i) {
     const std::string ptr = idx("/arms", i);
-    const Json& a = arms[i];
-    rd.onlyFields(a, ptr, {"name", "home", "radius", "reach"});
-    Arm arm;
-    arm.name = rd.string(rd.required(a, ptr, "name"), ptr + "/name");
-    if (arm.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
-    arm.home = rd.pose(rd.required(a, ptr, "home"), ptr + "/home");
-    arm.radius = rd.nonNegative(rd.required(a, ptr, "radius"), ptr + "/radius", "radius");
-    if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
-    p.arms.push_back(std::move(arm));
+    p.arms.push_back(kuka ? kukaArm(arms[i], ptr, rd) : pickerArm(arms[i], ptr, rd));
   }
   if (p.arms[0].name == p.arms[1].name) rd.fail("/arms/1/name", "duplicate arm name", "\"" + p.arms[1].name + "\"");
 
@@ -231,14 +307,32 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
   for (std::size_t i = 0; i < objs.size(); ++i) {
     const std::string ptr = idx("/objects", i);
     const Json& o = objs[i];
-    rd.onlyFields(o, ptr, {"name", "start", "goal", "radius"});
+    if (kuka) {
+      rd.onlyFields(o, ptr, {"name", "start", "goal", "size"});
+    } else {
+      rd.onlyFields(o, ptr, {"name", "start", "goal", "radius"});
+    }
     Object obj;
     obj.name = rd.string(rd.required(o, ptr, "name"), ptr + "/name");
     if (obj.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
     if (!names.insert(obj.name).second) rd.fail(ptr + "/name", "duplicate object name", "\"" + obj.name + "\"");
-    obj.start = rd.pose(rd.required(o, ptr, "start"), ptr + "/start");
-    obj.goal = rd.pose(rd.required(o, ptr, "goal"), ptr + "/goal");
-    if (const Json* r = rd.optional(o, "radius")) obj.radius = rd.nonNegative(*r, ptr + "/radius", "radius");
+    if (kuka) {
+      obj.start = rd.pose3(rd.required(o, ptr, "start"), ptr + "/start");
+      obj.goal = rd.pose3(rd.required(o, ptr, "goal"), ptr + "/goal");
+      obj.size = rd.size3(rd.required(o, ptr, "size"), ptr + "/size", "object");
+      obj.radius = cuboidFootprintRadius(obj.size);
+      for (const char* which : {"start", "goal"}) {
+        const Pose& q = std::string(which) == "start" ? obj.start : obj.goal;
+        if (q.z < 0.0) {
+          rd.failValue(ptr + "/" + which + "/z", "object '" + obj.name + "' " + which + " is below the table top (z < 0)",
+                       o[which]["z"]);
+        }
+      }
+    } else {
+      obj.start = rd.pose(rd.required(o, ptr, "start"), ptr + "/start");
+      obj.goal = rd.pose(rd.required(o, ptr, "goal"), ptr + "/goal");
+      if (const Json* r = rd.optional(o, "radius")) obj.radius = rd.nonNegative(*r, ptr + "/radius", "radius");
+    }
     for (const char* which : {"start", "goal"}) {
       const Pose& q = std::string(which) == "start" ? obj.start : obj.goal;
       if (!p.table.containsDisc(q.planar(), obj.radius)) {
@@ -262,6 +356,18 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
       p.obstacles.push_back(std::move(obstacle));
     }
   }
+  if (const Json* blocks = rd.optional(doc, "blocks")) {
+    rd.array(*blocks, "/blocks");
+    for (std::size_t i = 0; i < blocks->size(); ++i) {
+      const std::string ptr = idx("/blocks", i);
+      const Json& b = (*blocks)[i];
+      rd.onlyFields(b, ptr, {"centre", "size"});
+      Block block;
+      block.centre = rd.pose3(rd.required(b, ptr, "centre"), ptr + "/centre");
+      block.size = rd.size3(rd.required(b, ptr, "size"), ptr + "/size", "block");
+      p.blocks.push_back(block);
+    }
+  }
 
   if (const Json* c = rd.optional(doc, "cost")) {
     rd.onlyFields(*c, "/cost", {"per_unit", "pick_drop"});
@@ -270,7 +376,8 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
   }
 
   // Monotonicity: footprints of different objects (starts and goals) must not overlap.
-  // Touching (distance == sum of radii) is allowed. O(n^2).
+  // Touching (distance == sum of radii) is allowed. O(n^2). In the Kuka domain the
+  // footprint is the circle around the cuboid's base (cuboidFootprintRadius).
   for (std::size_t i = 0; i < p.objects.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       const Object& a = p.objects[i];
@@ -279,9 +386,9 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
         for (int wb = 0; wb < 2; ++wb) {
           const Pose& pa = wa == 0 ? a.start : a.goal;
           const Pose& pb = wb == 0 ? b.start : b.goal;
-          // Squared distances: plain arithmetic, so the generator's test agrees exactly.
-          const double dx = pa.x - pb.x, dy = pa.y - pb.y, rr = a.radius + b.radius;
-          if (dx * dx + dy * dy < rr * rr) {
+          // Plain arithmetic (footprintsOverlap), so the generators' test agrees exactly.
+          if (footprintsOverlap(pa.planar(), a.radius, pb.planar(), b.radius)) {
+            const double dx = pa.x - pb.x, dy = pa.y - pb.y;
             const double dist = std::sqrt(dx * dx + dy * dy);
             const char* na = wa == 0 ? "start" : "goal";
             const char* nb = wb == 0 ? "start" : "goal";
@@ -324,7 +431,11 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
   if (s.status == SolveStatus::kSolved && !s.cost) rd.fail("/cost", "a solved solution needs a cost");
 
   const Json& ops = rd.array(rd.required(doc, "", "operations"), "/operations");
-  const std::size_t dim = 2;  // picker: configurations (x, y)
+  // Configurations: picker (x, y) of the disc centre; Kuka the 7 joint angles.
+  const bool kuka = problem.domain == Domain::kKuka;
+  const std::size_t dim = kuka ? static_cast<std::size_t>(kKukaJoints) : 2;
+  const char* waypoint_shape = kuka ? "expected a waypoint [t, q1, ..., q7] (time and 7 joint angles)"
+                                    : "expected a waypoint [t, x, y]";
   for (std::size_t i = 0; i < ops.size(); ++i) {
     const std::string ptr = idx("/operations", i);
     const Json& o = ops[i];
@@ -362,7 +473,7 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
       for (std::size_t w = 0; w < path.size(); ++w) {
         const std::string wptr = idx(aptr + "/path", w);
         const Json& wp = path[w];
-        if (!wp.is_array() || wp.size() != dim + 1) rd.failValue(wptr, "expected a waypoint [t, x, y]", wp);
+        if (!wp.is_array() || wp.size() != dim + 1) rd.failValue(wptr, waypoint_shape, wp);
         Waypoint waypoint;
         waypoint.t = rd.number(wp[0], wptr + "/0");
         for (std::size_t d = 0; d < dim; ++d) waypoint.q.push_back(rd.number(wp[d + 1], idx(wptr, d + 1)));
@@ -407,6 +518,10 @@ OrderedJson poseJson(const Pose& p) {
   return a;
 }
 OrderedJson pointJson(Point2 p) { return OrderedJson::array({p.x, p.y}); }
+OrderedJson pose3Json(const Pose& p) {
+  return OrderedJson{{"x", p.x}, {"y", p.y}, {"z", p.z}, {"yaw", p.yaw.value_or(0.0)}};
+}
+OrderedJson sizeJson(const std::array<double, 3>& s) { return OrderedJson::array({s[0], s[1], s[2]}); }
 OrderedJson boxJson(const Box2& b) { return OrderedJson{{"min", pointJson(b.min)}, {"max", pointJson(b.max)}}; }
 
 }  // namespace
@@ -436,11 +551,35 @@ Solution readSolutionFile(const std::filesystem::path& path, const Problem& prob
   return parseSolution(readTextFile(path), problem, path.string());
 }
 
-std::string formatProblem(const Problem& p) {
-  OrderedJson doc;
-  doc["format"] = kProblemFormat;
-  doc["domain"] = domainName(p.domain);
-  doc["table"] = boxJson(p.table);
+namespace {
+
+// The arms, objects and blocks of a Kuka problem (docs/problem-format.md, "The kuka domain").
+void addKukaParts(const Problem& p, OrderedJson& doc) {
+  OrderedJson arms = OrderedJson::array();
+  for (const Arm& a : p.arms) {
+    OrderedJson joints = OrderedJson::array();
+    for (double q : a.home_joints) joints.push_back(q);
+    OrderedJson j{{"name", a.name},
+                  {"base", pose3Json(a.base)},
+                  {"home_joints", std::move(joints)},
+                  {"home", OrderedJson::array({a.home.x, a.home.y, a.home.z})}};
+    if (a.reach.box) j["reach"] = boxJson(*a.reach.box);
+    arms.push_back(std::move(j));
+  }
+  doc["arms"] = std::move(arms);
+  OrderedJson objs = OrderedJson::array();
+  for (const Object& o : p.objects) {
+    objs.push_back(OrderedJson{
+        {"name", o.name}, {"start", pose3Json(o.start)}, {"goal", pose3Json(o.goal)}, {"size", sizeJson(o.size)}});
+  }
+  doc["objects"] = std::move(objs);
+  OrderedJson blocks = OrderedJson::array();
+  for (const Block& b : p.blocks) blocks.push_back(OrderedJson{{"centre", pose3Json(b.centre)}, {"size", sizeJson(b.size)}});
+  doc["blocks"] = std::move(blocks);
+}
+
+// The arms, objects and obstacles of a picker problem.
+void addPickerParts(const Problem& p, OrderedJson& doc) {
   OrderedJson arms = OrderedJson::array();
   for (const Arm& a : p.arms) {
     OrderedJson j{{"name", a.name}, {"home", poseJson(a.home)}, {"radius", a.radius}};
@@ -461,6 +600,20 @@ std::string formatProblem(const Problem& p) {
     obs.push_back(OrderedJson{{"polygon", std::move(poly)}});
   }
   doc["obstacles"] = std::move(obs);
+}
+
+}  // namespace
+
+std::string formatProblem(const Problem& p) {
+  OrderedJson doc;
+  doc["format"] = kProblemFormat;
+  doc["domain"] = domainName(p.domain);
+  doc["table"] = boxJson(p.table);
+  if (p.domain == Domain::kKuka) {
+    addKukaParts(p, doc);
+  } else {
+    addPickerParts(p, doc);
+  }
   doc["cost"] = OrderedJson{{"per_unit", p.cost.per_unit}, {"pick_drop", p.cost.pick_drop}};
   std::string out;
   layout(doc, 0, 2, out);

@@ -1,6 +1,7 @@
 #include "duet/core/model.h"
 
 #include <cmath>
+#include <string>
 
 #include "duet/core/errors.h"
 
@@ -25,6 +26,24 @@ const char* domainName(Domain domain) {
 }
 
 double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double kukaJointLimit(int j) {
+  if (j < 0 || j >= kKukaJoints) throw ModelError("kukaJointLimit: joint index " + std::to_string(j) + " out of range 0..6");
+  return kKukaJointLimitsDeg[static_cast<std::size_t>(j)] * (3.14159265358979323846 / 180.0);
+}
+
+double cuboidFootprintRadius(const std::array<double, 3>& size) {
+  return 0.5 * std::sqrt(size[0] * size[0] + size[1] * size[1]);
+}
+
+bool footprintsOverlap(Point2 a, double ra, Point2 b, double rb) {
+  const double dx = a.x - b.x, dy = a.y - b.y, rr = ra + rb;
+  return dx * dx + dy * dy < rr * rr;
+}
+
+Point3 kukaGraspPoint(const Pose& pose, const std::array<double, 3>& size) {
+  return {pose.x, pose.y, pose.z + size[2]};
+}
 
 int Problem::objectIndex(const std::string& name) const {
   for (int i = 0; i < numObjects(); ++i) {

@@ -13,10 +13,7 @@ namespace {
 
 double roundMicro(double v) { return std::round(v * 1e6) / 1e6; }
 
-bool discsOverlap(Point2 a, double ra, Point2 b, double rb) {
-  const double dx = a.x - b.x, dy = a.y - b.y, rr = ra + rb;
-  return dx * dx + dy * dy < rr * rr;
-}
+bool discsOverlap(Point2 a, double ra, Point2 b, double rb) { return footprintsOverlap(a, ra, b, rb); }
 
 // Squared distance from p to the segment [a, b].
 double segmentDistance2(Point2 p, Point2 a, Point2 b) {
@@ -127,8 +124,8 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
   p.domain = Domain::kPicker;
   p.table = {{0.0, 0.0}, {w, h}};
   p.cost = {o.per_unit, o.pick_drop};
-  Arm left{"left", Pose{roundMicro(-0.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius, {}};
-  Arm right{"right", Pose{roundMicro(1.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius, {}};
+  Arm left = Arm::picker("left", Pose{roundMicro(-0.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius);
+  Arm right = Arm::picker("right", Pose{roundMicro(1.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius);
   if (o.split_reach) {
     left.reach.box = Box2{{0.0, 0.0}, {roundMicro(0.65 * w), h}};
     right.reach.box = Box2{{roundMicro(0.35 * w), 0.0}, {w, h}};

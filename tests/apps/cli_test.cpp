@@ -290,8 +290,13 @@ TEST_CASE("reader: an object that no arm reaches is named", "[apps][reader]") {
     m["objects"][4]["goal"] = Json::array({0.6, 0.9});  // e goes from the left half to the right half
   });
 }
-TEST_CASE("reader: reserved or unknown domain", "[apps][reader]") {
-  expectProblemError({"/domain", "kuka"}, [](Json& m) { m["domain"] = "kuka"; });
+TEST_CASE("reader: a picker file declared kuka, or an unknown domain", "[apps][reader]") {
+  // The kuka domain has blocks, not polygon obstacles (and its own arm and object fields).
+  expectProblemError({"/obstacles", "kuka", "blocks"}, [](Json& m) { m["domain"] = "kuka"; });
+  expectProblemError({"/arms/0/radius", "unknown field"}, [](Json& m) {
+    m["domain"] = "kuka";
+    m.erase("obstacles");
+  });
   expectProblemError({"/domain", "unknown"}, [](Json& m) { m["domain"] = "mars"; });
 }
 TEST_CASE("reader: unreadable file", "[apps][reader]") {

@@ -3,6 +3,7 @@ add_executable(core_tests
   plan_cost_test.cpp
   io_test.cpp
   generator_test.cpp
+  kuka_model_test.cpp
   rearrangement_test.cpp
   rearrangement_milp_test.cpp
 )

@@ -19,9 +19,9 @@ Pose at(double x, double y) { return Pose{x, y, 0.0, std::nullopt}; }
 Problem handProblem(double pick_drop) {
   Problem p;
   p.table = {{0, 0}, {10, 10}};
-  p.arms = {Arm{"left", at(0, 0), 0.0, {}}, Arm{"right", at(10, 0), 0.0, {}}};
-  p.objects = {Object{"A", at(0, 3), at(4, 3), 0.0}, Object{"B", at(10, 4), at(10, 1), 0.0},
-               Object{"C", at(6, 8), at(6, 0), 0.0}};
+  p.arms = {Arm::picker("left", at(0, 0), 0.0), Arm::picker("right", at(10, 0), 0.0)};
+  p.objects = {Object::picker("A", at(0, 3), at(4, 3), 0.0), Object::picker("B", at(10, 4), at(10, 1), 0.0),
+               Object::picker("C", at(6, 8), at(6, 0), 0.0)};
   p.cost = {1.0, pick_drop};
   return p;
 }

@@ -31,7 +31,7 @@ core::Problem corridorProblem() {
   p.arms[1].name = "a1";
   p.arms[1].home = at(1.1, 0.5);
   p.arms[1].radius = 0.02;
-  p.objects = {core::Object{"o0", at(0.2, 0.5), at(0.85, 0.5), 0.01}, core::Object{"o1", at(0.8, 0.5), at(0.15, 0.5), 0.01}};
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.85, 0.5), 0.01), core::Object::picker("o1", at(0.8, 0.5), at(0.15, 0.5), 0.01)};
   p.obstacles = {rect(0.3, 0.1, 0.7, 0.47), rect(0.3, 0.53, 0.46, 0.9), rect(0.54, 0.53, 0.7, 0.9), rect(0.46, 0.6, 0.54, 0.9)};
   return p;
 }

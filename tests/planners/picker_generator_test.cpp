@@ -105,8 +105,8 @@ TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is ac
   core::Problem p;
   p.domain = core::Domain::kPicker;
   p.table = {{0, 0}, {1, 1}};
-  p.arms = {core::Arm{"left", core::Pose{-0.1, 0.5, 0, std::nullopt}, 0.02, {}},
-            core::Arm{"right", core::Pose{1.1, 0.5, 0, std::nullopt}, 0.02, {}}};
+  p.arms = {core::Arm::picker("left", core::Pose{-0.1, 0.5, 0, std::nullopt}, 0.02),
+            core::Arm::picker("right", core::Pose{1.1, 0.5, 0, std::nullopt}, 0.02)};
   // A square ring [0.3, 0.7]^2 around the free hole [0.4, 0.6]^2, opened by a slit 0.03 wide
   // at the top: narrower than 2r = 0.04, so the hole is free but cut off.
   p.obstacles = {core::Obstacle{{{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.515, 0.7}, {0.515, 0.6}, {0.6, 0.6},

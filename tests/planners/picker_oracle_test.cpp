@@ -100,7 +100,7 @@ TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported fail
   p.arms[1].home = at(1.2, 0.5);
   p.arms[1].radius = 0.02;
   // Arm 1 "carries" o1 without moving it, standing on arm 0's only (straight) path.
-  p.objects = {core::Object{"o0", at(0.2, 0.5), at(0.8, 0.5), 0.01}, core::Object{"o1", at(0.5, 0.5), at(0.5, 0.5), 0.01}};
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.8, 0.5), 0.01), core::Object::picker("o1", at(0.5, 0.5), at(0.5, 0.5), 0.01)};
   planners::PickerOracle::Options no_fallback;
   no_fallback.drrt_fallback = false;
   planners::PickerOracle oracle(p, no_fallback);
@@ -124,7 +124,7 @@ TEST_CASE("picker oracle: paths bend around an obstacle", "[planners][picker_ora
   p.arms[1].name = "a1";
   p.arms[1].home = at(1.2, 0.9);
   p.arms[1].radius = 0.02;
-  p.objects = {core::Object{"o0", at(0.2, 0.5), at(0.8, 0.5), 0.01}};
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.8, 0.5), 0.01)};
   p.obstacles = {core::Obstacle{{{0.45, 0.3}, {0.55, 0.3}, {0.55, 0.7}, {0.45, 0.7}}}};
   planners::PickerOracle oracle(p);
   const core::Transfer t{{0, core::kIdle}};

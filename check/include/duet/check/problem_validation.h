@@ -18,6 +18,9 @@ namespace duet::check {
 /// footprint disc of an object's start or goal meets an obstacle (interior or
 /// boundary: distance from the centre to the closed polygon < radius, or the centre
 /// inside it). O(n * total obstacle vertices).
+/// Kuka domain: the same for blocks: the object's footprint circle (Object::radius)
+/// meets the block's turned rectangle (distance < radius) while the height ranges
+/// [z, z + size_z] and [centre.z - size_z/2, centre.z + size_z/2] overlap. O(n * blocks).
 void validateProblemGeometry(const core::Problem& problem, const std::string& file);
 
 /// core::readProblemFile followed by validateProblemGeometry.

@@ -6,9 +6,15 @@
 // format version, missing / extra / mistyped fields, non-finite numbers, negative
 // radii, duplicate names, an object footprint not inside the table, two objects
 // whose start or goal footprints overlap (the instance would not be monotone), and an
-// object that no arm reaches. Whether an object's footprint meets an obstacle is a
-// geometric question answered by duet_check (check/problem_validation.h), which core
-// does not depend on; duet::check::readProblemFile runs both.
+// object that no arm reaches; in the Kuka domain also joint angles outside the iiwa
+// limits, cuboid extents that are not positive and objects below the table top.
+// Whether an object's footprint meets an obstacle (a polygon or a block), and whether
+// a Kuka arm's home is consistent with its kinematics, are geometric questions
+// answered by duet_check (check/problem_validation.h), which core does not depend on;
+// duet::check::readProblemFile runs both.
+//
+// Solution waypoints are [t, x, y] in the picker domain and [t, q1, ..., q7] (joint
+// angles, radians) in the Kuka domain.
 //
 // Writers produce the canonical layout (stable key order, shortest round-trip
 // decimal form of every number), so equal models give byte-identical files.

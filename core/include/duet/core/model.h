@@ -5,11 +5,12 @@
 // paper Eq. 4. Units: lengths in metres (or any consistent length unit; the picker
 // examples use a unit table), angles in radians, costs in the user's cost unit.
 //
-// Frames and domains. The picker domain (the only one read so far) is planar: every
-// pose lives in the table's frame, an x-y plane, with an optional yaw about the
-// table normal. The later Kuka domain needs 3-D poses; Pose therefore carries a z
+// Frames and domains. The picker domain is planar: every pose lives in the table's
+// frame, an x-y plane, with an optional yaw about the table normal. The Kuka domain
+// (two 7-DOF arms, paper Section VIII-B) needs 3-D poses; Pose therefore carries a z
 // coordinate (0 for planar poses) and the Domain tag says how to interpret the
-// problem. A planar domain never reads or writes z.
+// problem. A planar domain never reads or writes z. Fields marked "Kuka" below are
+// unused (and stay at their defaults) in the picker domain.
 //
 // The model is plain data; readers (io.h) validate it. core knows no geometry
 // beyond the arithmetic on axis-aligned boxes and discs that validation needs.
@@ -18,6 +19,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace duet::core {
@@ -81,8 +83,10 @@ struct Reach {
 /// arm's configuration; its home (q_safe of the paper) is usually off the table.
 /// In the Kuka domain the arm is a 7-DOF LBR iiwa (geometry/kuka_arm.h) mounted at
 /// `base` (x, y, z metres in the table frame, yaw radians about z, 0 when absent);
-/// its home is the joint vector `home_joints` (7 angles, radians) and `home` is the
-/// tool point at those joints (written by the generator, checked by the reader).
+/// its home is the joint vector `home_joints` (7 angles, radians, within the joint
+/// limits) and `home` is the tool point at those joints (x, y, z; written by the
+/// generator; duet_check's problem validation checks it against the kinematics).
+/// `radius` is unused (0) in the Kuka domain.
 struct Arm {
   std::string name;
   Pose home;
@@ -90,6 +94,15 @@ struct Arm {
   Reach reach;
   Pose base;                        ///< Kuka: the arm's base frame; unused in the picker domain
   std::vector<double> home_joints;  ///< Kuka: q_safe, 7 radians; empty in the picker domain
+
+  /// A picker arm (disc of `radius` homed at `home`, reaching everywhere).
+  static Arm picker(std::string name, Pose home, double radius) {
+    Arm a;
+    a.name = std::move(name);
+    a.home = home;
+    a.radius = radius;
+    return a;
+  }
 };
 
 /// One object to be moved once from `start` to `goal`. `radius` is the radius of the
@@ -104,12 +117,30 @@ struct Object {
   Pose goal;
   double radius = 0.0;
   std::array<double, 3> size{0.0, 0.0, 0.0};  ///< Kuka: cuboid extents, metres; unused in the picker domain
+
+  /// A picker object (circular footprint of `radius`).
+  static Object picker(std::string name, Pose start, Pose goal, double radius) {
+    Object o;
+    o.name = std::move(name);
+    o.start = start;
+    o.goal = goal;
+    o.radius = radius;
+    return o;
+  }
 };
 
 /// A static obstacle: a simple polygon in the table plane (vertices in order,
 /// either orientation, not closed: the last vertex connects to the first).
 struct Obstacle {
   std::vector<Point2> polygon;
+};
+
+/// A point in space (table frame, metres; z up, the table top at z = 0).
+struct Point3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  friend bool operator==(const Point3&, const Point3&) = default;
 };
 
 /// A static obstacle of the Kuka domain: a cuboid of extents `size` (metres) whose
@@ -128,6 +159,30 @@ struct Costs {
 };
 
 inline constexpr int kNumArms = 2;
+
+/// Kuka domain: the LBR iiwa has 7 joints; joint j (0-based) may turn within
+/// [-kukaJointLimit(j), +kukaJointLimit(j)] (170, 120, 170, 120, 170, 120, 175 degrees,
+/// the manufacturer's limits; geometry::KukaArm uses the same). Throws ModelError for j
+/// outside 0..6.
+inline constexpr int kKukaJoints = 7;
+inline constexpr std::array<double, kKukaJoints> kKukaJointLimitsDeg{170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 175.0};
+double kukaJointLimit(int j);
+
+/// Radius of the circle circumscribing a cuboid's footprint: 0.5 * sqrt(sx^2 + sy^2)
+/// (the Kuka domain's object footprint radius, Object::radius). Evaluated the same way
+/// by the reader and the generator, so their overlap tests agree exactly.
+double cuboidFootprintRadius(const std::array<double, 3>& size);
+
+/// True when the discs (a, ra) and (b, rb) overlap: |a - b|^2 < (ra + rb)^2 in plain
+/// double arithmetic (touching is not overlapping). The test of the readers'
+/// monotonicity rule and of the generators.
+bool footprintsOverlap(Point2 a, double ra, Point2 b, double rb);
+
+/// Kuka domain: the grasp point of a cuboid of extents `size` resting at `pose` (pose
+/// z = its bottom face): the centre of its top face, (x, y, z + size[2]). The tool
+/// point is there with the tool pointing straight down and the tool x axis at the
+/// pose's yaw (0 when absent): the one top-down grasp per pose of paper Section VIII-B.
+Point3 kukaGraspPoint(const Pose& pose, const std::array<double, 3>& size);
 
 /// A two-arm rearrangement problem (one file of format duet.problem/1).
 struct Problem {

@@ -1,0 +1,84 @@
+// duet — random monotone Kuka instances as in the paper's second benchmark (Section
+// VIII-B): two 7-DOF LBR iiwa arms facing each other across a table, objects (uniform
+// cuboids) in the part of the table both arms reach with a top-down grasp.
+//
+// Setup (table frame, metres, radians; z up, the table top at z = 0):
+//   * arm 0 "left" has its base at (-d/2, 0, 0) with yaw 0, arm 1 "right" at (d/2, 0, 0)
+//     with yaw pi (they face each other); d = base_distance (1.1 m in the paper);
+//   * the table is [-(d/2 + 0.2), d/2 + 0.2] x [-0.6, 0.6] (the bases stand on it);
+//   * top-down reachability of an iiwa is the annulus reach_inner <= |p - base| <=
+//     reach_outer about each base (0.40-0.70 m in the paper); objects are placed in
+//     the largest axis-aligned rectangle inside the intersection of the two annuli
+//     (kukaPlacementRectangle below), which becomes both arms' `reach` box;
+//   * objects: cuboids of extents object_size (default 0.05 x 0.05 x 0.10 m) standing
+//     on the table (pose z = 0) at uniform positions (the footprint circle inside the
+//     rectangle) with uniform yaw in [-pi, pi); footprints (circumscribed circles,
+//     core::cuboidFootprintRadius) of different objects pairwise disjoint, starts and
+//     goals alike (an object's own start and goal may overlap);
+//   * blocks (--blocks K): K cuboid obstacles standing on the table, extents uniform in
+//     [0.04, 0.12] x [0.04, 0.12] x [0.05, 0.30] m, yaw uniform, centre uniform in
+//     x in [-d/2 + 0.25, d/2 - 0.25] (between the arms) and y on the table, footprint
+//     circles (core::cuboidFootprintRadius) pairwise disjoint and off the placement
+//     rectangle (blocks obstruct motions, not placements);
+//   * homes: both arms at the joint vector home_joints (the same vector for both; the
+//     base yaw mirrors it); Arm::home is the tool point there, from the home_tool_point
+//     hook, rounded to 1e-6.
+//
+// Rejection sampling with the RNG of random.h; every sampled coordinate and angle is
+// rounded to a multiple of 1e-6 before it is tested, and only IEEE +, -, *, /, sqrt and
+// rounding are used, so the same options (and deterministic hooks) give a byte-identical
+// file on every machine. The file stores the yaws; no sin / cos enters it.
+//
+// Hooks. core knows no kinematics (DESIGN section 2); the caller passes
+//   home_tool_point(problem, k): the tool point of arm k at its home joints (required);
+//   pose_reachable(problem, pose, size): true when every arm whose reach contains the
+//     pose has a collision-free top-down grasp of a cuboid of `size` resting at `pose`
+//     (optional; `duet generate kuka` passes one built on inverse kinematics and the
+//     collision world of geometry/, check/kuka_scene.h). Called for candidate poses
+//     that passed every other test, with the table, arms and blocks final; a refused
+//     pose is resampled.
+// Hooks must be deterministic for the file to be.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+
+#include "duet/core/model.h"
+
+namespace duet::core {
+
+struct KukaGeneratorOptions {
+  int objects = 4;                                  ///< number of objects, >= 0
+  std::uint64_t seed = 1;                           ///< RNG seed
+  std::array<double, 3> object_size{0.05, 0.05, 0.10};  ///< cuboid extents, metres, > 0
+  int blocks = 0;                                   ///< number of random blocks, >= 0
+  double base_distance = 1.1;                       ///< metres between the two bases, > 0
+  double reach_inner = 0.40;                        ///< top-down reach annulus about each base, metres
+  double reach_outer = 0.70;
+  /// The home joint vector (radians, within the joint limits) of both arms: the arm
+  /// stands straight up (geometry/kuka_arm.h: q = 0), clear of the table and of the
+  /// other arm.
+  std::array<double, kKukaJoints> home_joints{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double per_unit = 1.0;     ///< cost per radian of joint-space path
+  double pick_drop = 0.0;    ///< cost per pick-and-drop
+  int max_attempts = 100000; ///< rejection-sampling attempts per pose or block before giving up
+  /// Required: the tool point of arm k at its home joints (see the header comment).
+  std::function<Point3(const Problem& problem, int arm)> home_tool_point;
+  /// Optional: is a cuboid of `size` resting at `pose` graspable top-down (see above)?
+  std::function<bool(const Problem& problem, const Pose& pose, const std::array<double, 3>& size)> pose_reachable;
+};
+
+/// The largest axis-aligned rectangle centred midway between two bases at distance
+/// `base_distance` on the x axis that lies inside the intersection of the annuli
+/// inner <= |p - base| <= outer about both bases, with its bounds rounded inward to
+/// multiples of 1e-6 (docs/problem-format.md, "Generated Kuka instances", derives it). Bases at (-d/2, 0) and
+/// (d/2, 0). Throws ModelError when the intersection is empty (outer <= d/2 or
+/// inner >= d/2) or the values are invalid.
+Box2 kukaPlacementRectangle(double base_distance, double reach_inner, double reach_outer);
+
+/// A random instance; throws ModelError for invalid options, a missing
+/// home_tool_point hook, or when a pose or block cannot be placed within max_attempts.
+Problem generateKuka(const KukaGeneratorOptions& options);
+
+}  // namespace duet::core
