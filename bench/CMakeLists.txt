@@ -25,3 +25,9 @@ duet_target_warnings(duet_bench_lu_choice)
 add_executable(duet_bench_drrt drrt_bench.cpp)
 target_link_libraries(duet_bench_drrt PRIVATE duet_planners)
 duet_target_warnings(duet_bench_drrt)
+
+# Kuka geometry: IK over the reach annulus, collision-query throughput
+# (docs/benchmarks.md, "Kuka geometry").
+add_executable(duet_bench_kuka_geometry kuka_geometry_bench.cpp)
+target_link_libraries(duet_bench_kuka_geometry PRIVATE duet_geometry)
+duet_target_warnings(duet_bench_kuka_geometry)

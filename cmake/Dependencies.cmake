@@ -40,3 +40,21 @@ endif()
 # that need them (see DESIGN.md §2: a CGAL translation unit is expensive).
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
+
+# Arm collision: Bullet's double-precision build only (never mix with the float
+# libraries); its headers appear in geometry/src/arm_collision.cpp only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# Inverse kinematics: NLopt (nlopt.hpp is a header-only C++ wrapper of the C
+# library). Debian ships two config files for the package name NLopt, one making
+# NLopt::nlopt and one NLopt::nlopt_cxx (the same API built as C++); which one
+# find_package meets first depends on the directory order, so accept either.
+find_package(NLopt 2.7 CONFIG REQUIRED)
+if(NOT TARGET NLopt::nlopt)
+  if(NOT TARGET NLopt::nlopt_cxx)
+    message(FATAL_ERROR "NLopt found at ${NLopt_DIR} but it defines neither NLopt::nlopt nor NLopt::nlopt_cxx")
+  endif()
+  add_library(NLopt::nlopt INTERFACE IMPORTED)
+  set_target_properties(NLopt::nlopt PROPERTIES INTERFACE_LINK_LIBRARIES NLopt::nlopt_cxx)
+endif()

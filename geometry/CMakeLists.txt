@@ -1,6 +1,7 @@
 # duet_geometry: planar geometry (CGAL inside .cpp files only), closest approach
-# of moving discs, later Bullet arm collision. Uses no other duet target.
-# CGAL appears in src/cgal_ops.cpp only (one heavy translation unit).
+# of moving discs, Kuka arm kinematics (NLopt IK) and Bullet arm collision. Uses no
+# other duet target. CGAL appears in src/cgal_ops.cpp only (one heavy translation
+# unit), Bullet in src/arm_collision.cpp only, NLopt in src/kuka_ik.cpp only.
 add_library(duet_geometry
   src/version.cpp
   src/cgal_ops.cpp
@@ -9,9 +10,12 @@ add_library(duet_geometry
   src/free_space.cpp
   src/reach_region.cpp
   src/closest_approach.cpp
+  src/kuka_arm.cpp
+  src/kuka_ik.cpp
+  src/arm_collision.cpp
 )
 target_include_directories(duet_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL PkgConfig::BULLET NLopt::nlopt)
 duet_target_warnings(duet_geometry)
 # GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
 # traits object of Polygon_2::is_simple): not our code, silence it for this file.

@@ -19,15 +19,28 @@
 //                         column stands on the table and is not tested against it;
 //                         the held box may touch the table top (it rests on it at a
 //                         pick or a place): it collides with the table only when it
-//                         reaches below z = -contact_slack.
+//                         reaches below z = -contact_slack (no clearance applies
+//                         between the held box and the table).
 //   pairFree(q0, q1, h0, h1)  the two arms against each other: any link or held box
 //                         of arm 0 overlaps any link or held box of arm 1. (Each arm
 //                         against the scene is armFree's business.)
 // Overlap means a distance below `clearance` (metres, >= 0; 0: touching is allowed).
 //
-// Tests are exact for the shapes (Bullet's GJK/EPA on capsules and boxes, with
-// Bullet's collision margins set to 0). Motions are checked by the callers at a
-// resolution (planners/config_space.h, checkedEdge).
+// Self-collision pairs (capsule numbers of kuka_arm.h: 0 base column, 1 upper arm,
+// 2 forearm, 3 wrist, 4 tool): base-forearm, base-wrist, base-tool, upper arm-wrist,
+// upper arm-tool, and the held box against the base, the upper arm and the forearm.
+// Not tested: neighbours (k, k+1), which share a joint; forearm-tool, which are
+// joined by the 0.126 m wrist, shorter than the two radii plus any useful clearance
+// (at q = 0 their gap is 0.126 - link_radius - tool_radius, 6 mm with the default
+// radii; since |q6| <= 120 deg the tool points away from the forearm, so the
+// capsules could only meet at that joint); the held box against the wrist and the
+// tool, which are rigidly attached to it (joint 7 only spins it about the tool axis).
+//
+// Tests are exact for the shapes: Bullet's GJK (btGjkPairDetector, EPA when the
+// cores overlap) on capsules (btCapsuleShapeZ: a segment whose margin is the radius)
+// and boxes (btBoxShape with margin 0), preceded by an exact axis-aligned bounding
+// box rejection. Motions are checked by the callers at a resolution
+// (planners/config_space.h, checkedEdge).
 //
 // Not thread-safe (the Bullet objects are reused between queries); deterministic.
 #include <array>
@@ -71,14 +84,16 @@ class ArmCollisionWorld {
   const KukaArm& arm(int k) const;
 
   /// Arm k (0 or 1) alone at q against the table, the obstacles and itself.
-  /// Throws GeometryError for k outside {0, 1} or q.size() != 7.
+  /// Throws GeometryError for k outside {0, 1}, q.size() != 7, a non-finite q or a
+  /// bad held box (non-rigid pose, negative or non-finite half extent).
   bool armFree(int k, const Eigen::VectorXd& q, const std::optional<Box3>& held = std::nullopt) const;
   /// Arm 0 at q0 against arm 1 at q1 (links and held boxes).
   bool pairFree(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                 const std::optional<Box3>& held0 = std::nullopt,
                 const std::optional<Box3>& held1 = std::nullopt) const;
 
-  /// Shape-pair tests performed so far (for statistics).
+  /// Shape-pair tests performed so far (narrow-phase GJK calls; pairs rejected by
+  /// their bounding boxes are not counted), for statistics.
   std::int64_t shapeTests() const;
 
  private:

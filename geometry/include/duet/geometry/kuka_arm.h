@@ -18,10 +18,31 @@
 // A tool of length `tool_length` (metres, along the flange z axis) ends at the tool
 // point, the point that touches the top face of a grasped object.
 //
+// The chain in formulas (T(v): translation by v, Rz / Ry: rotation about the local
+// z / y axis; the joint axes alternate z, y, z, y, z, y, z in the zero pose):
+//   F1 = base * Rz(q1)                          joint 1, at the base origin
+//   F2 = F1 * T(0, 0, 0.360) * Ry(q2)           joint 2, the shoulder
+//   F3 = F2 * Rz(q3)                            joint 3, at the shoulder too
+//   F4 = F3 * T(0, 0, 0.420) * Ry(q4)           joint 4, the elbow
+//   F5 = F4 * Rz(q5)                            joint 5, at the elbow too
+//   F6 = F5 * T(0, 0, 0.400) * Ry(q6)           joint 6, the wrist centre
+//   F7 = F6 * Rz(q7)                            joint 7, at the wrist centre too
+//   flange = F7 * T(0, 0, 0.126),   tool = flange * T(0, 0, tool_length)
+// Each joint frame lies on its joint's axis (the roll joints 3, 5, 7 are placed
+// where their axis meets the preceding pitch axis, so shoulder, elbow and wrist
+// are points). A positive q2 tilts the arm from base +z towards base +x, within
+// the base x-z plane; at q3 = q5 = 0 joints 2, 4, 6 all turn about the same axis.
+//
 // Collision model. Each link is a capsule (segment plus radius, linkCapsules()):
-// the base column, the upper arm, the forearm, the wrist and the tool. Radii are
-// conservative for the real links (Options). Capsules k and k+1 share a joint and
-// are never tested against each other (arm_collision.h).
+//   0 base column  base origin -> shoulder (0.36 m)        radius link_radius
+//   1 upper arm    shoulder -> elbow (0.42 m)              radius link_radius
+//   2 forearm      elbow -> wrist centre (0.40 m)          radius link_radius
+//   3 wrist        wrist centre -> flange (0.126 m)        radius link_radius
+//   4 tool         flange -> tool point - tool_radius * z  radius tool_radius
+// The tool capsule is shortened by its radius so that it ends exactly at the tool
+// point (it never reaches below the top face of the object it grasps); when
+// tool_length <= tool_radius it is the sphere at the flange. Radii are conservative
+// for the real links (Options). Which pairs are tested: arm_collision.h.
 //
 // Complexity: forward kinematics O(7) per call.
 #include <array>
@@ -35,6 +56,11 @@
 namespace duet::geometry {
 
 inline constexpr int kKukaDof = 7;
+/// Offsets along the arm, metres (LBR iiwa 14 R820 specification).
+inline constexpr double kKukaBaseToShoulder = 0.360;
+inline constexpr double kKukaShoulderToElbow = 0.420;
+inline constexpr double kKukaElbowToWrist = 0.400;
+inline constexpr double kKukaWristToFlange = 0.126;
 
 /// A capsule: the points within `radius` of the segment a-b (world frame, metres).
 struct Capsule {
@@ -64,14 +90,18 @@ class KukaArm {
   /// q has size 7 and lies within the limits (inclusive).
   static bool withinLimits(const Eigen::VectorXd& q);
 
-  /// World frames of joints 1..7, the flange and the tool point (9 transforms, in
-  /// this order), at q. Throws GeometryError when q.size() != 7.
+  /// World frames of joints 1..7 (F1..F7 above, each after its own rotation), the
+  /// flange and the tool point (9 transforms, in this order), at q. Throws
+  /// GeometryError when q.size() != 7 or q has a non-finite entry.
   std::array<Eigen::Isometry3d, 9> frames(const Eigen::VectorXd& q) const;
   /// World frame of the tool point at q (z axis along the tool, pointing away from
   /// the flange).
   Eigen::Isometry3d tool(const Eigen::VectorXd& q) const;
-  /// The link capsules at q, from the base column to the tool, world frame.
+  /// The link capsules at q, from the base column to the tool (5, in the order of
+  /// the table above), world frame.
   std::vector<Capsule> linkCapsules(const Eigen::VectorXd& q) const;
+  /// The same from frames(q) already computed.
+  std::vector<Capsule> linkCapsules(const std::array<Eigen::Isometry3d, 9>& frames) const;
 
  private:
   Eigen::Isometry3d base_;
@@ -79,17 +109,37 @@ class KukaArm {
 };
 
 struct IkOptions {
-  double position_tolerance = 1e-4;  ///< metres, |tool point - target|
-  double angle_tolerance = 1e-3;     ///< radians, angle between tool frame and target frame
-  int restarts = 24;                 ///< random starts tried after the seed start
+  double position_tolerance = 1e-4;  ///< metres, |tool point - target| (> 0)
+  double angle_tolerance = 1e-3;     ///< radians, angle between tool frame and target frame (> 0)
+  int restarts = 24;                 ///< random starts tried after the seed start (>= 0)
   std::uint64_t seed = 1;            ///< for the random starts (deterministic)
+  /// Also start from the closed-form solutions with q3 = q5 = 0 (see topDownIk),
+  /// after the seed and before the random starts.
+  bool closed_form_starts = true;
+  int max_evaluations = 300;         ///< objective evaluations per local solve (> 0)
 };
 
 /// A top-down grasp: joints that put the tool point at `point` (world, metres) with
 /// the tool z axis pointing straight down (world -z) and the tool x axis at angle
-/// `yaw` (radians) about world z. Tries `seed_q` first, then `options.restarts`
-/// random starts within the limits; returns the first solution within both
-/// tolerances and the joint limits, or nullopt. Deterministic for the same inputs.
+/// `yaw` (radians) about world z. Tries `seed_q` first (clamped into the limits),
+/// then (closed_form_starts) the closed-form solutions of the arm with q3 = q5 = 0,
+/// nearest to the seed first, then `options.restarts` random starts within the
+/// limits; returns the first solution within both tolerances and the joint limits,
+/// or nullopt. Deterministic for the same inputs.
+///
+/// Method: each start is a local solve by NLopt's SLSQP with the joint limits as
+/// box bounds on
+///     f(q) = |p(q) - point|^2 + (L^2 / 2) * ||R(q) - R*||_F^2,   L = 0.1 m,
+/// (p, R: tool point and tool rotation by forward kinematics, R*: the target
+/// rotation; ||R - R*||_F^2 = 8 sin^2(theta / 2) for the angle theta between them,
+/// so the second term is about (L theta)^2) with its analytic gradient. A start
+/// succeeds when forward kinematics of the result, not the solver's residual,
+/// meets both tolerances. The closed-form starts: with q3 = q5 = 0 the arm is a
+/// planar 3R chain (q2, q4, q6) in the vertical plane at azimuth q1 through the
+/// wrist centre point + (tool_length + 0.126) * (0, 0, 1); q4 from the law of
+/// cosines (elbow either side), q6 so that the flange points down, q7 for the yaw;
+/// q1 either towards the wrist centre or away from it (then the plane angles flip).
+/// Throws GeometryError for non-finite input, seed_q.size() != 7 or bad options.
 std::optional<Eigen::VectorXd> topDownIk(const KukaArm& arm, const Eigen::Vector3d& point, double yaw,
                                          const Eigen::VectorXd& seed_q, const IkOptions& options = {});
 
