@@ -11,11 +11,20 @@ add_library(duet_geometry
   src/reach_region.cpp
   src/closest_approach.cpp
   src/kuka_arm.cpp
-  src/kuka_ik.cpp
-  src/arm_collision.cpp
 )
 target_include_directories(duet_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL PkgConfig::BULLET NLopt::nlopt)
+# Bullet's and NLopt's compile flags (BT_USE_DOUBLE_PRECISION, NLOPT_DLL) stay on the
+# one file that includes each: object libraries folded into duet_geometry, so the
+# other files (the CGAL one above all) keep their flags and their ccache entries.
+add_library(duet_geometry_bullet OBJECT src/arm_collision.cpp)
+target_link_libraries(duet_geometry_bullet PRIVATE Eigen3::Eigen PkgConfig::BULLET)
+add_library(duet_geometry_nlopt OBJECT src/kuka_ik.cpp)
+target_link_libraries(duet_geometry_nlopt PRIVATE Eigen3::Eigen NLopt::nlopt)
+foreach(part duet_geometry_bullet duet_geometry_nlopt)
+  target_include_directories(${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  duet_target_warnings(${part})
+endforeach()
+target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL duet_geometry_bullet duet_geometry_nlopt)
 duet_target_warnings(duet_geometry)
 # GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
 # traits object of Polygon_2::is_simple): not our code, silence it for this file.
