@@ -181,6 +181,29 @@ Box3 randomHeld(Rng& rng) {
 
 constexpr double kBand = 1e-6;  // the boundary band where either answer is right
 
+// An arm leaning towards the other one (joint 1 within +-0.8 rad of facing it, joint
+// 2 tilting forward), the other joints anywhere within their limits: two such arms
+// 1.1 m apart often meet.
+Eigen::VectorXd leaningJoints(Rng& rng) {
+  Eigen::VectorXd q = randomJoints(rng);
+  q[0] = rng.uniform(-0.4, 0.4);
+  q[1] = rng.uniform(0.4, 1.6);
+  q[3] = rng.uniform(-0.6, 0.6);
+  q[5] = rng.uniform(-0.6, 0.6);
+  return q;
+}
+
+// A folded arm: joints 4 and 6 bent by 80-120 degrees either way, so that the wrist
+// and the tool come back towards the upper arm and the base column.
+Eigen::VectorXd foldedJoints(Rng& rng) {
+  Eigen::VectorXd q = randomJoints(rng);
+  const double side = rng.uniform(0, 1) < 0.5 ? -1.0 : 1.0;
+  q[2] = rng.uniform(-0.4, 0.4);
+  q[4] = rng.uniform(-0.4, 0.4);
+  for (const int i : {3, 5}) q[i] = side * rng.uniform(deg(80), deg(120));
+  return q;
+}
+
 }  // namespace
 
 // --- the references themselves --------------------------------------------------
@@ -216,8 +239,8 @@ TEST_CASE("pairFree equals the exact reference on random configurations", "[kuka
     Rng rng(clearance == 0.0 ? 31 : 32);
     int free = 0, blocked = 0, boundary = 0;
     for (int s = 0; s < 500; ++s) {
-      const Eigen::VectorXd q0 = randomJoints(rng);
-      const Eigen::VectorXd q1 = randomJoints(rng);
+      const Eigen::VectorXd q0 = s % 4 == 0 ? randomJoints(rng) : leaningJoints(rng);
+      const Eigen::VectorXd q1 = s % 4 == 0 ? randomJoints(rng) : leaningJoints(rng);
       std::optional<Box3> held;
       if (s % 2 == 1) held = randomHeld(rng);
       const double margin = pairMargin(arms, q0, q1, held, clearance);
@@ -284,7 +307,7 @@ TEST_CASE("armFree finds self-collisions the reference finds", "[kuka][geometry]
   Rng rng(43);
   int self = 0;
   for (int s = 0; s < 2000; ++s) {
-    const Eigen::VectorXd q = randomJoints(rng);
+    const Eigen::VectorXd q = foldedJoints(rng);
     const double margin = armMargin(arms[0], q, std::nullopt, scene);
     if (std::abs(margin) < kBand) continue;
     INFO("sample " << s << " reference margin " << margin);
@@ -332,7 +355,9 @@ TEST_CASE("a box around the forearm blocks the arm; moved away it does not", "[k
   pose.translation() = mid;
   const ArmCollisionWorld blocked = worldWith(worldBox(pose, half), 0.0);
   CHECK(blocked.pairFree(q, Eigen::VectorXd::Zero(7)));
-  CHECK(blocked.shapeTests() > 0);
+  const std::int64_t before = blocked.shapeTests();
+  CHECK_FALSE(blocked.armFree(0, q));
+  CHECK(blocked.shapeTests() > before);
 }
 
 TEST_CASE("the arm bent down into the table is not free", "[kuka][geometry][collision]") {

@@ -69,13 +69,18 @@ struct Capsule {
   double radius = 0.0;
 };
 
+/// Options of KukaArm (also named KukaArm::Options). A namespace-level struct because
+/// a nested struct with member initialisers cannot be the default argument `= {}` of
+/// its enclosing class's constructor (the class is incomplete there).
+struct KukaArmOptions {
+  double tool_length = 0.15;  ///< flange to tool point along flange z, metres (> 0)
+  double link_radius = 0.08;  ///< radius of the arm link capsules, metres (>= 0)
+  double tool_radius = 0.04;  ///< radius of the tool capsule, metres (>= 0)
+};
+
 class KukaArm {
  public:
-  struct Options {
-    double tool_length = 0.15;    ///< flange to tool point along flange z, metres (> 0)
-    double link_radius = 0.08;    ///< radius of the arm link capsules, metres
-    double tool_radius = 0.04;    ///< radius of the tool capsule, metres
-  };
+  using Options = KukaArmOptions;
 
   /// `base`: world <- base transform. Throws GeometryError for a non-finite transform
   /// or invalid options.
@@ -116,7 +121,7 @@ struct IkOptions {
   /// Also start from the closed-form solutions with q3 = q5 = 0 (see topDownIk),
   /// after the seed and before the random starts.
   bool closed_form_starts = true;
-  int max_evaluations = 300;         ///< objective evaluations per local solve (> 0)
+  int max_evaluations = 300;  ///< objective evaluations per local solve (> 0)
 };
 
 /// A top-down grasp: joints that put the tool point at `point` (world, metres) with
