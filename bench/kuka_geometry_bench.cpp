@@ -7,9 +7,12 @@
 // uniform in the annulus 0.40-0.70 m around the base, heights 0.02-0.25 m, uniform
 // yaw; four variants: seed q = 0 or an elbow-up reaching seed, closed-form starts on
 // or off. Every solution is certified by forward kinematics (worst position and angle
-// errors are printed). Collision: M random configuration pairs within the joint
-// limits (a held box on every second one) for pairFree and armFree (table and three
-// box obstacles). CPU seconds (std::clock) because the machine is shared.
+// errors are printed); `elbow-reach` counts the targets whose wrist centre is within
+// the shoulder distances the elbow allows (a necessary condition for a solution).
+// Collision: M configuration pairs per workload (uniform within the limits, or arms
+// leaning towards each other; a held box on every second one) for pairFree and
+// armFree (table and three box obstacles). CPU seconds (std::clock): the machine is
+// shared.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -98,14 +101,14 @@ int main(int argc, char** argv) {
 
   std::printf("IK: %d targets per arm, annulus 0.40-0.70 m, heights 0.02-0.25 m, seed %llu\n", targets,
               static_cast<unsigned long long>(seed));
-  std::printf("%-10s %-12s %9s %9s %12s %14s %14s\n", "seed_q", "closed-form", "solved", "of", "CPU ms/call",
-              "max pos err m", "max angle rad");
+  std::printf("%-10s %-12s %9s %12s %9s %12s %14s %14s\n", "seed_q", "closed-form", "solved", "elbow-reach",
+              "of", "CPU ms/call", "max pos err m", "max angle rad");
   for (const bool closed_form : {true, false}) {
     for (const bool from_ready : {false, true}) {
       IkOptions options;
       options.closed_form_starts = closed_form;
       Stream rng{seed};
-      int solved = 0, total = 0;
+      int solved = 0, total = 0, elbow_reach = 0;
       double worst_position = 0.0, worst_angle = 0.0;
       const std::clock_t start = std::clock();
       for (const KukaArm& arm : arms) {
@@ -117,6 +120,13 @@ int main(int argc, char** argv) {
           const Eigen::VectorXd seed_q = from_ready ? ready : Eigen::VectorXd(Eigen::VectorXd::Zero(7));
           const std::optional<Eigen::VectorXd> q = topDownIk(arm, p, yaw, seed_q, options);
           ++total;
+          // A necessary condition: the shoulder-to-wrist-centre distance is within
+          // what the elbow allows (|q4| <= 120 deg): [sqrt(a^2 + b^2 - ab), a + b].
+          const Eigen::Vector3d wrist =
+              p + Eigen::Vector3d(0, 0, arm.options().tool_length + kKukaWristToFlange);
+          const double d = (arm.base().inverse() * wrist - Eigen::Vector3d(0, 0, kKukaBaseToShoulder)).norm();
+          const double a2 = kKukaShoulderToElbow, b2 = kKukaElbowToWrist;
+          if (d >= std::sqrt(a2 * a2 + b2 * b2 - a2 * b2) && d <= a2 + b2) ++elbow_reach;
           if (!q) continue;
           ++solved;
           const Eigen::Isometry3d tool = arm.tool(*q);
@@ -127,8 +137,9 @@ int main(int argc, char** argv) {
         }
       }
       const double cpu = seconds(start);
-      std::printf("%-10s %-12s %9d %9d %12.3f %14.2e %14.2e\n", from_ready ? "ready" : "zero",
-                  closed_form ? "on" : "off", solved, total, 1e3 * cpu / total, worst_position, worst_angle);
+      std::printf("%-10s %-12s %9d %12d %9d %12.3f %14.2e %14.2e\n", from_ready ? "ready" : "zero",
+                  closed_form ? "on" : "off", solved, elbow_reach, total, 1e3 * cpu / total, worst_position,
+                  worst_angle);
     }
   }
 
@@ -156,34 +167,37 @@ int main(int argc, char** argv) {
   held.half_extents = Eigen::Vector3d(0.03, 0.04, 0.025);
   held.pose = Eigen::Isometry3d::Identity();
   held.pose.translation() = Eigen::Vector3d(0, 0, 0.025);
-  std::vector<Eigen::VectorXd> q0(queries), q1(queries);
-  for (int s = 0; s < queries; ++s) {
-    q0[s] = randomQ();
-    q1[s] = randomQ();
-  }
-  std::printf("\ncollision: %d random configuration pairs (held box on every second)\n", queries);
-  std::printf("%-10s %9s %12s %16s\n", "query", "free", "CPU us/call", "GJK tests/call");
-  {
-    const std::int64_t before = world.shapeTests();
-    int free = 0;
-    const std::clock_t start = std::clock();
+  std::printf("\ncollision: %d configuration pairs per workload (held box on every second)\n", queries);
+  std::printf("%-10s %-9s %9s %12s %16s\n", "query", "workload", "free", "CPU us/call", "GJK tests/call");
+  for (const bool leaning : {false, true}) {
+    // uniform: every joint uniform within its limits; leaning: joint 1 within
+    // +-0.4 rad of facing the other arm, joint 2 tilting forward 0.4-1.6 rad, joints
+    // 4 and 6 within +-0.6 rad (the arms reach towards each other).
+    std::vector<Eigen::VectorXd> q0(queries), q1(queries);
     for (int s = 0; s < queries; ++s) {
-      free += world.pairFree(q0[s], q1[s], s % 2 ? std::optional<Box3>(held) : std::nullopt) ? 1 : 0;
+      for (Eigen::VectorXd* q : {&q0[s], &q1[s]}) {
+        *q = randomQ();
+        if (leaning) {
+          (*q)[0] = rng.uniform(-0.4, 0.4);
+          (*q)[1] = rng.uniform(0.4, 1.6);
+          (*q)[3] = rng.uniform(-0.6, 0.6);
+          (*q)[5] = rng.uniform(-0.6, 0.6);
+        }
+      }
     }
-    const double cpu = seconds(start);
-    std::printf("%-10s %9d %12.2f %16.2f\n", "pairFree", free, 1e6 * cpu / queries,
-                static_cast<double>(world.shapeTests() - before) / queries);
-  }
-  {
-    const std::int64_t before = world.shapeTests();
-    int free = 0;
-    const std::clock_t start = std::clock();
-    for (int s = 0; s < queries; ++s) {
-      free += world.armFree(s % 2, q0[s], s % 2 ? std::optional<Box3>(held) : std::nullopt) ? 1 : 0;
+    for (const bool pair : {true, false}) {
+      const std::int64_t before = world.shapeTests();
+      int free = 0;
+      const std::clock_t start = std::clock();
+      for (int s = 0; s < queries; ++s) {
+        const std::optional<Box3> h = s % 2 ? std::optional<Box3>(held) : std::nullopt;
+        free += (pair ? world.pairFree(q0[s], q1[s], h) : world.armFree(s % 2, q0[s], h)) ? 1 : 0;
+      }
+      const double cpu = seconds(start);
+      std::printf("%-10s %-9s %9d %12.2f %16.2f\n", pair ? "pairFree" : "armFree",
+                  leaning ? "leaning" : "uniform", free, 1e6 * cpu / queries,
+                  static_cast<double>(world.shapeTests() - before) / queries);
     }
-    const double cpu = seconds(start);
-    std::printf("%-10s %9d %12.2f %16.2f\n", "armFree", free, 1e6 * cpu / queries,
-                static_cast<double>(world.shapeTests() - before) / queries);
   }
   return 0;
 }
