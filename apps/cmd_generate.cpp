@@ -1,7 +1,9 @@
-// duet generate picker: random monotone picker instances (core/picker_generator.h),
-// identical for the same options on every machine. Writes to stdout or --out.
-// Poses are kept reachable from the arms' homes in the free space of the arm disc
-// (planners/picker_reachability.h, passed to core as the pose_reachable hook).
+// duet generate picker|kuka: random monotone instances (core/picker_generator.h,
+// core/kuka_generator.h), identical for the same options on every machine. Writes to
+// stdout or --out. Picker poses are kept reachable from the arms' homes in the free
+// space of the arm disc (planners/picker_reachability.h); Kuka poses have a
+// collision-free top-down grasp for both arms (check/kuka_scene.h). Both are passed to
+// core as hooks.
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -11,9 +13,11 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
+#include "duet/check/kuka_scene.h"
 #include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
+#include "duet/core/kuka_generator.h"
 #include "duet/core/picker_generator.h"
 #include "duet/planners/picker_reachability.h"
 
@@ -26,30 +30,58 @@ struct GeneratePickerCommandOptions {
   std::string out;
 };
 
+// Writes the generated text (after reading it back with every validation) to stdout or `out`.
+int writeGenerated(const core::Problem& problem, const std::string& out) {
+  const std::string text = core::formatProblem(problem);
+  // Self-test: what we write must read back (monotone, reachable, clear of obstacles).
+  check::validateProblemGeometry(core::parseProblem(text, "<generated>"), "<generated>");
+  if (out.empty()) {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  } else {
+    core::writeFileAtomic(out, text);
+    spdlog::info("wrote {} objects to {}", problem.numObjects(), out);
+  }
+  return kExitOk;
+}
+
+// A generator's ModelError is the user's bad option (or an overcrowded instance).
+template <typename Generate>
+core::Problem generateOrReport(const char* command, const char* prefix, Generate generate) {
+  try {
+    return generate();
+  } catch (const core::ModelError& e) {
+    std::string what = e.what();
+    if (what.rfind(prefix, 0) == 0) what = what.substr(std::string(prefix).size());
+    throw core::InputError(command, "", what);
+  }
+}
+
+struct GenerateKukaCommandOptions {
+  core::KukaGeneratorOptions gen;
+  std::vector<double> size{0.05, 0.05, 0.10};
+  std::vector<double> reach{0.40, 0.70};
+  std::string out;
+};
+
+int runGenerateKuka(const GenerateKukaCommandOptions& o) {
+  core::KukaGeneratorOptions gen = o.gen;
+  gen.object_size = {o.size[0], o.size[1], o.size[2]};
+  gen.reach_inner = o.reach[0];
+  gen.reach_outer = o.reach[1];
+  gen.home_tool_point = check::homeToolPoint;
+  gen.pose_reachable = check::kukaReachabilityHook();
+  return writeGenerated(generateOrReport("generate kuka", "generateKuka: ", [&] { return core::generateKuka(gen); }),
+                        o.out);
+}
+
 int runGeneratePicker(const GeneratePickerCommandOptions& o) {
   core::PickerGeneratorOptions gen = o.gen;
   gen.table_width = o.table[0];
   gen.table_height = o.table[1];
   // Every pose must be connected to the homes of the arms that reach it (planners/picker_reachability.h).
   gen.pose_reachable = planners::pickerReachabilityHook();
-  core::Problem problem;
-  try {
-    problem = core::generatePicker(gen);
-  } catch (const core::ModelError& e) {
-    std::string what = e.what();
-    if (what.rfind("generatePicker: ", 0) == 0) what = what.substr(16);
-    throw core::InputError("generate picker", "", what);
-  }
-  const std::string text = core::formatProblem(problem);
-  // Self-test: what we write must read back (monotone, reachable, clear of obstacles).
-  check::validateProblemGeometry(core::parseProblem(text, "<generated>"), "<generated>");
-  if (o.out.empty()) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-  } else {
-    core::writeFileAtomic(o.out, text);
-    spdlog::info("wrote {} objects to {}", problem.numObjects(), o.out);
-  }
-  return kExitOk;
+  return writeGenerated(generateOrReport("generate picker", "generatePicker: ", [&] { return core::generatePicker(gen); }),
+                        o.out);
 }
 
 }  // namespace
@@ -73,6 +105,30 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
   sub->add_flag("--split-reach", g.split_reach, "Left arm reaches x <= 0.65 W, right arm x >= 0.35 W");
   sub->add_option("--out,-o", opts->out, "Output file (written atomically); default stdout");
   commands.add(sub, [opts] { return runGeneratePicker(*opts); });
+
+  auto kopts = std::make_shared<GenerateKukaCommandOptions>();
+  CLI::App* kuka = gen->add_subcommand("kuka", "Random monotone instance for two KUKA iiwa arms (paper Section VIII-B)");
+  auto& k = kopts->gen;
+  kuka->add_option("--objects,-n", k.objects, "Number of objects")->required()->check(CLI::NonNegativeNumber);
+  kuka->add_option("--seed,-s", k.seed, "Random seed (64-bit)")->required();
+  kuka->add_option("--blocks", k.blocks, "Number of random cuboid obstacles between the arms")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  kuka->add_option("--size", kopts->size, "Object extents sx sy sz, metres")->expected(3)->capture_default_str()->check(CLI::PositiveNumber);
+  kuka->add_option("--base-distance", k.base_distance, "Distance between the two arm bases, metres")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  kuka->add_option("--reach", kopts->reach, "Top-down reach annulus about each base: inner and outer radius, metres")
+      ->expected(2)
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  kuka->add_option("--per-unit", k.per_unit, "Cost per radian of joint-space motion")->capture_default_str()->check(CLI::NonNegativeNumber);
+  kuka->add_option("--pick-drop", k.pick_drop, "Cost of one pick-and-drop")->capture_default_str()->check(CLI::NonNegativeNumber);
+  kuka->add_option("--max-attempts", k.max_attempts, "Rejection-sampling attempts per pose or block before giving up")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  kuka->add_option("--out,-o", kopts->out, "Output file (written atomically); default stdout");
+  commands.add(kuka, [kopts] { return runGenerateKuka(*kopts); });
 }
 
 }  // namespace duet::app

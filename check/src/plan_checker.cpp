@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "duet/geometry/closest_approach.h"
+#include "kuka_plan_checker.h"
 
 namespace duet::check {
 namespace {
@@ -67,9 +68,7 @@ class Checker {
       checkArmCollisions();
       checkObstacles();
     } else {
-      add("domain", -1,
-          "kuka plans cannot be checked yet (joint limits, grasp ends and collisions need the arm model of "
-          "geometry/kuka_arm.h)");
+      detail::checkKukaPlan(pb_, sol_, opt_, structured, report_.violations);
     }
     std::stable_sort(report_.violations.begin(), report_.violations.end(),
                      [](const Violation& a, const Violation& b) { return a.operation < b.operation; });

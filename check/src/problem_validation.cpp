@@ -1,5 +1,7 @@
 #include "duet/check/problem_validation.h"
 
+#include "duet/check/kuka_scene.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -42,10 +44,39 @@ void validateBlocks(const core::Problem& problem, const std::string& file) {
   }
 }
 
+std::string showPoint(double x, double y, double z) { return "[" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + "]"; }
+
+// Kuka: each arm's `home` is its tool point at its home joints (within 1 mm), and the
+// home configurations are free (table, blocks, self, the other arm).
+void validateHomes(const core::Problem& problem, const std::string& file) {
+  const geometry::ArmCollisionWorld world = kukaCollisionWorld(problem);
+  for (int k = 0; k < core::kNumArms; ++k) {
+    const core::Arm& a = problem.arms[static_cast<std::size_t>(k)];
+    const std::string ptr = "/arms/" + std::to_string(k);
+    const core::Point3 t = homeToolPoint(problem, k);
+    const double d = std::sqrt((t.x - a.home.x) * (t.x - a.home.x) + (t.y - a.home.y) * (t.y - a.home.y) +
+                               (t.z - a.home.z) * (t.z - a.home.z));
+    if (!(d <= 1e-3)) {
+      throw core::InputError(file, ptr + "/home",
+                             "arm '" + a.name + "' home is not the tool point at its home joints (the kinematics give " +
+                                 showPoint(t.x, t.y, t.z) + ", " + std::to_string(d) + " m away; tolerance 0.001 m)",
+                             showPoint(a.home.x, a.home.y, a.home.z));
+    }
+    if (!world.armFree(k, jointVector(a.home_joints))) {
+      throw core::InputError(file, ptr + "/home_joints",
+                             "arm '" + a.name + "' meets the table, a block or itself at its home joints");
+    }
+  }
+  if (!world.pairFree(jointVector(problem.arms[0].home_joints), jointVector(problem.arms[1].home_joints))) {
+    throw core::InputError(file, "/arms/1/home_joints", "the two arms collide at their home joints");
+  }
+}
+
 }  // namespace
 
 void validateProblemGeometry(const core::Problem& problem, const std::string& file) {
   if (problem.domain == core::Domain::kKuka) {
+    validateHomes(problem, file);
     validateBlocks(problem, file);
     return;
   }

@@ -2,6 +2,7 @@ add_executable(apps_tests
   cli_test.cpp
   lp_cli_test.cpp
   solve_test.cpp
+  kuka_cli_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 target_compile_definitions(apps_tests PRIVATE

@@ -61,7 +61,7 @@ TEST_CASE("cli: --version and --help of every subcommand", "[apps][cli]") {
   Run v = s.duet("--version");
   CHECK(v.code == 0);
   CHECK(has(v.out, "duet "));
-  for (const char* sub : {"check", "generate", "generate picker", "render"}) {
+  for (const char* sub : {"check", "generate", "generate picker", "generate kuka", "render"}) {
     Run h = s.duet(std::string(sub) + " --help");
     INFO(sub);
     CHECK(h.code == 0);

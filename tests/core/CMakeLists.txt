@@ -4,6 +4,7 @@ add_executable(core_tests
   io_test.cpp
   generator_test.cpp
   kuka_model_test.cpp
+  kuka_check_test.cpp
   rearrangement_test.cpp
   rearrangement_milp_test.cpp
 )

@@ -17,8 +17,23 @@
 //   [cost]               recorded operation costs and total equal the recomputed
 //                        ones (paper Eq. 4, arc lengths of the paths) within cost_rel_tol
 //   [arm-collision]      picker: the arm discs never come closer than the sum of their
-//                        radii (touching is allowed)
-//   [obstacle-collision] picker: no arm disc ever overlaps an obstacle polygon
+//                        radii (touching is allowed); kuka: ArmCollisionWorld::pairFree
+//                        (links and held boxes of both arms at common times)
+//   [obstacle-collision] picker: no arm disc ever overlaps an obstacle polygon; kuka:
+//                        ArmCollisionWorld::armFree (table, blocks, self, held box)
+//   [joint-limits]       kuka: every waypoint within the iiwa joint limits
+//
+// Kuka plans (check/kuka_scene.h for the arm model): [path-endpoints] compares joints:
+// a path starts with the joints the previous operation ended with (the home joints
+// before the first), and where the arm must be at home its joints equal the home joints
+// (joint_tol); where it must be at an object's start or goal the tool frame (forward
+// kinematics) is the top-down grasp frame of the object there (tool point at the top
+// face's centre within grasp_position_tol, orientation within grasp_angle_tol);
+// [idle-at-home]: every waypoint of an idle arm has the home joints. Collisions are
+// tested on samples: the union of both paths' waypoint times and, between them, steps
+// of at most joint_step radians in every joint (linear interpolation in joint space),
+// each arm with the box of the object it carries in a transfer. Objects resting on the
+// table are not obstacles (the grasps are top-down; geometry/arm_collision.h).
 //
 // Collisions are decided exactly: the two paths are cut at the union of their waypoint
 // times; on every piece both centres move linearly, and the minimum distance over the

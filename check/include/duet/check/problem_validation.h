@@ -21,6 +21,9 @@ namespace duet::check {
 /// Kuka domain: the same for blocks: the object's footprint circle (Object::radius)
 /// meets the block's turned rectangle (distance < radius) while the height ranges
 /// [z, z + size_z] and [centre.z - size_z/2, centre.z + size_z/2] overlap. O(n * blocks).
+/// And the homes: /arms/k/home must be the tool point at the home joints (forward
+/// kinematics, within 1 mm), and the home configurations must be collision-free
+/// (check/kuka_scene.h: table, blocks, self, the other arm).
 void validateProblemGeometry(const core::Problem& problem, const std::string& file);
 
 /// core::readProblemFile followed by validateProblemGeometry.
