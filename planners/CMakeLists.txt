@@ -1,4 +1,4 @@
-# duet_planners: motion domains implementing core's MotionOracle (picker, later
+# duet_planners: motion domains implementing core's MotionOracle (picker,
 # Kuka), PRM roadmaps, dRRT*, two-disc coordination. Uses duet_core and duet_geometry.
 add_library(duet_planners
   src/version.cpp
@@ -10,6 +10,8 @@ add_library(duet_planners
   src/roadmap.cpp
   src/drrt.cpp
   src/picker_space.cpp
+  src/kuka_space.cpp
+  src/kuka_oracle.cpp
 )
 target_include_directories(duet_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duet_planners PUBLIC duet_core duet_geometry)

@@ -6,6 +6,7 @@ add_executable(planners_tests
   picker_generator_test.cpp
   drrt_test.cpp
   picker_drrt_test.cpp
+  kuka_oracle_test.cpp
 )
 target_link_libraries(planners_tests PRIVATE duet_planners duet_check Catch2::Catch2WithMain)
 target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
