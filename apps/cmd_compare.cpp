@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "collision_checked_oracle.h"
 #include "commands.h"
 #include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
@@ -34,7 +35,7 @@ struct CompareCommandOptions {
   std::string space = "general";
   double time_limit_s = 60.0;
   std::uint64_t seed = 1;
-  std::string planner = "fast";
+  std::string planner = "auto";
   std::string tour = "auto";
   std::string csv;
 };
@@ -151,9 +152,9 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
       ->delimiter(',');
   sub->add_option("--space", opts->space, "Plan space: paired or general")->capture_default_str()->check(CLI::IsMember({"paired", "general"}));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit per method, seconds")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--planner", opts->planner, "Motion planner: fast | fast-only | drrt | straight (see duet solve --help)")
+  sub->add_option("--planner", opts->planner, kPlannerHelp)
       ->capture_default_str()
-      ->check(CLI::IsMember({"fast", "fast-only", "drrt", "straight"}));
+      ->check(CLI::IsMember({"auto", "fast", "fast-only", "drrt", "straight"}));
   sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv, "Also write the table as CSV to this file (atomically)");

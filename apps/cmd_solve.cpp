@@ -1,7 +1,8 @@
 // duet solve PROBLEM: plan a rearrangement with one task-level method (core/
-// rearrangement.h) on the straight-line picker oracle with exact collision tests
-// (collision_checked_oracle.h). Every plan written is checked by the independent
-// plan checker first (the code behind `duet check`).
+// rearrangement.h) on the motion oracle of the problem's domain and --planner
+// (collision_checked_oracle.h: the picker planners, or the Kuka oracle of
+// planners/kuka_oracle.h). Every plan written is checked by the independent plan
+// checker first (the code behind `duet check`).
 // Exit 0 with a plan, 1 when the method found none (status says why), 2 bad input.
 #include <cmath>
 #include <cstdint>
@@ -32,7 +33,7 @@ struct SolveCommandOptions {
   std::string space = "general";
   double time_limit_s = 300.0;
   std::uint64_t seed = 1;
-  std::string planner = "fast";
+  std::string planner = "auto";
   std::string tour = "auto";
   std::string out;
   bool json = false;
@@ -125,12 +126,9 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str()
       ->check(CLI::IsMember({"paired", "general"}));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit, seconds")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--planner", opts->planner,
-                  "Motion planner: fast (shortest paths among obstacles, time-coordinated; dRRT* where that "
-                  "fails) | fast-only (no dRRT* fallback) | drrt (dRRT* on PRM* roadmaps for every operation, "
-                  "3 s per query) | straight (straight segments, colliding motions fail)")
+  sub->add_option("--planner", opts->planner, kPlannerHelp)
       ->capture_default_str()
-      ->check(CLI::IsMember({"fast", "fast-only", "drrt", "straight"}));
+      ->check(CLI::IsMember({"auto", "fast", "fast-only", "drrt", "straight"}));
   sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");

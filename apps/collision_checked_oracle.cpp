@@ -5,6 +5,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/geometry/closest_approach.h"
+#include "duet/planners/kuka_oracle.h"
 #include "duet/planners/picker_oracle.h"
 
 namespace duet::app {
@@ -69,10 +70,24 @@ core::MotionResult CollisionCheckedStraightLineOracle::computeTransit(const core
 
 std::unique_ptr<core::MotionOracle> makeCommandOracle(const core::Problem& problem, const std::string& planner,
                                                       const std::string& what) {
+  if (problem.domain == core::Domain::kKuka) {
+    if (planner == "auto" || planner == "drrt" || planner == "straight") {
+      planners::KukaOracle::Options options;
+      if (planner == "straight") options.planner = planners::KukaOracle::Options::Planner::kStraight;
+      try {
+        return std::make_unique<planners::KukaOracle>(problem, options);
+      } catch (const core::ModelError& e) {
+        throw core::InputError(what, "", e.what(), planner);
+      }
+    }
+    if (planner == "fast" || planner == "fast-only")
+      throw core::InputError(what, "", "a picker planner; a kuka problem takes auto, drrt or straight", planner);
+    throw core::InputError(what, "", "unknown planner (expected auto, drrt or straight for a kuka problem)", planner);
+  }
   if (planner == "straight") return std::make_unique<CollisionCheckedStraightLineOracle>(problem);
-  if (planner == "fast" || planner == "fast-only" || planner == "drrt") {
+  if (planner == "auto" || planner == "fast" || planner == "fast-only" || planner == "drrt") {
     planners::PickerOracle::Options options;
-    options.drrt_fallback = planner == "fast";
+    options.drrt_fallback = planner != "fast-only";
     if (planner == "drrt") options.planner = planners::PickerOracle::Options::Planner::kDrrt;
     try {
       return std::make_unique<planners::PickerOracle>(problem, options);
@@ -80,7 +95,7 @@ std::unique_ptr<core::MotionOracle> makeCommandOracle(const core::Problem& probl
       throw core::InputError(what, "", e.what(), planner);
     }
   }
-  throw core::InputError(what, "", "unknown planner (expected fast, fast-only, drrt or straight)", planner);
+  throw core::InputError(what, "", "unknown planner (expected auto, fast, fast-only, drrt or straight)", planner);
 }
 
 }  // namespace duet::app

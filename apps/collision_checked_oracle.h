@@ -34,16 +34,28 @@ class CollisionCheckedStraightLineOracle : public core::StraightLineOracle {
   core::MotionResult checked(core::MotionResult straight, const core::OperationPaths& paths) const;
 };
 
-/// The planner names `--planner` accepts: "fast" (planners::PickerOracle: shortest
-/// paths among the obstacles, coordinated in time, dRRT* where the coordination fails;
-/// the default), "fast-only" (the same without the dRRT* fallback), "drrt" (dRRT* for
-/// every operation, planners/drrt.h) and "straight" (the collision-checked
-/// straight-line oracle above).
-inline constexpr const char* kPlannerNames[] = {"fast", "fast-only", "drrt", "straight"};
+/// The planner names `--planner` accepts. "auto" (the default) is "fast" for a picker
+/// problem and "drrt" for a Kuka problem.
+///   picker: "fast" (planners::PickerOracle: shortest paths among the obstacles,
+///           coordinated in time, dRRT* where the coordination fails), "fast-only"
+///           (the same without the dRRT* fallback), "drrt" (dRRT* for every operation,
+///           planners/drrt.h) and "straight" (the collision-checked straight-line
+///           oracle above).
+///   kuka:   "drrt" (planners::KukaOracle: dRRT* over one PRM* per arm, 3 s per
+///           query) and "straight" (KukaOracle with joint-space straight segments,
+///           colliding motions fail); "fast" and "fast-only" are picker planners.
+inline constexpr const char* kPlannerNames[] = {"auto", "fast", "fast-only", "drrt", "straight"};
+/// The help text of the commands' --planner option.
+inline constexpr const char* kPlannerHelp =
+    "Motion planner: auto (fast for picker problems, drrt for kuka) | fast (picker: shortest paths among "
+    "obstacles, time-coordinated; dRRT* where that fails) | fast-only (picker: no dRRT* fallback) | drrt "
+    "(dRRT* on PRM* roadmaps for every operation, 3 s per query) | straight (straight segments, in joint "
+    "space for kuka; colliding motions fail)";
 
 /// The oracle named `planner` for `problem` (which must outlive it). Throws
-/// core::InputError (field `what`) for an unknown name or a problem the planner cannot
-/// take (e.g. invalid obstacle polygons).
+/// core::InputError (field `what`) for an unknown name, a planner of another domain or
+/// a problem the planner cannot take (e.g. invalid obstacle polygons, a Kuka arm in
+/// collision at its home).
 std::unique_ptr<core::MotionOracle> makeCommandOracle(const core::Problem& problem, const std::string& planner,
                                                       const std::string& what);
 

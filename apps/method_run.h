@@ -17,7 +17,7 @@ struct MethodRequest {
   core::PlanSpace space = core::PlanSpace::kGeneral;
   double time_limit_s = 300.0;  ///< seconds
   std::uint64_t seed = 1;       ///< random split
-  std::string planner = "fast"; ///< motion planner: fast | fast-only | drrt | straight (collision_checked_oracle.h)
+  std::string planner = "auto"; ///< motion planner: auto | fast | fast-only | drrt | straight (collision_checked_oracle.h)
   core::TourMethod tour = core::TourMethod::kAuto;  ///< tour stage of tom / single (tour_solver.h)
 };
 
