@@ -99,7 +99,7 @@ core::Problem handMade(int objects, bool wall) {
     b.centre.y = s.y - 0.12 * std::sin(bearing);
     b.centre.z = 0.35;
     b.centre.yaw = bearing;
-    b.size = {0.04, 0.25, 0.7};
+    b.size = {0.04, 0.16, 0.7};
     p.blocks.push_back(b);
   }
   return p;
@@ -252,6 +252,13 @@ planners::KukaOracle::Options drrtOptions(int vertices, long iterations) {
   o.prm.vertices = vertices;
   o.drrt.time_limit_s = 0.0;  // iteration limit only: deterministic
   o.drrt.max_iterations = iterations;
+  return o;
+}
+
+// The default planner (straight motion first, else dRRT*) on small roadmaps, deterministic.
+planners::KukaOracle::Options defaultOptions(int vertices, long iterations) {
+  planners::KukaOracle::Options o = drrtOptions(vertices, iterations);
+  o.straight_first = true;
   return o;
 }
 
@@ -421,7 +428,7 @@ TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm g
   for (const bool lazy : {false, true}) {
     for (const std::string method : {"tom", "milp", "exhaustive", "random", "single"}) {
       INFO((lazy ? "lazy " : "") << method);
-      planners::KukaOracle oracle(p, straightOptions());
+      planners::KukaOracle oracle(p, defaultOptions(300, 2000));
       auto m = core::makeMethod(method, 1);
       REQUIRE(m);
       const core::SolveResult r = core::solveRearrangement(
@@ -460,7 +467,7 @@ TEST_CASE("kuka oracle: a block walling off an object from one arm fails its mot
   const core::Problem open = handMade(4, false);
   const core::Problem walled = handMade(4, true);
   planners::KukaOracle free_oracle(open, straightOptions());
-  planners::KukaOracle oracle(walled, straightOptions());
+  planners::KukaOracle oracle(walled, defaultOptions(300, 2000));
   // Without the block arm 0 grasps the object; with it, it cannot, and arm 1 still can.
   REQUIRE(free_oracle.grasp(0, kWalled, false) != nullptr);
   INFO(oracle.unreachable(0, kWalled));
@@ -506,7 +513,14 @@ TEST_CASE("kuka spaces: the pair tests answer as testing every sample with Bulle
     core::Xoshiro256 rng(holding ? 11 : 7);
     int colliding_edges = 0, free_edges = 0, colliding_states = 0;
     for (int i = 0; i < 400; ++i) {
-      const Vec a0 = s0.sample(rng), a1 = s1.sample(rng);
+      // Both arms turned and tilted towards each other (q2 > 0 leans towards the
+      // base's +x, the other arm), so
+      // that a fair share of the states and edges collide.
+      Vec a0 = s0.sample(rng), a1 = s1.sample(rng);
+      a0[0] = rng.uniform(-0.6, 0.6);
+      a1[0] = rng.uniform(-0.6, 0.6);
+      a0[1] = rng.uniform(0.3, 1.8);
+      a1[1] = rng.uniform(0.3, 1.8);
       // Edges of 0.1 to 1 rad in random directions.
       const Vec d0 = s0.sample(rng) - a0, d1 = s1.sample(rng) - a1;
       const Vec b0 = a0 + rng.uniform(0.1, 1.0) * d0.normalized(), b1 = a1 + rng.uniform(0.1, 1.0) * d1.normalized();
@@ -529,3 +543,5 @@ TEST_CASE("kuka spaces: the pair tests answer as testing every sample with Bulle
     CHECK(colliding_states > 0);
   }
 }
+
+
