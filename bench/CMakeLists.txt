@@ -31,3 +31,8 @@ duet_target_warnings(duet_bench_drrt)
 add_executable(duet_bench_kuka_geometry kuka_geometry_bench.cpp)
 target_link_libraries(duet_bench_kuka_geometry PRIVATE duet_geometry)
 duet_target_warnings(duet_bench_kuka_geometry)
+
+# The Kuka MotionOracle on one problem: roadmap build and query times (docs/benchmarks.md, "Kuka oracle").
+add_executable(duet_bench_kuka_oracle kuka_oracle_bench.cpp)
+target_link_libraries(duet_bench_kuka_oracle PRIVATE duet_planners)
+duet_target_warnings(duet_bench_kuka_oracle)

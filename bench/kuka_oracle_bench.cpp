@@ -1,0 +1,109 @@
+// The Kuka MotionOracle on one problem file (docs/benchmarks.md, "Kuka oracle"):
+// roadmap build time per vertex count, then every transfer and the transits from and
+// to home planned once, with straight motions first (the default) and with dRRT* for
+// every query; per setting: queries planned / failed (and why: a grasp missing, the
+// arms colliding at an endpoint, no roadmap connection, no path within the limit), how
+// many were straight motions, total and largest query time, CPU seconds.
+//
+//   duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S]
+//                          [--iterations N]   (N > 0: iteration limit, no time limit)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "duet/core/io.h"
+#include "duet/planners/kuka_oracle.h"
+
+using namespace duet;
+
+namespace {
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+std::vector<int> parseList(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::stoi(item));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help") {
+    std::printf("usage: duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S] [--iterations N]\n");
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string file = argv[1];
+  std::vector<int> vertices{500, 1000, 2000};
+  double time_limit = 3.0;
+  long iterations = 0;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--vertices") vertices = parseList(argv[i + 1]);
+    else if (a == "--time-limit") time_limit = std::stod(argv[i + 1]);
+    else if (a == "--iterations") iterations = std::stol(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  const core::Problem problem = core::readProblemFile(file);
+  const int n = problem.numObjects();
+  std::vector<core::Transfer> transfers;
+  for (int a = core::kIdle; a < n; ++a)
+    for (int b = core::kIdle; b < n; ++b)
+      if (a != b) transfers.push_back(core::Transfer{{a, b}});
+  std::printf("%s: %d objects, %zu blocks, %zu transfers; dRRT* %s\n", file.c_str(), n, problem.blocks.size(),
+              transfers.size(), iterations > 0 ? ("iteration limit " + std::to_string(iterations)).c_str()
+                                               : ("time limit " + std::to_string(time_limit) + " s").c_str());
+  std::printf("%8s %9s %10s %8s %8s %9s %10s %10s %8s\n", "vertices", "straight1", "roadmap_s", "planned", "failed",
+              "straight", "total_s", "max_q_s", "cpu_s");
+  for (const int v : vertices) {
+    for (const bool straight_first : {true, false}) {
+      planners::KukaOracle::Options o;
+      o.prm.vertices = v;
+      o.straight_first = straight_first;
+      o.drrt.time_limit_s = iterations > 0 ? 0.0 : time_limit;
+      o.drrt.max_iterations = iterations;
+      const double cpu0 = cpuSeconds();
+      planners::KukaOracle oracle(problem, o);
+      oracle.roadmap(0);  // builds both
+      int planned = 0, failed = 0;
+      std::map<std::string, int> reasons;
+      double total = 0.0, largest = 0.0;
+      const auto timed = [&](auto&& query) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const core::MotionResult r = query();
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        total += s;
+        largest = std::max(largest, s);
+        ++(r.planned() ? planned : failed);
+        if (!r.planned()) {
+          const std::string& why = oracle.lastFailure();
+          for (const char* c : {"cannot grasp", "invalid_endpoint", "unreachable", "not_found"})
+            if (why.find(c) != std::string::npos) ++reasons[c];
+        }
+      };
+      for (const core::Transfer& t : transfers) {
+        timed([&] { return oracle.transfer(t); });
+        timed([&] { return oracle.transit(core::kHome, t); });
+        timed([&] { return oracle.transit(t, core::kHome); });
+      }
+      std::printf("%8d %9s %10.3f %8d %8d %9d %10.2f %10.3f %8.2f\n", v, straight_first ? "yes" : "no",
+                  oracle.roadmapBuildTime(), planned, failed, oracle.straightSuccesses(), total, largest,
+                  cpuSeconds() - cpu0);
+      std::printf("         failures:");
+      for (const auto& [why, count] : reasons) std::printf(" %s %d;", why.c_str(), count);
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
