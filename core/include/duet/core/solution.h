@@ -8,10 +8,11 @@
 // Paths. A path is a list of timed waypoints (t, q): t in seconds from the start of
 // the operation (the first waypoint has t = 0, times never decrease), q the arm's
 // configuration (the picker domain: the disc centre (x, y) in metres, table
-// frame). Motion between consecutive waypoints is linear in q and in t. An arm whose
+// frame; the Kuka domain: the 7 joint angles in radians). Motion between consecutive waypoints is linear in q and in t. An arm whose
 // path ends before the other arm's stays where its path ended until the operation
 // ends (at the later of the two last times). An arm that waits repeats its position.
-// A path's arc length is the sum of |q_{j+1} - q_j| (Euclidean, configuration space).
+// A path's arc length is the sum of |q_{j+1} - q_j| (Euclidean, configuration space:
+// metres for the picker, radians for the Kuka arms).
 #pragma once
 
 #include <string>
@@ -35,7 +36,7 @@ std::optional<SolveStatus> parseSolveStatus(std::string_view name);
 
 struct Waypoint {
   double t = 0.0;          ///< seconds from the operation's start
-  std::vector<double> q;   ///< configuration; picker: {x, y} in metres
+  std::vector<double> q;   ///< configuration; picker: {x, y} in metres; kuka: 7 joint angles, radians
 };
 
 /// One arm's part of one operation.
