@@ -153,9 +153,10 @@ double armMargin(const KukaArm& arm, const Eigen::VectorXd& q, const std::option
   return m;
 }
 
-// Reference margin between the two arms (arm 1 holds nothing).
+// Reference margin between the two arms. The box-box pair (both arms holding) uses
+// the separating-axis gap, so callers give arm 1 a box only at clearance 0.
 double pairMargin(const std::array<KukaArm, 2>& arms, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                  const std::optional<Box3>& held0, double gap) {
+                  const std::optional<Box3>& held0, const std::optional<Box3>& held1, double gap) {
   const std::vector<Capsule> a = arms[0].linkCapsules(q0);
   const std::vector<Capsule> b = arms[1].linkCapsules(q1);
   double m = std::numeric_limits<double>::infinity();
@@ -163,10 +164,16 @@ double pairMargin(const std::array<KukaArm, 2>& arms, const Eigen::VectorXd& q0,
     for (const Capsule& y : b)
       m = std::min(m, segmentSegment(x.a, x.b, y.a, y.b) - x.radius - y.radius - gap);
   }
-  if (held0) {
-    const Box3 h = worldBox(arms[0].tool(q0) * held0->pose, held0->half_extents);
-    for (const Capsule& y : b) m = std::min(m, segmentBox(y.a, y.b, h) - y.radius - gap);
+  std::optional<Box3> h0, h1;
+  if (held0) h0 = worldBox(arms[0].tool(q0) * held0->pose, held0->half_extents);
+  if (held1) h1 = worldBox(arms[1].tool(q1) * held1->pose, held1->half_extents);
+  if (h0) {
+    for (const Capsule& y : b) m = std::min(m, segmentBox(y.a, y.b, *h0) - y.radius - gap);
   }
+  if (h1) {
+    for (const Capsule& x : a) m = std::min(m, segmentBox(x.a, x.b, *h1) - x.radius - gap);
+  }
+  if (h0 && h1) m = std::min(m, boxBoxGap(*h0, *h1) - gap);
   return m;
 }
 
@@ -241,10 +248,11 @@ TEST_CASE("pairFree equals the exact reference on random configurations", "[kuka
     for (int s = 0; s < 500; ++s) {
       const Eigen::VectorXd q0 = s % 4 == 0 ? randomJoints(rng) : leaningJoints(rng);
       const Eigen::VectorXd q1 = s % 4 == 0 ? randomJoints(rng) : leaningJoints(rng);
-      std::optional<Box3> held;
+      std::optional<Box3> held, held1;
       if (s % 2 == 1) held = randomHeld(rng);
-      const double margin = pairMargin(arms, q0, q1, held, clearance);
-      const bool answer = world.pairFree(q0, q1, held);
+      if (clearance == 0.0 && s % 3 == 1) held1 = randomHeld(rng);
+      const double margin = pairMargin(arms, q0, q1, held, held1, clearance);
+      const bool answer = world.pairFree(q0, q1, held, held1);
       if (std::abs(margin) < kBand) {
         ++boundary;
         continue;
@@ -408,6 +416,19 @@ TEST_CASE("a held box may rest on the table but not sink into it", "[kuka][geome
   CHECK(atHeight(-0.0005));  // within contact_slack
   CHECK_FALSE(atHeight(-0.005));
   CHECK(atHeight(0.01));
+  // No clearance applies between the held box and the table: with a 2 cm clearance
+  // the resting box is still free, and the sunk one still is not.
+  ArmCollisionWorld::Options wide = scene.options;
+  wide.clearance = 0.02;
+  const ArmCollisionWorld spaced(arms, scene.table_min, scene.table_max, {}, wide);
+  Eigen::VectorXd seed(7);
+  seed << 0.0, 0.6, 0.0, 1.4, 0.0, 1.14, 0.0;
+  for (const double bottom : {0.0, -0.005}) {
+    const auto q = topDownIk(arms[0], V3(0.55, 0.1, bottom + 2.0 * half.z()), 0.3, seed);
+    REQUIRE(q.has_value());
+    REQUIRE(spaced.armFree(0, *q));
+    CHECK(spaced.armFree(0, *q, held) == (bottom == 0.0));
+  }
 }
 
 TEST_CASE("arm collision world rejects bad input", "[kuka][geometry][collision]") {
