@@ -53,6 +53,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "duet/geometry/polygon.h"  // GeometryError
+
 namespace duet::geometry {
 
 inline constexpr int kKukaDof = 7;
