@@ -176,3 +176,38 @@ TEST_CASE("duet solve --tour auto|exact|heuristic: the exact tour is never longe
   CHECK(s.duet("solve '" + pb.string() + "' --tour nosuch").code == 2);
   CHECK(s.duet("compare '" + pb.string() + "' --methods tom --planner straight --tour heuristic").code == 0);
 }
+
+TEST_CASE("duet solve on a kuka problem: the methods write plans that duet check accepts", "[apps][solve][kuka]") {
+  Scratch s;
+  const fs::path pb = s / "kuka.problem.json";
+  REQUIRE(s.duet("generate kuka -n 3 -s 2 --blocks 1 -o '" + pb.string() + "'").code == 0);
+  // Eager MILP and exhaustive search plan every motion (tens of dRRT* queries): the
+  // planner tests run them on a smaller roadmap; here their lazy variants.
+  for (const std::string run : {"tom", "tom --lazy", "milp --lazy", "exhaustive --lazy", "random", "single --lazy"}) {
+    INFO(run);
+    const fs::path sol = s / "kuka.solution.json";
+    fs::remove(sol);
+    const Result r = s.duet("solve '" + pb.string() + "' --method " + run + " --json -o '" + sol.string() + "'");
+    INFO(r.out << r.err);
+    REQUIRE((r.code == 0 || r.code == 1));
+    const Json j = Json::parse(r.out);
+    if (r.code == 1) {
+      // Only the random split may commit to an assignment whose motions fail.
+      CHECK(run == "random");
+      continue;
+    }
+    CHECK(j["status"] == "solved");
+    CHECK(j["planner_queries"].get<long>() > 0);
+    const Result c = s.duet("check '" + pb.string() + "' '" + sol.string() + "'");
+    INFO(c.out << c.err);
+    CHECK(c.code == 0);
+  }
+  // The straight planner: a plan or a clean "no plan" (transfers that drag the held
+  // object along the table fail), never an error.
+  const Result st = s.duet("solve '" + pb.string() + "' --planner straight --json");
+  CHECK((st.code == 0 || st.code == 1));
+  // Picker planners are refused for a kuka problem, with a message.
+  const Result bad = s.duet("solve '" + pb.string() + "' --planner fast");
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("kuka") != std::string::npos);
+}

@@ -2,7 +2,8 @@
 // estimates, and whole plans of the task-level methods, each re-checked here
 // independently of the planner: endpoints by forward kinematics, arc lengths from the
 // waypoints, and collisions sampled along the timed paths at a quarter of the
-// planner's resolution with a collision world built by the test itself.
+// planner's resolution with a collision world built by the test itself; whole plans
+// also by the plan checker of `duet check`.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "duet/check/plan_checker.h"
 #include "duet/core/random.h"
 #include "duet/core/rearrangement.h"
 #include "duet/geometry/arm_collision.h"
@@ -243,6 +245,10 @@ void requireValidPlan(const core::Problem& problem, const core::Solution& s, dou
   CHECK(where[0] == homeOf(problem, 0));
   CHECK(where[1] == homeOf(problem, 1));
   CHECK(s.cost == Approx(total).margin(1e-9));
+  // And the independent plan checker of `duet check` (its own sampling, clearance 0).
+  const check::CheckReport report = check::checkSolution(problem, s);
+  INFO((report.violations.empty() ? std::string() : report.violations.front().rule + ": " + report.violations.front().message));
+  CHECK(report.valid());
 }
 
 // dRRT* for every motion (no straight shortcut), deterministic.
