@@ -14,5 +14,7 @@ add_library(duet_planners
   src/kuka_oracle.cpp
 )
 target_include_directories(duet_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_planners PUBLIC duet_core duet_geometry)
+# duet_check: the Kuka scene (check/kuka_scene.h) is the checker's, so that planner and
+# checker build the same collision world from a problem.
+target_link_libraries(duet_planners PUBLIC duet_core duet_geometry PRIVATE duet_check)
 duet_target_warnings(duet_planners)

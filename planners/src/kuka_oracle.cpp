@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "duet/check/kuka_scene.h"
 #include "duet/core/errors.h"
 
 namespace duet::planners {
@@ -29,7 +31,17 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
     throw core::ModelError("KukaOracle: resolution must be > 0 radians");
   if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed))
     throw core::ModelError("KukaOracle: max_joint_speed must be > 0 rad/s");
-  world_ = std::make_unique<geometry::ArmCollisionWorld>(kukaWorld(problem, options.arm, options.world));
+  if (problem.domain != core::Domain::kKuka) {
+    throw core::ModelError(std::string("KukaOracle: domain must be kuka, got '") + core::domainName(problem.domain) +
+                           "'");
+  }
+  if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms))
+    throw core::ModelError("KukaOracle: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
+  try {
+    world_ = std::make_unique<geometry::ArmCollisionWorld>(check::kukaCollisionWorld(problem, options.world));
+  } catch (const std::invalid_argument& e) {  // geometry::GeometryError: a bad base or block
+    throw core::ModelError(std::string("KukaOracle: ") + e.what());
+  }
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     const core::Arm& arm = problem.arms[kk];
@@ -38,7 +50,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
       throw core::ModelError("KukaOracle: " + field + ": expected 7 joint angles, got " +
                              std::to_string(arm.home_joints.size()));
     }
-    home_[kk] = toState(arm.home_joints);
+    home_[kk] = check::jointVector(arm.home_joints);
     if (!geometry::KukaArm::withinLimits(home_[kk])) throw core::ModelError("KukaOracle: " + field + ": outside the joint limits");
     if (!heldSpace(k, core::kIdle).stateValid(home_[kk]))
       throw core::ModelError("KukaOracle: " + field + ": the arm is in collision at its home");
@@ -64,8 +76,9 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
       for (int e = 0; e < 2 && why.empty(); ++e) {
         const core::Pose& pose = e == 0 ? obj.start : obj.goal;
         const char* end = e == 0 ? "start" : "goal";
-        const std::optional<State> sol = geometry::topDownIk(world_->arm(k), graspPoint(obj, pose), pose.yaw.value_or(0.0),
-                                                             home_[kk], options_.ik);
+        const core::Point3 g = core::kukaGraspPoint(pose, obj.size);
+        const std::optional<State> sol = geometry::topDownIk(world_->arm(k), Eigen::Vector3d(g.x, g.y, g.z),
+                                                             pose.yaw.value_or(0.0), home_[kk], options_.ik);
         if (!sol) {
           why = std::string("no top-down IK solution at the ") + end;
         } else if (!heldSpace(k, core::kIdle).stateValid(*sol)) {
@@ -102,7 +115,7 @@ KukaArmSpace& KukaOracle::heldSpace(int arm, int object) {
   auto& slot = spaces_[static_cast<std::size_t>(arm)][object];
   if (!slot) {
     std::optional<geometry::Box3> held;
-    if (object != core::kIdle) held = heldBox(problem().objects[static_cast<std::size_t>(object)]);
+    if (object != core::kIdle) held = check::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
     slot = std::make_unique<KukaArmSpace>(*world_, arm, held, options_.resolution);
   }
   return *slot;

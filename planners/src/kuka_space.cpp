@@ -8,7 +8,6 @@
 #include <string>
 #include <utility>
 
-#include "duet/core/errors.h"
 
 namespace duet::planners {
 
@@ -153,64 +152,6 @@ bool KukaPairSpace::pairEdgeValid(const State& a0, const State& b0, const State&
     ++i;
   }
   return true;
-}
-
-Eigen::Isometry3d poseFrame(const core::Pose& pose) {
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-  f.translate(Eigen::Vector3d(pose.x, pose.y, pose.z));
-  f.rotate(Eigen::AngleAxisd(pose.yaw.value_or(0.0), Eigen::Vector3d::UnitZ()));
-  return f;
-}
-
-geometry::ArmCollisionWorld kukaWorld(const core::Problem& problem, const geometry::KukaArm::Options& arm_options,
-                                      const geometry::ArmCollisionWorld::Options& world_options) {
-  if (problem.domain != core::Domain::kKuka) {
-    throw core::ModelError(std::string("kuka scene: domain must be kuka, got '") + core::domainName(problem.domain) +
-                           "'");
-  }
-  if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms)) {
-    throw core::ModelError("kuka scene: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
-  }
-  std::vector<geometry::Box3> blocks;
-  for (std::size_t i = 0; i < problem.blocks.size(); ++i) {
-    const core::Block& b = problem.blocks[i];
-    geometry::Box3 box;
-    box.pose = poseFrame(b.centre);
-    box.half_extents = Eigen::Vector3d(b.size[0], b.size[1], b.size[2]) / 2.0;
-    if (!(box.half_extents.array() >= 0.0).all()) {
-      throw core::ModelError("kuka scene: blocks/" + std::to_string(i) + "/size: extents must be >= 0");
-    }
-    blocks.push_back(box);
-  }
-  try {
-    std::array<geometry::KukaArm, 2> arms{geometry::KukaArm(poseFrame(problem.arms[0].base), arm_options),
-                                          geometry::KukaArm(poseFrame(problem.arms[1].base), arm_options)};
-    return geometry::ArmCollisionWorld(std::move(arms), Eigen::Vector2d(problem.table.min.x, problem.table.min.y),
-                                       Eigen::Vector2d(problem.table.max.x, problem.table.max.y), std::move(blocks),
-                                       world_options);
-  } catch (const core::ModelError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {  // geometry::GeometryError
-    throw core::ModelError(std::string("kuka scene: ") + e.what());
-  }
-}
-
-Eigen::Vector3d graspPoint(const core::Object& object, const core::Pose& pose) {
-  return {pose.x, pose.y, pose.z + object.size[2]};
-}
-
-geometry::Box3 heldBox(const core::Object& object) {
-  geometry::Box3 box;
-  box.half_extents = Eigen::Vector3d(object.size[0], object.size[1], object.size[2]) / 2.0;
-  box.pose = Eigen::Isometry3d::Identity();
-  box.pose.translate(Eigen::Vector3d(0.0, 0.0, object.size[2] / 2.0));
-  return box;
-}
-
-State toState(const std::vector<double>& q) {
-  State s(static_cast<Eigen::Index>(q.size()));
-  for (std::size_t i = 0; i < q.size(); ++i) s[static_cast<Eigen::Index>(i)] = q[i];
-  return s;
 }
 
 }  // namespace duet::planners

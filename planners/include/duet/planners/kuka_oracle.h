@@ -6,7 +6,7 @@
 // Configurations. Arm k waits at its home joints (core::Arm::home_joints). An object is
 // grasped top-down, once per pose: the grasp configuration of arm k at the object's
 // start (goal) is topDownIk with the tool point at the centre of the object's top face
-// (kuka_space.h, graspPoint) and yaw = the pose's yaw, seeded from the arm's home
+// (core::kukaGraspPoint) and yaw = the pose's yaw, seeded from the arm's home
 // joints (so the grasps of one arm are all "the same elbow"). They are computed once,
 // in the constructor. An object is unreachable for an arm when either grasp has no IK
 // solution, or the arm is in collision there with or without the object in hand;
@@ -34,7 +34,11 @@
 //                    held box) or the arms collide on it (KukaPairSpace). Fast, no
 //                    roadmap; lengths are the endpoint distances.
 //
-// Held objects. An arm carrying object o has the box heldBox(o) rigidly in its tool
+// Scene. check/kuka_scene.h builds the collision world (arms with the default arm
+// model, table, blocks) and the held boxes, as `duet check` does; only the clearance
+// differs (Options::world).
+//
+// Held objects. An arm carrying object o has the box check::heldBox(o.size) rigidly in its tool
 // frame for the whole transfer. The roadmaps keep one set of vertices per arm (built
 // once, for the empty hand), but edge validity is a property of the holding state: for
 // every object o an arm carries, the oracle keeps a copy of the arm's roadmap (same
@@ -93,7 +97,6 @@ class KukaOracle : public core::MotionOracle {
     double max_joint_speed = 1.0;                ///< rad/s (joint-space norm), > 0
     PrmOptions prm = defaultPrm();               ///< per arm (arm k uses seed prm.seed + k); edges always lazy
     DrrtOptions drrt;                            ///< per query (3 s by default)
-    geometry::KukaArm::Options arm;              ///< tool length, link radii
     /// Clearance, contact slack, table. The clearance defaults to a safety margin of
     /// 5 mm (the checker, `duet check`, asks for 0): edges are tested at samples, and
     /// the checker samples elsewhere along the same path (see docs/kuka.md).

@@ -14,7 +14,7 @@
 //                endpoints included, are valid. Between those states nothing is
 //                tested: the result is as fine as the resolution.
 // A space is bound to one holding state: `held` is the box the arm carries (tool frame,
-// heldBox below) or none. The oracle keeps one space per holding state, so that edge
+// check/kuka_scene.h, heldBox) or none. The oracle keeps one space per holding state, so that edge
 // checks cached in a roadmap are never reused for another holding state.
 //
 // Two arms (KukaPairSpace): pairStateValid is pairFree(q0, q1, held0, held1); on a
@@ -35,14 +35,8 @@
 // is the one of testing every sample, at a fraction of the cost when the arms are far
 // apart (the usual case, bases 1.1 m apart).
 //
-// Scene helpers. kukaWorld builds the ArmCollisionWorld of a Kuka problem: arm k at
-// its base pose (core::Arm::base: x, y, z, yaw about z), the table rectangle, every
-// block (core::Block) as a Box3 at its centre and yaw. graspPoint is where the tool
-// point meets an object (the centre of its top face: pose x, y and z + size z, since
-// pose z is the height of the bottom face). heldBox is the object carried in a
-// top-down grasp, in the tool frame: the tool z axis points down into the object, the
-// tool x axis lies along the object's x axis (yaw = object yaw), so the box is
-// axis-aligned in the tool frame with its centre size.z / 2 along tool z.
+// The scene of a Kuka problem (arms at their bases, table, blocks, the box an arm
+// holds) comes from check/kuka_scene.h, the definitions `duet check` uses.
 //
 // Not thread-safe (ArmCollisionWorld is not); deterministic.
 #include <array>
@@ -52,7 +46,6 @@
 
 #include <Eigen/Geometry>
 
-#include "duet/core/model.h"
 #include "duet/geometry/arm_collision.h"
 #include "duet/geometry/kuka_arm.h"
 #include "duet/planners/config_space.h"
@@ -107,24 +100,5 @@ class KukaPairSpace : public ArmPairSpace {
   double clearance_;
   std::array<double, 2> rho_{0.0, 0.0};  ///< metres per radian of |dq|_1
 };
-
-/// World <- frame transform of a pose: translation (x, y, z), rotation yaw (0 when
-/// absent) about z.
-Eigen::Isometry3d poseFrame(const core::Pose& pose);
-
-/// The collision scene of a Kuka problem (see the header comment). Throws
-/// core::ModelError naming the field when the problem is not a Kuka problem with two
-/// arms, or a block has a negative extent; geometry errors are passed on as ModelError.
-geometry::ArmCollisionWorld kukaWorld(const core::Problem& problem, const geometry::KukaArm::Options& arm_options = {},
-                                      const geometry::ArmCollisionWorld::Options& world_options = {});
-
-/// The tool point of a top-down grasp of `object` resting at `pose` (its start or goal).
-Eigen::Vector3d graspPoint(const core::Object& object, const core::Pose& pose);
-
-/// The box `object` forms in the tool frame while it is carried (header comment).
-geometry::Box3 heldBox(const core::Object& object);
-
-/// Joint vector of a waypoint / State conversions.
-State toState(const std::vector<double>& q);
 
 }  // namespace duet::planners
