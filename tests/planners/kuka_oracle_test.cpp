@@ -305,69 +305,52 @@ TEST_CASE("kuka oracle: grasps are top-down at the objects' top faces and collis
   }
 }
 
+namespace {
+
+// Where arm k stands before (`before`) or after transfer t: the grasp of its object at
+// the start / goal, or its home.
+Vec standAt(const planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k, bool before) {
+  const int o = t.object[static_cast<std::size_t>(k)];
+  return o == core::kIdle ? homeOf(p, k) : *oracle.grasp(k, o, !before);
+}
+
+// Plans the transfer (`from` only) or the transit from -> to; when it plans, checks the
+// estimate (at most the length), the arc lengths, the endpoints, an idle arm at home,
+// and re-checks the paths at a quarter of the resolution. Returns whether it planned.
+bool checkMotion(planners::KukaOracle& oracle, const core::Problem& p, const Scene& scene, const core::Transfer& from,
+                 const std::optional<core::Transfer>& to) {
+  const bool transfer = !to;
+  const core::OperationLengths est = transfer ? oracle.estimateTransfer(from) : oracle.estimateTransit(from, *to);
+  const core::MotionResult r = transfer ? oracle.transfer(from) : oracle.transit(from, *to);
+  if (!r.planned()) return false;
+  const core::OperationPaths paths = transfer ? oracle.transferPaths(from) : oracle.transitPaths(from, *to);
+  for (int k = 0; k < 2; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    CHECK(est[kk] <= r.length[kk] + 1e-9);
+    CHECK(pathLength(paths[kk]) == Approx(r.length[kk]).margin(1e-9));
+    CHECK(toVec(paths[kk].front().q) == (transfer ? standAt(oracle, p, from, k, true) : standAt(oracle, p, from, k, false)));
+    CHECK(toVec(paths[kk].back().q) == (transfer ? standAt(oracle, p, from, k, false) : standAt(oracle, p, *to, k, true)));
+    if (transfer && from.object[kk] == core::kIdle)
+      for (const core::Waypoint& w : paths[kk]) CHECK(toVec(w.q) == homeOf(p, k));
+  }
+  const std::array<int, 2> held = transfer ? from.object : std::array<int, 2>{core::kIdle, core::kIdle};
+  CHECK(recheck(scene, paths, held, oracle.options().resolution / 4, oracle.options().max_joint_speed) == "");
+  return true;
+}
+
+}  // namespace
+
 TEST_CASE("kuka oracle: straight motions start and end right, lengths match, re-checked finer", "[planners][kuka]") {
   const core::Problem p = handMade(4, false);
   planners::KukaOracle oracle(p, straightOptions());
   const Scene scene(p);
-  const double speed = oracle.options().max_joint_speed;
-  const std::vector<core::Transfer> transfers = allTransfers(p.numObjects());
   int planned = 0, failed = 0;
-  for (const core::Transfer& t : transfers) {
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
     INFO("transfer (" << t.object[0] << ", " << t.object[1] << ")");
-    const core::OperationLengths est = oracle.estimateTransfer(t);
-    const core::MotionResult r = oracle.transfer(t);
-    if (!r.planned()) {
-      ++failed;
-      continue;
-    }
-    ++planned;
-    const core::OperationPaths paths = oracle.transferPaths(t);
-    for (int k = 0; k < 2; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      CHECK(est[kk] <= r.length[kk] + 1e-12);
-      CHECK(pathLength(paths[kk]) == Approx(r.length[kk]).margin(1e-9));
-      const int o = t.object[kk];
-      if (o == core::kIdle) {
-        CHECK(paths[kk].size() == 1);
-        CHECK(toVec(paths[kk].front().q) == homeOf(p, k));
-      } else {
-        CHECK(toVec(paths[kk].front().q) == *oracle.grasp(k, o, false));
-        CHECK(toVec(paths[kk].back().q) == *oracle.grasp(k, o, true));
-      }
-    }
-    CHECK(recheck(scene, paths, t.object, oracle.options().resolution / 4, speed) == "");
-  }
-  // Transits from home to every transfer and back.
-  for (const core::Transfer& t : transfers) {
-    for (int dir = 0; dir < 2; ++dir) {
-      const core::Transfer& from = dir == 0 ? core::kHome : t;
-      const core::Transfer& to = dir == 0 ? t : core::kHome;
-      const core::OperationLengths est = oracle.estimateTransit(from, to);
-      const core::MotionResult r = oracle.transit(from, to);
-      if (!r.planned()) {
-        ++failed;
-        continue;
-      }
-      ++planned;
-      const core::OperationPaths paths = oracle.transitPaths(from, to);
-      for (int k = 0; k < 2; ++k) {
-        const auto kk = static_cast<std::size_t>(k);
-        CHECK(est[kk] <= r.length[kk] + 1e-12);
-        CHECK(pathLength(paths[kk]) == Approx(r.length[kk]).margin(1e-9));
-        const int o = t.object[kk];
-        const Vec& home = homeOf(p, k);
-        const Vec& first = toVec(paths[kk].front().q);
-        const Vec& last = toVec(paths[kk].back().q);
-        if (dir == 0) {
-          CHECK(first == home);
-          CHECK(last == (o == core::kIdle ? home : *oracle.grasp(k, o, false)));
-        } else {
-          CHECK(first == (o == core::kIdle ? home : *oracle.grasp(k, o, true)));
-          CHECK(last == home);
-        }
-      }
-      CHECK(recheck(scene, paths, {core::kIdle, core::kIdle}, oracle.options().resolution / 4, speed) == "");
-    }
+    // The transfer and the transits from home to it and back.
+    ++(checkMotion(oracle, p, scene, t, std::nullopt) ? planned : failed);
+    ++(checkMotion(oracle, p, scene, core::kHome, t) ? planned : failed);
+    ++(checkMotion(oracle, p, scene, t, core::kHome) ? planned : failed);
   }
   INFO(planned << " planned, " << failed << " failed");
   CHECK(planned > 0);
@@ -378,46 +361,16 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
   const core::Problem p = handMade(3, false);
   planners::KukaOracle oracle(p, drrtOptions(300, 3000));
   const Scene scene(p);
-  const double speed = oracle.options().max_joint_speed;
-  std::vector<std::pair<core::Transfer, core::Transfer>> transits;
   const std::vector<core::Transfer> transfers{{{0, 1}}, {{2, core::kIdle}}, {{core::kIdle, 2}}, {{1, 0}}};
   int planned = 0;
   for (const core::Transfer& t : transfers) {
     INFO("transfer (" << t.object[0] << ", " << t.object[1] << "): " << oracle.lastFailure());
-    const core::OperationLengths est = oracle.estimateTransfer(t);
-    const core::MotionResult r = oracle.transfer(t);
-    transits.push_back({core::kHome, t});
-    transits.push_back({t, core::kHome});
-    if (!r.planned()) continue;
-    ++planned;
-    const core::OperationPaths paths = oracle.transferPaths(t);
-    for (int k = 0; k < 2; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      CHECK(est[kk] <= r.length[kk] + 1e-9);
-      CHECK(pathLength(paths[kk]) == Approx(r.length[kk]).margin(1e-9));
-      const int o = t.object[kk];
-      CHECK(toVec(paths[kk].front().q) == (o == core::kIdle ? homeOf(p, k) : *oracle.grasp(k, o, false)));
-      CHECK(toVec(paths[kk].back().q) == (o == core::kIdle ? homeOf(p, k) : *oracle.grasp(k, o, true)));
-      if (o == core::kIdle)
-        for (const core::Waypoint& w : paths[kk]) CHECK(toVec(w.q) == homeOf(p, k));
-    }
-    CHECK(recheck(scene, paths, t.object, oracle.options().resolution / 4, speed) == "");
+    planned += checkMotion(oracle, p, scene, t, std::nullopt);
+    planned += checkMotion(oracle, p, scene, core::kHome, t);
+    planned += checkMotion(oracle, p, scene, t, core::kHome);
   }
-  transits.push_back({transfers[0], transfers[1]});
-  transits.push_back({transfers[1], transfers[3]});
-  for (const auto& [from, to] : transits) {
-    const core::OperationLengths est = oracle.estimateTransit(from, to);
-    const core::MotionResult r = oracle.transit(from, to);
-    if (!r.planned()) continue;
-    ++planned;
-    const core::OperationPaths paths = oracle.transitPaths(from, to);
-    for (int k = 0; k < 2; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      CHECK(est[kk] <= r.length[kk] + 1e-9);
-      CHECK(pathLength(paths[kk]) == Approx(r.length[kk]).margin(1e-9));
-    }
-    CHECK(recheck(scene, paths, {core::kIdle, core::kIdle}, oracle.options().resolution / 4, speed) == "");
-  }
+  planned += checkMotion(oracle, p, scene, transfers[0], transfers[1]);
+  planned += checkMotion(oracle, p, scene, transfers[1], transfers[3]);
   CHECK(planned >= 6);
   // Estimates asked again after the planning (more edges known invalid) stay admissible.
   for (const core::Transfer& t : transfers) {
