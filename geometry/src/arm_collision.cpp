@@ -262,6 +262,8 @@ ArmCollisionWorld::~ArmCollisionWorld() = default;
 ArmCollisionWorld::ArmCollisionWorld(ArmCollisionWorld&&) noexcept = default;
 ArmCollisionWorld& ArmCollisionWorld::operator=(ArmCollisionWorld&&) noexcept = default;
 
+const ArmCollisionWorld::Options& ArmCollisionWorld::options() const { return impl_->options; }
+
 const KukaArm& ArmCollisionWorld::arm(int k) const {
   impl_->checkArm(k);
   return impl_->arms[k];

@@ -173,7 +173,7 @@ Roadmap& KukaOracle::heldRoadmap(int arm, int object) {
 KukaOracle::PairPlanner& KukaOracle::pairPlanner(int held0, int held1) {
   PairPlanner& p = planners_[{held0, held1}];
   if (!p.drrt) {
-    p.space = std::make_unique<KukaPairSpace>(heldSpace(0, held0), heldSpace(1, held1), options_.world.clearance);
+    p.space = std::make_unique<KukaPairSpace>(heldSpace(0, held0), heldSpace(1, held1));
     p.drrt = std::make_unique<DrrtPlanner>(heldRoadmap(0, held0), heldRoadmap(1, held1), *p.space);
   }
   return p;
@@ -269,7 +269,7 @@ core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, cons
       return {core::MotionStatus::kFailed, {0.0, 0.0}};
     }
   }
-  const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held), options_.world.clearance);
+  const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
   if (!pair.pairEdgeValid(*q[0].from, *q[0].to, *q[1].from, *q[1].to)) {
     last_failure_ = what + ": straight: the arms collide";
     return {core::MotionStatus::kFailed, {0.0, 0.0}};

@@ -99,12 +99,14 @@ constexpr double kBoundSlack = 1e-6;  // metres: round-off allowance of the dist
 
 }  // namespace
 
-KukaPairSpace::KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1, double clearance)
-    : arm0_(arm0), arm1_(arm1), resolution_(std::min(arm0.resolution(), arm1.resolution())), clearance_(clearance) {
+KukaPairSpace::KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1)
+    : arm0_(arm0),
+      arm1_(arm1),
+      resolution_(std::min(arm0.resolution(), arm1.resolution())),
+      clearance_(arm0.world().options().clearance) {
   if (arm0.armIndex() != 0 || arm1.armIndex() != 1)
     throw std::invalid_argument("KukaPairSpace: expects the spaces of arm 0 and arm 1, in this order");
   if (&arm0.world() != &arm1.world()) throw std::invalid_argument("KukaPairSpace: the arm spaces use different worlds");
-  if (!(clearance >= 0.0)) throw std::invalid_argument("KukaPairSpace: clearance must be >= 0");
   rho_[0] = displacementBound(arm0.world().arm(0), arm0.held());
   rho_[1] = displacementBound(arm1.world().arm(1), arm1.held());
 }

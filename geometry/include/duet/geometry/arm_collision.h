@@ -82,6 +82,8 @@ class ArmCollisionWorld {
   ArmCollisionWorld& operator=(const ArmCollisionWorld&) = delete;
 
   const KukaArm& arm(int k) const;
+  /// The options the world was built with (clearance, contact slack, table).
+  const Options& options() const;
 
   /// Arm k (0 or 1) alone at q against the table, the obstacles and itself.
   /// Throws GeometryError for k outside {0, 1}, q.size() != 7, a non-finite q or a

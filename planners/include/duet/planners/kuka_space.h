@@ -82,10 +82,9 @@ class KukaArmSpace : public ArmSpace {
 class KukaPairSpace : public ArmPairSpace {
  public:
   /// arm0 must be arm 0 and arm1 arm 1 of the same world; both must outlive this
-  /// object. `clearance` must be the world's ArmCollisionWorld::Options::clearance
-  /// (the distance bound is compared with it). Throws std::invalid_argument for the
-  /// wrong arms or a negative clearance.
-  KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1, double clearance = 0.0);
+  /// object. The distance bound is compared with the world's clearance
+  /// (ArmCollisionWorld::options()). Throws std::invalid_argument for the wrong arms.
+  KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1);
   const ArmSpace& arm(int k) const override;
   bool pairStateValid(const State& q0, const State& q1) const override;
   bool pairEdgeValid(const State& a0, const State& b0, const State& a1, const State& b1) const override;
@@ -97,7 +96,7 @@ class KukaPairSpace : public ArmPairSpace {
   const KukaArmSpace& arm0_;
   const KukaArmSpace& arm1_;
   double resolution_;
-  double clearance_;
+  double clearance_;  ///< the world's clearance, metres
   std::array<double, 2> rho_{0.0, 0.0};  ///< metres per radian of |dq|_1
 };
 
