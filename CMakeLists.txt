@@ -44,6 +44,7 @@ if(DUET_BUILD_TESTS)
   enable_testing()
 endif()
 
+add_subdirectory(base)
 add_subdirectory(milp)
 add_subdirectory(geometry)
 add_subdirectory(core)

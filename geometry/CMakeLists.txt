@@ -1,6 +1,6 @@
 # duet_geometry: planar geometry (CGAL inside .cpp files only), closest approach
-# of moving discs, Kuka arm kinematics (NLopt IK) and Bullet arm collision. Uses no
-# other duet target. CGAL appears in src/cgal_ops.cpp only (one heavy translation
+# of moving discs, Kuka arm kinematics (NLopt IK) and Bullet arm collision. Uses only
+# duet_base. CGAL appears in src/cgal_ops.cpp only (one heavy translation
 # unit), Bullet in src/arm_collision.cpp only, NLopt in src/kuka_ik.cpp only.
 add_library(duet_geometry
   src/version.cpp
@@ -17,14 +17,14 @@ target_include_directories(duet_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 # one file that includes each: object libraries folded into duet_geometry, so the
 # other files (the CGAL one above all) keep their flags and their ccache entries.
 add_library(duet_geometry_bullet OBJECT src/arm_collision.cpp)
-target_link_libraries(duet_geometry_bullet PRIVATE Eigen3::Eigen PkgConfig::BULLET)
+target_link_libraries(duet_geometry_bullet PRIVATE duet_base Eigen3::Eigen PkgConfig::BULLET)
 add_library(duet_geometry_nlopt OBJECT src/kuka_ik.cpp)
-target_link_libraries(duet_geometry_nlopt PRIVATE Eigen3::Eigen NLopt::nlopt)
+target_link_libraries(duet_geometry_nlopt PRIVATE duet_base Eigen3::Eigen NLopt::nlopt)
 foreach(part duet_geometry_bullet duet_geometry_nlopt)
   target_include_directories(${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
   duet_target_warnings(${part})
 endforeach()
-target_link_libraries(duet_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL duet_geometry_bullet duet_geometry_nlopt)
+target_link_libraries(duet_geometry PUBLIC duet_base Eigen3::Eigen PRIVATE CGAL::CGAL duet_geometry_bullet duet_geometry_nlopt)
 duet_target_warnings(duet_geometry)
 # GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
 # traits object of Polygon_2::is_simple): not our code, silence it for this file.

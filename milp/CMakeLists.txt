@@ -1,5 +1,5 @@
 # duet_milp: LP dual simplex on a SuiteSparse LU, branch-and-cut, MPS I/O, TSP models.
-# Uses no other duet target.
+# Uses duet_base only.
 add_library(duet_milp
   src/lp_model.cpp
   src/mps_reader.cpp
@@ -14,7 +14,7 @@ add_library(duet_milp
   src/lp_solve.cpp
 )
 target_include_directories(duet_milp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_milp PUBLIC fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)
+target_link_libraries(duet_milp PUBLIC duet_base fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)
 duet_target_warnings(duet_milp)
 
 # TSP building blocks (duet/milp/tsp): TSPLIB I/O, exact references, assignment

@@ -8,7 +8,7 @@
 namespace duet::core {
 
 InputError::InputError(std::string file, std::string pointer, std::string what, std::string value)
-    : std::runtime_error(file + (pointer.empty() ? std::string() : ": " + pointer) + ": " + what +
+    : duet::InputError(file + (pointer.empty() ? std::string() : ": " + pointer) + ": " + what +
                          (value.empty() ? std::string() : " (value " + value + ")")),
       file_(std::move(file)),
       pointer_(std::move(pointer)),

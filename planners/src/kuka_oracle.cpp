@@ -39,7 +39,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
     throw core::ModelError("KukaOracle: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
   try {
     world_ = std::make_unique<geometry::ArmCollisionWorld>(check::kukaCollisionWorld(problem, options.world));
-  } catch (const std::invalid_argument& e) {  // geometry::GeometryError: a bad base or block
+  } catch (const geometry::GeometryError& e) {  // a bad base or block
     throw core::ModelError(std::string("KukaOracle: ") + e.what());
   }
   for (int k = 0; k < core::kNumArms; ++k) {

@@ -2,8 +2,9 @@
 // what an algorithm concluded is a Result::status value, never an exception.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "duet/base/error.h"
 
 namespace duet::core {
 
@@ -12,7 +13,7 @@ namespace duet::core {
 /// The message has the form `FILE: POINTER: what is wrong (value V)` where POINTER
 /// is an RFC 6901 JSON pointer such as `/objects/3/radius` ("" for the whole
 /// document). The parts are also available separately for programmatic use.
-class InputError : public std::runtime_error {
+class InputError : public duet::InputError {
  public:
   InputError(std::string file, std::string pointer, std::string what, std::string value = {});
 
@@ -33,9 +34,9 @@ class InputError : public std::runtime_error {
 
 /// A model that violates an invariant of the core API (e.g. an object index out of
 /// range in a Plan given to planCost).
-class ModelError : public std::invalid_argument {
+class ModelError : public duet::InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using duet::InputError::InputError;
 };
 
 }  // namespace duet::core

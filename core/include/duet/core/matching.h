@@ -23,12 +23,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "duet/base/error.h"
+
 namespace duet::core {
 
 /// Invalid input to the matching (odd n, wrong matrix size, asymmetric or NaN costs).
-class MatchingError : public std::invalid_argument {
+class MatchingError : public duet::InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using duet::InputError::InputError;
 };
 
 enum class MatchingStatus {

@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "duet/base/error.h"
+
 namespace duet::geometry {
 
 using Point2 = Eigen::Vector2d;
@@ -34,9 +36,9 @@ struct PolygonWithHoles {
 
 /// Misuse or bad input of the geometry module (non-simple polygon, negative
 /// radius, NaN coordinate, ...). The message names the object, field and value.
-class GeometryError : public std::invalid_argument {
+class GeometryError : public duet::InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using duet::InputError::InputError;
 };
 
 /// 2-D cross product a.x*b.y - a.y*b.x (twice the signed area of (0, a, b)).

@@ -2,21 +2,22 @@
 // throw; what an algorithm concluded is a Result::status, never an exception).
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "duet/base/error.h"
 
 namespace duet::milp {
 
 /// An inconsistent model or invalid argument given to a solver.
-class ModelError : public std::invalid_argument {
+class ModelError : public duet::InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using duet::InputError::InputError;
 };
 
 /// A file that cannot be read: the message names the file, line and token.
-class ParseError : public std::runtime_error {
+class ParseError : public duet::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using duet::InputError::InputError;
 };
 
 }  // namespace duet::milp

@@ -59,6 +59,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "duet/base/error.h"
+
 namespace duet::planners {
 
 using Point2 = Eigen::Vector2d;
@@ -73,9 +75,9 @@ struct TimedPoint {
 using TimedPath = std::vector<TimedPoint>;
 
 /// Misuse or bad input (empty path, non-finite point, negative radius, bad option).
-class CoordinationError : public std::invalid_argument {
+class CoordinationError : public duet::InputError {
  public:
-  using std::invalid_argument::invalid_argument;
+  using duet::InputError::InputError;
 };
 
 struct CoordinationOptions {
