@@ -145,6 +145,7 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
       result.nodes = x.stats.nodes;
       break;
     case milp::tsp::TspStatus::time_limit:
+    case milp::tsp::TspStatus::interrupted:
     case milp::tsp::TspStatus::numerical_error:
       take_tour();
       if (result.hasTour()) result.status = TourStatus::kFeasible;

@@ -29,6 +29,7 @@ std::string_view toString(MipStatus s) {
     case MipStatus::time_limit: return "time_limit";
     case MipStatus::node_limit: return "node_limit";
     case MipStatus::numerical_error: return "numerical_error";
+    case MipStatus::interrupted: return "interrupted";
   }
   return "unknown";
 }

@@ -23,6 +23,7 @@ std::string_view toString(TspStatus status) {
     case TspStatus::infeasible: return "infeasible";
     case TspStatus::time_limit: return "time_limit";
     case TspStatus::numerical_error: return "numerical_error";
+    case TspStatus::interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -470,6 +471,10 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
     case MipStatus::node_limit:
     case MipStatus::not_solved:
       result.status = TspStatus::time_limit;
+      result.bound = std::min(bound, result.length);
+      break;
+    case MipStatus::interrupted:
+      result.status = TspStatus::interrupted;
       result.bound = std::min(bound, result.length);
       break;
     case MipStatus::unbounded:

@@ -55,6 +55,7 @@
 #include <string_view>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/milp/lp_model.h"
 #include "duet/milp/lp_solution.h"
 
@@ -103,6 +104,10 @@ class DualSimplex {
     double pivot_tol = 1e-7;               ///< smallest |pivot| accepted in a ratio test
     double harris_tol_factor = 1.0;        ///< Harris relaxation = factor * feasibility tolerance
     double time_limit_s = 1e30;            ///< wall-clock limit of one solve(), seconds
+    /// The caller's termination condition (deadline + cancel flag, duet/base/termination.h),
+    /// honoured together with time_limit_s: whichever comes first ends the solve with
+    /// LpStatus::time_limit or LpStatus::interrupted. Default: never.
+    duet::Termination termination{};
     std::int64_t iteration_limit = INT64_MAX;  ///< simplex iterations of one solve()
     int refactor_interval = 100;           ///< LU refactorisation after this many updates
     /// Keep a factorisation that has etas across solves (warm start after bound or

@@ -24,6 +24,7 @@ enum class LpStatus : std::uint8_t {
   time_limit,
   iteration_limit,
   numerical_error,
+  interrupted,  ///< stopped by the cancel flag of the Termination (Ctrl-C, a user cancel)
 };
 inline std::string_view toString(LpStatus s) {
   switch (s) {
@@ -34,6 +35,7 @@ inline std::string_view toString(LpStatus s) {
     case LpStatus::time_limit: return "time_limit";
     case LpStatus::iteration_limit: return "iteration_limit";
     case LpStatus::numerical_error: return "numerical_error";
+    case LpStatus::interrupted: return "interrupted";
   }
   return "unknown";
 }

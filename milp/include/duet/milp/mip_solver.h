@@ -56,6 +56,7 @@
 #include <string_view>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/milp/constraint_handler.h"
 #include "duet/milp/dual_simplex.h"
 #include "duet/milp/lp_model.h"
@@ -71,6 +72,7 @@ enum class MipStatus : std::uint8_t {
   time_limit,   ///< stopped by Options::time_limit_s (incumbent, bound and gap are valid)
   node_limit,   ///< stopped by Options::node_limit
   numerical_error,  ///< an LP could not be solved and the search could not go on safely
+  interrupted,  ///< stopped by the cancel flag of Options::termination (incumbent, bound and gap are valid)
 };
 [[nodiscard]] std::string_view toString(MipStatus status);
 
@@ -103,6 +105,10 @@ class MipSolver {
   struct Options {
     // ---- limits ----
     double time_limit_s = 1e30;          ///< wall clock, seconds
+    /// The caller's termination condition (duet/base/termination.h), honoured together
+    /// with time_limit_s down to every node LP: the deadline ends the search with
+    /// time_limit, the cancel flag with interrupted. Default: never.
+    duet::Termination termination{};
     std::int64_t node_limit = INT64_MAX; ///< nodes whose LP was solved
     double relative_gap = 1e-6;          ///< stop when gap <= this
     double absolute_gap = 1e-6;          ///< stop when incumbent - bound <= this (objective units)

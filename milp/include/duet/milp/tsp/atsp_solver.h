@@ -50,6 +50,7 @@
 #include <string>
 #include <string_view>
 
+#include "duet/base/termination.h"
 #include "duet/milp/lp_model.h"
 #include "duet/milp/tsp/cost_matrix.h"
 
@@ -61,6 +62,7 @@ enum class TspStatus : std::uint8_t {
   infeasible,       ///< no Hamiltonian cycle avoids the forbidden arcs
   time_limit,       ///< stopped by the time limit; tour (if any) and bound are valid
   numerical_error,  ///< the LP engine gave up; tour (if any) is valid, bound is weak
+  interrupted,      ///< stopped by the cancel flag of Options::termination; tour (if any) and bound are valid
 };
 [[nodiscard]] std::string_view toString(TspStatus status);
 
@@ -99,6 +101,9 @@ class TspSolver {
   struct Options {
     int start = 0;                      ///< node the tour starts at, 0 <= start < n
     double time_limit_s = 1e30;         ///< wall clock for the whole solve, seconds
+    /// The caller's termination condition (duet/base/termination.h), honoured with
+    /// time_limit_s by the heuristic and the branch-and-cut. Default: never.
+    duet::Termination termination{};
     TspModel model = TspModel::automatic;
     int exact_max_nodes = 12;           ///< Held-Karp up to this many nodes (at most 20)
     /// Seconds for the start heuristic; < 0: automatic, min(1, 2e-4 n^2, time_limit / 10).
