@@ -53,7 +53,12 @@ class Checker {
       : pb_(problem), sol_(solution), opt_(options) {}
 
   CheckReport run() {
-    if (sol_.status != core::SolveStatus::kSolved) {
+    // A plan comes with the status solved, or with time_limit / interrupted when the
+    // search was stopped after it had found one (its best plan so far).
+    const bool stopped_with_plan = (sol_.status == core::SolveStatus::kTimeLimit ||
+                                    sol_.status == core::SolveStatus::kInterrupted) &&
+                                   !sol_.operations.empty();
+    if (sol_.status != core::SolveStatus::kSolved && !stopped_with_plan) {
       add("status", -1, fmt::format("the solution's status is '{}': there is no plan to check",
                                     core::solveStatusName(sol_.status)));
       return std::move(report_);

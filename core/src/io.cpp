@@ -425,10 +425,12 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
   s.space = *space;
   const Json& st = rd.required(doc, "", "status");
   auto status = parseSolveStatus(rd.string(st, "/status"));
-  if (!status) rd.failValue("/status", "unknown status (solved, no_plan, time_limit, infeasible)", st);
+  if (!status) rd.failValue("/status", "unknown status (solved, no_plan, time_limit, infeasible, interrupted)", st);
   s.status = *status;
   if (const Json* c = rd.optional(doc, "cost"); c && !c->is_null()) s.cost = rd.number(*c, "/cost");
   if (s.status == SolveStatus::kSolved && !s.cost) rd.fail("/cost", "a solved solution needs a cost");
+  // A stopped search (time_limit, interrupted) may carry its best plan; the other
+  // statuses carry none.
 
   const Json& ops = rd.array(rd.required(doc, "", "operations"), "/operations");
   // Configurations: picker (x, y) of the disc centre; Kuka the 7 joint angles.

@@ -65,9 +65,17 @@ MotionResult MotionOracle::transfer(const Transfer& t) {
   if (t == kHome) throw ModelError("MotionOracle::transfer: a transfer with both arms idle is not a motion query");
   const std::uint64_t k = key(t);
   if (auto it = transfers_.find(k); it != transfers_.end()) return it->second;
+  if (termination_.stop()) {
+    ++stats_.stopped_queries;
+    return {MotionStatus::kStopped, {0.0, 0.0}};
+  }
   const auto t0 = Clock::now();
   const MotionResult r = computeTransfer(t);
   stats_.planning_time_s += secondsSince(t0);
+  if (r.stopped()) {
+    ++stats_.stopped_queries;
+    return r;
+  }
   ++stats_.transfer_queries;
   if (!r.planned()) ++stats_.failed_queries;
   transfers_.emplace(k, r);
@@ -81,9 +89,17 @@ MotionResult MotionOracle::transit(const Transfer& from, const Transfer& to) {
   const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
   const std::uint64_t k = key(from) * stride + key(to);
   if (auto it = transits_.find(k); it != transits_.end()) return it->second;
+  if (termination_.stop()) {
+    ++stats_.stopped_queries;
+    return {MotionStatus::kStopped, {0.0, 0.0}};
+  }
   const auto t0 = Clock::now();
   const MotionResult r = computeTransit(from, to);
   stats_.planning_time_s += secondsSince(t0);
+  if (r.stopped()) {
+    ++stats_.stopped_queries;
+    return r;
+  }
   ++stats_.transit_queries;
   if (!r.planned()) ++stats_.failed_queries;
   transits_.emplace(k, r);

@@ -12,13 +12,6 @@
 
 namespace duet::core {
 
-Deadline::Deadline(double seconds) {
-  if (std::isfinite(seconds) && seconds < 1e9) {
-    limited_ = true;
-    at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
-  }
-}
-
 const char* evaluationName(Evaluation e) { return e == Evaluation::kEager ? "eager" : "lazy"; }
 
 namespace {
@@ -28,6 +21,13 @@ Candidate noCandidate(SolveStatus status, std::string message) {
   c.status = status;
   c.message = std::move(message);
   return c;
+}
+
+// No candidate because `term` said stop during `what`.
+Candidate stoppedCandidate(const duet::Termination& term, const std::string& what) {
+  const bool interrupted = term.interrupted();
+  return noCandidate(interrupted ? SolveStatus::kInterrupted : SolveStatus::kTimeLimit,
+                     (interrupted ? "interrupted during " : "time limit during ") + what);
 }
 
 Candidate solvedCandidate(Plan plan, double cost, bool tour_optimal) {
@@ -60,9 +60,9 @@ double planCostUnder(MotionCosts& costs, const Plan& plan) {
 // --------------------------------------------------------------------------------------
 // TOM (Algorithm 1) with the iterative pair blocks of Section VI.
 
-Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   for (int attempt = 0;; ++attempt) {
-    if (deadline.expired()) return noCandidate(SolveStatus::kTimeLimit, "time limit during TOM");
+    if (term.stop()) return stoppedCandidate(term, "TOM");
     const TransferMatching match = matchTransfers(costs, space, temporary_);
     if (!match.found) {
       return noCandidate(SolveStatus::kNoPlan,
@@ -83,7 +83,8 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline
     }
     TourSolver::Options tour_options = options_.tour;
     tour_options.start = 0;
-    tour_options.time_limit_s = std::max(1e-3, std::min(tour_options.time_limit_s, deadline.remainingSeconds()));
+    tour_options.time_limit_s = std::max(1e-3, std::min(tour_options.time_limit_s, term.remainingSeconds()));
+    tour_options.termination = term;
     const TourResult tour = TourSolver::solve(c, tour_options);
     if (tour.hasTour()) {
       Plan plan;
@@ -123,8 +124,8 @@ namespace {
 
 class ExhaustiveSearch {
  public:
-  ExhaustiveSearch(MotionCosts& costs, PlanSpace space, const Deadline& deadline)
-      : costs_(costs), space_(space), deadline_(deadline), n_(costs.problem().numObjects()) {
+  ExhaustiveSearch(MotionCosts& costs, PlanSpace space, const duet::Termination& term)
+      : costs_(costs), space_(space), term_(term), n_(costs.problem().numObjects()) {
     for (const Transfer& t : possibleTransfers(costs.problem(), space)) {
       const double c = costs.transfer(t);
       if (!std::isfinite(c)) continue;
@@ -146,7 +147,7 @@ class ExhaustiveSearch {
 
   Candidate run() {
     const double best = solve(0, t_);
-    if (timed_out_) return noCandidate(SolveStatus::kTimeLimit, "time limit during exhaustive search");
+    if (timed_out_) return stoppedCandidate(term_, "exhaustive search");
     if (!std::isfinite(best)) {
       return noCandidate(SolveStatus::kNoPlan, "no plan of the space avoids the impossible and failed motions");
     }
@@ -179,7 +180,7 @@ class ExhaustiveSearch {
     if (mask == full()) return n_ == 0 ? 0.0 : transit(last, t_);
     double& memo = value_[index(mask, last)];
     if (!std::isnan(memo)) return memo;
-    if ((++calls_ & 1023u) == 0 && deadline_.expired()) timed_out_ = true;
+    if ((++calls_ & 63u) == 0 && term_.stop()) timed_out_ = true;
     if (timed_out_) return kNoMotion;
     const int remaining = n_ - std::popcount(mask);
     const bool idle_allowed = space_ == PlanSpace::kGeneral || remaining % 2 == 1;
@@ -205,7 +206,7 @@ class ExhaustiveSearch {
 
   MotionCosts& costs_;
   PlanSpace space_;
-  const Deadline& deadline_;
+  const duet::Termination& term_;
   int n_;
   int t_ = 0;
   std::vector<Transfer> transfers_;
@@ -221,13 +222,13 @@ class ExhaustiveSearch {
 
 }  // namespace
 
-Candidate ExhaustiveMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+Candidate ExhaustiveMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   const int n = costs.problem().numObjects();
   if (n > options_.max_objects || n > 30) {
     throw ModelError("exhaustive search: " + std::to_string(n) + " objects exceed max_objects = " +
                      std::to_string(options_.max_objects) + " (memory grows as 2^n n^2)");
   }
-  return ExhaustiveSearch(costs, space, deadline).run();
+  return ExhaustiveSearch(costs, space, term).run();
 }
 
 // --------------------------------------------------------------------------------------
@@ -235,7 +236,7 @@ Candidate ExhaustiveMethod::propose(MotionCosts& costs, PlanSpace space, const D
 
 RandomSplitMethod::RandomSplitMethod(const Options& options) : options_(options), state_(options.seed) {}
 
-Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   const Problem& p = costs.problem();
   const int n = p.numObjects();
   if (n == 0) return solvedCandidate(Plan{}, 0.0, false);
@@ -252,7 +253,7 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
     (r0 && r1 ? both : (r0 ? only0 : only1)).push_back(i);
   }
   for (int draw = 0; draw < options_.max_draws; ++draw) {
-    if (deadline.expired()) return noCandidate(SolveStatus::kTimeLimit, "time limit during random split");
+    if (term.stop()) return stoppedCandidate(term, "random split");
     std::vector<int> arm0 = only0, arm1 = only1, shared = both;
     shuffle(shared);
     if (space == PlanSpace::kPaired) {
@@ -288,7 +289,7 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
 // --------------------------------------------------------------------------------------
 // Single arm.
 
-Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const Deadline& deadline) {
+Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const duet::Termination& term) {
   const Problem& p = costs.problem();
   const int n = p.numObjects();
   if (n == 0) return solvedCandidate(Plan{}, 0.0, true);
@@ -297,7 +298,7 @@ Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const Deadline
     bool all = true;
     for (int o = 0; o < n && all; ++o) all = p.reaches(arm, o);
     if (!all) continue;
-    if (deadline.expired()) return noCandidate(SolveStatus::kTimeLimit, "time limit during the single-arm tour");
+    if (term.stop()) return stoppedCandidate(term, "the single-arm tour");
     if (best.status == SolveStatus::kInfeasible) best = noCandidate(SolveStatus::kNoPlan, "no single-arm tour avoids the failed motions");
     const auto vertex = [arm](int v) {
       Transfer t = kHome;
@@ -314,7 +315,8 @@ Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const Deadline
     for (int u = 1; u <= n; ++u) c(u, 0) = costs.transit(vertex(u), kHome);
     TourSolver::Options tour_options = options_.tour;
     tour_options.start = 0;
-    tour_options.time_limit_s = std::max(1e-3, std::min(tour_options.time_limit_s, deadline.remainingSeconds()));
+    tour_options.time_limit_s = std::max(1e-3, std::min(tour_options.time_limit_s, term.remainingSeconds()));
+    tour_options.termination = term;
     const TourResult tour = TourSolver::solve(c, tour_options);
     if (!tour.hasTour() || !(tour.length < best.cost)) continue;
     Plan plan;
@@ -360,23 +362,30 @@ std::optional<std::vector<OperationLengths>> plannedLengths(MotionOracle& oracle
 namespace {
 
 // Plan the candidate's motions in execution order (Algorithm 2, lines 4-11). Returns
-// true when all planned; otherwise the first failure is blocked. `deadline` may be
-// null: eagerly, every motion of a candidate was planned (and cached) while the method
-// read its costs, so a candidate found just before the time limit is not thrown away.
-bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, const Deadline* deadline, bool& timed_out) {
+// true when all planned; otherwise the first failure is blocked, or `stopped` is set
+// when the termination condition cut a query (nothing is blocked then). Eagerly, every
+// motion of a candidate was planned (and cached) while the method read its costs, so
+// a candidate found just before the time limit plans from the cache and is kept.
+bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, bool& stopped) {
   Transfer prev = kHome;
   for (std::size_t i = 0; i <= plan.transfers.size(); ++i) {
-    if (deadline && deadline->expired()) {
-      timed_out = true;
+    const Transfer next = i < plan.transfers.size() ? plan.transfers[i] : kHome;
+    const MotionResult move = oracle.transit(prev, next);
+    if (move.stopped()) {
+      stopped = true;
       return false;
     }
-    const Transfer next = i < plan.transfers.size() ? plan.transfers[i] : kHome;
-    if (!oracle.transit(prev, next).planned()) {
+    if (!move.planned()) {
       blocks.blockTransit(prev, next);
       return false;
     }
     if (i == plan.transfers.size()) break;
-    if (!oracle.transfer(next).planned()) {
+    const MotionResult carry = oracle.transfer(next);
+    if (carry.stopped()) {
+      stopped = true;
+      return false;
+    }
+    if (!carry.planned()) {
       blocks.blockTransfer(next);
       return false;
     }
@@ -384,6 +393,26 @@ bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, c
   }
   return true;
 }
+
+SolveStatus stopStatus(const duet::Termination& term) {
+  return term.interrupted() ? SolveStatus::kInterrupted : SolveStatus::kTimeLimit;
+}
+
+// Puts `term` on the oracle for one solve and the previous condition back afterwards.
+class ScopedOracleTermination {
+ public:
+  ScopedOracleTermination(MotionOracle& oracle, const duet::Termination& term)
+      : oracle_(oracle), previous_(oracle.termination()) {
+    oracle_.setTermination(term);
+  }
+  ~ScopedOracleTermination() { oracle_.setTermination(previous_); }
+  ScopedOracleTermination(const ScopedOracleTermination&) = delete;
+  ScopedOracleTermination& operator=(const ScopedOracleTermination&) = delete;
+
+ private:
+  MotionOracle& oracle_;
+  duet::Termination previous_;
+};
 
 }  // namespace
 
@@ -394,7 +423,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
   if (options.max_lazy_rounds < 1) {
     throw ModelError("solveRearrangement: max_lazy_rounds must be >= 1, got " + std::to_string(options.max_lazy_rounds));
   }
-  const auto t0 = Deadline::Clock::now();
+  const auto t0 = duet::Termination::Clock::now();
   const OracleStats before = oracle.stats();
   const Problem& problem = oracle.problem();
   SolveResult r;
@@ -402,7 +431,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
   r.space = method.searchedSpace(options.space);
   r.evaluation = options.evaluation;
   const auto finish = [&](SolveResult& res) {
-    res.time_s = std::chrono::duration<double>(Deadline::Clock::now() - t0).count();
+    res.time_s = std::chrono::duration<double>(duet::Termination::Clock::now() - t0).count();
     res.planner_queries = oracle.stats().queries() - before.queries();
     res.failed_queries = oracle.stats().failed_queries - before.failed_queries;
     res.planning_time_s = oracle.stats().planning_time_s - before.planning_time_s;
@@ -413,7 +442,8 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
     r.message = *why;
     return finish(r);
   }
-  const Deadline deadline(options.time_limit_s);
+  const duet::Termination term = options.termination.within(options.time_limit_s);
+  const ScopedOracleTermination scoped(oracle, term);
   MotionBlocks blocks;
   const bool lazy = options.evaluation == Evaluation::kLazy;
   MotionCosts costs(oracle, lazy ? CostMode::kEstimated : CostMode::kPlanned, &blocks);
@@ -425,29 +455,35 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
       r.message = "no candidate planned within " + std::to_string(r.rounds) + " lazy rounds";
       break;
     }
-    if (deadline.expired()) {
-      r.status = SolveStatus::kTimeLimit;
-      r.message = "time limit reached after " + std::to_string(r.rounds) + " candidates";
+    if (term.stop()) {
+      r.status = stopStatus(term);
+      r.message = std::string(term.interrupted() ? "interrupted" : "time limit reached") + " after " +
+                  std::to_string(r.rounds) + " candidates";
       break;
     }
-    cand = method.propose(costs, r.space, deadline);
+    cand = method.propose(costs, r.space, term);
     ++r.rounds;
     r.tour_optimal = cand.tour_optimal;
     r.tour_method = cand.tour_method;
     if (cand.status != SolveStatus::kSolved) {
       r.status = cand.status;
       r.message = cand.message;
+      // A method that saw stopped queries as impossible motions concluded nothing.
+      if (oracle.stats().stopped_queries > before.stopped_queries || (term.stop() && r.status != SolveStatus::kInfeasible)) {
+        r.status = stopStatus(term);
+        r.message = std::string(term.interrupted() ? "interrupted" : "time limit") + " during " + r.method;
+      }
       break;
     }
     if (auto defect = planDefect(problem, cand.plan, r.space)) {
       throw std::logic_error("method '" + r.method + "' proposed an invalid plan: " + *defect);
     }
-    bool timed_out = false;
-    if (planInOrder(oracle, cand.plan, blocks, lazy ? &deadline : nullptr, timed_out)) {
+    bool stopped = false;
+    if (planInOrder(oracle, cand.plan, blocks, stopped)) {
       done = true;
-    } else if (timed_out) {
-      r.status = SolveStatus::kTimeLimit;
-      r.message = "time limit while planning a candidate";
+    } else if (stopped) {
+      r.status = stopStatus(term);
+      r.message = std::string(term.interrupted() ? "interrupted" : "time limit") + " while planning a candidate";
       break;
     } else if (!lazy) {
       r.status = SolveStatus::kNoPlan;
@@ -460,9 +496,15 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
   if (done) {
     const auto lengths = plannedLengths(oracle, cand.plan);  // all cached: no new queries
     if (!lengths) throw std::logic_error("solveRearrangement: a planned candidate lost a motion");
-    r.status = SolveStatus::kSolved;
     r.plan = cand.plan;
+    r.has_plan = true;
     r.cost = planCost(problem.cost, r.plan, *lengths).total;
+    // A plan found while the termination condition cut the search short (queries the
+    // method saw as impossible, a MIP stopped at its incumbent) is the best found so
+    // far, not the method's answer: its status says why the search stopped.
+    const bool cut = cand.stopped || oracle.stats().stopped_queries > before.stopped_queries;
+    r.status = cut ? stopStatus(term) : SolveStatus::kSolved;
+    if (cut) r.message = "best plan found before the search was stopped";
   }
   return finish(r);
 }
@@ -473,7 +515,7 @@ Solution toSolution(MotionOracle& oracle, const SolveResult& result) {
   s.method = result.evaluation == Evaluation::kLazy ? "lazy-" + result.method : result.method;
   s.space = result.space;
   s.status = result.status;
-  if (result.status == SolveStatus::kSolved) {
+  if (result.has_plan) {
     const auto lengths = plannedLengths(oracle, result.plan);
     if (!lengths) throw ModelError("toSolution: the plan uses a motion that failed to plan");
     const PlanCost cost = planCost(problem.cost, result.plan, *lengths);

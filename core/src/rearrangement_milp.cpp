@@ -248,7 +248,7 @@ RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, Su
   return r;
 }
 
-Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) {
+Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   Candidate c;
   const int n = costs.problem().numObjects();
   if (n > options_.max_objects) {
@@ -269,11 +269,12 @@ Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const Deadlin
   }
   SubtourHandler handler(m, options_.separate_fractional);
   milp::MipSolver::Options so = options_.solver;
-  so.time_limit_s = std::min(so.time_limit_s, deadline.remainingSeconds());
+  so.time_limit_s = std::min(so.time_limit_s, term.remainingSeconds());
+  so.termination = term;
   if (options_.start_from_tom && so.start_solution.empty()) {
     // Every cost TOM reads was read by buildRearrangementMilp already.
     TomMethod tom;
-    const Candidate start = tom.propose(costs, space, deadline);
+    const Candidate start = tom.propose(costs, space, term);
     if (start.status == SolveStatus::kSolved) so.start_solution = tourColumns(m, start.plan);
   }
   milp::MipSolver solver(so);
@@ -286,6 +287,9 @@ Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const Deadlin
     } else if (res.status == milp::MipStatus::time_limit) {
       c.status = SolveStatus::kTimeLimit;
       c.message = "time limit in the MILP before a plan was found";
+    } else if (res.status == milp::MipStatus::interrupted) {
+      c.status = SolveStatus::kInterrupted;
+      c.message = "interrupted in the MILP before a plan was found";
     } else {
       c.status = SolveStatus::kNoPlan;
       c.message = "the MILP solver stopped without a plan: " + std::string(milp::toString(res.status));
@@ -307,6 +311,7 @@ Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const Deadlin
   c.cost = res.objective;
   c.tour_optimal = res.status == milp::MipStatus::optimal;
   if (!c.tour_optimal) c.message = "MILP stopped with status " + std::string(milp::toString(res.status));
+  c.stopped = res.status == milp::MipStatus::time_limit || res.status == milp::MipStatus::interrupted;
   return c;
 }
 

@@ -16,12 +16,15 @@ const char* solveStatusName(SolveStatus status) {
       return "time_limit";
     case SolveStatus::kInfeasible:
       return "infeasible";
+    case SolveStatus::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
 
 std::optional<SolveStatus> parseSolveStatus(std::string_view name) {
-  for (SolveStatus s : {SolveStatus::kSolved, SolveStatus::kNoPlan, SolveStatus::kTimeLimit, SolveStatus::kInfeasible}) {
+  for (SolveStatus s : {SolveStatus::kSolved, SolveStatus::kNoPlan, SolveStatus::kTimeLimit, SolveStatus::kInfeasible,
+                        SolveStatus::kInterrupted}) {
     if (name == solveStatusName(s)) return s;
   }
   return std::nullopt;

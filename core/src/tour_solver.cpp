@@ -85,7 +85,8 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
   }
   milp::tsp::AtspHeuristic::Options h;
   h.start = options.start;
-  h.time_limit_s = std::min(options.heuristic_time_limit_s, options.time_limit_s);
+  h.time_limit_s = std::min({options.heuristic_time_limit_s, options.time_limit_s,
+                             std::max(1e-3, options.termination.remainingSeconds())});
   h.max_kicks = options.heuristic_max_kicks;
   h.exact_max_nodes = 0;
   const milp::tsp::AtspHeuristic::Result r = milp::tsp::AtspHeuristic::solve(cost, h);
@@ -113,13 +114,14 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
   }
   const bool exact = options.method == TourMethod::kExact ||
                      (options.method == TourMethod::kAuto && n <= options.branch_and_cut_max_nodes);
-  const double left = options.time_limit_s - secondsSince(t0);
-  if (!exact || !(left > 0.0)) return result;
+  const double left = std::min(options.time_limit_s - secondsSince(t0), options.termination.remainingSeconds());
+  if (!exact || !(left > 0.0) || options.termination.stop()) return result;
 
   // Exact ATSP by branch-and-cut, started from the heuristic tour.
   milp::tsp::TspSolver::Options e;
   e.start = options.start;
   e.time_limit_s = left;
+  e.termination = options.termination;
   e.exact_max_nodes = 0;  // n > exact_max_nodes here; Held-Karp was the caller's choice
   e.heuristic_time_s = 0.0;  // only used when the heuristic above found no tour
   if (result.hasTour()) e.start_tour = result.tour;

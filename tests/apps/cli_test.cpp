@@ -149,8 +149,29 @@ TEST_CASE("check mutant: [timing] time goes backwards", "[apps][check]") {
 TEST_CASE("check mutant: [space] two half-idle transfers are not paired for even n", "[apps][check]") {
   expectRule("space", [](Json& m) { m["space"] = "paired"; });
 }
-TEST_CASE("check mutant: [status] a time_limit solution has no plan", "[apps][check]") {
-  expectRule("status", [](Json& m) { m["status"] = "time_limit"; });
+TEST_CASE("check mutant: [status] a no_plan or empty time_limit solution has no plan to check", "[apps][check]") {
+  expectRule("status", [](Json& m) { m["status"] = "no_plan"; });
+  expectRule("status", [](Json& m) {
+    m["status"] = "time_limit";
+    m["operations"] = Json::array();
+  });
+  expectRule("status", [](Json& m) {
+    m["status"] = "interrupted";
+    m["operations"] = Json::array();
+  });
+}
+TEST_CASE("check: a time_limit solution with its best plan so far is checked as a plan", "[apps][check]") {
+  Scratch s;
+  Json m = example("picker-6.solution.json");
+  m["status"] = "time_limit";
+  const Run ok = checkSolution(s, m, example("picker-6.json"));
+  INFO(ok.out << ok.err);
+  CHECK(ok.code == 0);
+  // ... with the same rules: a broken copy still fails, naming the rule.
+  expectRule("object-once", [](Json& b) {
+    b["status"] = "time_limit";
+    b["operations"][7]["arms"][1]["object"] = "e";
+  });
 }
 TEST_CASE("check mutant: [reach] the left arm no longer reaches a", "[apps][check]") {
   // x <= 0.15 is outside the left arm's reach; the right arm still reaches every object,

@@ -7,6 +7,7 @@ add_executable(core_tests
   kuka_check_test.cpp
   rearrangement_test.cpp
   rearrangement_milp_test.cpp
+  termination_test.cpp
 )
 target_link_libraries(core_tests PRIVATE duet_core duet_check Catch2::Catch2WithMain)
 target_compile_definitions(core_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}"

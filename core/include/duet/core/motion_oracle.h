@@ -28,7 +28,8 @@
 // query of a distinct transfer or transit calls the planner and counts once; asking
 // again returns the cached result and counts nothing. stats() reports the distinct
 // transfer and transit queries, the failures among them and the wall time spent in
-// the planner. Estimates (estimateTransfer / estimateTransit) are not planner queries:
+// the planner. A query that the termination condition (setTermination) stops is
+// answered MotionStatus::kStopped: neither counted nor cached. Estimates (estimateTransfer / estimateTransit) are not planner queries:
 // they must be cheap (a heuristic look-up, paper Section VI, "Lazy Evaluation"), and
 // must not exceed the lengths the planner would return (admissible), so that lazy
 // evaluation on estimates is optimistic.
@@ -49,6 +50,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/core/model.h"
 #include "duet/core/plan.h"
 #include "duet/core/solution.h"
@@ -62,6 +64,8 @@ inline constexpr Transfer kHome{};
 enum class MotionStatus {
   kPlanned,  ///< a motion was found; lengths are valid
   kFailed,   ///< the planner found no motion (or was not allowed to)
+  kStopped,  ///< the termination condition stopped the query before it was decided:
+             ///< not a failure, never cached (asking again after the stop plans it)
 };
 
 /// The outcome of one motion query (transfer or transit).
@@ -69,6 +73,7 @@ struct MotionResult {
   MotionStatus status = MotionStatus::kFailed;
   OperationLengths length{0.0, 0.0};  ///< configuration-space arc length per arm, when planned
   bool planned() const { return status == MotionStatus::kPlanned; }
+  bool stopped() const { return status == MotionStatus::kStopped; }
 };
 
 /// Both arms' timed paths of one operation (solution.h conventions).
@@ -87,6 +92,7 @@ struct OracleStats {
   std::int64_t transfer_queries = 0;  ///< distinct transfers planned
   std::int64_t transit_queries = 0;   ///< distinct transits planned
   std::int64_t failed_queries = 0;    ///< of those, how many failed
+  std::int64_t stopped_queries = 0;   ///< queries cut by the termination condition (not counted above)
   std::int64_t estimates = 0;         ///< estimate calls (not planner queries)
   double planning_time_s = 0.0;       ///< wall time inside the planner hooks, seconds
   std::int64_t queries() const { return transfer_queries + transit_queries; }
@@ -126,6 +132,14 @@ class MotionOracle {
 
   const OracleStats& stats() const { return stats_; }
 
+  /// The termination condition of the queries from now on (the rearrangement driver
+  /// sets the one of its solve and restores the previous one at the end). While it
+  /// says stop, transfer() and transit() answer MotionStatus::kStopped without calling
+  /// the planner; planners also poll termination() inside long queries and return
+  /// kStopped when cut. Default: never.
+  void setTermination(const duet::Termination& term) { termination_ = term; }
+  const duet::Termination& termination() const { return termination_; }
+
  protected:
   virtual MotionResult computeTransfer(const Transfer& t) = 0;
   virtual MotionResult computeTransit(const Transfer& from, const Transfer& to) = 0;
@@ -147,6 +161,7 @@ class MotionOracle {
   std::unordered_map<std::uint64_t, MotionResult> transfers_;
   std::unordered_map<std::uint64_t, MotionResult> transits_;
   OracleStats stats_;
+  duet::Termination termination_{};
 };
 
 /// The straight-line picker oracle: disc centres move on straight segments, the arm

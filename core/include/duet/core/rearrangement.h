@@ -51,6 +51,7 @@
 #include <string>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/core/motion_costs.h"
 #include "duet/core/plan.h"
 #include "duet/core/solution.h"
@@ -58,24 +59,6 @@
 #include "duet/core/transfer_graph.h"
 
 namespace duet::core {
-
-/// A point in time after which work should stop (steady clock).
-class Deadline {
- public:
-  using Clock = std::chrono::steady_clock;
-  /// `seconds` from now; +infinity (or any non-finite / huge value): never.
-  explicit Deadline(double seconds);
-  bool expired() const { return limited_ && Clock::now() >= at_; }
-  /// Seconds left (>= 0), +infinity when unlimited.
-  double remainingSeconds() const {
-    if (!limited_) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, std::chrono::duration<double>(at_ - Clock::now()).count());
-  }
-
- private:
-  Clock::time_point at_{};
-  bool limited_ = false;
-};
 
 /// One candidate of a method.
 struct Candidate {
@@ -85,6 +68,10 @@ struct Candidate {
   bool tour_optimal = false;    ///< the ordering stage was solved to proven optimality
   std::string tour_method;      ///< TourResult::method of the tour stage (tom, single), else empty
   std::string message;          ///< why there is no candidate, when there is none
+  /// The termination condition cut the method's search short and `plan` is the best it
+  /// had (e.g. the MILP's incumbent at the time limit): the driver reports the plan
+  /// with the status kTimeLimit / kInterrupted instead of kSolved.
+  bool stopped = false;
 };
 
 class RearrangementMethod {
@@ -97,7 +84,7 @@ class RearrangementMethod {
   /// The next candidate under `costs`. Called once eagerly, or repeatedly by lazy
   /// evaluation with more motions blocked each time; a method may keep state between
   /// calls (the iterative TOM's temporary blocks, the random generator).
-  virtual Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) = 0;
+  virtual Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) = 0;
 };
 
 // --------------------------------------------------------------------------------------
@@ -112,7 +99,7 @@ class TomMethod : public RearrangementMethod {
   TomMethod() : TomMethod(Options{}) {}
   explicit TomMethod(const Options& options) : options_(options) {}
   std::string name() const override { return "tom"; }
-  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+  Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
   Options options_;
@@ -127,7 +114,7 @@ class ExhaustiveMethod : public RearrangementMethod {
   ExhaustiveMethod() : ExhaustiveMethod(Options{}) {}
   explicit ExhaustiveMethod(const Options& options) : options_(options) {}
   std::string name() const override { return "exhaustive"; }
-  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+  Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
   Options options_;
@@ -142,7 +129,7 @@ class RandomSplitMethod : public RearrangementMethod {
   RandomSplitMethod() : RandomSplitMethod(Options{}) {}
   explicit RandomSplitMethod(const Options& options);
   std::string name() const override { return "random"; }
-  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+  Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
   Options options_;
@@ -158,7 +145,7 @@ class SingleArmMethod : public RearrangementMethod {
   explicit SingleArmMethod(const Options& options) : options_(options) {}
   std::string name() const override { return "single"; }
   PlanSpace searchedSpace(PlanSpace) const override { return PlanSpace::kGeneral; }
-  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+  Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
   Options options_;
@@ -183,17 +170,25 @@ const char* evaluationName(Evaluation e);  ///< "eager", "lazy"
 struct SolveOptions {
   PlanSpace space = PlanSpace::kGeneral;
   Evaluation evaluation = Evaluation::kEager;
-  double time_limit_s = 300.0;      ///< seconds of wall time (checked between steps), > 0
+  double time_limit_s = 300.0;      ///< seconds of wall time, > 0 (+infinity: none)
+  /// The caller's termination condition (deadline + cancel flag); the solve stops at the
+  /// earlier of it and time_limit_s. It reaches the method, the oracle's queries (see
+  /// MotionOracle::setTermination), the tour solver and the MIP. Default: never.
+  duet::Termination termination{};
   int max_lazy_rounds = 1000000;    ///< lazy evaluation: candidates tried at most
 };
 
 struct SolveResult {
+  /// kSolved: the method ran to its end and `plan` is its answer. kTimeLimit /
+  /// kInterrupted: the termination condition stopped it; `plan` is the best complete
+  /// plan found before (has_plan) or there is none.
   SolveStatus status = SolveStatus::kNoPlan;
   std::string method;
   PlanSpace space = PlanSpace::kGeneral;  ///< the space searched
   Evaluation evaluation = Evaluation::kEager;
-  Plan plan;                  ///< valid when solved: planDefect(problem, plan, space) is nullopt
-  double cost = kNoMotion;    ///< Eq. 4 cost of the planned motions (planCost), when solved
+  bool has_plan = false;      ///< `plan` holds a complete, planned plan (always when kSolved)
+  Plan plan;                  ///< valid when has_plan: planDefect(problem, plan, space) is nullopt
+  double cost = kNoMotion;    ///< Eq. 4 cost of the planned motions (planCost), when has_plan
   bool tour_optimal = false;  ///< see Candidate::tour_optimal (last candidate)
   std::string tour_method;    ///< see Candidate::tour_method (last candidate)
   std::string message;        ///< why there is no plan
@@ -208,10 +203,11 @@ struct SolveResult {
 };
 
 /// Run `method` on `oracle`'s problem (see the header comment). Throws ModelError for
-/// invalid options. A space with no plan on reach grounds gives kInfeasible.
+/// invalid options. A space with no plan on reach grounds gives kInfeasible. Returns
+/// within about one motion query (or one MIP node) of the termination condition.
 SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options);
 
-/// The solution file content of a result: for a solved result every operation with the
+/// The solution file content of a result: for a result with a plan every operation with the
 /// oracle's paths (all of them planned already, no new queries) and Eq. 4 costs, and
 /// statistics time_s, combinatorial_time_s, planning_time_s, planner_queries, rounds.
 Solution toSolution(MotionOracle& oracle, const SolveResult& result);

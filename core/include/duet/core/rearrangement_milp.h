@@ -73,7 +73,7 @@ milp::MipSolver::Options defaultMilpSolverOptions();
 class MilpMethod : public RearrangementMethod {
  public:
   struct Options {
-    milp::MipSolver::Options solver = defaultMilpSolverOptions();  ///< time_limit_s is capped by the Deadline
+    milp::MipSolver::Options solver = defaultMilpSolverOptions();  ///< time_limit_s is capped and termination set by the method's Termination
     bool separate_fractional = true;  ///< SubtourHandler::separate on fractional points
     /// Run TOM (eager, same costs: no query the model did not make) first and give its
     /// plan to the branch-and-cut as the start solution. Without an incumbent the engine
@@ -84,7 +84,7 @@ class MilpMethod : public RearrangementMethod {
   MilpMethod() : MilpMethod(Options{}) {}
   explicit MilpMethod(Options options) : options_(std::move(options)) {}
   std::string name() const override { return "milp"; }
-  Candidate propose(MotionCosts& costs, PlanSpace space, const Deadline& deadline) override;
+  Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
   Options options_;

@@ -28,10 +28,12 @@ namespace duet::core {
 enum class SolveStatus {
   kSolved,      ///< a complete plan is given
   kNoPlan,      ///< the method found no plan (e.g. every candidate failed to plan)
-  kTimeLimit,   ///< stopped by the time limit without a plan
+  kTimeLimit,   ///< stopped by the time limit (a result may still carry its best plan so far)
   kInfeasible,  ///< proven: no plan exists in the searched space
+  kInterrupted, ///< stopped by the cancel flag (Ctrl-C, a user's cancel)
 };
-const char* solveStatusName(SolveStatus status);  ///< "solved", "no_plan", "time_limit", "infeasible"
+/// "solved", "no_plan", "time_limit", "infeasible", "interrupted".
+const char* solveStatusName(SolveStatus status);
 std::optional<SolveStatus> parseSolveStatus(std::string_view name);
 
 struct Waypoint {

@@ -31,6 +31,7 @@
 #include <string>
 #include <string_view>
 
+#include "duet/base/termination.h"
 #include "duet/milp/tsp/cost_matrix.h"
 
 namespace duet::core {
@@ -75,6 +76,9 @@ class TourSolver {
     /// see docs/methods.md for the measurements behind the default.
     int branch_and_cut_max_nodes = 600;
     double time_limit_s = 1e30;  ///< wall time of the whole tour solve, seconds (> 0)
+    /// The caller's termination condition, passed to the branch-and-cut (and honoured
+    /// between the stages). Default: never.
+    duet::Termination termination{};
     std::int64_t heuristic_max_kicks = 2000;  ///< heuristic: iterated-local-search kicks at most
     double heuristic_time_limit_s = 2.0;      ///< heuristic: wall-time cap, seconds (> 0)
   };
