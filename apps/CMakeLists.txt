@@ -1,5 +1,6 @@
 # The `duet` command. Each subcommand lives in its own cmd_*.cpp and registers
-# itself through commands.h (one add*Command line in main.cpp).
+# itself through commands.h (one add*Command line in main.cpp). The commands are a thin
+# layer over the library facade (duet_facade, duet/duet.h).
 add_executable(duet
   main.cpp
   commands.cpp
@@ -9,13 +10,10 @@ add_executable(duet
   cmd_lp.cpp
   cmd_solve.cpp
   cmd_compare.cpp
-  method_run.cpp
-  collision_checked_oracle.cpp
   cmd_tsp.cpp
   cmd_render.cpp
-  plan_render.cpp
+  status_line.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json
-  CLI11::CLI11 spdlog::spdlog fmt::fmt)
+target_link_libraries(duet PRIVATE duet_facade nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog fmt::fmt)
 duet_target_warnings(duet)

@@ -1,5 +1,6 @@
 // duet check PROBLEM SOLUTION: is the solution a valid plan for the problem?
-// Independent of every solver: it reads both files and runs duet::check::checkSolution.
+// Independent of every solver: it reads both files and runs the plan checker
+// (duet::check, duet/facade/io.h).
 // Exit 0 valid, 1 invalid (every violation is printed with its rule and operation),
 // 2 unreadable input.
 #include <memory>
@@ -10,9 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/plan_checker.h"
-#include "duet/check/problem_validation.h"
-#include "duet/core/io.h"
+#include "duet/duet.h"
 
 namespace duet::app {
 namespace {
@@ -64,10 +63,10 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
 }
 
 int runCheck(const CheckCommandOptions& o) {
-  const core::Problem problem = check::readProblemFile(o.problem);
-  const core::Solution solution = core::readSolutionFile(o.solution, problem);
+  const core::Problem problem = readProblem(o.problem);
+  const core::Solution solution = readSolution(o.solution, problem);
   spdlog::info("read {} objects and {} operations", problem.numObjects(), solution.operations.size());
-  const check::CheckReport report = check::checkSolution(problem, solution);
+  const check::CheckReport report = duet::checkSolution(problem, solution);
   if (o.json) {
     nlohmann::ordered_json out;
     out["valid"] = report.valid();

@@ -1,9 +1,8 @@
-// duet generate picker|kuka: random monotone instances (core/picker_generator.h,
-// core/kuka_generator.h), identical for the same options on every machine. Writes to
-// stdout or --out. Picker poses are kept reachable from the arms' homes in the free
-// space of the arm disc (planners/picker_reachability.h); Kuka poses have a
-// collision-free top-down grasp for both arms (check/kuka_scene.h). Both are passed to
-// core as hooks.
+// duet generate picker|kuka: random monotone instances (duet::generatePicker /
+// duet::generateKuka of duet/facade/io.h over core's generators), identical for the
+// same options on every machine. Writes to stdout or --out. Picker poses are kept
+// reachable from the arms' homes in the free space of the arm disc; Kuka poses have a
+// collision-free top-down grasp for both arms.
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -13,13 +12,8 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/kuka_scene.h"
-#include "duet/check/problem_validation.h"
-#include "duet/core/errors.h"
 #include "duet/core/io.h"
-#include "duet/core/kuka_generator.h"
-#include "duet/core/picker_generator.h"
-#include "duet/planners/picker_reachability.h"
+#include "duet/duet.h"
 
 namespace duet::app {
 namespace {
@@ -30,30 +24,16 @@ struct GeneratePickerCommandOptions {
   std::string out;
 };
 
-// Writes the generated text (after reading it back with every validation) to stdout or `out`.
+// Writes the generated problem (already read back with every validation) to stdout or `out`.
 int writeGenerated(const core::Problem& problem, const std::string& out) {
-  const std::string text = core::formatProblem(problem);
-  // Self-test: what we write must read back (monotone, reachable, clear of obstacles).
-  check::validateProblemGeometry(core::parseProblem(text, "<generated>"), "<generated>");
   if (out.empty()) {
+    const std::string text = core::formatProblem(problem);
     std::fwrite(text.data(), 1, text.size(), stdout);
   } else {
-    core::writeFileAtomic(out, text);
+    writeProblem(out, problem);
     spdlog::info("wrote {} objects to {}", problem.numObjects(), out);
   }
   return kExitOk;
-}
-
-// A generator's ModelError is the user's bad option (or an overcrowded instance).
-template <typename Generate>
-core::Problem generateOrReport(const char* command, const char* prefix, Generate generate) {
-  try {
-    return generate();
-  } catch (const core::ModelError& e) {
-    std::string what = e.what();
-    if (what.rfind(prefix, 0) == 0) what = what.substr(std::string(prefix).size());
-    throw core::InputError(command, "", what);
-  }
 }
 
 struct GenerateKukaCommandOptions {
@@ -68,20 +48,14 @@ int runGenerateKuka(const GenerateKukaCommandOptions& o) {
   gen.object_size = {o.size[0], o.size[1], o.size[2]};
   gen.reach_inner = o.reach[0];
   gen.reach_outer = o.reach[1];
-  gen.home_tool_point = check::homeToolPoint;
-  gen.pose_reachable = check::kukaReachabilityHook();
-  return writeGenerated(generateOrReport("generate kuka", "generateKuka: ", [&] { return core::generateKuka(gen); }),
-                        o.out);
+  return writeGenerated(duet::generateKuka(gen), o.out);
 }
 
 int runGeneratePicker(const GeneratePickerCommandOptions& o) {
   core::PickerGeneratorOptions gen = o.gen;
   gen.table_width = o.table[0];
   gen.table_height = o.table[1];
-  // Every pose must be connected to the homes of the arms that reach it (planners/picker_reachability.h).
-  gen.pose_reachable = planners::pickerReachabilityHook();
-  return writeGenerated(generateOrReport("generate picker", "generatePicker: ", [&] { return core::generatePicker(gen); }),
-                        o.out);
+  return writeGenerated(duet::generatePicker(gen), o.out);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // duet render PROBLEM SOLUTION --svg F --html F: pictures of a picker plan
-// (apps/plan_render.h). Reads both files as duet check does, writes each requested
+// (duet/facade/render.h). Reads both files as duet check does, writes each requested
 // file atomically after both documents are made. Exit 0, or 2 for bad input (nothing
 // written).
 #include <memory>
@@ -8,10 +8,9 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
-#include "plan_render.h"
+#include "duet/duet.h"
 
 namespace duet::app {
 namespace {
@@ -29,8 +28,8 @@ int runRender(const RenderCommandOptions& o) {
   if (o.svg.empty() && o.html.empty()) {
     throw core::InputError("render", "", "nothing to write: give --svg FILE and/or --html FILE");
   }
-  const core::Problem problem = check::readProblemFile(o.problem);
-  const core::Solution solution = core::readSolutionFile(o.solution, problem);
+  const core::Problem problem = readProblem(o.problem);
+  const core::Solution solution = readSolution(o.solution, problem);
   RenderOptions options;
   options.width_px = o.width;
   options.title = o.title.empty() ? o.solution : o.title;

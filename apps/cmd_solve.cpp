@@ -1,27 +1,23 @@
-// duet solve PROBLEM: plan a rearrangement with one task-level method (core/
-// rearrangement.h) on the motion oracle of the problem's domain and --planner
-// (collision_checked_oracle.h: the picker planners, or the Kuka oracle of
-// planners/kuka_oracle.h). Every plan written is checked by the independent plan
-// checker first (the code behind `duet check`).
-// Exit 0 with a plan, 1 when the method found none (status says why), 2 bad input.
-#include <cmath>
-#include <cstdint>
+// duet solve PROBLEM: plan a rearrangement with one task-level method on the motion
+// oracle of the problem's domain and --planner: duet::solve (duet/facade/solve.h). Every
+// plan written was checked by the independent plan checker first.
+// Exit 0 with a plan (also the best plan so far at the time limit: status time_limit in
+// the file), 1 when the method found none (status says why), 2 bad input, 130 when
+// interrupted by Ctrl-C (the status is printed, nothing is written).
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
-#include "duet/core/io.h"
-#include "collision_checked_oracle.h"
 #include "duet/core/rearrangement_milp.h"
+#include "duet/duet.h"
 #include "duet/milp/mps.h"
-#include "method_run.h"
+#include "status_line.h"
 
 namespace duet::app {
 namespace {
@@ -40,43 +36,57 @@ struct SolveCommandOptions {
   std::string export_mps;
 };
 
+// --export-mps: the model of core/rearrangement_milp.h with MTZ subtour rows, on the
+// command's oracle with planned costs (the same costs the eager MILP solves on).
+void exportMps(const core::Problem& problem, const SolveCommandOptions& o, core::PlanSpace space) {
+  if (o.method != "milp")
+    throw core::InputError("duet solve --export-mps", "", "needs --method milp", o.method);
+  const std::unique_ptr<core::MotionOracle> oracle = makeOracle(problem, o.planner);
+  core::MotionCosts costs(*oracle, core::CostMode::kPlanned);
+  const core::RearrangementMilp m =
+      core::buildRearrangementMilp(costs, space, core::SubtourFormulation::kCompactMtz);
+  if (!m.infeasible.empty()) {
+    spdlog::warn("no model written to {}: {}", o.export_mps, m.infeasible);
+  } else {
+    milp::writeMps(m.model, o.export_mps, {.format = milp::MpsFormat::free});
+    spdlog::info("wrote {} ({} rows, {} columns)", o.export_mps, m.model.numRows(), m.model.numCols());
+  }
+}
+
 int runSolve(const SolveCommandOptions& o) {
-  const core::Problem problem = check::readProblemFile(o.problem);
-  MethodRequest request;
+  const core::Problem problem = readProblem(o.problem);
+  SolveRequest request;
   request.method = o.method;
   request.evaluation = o.lazy ? core::Evaluation::kLazy : core::Evaluation::kEager;
   const auto space = core::parsePlanSpace(o.space);
   if (!space) throw core::InputError("duet solve", "", "--space must be paired or general", o.space);
   request.space = *space;
   request.time_limit_s = o.time_limit_s;
+  request.termination = Termination::after(o.time_limit_s, &interruptFlag());
   request.seed = o.seed;
   request.planner = o.planner;
   request.tour = core::parseTourMethod(o.tour).value_or(core::TourMethod::kAuto);
-  if (!o.export_mps.empty()) {
-    if (o.method != "milp") throw core::InputError("duet solve --export-mps", "", "needs --method milp", o.method);
-    // The model of core/rearrangement_milp.h with MTZ subtour rows, on the command's
-    // oracle with planned costs (the same costs the eager MILP solves on).
-    const std::unique_ptr<core::MotionOracle> export_oracle = makeCommandOracle(problem, o.planner, "duet solve --planner");
-    core::MotionCosts costs(*export_oracle, core::CostMode::kPlanned);
-    const core::RearrangementMilp m = core::buildRearrangementMilp(costs, *space, core::SubtourFormulation::kCompactMtz);
-    if (!m.infeasible.empty()) {
-      spdlog::warn("no model written to {}: {}", o.export_mps, m.infeasible);
-    } else {
-      milp::writeMps(m.model, o.export_mps, {.format = milp::MpsFormat::free});
-      spdlog::info("wrote {} ({} rows, {} columns)", o.export_mps, m.model.numRows(), m.model.numCols());
-    }
-  }
-  const MethodRun run = runMethod(problem, request, "duet solve --method");
-  const core::SolveResult& r = run.result;
-  if (r.status == core::SolveStatus::kSolved && !run.check.valid()) {
+  if (!o.export_mps.empty()) exportMps(problem, o, *space);
+
+  StatusLine line(stderr, StatusLine::forStderr(globalOptions().quiet, globalOptions().verbosity));
+  if (line.mode() != StatusLine::Mode::kOff)
+    request.progress = [&line](const Progress& p) { line.update(p); };
+  const SolveReport report = solve(problem, request);
+  line.clear();
+
+  const core::SolveResult& r = report.result;
+  if (r.has_plan && !report.check.valid()) {
     // Our own plan failed the independent checker: a bug, never written out.
-    const check::Violation& v = run.check.violations.front();
+    const check::Violation& v = report.check.violations.front();
     throw std::logic_error(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}", o.method,
                                        v.operation, v.rule, v.message));
   }
-  if (!o.out.empty()) {
-    core::writeFileAtomic(o.out, core::formatSolution(run.solution, problem));
+  const bool interrupted = r.status == core::SolveStatus::kInterrupted;
+  if (!o.out.empty() && r.has_plan && !interrupted) {
+    writeSolution(o.out, report.solution, problem);
     spdlog::info("wrote {}", o.out);
+  } else if (!o.out.empty()) {
+    spdlog::info("{} not written: {}", o.out, interrupted ? "interrupted" : "no plan");
   }
   const bool solved = r.status == core::SolveStatus::kSolved;
   if (o.json) {
@@ -85,7 +95,8 @@ int runSolve(const SolveCommandOptions& o) {
     j["method"] = o.method;
     j["evaluation"] = core::evaluationName(r.evaluation);
     j["space"] = core::planSpaceName(r.space);
-    j["cost"] = solved ? nlohmann::ordered_json(r.cost) : nlohmann::ordered_json(nullptr);
+    j["planner"] = report.planner;
+    j["cost"] = r.has_plan ? nlohmann::ordered_json(r.cost) : nlohmann::ordered_json(nullptr);
     j["planner_queries"] = r.planner_queries;
     j["failed_queries"] = r.failed_queries;
     j["time_s"] = r.time_s;
@@ -100,41 +111,56 @@ int runSolve(const SolveCommandOptions& o) {
   } else {
     fmt::print("{}{} ({} space): {}", o.lazy ? "lazy " : "", o.method, core::planSpaceName(r.space),
                core::solveStatusName(r.status));
-    if (solved) {
+    if (r.has_plan) {
       fmt::print(", cost {:.6f}, {} transfers{}", r.cost, r.plan.transfers.size(),
                  r.tour_optimal ? "" : " (ordering not proven optimal)");
+      if (!solved) fmt::print(" ({})", r.message);
     } else {
       fmt::print(": {}", r.message);
     }
-    fmt::print("\n  planner queries {} ({} failed), {} round{}, time {:.3f} s (planning {:.3f} s)\n", r.planner_queries,
-               r.failed_queries, r.rounds, r.rounds == 1 ? "" : "s", r.time_s, r.planning_time_s);
+    fmt::print("\n  planner queries {} ({} failed), {} round{}, time {:.3f} s (planning {:.3f} s)\n",
+               r.planner_queries, r.failed_queries, r.rounds, r.rounds == 1 ? "" : "s", r.time_s,
+               r.planning_time_s);
   }
-  return solved ? kExitOk : kExitNegative;
+  if (interrupted) return kExitInterrupted;
+  return r.has_plan ? kExitOk : kExitNegative;
 }
 
 }  // namespace
 
 void addSolveCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<SolveCommandOptions>();
-  CLI::App* sub = app.add_subcommand("solve", "Plan a two-arm rearrangement (exit 0 plan found, 1 none, 2 bad input)");
+  CLI::App* sub = app.add_subcommand(
+      "solve", "Plan a two-arm rearrangement (exit 0 plan found, 1 none, 2 bad input, 130 interrupted)");
   sub->add_option("problem", opts->problem, "Problem file (duet.problem/1)")->required();
-  sub->add_option("--method,-m", opts->method, "tom | milp | exhaustive | random | single")
+  sub->add_option("--method,-m", opts->method, "Task-level method: " + methodHelp())
       ->capture_default_str()
-      ->check(CLI::IsMember({"tom", "milp", "exhaustive", "random", "single"}));
-  sub->add_flag("--lazy", opts->lazy, "Lazy evaluation (paper Algorithm 2): search on estimates, plan the candidate");
-  sub->add_option("--space", opts->space, "Plan space: paired (the paper's) or general (idle transfers anywhere)")
+      ->check(CLI::IsMember(methodNames()));
+  sub->add_flag("--lazy", opts->lazy,
+                "Lazy evaluation (paper Algorithm 2): search on estimates, plan the candidate");
+  sub->add_option("--space", opts->space,
+                  "Plan space: paired (the paper's) or general (idle transfers anywhere)")
       ->capture_default_str()
       ->check(CLI::IsMember({"paired", "general"}));
-  sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit, seconds")->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--planner", opts->planner, kPlannerHelp)
+  sub->add_option("--time-limit", opts->time_limit_s,
+                  "Wall-time limit, seconds; at the limit the best plan so far is kept (status time_limit)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "fast", "fast-only", "drrt", "straight"}));
-  sub->add_option("--tour", opts->tour, kTourOptionHelp)->capture_default_str()->check(CLI::IsMember({"auto", "exact", "heuristic"}));
+      ->check(timeLimitValidator());
+  sub->add_option("--planner", opts->planner, "Motion planner: " + plannerHelp())
+      ->capture_default_str()
+      ->check(CLI::IsMember(plannerNames()));
+  sub->add_option("--tour", opts->tour, std::string(tourHelp()))
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "exact", "heuristic"}));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
-  sub->add_option("--out,-o", opts->out, "Write the solution (duet.solution/1, with paths) atomically to this file");
-  sub->add_flag("--json", opts->json, "Print one JSON object: status, method, space, cost, planner_queries, time_s, ...");
-  sub->add_option("--export-mps", opts->export_mps,
-                  "With --method milp: write the MILP (Eqs. A-I, MTZ subtour rows) as free MPS for other solvers");
+  sub->add_option(
+      "--out,-o", opts->out,
+      "Write the solution (duet.solution/1, with paths) atomically to this file (not when interrupted)");
+  sub->add_flag("--json", opts->json,
+                "Print one JSON object: status, method, space, planner, cost, planner_queries, time_s, ...");
+  sub->add_option(
+      "--export-mps", opts->export_mps,
+      "With --method milp: write the MILP (Eqs. A-I, MTZ subtour rows) as free MPS for other solvers");
   commands.add(sub, [opts] { return runSolve(*opts); });
 }
 

@@ -1,17 +1,44 @@
 #include "commands.h"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "duet/base/error.h"
 #include "duet/core/errors.h"
 #include "duet/milp/errors.h"
 
 namespace duet::app {
+namespace {
+GlobalOptions g_global;
+}  // namespace
+
+const GlobalOptions& globalOptions() { return g_global; }
+
+CLI::Validator timeLimitValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        const bool parsed = end != begin && *end == '\0' && errno != ERANGE;
+        if (!parsed || !std::isfinite(v) || !(v > 0.0)) {
+          return "must be a positive finite number of seconds, got '" + text + "'";
+        }
+        return {};
+      },
+      "SECONDS > 0");
+}
 
 void setupLogging(const GlobalOptions& global) {
+  g_global = global;
   auto logger = spdlog::stderr_color_mt("duet");
   logger->set_pattern("[%l] %v");
   spdlog::level::level_enum level = spdlog::level::warn;
@@ -37,6 +64,9 @@ int Commands::runParsed() const {
       std::fprintf(stderr, "duet: %s\n", err.what());
       return kExitBadInput;
     } catch (const milp::ParseError& err) {
+      std::fprintf(stderr, "duet: %s\n", err.what());
+      return kExitBadInput;
+    } catch (const duet::InputError& err) {
       std::fprintf(stderr, "duet: %s\n", err.what());
       return kExitBadInput;
     } catch (const std::exception& err) {

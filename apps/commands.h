@@ -7,9 +7,13 @@
 // the command line, sets up logging, and then runs the registered function of the
 // subcommand that was given. Options live in a std::shared_ptr captured by the runner.
 //
-// Exit codes: the runner returns 0 for success and 1 for a negative answer (e.g. an
-// invalid plan). Bad input is reported by throwing core::InputError (or
-// milp::ParseError): main prints its message once on stderr and exits with 2, and a
+// The commands are a thin layer over the library facade (duet/duet.h): they parse
+// arguments, call it, and print.
+//
+// Exit codes: the runner returns 0 for success, 1 for a negative answer (e.g. an
+// invalid plan) and 130 when Ctrl-C interrupted a solve (nothing written then). Bad
+// input is reported by throwing duet::InputError (core::InputError, milp::ParseError,
+// ...): main prints its message once on stderr and exits with 2, and a
 // command must then have written nothing (write --out files with
 // core::writeFileAtomic, after all work is done). Anything else thrown is an internal
 // error (exit 3). Solver subcommands accept --json and then print exactly one JSON
@@ -32,6 +36,15 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitNegative = 1;  ///< the command ran; its answer is "no" (e.g. invalid plan)
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInternal = 3;
+inline constexpr int kExitInterrupted = 130;  ///< 128 + SIGINT, as shells report a Ctrl-C
+
+/// The global options as main parsed them (set by setupLogging).
+const GlobalOptions& globalOptions();
+
+/// A CLI11 check for a time limit in seconds: a positive, finite number. Its error
+/// names the value as given (e.g. "--time-limit: must be a positive finite number of
+/// seconds, got '1e400'").
+CLI::Validator timeLimitValidator();
 
 /// The subcommands known to main and the function that runs each.
 class Commands {

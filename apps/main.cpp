@@ -5,12 +5,16 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "duet/duet.h"
 
 namespace duet::core {
 const char* version();
 }
 
 int main(int argc, char** argv) {
+  // Ctrl-C sets duet::interruptFlag(); solve and compare stop at their next check and
+  // report the status interrupted (a second Ctrl-C kills the process).
+  duet::installInterruptHandler();
   CLI::App app{"duet: fast, high-quality two-arm tabletop rearrangement planning"};
   app.set_version_flag("--version", std::string("duet ") + duet::core::version());
   duet::app::GlobalOptions global;

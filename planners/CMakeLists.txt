@@ -12,6 +12,7 @@ add_library(duet_planners
   src/picker_space.cpp
   src/kuka_space.cpp
   src/kuka_oracle.cpp
+  src/straight_picker_oracle.cpp
 )
 target_include_directories(duet_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # duet_check: the Kuka scene (check/kuka_scene.h) is the checker's, so that planner and

@@ -13,6 +13,18 @@ bool MotionCosts::possible(const Transfer& t) const {
 }
 
 double MotionCosts::transfer(const Transfer& t) {
+  const double c = transferValue(t);
+  if (observer_) observer_();
+  return c;
+}
+
+double MotionCosts::transit(const Transfer& from, const Transfer& to) {
+  const double c = transitValue(from, to);
+  if (observer_) observer_();
+  return c;
+}
+
+double MotionCosts::transferValue(const Transfer& t) {
   if (!possible(t)) return kNoMotion;
   if (blocks_ != nullptr && blocks_->blocked(t)) return kNoMotion;
   const Costs& c = oracle_.problem().cost;
@@ -26,7 +38,7 @@ double MotionCosts::transfer(const Transfer& t) {
   return r.planned() ? transferCost(c, t, r.length) : kNoMotion;
 }
 
-double MotionCosts::transit(const Transfer& from, const Transfer& to) {
+double MotionCosts::transitValue(const Transfer& from, const Transfer& to) {
   if (blocks_ != nullptr && blocks_->blocked(from, to)) return kNoMotion;
   const Costs& c = oracle_.problem().cost;
   if (mode_ == CostMode::kEstimated) {

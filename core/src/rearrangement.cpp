@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
+#include <functional>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -366,11 +368,13 @@ namespace {
 // when the termination condition cut a query (nothing is blocked then). Eagerly, every
 // motion of a candidate was planned (and cached) while the method read its costs, so
 // a candidate found just before the time limit plans from the cache and is kept.
-bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, bool& stopped) {
+bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, bool& stopped,
+                 const std::function<void()>& tick) {
   Transfer prev = kHome;
   for (std::size_t i = 0; i <= plan.transfers.size(); ++i) {
     const Transfer next = i < plan.transfers.size() ? plan.transfers[i] : kHome;
     const MotionResult move = oracle.transit(prev, next);
+    tick();
     if (move.stopped()) {
       stopped = true;
       return false;
@@ -381,6 +385,7 @@ bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, b
     }
     if (i == plan.transfers.size()) break;
     const MotionResult carry = oracle.transfer(next);
+    tick();
     if (carry.stopped()) {
       stopped = true;
       return false;
@@ -414,6 +419,61 @@ class ScopedOracleTermination {
   duet::Termination previous_;
 };
 
+// The progress reports of one solve (SolveOptions::progress). tick() runs after every
+// cost read and planner query: it reads the clock only when the query count moved or
+// every 256th call, so that a cost read from the cache stays a few nanoseconds.
+class ProgressReporter {
+ public:
+  ProgressReporter(const SolveOptions& options, const MotionOracle& oracle, const OracleStats& before,
+                   std::string method, duet::Termination::Clock::time_point t0)
+      : options_(options), oracle_(oracle), before_(before), t0_(t0), last_(t0) {
+    snapshot_.method = std::move(method);
+    snapshot_.evaluation = options.evaluation;
+  }
+  bool active() const { return static_cast<bool>(options_.progress); }
+  void tick() {
+    if (!active()) return;
+    const std::int64_t q = oracle_.stats().queries();
+    if (q == last_queries_ && (++calls_ & 255u) != 0) return;
+    last_queries_ = q;
+    const auto now = duet::Termination::Clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < options_.progress_interval_s) return;
+    report(now, false);
+  }
+  void setRounds(int rounds) { snapshot_.rounds = rounds; }
+  void finish(const SolveResult& r) {
+    if (!active()) return;
+    snapshot_.rounds = r.rounds;
+    if (r.has_plan) {
+      snapshot_.incumbent = r.cost;
+      // An exact method that ran to its end proved its plan optimal over the space.
+      if (r.status == SolveStatus::kSolved && r.tour_optimal && r.evaluation == Evaluation::kEager &&
+          (r.method == "exhaustive" || r.method == "milp")) {
+        snapshot_.bound = r.cost;
+      }
+    }
+    report(duet::Termination::Clock::now(), true);
+  }
+
+ private:
+  void report(duet::Termination::Clock::time_point now, bool final) {
+    last_ = now;
+    snapshot_.planner_queries = oracle_.stats().queries() - before_.queries();
+    snapshot_.failed_queries = oracle_.stats().failed_queries - before_.failed_queries;
+    snapshot_.elapsed_s = std::chrono::duration<double>(now - t0_).count();
+    snapshot_.final = final;
+    options_.progress(snapshot_);
+  }
+
+  const SolveOptions& options_;
+  const MotionOracle& oracle_;
+  OracleStats before_;
+  duet::Termination::Clock::time_point t0_, last_;
+  std::int64_t last_queries_ = -1;
+  std::uint32_t calls_ = 0;
+  SolveProgress snapshot_;
+};
+
 }  // namespace
 
 SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options) {
@@ -430,6 +490,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
   r.method = method.name();
   r.space = method.searchedSpace(options.space);
   r.evaluation = options.evaluation;
+  ProgressReporter progress(options, oracle, before, r.method, t0);
   const auto finish = [&](SolveResult& res) {
     res.time_s = std::chrono::duration<double>(duet::Termination::Clock::now() - t0).count();
     res.planner_queries = oracle.stats().queries() - before.queries();
@@ -440,13 +501,17 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
   if (auto why = spaceInfeasibility(problem, r.space)) {
     r.status = SolveStatus::kInfeasible;
     r.message = *why;
-    return finish(r);
+    finish(r);
+    progress.finish(r);
+    return r;
   }
   const duet::Termination term = options.termination.within(options.time_limit_s);
   const ScopedOracleTermination scoped(oracle, term);
   MotionBlocks blocks;
   const bool lazy = options.evaluation == Evaluation::kLazy;
   MotionCosts costs(oracle, lazy ? CostMode::kEstimated : CostMode::kPlanned, &blocks);
+  const std::function<void()> tick = [&progress] { progress.tick(); };
+  if (progress.active()) costs.setObserver(tick);
   Candidate cand;
   bool done = false;
   while (!done) {
@@ -463,6 +528,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
     }
     cand = method.propose(costs, r.space, term);
     ++r.rounds;
+    progress.setRounds(r.rounds);
     r.tour_optimal = cand.tour_optimal;
     r.tour_method = cand.tour_method;
     if (cand.status != SolveStatus::kSolved) {
@@ -479,7 +545,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
       throw std::logic_error("method '" + r.method + "' proposed an invalid plan: " + *defect);
     }
     bool stopped = false;
-    if (planInOrder(oracle, cand.plan, blocks, stopped)) {
+    if (planInOrder(oracle, cand.plan, blocks, stopped, tick)) {
       done = true;
     } else if (stopped) {
       r.status = stopStatus(term);
@@ -506,7 +572,9 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
     r.status = cut ? stopStatus(term) : SolveStatus::kSolved;
     if (cut) r.message = "best plan found before the search was stopped";
   }
-  return finish(r);
+  finish(r);
+  progress.finish(r);
+  return r;
 }
 
 Solution toSolution(MotionOracle& oracle, const SolveResult& result) {

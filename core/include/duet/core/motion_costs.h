@@ -31,6 +31,9 @@
 #include <limits>
 #include <set>
 
+#include <functional>
+#include <utility>
+
 #include "duet/core/motion_oracle.h"
 
 namespace duet::core {
@@ -78,10 +81,19 @@ class MotionCosts {
   /// cost(M(from -> to)), or kNoMotion. `from` / `to` may be kHome (not both).
   double transit(const Transfer& from, const Transfer& to);
 
+  /// Called after every transfer() / transit() (whether it asked the planner, the cache,
+  /// the estimate or nothing); the rearrangement driver uses it to report progress.
+  /// It must be cheap: it runs once per cost a method reads. Empty: nothing is called.
+  void setObserver(std::function<void()> observer) { observer_ = std::move(observer); }
+
  private:
+  double transferValue(const Transfer& t);
+  double transitValue(const Transfer& from, const Transfer& to);
+
   MotionOracle& oracle_;
   CostMode mode_;
   const MotionBlocks* blocks_;
+  std::function<void()> observer_;
 };
 
 }  // namespace duet::core

@@ -46,6 +46,7 @@
 #include <chrono>
 #include <limits>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -167,6 +168,22 @@ enum class Evaluation {
 };
 const char* evaluationName(Evaluation e);  ///< "eager", "lazy"
 
+/// A snapshot of a running solve, for SolveOptions::progress.
+struct SolveProgress {
+  std::string method;                 ///< RearrangementMethod::name()
+  Evaluation evaluation = Evaluation::kEager;
+  int rounds = 0;                     ///< candidates proposed so far
+  std::int64_t planner_queries = 0;   ///< distinct planner queries of this solve so far
+  std::int64_t failed_queries = 0;
+  /// Eq. 4 cost of the best complete planned plan so far (NaN: none yet). The methods do
+  /// not expose their incumbents while they run, so before the end this is NaN.
+  double incumbent = std::numeric_limits<double>::quiet_NaN();
+  /// A proven lower bound on the optimum of the searched space (NaN: none known).
+  double bound = std::numeric_limits<double>::quiet_NaN();
+  double elapsed_s = 0.0;             ///< wall time since the solve started, seconds
+  bool final = false;                 ///< the last report, made just before the driver returns
+};
+
 struct SolveOptions {
   PlanSpace space = PlanSpace::kGeneral;
   Evaluation evaluation = Evaluation::kEager;
@@ -176,6 +193,12 @@ struct SolveOptions {
   /// MotionOracle::setTermination), the tour solver and the MIP. Default: never.
   duet::Termination termination{};
   int max_lazy_rounds = 1000000;    ///< lazy evaluation: candidates tried at most
+  /// Called on the solving thread while the solve runs: when a cost read or a planner
+  /// query happens at least progress_interval_s after the previous report, after each
+  /// lazy round at that pace, and once at the end (final = true). Cheap when empty; a
+  /// report that throws aborts the solve with that exception.
+  std::function<void(const SolveProgress&)> progress;
+  double progress_interval_s = 0.2;  ///< seconds between two reports at least
 };
 
 struct SolveResult {
@@ -205,6 +228,7 @@ struct SolveResult {
 /// Run `method` on `oracle`'s problem (see the header comment). Throws ModelError for
 /// invalid options. A space with no plan on reach grounds gives kInfeasible. Returns
 /// within about one motion query (or one MIP node) of the termination condition.
+/// Reports to options.progress as it goes (see SolveOptions::progress).
 SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options);
 
 /// The solution file content of a result: for a result with a plan every operation with the

@@ -1,5 +1,5 @@
 // Pictures of picker plans: an SVG drawing and a self-contained HTML animation
-// (`duet render`, issue 7 item 6).
+// (`duet render`).
 //
 // The SVG shows, in table coordinates mapped to pixels (x to the right, y up; the
 // picture is scaled so that its width is `width_px`):
@@ -28,7 +28,7 @@
 #include "duet/core/model.h"
 #include "duet/core/solution.h"
 
-namespace duet::app {
+namespace duet {
 
 struct RenderOptions {
   double width_px = 900.0;  ///< width of the picture, pixels (> 0)
@@ -43,4 +43,4 @@ std::string renderPlanSvg(const core::Problem& problem, const core::Solution& so
 /// The self-contained HTML animation (the SVG inline plus the player script).
 std::string renderPlanHtml(const core::Problem& problem, const core::Solution& solution, const RenderOptions& options);
 
-}  // namespace duet::app
+}  // namespace duet

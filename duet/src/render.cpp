@@ -1,4 +1,4 @@
-#include "plan_render.h"
+#include "duet/facade/render.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "duet/geometry/free_space.h"
 #include "duet/planners/picker_reachability.h"
 
-namespace duet::app {
+namespace duet {
 namespace {
 
 constexpr const char* kArmColour[core::kNumArms] = {"#1f6fb4", "#d0452b"};
@@ -366,4 +366,4 @@ std::string renderPlanHtml(const core::Problem& problem, const core::Solution& s
   return html;
 }
 
-}  // namespace duet::app
+}  // namespace duet

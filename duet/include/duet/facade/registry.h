@@ -1,0 +1,76 @@
+// duet — the one registry of the task-level methods and the motion planners.
+//
+// Every name the facade accepts (SolveRequest::method, SolveRequest::planner) is an
+// entry of one of the two tables below; the `duet` command builds its --method and
+// --planner choices and their help texts from them, and docs/methods.md describes every
+// entry (a test checks that each name appears there).
+//
+// Methods (core/rearrangement.h, docs/methods.md):
+//   tom, milp, exhaustive, random, single.
+// Planners (the motion oracle of a problem's domain):
+//   auto       fast for a picker problem, drrt for a Kuka problem;
+//   fast       picker: shortest paths among the grown obstacles, coordinated in time,
+//              dRRT* where that coordination fails (planners::PickerOracle);
+//   fast-only  picker: fast without the dRRT* fallback;
+//   drrt       picker: dRRT* for every operation; kuka: dRRT* over one PRM* per arm
+//              (planners::KukaOracle), 3 s per query;
+//   straight   picker: straight segments with exact collision checks
+//              (planners::StraightPickerOracle); kuka: joint-space straight segments,
+//              colliding motions fail.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "duet/core/model.h"
+#include "duet/core/motion_oracle.h"
+
+namespace duet {
+
+/// One task-level method.
+struct MethodInfo {
+  std::string_view name;     ///< what SolveRequest::method takes
+  std::string_view summary;  ///< one line, for --help
+  bool exact = false;        ///< exact over its space when run eagerly to its end
+  bool uses_tour = false;    ///< SolveRequest::tour configures it
+  bool uses_seed = false;    ///< SolveRequest::seed configures it
+};
+
+/// One motion planner (a way to build the motion oracle of a problem).
+struct PlannerInfo {
+  std::string_view name;     ///< what SolveRequest::planner takes
+  std::string_view summary;  ///< one line, for --help
+  bool picker = false;       ///< serves picker problems
+  bool kuka = false;         ///< serves Kuka problems
+};
+
+/// The tables, in the order the help texts list them.
+std::span<const MethodInfo> methodRegistry();
+std::span<const PlannerInfo> plannerRegistry();
+/// The entry named `name`, or nullptr.
+const MethodInfo* findMethod(std::string_view name);
+const PlannerInfo* findPlanner(std::string_view name);
+/// The names, in table order (for a command line parser's choices).
+std::vector<std::string> methodNames();
+std::vector<std::string> plannerNames();
+/// "name (summary) | name (summary) | ..." help texts of the tables.
+std::string methodHelp();
+std::string plannerHelp();
+/// The help text of the tour stage choice (core::TourMethod: auto, exact, heuristic).
+std::string_view tourHelp();
+
+/// The planner `planner` stands for on `problem`: "auto" becomes "fast" (picker) or
+/// "drrt" (Kuka); other names are returned as given. Throws core::InputError for an
+/// unknown name or a planner that does not serve the problem's domain.
+std::string effectivePlanner(const core::Problem& problem, std::string_view planner);
+
+/// The motion oracle of `planner` for `problem` (which must outlive it). Throws
+/// core::InputError for an unknown name, a planner of another domain, or a problem the
+/// planner cannot take (e.g. invalid obstacle polygons, a Kuka arm in collision at its
+/// home).
+std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner);
+
+}  // namespace duet

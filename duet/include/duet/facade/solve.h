@@ -1,0 +1,148 @@
+// duet — solve and compare: one call runs what `duet solve` / `duet compare` run.
+//
+// solve(problem, request):
+//   1. validates the request against the registry (registry.h): method, planner, a
+//      time limit > 0 (+infinity: none);
+//   2. builds the motion oracle of the planner (makeOracle) and the method;
+//   3. runs the task-level driver core::solveRearrangement (eager or lazy evaluation,
+//      Algorithm 2) until the method ends or the termination condition
+//      request.termination.within(request.time_limit_s) says stop;
+//   4. turns the result into the solution file content (core::toSolution) and, when the
+//      result has a plan (status solved, or time_limit / interrupted with the best plan
+//      so far), checks it with the independent plan checker (check::checkSolution).
+// Bad input (an unknown name, a method that refuses the instance, e.g. exhaustive
+// search beyond 14 objects) throws core::InputError; what the method concluded is
+// SolveReport::result.status.
+//
+// compare(problem, request): solve() once per method, each on a fresh oracle (query
+// counts are per method), and a table row per method with its cost and the ratio to
+// the best cost of all rows. A method that refuses the instance gives a row "skipped";
+// when the termination condition's cancel flag is set, the running method stops and
+// the rest are not run (rows "interrupted").
+//
+// Progress: SolveRequest::progress receives a Progress at most every
+// progress_interval_s while the solve runs and once at its end (final = true), on the
+// calling thread.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "duet/base/termination.h"
+#include "duet/check/plan_checker.h"
+#include "duet/core/model.h"
+#include "duet/core/rearrangement.h"
+#include "duet/core/solution.h"
+#include "duet/core/tour_solver.h"
+
+namespace duet {
+
+/// A snapshot of a running solve.
+struct Progress {
+  std::string method;        ///< with the prefix "lazy-" for lazy evaluation
+  int method_index = 0;      ///< compare: 0-based index of the running method
+  int method_count = 1;      ///< compare: methods in the request (1 for solve)
+  std::int64_t queries = 0;  ///< distinct planner queries so far
+  /// The exact number the method asks in the end, where the paper gives it (see
+  /// expectedQueries), else -1.
+  std::int64_t queries_expected = -1;
+  std::int64_t failed_queries = 0;
+  int rounds = 0;  ///< candidates proposed (lazy evaluation: > 1 after failures)
+  double incumbent = std::numeric_limits<double>::quiet_NaN();  ///< best plan's Eq. 4 cost (NaN: none)
+  double bound = std::numeric_limits<double>::quiet_NaN();      ///< proven lower bound (NaN: none)
+  double elapsed_s = 0.0;                                       ///< seconds since this method's solve started
+  bool final = false;                                           ///< the last report of this method's solve
+};
+
+using ProgressCallback = std::function<void(const Progress&)>;
+
+struct SolveRequest {
+  std::string method = "tom";  ///< a registry method: tom | milp | exhaustive | random | single
+  core::Evaluation evaluation = core::Evaluation::kEager;
+  core::PlanSpace space = core::PlanSpace::kGeneral;
+  double time_limit_s = 300.0;   ///< wall time, seconds, > 0 (+infinity: none)
+  std::uint64_t seed = 1;        ///< the random split's generator seed
+  std::string planner = "auto";  ///< a registry planner: auto | fast | fast-only | drrt | straight
+  core::TourMethod tour = core::TourMethod::kAuto;  ///< tour stage of tom and single (tour_solver.h)
+  /// The caller's termination condition (deadline and cancel flag), combined with
+  /// time_limit_s: the solve stops at the earlier. Default: never.
+  Termination termination{};
+  ProgressCallback progress;         ///< empty: no reports
+  double progress_interval_s = 0.2;  ///< seconds between two reports at least
+};
+
+struct SolveReport {
+  core::SolveResult result;  ///< status, plan (has_plan), cost, queries, times
+  core::Solution solution;   ///< the solution file content (what writeSolution writes)
+  /// The independent checker's verdict on `solution`; run whenever result.has_plan
+  /// (empty, and valid(), otherwise).
+  check::CheckReport check;
+  std::string planner;   ///< the planner that ran ("auto" resolved: fast or drrt)
+  bool checked = false;  ///< `check` was run
+};
+
+/// Solve `problem` as `request` says (see the header comment).
+SolveReport solve(const core::Problem& problem, const SolveRequest& request);
+
+/// The distinct planner queries an eager run of `method` asks in the end, where the
+/// paper counts them exactly: the paired space with an even number n of objects, both
+/// arms reaching every object, and no failed motion:
+///   tom         Eq. 12's denominator  nP2 + (n/2 + 1)P2,
+///   exhaustive  Eq. 6                 nP2 + nP2 (n-2)P2 + 2 nP2,
+/// with kP2 = k (k - 1). -1 in every other case.
+std::int64_t expectedQueries(const core::Problem& problem, std::string_view method,
+                             core::Evaluation evaluation, core::PlanSpace space);
+
+struct CompareRequest {
+  /// Method names of the registry, each optionally prefixed "lazy-" (lazy evaluation).
+  /// Empty: tom, lazy-tom, exhaustive and lazy-exhaustive (up to 10 objects), random,
+  /// lazy-random, single.
+  std::vector<std::string> methods;
+  core::PlanSpace space = core::PlanSpace::kGeneral;
+  double time_limit_s = 60.0;  ///< per method, seconds, > 0 (`duet compare`'s default)
+  std::uint64_t seed = 1;
+  std::string planner = "auto";
+  core::TourMethod tour = core::TourMethod::kAuto;
+  Termination termination{};  ///< for the whole comparison (each method also has time_limit_s)
+  ProgressCallback progress;  ///< per method (Progress::method_index)
+  double progress_interval_s = 0.2;
+};
+
+/// Objects up to which the default method list of compare includes exhaustive search.
+inline constexpr int kCompareExhaustiveMaxObjects = 10;
+
+struct CompareRow {
+  std::string method;  ///< as requested (e.g. "lazy-tom")
+  /// core::solveStatusName of the result, "skipped" (the method refused the instance)
+  /// or "interrupted" (not run: the comparison was interrupted before it).
+  std::string status;
+  bool has_plan = false;
+  double cost = std::numeric_limits<double>::quiet_NaN();   ///< when has_plan
+  double ratio = std::numeric_limits<double>::quiet_NaN();  ///< cost / best cost, when has_plan
+  std::int64_t queries = 0;
+  double time_s = 0.0;
+  double combinatorial_s = 0.0;
+  double planning_s = 0.0;
+  /// "ok", "INVALID [rule]" (the checker refused the plan: a bug), or "-" without a plan.
+  std::string check = "-";
+  std::string note;  ///< why there is no plan, or why the method was skipped
+};
+
+struct CompareReport {
+  std::vector<CompareRow> rows;
+  double best_cost = std::numeric_limits<double>::quiet_NaN();  ///< least cost of a checked plan (NaN: none)
+  bool interrupted = false;                                     ///< the cancel flag stopped the comparison
+  std::string planner;                                          ///< the planner that ran ("auto" resolved)
+};
+
+/// Run every method of `request` (see the header comment). Throws core::InputError for
+/// an unknown method or planner before running anything.
+CompareReport compare(const core::Problem& problem, const CompareRequest& request);
+
+/// The method list compare runs for `problem` when CompareRequest::methods is empty.
+std::vector<std::string> defaultCompareMethods(const core::Problem& problem);
+
+}  // namespace duet

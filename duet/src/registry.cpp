@@ -1,0 +1,145 @@
+#include "duet/facade/registry.h"
+
+#include <array>
+
+#include "duet/core/errors.h"
+#include "duet/planners/kuka_oracle.h"
+#include "duet/planners/picker_oracle.h"
+#include "duet/planners/straight_picker_oracle.h"
+
+namespace duet {
+namespace {
+
+constexpr std::array<MethodInfo, 5> kMethods{{
+    {.name = "tom",
+     .summary = "Tour Over Matching: minimum-cost transfers by matching, then the best tour over them",
+     .exact = false,
+     .uses_tour = true},
+    {.name = "milp",
+     .summary = "the MILP of Eqs. A-I on duet's branch-and-cut; exact, slow beyond a few objects",
+     .exact = true},
+    {.name = "exhaustive",
+     .summary = "exact search over every plan of the space, up to 14 objects",
+     .exact = true},
+    {.name = "random",
+     .summary = "a random split of the objects between the arms, in random order",
+     .uses_seed = true},
+    {.name = "single", .summary = "one arm does everything: the single-arm optimum", .uses_tour = true},
+}};
+
+constexpr std::array<PlannerInfo, 5> kPlanners{{
+    {.name = "auto", .summary = "fast for picker problems, drrt for kuka", .picker = true, .kuka = true},
+    {.name = "fast",
+     .summary = "picker: shortest paths among obstacles, time-coordinated; dRRT* where that fails",
+     .picker = true},
+    {.name = "fast-only", .summary = "picker: fast without the dRRT* fallback", .picker = true},
+    {.name = "drrt",
+     .summary = "dRRT* on PRM* roadmaps for every operation, 3 s per query",
+     .picker = true,
+     .kuka = true},
+    {.name = "straight",
+     .summary = "straight segments, in joint space for kuka; colliding motions fail",
+     .picker = true,
+     .kuka = true},
+}};
+
+template <typename Info>
+std::string helpOf(std::span<const Info> table) {
+  std::string help;
+  for (const Info& e : table) {
+    if (!help.empty()) help += " | ";
+    help += std::string(e.name) + " (" + std::string(e.summary) + ")";
+  }
+  return help;
+}
+
+template <typename Info>
+std::string namesOf(std::span<const Info> table, std::string_view last_join) {
+  std::string s;
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (i > 0) s += i + 1 == table.size() ? last_join : std::string_view(", ");
+    s += table[i].name;
+  }
+  return s;
+}
+
+}  // namespace
+
+std::span<const MethodInfo> methodRegistry() { return kMethods; }
+std::span<const PlannerInfo> plannerRegistry() { return kPlanners; }
+
+const MethodInfo* findMethod(std::string_view name) {
+  for (const MethodInfo& m : kMethods) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+const PlannerInfo* findPlanner(std::string_view name) {
+  for (const PlannerInfo& p : kPlanners) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> methodNames() {
+  std::vector<std::string> names;
+  for (const MethodInfo& m : kMethods) names.emplace_back(m.name);
+  return names;
+}
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const PlannerInfo& p : kPlanners) names.emplace_back(p.name);
+  return names;
+}
+
+std::string methodHelp() { return helpOf(methodRegistry()); }
+std::string plannerHelp() { return helpOf(plannerRegistry()); }
+
+std::string_view tourHelp() {
+  return "Tour stage of tom and single: auto (proven optimal by branch-and-cut up to 600 tour vertices, "
+         "heuristic above) | exact (always branch-and-cut, within the time limit) | heuristic";
+}
+
+std::string effectivePlanner(const core::Problem& problem, std::string_view planner) {
+  const PlannerInfo* info = findPlanner(planner);
+  const bool kuka = problem.domain == core::Domain::kKuka;
+  if (info == nullptr) {
+    throw core::InputError("planner", "",
+                           "unknown planner (expected " + namesOf(plannerRegistry(), " or ") + ")",
+                           std::string(planner));
+  }
+  if (kuka ? !info->kuka : !info->picker) {
+    std::string served;
+    for (const PlannerInfo& p : kPlanners) {
+      if (kuka ? p.kuka : p.picker) served += (served.empty() ? "" : ", ") + std::string(p.name);
+    }
+    throw core::InputError("planner", "",
+                           std::string(kuka ? "a picker planner" : "a kuka planner") + "; a " +
+                               core::domainName(problem.domain) + " problem takes " + served,
+                           std::string(planner));
+  }
+  if (planner == "auto") return kuka ? "drrt" : "fast";
+  return std::string(planner);
+}
+
+std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner_name) {
+  const std::string planner = effectivePlanner(problem, planner_name);
+  try {
+    if (problem.domain == core::Domain::kKuka) {
+      planners::KukaOracle::Options options;
+      if (planner == "straight") options.planner = planners::KukaOracle::Options::Planner::kStraight;
+      return std::make_unique<planners::KukaOracle>(problem, options);
+    }
+    if (planner == "straight") return std::make_unique<planners::StraightPickerOracle>(problem);
+    planners::PickerOracle::Options options;
+    options.drrt_fallback = planner != "fast-only";
+    if (planner == "drrt") options.planner = planners::PickerOracle::Options::Planner::kDrrt;
+    return std::make_unique<planners::PickerOracle>(problem, options);
+  } catch (const core::ModelError& e) {
+    throw core::InputError("planner", "", e.what(), std::string(planner_name));
+  }
+}
+
+}  // namespace duet

@@ -1,0 +1,194 @@
+#include "duet/facade/solve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "duet/core/errors.h"
+#include "duet/facade/registry.h"
+
+namespace duet {
+namespace {
+
+constexpr const char* kWhat = "duet::solve";
+
+std::string methodChoices() {
+  std::string s;
+  for (const MethodInfo& m : methodRegistry()) s += (s.empty() ? "" : ", ") + std::string(m.name);
+  return s;
+}
+
+void validateTimeLimit(double seconds, const char* what) {
+  if (std::isnan(seconds) || !(seconds > 0.0)) {
+    throw core::InputError(what, "time_limit_s", "must be a positive number of seconds (+infinity: none)",
+                           std::to_string(seconds));
+  }
+}
+
+std::int64_t perm2(std::int64_t k) { return k * (k - 1); }
+
+}  // namespace
+
+std::int64_t expectedQueries(const core::Problem& problem, std::string_view method,
+                             core::Evaluation evaluation, core::PlanSpace space) {
+  const std::int64_t n = problem.numObjects();
+  if (evaluation != core::Evaluation::kEager || space != core::PlanSpace::kPaired || n < 2 || n % 2 != 0)
+    return -1;
+  for (int arm = 0; arm < core::kNumArms; ++arm) {
+    for (int o = 0; o < problem.numObjects(); ++o) {
+      if (!problem.reaches(arm, o)) return -1;
+    }
+  }
+  if (method == "tom") return perm2(n) + perm2(n / 2 + 1);
+  if (method == "exhaustive") return perm2(n) + perm2(n) * perm2(n - 2) + 2 * perm2(n);
+  return -1;
+}
+
+SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
+  if (findMethod(request.method) == nullptr) {
+    throw core::InputError(kWhat, "method", "unknown method (expected " + methodChoices() + ")",
+                           request.method);
+  }
+  validateTimeLimit(request.time_limit_s, kWhat);
+  SolveReport report;
+  report.planner = effectivePlanner(problem, request.planner);
+  const std::unique_ptr<core::RearrangementMethod> method =
+      core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour});
+  if (!method) throw core::InputError(kWhat, "method", "not available in this build", request.method);
+  const std::unique_ptr<core::MotionOracle> oracle = makeOracle(problem, report.planner);
+
+  core::SolveOptions options;
+  options.space = request.space;
+  options.evaluation = request.evaluation;
+  options.time_limit_s = request.time_limit_s;
+  options.termination = request.termination;
+  if (request.progress) {
+    const std::string label = (request.evaluation == core::Evaluation::kLazy ? "lazy-" : "") + request.method;
+    const std::int64_t expected = expectedQueries(problem, request.method, request.evaluation, request.space);
+    options.progress_interval_s = request.progress_interval_s;
+    options.progress = [&request, label, expected](const core::SolveProgress& p) {
+      Progress out;
+      out.method = label;
+      out.queries = p.planner_queries;
+      out.queries_expected = expected;
+      out.failed_queries = p.failed_queries;
+      out.rounds = p.rounds;
+      out.incumbent = p.incumbent;
+      out.bound = p.bound;
+      out.elapsed_s = p.elapsed_s;
+      out.final = p.final;
+      request.progress(out);
+    };
+  }
+  try {
+    report.result = core::solveRearrangement(*oracle, *method, options);
+  } catch (const core::ModelError& e) {
+    // The method refuses the instance (e.g. exhaustive search beyond its size limit).
+    throw core::InputError(kWhat, "method", e.what(), request.method);
+  }
+  report.solution = core::toSolution(*oracle, report.result);
+  if (report.result.has_plan) {
+    report.check = check::checkSolution(problem, report.solution);
+    report.checked = true;
+  }
+  return report;
+}
+
+std::vector<std::string> defaultCompareMethods(const core::Problem& problem) {
+  std::vector<std::string> methods = {"tom", "lazy-tom"};
+  if (problem.numObjects() <= kCompareExhaustiveMaxObjects) {
+    methods.insert(methods.end(), {"exhaustive", "lazy-exhaustive"});
+  }
+  methods.insert(methods.end(), {"random", "lazy-random", "single"});
+  return methods;
+}
+
+CompareReport compare(const core::Problem& problem, const CompareRequest& request) {
+  constexpr const char* what = "duet::compare";
+  validateTimeLimit(request.time_limit_s, what);
+  const std::vector<std::string> names =
+      request.methods.empty() ? defaultCompareMethods(problem) : request.methods;
+  // Every name is checked before anything runs.
+  std::vector<SolveRequest> solves;
+  for (const std::string& name : names) {
+    SolveRequest s;
+    s.method = name;
+    if (name.rfind("lazy-", 0) == 0) {
+      s.method = name.substr(5);
+      s.evaluation = core::Evaluation::kLazy;
+    }
+    if (findMethod(s.method) == nullptr) {
+      throw core::InputError(what, "methods",
+                             "unknown method (expected " + methodChoices() + ", optionally prefixed lazy-)",
+                             name);
+    }
+    s.space = request.space;
+    s.time_limit_s = request.time_limit_s;
+    s.seed = request.seed;
+    s.planner = request.planner;
+    s.tour = request.tour;
+    s.termination = request.termination;
+    s.progress_interval_s = request.progress_interval_s;
+    solves.push_back(std::move(s));
+  }
+  CompareReport report;
+  report.planner = effectivePlanner(problem, request.planner);
+  for (std::size_t k = 0; k < solves.size(); ++k) {
+    CompareRow row;
+    row.method = names[k];
+    if (report.interrupted) {
+      row.status = core::solveStatusName(core::SolveStatus::kInterrupted);
+      row.note = "not run";
+      report.rows.push_back(row);
+      continue;
+    }
+    SolveRequest& s = solves[k];
+    if (request.progress) {
+      s.progress = [&request, k, count = static_cast<int>(solves.size())](const Progress& p) {
+        Progress q = p;
+        q.method_index = static_cast<int>(k);
+        q.method_count = count;
+        request.progress(q);
+      };
+    }
+    SolveReport run;
+    try {
+      run = solve(problem, s);
+    } catch (const core::InputError& e) {
+      // The method refuses this instance: a row saying so, not an abort.
+      row.status = "skipped";
+      row.note = e.reason();
+      report.rows.push_back(row);
+      continue;
+    }
+    const core::SolveResult& r = run.result;
+    row.status = core::solveStatusName(r.status);
+    row.has_plan = r.has_plan;
+    if (r.has_plan) {
+      row.cost = r.cost;
+      row.check = run.check.valid() ? "ok" : "INVALID [" + run.check.violations.front().rule + "]";
+    }
+    if (r.status != core::SolveStatus::kSolved) row.note = r.message;
+    row.queries = r.planner_queries;
+    row.time_s = r.time_s;
+    row.combinatorial_s = r.combinatorialTime();
+    row.planning_s = r.planning_time_s;
+    report.rows.push_back(row);
+    if (r.status == core::SolveStatus::kInterrupted || request.termination.interrupted())
+      report.interrupted = true;
+  }
+  double best = INFINITY;
+  for (const CompareRow& row : report.rows) {
+    if (row.has_plan && row.check == "ok") best = std::min(best, row.cost);
+  }
+  if (std::isfinite(best)) {
+    report.best_cost = best;
+    for (CompareRow& row : report.rows) {
+      if (row.has_plan) row.ratio = best > 0.0 ? row.cost / best : 1.0;
+    }
+  }
+  return report;
+}
+
+}  // namespace duet
