@@ -3,8 +3,13 @@ add_executable(apps_tests
   lp_cli_test.cpp
   solve_test.cpp
   kuka_cli_test.cpp
+  interrupt_cli_test.cpp
+  status_line_test.cpp
+  ${PROJECT_SOURCE_DIR}/apps/status_line.cpp
 )
-target_link_libraries(apps_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+# status_line.cpp is compiled in to test its formatting (apps/status_line.h).
+target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(apps_tests PRIVATE duet_facade fmt::fmt nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 target_compile_definitions(apps_tests PRIVATE
   DUET_BINARY="$<TARGET_FILE:duet>"
   DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"

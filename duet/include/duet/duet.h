@@ -14,9 +14,11 @@
 //   facade/io.h        read / write problem and solution files, check, generators
 //   facade/render.h    SVG and HTML pictures of picker plans
 // The termination condition (duet::Termination, interruptFlag, installInterruptHandler)
-// is duet/base/termination.h.
+// is duet/base/termination.h; bad input throws duet::InputError (duet/base/error.h) or a
+// subclass (core::InputError names the file, the field and the value).
 #pragma once
 
+#include "duet/base/error.h"
 #include "duet/base/termination.h"
 #include "duet/facade/io.h"
 #include "duet/facade/registry.h"

@@ -1,0 +1,12 @@
+# The library facade (duet/duet.h): solve / compare against what the command printed,
+# the registry against docs/methods.md, progress reports and the termination condition.
+add_executable(duet_tests
+  facade_test.cpp
+  facade_termination_test.cpp
+)
+target_link_libraries(duet_tests PRIVATE duet_facade Catch2::Catch2WithMain)
+target_compile_definitions(duet_tests PRIVATE
+  DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  DUET_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+duet_target_warnings(duet_tests)
+catch_discover_tests(duet_tests TEST_PREFIX "duet:" PROPERTIES LABELS "duet")
