@@ -1,11 +1,16 @@
 #include "duet/facade/solve.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "duet/core/errors.h"
+#include "duet/core/rearrangement_milp.h"
 #include "duet/facade/registry.h"
 
 namespace duet {
@@ -27,6 +32,44 @@ void validateTimeLimit(double seconds, const char* what) {
 }
 
 std::int64_t perm2(std::int64_t k) { return k * (k - 1); }
+
+// The MILP's incumbent and dual bound while its branch-and-cut runs, read from the
+// engine's progress table (milp/mip_solver.h: one line per log_interval_s whose last
+// six columns are dual bound, incumbent or "-", gap, cuts, lazy rows, time). The MIP
+// objective of core/rearrangement_milp.h is the plan's Eq. 4 cost.
+struct MilpProgress {
+  double incumbent = std::numeric_limits<double>::quiet_NaN();
+  double bound = std::numeric_limits<double>::quiet_NaN();
+
+  // Returns true when `line` was a table row.
+  bool read(std::string_view line) {
+    std::vector<std::string_view> tokens;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && line[i] == ' ') ++i;
+      const std::size_t j = line.find(' ', i);
+      const std::size_t end = j == std::string_view::npos ? line.size() : j;
+      if (end > i) tokens.push_back(line.substr(i, end - i));
+      i = end;
+    }
+    if (tokens.size() < 9 || tokens.back().empty() || tokens.back().back() != 's') return false;
+    const auto number = [](std::string_view t, double& out) {
+      char* end = nullptr;
+      const std::string text(t);
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0') return false;
+      out = v;
+      return true;
+    };
+    const std::size_t n = tokens.size();
+    double b = 0.0, inc = 0.0, time = 0.0;
+    if (!number(tokens[n - 1].substr(0, tokens[n - 1].size() - 1), time) || !number(tokens[n - 6], b))
+      return false;
+    if (std::isfinite(b)) bound = b;
+    if (tokens[n - 5] != "-" && number(tokens[n - 5], inc)) incumbent = inc;
+    return true;
+  }
+};
 
 }  // namespace
 
@@ -53,8 +96,33 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
   validateTimeLimit(request.time_limit_s, kWhat);
   SolveReport report;
   report.planner = effectivePlanner(problem, request.planner);
-  const std::unique_ptr<core::RearrangementMethod> method =
-      core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour});
+  std::unique_ptr<core::RearrangementMethod> method;
+  MilpProgress milp;
+  const std::string label = (request.evaluation == core::Evaluation::kLazy ? "lazy-" : "") + request.method;
+  const std::int64_t expected = expectedQueries(problem, request.method, request.evaluation, request.space);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::int64_t queries_seen = 0;
+  if (request.method == "milp" && request.evaluation == core::Evaluation::kEager && request.progress) {
+    // The branch-and-cut runs after every cost was read: its table rows are the reports.
+    core::MilpMethod::Options mo;
+    mo.solver.log_interval_s = std::max(request.progress_interval_s, 0.05);
+    mo.solver.log = [&](std::string_view line) {
+      if (!milp.read(line)) return;
+      Progress out;
+      out.method = label;
+      out.queries = queries_seen;
+      out.queries_expected = expected;
+      out.rounds = 1;
+      out.incumbent = milp.incumbent;
+      out.bound = milp.bound;
+      out.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      request.progress(out);
+    };
+    method = std::make_unique<core::MilpMethod>(std::move(mo));
+  } else {
+    method =
+        core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour});
+  }
   if (!method) throw core::InputError(kWhat, "method", "not available in this build", request.method);
   const std::unique_ptr<core::MotionOracle> oracle = makeOracle(problem, report.planner);
 
@@ -64,18 +132,17 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
   options.time_limit_s = request.time_limit_s;
   options.termination = request.termination;
   if (request.progress) {
-    const std::string label = (request.evaluation == core::Evaluation::kLazy ? "lazy-" : "") + request.method;
-    const std::int64_t expected = expectedQueries(problem, request.method, request.evaluation, request.space);
     options.progress_interval_s = request.progress_interval_s;
-    options.progress = [&request, label, expected](const core::SolveProgress& p) {
+    options.progress = [&](const core::SolveProgress& p) {
+      queries_seen = p.planner_queries;
       Progress out;
       out.method = label;
       out.queries = p.planner_queries;
       out.queries_expected = expected;
       out.failed_queries = p.failed_queries;
       out.rounds = p.rounds;
-      out.incumbent = p.incumbent;
-      out.bound = p.bound;
+      out.incumbent = std::isnan(p.incumbent) ? milp.incumbent : p.incumbent;
+      out.bound = std::isnan(p.bound) ? milp.bound : p.bound;
       out.elapsed_s = p.elapsed_s;
       out.final = p.final;
       request.progress(out);

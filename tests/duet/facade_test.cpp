@@ -242,3 +242,28 @@ TEST_CASE("facade progress: paced reports, one final report with the exact query
   CHECK(calls <=
         3);  // a solve of a few hundredths of a second: the final report and at most a paced one or two
 }
+
+TEST_CASE("facade progress of the eager MILP: the branch-and-cut's bound and incumbent",
+          "[duet][progress][milp]") {
+  std::vector<duet::Progress> seen;
+  duet::SolveRequest request;
+  request.method = "milp";
+  request.progress = [&seen](const duet::Progress& p) { seen.push_back(p); };
+  const duet::SolveReport report = duet::solve(picker6(), request);
+  REQUIRE(report.result.status == duet::core::SolveStatus::kSolved);
+  REQUIRE_FALSE(seen.empty());
+  REQUIRE(seen.back().final);
+  // The root row of the branch-and-cut always reports a dual bound; it never exceeds the
+  // optimum, and an incumbent never lies below the bound.
+  bool bounded = false;
+  for (const duet::Progress& p : seen) {
+    if (p.final || std::isnan(p.bound)) continue;
+    bounded = true;
+    CHECK(p.bound <= report.result.cost + 1e-6);
+    if (!std::isnan(p.incumbent)) CHECK(p.incumbent >= p.bound - 1e-6);
+  }
+  CHECK(bounded);
+  // Proven optimal: the final bound is the cost.
+  CHECK(seen.back().bound == Approx(report.result.cost));
+  CHECK(seen.back().incumbent == Approx(report.result.cost));
+}

@@ -197,7 +197,7 @@ struct SolveOptions {
   /// query happens at least progress_interval_s after the previous report, after each
   /// lazy round at that pace, and once at the end (final = true). Cheap when empty; a
   /// report that throws aborts the solve with that exception.
-  std::function<void(const SolveProgress&)> progress;
+  std::function<void(const SolveProgress&)> progress{};
   double progress_interval_s = 0.2;  ///< seconds between two reports at least
 };
 

@@ -70,7 +70,7 @@ struct SolveRequest {
   /// The caller's termination condition (deadline and cancel flag), combined with
   /// time_limit_s: the solve stops at the earlier. Default: never.
   Termination termination{};
-  ProgressCallback progress;         ///< empty: no reports
+  ProgressCallback progress{};         ///< empty: no reports
   double progress_interval_s = 0.2;  ///< seconds between two reports at least
 };
 
@@ -100,14 +100,14 @@ struct CompareRequest {
   /// Method names of the registry, each optionally prefixed "lazy-" (lazy evaluation).
   /// Empty: tom, lazy-tom, exhaustive and lazy-exhaustive (up to 10 objects), random,
   /// lazy-random, single.
-  std::vector<std::string> methods;
+  std::vector<std::string> methods{};
   core::PlanSpace space = core::PlanSpace::kGeneral;
   double time_limit_s = 60.0;  ///< per method, seconds, > 0 (`duet compare`'s default)
   std::uint64_t seed = 1;
   std::string planner = "auto";
   core::TourMethod tour = core::TourMethod::kAuto;
   Termination termination{};  ///< for the whole comparison (each method also has time_limit_s)
-  ProgressCallback progress;  ///< per method (Progress::method_index)
+  ProgressCallback progress{};  ///< per method (Progress::method_index)
   double progress_interval_s = 0.2;
 };
 
