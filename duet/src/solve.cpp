@@ -102,12 +102,21 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
   const std::int64_t expected = expectedQueries(problem, request.method, request.evaluation, request.space);
   const auto t0 = std::chrono::steady_clock::now();
   std::int64_t queries_seen = 0;
+  double last_milp_report = -INFINITY;
+  bool bound_reported = false;
   if (request.method == "milp" && request.evaluation == core::Evaluation::kEager && request.progress) {
     // The branch-and-cut runs after every cost was read: its table rows are the reports.
     core::MilpMethod::Options mo;
     mo.solver.log_interval_s = std::max(request.progress_interval_s, 0.05);
     mo.solver.log = [&](std::string_view line) {
       if (!milp.read(line)) return;
+      // Rows for new incumbents come unpaced: keep to the request's pace, except for the
+      // first row with a bound (the root's).
+      const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const bool first_bound = !bound_reported && !std::isnan(milp.bound);
+      if (!first_bound && now - last_milp_report < request.progress_interval_s) return;
+      last_milp_report = now;
+      bound_reported = bound_reported || first_bound;
       Progress out;
       out.method = label;
       out.queries = queries_seen;
@@ -115,7 +124,7 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
       out.rounds = 1;
       out.incumbent = milp.incumbent;
       out.bound = milp.bound;
-      out.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      out.elapsed_s = now;
       request.progress(out);
     };
     method = std::make_unique<core::MilpMethod>(std::move(mo));

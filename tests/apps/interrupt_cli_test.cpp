@@ -170,3 +170,22 @@ TEST_CASE("duet compare --json: one object with the rows and the best cost", "[a
   CHECK(j["rows"][1]["ratio"].get<double>() == Approx(1.0));
   CHECK(j["interrupted"] == false);
 }
+
+TEST_CASE("duet solve: the status line on stderr follows -v and --quiet", "[apps][solve][status-line]") {
+  Scratch s;
+  // stderr is a file here, not a terminal: one line per report with -v, else nothing.
+  const Run plain = s.duet("solve " + example("picker-6.json") + " --method exhaustive --space paired");
+  REQUIRE(plain.code == 0);
+  CHECK(plain.err.empty());
+  const Run verbose = s.duet("solve " + example("picker-6.json") + " --method exhaustive --space paired -v");
+  REQUIRE(verbose.code == 0);
+  INFO(verbose.err);
+  // The final report: the exact Eq. 6 count for n = 6 (450) of 450, and no carriage return.
+  CHECK(has(verbose.err, "exhaustive: 450/450 queries"));
+  CHECK_FALSE(has(verbose.err, "\r"));
+  const Run quiet =
+      s.duet("solve " + example("picker-6.json") + " --method exhaustive --space paired -v --quiet");
+  REQUIRE(quiet.code == 0);
+  CHECK_FALSE(has(quiet.err, "queries"));
+  CHECK(has(quiet.out, "exhaustive (paired space): solved"));
+}
