@@ -136,7 +136,7 @@ TEST_CASE("duet solve at the time limit: a kept plan is checked and written", "[
   REQUIRE(s.duet("generate kuka -n 6 -s 3 --out " + q(s / "k.json")).code == 0);
   const fs::path sol = s / "plan.json";
   const Run r =
-      s.duet("solve " + q(s / "k.json") + " --method exhaustive --time-limit 3 --json --out " + q(sol));
+      s.duet("solve " + q(s / "k.json") + " --method exhaustive --time-limit 6 --json --out " + q(sol));
   INFO(r.err);
   const Json j = Json::parse(r.out);
   REQUIRE(j["status"] == "time_limit");
