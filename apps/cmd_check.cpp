@@ -75,6 +75,7 @@ int runCheck(const CheckCommandOptions& o) {
     for (const check::Violation& v : report.violations) {
       out["violations"].push_back({{"rule", v.rule}, {"operation", v.operation}, {"message", v.message}});
     }
+    out["notes"] = report.notes;
     fmt::print("{}\n", out.dump());
     return report.valid() ? kExitOk : kExitNegative;
   }
@@ -86,6 +87,7 @@ int runCheck(const CheckCommandOptions& o) {
       fmt::print("plan: [{}] {}\n", v.rule, v.message);
     }
   }
+  for (const std::string& note : report.notes) fmt::print("note: {}\n", note);
   if (report.valid()) {
     fmt::print("OK\n");
     return kExitOk;

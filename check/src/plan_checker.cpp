@@ -5,6 +5,7 @@
 #include <limits>
 #include <fmt/format.h>
 
+#include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
 #include "kuka_plan_checker.h"
 
@@ -287,7 +288,13 @@ class Checker {
 }  // namespace
 
 CheckReport checkSolution(const core::Problem& problem, const core::Solution& solution, const CheckOptions& options) {
-  return Checker(problem, solution, options).run();
+  CheckReport report = Checker(problem, solution, options).run();
+  if (!solution.problem_sha256.empty() && solution.problem_sha256 != core::problemDigest(problem)) {
+    report.notes.push_back("the solution records problem digest " + solution.problem_sha256.substr(0, 12) +
+                           "..., but the problem given has " + core::problemDigest(problem).substr(0, 12) +
+                           "...: it was made for another problem (or the problem was edited since)");
+  }
+  return report;
 }
 
 }  // namespace duet::check

@@ -14,6 +14,9 @@
 #include <system_error>
 
 #include <nlohmann/json.hpp>
+
+#include "duet/base/sha256.h"
+#include "duet/base/version.h"
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -415,9 +418,17 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
 Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader& rd) {
   rd.expectObject(doc, "");
   rd.format(doc, kSolutionFormat);
-  rd.onlyFields(doc, "", {"format", "comment", "method", "space", "status", "cost", "operations", "stats"});
+  rd.onlyFields(doc, "", {"format", "problem_sha256", "duet_version", "comment", "method", "space", "status", "cost",
+                          "operations", "stats"});
   if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
   Solution s;
+  if (const Json* d = rd.optional(doc, "problem_sha256")) {
+    s.problem_sha256 = rd.string(*d, "/problem_sha256");
+    const bool hex = s.problem_sha256.size() == 64 &&
+                     s.problem_sha256.find_first_not_of("0123456789abcdef") == std::string::npos;
+    if (!hex) rd.failValue("/problem_sha256", "expected 64 lower-case hexadecimal digits (SHA-256)", *d);
+  }
+  if (const Json* v = rd.optional(doc, "duet_version")) s.duet_version = rd.string(*v, "/duet_version");
   s.method = rd.string(rd.required(doc, "", "method"), "/method");
   const Json& sp = rd.required(doc, "", "space");
   auto space = parsePlanSpace(rd.string(sp, "/space"));
@@ -625,6 +636,8 @@ std::string formatProblem(const Problem& p) {
 std::string formatSolution(const Solution& s, const Problem& problem) {
   OrderedJson doc;
   doc["format"] = kSolutionFormat;
+  doc["problem_sha256"] = problemDigest(problem);
+  doc["duet_version"] = duet::versionLine();
   doc["method"] = s.method;
   doc["space"] = planSpaceName(s.space);
   doc["status"] = solveStatusName(s.status);
@@ -662,6 +675,8 @@ std::string formatSolution(const Solution& s, const Problem& problem) {
   layout(doc, 0, 4, out);
   return out + "\n";
 }
+
+std::string problemDigest(const Problem& problem) { return duet::sha256Hex(formatProblem(problem)); }
 
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");

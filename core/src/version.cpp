@@ -1,3 +1,4 @@
+#include "duet/base/version.h"
 namespace duet::core {
-const char* version() { return DUET_VERSION; }
+const char* version() { return duet::version(); }
 }  // namespace duet::core

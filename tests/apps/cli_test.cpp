@@ -160,6 +160,15 @@ TEST_CASE("check mutant: [status] a no_plan or empty time_limit solution has no 
     m["operations"] = Json::array();
   });
 }
+TEST_CASE("check: a solution that records another problem's digest gets a note, not a violation", "[apps][check]") {
+  Scratch s;
+  Json m = example("picker-6.solution.json");
+  m["problem_sha256"] = std::string(64, '0');
+  const Run r = checkSolution(s, m, example("picker-6.json"));
+  INFO(r.out << r.err);
+  CHECK(r.code == 0);
+  CHECK(has(r.out, "note: the solution records problem digest 000000000000"));
+}
 TEST_CASE("check: a time_limit solution with its best plan so far is checked as a plan", "[apps][check]") {
   Scratch s;
   Json m = example("picker-6.solution.json");

@@ -87,4 +87,30 @@ TEST_CASE("io: solution round trip", "[core][io]") {
   CHECK(s.stats[1].first == "planner_queries");
   const std::string canon = formatSolution(s, p);
   CHECK(formatSolution(parseSolution(canon, p), p) == canon);
+  // The written file names its problem and the duet that wrote it.
+  const Solution back = parseSolution(canon, p);
+  CHECK(back.problem_sha256 == problemDigest(p));
+  CHECK(back.problem_sha256.size() == 64);
+  CHECK(back.duet_version.rfind("duet ", 0) == 0);
+}
+
+TEST_CASE("io: the problem digest follows the content, not the layout", "[core][io]") {
+  const Problem p = parseProblem(kIssueExample);
+  const Problem same = parseProblem(formatProblem(p));
+  CHECK(problemDigest(p) == problemDigest(same));
+  Problem other = p;
+  other.cost.pick_drop += 0.01;
+  CHECK(problemDigest(other) != problemDigest(p));
+}
+
+TEST_CASE("io: a malformed problem_sha256 is refused with its pointer", "[core][io]") {
+  const Problem p = parseProblem(kIssueExample);
+  const char* text = R"({"format": "duet.solution/1", "problem_sha256": "xyz", "method": "tom", "space": "paired",
+    "status": "no_plan", "operations": []})";
+  try {
+    (void)parseSolution(text, p);
+    FAIL("accepted a bad digest");
+  } catch (const InputError& e) {
+    CHECK(e.pointer() == "/problem_sha256");
+  }
 }

@@ -70,6 +70,9 @@ struct CheckOptions {
 
 struct CheckReport {
   std::vector<Violation> violations;
+  /// Remarks that do not make the plan invalid, e.g. a solution file whose recorded
+  /// problem digest is not the digest of the problem it is checked against.
+  std::vector<std::string> notes;
   bool valid() const { return violations.empty(); }
 };
 

@@ -46,7 +46,12 @@ Solution readSolutionFile(const std::filesystem::path& path, const Problem& prob
 
 /// Canonical text of a problem / solution file, ending in a newline.
 std::string formatProblem(const Problem& problem);
+/// The canonical text of `solution`, with "problem_sha256" (problemDigest(problem)) and
+/// "duet_version" (the running duet's versionLine()) after "format".
 std::string formatSolution(const Solution& solution, const Problem& problem);
+/// SHA-256 (hex) of formatProblem(problem): the same for every file that holds the
+/// same problem, whatever its layout. Solution files record it to name their problem.
+std::string problemDigest(const Problem& problem);
 
 /// Read a whole file (InputError naming it when it cannot be read).
 std::string readTextFile(const std::filesystem::path& path);

@@ -61,6 +61,12 @@ struct Solution {
   std::vector<Operation> operations;
   /// Named statistics in insertion order, e.g. {"time_s", 0.01}, {"planner_queries", 12}.
   std::vector<std::pair<std::string, double>> stats;
+  /// What a file read says about its origin ("" when the file does not say): the
+  /// problem's digest (problemDigest, io.h) and the versionLine() of the duet that
+  /// wrote it. formatSolution always writes the digest of the problem it is given and
+  /// the running duet's version, whatever these hold.
+  std::string problem_sha256;
+  std::string duet_version;
 };
 
 /// Arc length of a path: sum of Euclidean distances between consecutive waypoints.

@@ -1,0 +1,14 @@
+# Writes ${OUT} with `#define DUET_GIT_DESCRIBE "..."` (git describe --always --dirty of
+# ${SRC}, or "unknown"). Run at every build (script mode); configure_file only touches
+# the file when the text changes, so an unchanged tree recompiles nothing.
+set(describe "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${SRC}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${SRC}" describe --always --dirty
+                  OUTPUT_VARIABLE out RESULT_VARIABLE rc ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(rc EQUAL 0 AND NOT out STREQUAL "")
+    set(describe "${out}")
+  endif()
+endif()
+file(WRITE "${OUT}.in" "#pragma once\n#define DUET_GIT_DESCRIBE \"@describe@\"\n")
+configure_file("${OUT}.in" "${OUT}" @ONLY)
