@@ -14,6 +14,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(DUET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DUET_BUILD_TESTS "Build the test suite" ON)
 option(DUET_BUILD_BENCH "Build the benchmark programs" ON)
+# Static libraries by default; -DBUILD_SHARED_LIBS=ON builds shared ones. Position-
+# independent code either way, so that the static libraries link into the Python module.
+option(BUILD_SHARED_LIBS "Build shared libraries" OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_program(DUET_CCACHE ccache)
 if(DUET_CCACHE)
@@ -38,7 +42,9 @@ endfunction()
 # Where the shared benchmark data lives (../shared/data beside the project root).
 set(DUET_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Netlib/MIPLIB/TSPLIB data")
 
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
+include(cmake/Install.cmake)
 
 if(DUET_BUILD_TESTS)
   enable_testing()
@@ -57,3 +63,4 @@ endif()
 if(DUET_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+duet_install_package()

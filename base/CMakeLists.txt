@@ -9,7 +9,8 @@ add_custom_target(duet_git_describe
   COMMENT "git describe" VERBATIM)
 add_library(duet_base src/termination.cpp src/sha256.cpp src/version.cpp)
 add_dependencies(duet_base duet_git_describe)
-target_include_directories(duet_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(duet_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+duet_library(duet_base base)
 target_compile_definitions(duet_base PRIVATE DUET_VERSION="${PROJECT_VERSION}")
 duet_target_warnings(duet_base)

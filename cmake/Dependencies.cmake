@@ -1,4 +1,8 @@
 # Third-party dependencies, all Debian 12 packages (see ../shared/DESIGN.md §3).
+#
+# What the libraries need (also installed with the package, so that find_package(duet)
+# finds the same dependencies again) is in duetDependencies.cmake; the command's and the
+# tests' own needs are here.
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -6,55 +10,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 
-# SuiteSparse 5.x ships no CMake config: find headers and libraries by hand.
-find_path(DUET_SUITESPARSE_INCLUDE_DIR NAMES klu.h umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
-foreach(lib klu amd colamd btf umfpack suitesparseconfig)
-  string(TOUPPER ${lib} LIBU)
-  find_library(DUET_${LIBU}_LIBRARY NAMES ${lib} REQUIRED)
-  if(NOT TARGET SuiteSparse::${lib})
-    add_library(SuiteSparse::${lib} UNKNOWN IMPORTED)
-    set_target_properties(SuiteSparse::${lib} PROPERTIES
-      IMPORTED_LOCATION "${DUET_${LIBU}_LIBRARY}"
-      INTERFACE_INCLUDE_DIRECTORIES "${DUET_SUITESPARSE_INCLUDE_DIR}")
-  endif()
-endforeach()
-target_link_libraries(SuiteSparse::klu INTERFACE SuiteSparse::amd SuiteSparse::colamd SuiteSparse::btf SuiteSparse::suitesparseconfig)
-target_link_libraries(SuiteSparse::umfpack INTERFACE SuiteSparse::amd SuiteSparse::suitesparseconfig)
-
-# LEMON 1.3 (weighted perfect matching) ships a config file with variables only.
-find_package(lemon CONFIG REQUIRED)
-if(NOT TARGET LEMON::lemon)
-  add_library(LEMON::lemon UNKNOWN IMPORTED)
-  set_target_properties(LEMON::lemon PROPERTIES
-    IMPORTED_LOCATION "${LEMON_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${LEMON_INCLUDE_DIRS}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/duetDependencies.cmake)
 
 if(DUET_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
-endif()
-
-# CGAL 5.5 is header-only; it needs GMP/MPFR for the exact kernel. Link
-# CGAL::CGAL PRIVATE and include CGAL headers only in the few .cpp files
-# that need them (see DESIGN.md §2: a CGAL translation unit is expensive).
-set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL REQUIRED)
-
-# Arm collision: Bullet's double-precision build only (never mix with the float
-# libraries); its headers appear in geometry/src/arm_collision.cpp only.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
-
-# Inverse kinematics: NLopt (nlopt.hpp is a header-only C++ wrapper of the C
-# library). Debian ships two config files for the package name NLopt, one making
-# NLopt::nlopt and one NLopt::nlopt_cxx (the same API built as C++); which one
-# find_package meets first depends on the directory order, so accept either.
-find_package(NLopt 2.7 CONFIG REQUIRED)
-if(NOT TARGET NLopt::nlopt)
-  if(NOT TARGET NLopt::nlopt_cxx)
-    message(FATAL_ERROR "NLopt found at ${NLopt_DIR} but it defines neither NLopt::nlopt nor NLopt::nlopt_cxx")
-  endif()
-  add_library(NLopt::nlopt INTERFACE IMPORTED)
-  set_target_properties(NLopt::nlopt PROPERTIES INTERFACE_LINK_LIBRARIES NLopt::nlopt_cxx)
 endif()

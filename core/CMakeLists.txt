@@ -21,9 +21,11 @@ add_library(duet_core
 # The generator's output must not depend on the compiler contracting a*b+c into FMA.
 set_source_files_properties(src/picker_generator.cpp src/kuka_generator.cpp src/random.cpp src/model.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-target_include_directories(duet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_core PUBLIC duet_milp Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_definitions(duet_core PUBLIC DUET_VERSION="${PROJECT_VERSION}")
+target_include_directories(duet_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The public headers include only duet_milp's (and the standard library).
+target_link_libraries(duet_core PUBLIC duet_milp PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+duet_library(duet_core core)
 duet_target_warnings(duet_core)
 # LEMON's maps do not compile as C++20: the one file that uses LEMON is C++17
 # (its header duet/core/matching.h is C++17-clean).

@@ -12,10 +12,12 @@ add_library(duet_geometry
   src/closest_approach.cpp
   src/kuka_arm.cpp
 )
-target_include_directories(duet_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(duet_geometry PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Bullet's and NLopt's compile flags (BT_USE_DOUBLE_PRECISION, NLOPT_DLL) stay on the
-# one file that includes each: object libraries folded into duet_geometry, so the
-# other files (the CGAL one above all) keep their flags and their ccache entries.
+# one file that includes each: object libraries whose objects are folded into
+# duet_geometry (as sources, so that no object library appears in the installed
+# export), and the other files (the CGAL one above all) keep their flags and ccache entries.
 add_library(duet_geometry_bullet OBJECT src/arm_collision.cpp)
 target_link_libraries(duet_geometry_bullet PRIVATE duet_base Eigen3::Eigen PkgConfig::BULLET)
 add_library(duet_geometry_nlopt OBJECT src/kuka_ik.cpp)
@@ -24,7 +26,9 @@ foreach(part duet_geometry_bullet duet_geometry_nlopt)
   target_include_directories(${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
   duet_target_warnings(${part})
 endforeach()
-target_link_libraries(duet_geometry PUBLIC duet_base Eigen3::Eigen PRIVATE CGAL::CGAL duet_geometry_bullet duet_geometry_nlopt)
+target_sources(duet_geometry PRIVATE $<TARGET_OBJECTS:duet_geometry_bullet> $<TARGET_OBJECTS:duet_geometry_nlopt>)
+target_link_libraries(duet_geometry PUBLIC duet_base Eigen3::Eigen PRIVATE CGAL::CGAL PkgConfig::BULLET NLopt::nlopt)
+duet_library(duet_geometry geometry)
 duet_target_warnings(duet_geometry)
 # GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
 # traits object of Polygon_2::is_simple): not our code, silence it for this file.

@@ -13,8 +13,10 @@ add_library(duet_milp
   src/presolve.cpp
   src/lp_solve.cpp
 )
-target_include_directories(duet_milp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_milp PUBLIC duet_base fmt::fmt PRIVATE SuiteSparse::klu SuiteSparse::umfpack)
+target_include_directories(duet_milp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duet_milp PUBLIC duet_base PRIVATE fmt::fmt SuiteSparse::klu SuiteSparse::umfpack)
+duet_library(duet_milp milp)
 duet_target_warnings(duet_milp)
 
 # TSP building blocks (duet/milp/tsp): TSPLIB I/O, exact references, assignment
