@@ -8,6 +8,11 @@ add_library(duet_milp
   src/mip/heuristics.cpp
   src/mip/presolve.cpp
   src/mip/mip_solver.cpp
+  src/mip/branching.cpp
+  src/mip/cut_pool.cpp
+  src/mip/lp_relaxation.cpp
+  src/mip/node_queue.cpp
+  src/mip/primal_heuristics.cpp
   src/basis_factor.cpp
   src/dual_simplex.cpp
   src/presolve.cpp

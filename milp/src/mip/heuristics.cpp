@@ -180,10 +180,11 @@ DiveChoice chooseDive(DiveRule rule, const DiveInputs& in) {
 
 MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
                       const std::vector<ConstraintHandler*>& handlers, std::int64_t node_limit,
-                      double time_limit_s, double cutoff, const Basis& parent_basis) {
+                      const duet::Termination& termination, double cutoff, const Basis& parent_basis) {
   MipSolver::Options o = parent;
   o.node_limit = node_limit;
-  o.time_limit_s = std::max(0.0, time_limit_s);
+  o.termination = termination;
+  o.time_limit_s = std::max(0.0, std::min(parent.time_limit_s, termination.remainingSeconds()));
   o.log = {};
   o.start_solution.clear();
   o.rens = false;

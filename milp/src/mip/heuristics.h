@@ -22,12 +22,13 @@
 // fixed. On degenerate LPs (10teams: most columns at 0 with reduced cost 0)
 // the narrow restriction is often infeasible and the wider one is not.
 // Everything is deterministic: node limits, no time-dependent decisions
-// other than the parent's global time limit.
+// other than the parent's termination (deadline, cancel flag).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/milp/constraint_handler.h"
 #include "duet/milp/lp_model.h"
 #include "duet/milp/mip_solver.h"
@@ -116,7 +117,8 @@ int rensBounds(const std::vector<double>& lp_x, const std::vector<char>& is_int,
                std::vector<double>& ub, double tol, const std::vector<double>* reduced_cost = nullptr);
 
 /// Solves a sub-model with the engine: the parent's options with the given
-/// node and time limits, silent, no start solution, no sub-MIP heuristics,
+/// node limit and the parent's termination `termination` (the time limit is
+/// the parent's, capped by the time the termination leaves), silent, no start solution, no sub-MIP heuristics,
 /// objective cutoff `cutoff` (minimisation form, as the sub-model). The
 /// handlers are passed on only when the sub-model keeps all columns.
 /// `parent_basis` (over the problem's columns and the rows given to
@@ -124,6 +126,7 @@ int rensBounds(const std::vector<double>& lp_x, const std::vector<char>& is_int,
 /// presolve then, so that its rows stay those of the basis.
 [[nodiscard]] MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
                                     const std::vector<ConstraintHandler*>& handlers, std::int64_t node_limit,
-                                    double time_limit_s, double cutoff, const Basis& parent_basis);
+                                    const duet::Termination& termination, double cutoff,
+                                    const Basis& parent_basis);
 
 }  // namespace duet::milp::mip

@@ -59,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/milp/lp_model.h"
 
 namespace duet::milp {
@@ -90,6 +91,10 @@ struct CheckContext {
   double objective = 0.0;     ///< its objective in the model's sense
   CandidateSource source = CandidateSource::lp;
   int depth = 0;              ///< depth of the node it came from (0: root or no node)
+  /// The search's termination (MipSolver::Options::termination with its time
+  /// limit): a handler with expensive work may ask stop() and return early
+  /// (it must still reject an infeasible candidate with a violated row).
+  duet::Termination termination{};
 };
 
 struct SeparateContext {
@@ -97,6 +102,8 @@ struct SeparateContext {
   double lp_objective = 0.0;  ///< its LP value in the model's sense
   int depth = 0;              ///< node depth, 0 at the root
   int round = 0;              ///< separation round at this node, from 0
+  /// The search's termination: a handler may ask stop() and return fewer cuts.
+  duet::Termination termination{};
 };
 
 /// The plugin interface. The solver keeps a reference to each handler: the
