@@ -44,6 +44,7 @@ add_executable(mip_tests
   mip_tsp_test.cpp
   mip_cuts_test.cpp
   mip_presolve_test.cpp
+  mip_termination_test.cpp
 )
 target_link_libraries(mip_tests PRIVATE duet_milp Catch2::Catch2WithMain)
 target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/milp/src)

@@ -75,7 +75,7 @@ bool Brancher::strongBranchingAllowed(const Node& node, std::int64_t sub_mip_ite
   const double other = static_cast<double>(ctx_.stats.lp_iterations - sb_iterations_ - sub_mip_iterations);
   return !(static_cast<double>(sb_iterations_) >
            opt.strong_branch_effort * other +
-               10.0 * opt.strong_branch_iterations * opt.strong_branch_candidates);
+               kStrongBranchStartNodes * opt.strong_branch_iterations * opt.strong_branch_candidates);
 }
 
 Brancher::Decision Brancher::choose(Node& node, const LpResult& r, const std::vector<int>& frac,

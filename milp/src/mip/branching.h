@@ -35,6 +35,9 @@ inline constexpr double kScoreTieTolerance = 1e-12;
 /// The strong-branched winner is kept when its score is at least this times
 /// the best pseudo-cost score after the updates.
 inline constexpr double kStrongBranchKeepRatio = 0.999;
+/// Start budget of strong branching: this many nodes' worth of strong-branching LPs
+/// (strong_branch_candidates * strong_branch_iterations each) before strong_branch_effort applies.
+inline constexpr double kStrongBranchStartNodes = 10.0;
 /// Fractionalities at most this give no pseudo-cost observation.
 inline constexpr double kMinBranchFraction = 1e-9;
 

@@ -25,6 +25,9 @@ namespace duet::milp::mip {
 /// Basic integer columns with min(f, 1 - f) below this are no Gomory candidates.
 inline constexpr double kGomoryMinFractionality = 0.01;
 
+/// Generic cuts may have max_cut_density * n + this many entries.
+inline constexpr int kCutLengthSlack = 10;
+
 class CutPool {
  public:
   CutPool(SearchContext& ctx, LpRelaxation& lp) : ctx_(ctx), lp_(lp) {}
@@ -51,7 +54,7 @@ class CutPool {
   /// Indices of the candidates to add, best efficacy first.
   std::vector<std::size_t> select(const std::vector<Cut>& cand, const std::vector<double>& x) const;
   void ageCuts(const LpResult& r);
-  int maxCutLength() const { return static_cast<int>(ctx_.opt.max_cut_density * ctx_.n) + 10; }
+  int maxCutLength() const { return static_cast<int>(ctx_.opt.max_cut_density * ctx_.n) + kCutLengthSlack; }
 
   SearchContext& ctx_;
   LpRelaxation& lp_;

@@ -237,7 +237,7 @@ void PrimalHeuristics::dive(const LpResult& r0, int depth, DiveRule rule) {
   {
     const LpRelaxation::IterationLimit limit(lp_, opt.diving_max_lp_iterations);
     LpResult r = r0;
-    for (int step = 0; step < 2 * n + 10 && r.status == LpStatus::optimal; ++step) {
+    for (int step = 0; step < 2 * n + kDiveStepSlack && r.status == LpStatus::optimal; ++step) {
       if (iters > opt.diving_max_lp_iterations || ctx_.stop()) break;
       if (r.objective >= inc_.cutoff()) break;
       const std::vector<double>& x = r.solution.x;

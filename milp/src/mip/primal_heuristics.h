@@ -45,6 +45,9 @@ inline constexpr int kMaxRinsBackoff = 64;
 /// Simplex iterations the sub-MIPs may spend before Options::sub_mip_effort applies.
 inline constexpr double kSubMipStartBudget = 10000.0;
 
+/// A dive takes at most 2 n + this many steps.
+inline constexpr int kDiveStepSlack = 10;
+
 class PrimalHeuristics {
  public:
   /// `on_incumbent(tag)` is called when a candidate becomes the incumbent

@@ -69,7 +69,9 @@ enum class MipStatus : std::uint8_t {
   optimal,      ///< incumbent proven optimal within the gap tolerances
   infeasible,   ///< no integer point satisfies the model and the handlers
   unbounded,    ///< the LP relaxation is unbounded (the MILP is unbounded or infeasible)
-  time_limit,   ///< stopped by Options::time_limit_s (incumbent, bound and gap are valid)
+  /// stopped by Options::time_limit_s or the deadline of Options::termination
+  /// (incumbent, bound and gap are valid)
+  time_limit,
   node_limit,   ///< stopped by Options::node_limit
   numerical_error,  ///< an LP could not be solved and the search could not go on safely
   interrupted,  ///< stopped by the cancel flag of Options::termination (incumbent, bound and gap are valid)
@@ -106,8 +108,11 @@ class MipSolver {
     // ---- limits ----
     double time_limit_s = 1e30;          ///< wall clock, seconds
     /// The caller's termination condition (duet/base/termination.h), honoured together
-    /// with time_limit_s down to every node LP: the deadline ends the search with
-    /// time_limit, the cancel flag with interrupted. Default: never.
+    /// with time_limit_s (whichever comes first) before each node, in cut rounds, strong
+    /// branching, dives and sub-MIPs, and down to every node LP (as its
+    /// DualSimplex::Options::termination, replacing lp.termination): the deadline ends the
+    /// search with time_limit, the cancel flag with interrupted. Handlers see it in
+    /// CheckContext / SeparateContext. Default: never.
     duet::Termination termination{};
     std::int64_t node_limit = INT64_MAX; ///< nodes whose LP was solved
     double relative_gap = 1e-6;          ///< stop when gap <= this
