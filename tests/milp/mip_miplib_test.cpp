@@ -3,6 +3,7 @@
 // the time limit; the others must end with a valid bound and incumbent, and
 // their final gap is reported. [miplib] is a small CI subset; [miplib-full]
 // has all 54 (ctest labels miplib-full;full).
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "duet/base/termination.h"
 #include "duet/milp/mip_solver.h"
 #include "duet/milp/mps.h"
 
@@ -91,8 +93,41 @@ void solveMiplib(const std::string& name, double time_limit_s) {
   }
 }
 
+/// A MIPLIB instance that does not solve in a minute, stopped by a Termination
+/// after 1 s: status time_limit within a second of slack (the machine may be
+/// loaded), a feasible incumbent and a valid bound.
+void stopMiplib(const std::string& name) {
+  const std::filesystem::path file = kDir / (name + ".mps");
+  if (!std::filesystem::exists(file)) {
+    WARN("MIPLIB data not found (" << file.string() << "): test skipped");
+    return;
+  }
+  const auto optima = readColumn(kDir / "optima.tsv", 4);
+  REQUIRE(optima.count(name) == 1);
+  const double opt = std::stod(optima.at(name));
+  const LpModel model = readMps(file);
+  MipSolver::Options o;
+  const double limit = 1.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  o.termination = duet::Termination::after(limit);
+  const MipResult r = MipSolver(o).solve(model);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO(name << ": status " << toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
+            << ", nodes " << r.nodes << ", " << elapsed << " s");
+  CHECK(r.status == MipStatus::time_limit);
+  CHECK(elapsed < limit + 1.0);
+  const double tol = 1e-6 * std::max(1.0, std::abs(opt));
+  REQUIRE(r.has_solution);
+  CHECK(feasible(model, r.x, 1e-6));
+  CHECK(model.objectiveValue(r.x) == Approx(r.objective).margin(tol));
+  CHECK(r.objective >= opt - tol);
+  CHECK(r.bound <= opt + tol);
+  CHECK(r.bound <= r.objective);
+}
+
 }  // namespace
 
+TEST_CASE("miplib-ci markshare1 stopped by a 1 s termination", "[miplib]") { stopMiplib("markshare1"); }
 TEST_CASE("miplib-ci p0033", "[miplib]") { solveMiplib("p0033", 120.0); }
 TEST_CASE("miplib-ci egout", "[miplib]") { solveMiplib("egout", 120.0); }
 TEST_CASE("miplib-ci gt2", "[miplib]") { solveMiplib("gt2", 120.0); }
