@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <fmt/format.h>
@@ -17,9 +18,39 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kAuxFreeBound = 1000.0;  // dual phase 1 box of a free variable
-constexpr double kMinWeight = 1e-6;       // floor of the steepest-edge weights
+// Fixed numerical constants of the simplex (the tolerances a caller may change
+// are in DualSimplex::Options). All act on the scaled problem.
+constexpr double kAuxFreeBound = 1000.0;     // dual phase 1 box [-1000, 1000] of a free variable
+constexpr double kMinWeight = 1e-6;          // floor of the dual steepest-edge weights
+constexpr double kDevexReferenceWeight = 1.0;  // floor of the leaving row's Devex weight
 constexpr double kFactorResidualTol = 1e-9;  // relative residual a kept factorisation must meet
+// The pivot from the FTRAN column and from the BTRAN row must agree to this,
+// relative to 1 + |pivot|, else the factors are deemed inaccurate.
+constexpr double kPivotAgreementTol = 1e-7;
+constexpr double kTinyPivot = 1e-12;         // a pivot below this (absolute) is never accepted
+// Tableau entries below this (absolute) are ignored when a row is checked as a
+// proof of primal infeasibility.
+constexpr double kProofZeroEntry = 1e-13;
+// A pivot-row entry that cancels to exactly 0 is stored as this, so that the list
+// of its nonzeros stays consistent (it is far below every tolerance).
+constexpr double kCancelledEntry = 1e-300;
+// The pivot row is formed row-wise (from rho's nonzeros) when fewer than
+// m / kRowWiseDensityDivisor entries of rho are nonzero, else column by column.
+constexpr int kRowWiseDensityDivisor = 3;
+// Cost perturbation: xi_j = (base + kPerturbRelative |c_j|) (1 + U[0,1)) with
+// base = kPerturbBase * clamp(max_j |c_j|, 1, kPerturbCostCap).
+constexpr double kPerturbBase = 5e-7;
+constexpr double kPerturbCostCap = 1e3;
+constexpr double kPerturbRelative = 1e-7;
+constexpr int kScalingPasses = 6;            // geometric-mean scaling passes before equilibration
+constexpr int kMaxRefactorAttempts = 20;     // refactorisations that replace singular columns
+// Refactorisations in a row after a ratio test found no pivot (dual, primal).
+constexpr int kMaxDualRatioRetries = 2;
+constexpr int kMaxPrimalRatioRetries = 1;
+// The clock and the Termination are read every this many iterations.
+constexpr std::int64_t kTimeCheckPeriod = 8;
+// Accuracy passes at the end of an optimal solve (DualSimplex::solve).
+constexpr int kFinalPasses = 3;
 
 bool finite(double v) { return std::isfinite(v); }
 
@@ -29,7 +60,7 @@ double pow2(double v) {
   return std::exp2(std::round(std::log2(v)));
 }
 
-enum class Outcome { optimal, infeasible, unbounded, time_limit, iteration_limit, numerical_error };
+enum class Outcome { optimal, infeasible, unbounded, time_limit, iteration_limit, numerical_error, interrupted };
 
 }  // namespace
 
@@ -110,7 +141,7 @@ struct DualSimplex::Impl {
     if (!opt.scaling || model.a.nonzeros() == 0) return;
     const auto& A = model.a;
     std::vector<double> rmin(mm), rmax(mm);
-    for (int pass = 0; pass < 6; ++pass) {
+    for (int pass = 0; pass < kScalingPasses; ++pass) {
       // rows: 1 / sqrt(min * max) of |a_ij| * cs_j
       std::fill(rmin.begin(), rmin.end(), kInf);
       std::fill(rmax.begin(), rmax.end(), 0.0);
@@ -261,7 +292,7 @@ struct DualSimplex::Impl {
   // Factorises, replacing dependent columns by logicals. Returns false if hopeless.
   bool refactor() {
     lu_current = false;
-    for (int attempt = 0; attempt < 20; ++attempt) {
+    for (int attempt = 0; attempt < kMaxRefactorAttempts; ++attempt) {
       auto bad = lu.factorize(columns(), head);
       if (bad.empty()) {
         lu_current = true;
@@ -383,7 +414,7 @@ struct DualSimplex::Impl {
     row_nz.clear();
     int nz = 0;
     for (int i = 0; i < m; ++i) nz += rho[i] != 0.0;
-    if (nz * 3 < m) {
+    if (nz * kRowWiseDensityDivisor < m) {
       for (int i = 0; i < m; ++i) {
         const double ri = rho[i];
         if (ri == 0.0) continue;
@@ -391,7 +422,7 @@ struct DualSimplex::Impl {
           const int j = r_index[k];
           if (row_alpha[j] == 0.0) row_nz.push_back(j);
           row_alpha[j] += ri * r_value[k];
-          if (row_alpha[j] == 0.0) row_alpha[j] = 1e-300;  // keep the list consistent on cancellation
+          if (row_alpha[j] == 0.0) row_alpha[j] = kCancelledEntry;
         }
         row_alpha[n + i] = -ri;
         row_nz.push_back(n + i);
@@ -446,10 +477,20 @@ struct DualSimplex::Impl {
     opt.log(p);
   }
 
-  // returns a limit outcome or optimal(=continue)
+  // Checked at the top of every simplex loop pass: the iteration limit always,
+  // the clock and the Termination every kTimeCheckPeriod iterations (a default
+  // Termination reads neither clock nor flag). Sets `out` and returns true when
+  // the solve must stop.
   bool limitHit(Outcome& out) {
     if (iter >= opt.iteration_limit) { out = Outcome::iteration_limit; return true; }
-    if ((iter & 7) == 0 && elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
+    if (iter % kTimeCheckPeriod == 0) {
+      if (elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
+      switch (opt.termination.reason()) {
+        case StopReason::kNone: break;
+        case StopReason::kTimeLimit: out = Outcome::time_limit; return true;
+        case StopReason::kInterrupted: out = Outcome::interrupted; return true;
+      }
+    }
     maybeLog();
     return false;
   }
@@ -471,14 +512,32 @@ struct DualSimplex::Impl {
     if (flipped) computePrimal();
   }
 
+  // Refactorises and recomputes x and d, then restores dual feasibility (the
+  // dual simplex's recovery and periodic refactorisation). False if the basis
+  // cannot be factorised.
+  [[nodiscard]] bool refactorForDual() {
+    if (!refactor()) return false;
+    computePrimal();
+    computeDual();
+    restoreDualFeasibility();
+    return true;
+  }
+  // The same for the primal simplex (no dual repair).
+  [[nodiscard]] bool refactorForPrimal() {
+    if (!refactor()) return false;
+    computePrimal();
+    computeDual();
+    return true;
+  }
+
   void perturbCosts() {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     double cmax = 0.0;
     for (int j = 0; j < n; ++j) cmax = std::max(cmax, std::abs(cost[j]));
-    const double base = 5e-7 * std::max(1.0, std::min(cmax, 1e3));
+    const double base = kPerturbBase * std::max(1.0, std::min(cmax, kPerturbCostCap));
     for (int j = 0; j < n; ++j) {
       if (lo[j] == up[j]) continue;
-      const double xi = (base + 1e-7 * std::abs(cost[j])) * (1.0 + u(rng));
+      const double xi = (base + kPerturbRelative * std::abs(cost[j])) * (1.0 + u(rng));
       // Only nonbasic costs move, so y = B^-T c_B and the other d_j stay
       // unchanged; the perturbation widens the dual feasible margin.
       const VarStatus s = state[j];
@@ -495,7 +554,7 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n + m; ++j) {
       if (state[j] == VarStatus::basic) continue;
       const double a = -s * row_alpha[j];
-      if (std::abs(a) < 1e-13) continue;
+      if (std::abs(a) < kProofZeroEntry) continue;
       const double b = a > 0 ? up[j] : lo[j];
       if (!finite(b)) return false;
       reach += a * b;
@@ -504,267 +563,433 @@ struct DualSimplex::Impl {
   }
 
   // ------------------------------------------------------------------ dual simplex
+  //
+  // One iteration of dualLoop():
+  //   1. pricing (dualPricing): the leaving row r, the basic variable with the
+  //      largest infeasibility^2 / weight;
+  //   2. BTRAN rho = B^-T e_r and the pivot row alpha_r = rho^T [A -I];
+  //   3. ratio test (dualRatioTest): the entering column q by the bound-flipping
+  //      (long-step) test with Harris passes, and the boxed columns to flip;
+  //   4. FTRAN of a_q, of rho (steepest-edge update) and of the flip column;
+  //   5. update (dualUpdate): duals, bound flips, primal values, pricing weights,
+  //      the basis and its LU, with a refactorisation every refactor_interval.
+
+  // Working storage of one dualLoop() run, reused across its iterations.
+  struct DualLoopWork {
+    struct Candidate {
+      int j;        // nonbasic variable
+      double ratio;  // |d_j| / |alpha_rj|: the dual step at which d_j reaches zero
+      double absa;   // |alpha_rj|
+    };
+    std::vector<double> rho, alpha, tau, flipcol;  // B^-T e_r, B^-1 a_q, B^-1 rho, B^-1 (flip column)
+    std::vector<Candidate> cand, group;
+    std::vector<int> flips;       // boxed nonbasics that move to their other bound this iteration
+    std::vector<char> rejected;   // rows left out of the pricing (their ratio test failed on round-off)
+    int num_rejected = 0;
+    bool rejected_refactor = false;  // the refactorisation for the rejected rows was done
+    int retries = 0;                 // refactorisations after a failed ratio test in a row
+
+    explicit DualLoopWork(int m)
+        : rho(static_cast<std::size_t>(m)), alpha(static_cast<std::size_t>(m)), tau(static_cast<std::size_t>(m)),
+          flipcol(static_cast<std::size_t>(m)), rejected(static_cast<std::size_t>(m), 0) {}
+    void clearRejected() {
+      std::fill(rejected.begin(), rejected.end(), 0);
+      num_rejected = 0;
+    }
+  };
+
+  // The leaving variable of a dual iteration.
+  struct LeavingRow {
+    int r;         // basis position
+    int pv;        // the variable basic there
+    double s;      // +1: x_pv is below its lower bound (moves up to it), -1: above its upper bound
+    double bound;  // the bound x_pv moves to and leaves the basis at
+    double delta;  // |x_pv - bound|, the primal infeasibility removed
+  };
+
+  // Pricing: the basis position of the primal infeasible basic variable with the
+  // largest infeasibility^2 / weight (weight 1 under Dantzig pricing), skipping
+  // rejected rows; -1 when no basic variable is infeasible beyond the tolerance
+  // (in the model's units too while `strict`).
+  [[nodiscard]] int dualPricing(const DualLoopWork& w) const {
+    const double tol_p = opt.primal_feasibility_tol;
+    int r = -1;
+    double best = 0.0;
+    for (int p = 0; p < m; ++p) {
+      const int v = head[p];
+      double inf = 0.0;
+      if (x[v] < lo[v] - tol_p) inf = lo[v] - x[v];
+      else if (x[v] > up[v] + tol_p) inf = x[v] - up[v];
+      else continue;
+      if (strict && inf * pmul[v] <= tol_p) continue;
+      if (w.num_rejected > 0 && w.rejected[p]) continue;
+      const double wt = opt.pricing == DualPricing::dantzig ? 1.0 : dse[p];
+      const double score = inf * inf / wt;
+      if (score > best) { best = score; r = p; }
+    }
+    return r;
+  }
+
+  [[nodiscard]] LeavingRow leavingRow(int r) const {
+    const int pv = head[r];
+    const double s = x[pv] < lo[pv] ? 1.0 : -1.0;
+    const double bound = s > 0 ? lo[pv] : up[pv];
+    return {r, pv, s, bound, std::abs(x[pv] - bound)};
+  }
+
+  // BTRAN rho = B^-T e_r and the pivot row into row_alpha / row_nz.
+  void computePivotRow(DualLoopWork& w, int r) {
+    std::fill(w.rho.begin(), w.rho.end(), 0.0);
+    w.rho[r] = 1.0;
+    lu.btran(w.rho);
+    pivotRow(w.rho);
+  }
+
+  // The nonbasic, non-fixed j whose reduced cost moves towards zero as the dual
+  // step grows (alpha_rj of the right sign, |alpha_rj| >= pivot_tol), with the
+  // step at which d_j reaches zero (dual infeasibilities within Harris count as 0).
+  void collectRatioCandidates(DualLoopWork& w, double s) const {
+    w.cand.clear();
+    for (int j : row_nz) {
+      const VarStatus st = state[j];
+      if (st == VarStatus::basic || st == VarStatus::fixed) continue;
+      const double aj = row_alpha[j];
+      if (std::abs(aj) < opt.pivot_tol) continue;
+      const double a = s * aj;
+      double dj;
+      if (st == VarStatus::at_lower) {
+        if (a >= 0.0) continue;
+        dj = std::max(d[j], 0.0);
+      } else if (st == VarStatus::at_upper) {
+        if (a <= 0.0) continue;
+        dj = std::max(-d[j], 0.0);
+      } else {
+        dj = std::abs(d[j]);
+      }
+      w.cand.push_back({j, dj / std::abs(aj), std::abs(aj)});
+    }
+  }
+
+  // Ratio test: the bound-flipping (long-step) test with Harris passes. Each pass
+  // takes the candidates whose ratio is within the Harris bound (tolerance
+  // dual_feasibility_tol * harris_tol_factor) of the smallest; if they are all
+  // boxed and flipping them keeps the slope of the dual objective positive
+  // (slope = delta - sum |alpha_rj| (u_j - l_j) > primal_feasibility_tol), they
+  // go to w.flips and the next pass continues past them; otherwise the entering
+  // column is the one of the group with the largest |alpha_rj|. -1: no entering
+  // column (the dual ray does not end).
+  [[nodiscard]] int dualRatioTest(DualLoopWork& w, const LeavingRow& row) const {
+    const double tol_d = opt.dual_feasibility_tol * opt.harris_tol_factor;
+    collectRatioCandidates(w, row.s);
+    w.flips.clear();
+    double slope = row.delta;
+    while (!w.cand.empty()) {
+      double tmax = kInf;
+      for (const auto& c : w.cand) tmax = std::min(tmax, c.ratio + tol_d / c.absa);
+      w.group.clear();
+      bool all_boxed = true;
+      double drop = 0.0;
+      for (const auto& c : w.cand)
+        if (c.ratio <= tmax) {
+          w.group.push_back(c);
+          if (!boxed(c.j)) all_boxed = false;
+          else drop += c.absa * (up[c.j] - lo[c.j]);
+        }
+      if (all_boxed && slope - drop > opt.primal_feasibility_tol) {
+        slope -= drop;
+        for (const auto& c : w.group) w.flips.push_back(c.j);
+        std::erase_if(w.cand, [&](const DualLoopWork::Candidate& c) { return c.ratio <= tmax; });
+        continue;
+      }
+      int q = -1;
+      double amax = -1.0;
+      for (const auto& c : w.group)
+        if (c.absa > amax) { amax = c.absa; q = c.j; }
+      return q;
+    }
+    return -1;
+  }
+
+  // No entering column for `row`. Refactorises (at most kMaxDualRatioRetries times
+  // in a row) when the LU has updates; otherwise the row either proves primal
+  // infeasibility (farkas is set, Outcome::infeasible) or is rejected from the
+  // pricing as round-off. nullopt: go on with the next iteration.
+  [[nodiscard]] std::optional<Outcome> noEnteringColumn(DualLoopWork& w, const LeavingRow& row) {
+    if (lu.numUpdates() > 0 && w.retries < kMaxDualRatioRetries) {
+      ++w.retries;
+      if (!refactorForDual()) return Outcome::numerical_error;
+      return std::nullopt;
+    }
+    if (!rowProvesInfeasible(row.pv, row.s)) {
+      // round-off, not a proof: leave this row out of the pricing for now
+      w.rejected[row.r] = 1;
+      ++w.num_rejected;
+      return std::nullopt;
+    }
+    // Dual unbounded: primal infeasible. Farkas multipliers y = -s * rho.
+    farkas.assign(static_cast<std::size_t>(m), 0.0);
+    for (int i = 0; i < m; ++i) farkas[i] = -row.s * w.rho[i];
+    return Outcome::infeasible;
+  }
+
+  // FTRAN of the entering column a_q, with (in the same sweep) the steepest-edge
+  // vector tau = B^-1 rho and the column of the bound flips sum_j (change of x_j) a_j.
+  void ftranEntering(DualLoopWork& w, int q) {
+    std::fill(w.alpha.begin(), w.alpha.end(), 0.0);
+    addColumn(q, 1.0, w.alpha);
+    std::vector<double>* many[3];
+    int count = 0;
+    many[count++] = &w.alpha;
+    if (opt.pricing == DualPricing::steepest_edge) {
+      w.tau = w.rho;
+      many[count++] = &w.tau;
+    }
+    if (!w.flips.empty()) {
+      std::fill(w.flipcol.begin(), w.flipcol.end(), 0.0);
+      for (int j : w.flips) addColumn(j, state[j] == VarStatus::at_lower ? up[j] - lo[j] : lo[j] - up[j], w.flipcol);
+      many[count++] = &w.flipcol;
+    }
+    lu.ftranMany(many, count);
+  }
+
+  // The pivot element from the column (arq = alpha_q[r]) and from the row
+  // (aq_row = alpha_r[q]) must agree to kPivotAgreementTol relative and be at
+  // least kTinyPivot. On disagreement a factorisation with updates is
+  // refactorised and the iteration retried; an eta-free one is trusted unless
+  // the pivot is tiny.
+  enum class PivotCheck { accept, retry, fail };
+  [[nodiscard]] PivotCheck checkPivot(double arq, double aq_row) {
+    if (!(std::abs(arq - aq_row) > kPivotAgreementTol * (1.0 + std::abs(arq)) || std::abs(arq) < kTinyPivot))
+      return PivotCheck::accept;
+    if (lu.numUpdates() == 0) return std::abs(arq) < kTinyPivot ? PivotCheck::fail : PivotCheck::accept;
+    return refactorForDual() ? PivotCheck::retry : PivotCheck::fail;
+  }
+
+  // Update: the reduced costs along the pivot row (d_q becomes 0, the leaving
+  // variable gets -theta_d). A d_q the Harris pass accepted slightly on the
+  // wrong side is first shifted to zero through its working cost.
+  void dualUpdateDuals(int q, int pv) {
+    if (dualInfeasibility(q) > 0.0) {
+      wcost[q] -= d[q];
+      d[q] = 0.0;
+    }
+    const double theta_d = d[q] / row_alpha[q];
+    if (theta_d != 0.0)
+      for (int j : row_nz)
+        if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
+    d[q] = 0.0;
+    d[pv] = -theta_d;
+  }
+
+  // Update: the flipped variables move to their other bound, x_B by -B^-1 (flip column).
+  void applyBoundFlips(const DualLoopWork& w) {
+    if (w.flips.empty()) return;
+    for (int j : w.flips) {
+      state[j] = state[j] == VarStatus::at_lower ? VarStatus::at_upper : VarStatus::at_lower;
+      x[j] = nonbasicValue(j);
+    }
+    for (int p = 0; p < m; ++p) x[head[p]] -= w.flipcol[p];
+  }
+
+  // Update: the primal step theta_p that takes x_pv to its bound.
+  void dualUpdatePrimal(const DualLoopWork& w, const LeavingRow& row, int q, double arq) {
+    const double theta_p = (x[row.pv] - row.bound) / arq;
+    for (int p = 0; p < m; ++p)
+      if (w.alpha[p] != 0.0) x[head[p]] -= theta_p * w.alpha[p];
+    x[q] += theta_p;
+    x[row.pv] = row.bound;
+  }
+
+  // Update: the pricing weights. Dual steepest edge (Forrest-Goldfarb):
+  //   w_p += (alpha_p/arq)^2 ||rho||^2 - 2 (alpha_p/arq) tau_p,   w_r = ||rho||^2 / arq^2;
+  // Devex: w_p = max(w_p, (alpha_p/arq)^2 w_r), w_r = max(w_r / arq^2, 1).
+  // Both are floored (kMinWeight, the Devex reference weight 1).
+  void dualUpdateWeights(const DualLoopWork& w, int r, double arq) {
+    if (opt.pricing == DualPricing::steepest_edge) {
+      double wr = 0.0;
+      for (double v : w.rho) wr += v * v;
+      for (int p = 0; p < m; ++p) {
+        if (p == r || w.alpha[p] == 0.0) continue;
+        const double ratio = w.alpha[p] / arq;
+        dse[p] = std::max(dse[p] + ratio * (ratio * wr - 2.0 * w.tau[p]), kMinWeight);
+      }
+      dse[r] = std::max(wr / (arq * arq), kMinWeight);
+    } else if (opt.pricing == DualPricing::devex) {
+      const double wr = dse[r];
+      for (int p = 0; p < m; ++p) {
+        if (p == r || w.alpha[p] == 0.0) continue;
+        const double ratio = w.alpha[p] / arq;
+        dse[p] = std::max(dse[p], ratio * ratio * wr);
+      }
+      dse[r] = std::max(wr / (arq * arq), kDevexReferenceWeight);
+    }
+  }
+
+  // Update: q enters at position r, pv leaves at its bound; the LU takes the
+  // column update. False if the periodic refactorisation fails.
+  [[nodiscard]] bool dualChangeBasis(const DualLoopWork& w, const LeavingRow& row, int q) {
+    head[row.r] = q;
+    state[q] = VarStatus::basic;
+    state[row.pv] = row.s > 0 ? VarStatus::at_lower : VarStatus::at_upper;
+    if (lo[row.pv] == up[row.pv]) state[row.pv] = VarStatus::fixed;
+    lu.update(row.r, w.alpha);
+    ++iter;
+    if (lu.numUpdates() >= opt.refactor_interval) return refactorForDual();
+    return true;
+  }
+
+  // All primal infeasible rows left are rejected: refactorise once and price
+  // them again. nullopt: go on; otherwise how the loop ends.
+  [[nodiscard]] std::optional<Outcome> noLeavingRow(DualLoopWork& w) {
+    if (w.num_rejected == 0) return Outcome::optimal;
+    if (w.rejected_refactor) return Outcome::numerical_error;
+    w.rejected_refactor = true;
+    w.clearRejected();
+    if (!refactorForDual()) return Outcome::numerical_error;
+    return std::nullopt;
+  }
+
   // Runs the dual simplex on the working bounds and costs from a dual feasible
   // basis (up to tolerances). Requires a valid factorisation, x and d.
   Outcome dualLoop() {
-    const double tol_p = opt.primal_feasibility_tol;
-    const double tol_d = opt.dual_feasibility_tol * opt.harris_tol_factor;
-    std::vector<double> rho(static_cast<std::size_t>(m)), alpha(static_cast<std::size_t>(m)),
-        tau(static_cast<std::size_t>(m)), flipcol(static_cast<std::size_t>(m));
-    struct Cand {
-      int j;
-      double ratio, absa;
-    };
-    std::vector<Cand> cand, group;
-    std::vector<int> flips;
-    std::vector<char> rejected(static_cast<std::size_t>(m), 0);
-    int num_rejected = 0;
-    bool rejected_refactor = false;
-    int retries = 0;
+    DualLoopWork w(m);
     while (true) {
       Outcome lim;
       if (limitHit(lim)) return lim;
-      // ---- pricing
-      int r = -1;
-      double best = 0.0;
-      for (int p = 0; p < m; ++p) {
-        const int v = head[p];
-        double inf = 0.0;
-        if (x[v] < lo[v] - tol_p) inf = lo[v] - x[v];
-        else if (x[v] > up[v] + tol_p) inf = x[v] - up[v];
-        else continue;
-        if (strict && inf * pmul[v] <= tol_p) continue;
-        if (num_rejected > 0 && rejected[p]) continue;
-        const double w = opt.pricing == DualPricing::dantzig ? 1.0 : dse[p];
-        const double score = inf * inf / w;
-        if (score > best) { best = score; r = p; }
-      }
+      const int r = dualPricing(w);
       if (r < 0) {
-        if (num_rejected == 0) return Outcome::optimal;
-        if (rejected_refactor) return Outcome::numerical_error;
-        rejected_refactor = true;  // refactorise once and try the rejected rows again
-        std::fill(rejected.begin(), rejected.end(), 0);
-        num_rejected = 0;
-        if (!refactor()) return Outcome::numerical_error;
-        computePrimal();
-        computeDual();
-        restoreDualFeasibility();
+        if (const auto end = noLeavingRow(w)) return *end;
         continue;
       }
-      const int pv = head[r];
-      const double s = x[pv] < lo[pv] ? 1.0 : -1.0;
-      const double bound = s > 0 ? lo[pv] : up[pv];
-      const double delta = std::abs(x[pv] - bound);
-      // ---- BTRAN and pivot row
-      std::fill(rho.begin(), rho.end(), 0.0);
-      rho[r] = 1.0;
-      lu.btran(rho);
-      pivotRow(rho);
-      // ---- candidates
-      cand.clear();
-      for (int j : row_nz) {
-        const VarStatus st = state[j];
-        if (st == VarStatus::basic || st == VarStatus::fixed) continue;
-        const double aj = row_alpha[j];
-        if (std::abs(aj) < opt.pivot_tol) continue;
-        const double a = s * aj;
-        double dj;
-        if (st == VarStatus::at_lower) {
-          if (a >= 0.0) continue;
-          dj = std::max(d[j], 0.0);
-        } else if (st == VarStatus::at_upper) {
-          if (a <= 0.0) continue;
-          dj = std::max(-d[j], 0.0);
-        } else {
-          dj = std::abs(d[j]);
-        }
-        cand.push_back({j, dj / std::abs(aj), std::abs(aj)});
-      }
-      // ---- bound-flipping ratio test with Harris passes
-      flips.clear();
-      double slope = delta;
-      int q = -1;
-      while (!cand.empty()) {
-        double tmax = kInf;
-        for (const auto& c : cand) tmax = std::min(tmax, c.ratio + tol_d / c.absa);
-        group.clear();
-        bool all_boxed = true;
-        double drop = 0.0;
-        for (const auto& c : cand)
-          if (c.ratio <= tmax) {
-            group.push_back(c);
-            if (!boxed(c.j)) all_boxed = false;
-            else drop += c.absa * (up[c.j] - lo[c.j]);
-          }
-        if (all_boxed && slope - drop > opt.primal_feasibility_tol) {
-          slope -= drop;
-          for (const auto& c : group) flips.push_back(c.j);
-          std::erase_if(cand, [&](const Cand& c) { return c.ratio <= tmax; });
-          continue;
-        }
-        double amax = -1.0;
-        for (const auto& c : group)
-          if (c.absa > amax) { amax = c.absa; q = c.j; }
-        break;
-      }
+      const LeavingRow row = leavingRow(r);
+      computePivotRow(w, r);
+      const int q = dualRatioTest(w, row);
       if (q < 0) {
-        if (lu.numUpdates() > 0 && retries < 2) {
-          ++retries;
-          if (!refactor()) return Outcome::numerical_error;
-          computePrimal();
-          computeDual();
-          restoreDualFeasibility();
-          continue;
-        }
-        if (!rowProvesInfeasible(pv, s)) {
-          // round-off, not a proof: leave this row out of the pricing for now
-          rejected[r] = 1;
-          ++num_rejected;
-          continue;
-        }
-        // Dual unbounded: primal infeasible. Farkas multipliers y = -s * rho.
-        farkas.assign(static_cast<std::size_t>(m), 0.0);
-        for (int i = 0; i < m; ++i) farkas[i] = -s * rho[i];
-        return Outcome::infeasible;
+        if (const auto end = noEnteringColumn(w, row)) return *end;
+        continue;
       }
-      retries = 0;
-      if (num_rejected > 0) {
-        std::fill(rejected.begin(), rejected.end(), 0);
-        num_rejected = 0;
-      }
-      // ---- FTRAN entering column
-      // (with the DSE vector tau = B^-1 rho and the bound-flip column in the same sweep)
-      std::fill(alpha.begin(), alpha.end(), 0.0);
-      addColumn(q, 1.0, alpha);
-      {
-        std::vector<double>* many[3];
-        int count = 0;
-        many[count++] = &alpha;
-        const bool want_tau = opt.pricing == DualPricing::steepest_edge;
-        if (want_tau) {
-          tau = rho;
-          many[count++] = &tau;
-        }
-        if (!flips.empty()) {
-          std::fill(flipcol.begin(), flipcol.end(), 0.0);
-          for (int j : flips) addColumn(j, state[j] == VarStatus::at_lower ? up[j] - lo[j] : lo[j] - up[j], flipcol);
-          many[count++] = &flipcol;
-        }
-        lu.ftranMany(many, count);
-      }
-      const double arq = alpha[r];
-      const double aq_row = row_alpha[q];
-      if (std::abs(arq - aq_row) > 1e-7 * (1.0 + std::abs(arq)) || std::abs(arq) < 1e-12) {
-        // inaccurate factors: refactorise and retry this iteration
-        if (lu.numUpdates() == 0) {
-          if (std::abs(arq) < 1e-12) return Outcome::numerical_error;
-        } else {
-          if (!refactor()) return Outcome::numerical_error;
-          computePrimal();
-          computeDual();
-          restoreDualFeasibility();
-          continue;
-        }
-      }
-      // ---- dual update
-      if (dualInfeasibility(q) > 0.0) {  // Harris may pick a slightly infeasible d_q: shift it to zero
-        wcost[q] -= d[q];
-        d[q] = 0.0;
-      }
-      const double theta_d = d[q] / aq_row;
-      if (theta_d != 0.0)
-        for (int j : row_nz)
-          if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
-      d[q] = 0.0;
-      d[pv] = -theta_d;
-      // ---- bound flips
-      if (!flips.empty()) {
-        for (int j : flips) {
-          state[j] = state[j] == VarStatus::at_lower ? VarStatus::at_upper : VarStatus::at_lower;
-          x[j] = nonbasicValue(j);
-        }
-        for (int p = 0; p < m; ++p) x[head[p]] -= flipcol[p];
-      }
-      // ---- primal update
-      const double theta_p = (x[pv] - bound) / arq;
-      for (int p = 0; p < m; ++p)
-        if (alpha[p] != 0.0) x[head[p]] -= theta_p * alpha[p];
-      x[q] += theta_p;
-      x[pv] = bound;
-      // ---- steepest-edge weights
-      if (opt.pricing == DualPricing::steepest_edge) {
-        double wr = 0.0;
-        for (double v : rho) wr += v * v;
-        for (int p = 0; p < m; ++p) {
-          if (p == r || alpha[p] == 0.0) continue;
-          const double ratio = alpha[p] / arq;
-          dse[p] = std::max(dse[p] + ratio * (ratio * wr - 2.0 * tau[p]), kMinWeight);
-        }
-        dse[r] = std::max(wr / (arq * arq), kMinWeight);
-      } else if (opt.pricing == DualPricing::devex) {
-        const double wr = dse[r];
-        for (int p = 0; p < m; ++p) {
-          if (p == r || alpha[p] == 0.0) continue;
-          const double ratio = alpha[p] / arq;
-          dse[p] = std::max(dse[p], ratio * ratio * wr);
-        }
-        dse[r] = std::max(wr / (arq * arq), 1.0);
-      }
-      // ---- basis change
-      head[r] = q;
-      state[q] = VarStatus::basic;
-      state[pv] = s > 0 ? VarStatus::at_lower : VarStatus::at_upper;
-      if (lo[pv] == up[pv]) state[pv] = VarStatus::fixed;
-      lu.update(r, alpha);
-      ++iter;
-      if (lu.numUpdates() >= opt.refactor_interval) {
-        if (!refactor()) return Outcome::numerical_error;
-        computePrimal();
-        computeDual();
-        restoreDualFeasibility();
-      }
+      w.retries = 0;
+      if (w.num_rejected > 0) w.clearRejected();
+      ftranEntering(w, q);
+      const double arq = w.alpha[r];
+      const PivotCheck check = checkPivot(arq, row_alpha[q]);
+      if (check == PivotCheck::fail) return Outcome::numerical_error;
+      if (check == PivotCheck::retry) continue;
+      dualUpdateDuals(q, row.pv);
+      applyBoundFlips(w);
+      dualUpdatePrimal(w, row, q, arq);
+      dualUpdateWeights(w, r, arq);
+      if (!dualChangeBasis(w, row, q)) return Outcome::numerical_error;
     }
   }
 
   // ------------------------------------------------------------------ primal simplex
+  //
+  // One iteration of primalLoop(): pricing (Dantzig on the scaled problem), FTRAN
+  // of the entering column, a two-pass Harris ratio test, then either a bound
+  // flip of the entering variable or a basis change with the dual update
+  // through the pivot row.
+
+  // Pricing: the variable with the largest dual infeasibility above
+  // dual_feasibility_tol (in the model's units while `strict`); -1 if none.
+  [[nodiscard]] int primalPricing() const {
+    int q = -1;
+    double best = opt.dual_feasibility_tol;
+    for (int j = 0; j < n + m; ++j) {
+      const double inf = strict ? dualInfeasibility(j) * dmul[j] : dualInfeasibility(j);
+      if (inf > best) { best = inf; q = j; }
+    }
+    return q;
+  }
+
+  // Harris pass 1: the largest step t such that x_B - dir t alpha stays within its
+  // bounds relaxed by primal_feasibility_tol * harris_tol_factor (+inf: unbounded).
+  [[nodiscard]] double primalHarrisBound(const std::vector<double>& alpha, double dir) const {
+    const double tol_p = opt.primal_feasibility_tol * opt.harris_tol_factor;
+    double tmax = kInf;
+    for (int p = 0; p < m; ++p) {
+      const double ch = -dir * alpha[p];
+      if (std::abs(ch) < opt.pivot_tol) continue;
+      const int v = head[p];
+      if (ch < 0.0 && finite(lo[v])) tmax = std::min(tmax, (x[v] - lo[v] + tol_p) / -ch);
+      else if (ch > 0.0 && finite(up[v])) tmax = std::min(tmax, (up[v] - x[v] + tol_p) / ch);
+    }
+    return tmax;
+  }
+
+  // Harris pass 2: among the basic variables whose exact ratio is <= tmax, the
+  // position with the largest |change|; t is its (non-negative) step. -1: none.
+  [[nodiscard]] int primalChooseLeaving(const std::vector<double>& alpha, double dir, double tmax, double& t) const {
+    int r = -1;
+    double amax = 0.0;
+    t = kInf;
+    for (int p = 0; p < m; ++p) {
+      const double ch = -dir * alpha[p];
+      if (std::abs(ch) < opt.pivot_tol) continue;
+      const int v = head[p];
+      double ratio;
+      if (ch < 0.0 && finite(lo[v])) ratio = (x[v] - lo[v]) / -ch;
+      else if (ch > 0.0 && finite(up[v])) ratio = (up[v] - x[v]) / ch;
+      else continue;
+      if (ratio <= tmax && std::abs(ch) > amax) {
+        amax = std::abs(ch);
+        r = p;
+        t = std::max(ratio, 0.0);
+      }
+    }
+    return r;
+  }
+
+  // Update: the entering variable q moves by dir * t and enters at position r;
+  // the leaving one goes to the bound it reached; the reduced costs follow the
+  // pivot row (BTRAN of e_r). False if the periodic refactorisation fails.
+  [[nodiscard]] bool primalPivot(const std::vector<double>& alpha, std::vector<double>& rho, int r, int q, double dir,
+                                 double t) {
+    const int pv = head[r];
+    const bool to_lower = -dir * alpha[r] < 0.0;
+    for (int p = 0; p < m; ++p)
+      if (alpha[p] != 0.0) x[head[p]] -= dir * t * alpha[p];
+    x[q] += dir * t;
+    x[pv] = to_lower ? lo[pv] : up[pv];
+    std::fill(rho.begin(), rho.end(), 0.0);
+    rho[r] = 1.0;
+    lu.btran(rho);
+    pivotRow(rho);
+    const double theta_d = d[q] / alpha[r];
+    for (int j : row_nz)
+      if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
+    d[q] = 0.0;
+    d[pv] = -theta_d;
+    head[r] = q;
+    state[q] = VarStatus::basic;
+    state[pv] = to_lower ? VarStatus::at_lower : VarStatus::at_upper;
+    if (lo[pv] == up[pv]) state[pv] = VarStatus::fixed;
+    dse[r] = 1.0;
+    lu.update(r, alpha);
+    ++iter;
+    if (lu.numUpdates() >= opt.refactor_interval) return refactorForPrimal();
+    return true;
+  }
+
   // Phase 2 from a primal feasible basis (working bounds, working costs).
   Outcome primalLoop() {
-    const double tol_p = opt.primal_feasibility_tol * opt.harris_tol_factor;
-    const double tol_d = opt.dual_feasibility_tol;
     std::vector<double> alpha(static_cast<std::size_t>(m)), rho(static_cast<std::size_t>(m));
     int retries = 0;
     while (true) {
       Outcome lim;
       if (limitHit(lim)) return lim;
-      // ---- pricing (Dantzig on the scaled problem)
-      int q = -1;
-      double best = tol_d;
-      double dir = 0.0;
-      for (int j = 0; j < n + m; ++j) {
-        const double inf = strict ? dualInfeasibility(j) * dmul[j] : dualInfeasibility(j);
-        if (inf > best) { best = inf; q = j; }
-      }
+      const int q = primalPricing();
       if (q < 0) return Outcome::optimal;
-      dir = d[q] < 0.0 ? 1.0 : -1.0;
+      const double dir = d[q] < 0.0 ? 1.0 : -1.0;  // x_q increases (+1) or decreases (-1)
       std::fill(alpha.begin(), alpha.end(), 0.0);
       addColumn(q, 1.0, alpha);
       lu.ftran(alpha);
-      // ---- Harris two-pass ratio test; x_B changes by -dir * t * alpha
-      double tmax = kInf;
-      for (int p = 0; p < m; ++p) {
-        const double ch = -dir * alpha[p];
-        if (std::abs(ch) < opt.pivot_tol) continue;
-        const int v = head[p];
-        if (ch < 0.0 && finite(lo[v])) tmax = std::min(tmax, (x[v] - lo[v] + tol_p) / -ch);
-        else if (ch > 0.0 && finite(up[v])) tmax = std::min(tmax, (up[v] - x[v] + tol_p) / ch);
-      }
+      const double tmax = primalHarrisBound(alpha, dir);
       const double own = up[q] - lo[q];  // inf unless boxed
       if (!finite(tmax) && !finite(own)) {
-        if (lu.numUpdates() > 0 && retries < 1) {
+        if (lu.numUpdates() > 0 && retries < kMaxPrimalRatioRetries) {
           ++retries;
-          if (!refactor()) return Outcome::numerical_error;
-          computePrimal();
-          computeDual();
+          if (!refactorForPrimal()) return Outcome::numerical_error;
           continue;
         }
         ray.assign(static_cast<std::size_t>(n + m), 0.0);
@@ -773,22 +998,8 @@ struct DualSimplex::Impl {
         return Outcome::unbounded;
       }
       retries = 0;
-      int r = -1;
-      double amax = 0.0, t = kInf;
-      for (int p = 0; p < m; ++p) {
-        const double ch = -dir * alpha[p];
-        if (std::abs(ch) < opt.pivot_tol) continue;
-        const int v = head[p];
-        double ratio;
-        if (ch < 0.0 && finite(lo[v])) ratio = (x[v] - lo[v]) / -ch;
-        else if (ch > 0.0 && finite(up[v])) ratio = (up[v] - x[v]) / ch;
-        else continue;
-        if (ratio <= tmax && std::abs(ch) > amax) {
-          amax = std::abs(ch);
-          r = p;
-          t = std::max(ratio, 0.0);
-        }
-      }
+      double t = kInf;
+      const int r = primalChooseLeaving(alpha, dir, tmax, t);
       if (finite(own) && (r < 0 || own <= t)) {
         // bound flip of the entering variable, no basis change
         for (int p = 0; p < m; ++p) x[head[p]] -= dir * own * alpha[p];
@@ -797,34 +1008,7 @@ struct DualSimplex::Impl {
         ++iter;
         continue;
       }
-      const int pv = head[r];
-      const bool to_lower = -dir * alpha[r] < 0.0;
-      for (int p = 0; p < m; ++p)
-        if (alpha[p] != 0.0) x[head[p]] -= dir * t * alpha[p];
-      x[q] += dir * t;
-      x[pv] = to_lower ? lo[pv] : up[pv];
-      // ---- dual update through the pivot row
-      std::fill(rho.begin(), rho.end(), 0.0);
-      rho[r] = 1.0;
-      lu.btran(rho);
-      pivotRow(rho);
-      const double theta_d = d[q] / alpha[r];
-      for (int j : row_nz)
-        if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
-      d[q] = 0.0;
-      d[pv] = -theta_d;
-      head[r] = q;
-      state[q] = VarStatus::basic;
-      state[pv] = to_lower ? VarStatus::at_lower : VarStatus::at_upper;
-      if (lo[pv] == up[pv]) state[pv] = VarStatus::fixed;
-      dse[r] = 1.0;
-      lu.update(r, alpha);
-      ++iter;
-      if (lu.numUpdates() >= opt.refactor_interval) {
-        if (!refactor()) return Outcome::numerical_error;
-        computePrimal();
-        computeDual();
-      }
+      if (!primalPivot(alpha, rho, r, q, dir, t)) return Outcome::numerical_error;
     }
   }
 
@@ -950,6 +1134,124 @@ struct DualSimplex::Impl {
     phase = "primal";
     return primalLoop();
   }
+
+  // The final accuracy passes after run() ended optimal: x and d from a clean
+  // factorisation (an eta-free one, or one with etas that passes the residual
+  // check), one step of iterative refinement of x_B, and the optimality test in
+  // the model's units as well as on the scaled problem; while it fails, up to
+  // kFinalPasses times, the primal (dual infeasible) or dual (primal infeasible)
+  // simplex continues on the strict tolerances. Returns the final outcome.
+  Outcome finalPasses(Outcome out) {
+    if (out != Outcome::optimal) return out;
+    for (int pass = 0; pass < kFinalPasses; ++pass) {
+      wcost = cost;
+      // x and d are recomputed from the factorisation, which is refactorised only
+      // when it is not current or when one with etas fails the residual check
+      const bool keep = lu_current && lu.valid() && (opt.keep_factor_updates || lu.numUpdates() == 0);
+      if (!keep && !refactor()) {
+        out = Outcome::numerical_error;
+        break;
+      }
+      computePrimal();
+      computeDual();
+      if (keep && lu.numUpdates() > 0 && !factorAccurate()) {
+        if (!refactor()) {
+          out = Outcome::numerical_error;
+          break;
+        }
+        computePrimal();
+        computeDual();
+      }
+      refinePrimal();
+      // judged in the model's units (strict), not only on the scaled problem
+      const bool pf = maxPrimalInfeasibilityUnscaled() <= opt.primal_feasibility_tol &&
+                      maxPrimalInfeasibility() <= opt.primal_feasibility_tol;
+      const bool df = maxDualInfeasibilityUnscaled() <= opt.dual_feasibility_tol &&
+                      maxDualInfeasibility() <= opt.dual_feasibility_tol;
+      if (pf && df) break;
+      strict = true;
+      if (pf) { phase = "primal"; out = primalLoop(); }
+      else { phase = "dual2"; restoreDualFeasibility(); out = dualLoop(); wcost = cost; }
+      strict = false;
+      if (out != Outcome::optimal) break;
+    }
+    return out;
+  }
+
+  // The LpResult of the current point in the model's units (see the header
+  // comment for the certificates), with `final_basis` (DualSimplex::basis()).
+  LpResult makeResult(Outcome out, Basis final_basis) {
+    LpResult res;
+    res.iterations = iter;
+    switch (out) {
+      case Outcome::optimal: res.status = LpStatus::optimal; break;
+      case Outcome::infeasible: res.status = LpStatus::infeasible; break;
+      case Outcome::unbounded: res.status = LpStatus::unbounded; break;
+      case Outcome::time_limit: res.status = LpStatus::time_limit; break;
+      case Outcome::iteration_limit: res.status = LpStatus::iteration_limit; break;
+      case Outcome::numerical_error: res.status = LpStatus::numerical_error; break;
+      case Outcome::interrupted: res.status = LpStatus::interrupted; break;
+    }
+    const auto& M = model;
+    auto& sol = res.solution;
+    sol.x.resize(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) sol.x[j] = x[j] * col_scale[j];
+    // snap nonbasic columns exactly onto their bounds
+    for (int j = 0; j < n; ++j) {
+      if (state[j] == VarStatus::at_lower || state[j] == VarStatus::fixed) sol.x[j] = M.col_lower[j];
+      else if (state[j] == VarStatus::at_upper) sol.x[j] = M.col_upper[j];
+      else if (state[j] == VarStatus::at_zero) sol.x[j] = 0.0;
+    }
+    sol.row_activity = M.rowActivity(sol.x);
+    if (lu.valid()) {
+      std::vector<double> y(static_cast<std::size_t>(m), 0.0);
+      for (int p = 0; p < m; ++p) y[p] = cost[head[p]];
+      lu.btran(y);
+      sol.row_dual.resize(static_cast<std::size_t>(m));
+      for (int i = 0; i < m; ++i) sol.row_dual[i] = sense * y[i] * row_scale[i];
+    } else {
+      sol.row_dual.assign(static_cast<std::size_t>(m), 0.0);
+    }
+    sol.col_dual.resize(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+      double dj = M.cost[j];
+      for (int k = M.a.start[j]; k < M.a.start[j + 1]; ++k) dj -= M.a.value[k] * sol.row_dual[M.a.index[k]];
+      sol.col_dual[j] = dj;
+    }
+    sol.basis = std::move(final_basis);
+    res.objective = M.objectiveValue(sol.x);
+    // unscaled infeasibilities
+    double pinf = 0.0, dinf = 0.0;
+    for (int j = 0; j < n; ++j)
+      pinf = std::max({pinf, M.col_lower[j] - sol.x[j], sol.x[j] - M.col_upper[j]});
+    for (int i = 0; i < m; ++i)
+      pinf = std::max({pinf, M.row_lower[i] - sol.row_activity[i], sol.row_activity[i] - M.row_upper[i]});
+    auto dualInf = [&](VarStatus st, double dv) {
+      dv *= sense;
+      switch (st) {
+        case VarStatus::basic:
+        case VarStatus::at_zero: return std::abs(dv);
+        case VarStatus::at_lower: return std::max(0.0, -dv);
+        case VarStatus::at_upper: return std::max(0.0, dv);
+        case VarStatus::fixed: return 0.0;
+      }
+      return 0.0;
+    };
+    for (int j = 0; j < n; ++j) dinf = std::max(dinf, dualInf(state[j], sol.col_dual[j]));
+    for (int i = 0; i < m; ++i) dinf = std::max(dinf, dualInf(state[n + i], sol.row_dual[i]));
+    res.max_primal_infeasibility = pinf;
+    res.max_dual_infeasibility = dinf;
+    if (out == Outcome::infeasible) {
+      res.farkas_y.resize(static_cast<std::size_t>(m));
+      for (int i = 0; i < m; ++i) res.farkas_y[i] = farkas[i] * row_scale[i];
+    }
+    if (out == Outcome::unbounded) {
+      res.primal_ray.resize(static_cast<std::size_t>(n));
+      for (int j = 0; j < n; ++j) res.primal_ray[j] = ray[j] * col_scale[j];
+    }
+    res.time_s = elapsed();
+    return res;
+  }
 };
 
 // ====================================================================== public API
@@ -997,113 +1299,8 @@ LpResult DualSimplex::solve() {
 
   s.setupStrict();
   s.strict = false;
-  Outcome out = s.run(warm);
-  // Accuracy check on a fresh factorisation; one more pass if it drifted.
-  if (out == Outcome::optimal) {
-    for (int pass = 0; pass < 3; ++pass) {
-      s.wcost = s.cost;
-      // x and d are recomputed from the factorisation, which is refactorised only
-      // when it is not current or when one with etas fails the residual check
-      const bool keep = s.lu_current && s.lu.valid() && (s.opt.keep_factor_updates || s.lu.numUpdates() == 0);
-      if (!keep && !s.refactor()) {
-        out = Outcome::numerical_error;
-        break;
-      }
-      s.computePrimal();
-      s.computeDual();
-      if (keep && s.lu.numUpdates() > 0 && !s.factorAccurate()) {
-        if (!s.refactor()) {
-          out = Outcome::numerical_error;
-          break;
-        }
-        s.computePrimal();
-        s.computeDual();
-      }
-      s.refinePrimal();
-      // judged in the model's units (strict), not only on the scaled problem
-      const bool pf = s.maxPrimalInfeasibilityUnscaled() <= s.opt.primal_feasibility_tol &&
-                      s.maxPrimalInfeasibility() <= s.opt.primal_feasibility_tol;
-      const bool df = s.maxDualInfeasibilityUnscaled() <= s.opt.dual_feasibility_tol &&
-                      s.maxDualInfeasibility() <= s.opt.dual_feasibility_tol;
-      if (pf && df) break;
-      s.strict = true;
-      if (pf) { s.phase = "primal"; out = s.primalLoop(); }
-      else { s.phase = "dual2"; s.restoreDualFeasibility(); out = s.dualLoop(); s.wcost = s.cost; }
-      s.strict = false;
-      if (out != Outcome::optimal) break;
-    }
-  }
-
-  LpResult res;
-  res.iterations = s.iter;
-  switch (out) {
-    case Outcome::optimal: res.status = LpStatus::optimal; break;
-    case Outcome::infeasible: res.status = LpStatus::infeasible; break;
-    case Outcome::unbounded: res.status = LpStatus::unbounded; break;
-    case Outcome::time_limit: res.status = LpStatus::time_limit; break;
-    case Outcome::iteration_limit: res.status = LpStatus::iteration_limit; break;
-    case Outcome::numerical_error: res.status = LpStatus::numerical_error; break;
-  }
-  const int n = s.n, m = s.m;
-  const auto& M = s.model;
-  auto& sol = res.solution;
-  sol.x.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) sol.x[j] = s.x[j] * s.col_scale[j];
-  // snap nonbasic columns exactly onto their bounds
-  for (int j = 0; j < n; ++j) {
-    if (s.state[j] == VarStatus::at_lower || s.state[j] == VarStatus::fixed) sol.x[j] = M.col_lower[j];
-    else if (s.state[j] == VarStatus::at_upper) sol.x[j] = M.col_upper[j];
-    else if (s.state[j] == VarStatus::at_zero) sol.x[j] = 0.0;
-  }
-  sol.row_activity = M.rowActivity(sol.x);
-  if (s.lu.valid()) {
-    std::vector<double> y(static_cast<std::size_t>(m), 0.0);
-    for (int p = 0; p < m; ++p) y[p] = s.cost[s.head[p]];
-    s.lu.btran(y);
-    sol.row_dual.resize(static_cast<std::size_t>(m));
-    for (int i = 0; i < m; ++i) sol.row_dual[i] = s.sense * y[i] * s.row_scale[i];
-  } else {
-    sol.row_dual.assign(static_cast<std::size_t>(m), 0.0);
-  }
-  sol.col_dual.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) {
-    double dj = M.cost[j];
-    for (int k = M.a.start[j]; k < M.a.start[j + 1]; ++k) dj -= M.a.value[k] * sol.row_dual[M.a.index[k]];
-    sol.col_dual[j] = dj;
-  }
-  sol.basis = basis();
-  res.objective = M.objectiveValue(sol.x);
-  // unscaled infeasibilities
-  double pinf = 0.0, dinf = 0.0;
-  for (int j = 0; j < n; ++j)
-    pinf = std::max({pinf, M.col_lower[j] - sol.x[j], sol.x[j] - M.col_upper[j]});
-  for (int i = 0; i < m; ++i)
-    pinf = std::max({pinf, M.row_lower[i] - sol.row_activity[i], sol.row_activity[i] - M.row_upper[i]});
-  auto dualInf = [&](VarStatus st, double dv) {
-    dv *= s.sense;
-    switch (st) {
-      case VarStatus::basic:
-      case VarStatus::at_zero: return std::abs(dv);
-      case VarStatus::at_lower: return std::max(0.0, -dv);
-      case VarStatus::at_upper: return std::max(0.0, dv);
-      case VarStatus::fixed: return 0.0;
-    }
-    return 0.0;
-  };
-  for (int j = 0; j < n; ++j) dinf = std::max(dinf, dualInf(s.state[j], sol.col_dual[j]));
-  for (int i = 0; i < m; ++i) dinf = std::max(dinf, dualInf(s.state[n + i], sol.row_dual[i]));
-  res.max_primal_infeasibility = pinf;
-  res.max_dual_infeasibility = dinf;
-  if (out == Outcome::infeasible) {
-    res.farkas_y.resize(static_cast<std::size_t>(m));
-    for (int i = 0; i < m; ++i) res.farkas_y[i] = s.farkas[i] * s.row_scale[i];
-  }
-  if (out == Outcome::unbounded) {
-    res.primal_ray.resize(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) res.primal_ray[j] = s.ray[j] * s.col_scale[j];
-  }
-  res.time_s = s.elapsed();
-  return res;
+  const Outcome out = s.finalPasses(s.run(warm));
+  return s.makeResult(out, basis());
 }
 
 // ---------------------------------------------------------------- modification
@@ -1142,6 +1339,67 @@ int DualSimplex::addColumn(double cost, double lower, double upper, std::span<co
   return j;
 }
 
+namespace {
+
+// The basis after deleting the rows marked in `del` from M (the old matrix):
+// the deleted rows' logicals leave the basis; for each of them that was
+// nonbasic one basic structural leaves too (preferring those with large entries
+// in the deleted rows), so that the basis keeps one variable per remaining row.
+// newidx maps old row indices to new ones, mm is the new number of rows.
+void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, const std::vector<int>& newidx, int mm,
+                              std::vector<VarStatus>& state, std::vector<int>& head, std::vector<double>& dse) {
+  const int m = M.numRows(), n = M.numCols();
+  int surplus = 0;
+  for (int i = 0; i < m; ++i)
+    if (del[i] && state[n + i] != VarStatus::basic) ++surplus;
+  std::vector<int> newhead;
+  std::vector<double> newdse;
+  for (int p = 0; p < m; ++p) {
+    const int v = head[p];
+    if (v >= n && del[v - n]) continue;
+    newhead.push_back(v);
+    newdse.push_back(p < static_cast<int>(dse.size()) ? dse[p] : 1.0);
+  }
+  // drop `surplus` basic structurals, preferring those with entries in deleted rows
+  for (int k = 0; k < surplus && !newhead.empty(); ++k) {
+    int best = -1;
+    double bestv = -1.0;
+    for (std::size_t p = 0; p < newhead.size(); ++p) {
+      const int v = newhead[p];
+      if (v >= n) continue;
+      double w = 0.0;
+      for (int e = M.a.start[v]; e < M.a.start[v + 1]; ++e)
+        if (del[M.a.index[e]]) w = std::max(w, std::abs(M.a.value[e]));
+      if (w > bestv) { bestv = w; best = static_cast<int>(p); }
+    }
+    if (best < 0) best = static_cast<int>(newhead.size()) - 1;
+    const int v = newhead[best];
+    state[v] = VarStatus::at_lower;  // fixed up to the true bounds at the next solve
+    newhead.erase(newhead.begin() + best);
+    newdse.erase(newdse.begin() + best);
+  }
+  std::vector<VarStatus> newstate(state.begin(), state.begin() + n);
+  for (int i = 0; i < m; ++i)
+    if (!del[i]) newstate.push_back(state[n + i]);
+  for (int& v : newhead)
+    if (v >= n) v = n + newidx[v - n];
+  state = std::move(newstate);
+  head = std::move(newhead);
+  dse = std::move(newdse);
+  // more positions than rows cannot happen; fewer is repaired by setBasis-like fill below
+  while (static_cast<int>(head.size()) < mm) {
+    for (int i = 0; i < mm; ++i)
+      if (state[n + i] != VarStatus::basic) {
+        state[n + i] = VarStatus::basic;
+        head.push_back(n + i);
+        dse.push_back(1.0);
+        break;
+      }
+  }
+}
+
+}  // namespace
+
 void DualSimplex::deleteRows(std::span<const int> rows) {
   auto& s = *impl_;
   if (!s.loaded) throw ModelError("DualSimplex::deleteRows: no model loaded");
@@ -1157,55 +1415,8 @@ void DualSimplex::deleteRows(std::span<const int> rows) {
   for (int i = 0; i < m; ++i)
     if (!del[i]) newidx[i] = mm++;
   // basis bookkeeping first (uses the old matrix)
-  if (s.have_basis && static_cast<int>(s.state.size()) == n + m) {
-    int surplus = 0;
-    for (int i = 0; i < m; ++i)
-      if (del[i] && s.state[n + i] != VarStatus::basic) ++surplus;
-    std::vector<int> newhead;
-    std::vector<double> newdse;
-    for (int p = 0; p < m; ++p) {
-      const int v = s.head[p];
-      if (v >= n && del[v - n]) continue;
-      newhead.push_back(v);
-      newdse.push_back(p < static_cast<int>(s.dse.size()) ? s.dse[p] : 1.0);
-    }
-    // drop `surplus` basic structurals, preferring those with entries in deleted rows
-    for (int k = 0; k < surplus && !newhead.empty(); ++k) {
-      int best = -1;
-      double bestv = -1.0;
-      for (std::size_t p = 0; p < newhead.size(); ++p) {
-        const int v = newhead[p];
-        if (v >= n) continue;
-        double w = 0.0;
-        for (int e = M.a.start[v]; e < M.a.start[v + 1]; ++e)
-          if (del[M.a.index[e]]) w = std::max(w, std::abs(M.a.value[e]));
-        if (w > bestv) { bestv = w; best = static_cast<int>(p); }
-      }
-      if (best < 0) best = static_cast<int>(newhead.size()) - 1;
-      const int v = newhead[best];
-      s.state[v] = VarStatus::at_lower;  // fixed up to the true bounds at the next solve
-      newhead.erase(newhead.begin() + best);
-      newdse.erase(newdse.begin() + best);
-    }
-    std::vector<VarStatus> newstate(s.state.begin(), s.state.begin() + n);
-    for (int i = 0; i < m; ++i)
-      if (!del[i]) newstate.push_back(s.state[n + i]);
-    for (int& v : newhead)
-      if (v >= n) v = n + newidx[v - n];
-    s.state = std::move(newstate);
-    s.head = std::move(newhead);
-    s.dse = std::move(newdse);
-    // more positions than rows cannot happen; fewer is repaired by setBasis-like fill below
-    while (static_cast<int>(s.head.size()) < mm) {
-      for (int i = 0; i < mm; ++i)
-        if (s.state[n + i] != VarStatus::basic) {
-          s.state[n + i] = VarStatus::basic;
-          s.head.push_back(n + i);
-          s.dse.push_back(1.0);
-          break;
-        }
-    }
-  }
+  if (s.have_basis && static_cast<int>(s.state.size()) == n + m)
+    dropDeletedRowsFromBasis(M, del, newidx, mm, s.state, s.head, s.dse);
   // rebuild the model without the rows
   SparseMatrix A;
   A.rows = mm;

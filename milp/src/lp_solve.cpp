@@ -7,6 +7,27 @@
 namespace duet::milp {
 namespace {
 
+// A point counts as at a bound when within this relative distance of it
+// (|v - bound| <= kActiveBoundTol * (1 + |bound|)) in the KKT check of a postsolved point.
+constexpr double kActiveBoundTol = 1e-7;
+// A postsolved point the cleanup solve did not confirm is still accepted when its
+// relative KKT errors are below this multiple of the simplex's feasibility tolerances.
+constexpr double kKktAcceptFactor = 10.0;
+
+// The result of a solve that the Termination stopped before or between steps
+// (no solution).
+LpResult stoppedResult(StopReason why) {
+  LpResult r;
+  r.status = why == StopReason::kInterrupted ? LpStatus::interrupted : LpStatus::time_limit;
+  return r;
+}
+
+// Statuses that end solveLp as they are: limits and interrupts are answers, not
+// failures for which the original model is solved again.
+bool isStop(LpStatus s) {
+  return s == LpStatus::time_limit || s == LpStatus::iteration_limit || s == LpStatus::interrupted;
+}
+
 // Largest violations of primal feasibility and of the dual sign conditions
 // (complementary slackness with the basis statuses relaxed to "any active
 // bound") of a point of `m`, relative to 1 + |bound| and 1 + |c_j|.
@@ -25,9 +46,8 @@ Kkt kktErrors(const LpModel& m, const LpSolution& s) {
   // A multiplier mult (minimisation sense) may be > 0 only at the lower bound
   // and < 0 only at the upper bound of its variable.
   auto dualViol = [](double mult, double v, double lo, double up, double scale) {
-    const double at = 1e-7;
-    const bool at_lo = std::isfinite(lo) && std::fabs(v - lo) <= at * (1.0 + std::fabs(lo));
-    const bool at_up = std::isfinite(up) && std::fabs(v - up) <= at * (1.0 + std::fabs(up));
+    const bool at_lo = std::isfinite(lo) && std::fabs(v - lo) <= kActiveBoundTol * (1.0 + std::fabs(lo));
+    const bool at_up = std::isfinite(up) && std::fabs(v - up) <= kActiveBoundTol * (1.0 + std::fabs(up));
     double e = 0.0;
     if (mult > 0 && !at_lo) e = mult;
     if (mult < 0 && !at_up) e = -mult;
@@ -55,8 +75,12 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
   model.validate();
   LpSolveResult out;
   DualSimplex::Options sopt = options.simplex;
+  // Every DualSimplex below gets the caller's Termination (in sopt); it is also
+  // checked before each step, so that a stop needs no scaling or factorisation.
+  const duet::Termination& term = options.simplex.termination;
 
   auto solveOriginal = [&](const Basis* start) {
+    if (const StopReason why = term.reason(); why != StopReason::kNone) return stoppedResult(why);
     DualSimplex ds(sopt);
     ds.options().time_limit_s = std::max(0.0, options.simplex.time_limit_s - elapsed());
     if (options.simplex.iteration_limit != INT64_MAX)
@@ -73,10 +97,12 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
   };
 
   if (!options.presolve) return finish(solveOriginal(nullptr), 0);
+  if (const StopReason why = term.reason(); why != StopReason::kNone) return finish(stoppedResult(why), 0);
 
   Presolve pre(options.presolve_options);
   out.presolve_status = pre.run(model);
   out.presolve = pre.stats();
+  if (const StopReason why = term.reason(); why != StopReason::kNone) return finish(stoppedResult(why), 0);
   if (out.presolve_status != PresolveStatus::reduced) return finish(solveOriginal(nullptr), 0);
 
   const LpModel& red = pre.reduced();
@@ -87,7 +113,7 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
     LpResult r = ds.solve();
     out.reduced_iterations = r.iterations;
     if (r.status != LpStatus::optimal) {
-      if (r.status == LpStatus::time_limit || r.status == LpStatus::iteration_limit) {
+      if (isStop(r.status)) {
         r.solution = {};
         return finish(std::move(r), 0);
       }
@@ -96,16 +122,18 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
     red_solution = std::move(r.solution);
   }
   LpSolution full = pre.postsolve(red_solution);
+  if (const StopReason why = term.reason(); why != StopReason::kNone)
+    return finish(stoppedResult(why), out.reduced_iterations);
   LpResult clean = solveOriginal(&full.basis);
   out.cleanup_iterations = clean.iterations;
   out.presolved = true;
-  if (clean.status == LpStatus::optimal || clean.status == LpStatus::time_limit ||
-      clean.status == LpStatus::iteration_limit)
+  if (clean.status == LpStatus::optimal || isStop(clean.status))
     return finish(std::move(clean), out.reduced_iterations);
   // The cleanup did not confirm the postsolved basis. Keep the postsolved
   // point when it satisfies the optimality conditions, else solve from scratch.
   const Kkt kkt = kktErrors(model, full);
-  if (kkt.primal <= 10 * sopt.primal_feasibility_tol && kkt.dual <= 10 * sopt.dual_feasibility_tol) {
+  if (kkt.primal <= kKktAcceptFactor * sopt.primal_feasibility_tol &&
+      kkt.dual <= kKktAcceptFactor * sopt.dual_feasibility_tol) {
     LpResult r;
     r.status = LpStatus::optimal;
     r.objective = model.objectiveValue(full.x);

@@ -106,7 +106,8 @@ class DualSimplex {
     double time_limit_s = 1e30;            ///< wall-clock limit of one solve(), seconds
     /// The caller's termination condition (deadline + cancel flag, duet/base/termination.h),
     /// honoured together with time_limit_s: whichever comes first ends the solve with
-    /// LpStatus::time_limit or LpStatus::interrupted. Default: never.
+    /// LpStatus::time_limit or LpStatus::interrupted (it is read every 8 iterations of
+    /// each simplex loop, with the clock). Default: never.
     duet::Termination termination{};
     std::int64_t iteration_limit = INT64_MAX;  ///< simplex iterations of one solve()
     int refactor_interval = 100;           ///< LU refactorisation after this many updates

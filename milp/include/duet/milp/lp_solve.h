@@ -9,7 +9,11 @@
 // When presolve finds the model infeasible or unbounded, or the reduced solve
 // does not end optimal, P itself is solved from the slack basis so that the
 // answer carries its certificate for P (a Farkas vector or a primal ray).
-// Time limits cover all the steps together.
+// Time limits cover all the steps together. The Termination of
+// options.simplex (deadline + cancel flag) is checked between the steps and
+// inside every simplex solve (every few iterations); when it fires, the result
+// has status time_limit (deadline) or interrupted (cancel flag) and, if the stop
+// came before the cleanup solve, no solution.
 #pragma once
 
 #include "duet/milp/dual_simplex.h"
