@@ -7,8 +7,10 @@
 // Progress lines (iterations, objective, primal / dual infeasibility, time)
 // go to stderr about every second on long solves, never under --json or
 // --quiet. Exit code 0 when the LP is solved to optimality, 1 for any other
-// solver outcome (infeasible, unbounded, limits, numerical trouble); bad input
-// (unreadable or malformed MPS, inconsistent bounds) exits 2.
+// solver outcome (infeasible, unbounded, limits, numerical trouble, interrupted
+// by Ctrl-C: status "interrupted"); bad input (unreadable or malformed MPS,
+// inconsistent bounds) exits 2. The solve ends at --time-limit or at the first
+// Ctrl-C (duet::Termination with duet::interruptFlag()).
 //
 // --write-solution F writes, after the solve, a JSON file
 //   {"format": "duet.lp-solution/1", "file", "status", "objective",
@@ -16,10 +18,9 @@
 //    "rows":    [{"name", "activity", "dual", "basis"}]}
 // with the model's sign conventions (lp_solution.h: d = c - A^T y) and the
 // basis status of each variable (basic, at_lower, at_upper, at_zero, fixed).
+// It is not written when the solve was interrupted.
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <string>
@@ -29,6 +30,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "duet/base/termination.h"
+#include "duet/core/io.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/lp_solve.h"
 #include "duet/milp/mps.h"
@@ -61,18 +64,8 @@ nlohmann::ordered_json num(double v) {
   return nullptr;
 }
 
-void writeTextAtomic(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw milp::ParseError(fmt::format("{}: cannot open file for writing", tmp.string()));
-    out << text;
-    if (!out) throw milp::ParseError(fmt::format("{}: write failed", tmp.string()));
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 int runLp(const LpCommandOptions& o, bool quiet) {
+  duet::installInterruptHandler();
   milp::MpsReadOptions ropt;
   const bool progress = !quiet && !o.json;
   ropt.on_warning = [&](const std::string& w) {
@@ -88,6 +81,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
   milp::LpSolveOptions sopt;
   sopt.presolve = o.presolve == "on";
   if (std::isfinite(o.time_limit_s)) sopt.simplex.time_limit_s = o.time_limit_s;
+  sopt.simplex.termination = duet::Termination::after(o.time_limit_s, &duet::interruptFlag());
   if (progress) {
     sopt.simplex.log = [header = true](const milp::LpProgress& p) mutable {
       if (header)
@@ -105,7 +99,8 @@ int runLp(const LpCommandOptions& o, bool quiet) {
   const int reduced_rows = model.numRows() - r.presolve.rows_removed;
   const int reduced_cols = model.numCols() - r.presolve.cols_removed;
 
-  if (!o.write_solution.empty()) {
+  const bool interrupted = lp.status == milp::LpStatus::interrupted;
+  if (!o.write_solution.empty() && !interrupted) {
     nlohmann::ordered_json s;
     s["format"] = "duet.lp-solution/1";
     s["file"] = o.file;
@@ -134,7 +129,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
         s["rows"].push_back(std::move(row));
       }
     }
-    writeTextAtomic(o.write_solution, s.dump(1) + "\n");
+    core::writeFileAtomic(o.write_solution, s.dump(1) + "\n");
   }
 
   if (o.json) {
@@ -176,7 +171,7 @@ void addLpCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--write-solution", opts->write_solution,
                   "Write primal values, duals, reduced costs and basis as JSON (duet.lp-solution/1)");
   sub->add_flag("--json", opts->json, "Print one JSON object {status, objective, iterations, time_s, ...}");
-  sub->footer("Exit code: 0 optimal, 1 infeasible / unbounded / limit reached / numerical error, 2 bad input.");
+  sub->footer("Exit code: 0 optimal, 1 infeasible / unbounded / limit reached / numerical error / interrupted, 2 bad input.");
   CLI::App* root = &app;
   commands.add(sub, [opts, root] {
     const auto* q = root->get_option_no_throw("--quiet");

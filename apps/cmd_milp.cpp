@@ -1,7 +1,10 @@
 // duet milp FILE.mps: solve a mixed-integer (or linear) programme with duet's
 // branch-and-cut (milp/include/duet/milp/mip_solver.h).
 // Exit 0 when the run ended normally (any status, including infeasible and
-// time limit: the status is the answer), 2 for an unreadable file.
+// time limit: the status is the answer), 1 when it was interrupted (Ctrl-C:
+// status "interrupted", no --write-solution file), 2 for an unreadable file.
+// The search ends at --time-limit or at the first Ctrl-C (duet::Termination
+// with duet::interruptFlag()).
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -12,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
+#include "duet/base/termination.h"
 #include "duet/core/io.h"
 #include "duet/milp/mip_solver.h"
 #include "duet/milp/mps.h"
@@ -39,11 +43,13 @@ struct MilpCommandOptions {
 nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
 int runMilp(const MilpCommandOptions& o) {
+  duet::installInterruptHandler();
   milp::MpsReadOptions ro;
   ro.on_warning = [](const std::string& w) { spdlog::warn("{}", w); };
   const milp::LpModel model = milp::readMps(o.file, ro);
   milp::MipSolver::Options opt;
   opt.time_limit_s = o.time_limit_s;
+  opt.termination = duet::Termination::after(o.time_limit_s, &duet::interruptFlag());
   opt.relative_gap = o.gap;
   opt.node_limit = o.node_limit;
   if (o.most_fractional) opt.branching = milp::BranchingRule::most_fractional;
@@ -61,8 +67,10 @@ int runMilp(const MilpCommandOptions& o) {
     opt.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   milp::MipSolver solver(opt);
   const milp::MipResult r = solver.solve(model);
+  const bool interrupted = r.status == milp::MipStatus::interrupted;
+  const int exit_code = interrupted ? kExitNegative : kExitOk;
 
-  if (!o.solution_file.empty()) {
+  if (!o.solution_file.empty() && !interrupted) {
     std::string text = fmt::format("# duet milp solution of {}\nstatus {}\nobjective {}\ncolumns {}\n", o.file,
                                    milp::toString(r.status),
                                    r.has_solution ? fmt::format("{:.17g}", r.objective) : std::string("none"),
@@ -83,13 +91,13 @@ int runMilp(const MilpCommandOptions& o) {
     out["cuts"] = r.cuts_added;
     out["time_s"] = r.time_s;
     fmt::print("{}\n", out.dump());
-    return kExitOk;
+    return exit_code;
   }
   fmt::print("status    {}\nobjective {}\nbound     {}\ngap       {}\nnodes     {}\ntime_s    {:.3f}\n",
              milp::toString(r.status), r.has_solution ? fmt::format("{:.12g}", r.objective) : std::string("-"),
              fmt::format("{:.12g}", r.bound), std::isfinite(r.gap) ? fmt::format("{:.3g}%", 100 * r.gap) : "-",
              r.nodes, r.time_s);
-  return kExitOk;
+  return exit_code;
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // duet tsp FILE.atsp|FILE.tsp: exact (A)TSP by branch-and-cut
 // (milp/include/duet/milp/tsp/atsp_solver.h) on a TSPLIB file.
 // Exit 0 when the run ended normally (any status: optimal, infeasible,
-// time_limit are answers), 2 for an unreadable file (ParseError with line).
+// time_limit are answers), 1 when it was interrupted (Ctrl-C: status
+// "interrupted"), 2 for an unreadable file (ParseError with line). The solve
+// ends at --time-limit or at the first Ctrl-C (duet::Termination with
+// duet::interruptFlag()).
 #include <cmath>
 #include <memory>
 #include <string>
@@ -12,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
+#include "duet/base/termination.h"
 #include "duet/core/io.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/mps.h"
@@ -36,6 +40,7 @@ struct TspCommandOptions {
 nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
 int runTsp(const TspCommandOptions& o) {
+  duet::installInterruptHandler();
   const milp::tsp::TsplibProblem p = milp::tsp::readTsplib(o.file);
   if (o.start < 0 || o.start >= p.dimension)
     throw milp::ParseError(fmt::format("--start {} is not a node of {} (0..{})", o.start, o.file, p.dimension - 1));
@@ -45,6 +50,7 @@ int runTsp(const TspCommandOptions& o) {
   }
   milp::tsp::TspSolver::Options so;
   so.time_limit_s = o.time_limit_s;
+  so.termination = duet::Termination::after(o.time_limit_s, &duet::interruptFlag());
   so.start = o.start;
   so.model = o.model == "atsp" ? milp::tsp::TspModel::asymmetric
              : o.model == "tsp" ? milp::tsp::TspModel::symmetric
@@ -55,6 +61,7 @@ int runTsp(const TspCommandOptions& o) {
   if (spdlog::should_log(spdlog::level::info))
     so.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   const milp::tsp::TspResult r = milp::tsp::TspSolver::solve(p.cost, so);
+  const int exit_code = r.status == milp::tsp::TspStatus::interrupted ? kExitNegative : kExitOk;
   if (o.json) {
     nlohmann::ordered_json out;
     out["file"] = o.file;
@@ -76,13 +83,13 @@ int runTsp(const TspCommandOptions& o) {
     out["heuristic_time_s"] = r.stats.heuristic_time_s;
     out["time_s"] = r.stats.time_s;
     fmt::print("{}\n", out.dump());
-    return kExitOk;
+    return exit_code;
   }
   fmt::print("status    {}\nlength    {}\nbound     {}\nmethod    {}\nnodes     {}\ntime_s    {:.3f}\ntour      {}\n",
              milp::tsp::toString(r.status), std::isfinite(r.length) ? fmt::format("{:.12g}", r.length) : "-",
              fmt::format("{:.12g}", r.bound), r.stats.method, r.stats.nodes, r.stats.time_s,
              fmt::join(r.tour, " "));
-  return kExitOk;
+  return exit_code;
 }
 
 }  // namespace

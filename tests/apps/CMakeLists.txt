@@ -3,12 +3,14 @@ add_executable(apps_tests
   lp_cli_test.cpp
   solve_test.cpp
   kuka_cli_test.cpp
+  interrupt_test.cpp
 )
 target_link_libraries(apps_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 target_compile_definitions(apps_tests PRIVATE
   DUET_BINARY="$<TARGET_FILE:duet>"
   DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-  DUET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/core/data")
+  DUET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/core/data"
+  DUET_DATA_DIR="${DUET_DATA_DIR}")
 add_dependencies(apps_tests duet)
 duet_target_warnings(apps_tests)
 catch_discover_tests(apps_tests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")

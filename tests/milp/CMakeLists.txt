@@ -4,6 +4,7 @@ add_executable(milp_tests
   presolve_test.cpp
   dual_simplex_test.cpp
   dual_simplex_netlib_test.cpp
+  lp_termination_test.cpp
   basis_factor_test.cpp
 )
 target_link_libraries(milp_tests PRIVATE duet_milp SuiteSparse::klu Catch2::Catch2WithMain)

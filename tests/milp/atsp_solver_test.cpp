@@ -208,6 +208,30 @@ TEST_CASE("TspSolver: time limit 0 returns the heuristic tour and a valid bound"
   }
 }
 
+TEST_CASE("TspSolver: a set cancel flag gives interrupted, an expired Termination time_limit; tour and bound valid",
+          "[milp][tsp][exact]") {
+  std::mt19937 rng(11);
+  const CostMatrix c = testing::randomAtsp(40, 1, 0.0, rng);
+  const TspResult exact = TspSolver::solve(c);
+  REQUIRE(exact.status == TspStatus::optimal);
+  REQUIRE(exact.stats.method == "branch-and-cut-atsp");  // the heuristic alone does not prove this one
+  duet::CancelFlag flag;
+  flag.request();
+  for (const auto& [term, expected] : {std::pair{duet::Termination::onCancel(&flag), TspStatus::interrupted},
+                                       std::pair{duet::Termination::after(0.0), TspStatus::time_limit}}) {
+    TspSolver::Options o;
+    o.termination = term;
+    const TspResult r = TspSolver::solve(c, o);
+    INFO("status " << toString(r.status) << ", method " << r.stats.method);
+    CHECK(r.status == expected);
+    REQUIRE(isHamiltonianCycle(40, r.tour));
+    CHECK(r.length == tourLength(c, r.tour));
+    CHECK(r.length >= exact.length);
+    CHECK(r.bound <= exact.length);
+    CHECK(r.stats.nodes == 0);
+  }
+}
+
 TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal tour is feasible",
           "[milp][tsp][exact]") {
   std::mt19937 rng(3);

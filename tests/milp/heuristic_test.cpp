@@ -158,3 +158,24 @@ TEST_CASE("Heuristic: tiny instances and misuse", "[milp][tsp][heuristic]") {
   CHECK_THROWS_AS(AtspHeuristic::solve(CostMatrix(4), {.exact_max_nodes = 21}), ModelError);
   CHECK_THROWS_AS(AtspHeuristic::improve(CostMatrix(4), Tour{0, 1, 2}, {}), ModelError);
 }
+
+TEST_CASE("Heuristic: a set cancel flag stops the kicks, the local-search tour is returned", "[milp][tsp][heuristic]") {
+  std::mt19937 rng(21);
+  const CostMatrix c = randomAtsp(60, 1, 0.0, rng);
+  duet::CancelFlag flag;
+  AtspHeuristic::Options o;
+  o.time_limit_s = 60.0;
+  o.max_kicks = 300;
+  o.exact_max_nodes = 0;
+  o.termination = duet::Termination::onCancel(&flag);
+  const auto free_run = AtspHeuristic::solve(c, o);  // the flag is not set: every kick is made
+  CHECK(free_run.kicks == 300);
+  flag.request();
+  const auto stopped = AtspHeuristic::solve(c, o);
+  CHECK(stopped.kicks == 0);
+  REQUIRE(stopped.status == HeuristicStatus::tour_found);
+  CHECK(isHamiltonianCycle(60, stopped.tour));
+  CHECK(stopped.length == tourLength(c, stopped.tour));
+  CHECK(stopped.length >= free_run.length);
+  CHECK(stopped.length <= stopped.patched_length);
+}

@@ -377,6 +377,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   hopt.start = options.start;
   hopt.seed = options.heuristic_seed;
   hopt.exact_max_nodes = 0;
+  hopt.termination = options.termination;
   hopt.time_limit_s = options.heuristic_time_s >= 0.0
                           ? options.heuristic_time_s
                           : std::min({1.0, 2e-4 * static_cast<double>(n) * static_cast<double>(n),
@@ -421,6 +422,15 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
       return finish(result);
     }
   }
+  // Stopped during (or right after) the heuristic: its tour and the AP bound.
+  if (const StopReason why = options.termination.reason(); why != StopReason::kNone) {
+    result.status = why == StopReason::kInterrupted ? TspStatus::interrupted : TspStatus::time_limit;
+    double bound = h.ap_bound;
+    if (integral && std::isfinite(bound)) bound = std::ceil(bound - 1e-6);
+    result.bound = std::min(bound, result.length);
+    result.stats.method = "heuristic";
+    return finish(result);
+  }
 
   // ---- branch-and-cut ----
   const bool use_symmetric = options.model == TspModel::symmetric ||
@@ -431,6 +441,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   SubtourHandler handler(g, options.max_secs_per_round, options.blossom_cuts);
   MipSolver::Options mo;
   mo.time_limit_s = std::max(0.0, options.time_limit_s - secondsSince(t0));
+  mo.termination = options.termination;
   mo.relative_gap = options.relative_gap;
   mo.absolute_gap = absolute_gap;
   mo.gomory_cuts = options.gomory_cuts;

@@ -392,7 +392,7 @@ AtspHeuristic::Result runSearch(const CostMatrix& cost, const FiniteCosts& d, st
   std::vector<int> saved;
   std::int64_t stall = 0;
   const std::int64_t stall_limit = std::max<std::int64_t>(o.restart_after_kicks, 1);
-  while (r.kicks < max_kicks && Clock::now() < deadline && d.n >= 5) {
+  while (r.kicks < max_kicks && Clock::now() < deadline && d.n >= 5 && !o.termination.stop()) {
     if (stall >= stall_limit) {
       // Escape the basin: several kicks in a row, accepted whatever they cost.
       std::vector<int> touched;

@@ -43,6 +43,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "duet/base/termination.h"
 #include "duet/milp/tsp/cost_matrix.h"
 
 namespace duet::milp::tsp {
@@ -79,6 +80,10 @@ class AtspHeuristic {
   struct Options {
     int start = 0;                    ///< node the returned tour starts at
     double time_limit_s = 1.0;        ///< wall-clock budget of the local search, seconds
+    /// The caller's termination condition (duet/base/termination.h): the kicks stop
+    /// at its deadline or cancel flag as at time_limit_s, and the best tour so far is
+    /// returned (the status stays tour_found). Default: never.
+    duet::Termination termination{};
     std::int64_t max_kicks = 100000;  ///< budget of ILS kicks (0 = local search only)
     int candidates = 10;              ///< out-arcs per node in the candidate lists
     int kick_segment = 30;            ///< maximum length of a kicked segment, nodes
