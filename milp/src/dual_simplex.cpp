@@ -484,12 +484,10 @@ struct DualSimplex::Impl {
   bool limitHit(Outcome& out) {
     if (iter >= opt.iteration_limit) { out = Outcome::iteration_limit; return true; }
     if (iter % kTimeCheckPeriod == 0) {
-      if (elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
-      switch (opt.termination.reason()) {
-        case StopReason::kNone: break;
-        case StopReason::kTimeLimit: out = Outcome::time_limit; return true;
-        case StopReason::kInterrupted: out = Outcome::interrupted; return true;
-      }
+      // the cancel flag first: an interrupt is reported as such even past the deadline
+      const StopReason why = opt.termination.reason();
+      if (why == StopReason::kInterrupted) { out = Outcome::interrupted; return true; }
+      if (why == StopReason::kTimeLimit || elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
     }
     maybeLog();
     return false;
@@ -570,9 +568,11 @@ struct DualSimplex::Impl {
   //   2. BTRAN rho = B^-T e_r and the pivot row alpha_r = rho^T [A -I];
   //   3. ratio test (dualRatioTest): the entering column q by the bound-flipping
   //      (long-step) test with Harris passes, and the boxed columns to flip;
-  //   4. FTRAN of a_q, of rho (steepest-edge update) and of the flip column;
-  //   5. update (dualUpdate): duals, bound flips, primal values, pricing weights,
-  //      the basis and its LU, with a refactorisation every refactor_interval.
+  //   4. FTRAN of a_q, of rho (steepest-edge update) and of the flip column
+  //      (ftranEntering), and the check that both pivots agree (checkPivot);
+  //   5. update: duals (dualUpdateDuals), bound flips (applyBoundFlips), primal
+  //      values (dualUpdatePrimal), pricing weights (dualUpdateWeights), the
+  //      basis and its LU (dualChangeBasis, refactorising every refactor_interval).
 
   // Working storage of one dualLoop() run, reused across its iterations.
   struct DualLoopWork {
