@@ -3,7 +3,7 @@
 //
 //   duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V]
 //                   [--long-subset K] [--long-runs R] [--long-time S] [--best-first P]
-//                   [--csv FILE]
+//                   [--iterations I] [--csv FILE]
 //   duet_bench_drrt --knn N     kd-tree vs brute-force k nearest (N points, d = 2, 7)
 //
 // Queries: N transfers (o_i by arm 0, o_j by arm 1: the first pair whose start and goal
@@ -19,6 +19,11 @@
 // first) R further runs with other roadmap and dRRT* seeds and --long-time each give
 // the best known cost; the ratio of the S-second cost to it is reported.
 // Wall and CPU seconds are both reported (the machine is shared).
+//
+// Deterministic mode: --iterations I gives every dRRT* query an iteration limit of I and
+// no time limit (the --time-limit and --long-time values are then ignored), so that costs,
+// iteration counts and statuses depend only on the seeds and can be compared between
+// builds (only the *_wall_s / *_cpu_s columns vary).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -120,6 +125,7 @@ struct DrrtRun {
 };
 
 double g_best_first = 1.0;
+long g_iterations = 0;  // > 0: deterministic mode (iteration limit, no time limit)
 
 // The first transfer (i, j) whose start and goal configurations are collision-free
 // (discs apart, each clear of the obstacles), so that a motion can exist.
@@ -147,7 +153,8 @@ DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::ui
   planners::PickerOracle::Options opt;
   opt.drrt.best_first_probability = g_best_first;
   opt.planner = planners::PickerOracle::Options::Planner::kDrrt;
-  opt.drrt.time_limit_s = time_limit;
+  opt.drrt.time_limit_s = g_iterations > 0 ? 0.0 : time_limit;
+  opt.drrt.max_iterations = g_iterations;
   opt.drrt.seed = seed;
   opt.prm.vertices = vertices;
   opt.prm.seed = 1 + 2 * (seed - 1);
@@ -207,7 +214,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::cout << "duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V] [--long-subset K]\n"
-                   "                [--long-runs R] [--long-time S] [--best-first P] [--csv FILE]\n"
+                   "                [--long-runs R] [--long-time S] [--best-first P] [--iterations I]\n"
+                   "                [--csv FILE]\n"
                    "duet_bench_drrt --knn N   (kd-tree against brute-force k nearest, N points, d = 2 and 7)\n";
       return 0;
     }
@@ -226,6 +234,7 @@ int main(int argc, char** argv) {
       else if (a == "--long-time") long_time = std::stod(v);
       else if (a == "--csv") csv = v;
       else if (a == "--best-first") g_best_first = std::stod(v);
+      else if (a == "--iterations") g_iterations = std::stol(v);
       else if (a == "--knn") return knnBench(std::stoi(v), 2) | knnBench(std::stoi(v), 7);
       else {
         std::cerr << "duet_bench_drrt: unknown option " << a << "\n";

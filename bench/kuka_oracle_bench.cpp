@@ -7,10 +7,13 @@
 //
 //   duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S]
 //                          [--iterations N]   (N > 0: iteration limit, no time limit)
+//                          [--csv FILE]       one row per query (no timings: with
+//                                             --iterations the file is deterministic)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -37,24 +40,36 @@ std::vector<int> parseList(const std::string& s) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::printf("usage: duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S] [--iterations N]\n");
+    std::printf("usage: duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S] [--iterations N]\n"
+                "                              [--csv FILE]\n");
     return argc < 2 ? 2 : 0;
   }
   const std::string file = argv[1];
   std::vector<int> vertices{500, 1000, 2000};
   double time_limit = 3.0;
   long iterations = 0;
+  std::string csv;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--vertices") vertices = parseList(argv[i + 1]);
     else if (a == "--time-limit") time_limit = std::stod(argv[i + 1]);
     else if (a == "--iterations") iterations = std::stol(argv[i + 1]);
+    else if (a == "--csv") csv = argv[i + 1];
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
     }
   }
   const core::Problem problem = core::readProblemFile(file);
+  std::ofstream rows;
+  if (!csv.empty()) {
+    rows.open(csv);
+    if (!rows) {
+      std::fprintf(stderr, "cannot write %s\n", csv.c_str());
+      return 2;
+    }
+    rows << "vertices,straight_first,query,status,length0,length1,drrt_status,iterations,converged,tree_size\n";
+  }
   const int n = problem.numObjects();
   std::vector<core::Transfer> transfers;
   for (int a = core::kIdle; a < n; ++a)
@@ -78,13 +93,24 @@ int main(int argc, char** argv) {
       int planned = 0, failed = 0;
       std::map<std::string, int> reasons;
       double total = 0.0, largest = 0.0;
-      const auto timed = [&](auto&& query) {
+      const auto timed = [&](auto&& query, const std::string& name) {
+        const int drrt_before = oracle.drrtQueries();
         const auto t0 = std::chrono::steady_clock::now();
         const core::MotionResult r = query();
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         total += s;
         largest = std::max(largest, s);
         ++(r.planned() ? planned : failed);
+        if (rows.is_open()) {
+          const bool drrt = oracle.drrtQueries() > drrt_before;
+          const planners::DrrtResult& d = oracle.lastDrrt();
+          char line[256];
+          std::snprintf(line, sizeof line, "%d,%d,%s,%s,%.12g,%.12g,%s,%ld,%d,%zu", v, straight_first ? 1 : 0,
+                        name.c_str(), r.planned() ? "planned" : r.stopped() ? "stopped" : "failed", r.length[0],
+                        r.length[1], drrt ? planners::toString(d.status) : "-", drrt ? d.iterations : 0L,
+                        drrt && d.converged ? 1 : 0, drrt ? d.tree_size : std::size_t{0});
+          rows << line << "\n";
+        }
         if (!r.planned()) {
           const std::string& why = oracle.lastFailure();
           for (const char* c : {"cannot grasp", "invalid_endpoint", "unreachable", "not_found"})
@@ -92,9 +118,10 @@ int main(int argc, char** argv) {
         }
       };
       for (const core::Transfer& t : transfers) {
-        timed([&] { return oracle.transfer(t); });
-        timed([&] { return oracle.transit(core::kHome, t); });
-        timed([&] { return oracle.transit(t, core::kHome); });
+        const std::string w = "(" + std::to_string(t.object[0]) + " " + std::to_string(t.object[1]) + ")";
+        timed([&] { return oracle.transfer(t); }, "transfer " + w);
+        timed([&] { return oracle.transit(core::kHome, t); }, "transit home->" + w);
+        timed([&] { return oracle.transit(t, core::kHome); }, "transit " + w + "->home");
       }
       std::printf("%8d %9s %10.3f %8d %8d %9d %10.2f %10.3f %8.2f\n", v, straight_first ? "yes" : "no",
                   oracle.roadmapBuildTime(), planned, failed, oracle.straightSuccesses(), total, largest,
