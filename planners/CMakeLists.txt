@@ -9,6 +9,7 @@ add_library(duet_planners
   src/box_space.cpp
   src/roadmap.cpp
   src/drrt.cpp
+  src/drrt_search.cpp
   src/picker_space.cpp
   src/kuka_space.cpp
   src/kuka_oracle.cpp

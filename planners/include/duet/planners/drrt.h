@@ -60,7 +60,10 @@
 // exists in the tensor roadmap).
 //
 // Limits: the time limit (default 3 s, as in the paper) and an iteration limit
-// (deterministic runs: with a time limit the iteration count depends on the machine).
+// (deterministic runs: with a time limit the iteration count depends on the machine);
+// the caller's termination condition (duet/base/termination.h) bounds both: the time
+// limit is term.within(time_limit_s), and a search that `term` cuts short reports
+// stopped (undecided, not a failure).
 // The same roadmaps, query and seed with an iteration limit and no time limit give the
 // same path. Fixed arms (fixed[k]) never leave their start (start must equal goal):
 // an idle arm stays. Complexity per iteration: O(T) for the nearest tree node (T tree
@@ -74,10 +77,16 @@
 #include "duet/planners/config_space.h"
 #include "duet/planners/roadmap.h"
 
+namespace duet {
+class Termination;  // duet/base/termination.h
+}  // namespace duet
+
 namespace duet::planners {
 
 struct DrrtOptions {
-  double time_limit_s = 3.0;   ///< wall-clock limit per query; <= 0: none (then max_iterations > 0)
+  /// Wall-clock budget per query; <= 0: none (then max_iterations > 0). The search
+  /// polls term.within(time_limit_s), `term` the caller's termination condition.
+  double time_limit_s = 3.0;
   long max_iterations = 0;     ///< 0: unlimited
   std::uint64_t seed = 1;      ///< random expansion
   bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
@@ -108,6 +117,11 @@ struct DrrtResult {
   long iterations = 0;
   long first_solution_iteration = -1;
   bool converged = false;  ///< stopped by the convergence certificate
+  /// The caller's termination condition cut the search short (not the query's own
+  /// time or iteration limit). The search is undecided: `status` and `path` are what it
+  /// had found so far (a kFound path is valid but may not be the one the full budget
+  /// gives). Callers treat a stopped query as neither planned nor failed.
+  bool stopped = false;
   double time_s = 0.0;
   std::size_t tree_size = 0;
   /// (iteration, cost) at every improvement of the best solution.
@@ -123,6 +137,11 @@ class DrrtPlanner {
   /// Plans from composite vertex `start` to `goal`. Throws std::invalid_argument on
   /// vertex indices out of range, bad options or a fixed arm with start != goal.
   DrrtResult plan(const std::array<int, 2>& start, const std::array<int, 2>& goal, const DrrtOptions& options);
+  /// The same, stopping early (result.stopped) when `term` says stop: polled before every
+  /// iteration and before each composite edge check. The query's own limit is then
+  /// term.within(options.time_limit_s). The three-argument form never stops early.
+  DrrtResult plan(const std::array<int, 2>& start, const std::array<int, 2>& goal, const DrrtOptions& options,
+                  const duet::Termination& term);
 
   /// Dijkstra table of arm `arm` from vertex `v` (computed on first use, cached;
   /// recomputed when edges were found invalid since).
