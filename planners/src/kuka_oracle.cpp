@@ -121,8 +121,8 @@ KukaArmSpace& KukaOracle::heldSpace(int arm, int object) {
   return *slot;
 }
 
-void KukaOracle::ensureRoadmaps() {
-  if (roadmaps_[0]) return;
+bool KukaOracle::ensureRoadmaps(const duet::Termination& term) {
+  if (roadmaps_[0] && roadmaps_[1]) return true;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);
@@ -135,18 +135,23 @@ void KukaOracle::ensureRoadmaps() {
     PrmOptions prm = options_.prm;
     prm.seed = options_.prm.seed + static_cast<std::uint64_t>(k);
     prm.lazy = true;
-    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(heldSpace(k, core::kIdle), special, prm));
+    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(heldSpace(k, core::kIdle), special, prm, term));
+    if (roadmaps_[kk]->stopped()) {
+      roadmaps_ = {};
+      return false;
+    }
   }
   roadmap_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
 }
 
 const Roadmap& KukaOracle::roadmap(int arm) {
-  ensureRoadmaps();
+  ensureRoadmaps(duet::Termination());
   return *roadmaps_[static_cast<std::size_t>(arm)];
 }
 
 Roadmap& KukaOracle::heldRoadmap(int arm, int object) {
-  ensureRoadmaps();
+  ensureRoadmaps(duet::Termination());  // a no-op when the query built them
   const auto kk = static_cast<std::size_t>(arm);
   Roadmap& base = *roadmaps_[kk];
   if (object == core::kIdle) return base;
@@ -229,8 +234,8 @@ core::OperationLengths KukaOracle::estimate(const Query& q) {
     const ArmQuery& a = q[static_cast<std::size_t>(k)];
     if (!a.from || !a.to) continue;  // the motion fails: any value is admissible
     double d = (*a.to - *a.from).norm();
-    if (options_.planner == Options::Planner::kDrrt && !options_.straight_first && a.from_special != a.to_special) {
-      ensureRoadmaps();
+    if (options_.planner == Options::Planner::kDrrt && !options_.straight_first && a.from_special != a.to_special &&
+        ensureRoadmaps(termination())) {
       const Roadmap& rm = *roadmaps_[static_cast<std::size_t>(k)];
       DrrtPlanner& empty_hand = *pairPlanner(core::kIdle, core::kIdle).drrt;
       const ShortestPathTable& table = empty_hand.table(k, rm.specialVertex(static_cast<std::size_t>(a.to_special)));
@@ -287,7 +292,7 @@ core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, cons
 }
 
 core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const std::string& what) {
-  ensureRoadmaps();
+  if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   std::array<int, 2> start{}, goal{};
   DrrtOptions opt = options_.drrt;
   for (int k = 0; k < core::kNumArms; ++k) {
@@ -298,9 +303,10 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
     opt.fixed[kk] = q[kk].fixed;
   }
   PairPlanner& planner = pairPlanner(q[0].held, q[1].held);
-  ++drrt_queries_;
-  last_drrt_ = planner.drrt->plan(start, goal, opt);
+  last_drrt_ = planner.drrt->plan(start, goal, opt, termination());
   const DrrtResult& r = last_drrt_;
+  if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
+  ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
     last_failure_ = what + ": drrt " + toString(r.status);
     return {core::MotionStatus::kFailed, {0.0, 0.0}};

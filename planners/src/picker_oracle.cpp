@@ -85,7 +85,14 @@ const geometry::DiscPath& PickerOracle::armPath(int arm, const core::Pose& from,
 core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpoints& to) {
   core::OperationLengths out{0.0, 0.0};
   if (options_.planner == Options::Planner::kDrrt) {
-    ensureRoadmaps();
+    if (!ensureRoadmaps(termination())) {
+      // Stopped while building the roadmaps: the Euclidean lower bound.
+      for (int a = 0; a < core::kNumArms; ++a) {
+        const auto k = static_cast<std::size_t>(a);
+        out[k] = core::distance(from[k]->planar(), to[k]->planar());
+      }
+      return out;
+    }
     for (int a = 0; a < core::kNumArms; ++a) {
       const auto k = static_cast<std::size_t>(a);
       const double d = drrt_->table(a, vertexOf(a, *to[k])).dist[static_cast<std::size_t>(vertexOf(a, *from[k]))];
@@ -102,8 +109,8 @@ core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpo
   return out;
 }
 
-void PickerOracle::ensureRoadmaps() {
-  if (drrt_) return;
+bool PickerOracle::ensureRoadmaps(const duet::Termination& term) {
+  if (drrt_) return true;
   const core::Problem& pr = problem();
   geometry::Point2 lo(pr.table.min.x, pr.table.min.y), hi(pr.table.max.x, pr.table.max.y);
   const auto include = [&](double x, double y) {
@@ -152,16 +159,25 @@ void PickerOracle::ensureRoadmaps() {
     PrmOptions prm = options_.prm;
     prm.seed = options_.prm.seed + static_cast<std::uint64_t>(k);
     prm.lazy = false;
-    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(*arm_spaces_[kk], special, prm));
+    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(*arm_spaces_[kk], special, prm, term));
+    if (roadmaps_[kk]->stopped()) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        roadmaps_[j].reset();
+        arm_spaces_[j].reset();
+        special_[j].clear();
+      }
+      return false;
+    }
     for (std::size_t i = 0; i < n_special; ++i)
       special_[kk][{special[i][0], special[i][1]}] = roadmaps_[kk]->specialVertex(i);
   }
   pair_space_ = std::make_unique<PickerPairSpace>(*arm_spaces_[0], *arm_spaces_[1]);
   drrt_ = std::make_unique<DrrtPlanner>(*roadmaps_[0], *roadmaps_[1], *pair_space_);
+  return true;
 }
 
 const Roadmap& PickerOracle::roadmap(int arm) {
-  ensureRoadmaps();
+  ensureRoadmaps(duet::Termination());
   return *roadmaps_[static_cast<std::size_t>(arm)];
 }
 
@@ -174,7 +190,7 @@ int PickerOracle::vertexOf(int arm, const core::Pose& p) const {
 
 core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from, const Endpoints& to, bool transfer,
                                           const std::string& what) {
-  ensureRoadmaps();
+  if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   const std::array<int, 2> start{vertexOf(0, *from[0]), vertexOf(1, *from[1])};
   const std::array<int, 2> goal{vertexOf(0, *to[0]), vertexOf(1, *to[1])};
   DrrtOptions opt = options_.drrt;
@@ -182,9 +198,10 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
   if (transfer) {
     for (std::size_t k = 0; k < 2; ++k) opt.fixed[k] = key[k] == core::kIdle;
   }
-  ++drrt_queries_;
-  last_drrt_ = drrt_->plan(start, goal, opt);
+  last_drrt_ = drrt_->plan(start, goal, opt, termination());
   const DrrtResult& r = last_drrt_;
+  if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
+  ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
     last_failure_ = what + ": drrt " + toString(r.status);
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
@@ -201,7 +218,8 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
   const std::array<Point2, 2> starts{planar(*from[0]), planar(*from[1])};
   const std::array<Point2, 2> goals{planar(*to[0]), planar(*to[1])};
   const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
-  const DiscPairMotion m = planDiscPairMotion(planner_, starts, goals, radii, coordinator_);
+  const DiscPairMotion m = planDiscPairMotion(planner_, starts, goals, radii, coordinator_, termination());
+  if (m.status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   if (m.status != DiscPairStatus::kFound) {
     last_failure_ = what + ": " + describe(m);
     // Discs that overlap at the start or the goal admit no motion at all: not retried.
@@ -210,7 +228,7 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
     if (m.status == DiscPairStatus::kNoSchedule && !endpoints_clash && options_.drrt_fallback) {
       const std::string fast_failure = last_failure_;
       const core::MotionResult r = planDrrt(key, from, to, transfer, what);
-      if (!r.planned()) last_failure_ = fast_failure + "; " + last_failure_;
+      if (!r.planned() && !r.stopped()) last_failure_ = fast_failure + "; " + last_failure_;
       return r;
     }
     return {core::MotionStatus::kFailed, {0.0, 0.0}};

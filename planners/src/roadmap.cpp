@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "duet/base/termination.h"
+
 namespace duet::planners {
 namespace {
 
@@ -140,6 +142,14 @@ int prmStarK(int n, int d) {
 }
 
 Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const PrmOptions& options) {
+  return buildPrm(space, special, options, duet::Termination());
+}
+
+Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const PrmOptions& options,
+                 const duet::Termination& term) {
+  // Polls of the termination condition per phase (a draw, a vertex's neighbours and an
+  // edge check each cost a few state checks at most).
+  constexpr std::uint32_t kPollEvery = 16;
   if (options.vertices < 0) throw std::invalid_argument("buildPrm: vertices must be >= 0");
   if (options.max_draw_factor < 1) throw std::invalid_argument("buildPrm: max_draw_factor must be >= 1");
   if (!options.star && options.k < 1) throw std::invalid_argument("buildPrm: k must be >= 1");
@@ -160,7 +170,12 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
   core::Xoshiro256 rng(options.seed);
   const long max_draws = static_cast<long>(options.vertices) * options.max_draw_factor;
   int added = 0;
+  duet::TerminationPoll sampling(term, kPollEvery);
   for (long draw = 0; draw < max_draws && added < options.vertices; ++draw) {
+    if (sampling.stop()) {
+      rm.setStopped(true);
+      return rm;
+    }
     const State q = space.sample(rng);
     if (!space.stateValid(q)) continue;
     rm.addVertex(q, true);
@@ -178,7 +193,12 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
   const KdTree tree(use_tree ? points : std::vector<State>{});
   // Symmetric k-nearest relation: edge u - v when either is among the other's k nearest.
   std::vector<std::vector<int>> nbrs(static_cast<std::size_t>(n));
+  duet::TerminationPoll connecting(term, kPollEvery);
   for (int v = 0; v < n; ++v) {
+    if (connecting.stop()) {
+      rm.setStopped(true);
+      return rm;
+    }
     if (!rm.vertexValid(v)) continue;
     const std::vector<int> near = use_tree ? tree.nearest(rm.state(v), k + 1) : bruteForceNearest(points, rm.state(v), k + 1);
     for (int u : near) {
@@ -191,6 +211,10 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
     for (int u : list) {
+      if (connecting.stop()) {
+        rm.setStopped(true);
+        return rm;
+      }
       const int e = rm.addEdge(v, u);
       if (!options.lazy) rm.checkEdge(e);
     }

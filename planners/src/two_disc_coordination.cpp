@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "duet/base/termination.h"
+
 namespace duet::planners {
 
 const char* toString(CoordinationStatus status) {
@@ -26,6 +28,7 @@ const char* toString(NoScheduleReason reason) {
     case NoScheduleReason::kGoalsTooClose: return "goals_too_close";
     case NoScheduleReason::kBlocked: return "blocked";
     case NoScheduleReason::kVerificationFailed: return "verification_failed";
+    case NoScheduleReason::kStopped: return "stopped";
   }
   return "unknown";
 }
@@ -247,7 +250,7 @@ double linf(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::ma
 
 // Shortest monotone grid path by dynamic programming; empty when none exists.
 std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, const std::vector<double>& g0,
-                                        const std::vector<double>& g1) {
+                                        const std::vector<double>& g1, const duet::Termination& term) {
   const std::size_t n0 = g0.size();
   const std::size_t n1 = g1.size();
   const double inf = std::numeric_limits<double>::infinity();
@@ -257,6 +260,7 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
   if (!diagram.isFree(node(0, 0))) return {};
   dist[0] = 0.0;
   for (std::size_t i = 0; i < n0; ++i) {
+    if (term.stop()) return {};  // the caller tells this from "blocked" by term.stop()
     for (std::size_t j = 0; j < n1; ++j) {
       if (i == 0 && j == 0) continue;
       const Eigen::Vector2d here = node(i, j);
@@ -305,12 +309,15 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
 
 // Greedy shortcutting: from each kept vertex jump to the farthest later vertex that is
 // joined to it by a free straight diagram segment.
-std::vector<Eigen::Vector2d> shortcut(const CoordinationDiagram& diagram, const std::vector<Eigen::Vector2d>& path) {
+// Stops early (returning the path unchanged) when `term` says stop.
+std::vector<Eigen::Vector2d> shortcut(const CoordinationDiagram& diagram, const std::vector<Eigen::Vector2d>& path,
+                                      const duet::Termination& term) {
   constexpr std::size_t kLookahead = 4000;
   std::vector<Eigen::Vector2d> out{path.front()};
   std::size_t i = 0;
   const std::size_t last = path.size() - 1;
   while (i < last) {
+    if (term.stop()) return path;
     std::size_t j = std::min(last, i + kLookahead);
     while (j > i + 1 && !diagram.isSegmentFree(path[i], path[j])) --j;
     out.push_back(path[j]);
@@ -323,6 +330,11 @@ std::vector<Eigen::Vector2d> shortcut(const CoordinationDiagram& diagram, const 
 
 CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2>, 2>& paths,
                                              const std::array<double, 2>& radii) const {
+  return solve(paths, radii, duet::Termination());
+}
+
+CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2>, 2>& paths,
+                                             const std::array<double, 2>& radii, const duet::Termination& term) const {
   for (int a = 0; a < 2; ++a) {
     if (!(radii[a] >= 0.0) || !std::isfinite(radii[a])) {
       std::ostringstream os;
@@ -362,7 +374,11 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     const std::vector<double> g0 = gridLines(diagram.breakpoints(0), goal.x(), h);
     const std::vector<double> g1 = gridLines(diagram.breakpoints(1), goal.y(), h);
     result.grid_nodes = g0.size() * g1.size();
-    route = gridSearch(diagram, g0, g1);
+    route = gridSearch(diagram, g0, g1, term);
+    if (route.empty() && term.stop()) {
+      result.reason = NoScheduleReason::kStopped;
+      return result;
+    }
     if (!route.empty() || nodes(h / 4.0) > double(options_.max_grid_nodes)) break;
     h /= 4.0;
   }
@@ -373,8 +389,12 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
   if (options_.shortcut && route.size() > 2) {
     for (int pass = 0; pass < 3; ++pass) {
       const std::size_t before = route.size();
-      route = shortcut(diagram, route);
+      route = shortcut(diagram, route, term);
       if (route.size() == before) break;
+    }
+    if (term.stop()) {
+      result.reason = NoScheduleReason::kStopped;
+      return result;
     }
   }
 

@@ -7,8 +7,9 @@ add_executable(planners_tests
   drrt_test.cpp
   picker_drrt_test.cpp
   kuka_oracle_test.cpp
+  planner_termination_test.cpp
 )
 target_link_libraries(planners_tests PRIVATE duet_planners duet_check Catch2::Catch2WithMain)
-target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
+target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}" DUET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 duet_target_warnings(planners_tests)
 catch_discover_tests(planners_tests TEST_PREFIX "planners:" PROPERTIES LABELS "planners")

@@ -22,6 +22,7 @@ enum class DiscPairStatus {
   kFound,       ///< both paths and a verified schedule
   kNoPath,      ///< an arm has no shortest path (see path_status)
   kNoSchedule,  ///< both paths exist but no schedule along them (see coordination.reason)
+  kStopped,     ///< the termination condition stopped the coordination (undecided)
 };
 const char* toString(DiscPairStatus status);
 
@@ -38,5 +39,10 @@ struct DiscPairMotion {
 DiscPairMotion planDiscPairMotion(geometry::DiscPathPlanner& planner, const std::array<Point2, 2>& starts,
                                   const std::array<Point2, 2>& goals, const std::array<double, 2>& radii,
                                   const TwoDiscCoordinator& coordinator);
+/// The same, passing `term` to the coordination (TwoDiscCoordinator::solve) and checking
+/// it between the two shortest-path queries: kStopped when it says stop.
+DiscPairMotion planDiscPairMotion(geometry::DiscPathPlanner& planner, const std::array<Point2, 2>& starts,
+                                  const std::array<Point2, 2>& goals, const std::array<double, 2>& radii,
+                                  const TwoDiscCoordinator& coordinator, const duet::Termination& term);
 
 }  // namespace duet::planners

@@ -68,6 +68,14 @@
 // speed (hence no joint's speed) exceeds max_joint_speed (rad/s). Their arc lengths
 // equal the reported lengths.
 //
+// Termination. Queries poll the oracle's termination() (core/motion_oracle.h) in the
+// roadmap construction (a cut construction keeps nothing) and in dRRT* (whose budget is
+// termination().within(drrt.time_limit_s), polled per iteration and before every
+// composite edge check); a query cut short returns MotionStatus::kStopped (not a
+// failure, not cached). The lazy edge checks it made stay known to the roadmaps, as
+// those of any other query do. Estimates never stop (without roadmaps they are the
+// endpoint distances).
+//
 // Not thread-safe. Deterministic for the same problem and options when the dRRT* time
 // limit is off (iteration limit only).
 #include <array>
@@ -183,7 +191,9 @@ class KukaOracle : public core::MotionOracle {
   core::MotionResult planStraight(const Key& key, const Query& q, const std::string& what);
   core::MotionResult planDrrt(const Key& key, const Query& q, const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
-  void ensureRoadmaps();
+  /// Builds the empty-hand roadmaps on first use. False when `term` stopped the
+  /// construction: then nothing is kept (the next call builds them again).
+  bool ensureRoadmaps(const duet::Termination& term);
   /// Arm k's roadmap for holding `object` (kIdle: the empty-hand roadmap itself).
   Roadmap& heldRoadmap(int arm, int object);
   /// Arm k's space holding `object` (kIdle: empty hand), made on first use.

@@ -55,6 +55,13 @@
 // In a transfer an idle arm is fixed (it stays at home). The returned timed paths
 // share time stamps per composite edge (drrt.h, timedPaths) at max_speed. A failed
 // dRRT* query (no path within the time limit) is a failed motion.
+//
+// Termination. Every query polls the oracle's termination() (core/motion_oracle.h): the
+// coordination grid search, the roadmap construction (a cut construction keeps nothing)
+// and dRRT* (whose 3 s budget becomes termination().within(3 s)). A query it cuts short
+// returns MotionStatus::kStopped (not a failure, not cached by MotionOracle); a query that
+// ran out of its own dRRT* budget is still a failure. Estimates never stop: when the
+// roadmaps cannot be built because of a stop, a kDrrt estimate is |q_k - p_k|.
 #include "duet/core/motion_oracle.h"
 #include "duet/geometry/free_space.h"
 #include "duet/planners/disc_pair_motion.h"
@@ -127,8 +134,9 @@ class PickerOracle : public core::MotionOracle {
   core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
   core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to, const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
-  /// Builds both roadmaps and the dRRT* planner on first use.
-  void ensureRoadmaps();
+  /// Builds both roadmaps and the dRRT* planner on first use. False when `term` stopped
+  /// the construction: then nothing is kept (the next call builds them again).
+  bool ensureRoadmaps(const duet::Termination& term);
   int vertexOf(int arm, const core::Pose& p) const;
   core::MotionResult planDrrt(const Key& key, const Endpoints& from, const Endpoints& to, bool transfer,
                               const std::string& what);

@@ -35,6 +35,10 @@
 
 #include "duet/planners/config_space.h"
 
+namespace duet {
+class Termination;  // duet/base/termination.h
+}  // namespace duet
+
 namespace duet::planners {
 
 /// Static kd-tree over points of R^d (Euclidean metric).
@@ -111,6 +115,10 @@ class Roadmap {
   int findEdge(int u, int v) const;
   void setSpecial(std::vector<int> special) { special_ = std::move(special); }
   void setConnectionK(int k) { k_ = k; }
+  /// The construction was cut short by its termination condition (buildPrm with a
+  /// Termination): fewer vertices than asked for and / or not every k-nearest edge.
+  bool stopped() const { return stopped_; }
+  void setStopped(bool stopped) { stopped_ = stopped; }
 
  private:
   const ArmSpace* space_;
@@ -123,6 +131,7 @@ class Roadmap {
   std::size_t edge_checks_ = 0;
   std::size_t invalid_edges_ = 0;
   int k_ = 0;
+  bool stopped_ = false;
 };
 
 /// k of PRM* for n vertices in dimension d: ceil(e (1 + 1/d) ln n), at least 1.
@@ -131,6 +140,14 @@ int prmStarK(int n, int d);
 /// Builds the roadmap (see the header comment). Throws std::invalid_argument on bad
 /// options or a special state of the wrong dimension.
 Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const PrmOptions& options);
+/// The same, polling `term` while sampling (every 16 draws), while finding neighbours
+/// (every 16 vertices) and while adding (and, not lazy, checking) edges (every 16). When
+/// it says stop, returns the roadmap built so far with stopped() true: the special
+/// vertices and the random vertices drawn until then, and only the edges added before
+/// the stop (none when it stopped while sampling). Callers should not keep such a roadmap
+/// as if complete.
+Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const PrmOptions& options,
+                 const duet::Termination& term);
 
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 

@@ -61,6 +61,10 @@
 
 #include "duet/base/error.h"
 
+namespace duet {
+class Termination;  // duet/base/termination.h
+}  // namespace duet
+
 namespace duet::planners {
 
 using Point2 = Eigen::Vector2d;
@@ -105,6 +109,7 @@ enum class NoScheduleReason {
   kGoalsTooClose,       ///< the discs overlap at the paths' ends
   kBlocked,             ///< no monotone collision-free curve found in the diagram
   kVerificationFailed,  ///< a schedule was found but failed the exact check (a bug guard)
+  kStopped,             ///< the termination condition stopped the search (undecided)
 };
 const char* toString(CoordinationStatus status);
 const char* toString(NoScheduleReason reason);
@@ -197,6 +202,10 @@ class TwoDiscCoordinator {
   /// Throws CoordinationError on an empty path, non-finite coordinates or a negative
   /// radius; every algorithmic outcome is a status.
   CoordinationResult solve(const std::array<std::vector<Point2>, 2>& paths, const std::array<double, 2>& radii) const;
+  /// The same, polling `term` once per grid row of the search and once per vertex of
+  /// the shortcutting; when it says stop the result is kNoSchedule with reason kStopped.
+  CoordinationResult solve(const std::array<std::vector<Point2>, 2>& paths, const std::array<double, 2>& radii,
+                           const duet::Termination& term) const;
 
  private:
   CoordinationOptions options_;
