@@ -123,6 +123,7 @@ KukaArmSpace& KukaOracle::heldSpace(int arm, int object) {
 
 bool KukaOracle::ensureRoadmaps(const duet::Termination& term) {
   if (roadmaps_[0] && roadmaps_[1]) return true;
+  if (term.stop()) return false;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);

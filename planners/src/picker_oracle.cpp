@@ -111,6 +111,7 @@ core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpo
 
 bool PickerOracle::ensureRoadmaps(const duet::Termination& term) {
   if (drrt_) return true;
+  if (term.stop()) return false;
   const core::Problem& pr = problem();
   geometry::Point2 lo(pr.table.min.x, pr.table.min.y), hi(pr.table.max.x, pr.table.max.y);
   const auto include = [&](double x, double y) {

@@ -1,5 +1,5 @@
 #pragma once
-// A test configuration space (issue 8, item 1): points in a d-dimensional box among
+// A test configuration space: points in a d-dimensional box among
 // closed axis-aligned box obstacles, and a pair of such points that must stay at
 // least `separation` apart. Exact tests throughout:
 //   stateValid(q)     q inside the bounds (closed) and outside every closed obstacle box;

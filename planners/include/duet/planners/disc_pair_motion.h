@@ -6,7 +6,7 @@
 // are those of the shortest paths; waiting only lengthens the duration.
 // An arm that stays (start == goal) gets a single-point path.
 //
-// This is the building block of the picker MotionOracle (issue 7, item 3): an
+// This is the building block of the picker MotionOracle: an
 // oracle's estimate is max(L0, L1) of the two shortest paths (a lower bound on
 // the operation's cost), its plan is this function's result.
 // Complexity: two shortest-path queries plus one coordination.

@@ -1,6 +1,6 @@
 #pragma once
 // dRRT*: anytime, informed search over the implicit tensor product of two arms'
-// roadmaps (issue 8, item 3; Shome, Solovey, Dobson, Halperin, Bekris, Autonomous
+// roadmaps (Shome, Solovey, Dobson, Halperin, Bekris, Autonomous
 // Robots 2019). Generic over the configuration space (config_space.h).
 //
 // The tensor roadmap. Its vertices are pairs (v0, v1) of roadmap vertices; (u0, u1)

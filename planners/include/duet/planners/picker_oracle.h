@@ -1,5 +1,5 @@
 #pragma once
-// The picker domain's MotionOracle (issue 7, item 3): core's query interface
+// The picker domain's MotionOracle: core's query interface
 // (core/motion_oracle.h) answered by the real planar geometry.
 //
 // Each arm is a disc of radius r_k (Problem::arms[k].radius) among the problem's
@@ -35,7 +35,7 @@
 // coordination (two_disc_coordination.h); the free space of each radius is built on
 // first use (O(V^2 E), free_space.h).
 //
-// dRRT* (issue 8, drrt.h; docs/drrt.md). Options::planner selects:
+// dRRT* (drrt.h; docs/drrt.md). Options::planner selects:
 //   kFast (default)  the above; when the coordination along the two shortest paths
 //                    fails (kNoSchedule, other than discs overlapping at the start or
 //                    at the goal) and drrt_fallback is set, the operation is

@@ -1,5 +1,5 @@
 #pragma once
-// The picker domain's configuration spaces (issue 8, item 1): an arm is a disc of
+// The picker domain's configuration spaces: an arm is a disc of
 // radius r whose centre moves in the plane among the problem's polygonal obstacles.
 //   state valid  clearance(p) >= r - tolerance and > 0 (exact distance to the original
 //                obstacles, geometry/clearance.h; no polygonal approximation);

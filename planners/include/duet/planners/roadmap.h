@@ -1,5 +1,5 @@
 #pragma once
-// PRM / PRM* roadmaps of one arm and their shortest-path tables (issue 8, item 2).
+// PRM / PRM* roadmaps of one arm and their shortest-path tables.
 //
 // Construction (buildPrm). The special states (homes, every object's start and goal)
 // become the first vertices, in the order given (equal states share one vertex;
