@@ -10,6 +10,7 @@
 // expensive part of an iteration: for a 7-DOF arm one expansion may check hundreds
 // of edges). When the search ends because `outer` says stop, the result has
 // stopped = true; running out of the query's own budget is not a stop.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
