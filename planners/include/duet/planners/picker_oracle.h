@@ -1,5 +1,5 @@
 #pragma once
-// The picker domain's MotionOracle (issue 7, item 3): core's query interface
+// The picker domain's MotionOracle: core's query interface
 // (core/motion_oracle.h) answered by the real planar geometry.
 //
 // Each arm is a disc of radius r_k (Problem::arms[k].radius) among the problem's
@@ -35,7 +35,7 @@
 // coordination (two_disc_coordination.h); the free space of each radius is built on
 // first use (O(V^2 E), free_space.h).
 //
-// dRRT* (issue 8, drrt.h; docs/drrt.md). Options::planner selects:
+// dRRT* (drrt.h; docs/drrt.md). Options::planner selects:
 //   kFast (default)  the above; when the coordination along the two shortest paths
 //                    fails (kNoSchedule, other than discs overlapping at the start or
 //                    at the goal) and drrt_fallback is set, the operation is
@@ -55,6 +55,13 @@
 // In a transfer an idle arm is fixed (it stays at home). The returned timed paths
 // share time stamps per composite edge (drrt.h, timedPaths) at max_speed. A failed
 // dRRT* query (no path within the time limit) is a failed motion.
+//
+// Termination. Every query polls the oracle's termination() (core/motion_oracle.h): the
+// coordination grid search, the roadmap construction (a cut construction keeps nothing)
+// and dRRT* (whose 3 s budget becomes termination().within(3 s)). A query it cuts short
+// returns MotionStatus::kStopped (not a failure, not cached by MotionOracle); a query that
+// ran out of its own dRRT* budget is still a failure. Estimates never stop: when the
+// roadmaps cannot be built because of a stop, a kDrrt estimate is |q_k - p_k|.
 #include "duet/core/motion_oracle.h"
 #include "duet/geometry/free_space.h"
 #include "duet/planners/disc_pair_motion.h"
@@ -127,8 +134,9 @@ class PickerOracle : public core::MotionOracle {
   core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
   core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to, const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
-  /// Builds both roadmaps and the dRRT* planner on first use.
-  void ensureRoadmaps();
+  /// Builds both roadmaps and the dRRT* planner on first use. False when `term` stopped
+  /// the construction: then nothing is kept (the next call builds them again).
+  bool ensureRoadmaps(const duet::Termination& term);
   int vertexOf(int arm, const core::Pose& p) const;
   core::MotionResult planDrrt(const Key& key, const Endpoints& from, const Endpoints& to, bool transfer,
                               const std::string& what);
