@@ -16,6 +16,6 @@ add_executable(duet
   plan_render.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_milp nlohmann_json::nlohmann_json
+target_link_libraries(duet PRIVATE duet_check duet_core duet_planners duet_scene duet_milp nlohmann_json::nlohmann_json
   CLI11::CLI11 spdlog::spdlog fmt::fmt)
 duet_target_warnings(duet)

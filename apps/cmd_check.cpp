@@ -11,8 +11,8 @@
 
 #include "commands.h"
 #include "duet/check/plan_checker.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/io.h"
+#include "duet/scene/problem_validation.h"
 
 namespace duet::app {
 namespace {
@@ -64,7 +64,7 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
 }
 
 int runCheck(const CheckCommandOptions& o) {
-  const core::Problem problem = check::readProblemFile(o.problem);
+  const core::Problem problem = scene::readProblemFile(o.problem);
   const core::Solution solution = core::readSolutionFile(o.solution, problem);
   spdlog::info("read {} objects and {} operations", problem.numObjects(), solution.operations.size());
   const check::CheckReport report = check::checkSolution(problem, solution);

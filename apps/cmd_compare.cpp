@@ -17,9 +17,9 @@
 
 #include "collision_checked_oracle.h"
 #include "commands.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
+#include "duet/scene/problem_validation.h"
 #include "method_run.h"
 
 namespace duet::core {
@@ -55,7 +55,7 @@ struct Row {
 };
 
 int runCompare(const CompareCommandOptions& o) {
-  const core::Problem problem = check::readProblemFile(o.problem);
+  const core::Problem problem = scene::readProblemFile(o.problem);
   const auto space = core::parsePlanSpace(o.space);
   if (!space) throw core::InputError("duet compare", "", "--space must be paired or general", o.space);
   std::vector<std::string> methods = o.methods;

@@ -1,8 +1,8 @@
 // duet generate picker|kuka: random monotone instances (core/picker_generator.h,
 // core/kuka_generator.h), identical for the same options on every machine. Writes to
 // stdout or --out. Picker poses are kept reachable from the arms' homes in the free
-// space of the arm disc (planners/picker_reachability.h); Kuka poses have a
-// collision-free top-down grasp for both arms (check/kuka_scene.h). Both are passed to
+// space of the arm disc (scene/picker_reachability.h); Kuka poses have a
+// collision-free top-down grasp for both arms (scene/kuka_scene.h). Both are passed to
 // core as hooks.
 #include <cstdint>
 #include <cstdio>
@@ -13,13 +13,13 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/kuka_scene.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "duet/core/kuka_generator.h"
 #include "duet/core/picker_generator.h"
-#include "duet/planners/picker_reachability.h"
+#include "duet/scene/kuka_scene.h"
+#include "duet/scene/picker_reachability.h"
+#include "duet/scene/problem_validation.h"
 
 namespace duet::app {
 namespace {
@@ -34,7 +34,7 @@ struct GeneratePickerCommandOptions {
 int writeGenerated(const core::Problem& problem, const std::string& out) {
   const std::string text = core::formatProblem(problem);
   // Self-test: what we write must read back (monotone, reachable, clear of obstacles).
-  check::validateProblemGeometry(core::parseProblem(text, "<generated>"), "<generated>");
+  scene::validateProblemGeometry(core::parseProblem(text, "<generated>"), "<generated>");
   if (out.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
   } else {
@@ -68,8 +68,8 @@ int runGenerateKuka(const GenerateKukaCommandOptions& o) {
   gen.object_size = {o.size[0], o.size[1], o.size[2]};
   gen.reach_inner = o.reach[0];
   gen.reach_outer = o.reach[1];
-  gen.home_tool_point = check::homeToolPoint;
-  gen.pose_reachable = check::kukaReachabilityHook();
+  gen.home_tool_point = scene::homeToolPoint;
+  gen.pose_reachable = scene::kukaReachabilityHook();
   return writeGenerated(generateOrReport("generate kuka", "generateKuka: ", [&] { return core::generateKuka(gen); }),
                         o.out);
 }
@@ -78,8 +78,8 @@ int runGeneratePicker(const GeneratePickerCommandOptions& o) {
   core::PickerGeneratorOptions gen = o.gen;
   gen.table_width = o.table[0];
   gen.table_height = o.table[1];
-  // Every pose must be connected to the homes of the arms that reach it (planners/picker_reachability.h).
-  gen.pose_reachable = planners::pickerReachabilityHook();
+  // Every pose must be connected to the homes of the arms that reach it (scene/picker_reachability.h).
+  gen.pose_reachable = scene::pickerReachabilityHook();
   return writeGenerated(generateOrReport("generate picker", "generatePicker: ", [&] { return core::generatePicker(gen); }),
                         o.out);
 }

@@ -8,9 +8,9 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
+#include "duet/scene/problem_validation.h"
 #include "plan_render.h"
 
 namespace duet::app {
@@ -29,7 +29,7 @@ int runRender(const RenderCommandOptions& o) {
   if (o.svg.empty() && o.html.empty()) {
     throw core::InputError("render", "", "nothing to write: give --svg FILE and/or --html FILE");
   }
-  const core::Problem problem = check::readProblemFile(o.problem);
+  const core::Problem problem = scene::readProblemFile(o.problem);
   const core::Solution solution = core::readSolutionFile(o.solution, problem);
   RenderOptions options;
   options.width_px = o.width;

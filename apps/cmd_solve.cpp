@@ -15,12 +15,12 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "collision_checked_oracle.h"
 #include "duet/core/rearrangement_milp.h"
 #include "duet/milp/mps.h"
+#include "duet/scene/problem_validation.h"
 #include "method_run.h"
 
 namespace duet::app {
@@ -41,7 +41,7 @@ struct SolveCommandOptions {
 };
 
 int runSolve(const SolveCommandOptions& o) {
-  const core::Problem problem = check::readProblemFile(o.problem);
+  const core::Problem problem = scene::readProblemFile(o.problem);
   MethodRequest request;
   request.method = o.method;
   request.evaluation = o.lazy ? core::Evaluation::kLazy : core::Evaluation::kEager;

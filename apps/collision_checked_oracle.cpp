@@ -7,6 +7,7 @@
 #include "duet/geometry/closest_approach.h"
 #include "duet/planners/kuka_oracle.h"
 #include "duet/planners/picker_oracle.h"
+#include "duet/scene/obstacles.h"
 
 namespace duet::app {
 namespace {
@@ -46,8 +47,7 @@ core::MotionResult CollisionCheckedStraightLineOracle::checked(core::MotionResul
     }
   }
   for (const core::Obstacle& obstacle : p.obstacles) {
-    std::vector<Vec2> polygon;
-    for (const core::Point2& v : obstacle.polygon) polygon.emplace_back(v.x, v.y);
+    const std::vector<Vec2> polygon = scene::obstaclePolygon(obstacle);
     for (int arm = 0; arm < core::kNumArms; ++arm) {
       const auto& path = paths[static_cast<std::size_t>(arm)];
       const geometry::SegmentApproach a = geometry::segmentPolygonDistance(at(path.front()), at(path.back()), polygon);

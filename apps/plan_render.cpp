@@ -11,7 +11,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/geometry/free_space.h"
-#include "duet/planners/picker_reachability.h"
+#include "duet/scene/obstacles.h"
 
 namespace duet::app {
 namespace {
@@ -134,7 +134,7 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
   if (!p.obstacles.empty()) {
     std::map<double, std::vector<int>> radii;
     for (int a = 0; a < core::kNumArms; ++a) radii[p.arms[static_cast<std::size_t>(a)].radius].push_back(a);
-    const std::vector<geometry::Polygon> polys = planners::obstaclePolygons(p);
+    const std::vector<geometry::Polygon> polys = scene::obstaclePolygons(p);
     svg += "<g class=\"grown-outlines\">\n";
     for (const auto& [r, arms] : radii) {
       if (r <= 0) continue;

@@ -23,7 +23,7 @@ duet_target_warnings(duet_bench_lu_choice)
 
 # dRRT* against the fast two-disc planner (docs/benchmarks.md, "dRRT*").
 add_executable(duet_bench_drrt drrt_bench.cpp)
-target_link_libraries(duet_bench_drrt PRIVATE duet_planners)
+target_link_libraries(duet_bench_drrt PRIVATE duet_planners duet_scene)
 duet_target_warnings(duet_bench_drrt)
 
 # Kuka geometry: IK over the reach annulus, collision-query throughput

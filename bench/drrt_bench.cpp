@@ -33,9 +33,9 @@
 #include "duet/core/random.h"
 #include "duet/geometry/clearance.h"
 #include "duet/planners/picker_oracle.h"
-#include "duet/planners/picker_reachability.h"
 #include "duet/planners/roadmap.h"
 #include "duet/planners/two_disc_coordination.h"
+#include "duet/scene/obstacles.h"
 
 using namespace duet;
 
@@ -101,7 +101,7 @@ planners::TimedPath timed(const std::vector<core::Waypoint>& w) {
 // The exact checks of `duet check` on one operation.
 bool exactValid(const core::Problem& p, const core::OperationPaths& paths) {
   if (planners::minSeparation(timed(paths[0]), timed(paths[1])) < p.arms[0].radius + p.arms[1].radius - 1e-9) return false;
-  const auto obstacles = planners::obstaclePolygons(p);
+  const auto obstacles = scene::obstaclePolygons(p);
   for (std::size_t k = 0; k < 2; ++k) {
     std::vector<geometry::Point2> poly;
     for (const core::Waypoint& w : paths[k]) poly.emplace_back(w.q[0], w.q[1]);
@@ -124,7 +124,7 @@ double g_best_first = 1.0;
 // The first transfer (i, j) whose start and goal configurations are collision-free
 // (discs apart, each clear of the obstacles), so that a motion can exist.
 core::Transfer feasibleTransfer(const core::Problem& p) {
-  const auto obstacles = planners::obstaclePolygons(p);
+  const auto obstacles = scene::obstaclePolygons(p);
   const double d = p.arms[0].radius + p.arms[1].radius;
   const auto clear = [&](const core::Pose& q, int k) {
     return geometry::pointClearance(obstacles, {q.x, q.y}) >= p.arms[static_cast<std::size_t>(k)].radius;

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const core::Problem problem = core::readProblemFile(file);
+  const core::Problem problem = core::parseProblemFile(file);
   const int n = problem.numObjects();
   std::vector<core::Transfer> transfers;
   for (int a = core::kIdle; a < n; ++a)

@@ -1,13 +1,11 @@
-# duet_check: checks that need both the model (core) and geometry: the geometric part of
-# problem validation (objects vs obstacles, Kuka homes), the plan checker behind
-# `duet check`, and the Kuka scene (arms, collision world, grasp reachability).
-# Uses duet_core and duet_geometry; used by apps/, bench/ and tests.
+# duet_check: the independent plan checker behind `duet check` (picker plans exactly,
+# Kuka plans at its resolution). Uses duet_scene (the problem as geometry: Kuka scene,
+# obstacle polygons) and below; never duet_planners, so that it shares no code with what
+# it checks beyond the problem model and the scene (DESIGN §2). Used by apps/ and tests.
 add_library(duet_check
-  src/problem_validation.cpp
   src/plan_checker.cpp
-  src/kuka_scene.cpp
   src/kuka_plan_checker.cpp
 )
 target_include_directories(duet_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duet_check PUBLIC duet_core duet_geometry PRIVATE fmt::fmt)
+target_link_libraries(duet_check PUBLIC duet_core PRIVATE duet_scene fmt::fmt)
 duet_target_warnings(duet_check)

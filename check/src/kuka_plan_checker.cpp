@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "duet/check/kuka_scene.h"
+#include "duet/scene/kuka_scene.h"
 
 namespace duet::check::detail {
 namespace {
@@ -68,7 +68,7 @@ class KukaChecker {
  public:
   KukaChecker(const core::Problem& problem, const core::Solution& solution, const CheckOptions& options,
               std::vector<Violation>& out)
-      : pb_(problem), sol_(solution), opt_(options), out_(out), world_(kukaCollisionWorld(problem)) {}
+      : pb_(problem), sol_(solution), opt_(options), out_(out), world_(scene::kukaCollisionWorld(problem)) {}
 
   void run(bool structured) {
     // The file reader guarantees 7 joints per waypoint; a solution built in code may not.
@@ -139,8 +139,8 @@ class KukaChecker {
       return fmt::format("{} is {:.3g} rad from the home joints {}", showQ(q), d, showQ(arm(k).home_joints));
     }
     const core::Object& o = object(p.object);
-    const Eigen::Isometry3d target = graspFrame(p.goal ? o.goal : o.start, o.size);
-    const Eigen::Isometry3d tool = world_.arm(k).tool(jointVector(q));
+    const Eigen::Isometry3d target = scene::graspFrame(p.goal ? o.goal : o.start, o.size);
+    const Eigen::Isometry3d tool = world_.arm(k).tool(scene::jointVector(q));
     const double dp = (tool.translation() - target.translation()).norm();
     const double da = Eigen::AngleAxisd(tool.linear().transpose() * target.linear()).angle();
     if (dp <= opt_.grasp_position_tol && da <= opt_.grasp_angle_tol) return std::nullopt;
@@ -196,7 +196,7 @@ class KukaChecker {
     if (op(i).kind == OperationKind::kTransfer) {
       for (int k = 0; k < kNumArms; ++k) {
         const int o = op(i).arms[static_cast<std::size_t>(k)].object;
-        if (o != kIdle) held[static_cast<std::size_t>(k)] = heldBox(object(o).size);
+        if (o != kIdle) held[static_cast<std::size_t>(k)] = scene::heldBox(object(o).size);
       }
     }
     std::vector<double> times;
@@ -211,14 +211,14 @@ class KukaChecker {
       const std::array<const std::vector<double>*, kNumArms> q{&q0, &q1};
       for (int k = 0; k < kNumArms; ++k) {
         const auto ku = static_cast<std::size_t>(k);
-        if (scene_hit[ku] || world_.armFree(k, jointVector(*q[ku]), held[ku])) continue;
+        if (scene_hit[ku] || world_.armFree(k, scene::jointVector(*q[ku]), held[ku])) continue;
         scene_hit[ku] = true;
         const int o = op(i).arms[ku].object;
         add("obstacle-collision", i,
             fmt::format("arm '{}'{} meets the table, a block or itself at t = {:.6g} s (joints {})", arm(k).name,
                         held[ku] ? fmt::format(" carrying '{}'", object(o).name) : std::string(), t, showQ(*q[ku])));
       }
-      if (!pair_hit && !world_.pairFree(jointVector(q0), jointVector(q1), held[0], held[1])) {
+      if (!pair_hit && !world_.pairFree(scene::jointVector(q0), scene::jointVector(q1), held[0], held[1])) {
         pair_hit = true;
         add("arm-collision", i,
             fmt::format("arms '{}' and '{}' collide at t = {:.6g} s (joints {} and {})", arm(0).name, arm(1).name, t,

@@ -7,6 +7,7 @@
 
 #include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
+#include "duet/scene/obstacles.h"
 #include "kuka_plan_checker.h"
 
 namespace duet::check {
@@ -250,12 +251,7 @@ class Checker {
   }
 
   void checkObstacles() {
-    std::vector<std::vector<Vec2>> polygons;
-    for (const core::Obstacle& ob : pb_.obstacles) {
-      std::vector<Vec2> poly;
-      for (core::Point2 v : ob.polygon) poly.emplace_back(v.x, v.y);
-      polygons.push_back(std::move(poly));
-    }
+    const std::vector<geometry::Polygon> polygons = scene::obstaclePolygons(pb_);
     for (int i = 0; i < numOps(); ++i) {
       for (int arm = 0; arm < kNumArms; ++arm) {
         const auto& path = op(i).arms[static_cast<std::size_t>(arm)].path;

@@ -553,7 +553,7 @@ Problem parseProblem(std::string_view text, const std::string& file) {
   return problemFromJson(rd.parse(text), rd);
 }
 
-Problem readProblemFile(const std::filesystem::path& path) { return parseProblem(readTextFile(path), path.string()); }
+Problem parseProblemFile(const std::filesystem::path& path) { return parseProblem(readTextFile(path), path.string()); }
 
 Solution parseSolution(std::string_view text, const Problem& problem, const std::string& file) {
   Reader rd(file);

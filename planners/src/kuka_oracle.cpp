@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "duet/check/kuka_scene.h"
+#include "duet/scene/kuka_scene.h"
 #include "duet/core/errors.h"
 
 namespace duet::planners {
@@ -38,7 +38,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
   if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms))
     throw core::ModelError("KukaOracle: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
   try {
-    world_ = std::make_unique<geometry::ArmCollisionWorld>(check::kukaCollisionWorld(problem, options.world));
+    world_ = std::make_unique<geometry::ArmCollisionWorld>(scene::kukaCollisionWorld(problem, options.world));
   } catch (const geometry::GeometryError& e) {  // a bad base or block
     throw core::ModelError(std::string("KukaOracle: ") + e.what());
   }
@@ -50,7 +50,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
       throw core::ModelError("KukaOracle: " + field + ": expected 7 joint angles, got " +
                              std::to_string(arm.home_joints.size()));
     }
-    home_[kk] = check::jointVector(arm.home_joints);
+    home_[kk] = scene::jointVector(arm.home_joints);
     if (!geometry::KukaArm::withinLimits(home_[kk])) throw core::ModelError("KukaOracle: " + field + ": outside the joint limits");
     if (!heldSpace(k, core::kIdle).stateValid(home_[kk]))
       throw core::ModelError("KukaOracle: " + field + ": the arm is in collision at its home");
@@ -115,7 +115,7 @@ KukaArmSpace& KukaOracle::heldSpace(int arm, int object) {
   auto& slot = spaces_[static_cast<std::size_t>(arm)][object];
   if (!slot) {
     std::optional<geometry::Box3> held;
-    if (object != core::kIdle) held = check::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
+    if (object != core::kIdle) held = scene::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
     slot = std::make_unique<KukaArmSpace>(*world_, arm, held, options_.resolution);
   }
   return *slot;

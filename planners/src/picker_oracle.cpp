@@ -9,7 +9,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/geometry/polygon.h"
-#include "duet/planners/picker_reachability.h"
+#include "duet/scene/obstacles.h"
 
 namespace duet::planners {
 namespace {
@@ -45,7 +45,7 @@ std::string describe(const DiscPairMotion& m) {
 PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
     : core::MotionOracle(problem),
       options_(options),
-      planner_(obstaclePolygons(problem), options.free_space),
+      planner_(scene::obstaclePolygons(problem), options.free_space),
       coordinator_(options.coordination) {
   if (problem.domain != core::Domain::kPicker) {
     throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") + core::domainName(problem.domain) +

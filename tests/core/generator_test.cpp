@@ -1,12 +1,12 @@
 // The RNG against an independent reference implementation of SplitMix64 and
 // Xoshiro256** (values computed with a separate Python implementation of the
-// published algorithms), and the picker generator: determinism (golden file) and
-// validity (every instance passes the reader, including the monotonicity check).
+// published algorithms), and the picker generator: determinism (golden file) and its
+// errors. That generated instances pass the complete reader (core's and the geometric
+// validation) is tested with the scene, tests/scene/picker_generator_test.cpp.
 #include <catch2/catch.hpp>
 
 #include <string>
 
-#include "duet/check/problem_validation.h"
 #include "duet/core/io.h"
 #include "duet/core/picker_generator.h"
 #include "duet/core/random.h"
@@ -41,26 +41,6 @@ TEST_CASE("generator: golden file for one seed", "[core][generator]") {
   // A different seed gives a different instance.
   o.seed = 2027;
   CHECK(formatProblem(generatePicker(o)) != golden);
-}
-
-TEST_CASE("generator: instances pass the reader (monotone, reachable, clear of obstacles)", "[core][generator]") {
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    PickerGeneratorOptions o;
-    o.seed = seed;
-    o.objects = static_cast<int>(seed % 25);
-    o.obstacles = static_cast<int>(seed % 4);
-    o.split_reach = seed % 3 == 0;
-    o.object_radius = 0.005 * static_cast<double>(seed % 5);
-    o.table_width = seed % 2 == 0 ? 1.0 : 1.5;
-    const Problem p = generatePicker(o);
-    REQUIRE(p.numObjects() == o.objects);
-    REQUIRE(static_cast<int>(p.obstacles.size()) == o.obstacles);
-    const std::string text = formatProblem(p);
-    Problem back;
-    REQUIRE_NOTHROW(back = parseProblem(text, "seed " + std::to_string(seed)));
-    REQUIRE_NOTHROW(duet::check::validateProblemGeometry(back, "seed " + std::to_string(seed)));
-    CHECK(formatProblem(back) == text);  // writer and reader round-trip exactly
-  }
 }
 
 TEST_CASE("generator: too crowded a table is an error, not a loop", "[core][generator]") {

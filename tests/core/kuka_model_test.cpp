@@ -10,7 +10,6 @@
 #include <fstream>
 #include <string>
 
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "duet/core/kuka_generator.h"

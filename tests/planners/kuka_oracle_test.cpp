@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "duet/check/kuka_scene.h"
 #include "duet/check/plan_checker.h"
 #include "duet/core/random.h"
 #include "duet/core/rearrangement.h"
@@ -21,6 +20,7 @@
 #include "duet/geometry/kuka_arm.h"
 #include "duet/planners/kuka_oracle.h"
 #include "duet/planners/kuka_space.h"
+#include "duet/scene/kuka_scene.h"
 
 using namespace duet;
 
@@ -463,7 +463,7 @@ TEST_CASE("kuka oracle: bad problems are refused with the field named", "[planne
 TEST_CASE("kuka spaces: the pair tests answer as testing every sample with Bullet does", "[planners][kuka]") {
   const core::Problem p = handMade(2, false);
   const Scene scene(p);
-  const geometry::ArmCollisionWorld world = check::kukaCollisionWorld(p);
+  const geometry::ArmCollisionWorld world = scene::kukaCollisionWorld(p);
   for (const bool holding : {false, true}) {
     INFO((holding ? "holding objects 0 and 1" : "empty hands"));
     const std::optional<geometry::Box3> h0 = holding ? scene.held(0) : std::nullopt;

@@ -9,8 +9,8 @@
 #include "duet/core/rearrangement.h"
 #include "duet/geometry/clearance.h"
 #include "duet/planners/picker_oracle.h"
-#include "duet/planners/picker_reachability.h"
 #include "duet/planners/two_disc_coordination.h"
+#include "duet/scene/obstacles.h"
 
 using namespace duet;
 
@@ -48,7 +48,7 @@ void requireCollisionFree(const core::Problem& p, const core::OperationPaths& pa
   for (int k = 0; k < 2; ++k) {
     std::vector<geometry::Point2> poly;
     for (const core::Waypoint& w : paths[static_cast<std::size_t>(k)]) poly.emplace_back(w.q[0], w.q[1]);
-    CHECK(geometry::polylineClearance(planners::obstaclePolygons(p), poly) >= p.arms[static_cast<std::size_t>(k)].radius - 1e-9);
+    CHECK(geometry::polylineClearance(scene::obstaclePolygons(p), poly) >= p.arms[static_cast<std::size_t>(k)].radius - 1e-9);
   }
 }
 

@@ -23,7 +23,7 @@
 //                        ArmCollisionWorld::armFree (table, blocks, self, held box)
 //   [joint-limits]       kuka: every waypoint within the iiwa joint limits
 //
-// Kuka plans (check/kuka_scene.h for the arm model): [path-endpoints] compares joints:
+// Kuka plans (scene/kuka_scene.h for the arm model): [path-endpoints] compares joints:
 // a path starts with the joints the previous operation ended with (the home joints
 // before the first), and where the arm must be at home its joints equal the home joints
 // (joint_tol); where it must be at an object's start or goal the tool frame (forward

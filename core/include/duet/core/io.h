@@ -10,8 +10,8 @@
 // limits, cuboid extents that are not positive and objects below the table top.
 // Whether an object's footprint meets an obstacle (a polygon or a block), and whether
 // a Kuka arm's home is consistent with its kinematics, are geometric questions
-// answered by duet_check (check/problem_validation.h), which core does not depend on;
-// duet::check::readProblemFile runs both.
+// answered by duet_scene (scene/problem_validation.h), which core does not depend on;
+// duet::scene::readProblemFile runs both and is the reader programs use.
 //
 // Solution waypoints are [t, x, y] in the picker domain and [t, q1, ..., q7] (joint
 // angles, radians) in the Kuka domain.
@@ -35,8 +35,11 @@ inline constexpr const char* kSolutionFormat = "duet.solution/1";
 
 /// Parse a problem document; `file` names it in error messages.
 Problem parseProblem(std::string_view text, const std::string& file = "<problem>");
-/// Read and parse a problem file (InputError also when it cannot be opened).
-Problem readProblemFile(const std::filesystem::path& path);
+/// Read and parse a problem file (InputError also when it cannot be opened), with the
+/// validation of parseProblem only: no geometric check (see the top of this file). Named
+/// apart from scene::readProblemFile, the complete reader, so that a call says which
+/// validation it gets.
+Problem parseProblemFile(const std::filesystem::path& path);
 
 /// Parse a solution document for `problem` (object names are resolved against it).
 /// Structure and types are validated here; whether the plan is valid is the checker's

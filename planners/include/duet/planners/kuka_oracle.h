@@ -34,11 +34,11 @@
 //                    held box) or the arms collide on it (KukaPairSpace). Fast, no
 //                    roadmap; lengths are the endpoint distances.
 //
-// Scene. check/kuka_scene.h builds the collision world (arms with the default arm
+// Scene. scene/kuka_scene.h builds the collision world (arms with the default arm
 // model, table, blocks) and the held boxes, as `duet check` does; only the clearance
 // differs (Options::world).
 //
-// Held objects. An arm carrying object o has the box check::heldBox(o.size) rigidly in its tool
+// Held objects. An arm carrying object o has the box scene::heldBox(o.size) rigidly in its tool
 // frame for the whole transfer. The roadmaps keep one set of vertices per arm (built
 // once, for the empty hand), but edge validity is a property of the holding state: for
 // every object o an arm carries, the oracle keeps a copy of the arm's roadmap (same

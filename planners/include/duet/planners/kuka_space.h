@@ -14,7 +14,7 @@
 //                endpoints included, are valid. Between those states nothing is
 //                tested: the result is as fine as the resolution.
 // A space is bound to one holding state: `held` is the box the arm carries (tool frame,
-// check/kuka_scene.h, heldBox) or none. The oracle keeps one space per holding state, so that edge
+// scene/kuka_scene.h, heldBox) or none. The oracle keeps one space per holding state, so that edge
 // checks cached in a roadmap are never reused for another holding state.
 //
 // Two arms (KukaPairSpace): pairStateValid is pairFree(q0, q1, held0, held1); on a
@@ -36,7 +36,7 @@
 // apart (the usual case, bases 1.1 m apart).
 //
 // The scene of a Kuka problem (arms at their bases, table, blocks, the box an arm
-// holds) comes from check/kuka_scene.h, the definitions `duet check` uses.
+// holds) comes from scene/kuka_scene.h, the definitions `duet check` uses too.
 //
 // Not thread-safe (ArmCollisionWorld is not); deterministic.
 #include <array>

@@ -1,19 +1,21 @@
 // The picker generator's polygonal obstacles and its reachability hook
-// (core/picker_generator.h, planners/picker_reachability.h), against independent
+// (core/picker_generator.h, scene/picker_reachability.h), against independent
 // certificates: simplicity by CGAL's exact predicate, pairwise disjointness by exact
 // segment tests and point location, clearance of every pose by the exact clearance of
 // geometry/clearance.h, and reachability by an explicit path from the home whose
-// clearance is measured on the original obstacles.
+// clearance is measured on the original obstacles. And every generated instance passes
+// the complete reader: core's parser and the geometric validation.
 #include <catch2/catch.hpp>
 
 #include <string>
 
-#include "duet/check/problem_validation.h"
 #include "duet/core/io.h"
 #include "duet/core/picker_generator.h"
 #include "duet/geometry/clearance.h"
 #include "duet/geometry/free_space.h"
-#include "duet/planners/picker_reachability.h"
+#include "duet/scene/obstacles.h"
+#include "duet/scene/picker_reachability.h"
+#include "duet/scene/problem_validation.h"
 
 using namespace duet;
 using geometry::Point2;
@@ -43,7 +45,7 @@ bool isConvex(const geometry::Polygon& p) {
 
 }  // namespace
 
-TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table, convex and not", "[planners][generator]") {
+TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table, convex and not", "[scene][generator]") {
   int convex = 0, non_convex = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     core::PickerGeneratorOptions o;
@@ -52,7 +54,7 @@ TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table
     o.obstacles = 4;
     o.table_width = seed % 2 == 0 ? 1.0 : 1.5;
     const core::Problem p = core::generatePicker(o);
-    const std::vector<geometry::Polygon> polys = planners::obstaclePolygons(p);
+    const std::vector<geometry::Polygon> polys = scene::obstaclePolygons(p);
     REQUIRE(polys.size() == 4);
     for (std::size_t i = 0; i < polys.size(); ++i) {
       REQUIRE(geometry::isSimple(polys[i]));
@@ -74,7 +76,7 @@ TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table
   CHECK(non_convex > 20);  // L, U and star shapes, about 3/5
 }
 
-TEST_CASE("generator with the reachability hook: every pose has a free path from each arm's home", "[planners][generator]") {
+TEST_CASE("generator with the reachability hook: every pose has a free path from each arm's home", "[scene][generator]") {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     core::PickerGeneratorOptions o;
     o.seed = seed;
@@ -82,10 +84,10 @@ TEST_CASE("generator with the reachability hook: every pose has a free path from
     o.obstacles = 4;
     o.arm_radius = seed % 2 == 0 ? 0.04 : 0.02;
     o.split_reach = seed % 3 == 0;
-    o.pose_reachable = planners::pickerReachabilityHook();
+    o.pose_reachable = scene::pickerReachabilityHook();
     const core::Problem p = core::generatePicker(o);
-    REQUIRE_NOTHROW(check::validateProblemGeometry(core::parseProblem(core::formatProblem(p), "gen"), "gen"));
-    const std::vector<geometry::Polygon> polys = planners::obstaclePolygons(p);
+    REQUIRE_NOTHROW(scene::validateProblemGeometry(core::parseProblem(core::formatProblem(p), "gen"), "gen"));
+    const std::vector<geometry::Polygon> polys = scene::obstaclePolygons(p);
     geometry::DiscPathPlanner planner(polys);
     for (const core::Object& ob : p.objects) {
       for (const core::Pose& q : {ob.start, ob.goal}) {
@@ -101,7 +103,7 @@ TEST_CASE("generator with the reachability hook: every pose has a free path from
   }
 }
 
-TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is accepted", "[planners][generator]") {
+TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is accepted", "[scene][generator]") {
   core::Problem p;
   p.domain = core::Domain::kPicker;
   p.table = {{0, 0}, {1, 1}};
@@ -111,13 +113,33 @@ TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is ac
   // at the top: narrower than 2r = 0.04, so the hole is free but cut off.
   p.obstacles = {core::Obstacle{{{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.515, 0.7}, {0.515, 0.6}, {0.6, 0.6},
                                  {0.6, 0.4}, {0.4, 0.4}, {0.4, 0.6}, {0.485, 0.6}, {0.485, 0.7}, {0.3, 0.7}}}};
-  planners::PickerReachability reach(p);
+  scene::PickerReachability reach(p);
   CHECK_FALSE(reach.reachable({0.45, 0.5}));  // in the hole: clearance 0.05 >= r, but enclosed
   CHECK(reach.reachable({0.2, 0.5}));
   CHECK(reach.reachable({0.5, 0.8}));
   CHECK_FALSE(reach.reachable({0.5, 0.5}));
   CHECK_FALSE(reach.reachable({0.35, 0.5}));  // inside the obstacle
   p.arms[0].radius = p.arms[1].radius = 0.01;  // the slit (0.03) now admits the disc
-  planners::PickerReachability thin(p);
+  scene::PickerReachability thin(p);
   CHECK(thin.reachable({0.45, 0.5}));
+}
+
+TEST_CASE("generator: instances pass the reader (monotone, reachable, clear of obstacles)", "[scene][generator]") {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    core::PickerGeneratorOptions o;
+    o.seed = seed;
+    o.objects = static_cast<int>(seed % 25);
+    o.obstacles = static_cast<int>(seed % 4);
+    o.split_reach = seed % 3 == 0;
+    o.object_radius = 0.005 * static_cast<double>(seed % 5);
+    o.table_width = seed % 2 == 0 ? 1.0 : 1.5;
+    const core::Problem p = core::generatePicker(o);
+    REQUIRE(p.numObjects() == o.objects);
+    REQUIRE(static_cast<int>(p.obstacles.size()) == o.obstacles);
+    const std::string text = core::formatProblem(p);
+    core::Problem back;
+    REQUIRE_NOTHROW(back = core::parseProblem(text, "seed " + std::to_string(seed)));
+    REQUIRE_NOTHROW(scene::validateProblemGeometry(back, "seed " + std::to_string(seed)));
+    CHECK(core::formatProblem(back) == text);  // writer and reader round-trip exactly
+  }
 }

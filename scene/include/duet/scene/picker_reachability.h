@@ -12,17 +12,15 @@
 // query is O(V E + V^2).
 //
 // Used by `duet generate picker` as core::PickerGeneratorOptions::pose_reachable
-// (core itself knows no geometry, DESIGN section 2).
+// (core itself knows no geometry, DESIGN section 2). The obstacles are those of
+// scene/obstacles.h.
 #include <functional>
 #include <vector>
 
 #include "duet/core/model.h"
 #include "duet/geometry/free_space.h"
 
-namespace duet::planners {
-
-/// The problem's obstacles as geometry polygons (vertex order as in the file).
-std::vector<geometry::Polygon> obstaclePolygons(const core::Problem& problem);
+namespace duet::scene {
 
 class PickerReachability {
  public:
@@ -46,4 +44,4 @@ class PickerReachability {
 /// answers reachable(q). The hook keeps its state: use one per generated problem.
 std::function<bool(const core::Problem&, core::Point2)> pickerReachabilityHook(geometry::FreeSpaceOptions options = {});
 
-}  // namespace duet::planners
+}  // namespace duet::scene

@@ -1,20 +1,11 @@
-#include "duet/planners/picker_reachability.h"
+#include "duet/scene/picker_reachability.h"
 
 #include <memory>
 #include <utility>
 
-namespace duet::planners {
+#include "duet/scene/obstacles.h"
 
-std::vector<geometry::Polygon> obstaclePolygons(const core::Problem& problem) {
-  std::vector<geometry::Polygon> out;
-  out.reserve(problem.obstacles.size());
-  for (const core::Obstacle& o : problem.obstacles) {
-    geometry::Polygon poly;
-    for (const core::Point2& v : o.polygon) poly.emplace_back(v.x, v.y);
-    out.push_back(std::move(poly));
-  }
-  return out;
-}
+namespace duet::scene {
 
 PickerReachability::PickerReachability(const core::Problem& problem, geometry::FreeSpaceOptions options)
     : arms_(problem.arms), planner_(obstaclePolygons(problem), options) {}
@@ -44,4 +35,4 @@ std::function<bool(const core::Problem&, core::Point2)> pickerReachabilityHook(g
   };
 }
 
-}  // namespace duet::planners
+}  // namespace duet::scene

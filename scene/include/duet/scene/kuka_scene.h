@@ -3,10 +3,12 @@
 // the table, the blocks), the box an arm holds, the top-down grasp frame, and the
 // reachability of a pose (a collision-free top-down grasp exists).
 //
-// Used by the plan checker (kuka plans), the problem validation (homes) and the
-// generator's hooks (`duet generate kuka`). It lives in duet_check (core + geometry)
-// so that the checker stays independent of planners/. The arms use the default
-// KukaArm::Options (tool length 0.15 m, link radii); problem files carry no arm options.
+// Used by the plan checker (kuka plans), the Kuka motion oracle (planners/kuka_oracle.h),
+// the problem validation (homes) and the generator's hooks (`duet generate kuka`). It
+// lives in duet_scene (core + geometry), below both the checker and the planners, so that
+// the two build the same collision world from a problem without depending on each other.
+// The arms use the default KukaArm::Options (tool length 0.15 m, link radii); problem
+// files carry no arm options.
 //
 // Frames: the table frame of core::Problem is the world frame of geometry (z up, the
 // table top at z = 0). A grasp of an object resting at `pose` puts the tool point at
@@ -27,7 +29,7 @@
 #include "duet/geometry/arm_collision.h"
 #include "duet/geometry/kuka_arm.h"
 
-namespace duet::check {
+namespace duet::scene {
 
 /// The rigid transform of a pose: translation (x, y, z), rotation yaw about z.
 Eigen::Isometry3d poseTransform(const core::Pose& pose);
@@ -80,4 +82,4 @@ class KukaReachability {
 std::function<bool(const core::Problem&, const core::Pose&, const std::array<double, 3>&)> kukaReachabilityHook(
     const geometry::IkOptions& ik = {});
 
-}  // namespace duet::check
+}  // namespace duet::scene

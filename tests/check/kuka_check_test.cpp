@@ -1,67 +1,31 @@
-// The Kuka domain against the arm model of geometry/: joint limits and the home tool
-// point agree with geometry::KukaArm, the problem validation (homes, blocks), the
-// generator with the real hooks, and the plan checker on a plan built here from
-// inverse-kinematics grasps (valid) and four broken copies of it (each names the rule,
-// the operation and the arm).
+// The plan checker on Kuka plans: a plan built here from inverse-kinematics grasps
+// (valid) and four broken copies of it (each names the rule, the operation and the arm).
+// The problem is the two-cube scene of tests/scene/kuka_two_cubes.h.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
-#include "duet/check/kuka_scene.h"
 #include "duet/check/plan_checker.h"
-#include "duet/check/problem_validation.h"
-#include "duet/core/errors.h"
 #include "duet/core/io.h"
-#include "duet/core/kuka_generator.h"
 #include "duet/core/solution.h"
 #include "duet/geometry/kuka_arm.h"
+#include "duet/scene/kuka_scene.h"
+#include "kuka_two_cubes.h"
 
 using namespace duet;
+using test::twoCubes;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-core::Pose at(double x, double y, double yaw) { return core::Pose{x, y, 0.0, yaw}; }
-
-// Two arms as in the paper (bases 1.1 m apart, straight up at home), two cubes: the left
-// arm moves a on its own side (x < 0, y < 0), the right arm b on its own (x > 0, y > 0),
-// so that the arms, reaching in parallel planes 0.26 m apart, stay clear of each other.
-core::Problem twoCubes() {
-  core::Problem p;
-  p.domain = core::Domain::kKuka;
-  p.table = {{-0.75, -0.6}, {0.75, 0.6}};
-  const char* names[2] = {"left", "right"};
-  for (int k = 0; k < 2; ++k) {
-    core::Arm a;
-    a.name = names[k];
-    a.base = core::Pose{k == 0 ? -0.55 : 0.55, 0.0, 0.0, k == 0 ? 0.0 : kPi};
-    a.home_joints.assign(7, 0.0);
-    p.arms.push_back(a);
-  }
-  for (int k = 0; k < 2; ++k) {
-    const core::Point3 t = check::homeToolPoint(p, k);
-    p.arms[static_cast<std::size_t>(k)].home = core::Pose{t.x, t.y, t.z, std::nullopt};
-  }
-  for (int i = 0; i < 2; ++i) {
-    core::Object o;
-    o.name = i == 0 ? "a" : "b";
-    o.size = {0.05, 0.05, 0.10};
-    o.radius = core::cuboidFootprintRadius(o.size);
-    o.start = i == 0 ? at(-0.05, -0.22, 0.3) : at(0.05, 0.22, -0.4);
-    o.goal = i == 0 ? at(-0.06, -0.12, -0.2) : at(0.06, 0.12, 0.5);
-    p.objects.push_back(o);
-  }
-  return p;
-}
 
 // A top-down configuration of arm k with the tool `lift` metres above the grasp point
 // of the cuboid at `pose`, seeded at `seed`.
 Eigen::VectorXd ik(const core::Problem& p, int k, const core::Pose& pose, double lift, const Eigen::VectorXd& seed) {
   const core::Object& o = p.objects[static_cast<std::size_t>(k)];
   const core::Point3 g = core::kukaGraspPoint(pose, o.size);
-  const geometry::KukaArm arm = check::kukaArm(p.arms[static_cast<std::size_t>(k)]);
+  const geometry::KukaArm arm = scene::kukaArm(p.arms[static_cast<std::size_t>(k)]);
   const auto q = geometry::topDownIk(arm, Eigen::Vector3d(g.x, g.y, g.z + lift), *pose.yaw, seed);
   REQUIRE(q.has_value());
   return *q;
@@ -110,7 +74,7 @@ HandPlan handPlan(const core::Problem& p) {
   carry.kind = core::OperationKind::kTransfer;
   for (int k = 0; k < 2; ++k) {
     const core::Object& o = p.objects[static_cast<std::size_t>(k)];
-    const Eigen::VectorXd home = check::jointVector(p.arms[static_cast<std::size_t>(k)].home_joints);
+    const Eigen::VectorXd home = scene::jointVector(p.arms[static_cast<std::size_t>(k)].home_joints);
     const Eigen::VectorXd above_start = ik(p, k, o.start, 0.15, home);
     const Eigen::VectorXd grasp_start = ik(p, k, o.start, 0.0, above_start);
     const Eigen::VectorXd above_goal = ik(p, k, o.goal, 0.15, above_start);
@@ -143,79 +107,7 @@ bool reports(const check::CheckReport& r, const std::string& rule, int op, const
 
 }  // namespace
 
-TEST_CASE("kuka model: core's joint limits and the q = 0 tool point agree with geometry's arm", "[core][kuka]") {
-  const Eigen::VectorXd lo = geometry::KukaArm::lowerLimits(), hi = geometry::KukaArm::upperLimits();
-  REQUIRE(hi.size() == core::kKukaJoints);
-  for (int j = 0; j < core::kKukaJoints; ++j) {
-    CHECK(hi[j] == Approx(core::kukaJointLimit(j)).epsilon(1e-12));
-    CHECK(lo[j] == Approx(-core::kukaJointLimit(j)).epsilon(1e-12));
-  }
-  // The generator test's stand-in hook (straight up: 1.306 m to the flange, 0.15 m tool).
-  const core::Problem p = twoCubes();
-  CHECK(p.arms[0].home.x == Approx(-0.55).margin(1e-12));
-  CHECK(p.arms[0].home.y == Approx(0.0).margin(1e-12));
-  CHECK(p.arms[0].home.z == Approx(1.456).margin(1e-12));
-  CHECK(p.arms[1].home.x == Approx(0.55).margin(1e-12));
-}
-
-TEST_CASE("kuka validation: homes must match the kinematics; blocks keep off footprints", "[core][kuka]") {
-  const core::Problem p = twoCubes();
-  REQUIRE_NOTHROW(check::validateProblemGeometry(p, "two.json"));
-  {
-    core::Problem bad = p;
-    bad.arms[1].home.z -= 0.01;
-    try {
-      check::validateProblemGeometry(bad, "two.json");
-      FAIL("no error");
-    } catch (const core::InputError& e) {
-      CHECK(e.pointer() == "/arms/1/home");
-    }
-  }
-  {
-    core::Problem bad = p;
-    core::Block b;
-    b.centre = core::Pose{0.05, 0.24, 0.05, 0.7};  // 2 cm from b's start centre, 0.1 m high
-    b.size = {0.04, 0.04, 0.1};
-    bad.blocks.push_back(b);
-    try {
-      check::validateProblemGeometry(bad, "two.json");
-      FAIL("no error");
-    } catch (const core::InputError& e) {
-      CHECK(e.pointer() == "/objects/1/start");
-      CHECK(std::string(e.what()).find("block 0") != std::string::npos);
-    }
-    bad.blocks[0].centre.z = 0.25;  // above the cube (0 .. 0.1): no longer in the way of the footprint
-    CHECK_NOTHROW(check::validateProblemGeometry(bad, "two.json"));
-  }
-}
-
-TEST_CASE("kuka generator with the real hooks: grasps exist and the file validates", "[core][generator][kuka]") {
-  core::KukaGeneratorOptions o;
-  o.objects = 3;
-  o.seed = 11;
-  o.blocks = 1;
-  o.home_tool_point = check::homeToolPoint;
-  o.pose_reachable = check::kukaReachabilityHook();
-  const core::Problem p = core::parseProblem(core::formatProblem(core::generateKuka(o)), "gen");
-  REQUIRE_NOTHROW(check::validateProblemGeometry(p, "gen"));
-  const check::KukaReachability reach(p);
-  for (const core::Object& obj : p.objects) {
-    for (const core::Pose& pose : {obj.start, obj.goal}) {
-      for (int k = 0; k < 2; ++k) {
-        const auto q = reach.grasp(k, pose, obj.size);
-        REQUIRE(q.has_value());
-        // Independently of the IK's own tolerance test: forward kinematics puts the tool
-        // at the top face's centre, pointing down.
-        const Eigen::Isometry3d tool = check::kukaArm(p.arms[static_cast<std::size_t>(k)]).tool(*q);
-        const core::Point3 g = core::kukaGraspPoint(pose, obj.size);
-        CHECK((tool.translation() - Eigen::Vector3d(g.x, g.y, g.z)).norm() < 1e-3);
-        CHECK(tool.linear().col(2).z() < -0.999);
-      }
-    }
-  }
-}
-
-TEST_CASE("kuka check: a plan built from IK grasps passes", "[core][check][kuka]") {
+TEST_CASE("kuka check: a plan built from IK grasps passes", "[check][kuka]") {
   const core::Problem p = twoCubes();
   const HandPlan h = handPlan(p);
   const check::CheckReport r = check::checkSolution(p, h.solution);
@@ -226,7 +118,7 @@ TEST_CASE("kuka check: a plan built from IK grasps passes", "[core][check][kuka]
   CHECK(check::checkSolution(p, back).valid());
 }
 
-TEST_CASE("kuka check: broken plans name the rule, the operation and the arm", "[core][check][kuka]") {
+TEST_CASE("kuka check: broken plans name the rule, the operation and the arm", "[check][kuka]") {
   const core::Problem p = twoCubes();
   const HandPlan h = handPlan(p);
   SECTION("a waypoint beyond a joint limit") {
@@ -252,7 +144,7 @@ TEST_CASE("kuka check: broken plans name the rule, the operation and the arm", "
     core::Problem with_block = p;
     // A block around the left arm's tool halfway along its lifted carry.
     const Eigen::VectorXd mid = 0.5 * (h.transfer[0][1] + h.transfer[0][2]);
-    const Eigen::Vector3d c = check::kukaArm(p.arms[0]).tool(mid).translation();
+    const Eigen::Vector3d c = scene::kukaArm(p.arms[0]).tool(mid).translation();
     core::Block b;
     b.centre = core::Pose{c.x(), c.y(), c.z(), 0.0};
     b.size = {0.08, 0.08, 0.08};
@@ -271,14 +163,14 @@ TEST_CASE("kuka check: broken plans name the rule, the operation and the arm", "
     const double t = 0.5 * (left[1].t + left[2].t);
     const Eigen::VectorXd left_q = 0.5 * (h.transfer[0][1] + h.transfer[0][2]);
     REQUIRE(left[2].t > left[1].t);
-    const Eigen::Vector3d c = check::kukaArm(p.arms[0]).tool(left_q).translation();
-    const auto reach_over = geometry::topDownIk(check::kukaArm(p.arms[1]), c, 0.0, check::jointVector(right[1].q));
+    const Eigen::Vector3d c = scene::kukaArm(p.arms[0]).tool(left_q).translation();
+    const auto reach_over = geometry::topDownIk(scene::kukaArm(p.arms[1]), c, 0.0, scene::jointVector(right[1].q));
     REQUIRE(reach_over.has_value());
     // Right arm's path: grasp, lift, the reach-over at time t, then the rest, later.
     std::vector<core::Waypoint> changed{right[0], right[1]};
     changed.push_back({std::max(t, right[1].t), toStd(*reach_over)});
     for (std::size_t j = 2; j < right.size(); ++j) {
-      changed.push_back({changed.back().t + (check::jointVector(right[j].q) - check::jointVector(changed.back().q)).norm(),
+      changed.push_back({changed.back().t + (scene::jointVector(right[j].q) - scene::jointVector(changed.back().q)).norm(),
                          right[j].q});
     }
     right = changed;

@@ -1,11 +1,11 @@
-#include "duet/check/kuka_scene.h"
+#include "duet/scene/kuka_scene.h"
 
 #include <memory>
 #include <utility>
 
 #include "duet/core/errors.h"
 
-namespace duet::check {
+namespace duet::scene {
 
 Eigen::Isometry3d poseTransform(const core::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -98,4 +98,4 @@ std::function<bool(const core::Problem&, const core::Pose&, const std::array<dou
   };
 }
 
-}  // namespace duet::check
+}  // namespace duet::scene

@@ -1,6 +1,4 @@
-#include "duet/check/problem_validation.h"
-
-#include "duet/check/kuka_scene.h"
+#include "duet/scene/problem_validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +7,10 @@
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
+#include "duet/scene/kuka_scene.h"
+#include "duet/scene/obstacles.h"
 
-namespace duet::check {
+namespace duet::scene {
 
 namespace {
 
@@ -80,12 +80,7 @@ void validateProblemGeometry(const core::Problem& problem, const std::string& fi
     validateBlocks(problem, file);
     return;
   }
-  std::vector<std::vector<geometry::Vec2>> polygons;
-  for (const core::Obstacle& ob : problem.obstacles) {
-    std::vector<geometry::Vec2> poly;
-    for (core::Point2 v : ob.polygon) poly.emplace_back(v.x, v.y);
-    polygons.push_back(std::move(poly));
-  }
+  const std::vector<geometry::Polygon> polygons = obstaclePolygons(problem);
   for (std::size_t i = 0; i < problem.objects.size(); ++i) {
     const core::Object& o = problem.objects[i];
     for (const char* which : {"start", "goal"}) {
@@ -106,9 +101,9 @@ void validateProblemGeometry(const core::Problem& problem, const std::string& fi
 }
 
 core::Problem readProblemFile(const std::filesystem::path& path) {
-  core::Problem p = core::readProblemFile(path);
+  core::Problem p = core::parseProblemFile(path);
   validateProblemGeometry(p, path.string());
   return p;
 }
 
-}  // namespace duet::check
+}  // namespace duet::scene

@@ -1,0 +1,3 @@
+namespace duet::scene {
+const char* libraryName() { return "duet_scene"; }
+}  // namespace duet::scene
