@@ -10,8 +10,9 @@ Two checks:
   include directory or belongs to a target F's rule allows.
 
 A rule lists the targets a target sits on directly; it may use those and, transitively,
-what they may use. To add a layer, add its target to USES (and its folder is found
-from FOLDER/include/duet/NAME). A rule that names a target absent from the build (the
+what they may use (a target in DIRECT_ONLY may link only what its rule names). To add a
+layer, add its target to USES and its folder to FOLDERS (the include directory is found
+as FOLDER/include/duet/NAME). A rule that names a target absent from the build (the
 facade before it exists) stands for what that target may use.
 
 Usage: check_layering.py --graph FILE --source DIR   (exit 1 with a list of violations)

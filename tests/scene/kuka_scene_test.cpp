@@ -16,7 +16,8 @@
 using namespace duet;
 using test::twoCubes;
 
-TEST_CASE("kuka model: core's joint limits and the q = 0 tool point agree with geometry's arm", "[scene][kuka]") {
+TEST_CASE("kuka model: core's joint limits and the q = 0 tool point agree with geometry's arm",
+          "[scene][kuka]") {
   const Eigen::VectorXd lo = geometry::KukaArm::lowerLimits(), hi = geometry::KukaArm::upperLimits();
   REQUIRE(hi.size() == core::kKukaJoints);
   for (int j = 0; j < core::kKukaJoints; ++j) {
@@ -62,7 +63,8 @@ TEST_CASE("kuka validation: homes must match the kinematics; blocks keep off foo
   }
 }
 
-TEST_CASE("kuka generator with the real hooks: grasps exist and the file validates", "[scene][generator][kuka]") {
+TEST_CASE("kuka generator with the real hooks: grasps exist and the file validates",
+          "[scene][generator][kuka]") {
   core::KukaGeneratorOptions o;
   o.objects = 3;
   o.seed = 11;

@@ -71,7 +71,8 @@ TEST_CASE("obstacles: the polygons keep the file's vertices and their order", "[
 }
 
 TEST_CASE("readProblemFile: the bundled examples read as core's parser reads them", "[scene][io]") {
-  for (const char* name : {"picker-6.json", "picker-12-obstacles.json", "picker-10-polygons.json", "kuka-4.json"}) {
+  for (const char* name :
+       {"picker-6.json", "picker-12-obstacles.json", "picker-10-polygons.json", "kuka-4.json"}) {
     INFO(name);
     const std::filesystem::path path = kExamples + "/" + name;
     const core::Problem full = scene::readProblemFile(path);
@@ -79,7 +80,8 @@ TEST_CASE("readProblemFile: the bundled examples read as core's parser reads the
   }
 }
 
-TEST_CASE("readProblemFile: an object on an obstacle is refused, core's parser lets it through", "[scene][io]") {
+TEST_CASE("readProblemFile: an object on an obstacle is refused, core's parser lets it through",
+          "[scene][io]") {
   nlohmann::json doc = example("picker-12-obstacles.json");
   // The centre of obstacle 0 (a rectangle): no object lies within 0.1 of it in the file.
   const auto& v = doc["obstacles"][0]["polygon"];
@@ -98,7 +100,8 @@ TEST_CASE("readProblemFile: an object on an obstacle is refused, core's parser l
   }
 }
 
-TEST_CASE("readProblemFile: a Kuka home off the kinematics is refused, core's parser lets it through", "[scene][io][kuka]") {
+TEST_CASE("readProblemFile: a Kuka home off the kinematics is refused, core's parser lets it through",
+          "[scene][io][kuka]") {
   nlohmann::json doc = example("kuka-4.json");
   doc["arms"][1]["home"][2] = doc["arms"][1]["home"][2].get<double>() - 0.01;
   const TempFile file("kuka-home", doc);
@@ -112,7 +115,8 @@ TEST_CASE("readProblemFile: a Kuka home off the kinematics is refused, core's pa
 }
 
 TEST_CASE("readProblemFile: a missing file is an input error naming it", "[scene][io]") {
-  const std::filesystem::path missing = std::filesystem::temp_directory_path() / "duet-scene-test-no-such-file.json";
+  const std::filesystem::path missing =
+      std::filesystem::temp_directory_path() / "duet-scene-test-no-such-file.json";
   std::filesystem::remove(missing);
   try {
     scene::readProblemFile(missing);

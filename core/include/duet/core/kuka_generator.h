@@ -34,7 +34,7 @@
 //   pose_reachable(problem, pose, size): true when every arm whose reach contains the
 //     pose has a collision-free top-down grasp of a cuboid of `size` resting at `pose`
 //     (optional; `duet generate kuka` passes one built on inverse kinematics and the
-//     collision world of geometry/, check/kuka_scene.h). Called for candidate poses
+//     collision world of geometry/, scene/kuka_scene.h). Called for candidate poses
 //     that passed every other test, with the table, arms and blocks final; a refused
 //     pose is resampled.
 // Hooks must be deterministic for the file to be.

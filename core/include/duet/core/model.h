@@ -85,7 +85,7 @@ struct Reach {
 /// `base` (x, y, z metres in the table frame, yaw radians about z, 0 when absent);
 /// its home is the joint vector `home_joints` (7 angles, radians, within the joint
 /// limits) and `home` is the tool point at those joints (x, y, z; written by the
-/// generator; duet_check's problem validation checks it against the kinematics).
+/// generator; duet_scene's problem validation checks it against the kinematics).
 /// `radius` is unused (0) in the Kuka domain.
 struct Arm {
   std::string name;
