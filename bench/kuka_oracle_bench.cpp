@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const core::Problem problem = core::readProblemFile(file);
+  const core::Problem problem = core::parseProblemFile(file);
   std::ofstream rows;
   if (!csv.empty()) {
     rows.open(csv);

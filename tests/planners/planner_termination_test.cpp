@@ -175,7 +175,7 @@ TEST_CASE("picker dRRT*: a stop during the roadmap construction keeps no roadmap
 TEST_CASE("kuka dRRT*: a cancel flag set from another thread stops a query within 0.5 s",
           "[planners][termination][kuka]") {
   const std::filesystem::path file = std::filesystem::path(DUET_SOURCE_DIR) / "examples" / "kuka-4.json";
-  const core::Problem p = core::readProblemFile(file);
+  const core::Problem p = core::parseProblemFile(file);
   planners::KukaOracle::Options o;
   o.straight_first = false;  // dRRT* for every motion
   o.prm.vertices = 300;
