@@ -5,7 +5,9 @@
 #include <limits>
 #include <fmt/format.h>
 
+#include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
+#include "duet/scene/obstacles.h"
 #include "kuka_plan_checker.h"
 
 namespace duet::check {
@@ -249,12 +251,7 @@ class Checker {
   }
 
   void checkObstacles() {
-    std::vector<std::vector<Vec2>> polygons;
-    for (const core::Obstacle& ob : pb_.obstacles) {
-      std::vector<Vec2> poly;
-      for (core::Point2 v : ob.polygon) poly.emplace_back(v.x, v.y);
-      polygons.push_back(std::move(poly));
-    }
+    const std::vector<geometry::Polygon> polygons = scene::obstaclePolygons(pb_);
     for (int i = 0; i < numOps(); ++i) {
       for (int arm = 0; arm < kNumArms; ++arm) {
         const auto& path = op(i).arms[static_cast<std::size_t>(arm)].path;
@@ -287,7 +284,13 @@ class Checker {
 }  // namespace
 
 CheckReport checkSolution(const core::Problem& problem, const core::Solution& solution, const CheckOptions& options) {
-  return Checker(problem, solution, options).run();
+  CheckReport report = Checker(problem, solution, options).run();
+  if (!solution.problem_sha256.empty() && solution.problem_sha256 != core::problemDigest(problem)) {
+    report.notes.push_back("the solution records problem digest " + solution.problem_sha256.substr(0, 12) +
+                           "..., but the problem given has " + core::problemDigest(problem).substr(0, 12) +
+                           "...: it was made for another problem (or the problem was edited since)");
+  }
+  return report;
 }
 
 }  // namespace duet::check

@@ -2,11 +2,11 @@
 
 #include <string>
 
-#include "duet/check/kuka_scene.h"
-#include "duet/check/problem_validation.h"
 #include "duet/core/errors.h"
 #include "duet/core/io.h"
-#include "duet/planners/picker_reachability.h"
+#include "duet/scene/kuka_scene.h"
+#include "duet/scene/picker_reachability.h"
+#include "duet/scene/problem_validation.h"
 
 namespace duet {
 namespace {
@@ -23,14 +23,14 @@ core::Problem generateOrReport(const char* what, const char* prefix, Generate ge
     throw core::InputError(what, "", reason);
   }
   // Self-test: what is generated must read back (monotone, reachable, clear of obstacles).
-  check::validateProblemGeometry(core::parseProblem(core::formatProblem(problem), "<generated>"),
+  scene::validateProblemGeometry(core::parseProblem(core::formatProblem(problem), "<generated>"),
                                  "<generated>");
   return problem;
 }
 
 }  // namespace
 
-core::Problem readProblem(const std::filesystem::path& path) { return check::readProblemFile(path); }
+core::Problem readProblem(const std::filesystem::path& path) { return scene::readProblemFile(path); }
 
 core::Solution readSolution(const std::filesystem::path& path, const core::Problem& problem) {
   return core::readSolutionFile(path, problem);
@@ -51,14 +51,14 @@ check::CheckReport checkSolution(const core::Problem& problem, const core::Solut
 
 core::Problem generatePicker(const core::PickerGeneratorOptions& options) {
   core::PickerGeneratorOptions gen = options;
-  if (!gen.pose_reachable) gen.pose_reachable = planners::pickerReachabilityHook();
+  if (!gen.pose_reachable) gen.pose_reachable = scene::pickerReachabilityHook();
   return generateOrReport("generate picker", "generatePicker: ", [&] { return core::generatePicker(gen); });
 }
 
 core::Problem generateKuka(const core::KukaGeneratorOptions& options) {
   core::KukaGeneratorOptions gen = options;
-  if (!gen.home_tool_point) gen.home_tool_point = check::homeToolPoint;
-  if (!gen.pose_reachable) gen.pose_reachable = check::kukaReachabilityHook();
+  if (!gen.home_tool_point) gen.home_tool_point = scene::homeToolPoint;
+  if (!gen.pose_reachable) gen.pose_reachable = scene::kukaReachabilityHook();
   return generateOrReport("generate kuka", "generateKuka: ", [&] { return core::generateKuka(gen); });
 }
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "duet/check/kuka_scene.h"
+#include "duet/scene/kuka_scene.h"
 #include "duet/core/errors.h"
 
 namespace duet::planners {
@@ -38,7 +38,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
   if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms))
     throw core::ModelError("KukaOracle: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
   try {
-    world_ = std::make_unique<geometry::ArmCollisionWorld>(check::kukaCollisionWorld(problem, options.world));
+    world_ = std::make_unique<geometry::ArmCollisionWorld>(scene::kukaCollisionWorld(problem, options.world));
   } catch (const geometry::GeometryError& e) {  // a bad base or block
     throw core::ModelError(std::string("KukaOracle: ") + e.what());
   }
@@ -50,7 +50,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
       throw core::ModelError("KukaOracle: " + field + ": expected 7 joint angles, got " +
                              std::to_string(arm.home_joints.size()));
     }
-    home_[kk] = check::jointVector(arm.home_joints);
+    home_[kk] = scene::jointVector(arm.home_joints);
     if (!geometry::KukaArm::withinLimits(home_[kk])) throw core::ModelError("KukaOracle: " + field + ": outside the joint limits");
     if (!heldSpace(k, core::kIdle).stateValid(home_[kk]))
       throw core::ModelError("KukaOracle: " + field + ": the arm is in collision at its home");
@@ -115,14 +115,15 @@ KukaArmSpace& KukaOracle::heldSpace(int arm, int object) {
   auto& slot = spaces_[static_cast<std::size_t>(arm)][object];
   if (!slot) {
     std::optional<geometry::Box3> held;
-    if (object != core::kIdle) held = check::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
+    if (object != core::kIdle) held = scene::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
     slot = std::make_unique<KukaArmSpace>(*world_, arm, held, options_.resolution);
   }
   return *slot;
 }
 
-void KukaOracle::ensureRoadmaps() {
-  if (roadmaps_[0]) return;
+bool KukaOracle::ensureRoadmaps(const duet::Termination& term) {
+  if (roadmaps_[0] && roadmaps_[1]) return true;
+  if (term.stop()) return false;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);
@@ -135,18 +136,23 @@ void KukaOracle::ensureRoadmaps() {
     PrmOptions prm = options_.prm;
     prm.seed = options_.prm.seed + static_cast<std::uint64_t>(k);
     prm.lazy = true;
-    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(heldSpace(k, core::kIdle), special, prm));
+    roadmaps_[kk] = std::make_unique<Roadmap>(buildPrm(heldSpace(k, core::kIdle), special, prm, term));
+    if (roadmaps_[kk]->stopped()) {
+      roadmaps_ = {};
+      return false;
+    }
   }
   roadmap_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return true;
 }
 
 const Roadmap& KukaOracle::roadmap(int arm) {
-  ensureRoadmaps();
+  ensureRoadmaps(duet::Termination());
   return *roadmaps_[static_cast<std::size_t>(arm)];
 }
 
 Roadmap& KukaOracle::heldRoadmap(int arm, int object) {
-  ensureRoadmaps();
+  ensureRoadmaps(duet::Termination());  // a no-op when the query built them
   const auto kk = static_cast<std::size_t>(arm);
   Roadmap& base = *roadmaps_[kk];
   if (object == core::kIdle) return base;
@@ -229,8 +235,8 @@ core::OperationLengths KukaOracle::estimate(const Query& q) {
     const ArmQuery& a = q[static_cast<std::size_t>(k)];
     if (!a.from || !a.to) continue;  // the motion fails: any value is admissible
     double d = (*a.to - *a.from).norm();
-    if (options_.planner == Options::Planner::kDrrt && !options_.straight_first && a.from_special != a.to_special) {
-      ensureRoadmaps();
+    if (options_.planner == Options::Planner::kDrrt && !options_.straight_first && a.from_special != a.to_special &&
+        ensureRoadmaps(termination())) {
       const Roadmap& rm = *roadmaps_[static_cast<std::size_t>(k)];
       DrrtPlanner& empty_hand = *pairPlanner(core::kIdle, core::kIdle).drrt;
       const ShortestPathTable& table = empty_hand.table(k, rm.specialVertex(static_cast<std::size_t>(a.to_special)));
@@ -287,7 +293,7 @@ core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, cons
 }
 
 core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const std::string& what) {
-  ensureRoadmaps();
+  if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   std::array<int, 2> start{}, goal{};
   DrrtOptions opt = options_.drrt;
   for (int k = 0; k < core::kNumArms; ++k) {
@@ -298,9 +304,10 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
     opt.fixed[kk] = q[kk].fixed;
   }
   PairPlanner& planner = pairPlanner(q[0].held, q[1].held);
-  ++drrt_queries_;
-  last_drrt_ = planner.drrt->plan(start, goal, opt);
+  last_drrt_ = planner.drrt->plan(start, goal, opt, termination());
   const DrrtResult& r = last_drrt_;
+  if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
+  ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
     last_failure_ = what + ": drrt " + toString(r.status);
     return {core::MotionStatus::kFailed, {0.0, 0.0}};

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "duet/geometry/closest_approach.h"
+#include "duet/scene/obstacles.h"
 
 namespace duet::planners {
 namespace {
@@ -43,8 +44,7 @@ core::MotionResult StraightPickerOracle::checked(core::MotionResult straight,
     }
   }
   for (const core::Obstacle& obstacle : p.obstacles) {
-    std::vector<Vec2> polygon;
-    for (const core::Point2& v : obstacle.polygon) polygon.emplace_back(v.x, v.y);
+    const std::vector<Vec2> polygon = scene::obstaclePolygon(obstacle);
     for (int arm = 0; arm < core::kNumArms; ++arm) {
       const auto& path = paths[static_cast<std::size_t>(arm)];
       const geometry::SegmentApproach a =

@@ -6,6 +6,7 @@ add_executable(apps_tests
   interrupt_cli_test.cpp
   status_line_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/status_line.cpp
+  interrupt_test.cpp
 )
 # status_line.cpp is compiled in to test its formatting (apps/status_line.h).
 target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
@@ -13,7 +14,8 @@ target_link_libraries(apps_tests PRIVATE duet_facade fmt::fmt nlohmann_json::nlo
 target_compile_definitions(apps_tests PRIVATE
   DUET_BINARY="$<TARGET_FILE:duet>"
   DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-  DUET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/core/data")
+  DUET_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/core/data"
+  DUET_DATA_DIR="${DUET_DATA_DIR}")
 add_dependencies(apps_tests duet)
 duet_target_warnings(apps_tests)
 catch_discover_tests(apps_tests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")

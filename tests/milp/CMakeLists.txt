@@ -4,6 +4,7 @@ add_executable(milp_tests
   presolve_test.cpp
   dual_simplex_test.cpp
   dual_simplex_netlib_test.cpp
+  lp_termination_test.cpp
   basis_factor_test.cpp
 )
 target_link_libraries(milp_tests PRIVATE duet_milp SuiteSparse::klu Catch2::Catch2WithMain)
@@ -44,6 +45,7 @@ add_executable(mip_tests
   mip_tsp_test.cpp
   mip_cuts_test.cpp
   mip_presolve_test.cpp
+  mip_termination_test.cpp
 )
 target_link_libraries(mip_tests PRIVATE duet_milp Catch2::Catch2WithMain)
 target_include_directories(mip_tests PRIVATE ${PROJECT_SOURCE_DIR}/milp/src)

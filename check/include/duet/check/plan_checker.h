@@ -23,7 +23,7 @@
 //                        ArmCollisionWorld::armFree (table, blocks, self, held box)
 //   [joint-limits]       kuka: every waypoint within the iiwa joint limits
 //
-// Kuka plans (check/kuka_scene.h for the arm model): [path-endpoints] compares joints:
+// Kuka plans (scene/kuka_scene.h for the arm model): [path-endpoints] compares joints:
 // a path starts with the joints the previous operation ended with (the home joints
 // before the first), and where the arm must be at home its joints equal the home joints
 // (joint_tol); where it must be at an object's start or goal the tool frame (forward
@@ -70,6 +70,9 @@ struct CheckOptions {
 
 struct CheckReport {
   std::vector<Violation> violations;
+  /// Remarks that do not make the plan invalid, e.g. a solution file whose recorded
+  /// problem digest is not the digest of the problem it is checked against.
+  std::vector<std::string> notes;
   bool valid() const { return violations.empty(); }
 };
 

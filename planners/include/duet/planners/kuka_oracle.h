@@ -34,11 +34,11 @@
 //                    held box) or the arms collide on it (KukaPairSpace). Fast, no
 //                    roadmap; lengths are the endpoint distances.
 //
-// Scene. check/kuka_scene.h builds the collision world (arms with the default arm
+// Scene. scene/kuka_scene.h builds the collision world (arms with the default arm
 // model, table, blocks) and the held boxes, as `duet check` does; only the clearance
 // differs (Options::world).
 //
-// Held objects. An arm carrying object o has the box check::heldBox(o.size) rigidly in its tool
+// Held objects. An arm carrying object o has the box scene::heldBox(o.size) rigidly in its tool
 // frame for the whole transfer. The roadmaps keep one set of vertices per arm (built
 // once, for the empty hand), but edge validity is a property of the holding state: for
 // every object o an arm carries, the oracle keeps a copy of the arm's roadmap (same
@@ -67,6 +67,14 @@
 // timedPaths), each edge lasting max(l0, l1) / max_joint_speed: no arm's joint-space
 // speed (hence no joint's speed) exceeds max_joint_speed (rad/s). Their arc lengths
 // equal the reported lengths.
+//
+// Termination. Queries poll the oracle's termination() (core/motion_oracle.h) in the
+// roadmap construction (a cut construction keeps nothing) and in dRRT* (whose budget is
+// termination().within(drrt.time_limit_s), polled per iteration and before every
+// composite edge check); a query cut short returns MotionStatus::kStopped (not a
+// failure, not cached). The lazy edge checks it made stay known to the roadmaps, as
+// those of any other query do. Estimates never stop (without roadmaps they are the
+// endpoint distances).
 //
 // Not thread-safe. Deterministic for the same problem and options when the dRRT* time
 // limit is off (iteration limit only).
@@ -183,7 +191,9 @@ class KukaOracle : public core::MotionOracle {
   core::MotionResult planStraight(const Key& key, const Query& q, const std::string& what);
   core::MotionResult planDrrt(const Key& key, const Query& q, const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
-  void ensureRoadmaps();
+  /// Builds the empty-hand roadmaps on first use. False when `term` stopped the
+  /// construction: then nothing is kept (the next call builds them again).
+  bool ensureRoadmaps(const duet::Termination& term);
   /// Arm k's roadmap for holding `object` (kIdle: the empty-hand roadmap itself).
   Roadmap& heldRoadmap(int arm, int object);
   /// Arm k's space holding `object` (kIdle: empty hand), made on first use.
