@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Picker-domain method comparison (issue 7, docs/benchmarks.md table): for n = 8, 16, 24
+"""Picker-domain method comparison (the table in docs/benchmarks.md): for n = 8, 16, 24
 objects, 10 instances each (seeds 1..10), arm radius 0.02, 2 obstacles:
 
     duet generate picker --objects n --seed s --radius 0.02 --obstacles 2

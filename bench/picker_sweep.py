@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Picker-domain acceptance sweep (issue 7): lazy TOM with the fast planner on 300
+"""Picker-domain sweep (paper Section VIII-A, docs/benchmarks.md): lazy TOM with the fast planner on 300
 generated instances, every plan checked by `duet check`.
 
 Grid (300 instances, in this order; instance i = 1..300 gets seed i):

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Scale benchmark of the rearrangement methods (issue 6 acceptance, docs/benchmarks.md).
+# Scale benchmark of the rearrangement methods (docs/benchmarks.md, "Rearrangement at scale").
 #   bench/rearrangement_scale.sh tom  BUILD_DIR            TOM, whole `duet solve` command
 #   bench/rearrangement_scale.sh milp BUILD_DIR [LIMIT]    MILP, then CBC and HiGHS on its export
 # Instances: `duet generate picker -n N --seed S --radius 0` (n > 500 also with

@@ -1,6 +1,6 @@
 #!/bin/sh
 # duet tsp against CBC and HiGHS on the MTZ exports of the 19 TSPLIB ATSP
-# instances (issue 5 acceptance). One run each, LIMIT seconds (default 300).
+# instances (docs/benchmarks.md, "Peers on the MTZ exports"). One run each, LIMIT seconds (default 300).
 # Writes bench/out/tsp_peers.tsv: name, optimum, duet status/length/time,
 # cbc status/objective/time, highs status/objective/time.
 # Usage: bench/tsp_peers.sh BUILD_DIR [LIMIT]   (HIGHS_JS: path of the npm `highs` package)

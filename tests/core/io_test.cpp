@@ -10,7 +10,7 @@
 using namespace duet::core;
 
 namespace {
-const char* kIssueExample = R"({"format": "duet.problem/1", "domain": "picker",
+const char* kFormatExample = R"({"format": "duet.problem/1", "domain": "picker",
  "table": {"min": [0, 0], "max": [1, 1]},
  "arms": [{"name": "left",  "home": [-0.1, 0.5], "radius": 0.02, "reach": {"min": [0, 0], "max": [0.65, 1]}},
           {"name": "right", "home": [1.1, 0.5],  "radius": 0.02}],
@@ -19,8 +19,8 @@ const char* kIssueExample = R"({"format": "duet.problem/1", "domain": "picker",
  "cost": {"per_unit": 1.0, "pick_drop": 0.0}})";
 }
 
-TEST_CASE("io: the issue's example problem reads with all fields", "[core][io]") {
-  const Problem p = parseProblem(kIssueExample, "example");
+TEST_CASE("io: the format's example problem reads with all fields", "[core][io]") {
+  const Problem p = parseProblem(kFormatExample, "example");
   REQUIRE(p.arms.size() == 2);
   CHECK(p.arms[0].name == "left");
   CHECK(p.arms[0].reach.box.has_value());
@@ -73,7 +73,7 @@ TEST_CASE("io: zero objects is a valid problem with an empty plan", "[core][io]"
 }
 
 TEST_CASE("io: solution round trip", "[core][io]") {
-  const Problem p = parseProblem(kIssueExample);
+  const Problem p = parseProblem(kFormatExample);
   const char* text = R"({"format": "duet.solution/1", "method": "tom", "space": "paired", "status": "solved", "cost": 3.52,
     "operations": [
       {"kind": "transit",  "cost": 0.61, "arms": [{"path": [[0, -0.1, 0.5], [0.61, 0.1, 0.2]]}, {"path": [[0, 1.1, 0.5], [0.4, 0.8, 0.7]]}]},
@@ -95,7 +95,7 @@ TEST_CASE("io: solution round trip", "[core][io]") {
 }
 
 TEST_CASE("io: the problem digest follows the content, not the layout", "[core][io]") {
-  const Problem p = parseProblem(kIssueExample);
+  const Problem p = parseProblem(kFormatExample);
   const Problem same = parseProblem(formatProblem(p));
   CHECK(problemDigest(p) == problemDigest(same));
   Problem other = p;
@@ -104,7 +104,7 @@ TEST_CASE("io: the problem digest follows the content, not the layout", "[core][
 }
 
 TEST_CASE("io: a malformed problem_sha256 is refused with its pointer", "[core][io]") {
-  const Problem p = parseProblem(kIssueExample);
+  const Problem p = parseProblem(kFormatExample);
   const char* text = R"({"format": "duet.solution/1", "problem_sha256": "xyz", "method": "tom", "space": "paired",
     "status": "no_plan", "operations": []})";
   try {

@@ -1,7 +1,7 @@
 #pragma once
-// Configuration spaces of one arm and of the two arms together (issue 8, item 1): the
+// Configuration spaces of one arm and of the two arms together (paper Section VI): the
 // interface that PRM (roadmap.h) and dRRT* (drrt.h) are written against, so that the
-// same planner serves the planar disc picker and, later, a 7-DOF arm.
+// same planner serves the planar disc picker and the 7-DOF Kuka arms.
 //
 // A state is a point of R^d (Eigen::VectorXd of size dimension()). The default
 // metric is Euclidean and the default interpolation linear, which is what a planar
