@@ -30,12 +30,12 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
                const std::string& solution_file) {
   auto plural = [](std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); };
   fmt::print("problem   {}: {} domain, {}, {}, arms '{}' and '{}', per_unit {}, pick_drop {}\n", problem_file,
-             core::domainName(p.domain), plural(p.objects.size(), "object"),
+             duet::toString(p.domain), plural(p.objects.size(), "object"),
              p.domain == core::Domain::kKuka ? plural(p.blocks.size(), "block") : plural(p.obstacles.size(), "obstacle"),
              p.arms[0].name,
              p.arms[1].name, p.cost.per_unit, p.cost.pick_drop);
   fmt::print("solution  {}: method '{}', {} space, status {}, {} operations, cost {}\n", solution_file, s.method,
-             core::planSpaceName(s.space), core::solveStatusName(s.status), s.operations.size(),
+             duet::toString(s.space), duet::toString(s.status), s.operations.size(),
              s.cost ? fmt::format("{:.6f}", *s.cost) : std::string("-"));
   if (s.operations.empty()) return;
   fmt::print("\n  {:>3}  {:<8}  {:<18}  {:<18}  {:>10}\n", "op", "kind", p.arms[0].name, p.arms[1].name, "cost");
@@ -56,7 +56,7 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
         cell[arm] = "-> " + to;
       }
     }
-    fmt::print("  {:>3}  {:<8}  {:<18}  {:<18}  {:>10.6f}\n", i, core::operationKindName(op.kind), cell[0], cell[1],
+    fmt::print("  {:>3}  {:<8}  {:<18}  {:<18}  {:>10.6f}\n", i, duet::toString(op.kind), cell[0], cell[1],
                op.cost);
   }
   fmt::print("\n");

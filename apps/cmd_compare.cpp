@@ -45,7 +45,7 @@ nlohmann::ordered_json num(double v) { return std::isfinite(v) ? nlohmann::order
 
 int runCompare(const CompareCommandOptions& o) {
   const core::Problem problem = readProblem(o.problem);
-  const auto space = core::parsePlanSpace(o.space);
+  const auto space = duet::parseEnum<core::PlanSpace>(o.space);
   if (!space) throw core::InputError("duet compare", "", "--space must be paired or general", o.space);
   CompareRequest request;
   request.methods = o.methods;
@@ -53,7 +53,7 @@ int runCompare(const CompareCommandOptions& o) {
   request.time_limit_s = o.time_limit_s;
   request.seed = o.seed;
   request.planner = o.planner;
-  request.tour = core::parseTourMethod(o.tour).value_or(core::TourMethod::kAuto);
+  request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
   request.termination = Termination::onCancel(&interruptFlag());
   StatusLine line(stderr, StatusLine::forStderr(globalOptions().quiet, globalOptions().verbosity));
   if (line.mode() != StatusLine::Mode::kOff)
@@ -69,7 +69,7 @@ int runCompare(const CompareCommandOptions& o) {
     nlohmann::ordered_json j;
     j["problem"] = o.problem;
     j["objects"] = problem.numObjects();
-    j["space"] = core::planSpaceName(*space);
+    j["space"] = duet::toString(*space);
     j["planner"] = report.planner;
     j["time_limit_s"] = o.time_limit_s;
     j["seed"] = o.seed;
@@ -93,7 +93,7 @@ int runCompare(const CompareCommandOptions& o) {
     fmt::print("{}\n", j.dump());
   } else {
     fmt::print("problem {}: {} objects, {} space, time limit {} s per method\n\n", o.problem,
-               problem.numObjects(), core::planSpaceName(*space), o.time_limit_s);
+               problem.numObjects(), duet::toString(*space), o.time_limit_s);
     fmt::print("{:<16} {:<11} {:>12} {:>8} {:>10} {:>12} {:>12}  {}\n", "method", "status", "cost", "ratio",
                "queries", "comb. [s]", "planning [s]", "check");
     for (const CompareRow& r : report.rows) {
@@ -109,7 +109,7 @@ int runCompare(const CompareCommandOptions& o) {
   if (!o.csv.empty()) {
     std::ostringstream csv;
     csv << "# duet " << core::version() << " compare " << o.problem
-        << " space=" << core::planSpaceName(*space) << " time_limit_s=" << o.time_limit_s
+        << " space=" << duet::toString(*space) << " time_limit_s=" << o.time_limit_s
         << " seed=" << o.seed << "\n";
     csv << "method,status,cost,ratio,planner_queries,combinatorial_time_s,planning_time_s,check\n";
     for (const CompareRow& r : report.rows) {
@@ -142,7 +142,7 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
       ->delimiter(',');
   sub->add_option("--space", opts->space, "Plan space: paired or general")
       ->capture_default_str()
-      ->check(CLI::IsMember({"paired", "general"}));
+      ->check(CLI::IsMember(duet::enumNameList<core::PlanSpace>()));
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit per method, seconds")
       ->capture_default_str()
       ->check(timeLimitValidator());
@@ -151,7 +151,7 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
       ->check(CLI::IsMember(plannerNames()));
   sub->add_option("--tour", opts->tour, std::string(tourHelp()))
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "exact", "heuristic"}));
+      ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv,
                   "Also write the table as CSV to this file (atomically; not when interrupted)");

@@ -47,17 +47,6 @@ struct LpCommandOptions {
   bool json = false;
 };
 
-std::string_view statusName(milp::VarStatus s) {
-  switch (s) {
-    case milp::VarStatus::basic: return "basic";
-    case milp::VarStatus::at_lower: return "at_lower";
-    case milp::VarStatus::at_upper: return "at_upper";
-    case milp::VarStatus::at_zero: return "at_zero";
-    case milp::VarStatus::fixed: return "fixed";
-  }
-  return "unknown";
-}
-
 // JSON has no infinities; non-finite numbers are written as null.
 nlohmann::ordered_json num(double v) {
   if (std::isfinite(v)) return v;
@@ -95,16 +84,16 @@ int runLp(const LpCommandOptions& o, bool quiet) {
   }
   const milp::LpSolveResult r = milp::solveLp(model, sopt);
   const auto& lp = r.lp;
-  const bool optimal = lp.status == milp::LpStatus::optimal;
+  const bool optimal = lp.status == milp::LpStatus::kOptimal;
   const int reduced_rows = model.numRows() - r.presolve.rows_removed;
   const int reduced_cols = model.numCols() - r.presolve.cols_removed;
 
-  const bool interrupted = lp.status == milp::LpStatus::interrupted;
+  const bool interrupted = lp.status == milp::LpStatus::kInterrupted;
   if (!o.write_solution.empty() && !interrupted) {
     nlohmann::ordered_json s;
     s["format"] = "duet.lp-solution/1";
     s["file"] = o.file;
-    s["status"] = std::string(toString(lp.status));
+    s["status"] = std::string(duet::toString(lp.status));
     s["objective"] = optimal ? num(lp.objective) : nlohmann::ordered_json(nullptr);
     const auto& sol = lp.solution;
     const bool have = static_cast<int>(sol.x.size()) == model.numCols();
@@ -117,7 +106,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
         c["name"] = model.colName(j);
         c["value"] = num(sol.x[j]);
         c["reduced_cost"] = j < static_cast<int>(sol.col_dual.size()) ? num(sol.col_dual[j]) : nullptr;
-        if (have_basis) c["basis"] = std::string(statusName(sol.basis.col_status[j]));
+        if (have_basis) c["basis"] = std::string(duet::toString(sol.basis.col_status[j]));
         s["columns"].push_back(std::move(c));
       }
       for (int i = 0; i < model.numRows(); ++i) {
@@ -125,7 +114,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
         row["name"] = model.rowName(i);
         row["activity"] = i < static_cast<int>(sol.row_activity.size()) ? num(sol.row_activity[i]) : nullptr;
         row["dual"] = i < static_cast<int>(sol.row_dual.size()) ? num(sol.row_dual[i]) : nullptr;
-        if (have_basis) row["basis"] = std::string(statusName(sol.basis.row_status[i]));
+        if (have_basis) row["basis"] = std::string(duet::toString(sol.basis.row_status[i]));
         s["rows"].push_back(std::move(row));
       }
     }
@@ -135,7 +124,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
   if (o.json) {
     nlohmann::ordered_json out;
     out["file"] = o.file;
-    out["status"] = std::string(toString(lp.status));
+    out["status"] = std::string(duet::toString(lp.status));
     out["objective"] = optimal ? num(lp.objective) : nlohmann::ordered_json(nullptr);
     out["iterations"] = lp.iterations;
     out["time_s"] = lp.time_s;
@@ -148,7 +137,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
     out["dual_infeasibility"] = num(lp.max_dual_infeasibility);
     std::printf("%s\n", out.dump().c_str());
   } else {
-    std::printf("%s: %s", o.file.c_str(), std::string(toString(lp.status)).c_str());
+    std::printf("%s: %s", o.file.c_str(), std::string(duet::toString(lp.status)).c_str());
     if (optimal) std::printf(", objective %.12g", lp.objective);
     std::printf("\n  %lld iterations, %.3f s; %d rows, %d columns", static_cast<long long>(lp.iterations), lp.time_s,
                 model.numRows(), model.numCols());

@@ -52,7 +52,7 @@ int runMilp(const MilpCommandOptions& o) {
   opt.termination = duet::Termination::after(o.time_limit_s, &duet::interruptFlag());
   opt.relative_gap = o.gap;
   opt.node_limit = o.node_limit;
-  if (o.most_fractional) opt.branching = milp::BranchingRule::most_fractional;
+  if (o.most_fractional) opt.branching = milp::BranchingRule::kMostFractional;
   if (o.no_cuts) {
     opt.gomory_cuts = false;
     opt.knapsack_cover_cuts = false;
@@ -67,12 +67,12 @@ int runMilp(const MilpCommandOptions& o) {
     opt.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   milp::MipSolver solver(opt);
   const milp::MipResult r = solver.solve(model);
-  const bool interrupted = r.status == milp::MipStatus::interrupted;
+  const bool interrupted = r.status == milp::MipStatus::kInterrupted;
   const int exit_code = interrupted ? kExitNegative : kExitOk;
 
   if (!o.solution_file.empty() && !interrupted) {
     std::string text = fmt::format("# duet milp solution of {}\nstatus {}\nobjective {}\ncolumns {}\n", o.file,
-                                   milp::toString(r.status),
+                                   duet::toString(r.status),
                                    r.has_solution ? fmt::format("{:.17g}", r.objective) : std::string("none"),
                                    r.has_solution ? model.numCols() : 0);
     if (r.has_solution)
@@ -82,7 +82,7 @@ int runMilp(const MilpCommandOptions& o) {
   if (o.json) {
     nlohmann::ordered_json out;
     out["file"] = o.file;
-    out["status"] = std::string(milp::toString(r.status));
+    out["status"] = std::string(duet::toString(r.status));
     out["objective"] = r.has_solution ? number(r.objective) : nlohmann::ordered_json();
     out["bound"] = number(r.bound);
     out["gap"] = number(r.gap);
@@ -94,7 +94,7 @@ int runMilp(const MilpCommandOptions& o) {
     return exit_code;
   }
   fmt::print("status    {}\nobjective {}\nbound     {}\ngap       {}\nnodes     {}\ntime_s    {:.3f}\n",
-             milp::toString(r.status), r.has_solution ? fmt::format("{:.12g}", r.objective) : std::string("-"),
+             duet::toString(r.status), r.has_solution ? fmt::format("{:.12g}", r.objective) : std::string("-"),
              fmt::format("{:.12g}", r.bound), std::isfinite(r.gap) ? fmt::format("{:.3g}%", 100 * r.gap) : "-",
              r.nodes, r.time_s);
   return exit_code;

@@ -48,7 +48,7 @@ void exportMps(const core::Problem& problem, const SolveCommandOptions& o, core:
   if (!m.infeasible.empty()) {
     spdlog::warn("no model written to {}: {}", o.export_mps, m.infeasible);
   } else {
-    milp::writeMps(m.model, o.export_mps, {.format = milp::MpsFormat::free});
+    milp::writeMps(m.model, o.export_mps, {.format = milp::MpsFormat::kFree});
     spdlog::info("wrote {} ({} rows, {} columns)", o.export_mps, m.model.numRows(), m.model.numCols());
   }
 }
@@ -58,14 +58,14 @@ int runSolve(const SolveCommandOptions& o) {
   SolveRequest request;
   request.method = o.method;
   request.evaluation = o.lazy ? core::Evaluation::kLazy : core::Evaluation::kEager;
-  const auto space = core::parsePlanSpace(o.space);
+  const auto space = duet::parseEnum<core::PlanSpace>(o.space);
   if (!space) throw core::InputError("duet solve", "", "--space must be paired or general", o.space);
   request.space = *space;
   request.time_limit_s = o.time_limit_s;
   request.termination = Termination::after(o.time_limit_s, &interruptFlag());
   request.seed = o.seed;
   request.planner = o.planner;
-  request.tour = core::parseTourMethod(o.tour).value_or(core::TourMethod::kAuto);
+  request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
   if (!o.export_mps.empty()) exportMps(problem, o, *space);
 
   StatusLine line(stderr, StatusLine::forStderr(globalOptions().quiet, globalOptions().verbosity));
@@ -78,7 +78,7 @@ int runSolve(const SolveCommandOptions& o) {
   if (r.has_plan && !report.check.valid()) {
     // Our own plan failed the independent checker: a bug, never written out.
     const check::Violation& v = report.check.violations.front();
-    throw std::logic_error(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}", o.method,
+    throw duet::InternalError(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}", o.method,
                                        v.operation, v.rule, v.message));
   }
   const bool interrupted = r.status == core::SolveStatus::kInterrupted;
@@ -91,10 +91,10 @@ int runSolve(const SolveCommandOptions& o) {
   const bool solved = r.status == core::SolveStatus::kSolved;
   if (o.json) {
     nlohmann::ordered_json j;
-    j["status"] = core::solveStatusName(r.status);
+    j["status"] = duet::toString(r.status);
     j["method"] = o.method;
-    j["evaluation"] = core::evaluationName(r.evaluation);
-    j["space"] = core::planSpaceName(r.space);
+    j["evaluation"] = duet::toString(r.evaluation);
+    j["space"] = duet::toString(r.space);
     j["planner"] = report.planner;
     j["cost"] = r.has_plan ? nlohmann::ordered_json(r.cost) : nlohmann::ordered_json(nullptr);
     j["planner_queries"] = r.planner_queries;
@@ -109,8 +109,8 @@ int runSolve(const SolveCommandOptions& o) {
     if (!solved) j["message"] = r.message;
     fmt::print("{}\n", j.dump());
   } else {
-    fmt::print("{}{} ({} space): {}", o.lazy ? "lazy " : "", o.method, core::planSpaceName(r.space),
-               core::solveStatusName(r.status));
+    fmt::print("{}{} ({} space): {}", o.lazy ? "lazy " : "", o.method, duet::toString(r.space),
+               duet::toString(r.status));
     if (r.has_plan) {
       fmt::print(", cost {:.6f}, {} transfers{}", r.cost, r.plan.transfers.size(),
                  r.tour_optimal ? "" : " (ordering not proven optimal)");
@@ -141,7 +141,7 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--space", opts->space,
                   "Plan space: paired (the paper's) or general (idle transfers anywhere)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"paired", "general"}));
+      ->check(CLI::IsMember(duet::enumNameList<core::PlanSpace>()));
   sub->add_option("--time-limit", opts->time_limit_s,
                   "Wall-time limit, seconds; at the limit the best plan so far is kept (status time_limit)")
       ->capture_default_str()
@@ -151,7 +151,7 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       ->check(CLI::IsMember(plannerNames()));
   sub->add_option("--tour", opts->tour, std::string(tourHelp()))
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "exact", "heuristic"}));
+      ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option(
       "--out,-o", opts->out,

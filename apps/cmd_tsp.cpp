@@ -52,22 +52,20 @@ int runTsp(const TspCommandOptions& o) {
   so.time_limit_s = o.time_limit_s;
   so.termination = duet::Termination::after(o.time_limit_s, &duet::interruptFlag());
   so.start = o.start;
-  so.model = o.model == "atsp" ? milp::tsp::TspModel::asymmetric
-             : o.model == "tsp" ? milp::tsp::TspModel::symmetric
-                                : milp::tsp::TspModel::automatic;
+  so.model = duet::parseEnum<milp::tsp::TspModel>(o.model).value_or(milp::tsp::TspModel::kAutomatic);
   so.gomory_cuts = o.gomory;
   so.blossom_cuts = !o.no_blossoms;
   so.heuristic_time_s = o.heuristic_time_s;
   if (spdlog::should_log(spdlog::level::info))
     so.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   const milp::tsp::TspResult r = milp::tsp::TspSolver::solve(p.cost, so);
-  const int exit_code = r.status == milp::tsp::TspStatus::interrupted ? kExitNegative : kExitOk;
+  const int exit_code = r.status == milp::tsp::TspStatus::kInterrupted ? kExitNegative : kExitOk;
   if (o.json) {
     nlohmann::ordered_json out;
     out["file"] = o.file;
     out["name"] = p.name;
     out["n"] = p.dimension;
-    out["status"] = std::string(milp::tsp::toString(r.status));
+    out["status"] = std::string(duet::toString(r.status));
     out["length"] = number(r.length);
     out["bound"] = number(r.bound);
     out["tour"] = r.tour;
@@ -86,7 +84,7 @@ int runTsp(const TspCommandOptions& o) {
     return exit_code;
   }
   fmt::print("status    {}\nlength    {}\nbound     {}\nmethod    {}\nnodes     {}\ntime_s    {:.3f}\ntour      {}\n",
-             milp::tsp::toString(r.status), std::isfinite(r.length) ? fmt::format("{:.12g}", r.length) : "-",
+             duet::toString(r.status), std::isfinite(r.length) ? fmt::format("{:.12g}", r.length) : "-",
              fmt::format("{:.12g}", r.bound), r.stats.method, r.stats.nodes, r.stats.time_s,
              fmt::join(r.tour, " "));
   return exit_code;
@@ -105,7 +103,7 @@ void addTspCommand(CLI::App& app, Commands& commands) {
                   "Also write the compact MTZ formulation of the instance as MPS (for peer solvers)");
   sub->add_option("--start", opts->start, "Node (0-based) the reported tour starts at")->check(CLI::NonNegativeNumber);
   sub->add_option("--model", opts->model, "Branch-and-cut model: auto (edge model when symmetric), atsp, tsp")
-      ->check(CLI::IsMember({"auto", "atsp", "tsp"}));
+      ->check(CLI::IsMember(duet::enumNameList<milp::tsp::TspModel>()));
   sub->add_flag("--gomory", opts->gomory, "Let the engine add Gomory cuts besides the subtour cuts");
   sub->add_flag("--no-blossoms", opts->no_blossoms, "Symmetric model: no blossom (2-matching) cuts");
   sub->add_option("--heuristic-time", opts->heuristic_time_s, "Seconds for the start heuristic (default: automatic)")

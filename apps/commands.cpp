@@ -11,8 +11,6 @@
 #include <spdlog/spdlog.h>
 
 #include "duet/base/error.h"
-#include "duet/core/errors.h"
-#include "duet/milp/errors.h"
 
 namespace duet::app {
 namespace {
@@ -60,16 +58,13 @@ int Commands::runParsed() const {
     if (!e.sub->parsed()) continue;
     try {
       return e.run();
-    } catch (const core::InputError& err) {
+    } catch (const duet::InputError& err) {  // every module's input error (core, milp, geometry, ...)
       std::fprintf(stderr, "duet: %s\n", err.what());
       return kExitBadInput;
-    } catch (const milp::ParseError& err) {
-      std::fprintf(stderr, "duet: %s\n", err.what());
-      return kExitBadInput;
-    } catch (const duet::InputError& err) {
-      std::fprintf(stderr, "duet: %s\n", err.what());
-      return kExitBadInput;
-    } catch (const std::exception& err) {
+    } catch (const duet::Error& err) {  // duet::InternalError: a broken invariant
+      std::fprintf(stderr, "duet: internal error: %s\n", err.what());
+      return kExitInternal;
+    } catch (const std::exception& err) {  // std::bad_alloc, a library's exception
       std::fprintf(stderr, "duet: internal error: %s\n", err.what());
       return kExitInternal;
     }

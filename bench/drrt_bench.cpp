@@ -1,5 +1,5 @@
 // Benchmark of dRRT* against the fast two-disc planner on single two-disc operations
-// (issue 8; results in docs/benchmarks.md, "dRRT*").
+// (paper Section VI, dRRT* [10], [11]; results in docs/benchmarks.md, "dRRT*").
 //
 //   duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V]
 //                   [--long-subset K] [--long-runs R] [--long-time S] [--best-first P]
@@ -171,7 +171,7 @@ DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::ui
   out.ok = m.planned();
   out.iterations = oracle.lastDrrt().iterations;
   out.lower_bound = oracle.lastDrrt().lower_bound;
-  out.status = planners::toString(oracle.lastDrrt().status);
+  out.status = duet::toString(oracle.lastDrrt().status).data();
   out.converged = oracle.lastDrrt().converged;
   if (out.ok) {
     out.cost = std::max(m.length[0], m.length[1]);

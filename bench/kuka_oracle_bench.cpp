@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
           char line[256];
           std::snprintf(line, sizeof line, "%d,%d,%s,%s,%.12g,%.12g,%s,%ld,%d,%zu", v, straight_first ? 1 : 0,
                         name.c_str(), r.planned() ? "planned" : r.stopped() ? "stopped" : "failed", r.length[0],
-                        r.length[1], drrt ? planners::toString(d.status) : "-", drrt ? d.iterations : 0L,
+                        r.length[1], drrt ? duet::toString(d.status).data() : "-", drrt ? d.iterations : 0L,
                         drrt && d.converged ? 1 : 0, drrt ? d.tree_size : std::size_t{0});
           rows << line << "\n";
         }

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     DualSimplex s;
     s.load(lp);
     const LpResult r = s.solve();
-    if (r.status != LpStatus::optimal) continue;
+    if (r.status != LpStatus::kOptimal) continue;
     const int m = lp.numRows(), n = lp.numCols();
     std::vector<int> bp{0}, bi;
     std::vector<double> bx;

@@ -8,15 +8,6 @@
 
 namespace duet {
 
-const char* stopReasonName(StopReason reason) noexcept {
-  switch (reason) {
-    case StopReason::kNone: return "none";
-    case StopReason::kTimeLimit: return "time_limit";
-    case StopReason::kInterrupted: return "interrupted";
-  }
-  return "none";
-}
-
 Termination Termination::after(double seconds, const CancelFlag* cancel) {
   if (std::isnan(seconds) || seconds < 0.0) {
     throw InputError("time limit must be a number >= 0 seconds, got " + std::to_string(seconds));

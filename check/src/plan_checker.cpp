@@ -62,7 +62,7 @@ class Checker {
                                    !sol_.operations.empty();
     if (sol_.status != core::SolveStatus::kSolved && !stopped_with_plan) {
       add("status", -1, fmt::format("the solution's status is '{}': there is no plan to check",
-                                    core::solveStatusName(sol_.status)));
+                                    duet::toString(sol_.status)));
       return std::move(report_);
     }
     const bool structured = checkAlternation();
@@ -101,8 +101,8 @@ class Checker {
       const OperationKind want = core::operationKindAt(i);
       if (op(i).kind != want) {
         add("alternation", i,
-            fmt::format("operation {} is a {}, expected a {}", i, core::operationKindName(op(i).kind),
-                        core::operationKindName(want)));
+            fmt::format("operation {} is a {}, expected a {}", i, duet::toString(op(i).kind),
+                        duet::toString(want)));
         ok = false;
       }
     }

@@ -289,8 +289,9 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
   Problem p;
   const Json& dom = rd.required(doc, "", "domain");
   const std::string d = rd.string(dom, "/domain");
-  if (d != "picker" && d != "kuka") rd.failValue("/domain", "unknown domain (known: picker, kuka)", dom);
-  p.domain = kuka ? Domain::kKuka : Domain::kPicker;
+  const std::optional<Domain> domain = duet::parseEnum<Domain>(d);
+  if (!domain) rd.failValue("/domain", "unknown domain (known: " + duet::enumNameJoined<Domain>() + ")", dom);
+  p.domain = *domain;
 
   p.table = rd.box(rd.required(doc, "", "table"), "/table", "table");
   if (!(p.table.min.x < p.table.max.x && p.table.min.y < p.table.max.y)) {
@@ -431,12 +432,12 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
   if (const Json* v = rd.optional(doc, "duet_version")) s.duet_version = rd.string(*v, "/duet_version");
   s.method = rd.string(rd.required(doc, "", "method"), "/method");
   const Json& sp = rd.required(doc, "", "space");
-  auto space = parsePlanSpace(rd.string(sp, "/space"));
-  if (!space) rd.failValue("/space", "unknown plan space (paired, general)", sp);
+  auto space = duet::parseEnum<core::PlanSpace>(rd.string(sp, "/space"));
+  if (!space) rd.failValue("/space", "unknown plan space (" + duet::enumNameJoined<PlanSpace>() + ")", sp);
   s.space = *space;
   const Json& st = rd.required(doc, "", "status");
-  auto status = parseSolveStatus(rd.string(st, "/status"));
-  if (!status) rd.failValue("/status", "unknown status (solved, no_plan, time_limit, infeasible, interrupted)", st);
+  auto status = duet::parseEnum<core::SolveStatus>(rd.string(st, "/status"));
+  if (!status) rd.failValue("/status", "unknown status (" + duet::enumNameJoined<SolveStatus>() + ")", st);
   s.status = *status;
   if (const Json* c = rd.optional(doc, "cost"); c && !c->is_null()) s.cost = rd.number(*c, "/cost");
   if (s.status == SolveStatus::kSolved && !s.cost) rd.fail("/cost", "a solved solution needs a cost");
@@ -455,14 +456,9 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
     rd.onlyFields(o, ptr, {"kind", "cost", "arms"});
     Operation op;
     const Json& kind = rd.required(o, ptr, "kind");
-    const std::string k = rd.string(kind, ptr + "/kind");
-    if (k == "transit") {
-      op.kind = OperationKind::kTransit;
-    } else if (k == "transfer") {
-      op.kind = OperationKind::kTransfer;
-    } else {
-      rd.failValue(ptr + "/kind", "unknown operation kind (transit, transfer)", kind);
-    }
+    const std::optional<OperationKind> k = duet::parseEnum<OperationKind>(rd.string(kind, ptr + "/kind"));
+    if (!k) rd.failValue(ptr + "/kind", "unknown operation kind (" + duet::enumNameJoined<OperationKind>() + ")", kind);
+    op.kind = *k;
     op.cost = rd.number(rd.required(o, ptr, "cost"), ptr + "/cost");
     const Json& arms = rd.array(rd.required(o, ptr, "arms"), ptr + "/arms");
     if (arms.size() != kNumArms) rd.failValue(ptr + "/arms", "expected exactly 2 arms", arms);
@@ -620,7 +616,7 @@ void addPickerParts(const Problem& p, OrderedJson& doc) {
 std::string formatProblem(const Problem& p) {
   OrderedJson doc;
   doc["format"] = kProblemFormat;
-  doc["domain"] = domainName(p.domain);
+  doc["domain"] = duet::toString(p.domain);
   doc["table"] = boxJson(p.table);
   if (p.domain == Domain::kKuka) {
     addKukaParts(p, doc);
@@ -639,8 +635,8 @@ std::string formatSolution(const Solution& s, const Problem& problem) {
   doc["problem_sha256"] = problemDigest(problem);
   doc["duet_version"] = duet::versionLine();
   doc["method"] = s.method;
-  doc["space"] = planSpaceName(s.space);
-  doc["status"] = solveStatusName(s.status);
+  doc["space"] = duet::toString(s.space);
+  doc["status"] = duet::toString(s.status);
   doc["cost"] = s.cost ? OrderedJson(*s.cost) : OrderedJson(nullptr);
   OrderedJson ops = OrderedJson::array();
   for (const Operation& op : s.operations) {
@@ -665,7 +661,7 @@ std::string formatSolution(const Solution& s, const Problem& problem) {
       arm["path"] = std::move(path);
       arms.push_back(std::move(arm));
     }
-    ops.push_back(OrderedJson{{"kind", operationKindName(op.kind)}, {"cost", op.cost}, {"arms", std::move(arms)}});
+    ops.push_back(OrderedJson{{"kind", duet::toString(op.kind)}, {"cost", op.cost}, {"arms", std::move(arms)}});
   }
   doc["operations"] = std::move(ops);
   OrderedJson stats = OrderedJson::object();

@@ -30,7 +30,7 @@ PerfectMatchingResult MinWeightPerfectMatching::solve(int n, const std::vector<d
   PerfectMatchingResult result;
   result.cost = kInf;
   if (n == 0) {
-    result.status = MatchingStatus::optimal;
+    result.status = MatchingStatus::kOptimal;
     result.cost = 0.0;
     return result;
   }
@@ -78,7 +78,7 @@ PerfectMatchingResult MinWeightPerfectMatching::solve(int n, const std::vector<d
     result.mate[static_cast<std::size_t>(i)] = j;
     if (i < j) total += std::fmin(c(i, j), c(j, i));
   }
-  result.status = MatchingStatus::optimal;
+  result.status = MatchingStatus::kOptimal;
   result.cost = total;
   return result;
 }

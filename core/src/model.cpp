@@ -15,16 +15,6 @@ InputError::InputError(std::string file, std::string pointer, std::string what, 
       reason_(std::move(what)),
       value_(std::move(value)) {}
 
-const char* domainName(Domain domain) {
-  switch (domain) {
-    case Domain::kPicker:
-      return "picker";
-    case Domain::kKuka:
-      return "kuka";
-  }
-  return "?";
-}
-
 double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 double kukaJointLimit(int j) {

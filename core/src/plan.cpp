@@ -7,26 +7,6 @@
 
 namespace duet::core {
 
-const char* planSpaceName(PlanSpace space) {
-  switch (space) {
-    case PlanSpace::kPaired:
-      return "paired";
-    case PlanSpace::kGeneral:
-      return "general";
-  }
-  return "?";
-}
-
-std::optional<PlanSpace> parsePlanSpace(std::string_view name) {
-  if (name == "paired") return PlanSpace::kPaired;
-  if (name == "general") return PlanSpace::kGeneral;
-  return std::nullopt;
-}
-
-const char* operationKindName(OperationKind kind) {
-  return kind == OperationKind::kTransit ? "transit" : "transfer";
-}
-
 namespace {
 
 void checkIndices(const Problem& problem, const Plan& plan) {

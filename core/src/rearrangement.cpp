@@ -14,8 +14,6 @@
 
 namespace duet::core {
 
-const char* evaluationName(Evaluation e) { return e == Evaluation::kEager ? "eager" : "lazy"; }
-
 namespace {
 
 Candidate noCandidate(SolveStatus status, std::string message) {
@@ -542,7 +540,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
       break;
     }
     if (auto defect = planDefect(problem, cand.plan, r.space)) {
-      throw std::logic_error("method '" + r.method + "' proposed an invalid plan: " + *defect);
+      throw duet::InternalError("method '" + r.method + "' proposed an invalid plan: " + *defect);
     }
     bool stopped = false;
     if (planInOrder(oracle, cand.plan, blocks, stopped, tick)) {
@@ -561,7 +559,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
   r.blocked_transits = blocks.numTransits();
   if (done) {
     const auto lengths = plannedLengths(oracle, cand.plan);  // all cached: no new queries
-    if (!lengths) throw std::logic_error("solveRearrangement: a planned candidate lost a motion");
+    if (!lengths) throw duet::InternalError("solveRearrangement: a planned candidate lost a motion");
     r.plan = cand.plan;
     r.has_plan = true;
     r.cost = planCost(problem.cost, r.plan, *lengths).total;

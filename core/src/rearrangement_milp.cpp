@@ -281,18 +281,18 @@ Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const duet::T
   solver.addHandler(handler);
   const milp::MipResult res = solver.solve(m.model);
   if (!res.has_solution) {
-    if (res.status == milp::MipStatus::infeasible) {
+    if (res.status == milp::MipStatus::kInfeasible) {
       c.status = SolveStatus::kNoPlan;
       c.message = "the MILP is infeasible: no plan of the space avoids the impossible and failed motions";
-    } else if (res.status == milp::MipStatus::time_limit) {
+    } else if (res.status == milp::MipStatus::kTimeLimit) {
       c.status = SolveStatus::kTimeLimit;
       c.message = "time limit in the MILP before a plan was found";
-    } else if (res.status == milp::MipStatus::interrupted) {
+    } else if (res.status == milp::MipStatus::kInterrupted) {
       c.status = SolveStatus::kInterrupted;
       c.message = "interrupted in the MILP before a plan was found";
     } else {
       c.status = SolveStatus::kNoPlan;
-      c.message = "the MILP solver stopped without a plan: " + std::string(milp::toString(res.status));
+      c.message = "the MILP solver stopped without a plan: " + std::string(duet::toString(res.status));
     }
     return c;
   }
@@ -309,9 +309,9 @@ Candidate MilpMethod::propose(MotionCosts& costs, PlanSpace space, const duet::T
   c.status = SolveStatus::kSolved;
   c.plan = std::move(plan);
   c.cost = res.objective;
-  c.tour_optimal = res.status == milp::MipStatus::optimal;
-  if (!c.tour_optimal) c.message = "MILP stopped with status " + std::string(milp::toString(res.status));
-  c.stopped = res.status == milp::MipStatus::time_limit || res.status == milp::MipStatus::interrupted;
+  c.tour_optimal = res.status == milp::MipStatus::kOptimal;
+  if (!c.tour_optimal) c.message = "MILP stopped with status " + std::string(duet::toString(res.status));
+  c.stopped = res.status == milp::MipStatus::kTimeLimit || res.status == milp::MipStatus::kInterrupted;
   return c;
 }
 

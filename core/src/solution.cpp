@@ -6,30 +6,6 @@
 
 namespace duet::core {
 
-const char* solveStatusName(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kSolved:
-      return "solved";
-    case SolveStatus::kNoPlan:
-      return "no_plan";
-    case SolveStatus::kTimeLimit:
-      return "time_limit";
-    case SolveStatus::kInfeasible:
-      return "infeasible";
-    case SolveStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "?";
-}
-
-std::optional<SolveStatus> parseSolveStatus(std::string_view name) {
-  for (SolveStatus s : {SolveStatus::kSolved, SolveStatus::kNoPlan, SolveStatus::kTimeLimit, SolveStatus::kInfeasible,
-                        SolveStatus::kInterrupted}) {
-    if (name == solveStatusName(s)) return s;
-  }
-  return std::nullopt;
-}
-
 double arcLength(const std::vector<Waypoint>& path) {
   double total = 0.0;
   for (std::size_t j = 1; j < path.size(); ++j) {

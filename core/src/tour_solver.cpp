@@ -13,39 +13,6 @@
 
 namespace duet::core {
 
-const char* tourStatusName(TourStatus status) {
-  switch (status) {
-    case TourStatus::kOptimal:
-      return "optimal";
-    case TourStatus::kFeasible:
-      return "feasible";
-    case TourStatus::kInfeasible:
-      return "infeasible";
-    case TourStatus::kNotFound:
-      return "not_found";
-  }
-  return "?";
-}
-
-const char* tourMethodName(TourMethod method) {
-  switch (method) {
-    case TourMethod::kAuto:
-      return "auto";
-    case TourMethod::kExact:
-      return "exact";
-    case TourMethod::kHeuristic:
-      return "heuristic";
-  }
-  return "?";
-}
-
-std::optional<TourMethod> parseTourMethod(std::string_view text) {
-  for (TourMethod m : {TourMethod::kAuto, TourMethod::kExact, TourMethod::kHeuristic}) {
-    if (text == tourMethodName(m)) return m;
-  }
-  return std::nullopt;
-}
-
 using milp::tsp::CostMatrix;
 
 namespace {
@@ -73,7 +40,7 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
     const milp::tsp::ReferenceResult r =
         milp::tsp::HeldKarp::solve(cost, {.start = options.start, .max_nodes = std::max(options.exact_max_nodes, 1)});
     result.method = "held-karp";
-    if (r.status == milp::tsp::ReferenceStatus::optimal) {
+    if (r.status == milp::tsp::ReferenceStatus::kOptimal) {
       result.status = TourStatus::kOptimal;
       result.tour = r.tour;
       result.length = r.length;
@@ -93,7 +60,7 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
   result.method = "heuristic";
   if (std::isfinite(r.ap_bound)) result.lower_bound = r.ap_bound;
   switch (r.status) {
-    case milp::tsp::HeuristicStatus::tour_found: {
+    case milp::tsp::HeuristicStatus::kTourFound: {
       const bool proven = r.length <= r.ap_bound + 1e-12 * std::max(1.0, std::abs(r.ap_bound));
       result.status = proven ? TourStatus::kOptimal : TourStatus::kFeasible;
       result.tour = r.tour;
@@ -105,10 +72,10 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
       }
       break;
     }
-    case milp::tsp::HeuristicStatus::infeasible:
+    case milp::tsp::HeuristicStatus::kInfeasible:
       result.status = TourStatus::kInfeasible;
       return result;
-    case milp::tsp::HeuristicStatus::no_tour_found:
+    case milp::tsp::HeuristicStatus::kNoTourFound:
       result.status = TourStatus::kNotFound;
       break;
   }
@@ -135,20 +102,20 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
     }
   };
   switch (x.status) {
-    case milp::tsp::TspStatus::optimal:
+    case milp::tsp::TspStatus::kOptimal:
       take_tour();
       result.status = TourStatus::kOptimal;
       result.lower_bound = result.length;
       break;
-    case milp::tsp::TspStatus::infeasible:
+    case milp::tsp::TspStatus::kInfeasible:
       result = TourResult{};
       result.status = TourStatus::kInfeasible;
       result.method = "branch-and-cut";
       result.nodes = x.stats.nodes;
       break;
-    case milp::tsp::TspStatus::time_limit:
-    case milp::tsp::TspStatus::interrupted:
-    case milp::tsp::TspStatus::numerical_error:
+    case milp::tsp::TspStatus::kTimeLimit:
+    case milp::tsp::TspStatus::kInterrupted:
+    case milp::tsp::TspStatus::kNumericalError:
       take_tour();
       if (result.hasTour()) result.status = TourStatus::kFeasible;
       if (std::isfinite(x.bound)) result.lower_bound = std::max(result.lower_bound, std::min(x.bound, result.length));

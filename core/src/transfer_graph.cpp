@@ -101,7 +101,7 @@ TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space, const std::
     }
   }
   const PerfectMatchingResult m = MinWeightPerfectMatching::solve(v, c);
-  if (m.status != MatchingStatus::optimal) return result;
+  if (m.status != MatchingStatus::kOptimal) return result;
   result.found = true;
   for (int a = 0; a < n; ++a) {
     const int b = m.mate[static_cast<std::size_t>(a)];

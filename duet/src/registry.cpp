@@ -117,7 +117,7 @@ std::string effectivePlanner(const core::Problem& problem, std::string_view plan
     }
     throw core::InputError("planner", "",
                            std::string(kuka ? "a picker planner" : "a kuka planner") + "; a " +
-                               core::domainName(problem.domain) + " problem takes " + served,
+                               std::string(duet::toString(problem.domain)) + " problem takes " + served,
                            std::string(planner));
   }
   if (planner == "auto") return kuka ? "drrt" : "fast";

@@ -109,7 +109,7 @@ core::Point2 midpoint(const std::vector<core::Point2>& pts, double& length) {
 
 void checkRenderable(const core::Problem& p, const RenderOptions& o) {
   if (p.domain != core::Domain::kPicker) {
-    throw core::InputError(o.solution_file, "", "render draws picker problems only", core::domainName(p.domain));
+    throw core::InputError(o.solution_file, "", "render draws picker problems only", std::string(duet::toString(p.domain)));
   }
   if (!(o.width_px > 0) || !std::isfinite(o.width_px)) {
     throw core::InputError("render", "--width", "width must be a positive number of pixels", fmt::format("{}", o.width_px));
@@ -217,8 +217,8 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
   svg += "<g class=\"legend\">\n";
   svg += fmt::format("<text x=\"10\" y=\"{:.2f}\">{}</text>\n", ly,
                      xmlEscape(fmt::format("{}method {}, {} space, status {}, {} operations{}",
-                                           o.title.empty() ? "" : o.title + ": ", s.method, core::planSpaceName(s.space),
-                                           core::solveStatusName(s.status), s.operations.size(),
+                                           o.title.empty() ? "" : o.title + ": ", s.method, duet::toString(s.space),
+                                           duet::toString(s.status), s.operations.size(),
                                            s.cost ? fmt::format(", cost {:.4f}", *s.cost) : "")));
   for (int a = 0; a < core::kNumArms; ++a) {
     svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"10\" height=\"10\" fill=\"{}\"/>"

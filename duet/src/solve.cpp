@@ -214,7 +214,7 @@ CompareReport compare(const core::Problem& problem, const CompareRequest& reques
     CompareRow row;
     row.method = names[k];
     if (report.interrupted) {
-      row.status = core::solveStatusName(core::SolveStatus::kInterrupted);
+      row.status = duet::toString(core::SolveStatus::kInterrupted);
       row.note = "not run";
       report.rows.push_back(row);
       continue;
@@ -239,7 +239,7 @@ CompareReport compare(const core::Problem& problem, const CompareRequest& reques
       continue;
     }
     const core::SolveResult& r = run.result;
-    row.status = core::solveStatusName(r.status);
+    row.status = duet::toString(r.status);
     row.has_plan = r.has_plan;
     if (r.has_plan) {
       row.cost = r.cost;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "duet/geometry/polygon.h"
+
 namespace duet::geometry {
 namespace {
 
@@ -13,7 +15,7 @@ bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y())
 
 void validate(const LinearMotion& m, const char* which) {
   if (!finite(m.from) || !finite(m.to) || !std::isfinite(m.t0) || !std::isfinite(m.t1) || m.t1 < m.t0) {
-    throw std::invalid_argument(std::string("closestApproach: motion ") + which +
+    throw GeometryError(std::string("closestApproach: motion ") + which +
                                 " needs finite values and t0 <= t1 (t0 = " + std::to_string(m.t0) +
                                 ", t1 = " + std::to_string(m.t1) + ")");
   }
@@ -56,7 +58,7 @@ TimedApproach closestApproach(const LinearMotion& a, const LinearMotion& b) {
   const double lo = std::max(a.t0, b.t0);
   const double hi = std::min(a.t1, b.t1);
   if (lo > hi) {
-    throw std::invalid_argument("closestApproach: the time intervals [" + std::to_string(a.t0) + ", " +
+    throw GeometryError("closestApproach: the time intervals [" + std::to_string(a.t0) + ", " +
                                 std::to_string(a.t1) + "] and [" + std::to_string(b.t0) + ", " +
                                 std::to_string(b.t1) + "] do not overlap");
   }
@@ -97,7 +99,7 @@ bool pointInPolygon(const Vec2& p, const std::vector<Vec2>& polygon) {
 }
 
 SegmentApproach segmentPolygonDistance(const Vec2& p0, const Vec2& p1, const std::vector<Vec2>& polygon) {
-  if (polygon.empty()) throw std::invalid_argument("segmentPolygonDistance: empty polygon");
+  if (polygon.empty()) throw GeometryError("segmentPolygonDistance: empty polygon");
   if (pointInPolygon(p0, polygon)) return {0.0, 0.0};
   if (pointInPolygon(p1, polygon)) return {0.0, 1.0};
   SegmentApproach best{std::numeric_limits<double>::infinity(), 0.0};

@@ -13,16 +13,6 @@
 
 namespace duet::geometry {
 
-const char* toString(PathStatus status) {
-  switch (status) {
-    case PathStatus::kFound: return "found";
-    case PathStatus::kStartInCollision: return "start_in_collision";
-    case PathStatus::kGoalInCollision: return "goal_in_collision";
-    case PathStatus::kNoPath: return "no_path";
-  }
-  return "unknown";
-}
-
 namespace {
 
 void checkFinite(const Point2& p, const char* what) {

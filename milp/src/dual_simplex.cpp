@@ -60,7 +60,7 @@ double pow2(double v) {
   return std::exp2(std::round(std::log2(v)));
 }
 
-enum class Outcome { optimal, infeasible, unbounded, time_limit, iteration_limit, numerical_error, interrupted };
+enum class Outcome { kOptimal, kInfeasible, kUnbounded, kTimeLimit, kIterationLimit, kNumericalError, kInterrupted };
 
 }  // namespace
 
@@ -201,7 +201,7 @@ struct DualSimplex::Impl {
       computeScaling();
       scale_valid = true;
     }
-    sense = model.sense == ObjSense::maximize ? -1.0 : 1.0;
+    sense = model.sense == ObjSense::kMaximize ? -1.0 : 1.0;
     const auto& A = model.a;
     a_start = A.start;
     a_index = A.index;
@@ -240,12 +240,12 @@ struct DualSimplex::Impl {
 
   void slackBasis() {
     head.resize(static_cast<std::size_t>(m));
-    state.assign(static_cast<std::size_t>(n + m), VarStatus::at_lower);
+    state.assign(static_cast<std::size_t>(n + m), VarStatus::kAtLower);
     for (int i = 0; i < m; ++i) {
       head[i] = n + i;
-      state[n + i] = VarStatus::basic;
+      state[n + i] = VarStatus::kBasic;
     }
-    for (int j = 0; j < n; ++j) state[j] = VarStatus::at_lower;
+    for (int j = 0; j < n; ++j) state[j] = VarStatus::kAtLower;
     dse.assign(static_cast<std::size_t>(m), 1.0);
     have_basis = true;
     lu_current = false;
@@ -255,17 +255,17 @@ struct DualSimplex::Impl {
   void fixNonbasicStatus(int j) {
     const bool fl = finite(lo[j]), fu = finite(up[j]);
     VarStatus& s = state[j];
-    if (s == VarStatus::basic) return;
-    if (fl && fu && lo[j] == up[j]) s = VarStatus::fixed;
-    else if (fl && fu) { if (s != VarStatus::at_upper) s = VarStatus::at_lower; }
-    else if (fl) s = VarStatus::at_lower;
-    else if (fu) s = VarStatus::at_upper;
-    else s = VarStatus::at_zero;
+    if (s == VarStatus::kBasic) return;
+    if (fl && fu && lo[j] == up[j]) s = VarStatus::kFixed;
+    else if (fl && fu) { if (s != VarStatus::kAtUpper) s = VarStatus::kAtLower; }
+    else if (fl) s = VarStatus::kAtLower;
+    else if (fu) s = VarStatus::kAtUpper;
+    else s = VarStatus::kAtZero;
   }
   [[nodiscard]] double nonbasicValue(int j) const {
     switch (state[j]) {
-      case VarStatus::at_upper: return up[j];
-      case VarStatus::at_zero: return 0.0;
+      case VarStatus::kAtUpper: return up[j];
+      case VarStatus::kAtZero: return 0.0;
       default: return lo[j];
     }
   }
@@ -310,10 +310,10 @@ struct DualSimplex::Impl {
           if (row < 0) break;
         }
         const int leaving = head[b.position];
-        state[leaving] = VarStatus::at_lower;
+        state[leaving] = VarStatus::kAtLower;
         fixNonbasicStatus(leaving);
         head[b.position] = n + row;
-        state[n + row] = VarStatus::basic;
+        state[n + row] = VarStatus::kBasic;
         row_used[row] = 1;
         dse[b.position] = 1.0;
       }
@@ -325,7 +325,7 @@ struct DualSimplex::Impl {
     auto& rhs = work_m;
     rhs.assign(static_cast<std::size_t>(m), 0.0);
     for (int j = 0; j < n + m; ++j) {
-      if (state[j] == VarStatus::basic) continue;
+      if (state[j] == VarStatus::kBasic) continue;
       x[j] = nonbasicValue(j);
       if (x[j] != 0.0) addColumn(j, -x[j], rhs);
     }
@@ -348,7 +348,7 @@ struct DualSimplex::Impl {
     y.assign(static_cast<std::size_t>(m), 0.0);
     for (int p = 0; p < m; ++p) y[p] = wcost[head[p]];
     lu.btran(y);
-    for (int j = 0; j < n + m; ++j) d[j] = state[j] == VarStatus::basic ? 0.0 : wcost[j] - dotColumn(j, y);
+    for (int j = 0; j < n + m; ++j) d[j] = state[j] == VarStatus::kBasic ? 0.0 : wcost[j] - dotColumn(j, y);
   }
 
   // Residual check of the factorisation, right after computePrimal() and
@@ -429,7 +429,7 @@ struct DualSimplex::Impl {
       }
     } else {
       for (int j = 0; j < n; ++j) {
-        if (state[j] == VarStatus::basic) continue;  // only nonbasic entries are used
+        if (state[j] == VarStatus::kBasic) continue;  // only nonbasic entries are used
         const double v = dotColumn(j, rho);
         if (v != 0.0) {
           row_alpha[j] = v;
@@ -446,11 +446,11 @@ struct DualSimplex::Impl {
 
   [[nodiscard]] double dualInfeasibility(int j) const {
     switch (state[j]) {
-      case VarStatus::basic:
-      case VarStatus::fixed: return 0.0;
-      case VarStatus::at_lower: return std::max(0.0, -d[j]);
-      case VarStatus::at_upper: return std::max(0.0, d[j]);
-      case VarStatus::at_zero: return std::abs(d[j]);
+      case VarStatus::kBasic:
+      case VarStatus::kFixed: return 0.0;
+      case VarStatus::kAtLower: return std::max(0.0, -d[j]);
+      case VarStatus::kAtUpper: return std::max(0.0, d[j]);
+      case VarStatus::kAtZero: return std::abs(d[j]);
     }
     return 0.0;
   }
@@ -482,12 +482,12 @@ struct DualSimplex::Impl {
   // Termination reads neither clock nor flag). Sets `out` and returns true when
   // the solve must stop.
   bool limitHit(Outcome& out) {
-    if (iter >= opt.iteration_limit) { out = Outcome::iteration_limit; return true; }
+    if (iter >= opt.iteration_limit) { out = Outcome::kIterationLimit; return true; }
     if (iter % kTimeCheckPeriod == 0) {
       // the cancel flag first: an interrupt is reported as such even past the deadline
       const StopReason why = opt.termination.reason();
-      if (why == StopReason::kInterrupted) { out = Outcome::interrupted; return true; }
-      if (why == StopReason::kTimeLimit || elapsed() > opt.time_limit_s) { out = Outcome::time_limit; return true; }
+      if (why == StopReason::kInterrupted) { out = Outcome::kInterrupted; return true; }
+      if (why == StopReason::kTimeLimit || elapsed() > opt.time_limit_s) { out = Outcome::kTimeLimit; return true; }
     }
     maybeLog();
     return false;
@@ -500,7 +500,7 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n + m; ++j) {
       if (dualInfeasibility(j) <= tol) continue;
       if (boxed(j)) {
-        state[j] = d[j] >= 0.0 ? VarStatus::at_lower : VarStatus::at_upper;
+        state[j] = d[j] >= 0.0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
         flipped = true;
       } else {
         wcost[j] -= d[j];
@@ -539,8 +539,8 @@ struct DualSimplex::Impl {
       // Only nonbasic costs move, so y = B^-T c_B and the other d_j stay
       // unchanged; the perturbation widens the dual feasible margin.
       const VarStatus s = state[j];
-      if (s == VarStatus::at_lower) { wcost[j] += xi; d[j] += xi; }
-      else if (s == VarStatus::at_upper) { wcost[j] -= xi; d[j] -= xi; }
+      if (s == VarStatus::kAtLower) { wcost[j] += xi; d[j] += xi; }
+      else if (s == VarStatus::kAtUpper) { wcost[j] -= xi; d[j] -= xi; }
     }
   }
 
@@ -550,7 +550,7 @@ struct DualSimplex::Impl {
   [[nodiscard]] bool rowProvesInfeasible(int pv, double s) const {
     double reach = 0.0;  // s=+1: max of x_pv; s=-1: -(min of x_pv)
     for (int j = 0; j < n + m; ++j) {
-      if (state[j] == VarStatus::basic) continue;
+      if (state[j] == VarStatus::kBasic) continue;
       const double a = -s * row_alpha[j];
       if (std::abs(a) < kProofZeroEntry) continue;
       const double b = a > 0 ? up[j] : lo[j];
@@ -623,7 +623,7 @@ struct DualSimplex::Impl {
       else continue;
       if (strict && inf * pmul[v] <= tol_p) continue;
       if (w.num_rejected > 0 && w.rejected[p]) continue;
-      const double wt = opt.pricing == DualPricing::dantzig ? 1.0 : dse[p];
+      const double wt = opt.pricing == DualPricing::kDantzig ? 1.0 : dse[p];
       const double score = inf * inf / wt;
       if (score > best) { best = score; r = p; }
     }
@@ -652,15 +652,15 @@ struct DualSimplex::Impl {
     w.cand.clear();
     for (int j : row_nz) {
       const VarStatus st = state[j];
-      if (st == VarStatus::basic || st == VarStatus::fixed) continue;
+      if (st == VarStatus::kBasic || st == VarStatus::kFixed) continue;
       const double aj = row_alpha[j];
       if (std::abs(aj) < opt.pivot_tol) continue;
       const double a = s * aj;
       double dj;
-      if (st == VarStatus::at_lower) {
+      if (st == VarStatus::kAtLower) {
         if (a >= 0.0) continue;
         dj = std::max(d[j], 0.0);
-      } else if (st == VarStatus::at_upper) {
+      } else if (st == VarStatus::kAtUpper) {
         if (a <= 0.0) continue;
         dj = std::max(-d[j], 0.0);
       } else {
@@ -712,12 +712,12 @@ struct DualSimplex::Impl {
 
   // No entering column for `row`. Refactorises (at most kMaxDualRatioRetries times
   // in a row) when the LU has updates; otherwise the row either proves primal
-  // infeasibility (farkas is set, Outcome::infeasible) or is rejected from the
+  // infeasibility (farkas is set, Outcome::kInfeasible) or is rejected from the
   // pricing as round-off. nullopt: go on with the next iteration.
   [[nodiscard]] std::optional<Outcome> noEnteringColumn(DualLoopWork& w, const LeavingRow& row) {
     if (lu.numUpdates() > 0 && w.retries < kMaxDualRatioRetries) {
       ++w.retries;
-      if (!refactorForDual()) return Outcome::numerical_error;
+      if (!refactorForDual()) return Outcome::kNumericalError;
       return std::nullopt;
     }
     if (!rowProvesInfeasible(row.pv, row.s)) {
@@ -729,7 +729,7 @@ struct DualSimplex::Impl {
     // Dual unbounded: primal infeasible. Farkas multipliers y = -s * rho.
     farkas.assign(static_cast<std::size_t>(m), 0.0);
     for (int i = 0; i < m; ++i) farkas[i] = -row.s * w.rho[i];
-    return Outcome::infeasible;
+    return Outcome::kInfeasible;
   }
 
   // FTRAN of the entering column a_q, with (in the same sweep) the steepest-edge
@@ -740,13 +740,13 @@ struct DualSimplex::Impl {
     std::vector<double>* many[3];
     int count = 0;
     many[count++] = &w.alpha;
-    if (opt.pricing == DualPricing::steepest_edge) {
+    if (opt.pricing == DualPricing::kSteepestEdge) {
       w.tau = w.rho;
       many[count++] = &w.tau;
     }
     if (!w.flips.empty()) {
       std::fill(w.flipcol.begin(), w.flipcol.end(), 0.0);
-      for (int j : w.flips) addColumn(j, state[j] == VarStatus::at_lower ? up[j] - lo[j] : lo[j] - up[j], w.flipcol);
+      for (int j : w.flips) addColumn(j, state[j] == VarStatus::kAtLower ? up[j] - lo[j] : lo[j] - up[j], w.flipcol);
       many[count++] = &w.flipcol;
     }
     lu.ftranMany(many, count);
@@ -757,12 +757,12 @@ struct DualSimplex::Impl {
   // least kTinyPivot. On disagreement a factorisation with updates is
   // refactorised and the iteration retried; an eta-free one is trusted unless
   // the pivot is tiny.
-  enum class PivotCheck { accept, retry, fail };
+  enum class PivotCheck { kAccept, kRetry, kFail };
   [[nodiscard]] PivotCheck checkPivot(double arq, double aq_row) {
     if (!(std::abs(arq - aq_row) > kPivotAgreementTol * (1.0 + std::abs(arq)) || std::abs(arq) < kTinyPivot))
-      return PivotCheck::accept;
-    if (lu.numUpdates() == 0) return std::abs(arq) < kTinyPivot ? PivotCheck::fail : PivotCheck::accept;
-    return refactorForDual() ? PivotCheck::retry : PivotCheck::fail;
+      return PivotCheck::kAccept;
+    if (lu.numUpdates() == 0) return std::abs(arq) < kTinyPivot ? PivotCheck::kFail : PivotCheck::kAccept;
+    return refactorForDual() ? PivotCheck::kRetry : PivotCheck::kFail;
   }
 
   // Update: the reduced costs along the pivot row (d_q becomes 0, the leaving
@@ -776,7 +776,7 @@ struct DualSimplex::Impl {
     const double theta_d = d[q] / row_alpha[q];
     if (theta_d != 0.0)
       for (int j : row_nz)
-        if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
+        if (state[j] != VarStatus::kBasic) d[j] -= theta_d * row_alpha[j];
     d[q] = 0.0;
     d[pv] = -theta_d;
   }
@@ -785,7 +785,7 @@ struct DualSimplex::Impl {
   void applyBoundFlips(const DualLoopWork& w) {
     if (w.flips.empty()) return;
     for (int j : w.flips) {
-      state[j] = state[j] == VarStatus::at_lower ? VarStatus::at_upper : VarStatus::at_lower;
+      state[j] = state[j] == VarStatus::kAtLower ? VarStatus::kAtUpper : VarStatus::kAtLower;
       x[j] = nonbasicValue(j);
     }
     for (int p = 0; p < m; ++p) x[head[p]] -= w.flipcol[p];
@@ -805,7 +805,7 @@ struct DualSimplex::Impl {
   // Devex: w_p = max(w_p, (alpha_p/arq)^2 w_r), w_r = max(w_r / arq^2, 1).
   // Both are floored (kMinWeight, the Devex reference weight 1).
   void dualUpdateWeights(const DualLoopWork& w, int r, double arq) {
-    if (opt.pricing == DualPricing::steepest_edge) {
+    if (opt.pricing == DualPricing::kSteepestEdge) {
       double wr = 0.0;
       for (double v : w.rho) wr += v * v;
       for (int p = 0; p < m; ++p) {
@@ -814,7 +814,7 @@ struct DualSimplex::Impl {
         dse[p] = std::max(dse[p] + ratio * (ratio * wr - 2.0 * w.tau[p]), kMinWeight);
       }
       dse[r] = std::max(wr / (arq * arq), kMinWeight);
-    } else if (opt.pricing == DualPricing::devex) {
+    } else if (opt.pricing == DualPricing::kDevex) {
       const double wr = dse[r];
       for (int p = 0; p < m; ++p) {
         if (p == r || w.alpha[p] == 0.0) continue;
@@ -829,9 +829,9 @@ struct DualSimplex::Impl {
   // column update. False if the periodic refactorisation fails.
   [[nodiscard]] bool dualChangeBasis(const DualLoopWork& w, const LeavingRow& row, int q) {
     head[row.r] = q;
-    state[q] = VarStatus::basic;
-    state[row.pv] = row.s > 0 ? VarStatus::at_lower : VarStatus::at_upper;
-    if (lo[row.pv] == up[row.pv]) state[row.pv] = VarStatus::fixed;
+    state[q] = VarStatus::kBasic;
+    state[row.pv] = row.s > 0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
+    if (lo[row.pv] == up[row.pv]) state[row.pv] = VarStatus::kFixed;
     lu.update(row.r, w.alpha);
     ++iter;
     if (lu.numUpdates() >= opt.refactor_interval) return refactorForDual();
@@ -841,11 +841,11 @@ struct DualSimplex::Impl {
   // All primal infeasible rows left are rejected: refactorise once and price
   // them again. nullopt: go on; otherwise how the loop ends.
   [[nodiscard]] std::optional<Outcome> noLeavingRow(DualLoopWork& w) {
-    if (w.num_rejected == 0) return Outcome::optimal;
-    if (w.rejected_refactor) return Outcome::numerical_error;
+    if (w.num_rejected == 0) return Outcome::kOptimal;
+    if (w.rejected_refactor) return Outcome::kNumericalError;
     w.rejected_refactor = true;
     w.clearRejected();
-    if (!refactorForDual()) return Outcome::numerical_error;
+    if (!refactorForDual()) return Outcome::kNumericalError;
     return std::nullopt;
   }
 
@@ -873,13 +873,13 @@ struct DualSimplex::Impl {
       ftranEntering(w, q);
       const double arq = w.alpha[r];
       const PivotCheck check = checkPivot(arq, row_alpha[q]);
-      if (check == PivotCheck::fail) return Outcome::numerical_error;
-      if (check == PivotCheck::retry) continue;
+      if (check == PivotCheck::kFail) return Outcome::kNumericalError;
+      if (check == PivotCheck::kRetry) continue;
       dualUpdateDuals(q, row.pv);
       applyBoundFlips(w);
       dualUpdatePrimal(w, row, q, arq);
       dualUpdateWeights(w, r, arq);
-      if (!dualChangeBasis(w, row, q)) return Outcome::numerical_error;
+      if (!dualChangeBasis(w, row, q)) return Outcome::kNumericalError;
     }
   }
 
@@ -957,13 +957,13 @@ struct DualSimplex::Impl {
     pivotRow(rho);
     const double theta_d = d[q] / alpha[r];
     for (int j : row_nz)
-      if (state[j] != VarStatus::basic) d[j] -= theta_d * row_alpha[j];
+      if (state[j] != VarStatus::kBasic) d[j] -= theta_d * row_alpha[j];
     d[q] = 0.0;
     d[pv] = -theta_d;
     head[r] = q;
-    state[q] = VarStatus::basic;
-    state[pv] = to_lower ? VarStatus::at_lower : VarStatus::at_upper;
-    if (lo[pv] == up[pv]) state[pv] = VarStatus::fixed;
+    state[q] = VarStatus::kBasic;
+    state[pv] = to_lower ? VarStatus::kAtLower : VarStatus::kAtUpper;
+    if (lo[pv] == up[pv]) state[pv] = VarStatus::kFixed;
     dse[r] = 1.0;
     lu.update(r, alpha);
     ++iter;
@@ -979,7 +979,7 @@ struct DualSimplex::Impl {
       Outcome lim;
       if (limitHit(lim)) return lim;
       const int q = primalPricing();
-      if (q < 0) return Outcome::optimal;
+      if (q < 0) return Outcome::kOptimal;
       const double dir = d[q] < 0.0 ? 1.0 : -1.0;  // x_q increases (+1) or decreases (-1)
       std::fill(alpha.begin(), alpha.end(), 0.0);
       addColumn(q, 1.0, alpha);
@@ -989,13 +989,13 @@ struct DualSimplex::Impl {
       if (!finite(tmax) && !finite(own)) {
         if (lu.numUpdates() > 0 && retries < kMaxPrimalRatioRetries) {
           ++retries;
-          if (!refactorForPrimal()) return Outcome::numerical_error;
+          if (!refactorForPrimal()) return Outcome::kNumericalError;
           continue;
         }
         ray.assign(static_cast<std::size_t>(n + m), 0.0);
         ray[q] = dir;
         for (int p = 0; p < m; ++p) ray[head[p]] = -dir * alpha[p];
-        return Outcome::unbounded;
+        return Outcome::kUnbounded;
       }
       retries = 0;
       double t = kInf;
@@ -1003,12 +1003,12 @@ struct DualSimplex::Impl {
       if (finite(own) && (r < 0 || own <= t)) {
         // bound flip of the entering variable, no basis change
         for (int p = 0; p < m; ++p) x[head[p]] -= dir * own * alpha[p];
-        state[q] = state[q] == VarStatus::at_lower ? VarStatus::at_upper : VarStatus::at_lower;
+        state[q] = state[q] == VarStatus::kAtLower ? VarStatus::kAtUpper : VarStatus::kAtLower;
         x[q] = nonbasicValue(q);
         ++iter;
         continue;
       }
-      if (!primalPivot(alpha, rho, r, q, dir, t)) return Outcome::numerical_error;
+      if (!primalPivot(alpha, rho, r, q, dir, t)) return Outcome::kNumericalError;
     }
   }
 
@@ -1032,9 +1032,9 @@ struct DualSimplex::Impl {
   // Sets the boxed nonbasic variables to the bound matching the sign of d.
   void flipToDualFeasible() {
     for (int j = 0; j < n + m; ++j)
-      if (state[j] == VarStatus::at_lower || state[j] == VarStatus::at_upper) {
+      if (state[j] == VarStatus::kAtLower || state[j] == VarStatus::kAtUpper) {
         if (boxed(j) && dualInfeasibility(j) > opt.dual_feasibility_tol)
-          state[j] = d[j] >= 0.0 ? VarStatus::at_lower : VarStatus::at_upper;
+          state[j] = d[j] >= 0.0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
       }
   }
 
@@ -1048,17 +1048,17 @@ struct DualSimplex::Impl {
       else if (fl) { lo[j] = 0.0; up[j] = 1.0; }
       else if (fu) { lo[j] = -1.0; up[j] = 0.0; }
       else { lo[j] = -kAuxFreeBound; up[j] = kAuxFreeBound; }
-      if (state[j] != VarStatus::basic) state[j] = d[j] >= 0.0 ? VarStatus::at_lower : VarStatus::at_upper;
+      if (state[j] != VarStatus::kBasic) state[j] = d[j] >= 0.0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
     }
     computePrimal();
     Outcome out = dualLoop();
-    if (out != Outcome::optimal && out != Outcome::infeasible) return out;
+    if (out != Outcome::kOptimal && out != Outcome::kInfeasible) return out;
     useTrueBounds();
     flipToDualFeasible();
     computePrimal();
     dual_feasible = maxDualInfeasibility() <= opt.dual_feasibility_tol;
     phase = "dual2";
-    return Outcome::optimal;
+    return Outcome::kOptimal;
   }
 
   // Full solve on the current basis. Fills farkas / ray on infeasible / unbounded.
@@ -1077,11 +1077,11 @@ struct DualSimplex::Impl {
     // behind the n = 8 seed 49 rearrangement stall found none; that stall is a
     // search effect.)
     const bool keep_lu = warm && lu_current && lu.valid() && (opt.keep_factor_updates || lu.numUpdates() == 0);
-    if (!keep_lu && !refactor()) return Outcome::numerical_error;
+    if (!keep_lu && !refactor()) return Outcome::kNumericalError;
     computePrimal();
     computeDual();
     if (keep_lu && lu.numUpdates() > 0 && !factorAccurate()) {
-      if (!refactor()) return Outcome::numerical_error;
+      if (!refactor()) return Outcome::kNumericalError;
       computePrimal();
       computeDual();
     }
@@ -1091,31 +1091,31 @@ struct DualSimplex::Impl {
     if (warm && maxPrimalInfeasibility() <= ptol && maxDualInfeasibility() > opt.dual_feasibility_tol) {
       phase = "primal";
       Outcome out = primalLoop();
-      if (out != Outcome::optimal) return out;
-      return Outcome::optimal;
+      if (out != Outcome::kOptimal) return out;
+      return Outcome::kOptimal;
     }
     flipToDualFeasible();
     computePrimal();
     if (maxDualInfeasibility() > opt.dual_feasibility_tol) {
       bool dual_feasible = false;
       Outcome out = dualPhase1(dual_feasible);
-      if (out != Outcome::optimal) return out;
+      if (out != Outcome::kOptimal) return out;
       if (!dual_feasible) return feasibilityThenPrimal();
     }
     phase = "dual2";
     if (opt.perturbation) perturbCosts();
     Outcome out = dualLoop();
-    if (out != Outcome::optimal) return out;
+    if (out != Outcome::kOptimal) return out;
     // remove perturbation and shifts; finish with the primal simplex
     wcost = cost;
     computeDual();
     if (maxDualInfeasibility() > opt.dual_feasibility_tol) {
       phase = "primal";
       out = primalLoop();
-      if (out != Outcome::optimal) return out;
+      if (out != Outcome::kOptimal) return out;
       // primal may end slightly dual infeasible after accumulated error: final recompute
     }
-    return Outcome::optimal;
+    return Outcome::kOptimal;
   }
 
   // The problem is dual infeasible: find a primal feasible point with zero
@@ -1128,7 +1128,7 @@ struct DualSimplex::Impl {
     computeDual();
     if (opt.perturbation) perturbCosts();
     Outcome out = dualLoop();
-    if (out != Outcome::optimal) return out;
+    if (out != Outcome::kOptimal) return out;
     wcost = cost;
     computeDual();
     phase = "primal";
@@ -1142,21 +1142,21 @@ struct DualSimplex::Impl {
   // kFinalPasses times, the primal (dual infeasible) or dual (primal infeasible)
   // simplex continues on the strict tolerances. Returns the final outcome.
   Outcome finalPasses(Outcome out) {
-    if (out != Outcome::optimal) return out;
+    if (out != Outcome::kOptimal) return out;
     for (int pass = 0; pass < kFinalPasses; ++pass) {
       wcost = cost;
       // x and d are recomputed from the factorisation, which is refactorised only
       // when it is not current or when one with etas fails the residual check
       const bool keep = lu_current && lu.valid() && (opt.keep_factor_updates || lu.numUpdates() == 0);
       if (!keep && !refactor()) {
-        out = Outcome::numerical_error;
+        out = Outcome::kNumericalError;
         break;
       }
       computePrimal();
       computeDual();
       if (keep && lu.numUpdates() > 0 && !factorAccurate()) {
         if (!refactor()) {
-          out = Outcome::numerical_error;
+          out = Outcome::kNumericalError;
           break;
         }
         computePrimal();
@@ -1173,7 +1173,7 @@ struct DualSimplex::Impl {
       if (pf) { phase = "primal"; out = primalLoop(); }
       else { phase = "dual2"; restoreDualFeasibility(); out = dualLoop(); wcost = cost; }
       strict = false;
-      if (out != Outcome::optimal) break;
+      if (out != Outcome::kOptimal) break;
     }
     return out;
   }
@@ -1184,13 +1184,13 @@ struct DualSimplex::Impl {
     LpResult res;
     res.iterations = iter;
     switch (out) {
-      case Outcome::optimal: res.status = LpStatus::optimal; break;
-      case Outcome::infeasible: res.status = LpStatus::infeasible; break;
-      case Outcome::unbounded: res.status = LpStatus::unbounded; break;
-      case Outcome::time_limit: res.status = LpStatus::time_limit; break;
-      case Outcome::iteration_limit: res.status = LpStatus::iteration_limit; break;
-      case Outcome::numerical_error: res.status = LpStatus::numerical_error; break;
-      case Outcome::interrupted: res.status = LpStatus::interrupted; break;
+      case Outcome::kOptimal: res.status = LpStatus::kOptimal; break;
+      case Outcome::kInfeasible: res.status = LpStatus::kInfeasible; break;
+      case Outcome::kUnbounded: res.status = LpStatus::kUnbounded; break;
+      case Outcome::kTimeLimit: res.status = LpStatus::kTimeLimit; break;
+      case Outcome::kIterationLimit: res.status = LpStatus::kIterationLimit; break;
+      case Outcome::kNumericalError: res.status = LpStatus::kNumericalError; break;
+      case Outcome::kInterrupted: res.status = LpStatus::kInterrupted; break;
     }
     const auto& M = model;
     auto& sol = res.solution;
@@ -1198,9 +1198,9 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n; ++j) sol.x[j] = x[j] * col_scale[j];
     // snap nonbasic columns exactly onto their bounds
     for (int j = 0; j < n; ++j) {
-      if (state[j] == VarStatus::at_lower || state[j] == VarStatus::fixed) sol.x[j] = M.col_lower[j];
-      else if (state[j] == VarStatus::at_upper) sol.x[j] = M.col_upper[j];
-      else if (state[j] == VarStatus::at_zero) sol.x[j] = 0.0;
+      if (state[j] == VarStatus::kAtLower || state[j] == VarStatus::kFixed) sol.x[j] = M.col_lower[j];
+      else if (state[j] == VarStatus::kAtUpper) sol.x[j] = M.col_upper[j];
+      else if (state[j] == VarStatus::kAtZero) sol.x[j] = 0.0;
     }
     sol.row_activity = M.rowActivity(sol.x);
     if (lu.valid()) {
@@ -1229,11 +1229,11 @@ struct DualSimplex::Impl {
     auto dualInf = [&](VarStatus st, double dv) {
       dv *= sense;
       switch (st) {
-        case VarStatus::basic:
-        case VarStatus::at_zero: return std::abs(dv);
-        case VarStatus::at_lower: return std::max(0.0, -dv);
-        case VarStatus::at_upper: return std::max(0.0, dv);
-        case VarStatus::fixed: return 0.0;
+        case VarStatus::kBasic:
+        case VarStatus::kAtZero: return std::abs(dv);
+        case VarStatus::kAtLower: return std::max(0.0, -dv);
+        case VarStatus::kAtUpper: return std::max(0.0, dv);
+        case VarStatus::kFixed: return 0.0;
       }
       return 0.0;
     };
@@ -1241,11 +1241,11 @@ struct DualSimplex::Impl {
     for (int i = 0; i < m; ++i) dinf = std::max(dinf, dualInf(state[n + i], sol.row_dual[i]));
     res.max_primal_infeasibility = pinf;
     res.max_dual_infeasibility = dinf;
-    if (out == Outcome::infeasible) {
+    if (out == Outcome::kInfeasible) {
       res.farkas_y.resize(static_cast<std::size_t>(m));
       for (int i = 0; i < m; ++i) res.farkas_y[i] = farkas[i] * row_scale[i];
     }
-    if (out == Outcome::unbounded) {
+    if (out == Outcome::kUnbounded) {
       res.primal_ray.resize(static_cast<std::size_t>(n));
       for (int j = 0; j < n; ++j) res.primal_ray[j] = ray[j] * col_scale[j];
     }
@@ -1313,7 +1313,7 @@ int DualSimplex::addRow(double lower, double upper, std::span<const int> cols, s
   const int i = s.model.addRow(lower, upper, cols, values);
   if (s.scale_valid) s.row_scale.push_back(s.newRowScale(cols, values));
   if (s.have_basis) {
-    s.state.push_back(VarStatus::basic);
+    s.state.push_back(VarStatus::kBasic);
     s.head.push_back(s.model.numCols() + i);
     s.dse.push_back(1.0);
   }
@@ -1331,7 +1331,7 @@ int DualSimplex::addColumn(double cost, double lower, double upper, std::span<co
   const int j = s.model.addColumn(cost, lower, upper, rows, values);
   if (s.scale_valid) s.col_scale.push_back(s.newColScale(rows, values));
   if (s.have_basis) {
-    s.state.insert(s.state.begin() + nold, VarStatus::at_lower);
+    s.state.insert(s.state.begin() + nold, VarStatus::kAtLower);
     for (int& v : s.head)
       if (v >= nold) ++v;
   }
@@ -1351,7 +1351,7 @@ void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, co
   const int m = M.numRows(), n = M.numCols();
   int surplus = 0;
   for (int i = 0; i < m; ++i)
-    if (del[i] && state[n + i] != VarStatus::basic) ++surplus;
+    if (del[i] && state[n + i] != VarStatus::kBasic) ++surplus;
   std::vector<int> newhead;
   std::vector<double> newdse;
   for (int p = 0; p < m; ++p) {
@@ -1374,7 +1374,7 @@ void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, co
     }
     if (best < 0) best = static_cast<int>(newhead.size()) - 1;
     const int v = newhead[best];
-    state[v] = VarStatus::at_lower;  // fixed up to the true bounds at the next solve
+    state[v] = VarStatus::kAtLower;  // fixed up to the true bounds at the next solve
     newhead.erase(newhead.begin() + best);
     newdse.erase(newdse.begin() + best);
   }
@@ -1389,8 +1389,8 @@ void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, co
   // more positions than rows cannot happen; fewer is repaired by setBasis-like fill below
   while (static_cast<int>(head.size()) < mm) {
     for (int i = 0; i < mm; ++i)
-      if (state[n + i] != VarStatus::basic) {
-        state[n + i] = VarStatus::basic;
+      if (state[n + i] != VarStatus::kBasic) {
+        state[n + i] = VarStatus::kBasic;
         head.push_back(n + i);
         dse.push_back(1.0);
         break;
@@ -1503,13 +1503,13 @@ void DualSimplex::setBasis(const Basis& b) {
   s.state.insert(s.state.end(), b.row_status.begin(), b.row_status.end());
   s.head.clear();
   for (int v = 0; v < n + m; ++v)
-    if (s.state[v] == VarStatus::basic) {
+    if (s.state[v] == VarStatus::kBasic) {
       if (static_cast<int>(s.head.size()) < m) s.head.push_back(v);
-      else s.state[v] = VarStatus::at_lower;
+      else s.state[v] = VarStatus::kAtLower;
     }
   for (int i = 0; i < m && static_cast<int>(s.head.size()) < m; ++i)
-    if (s.state[n + i] != VarStatus::basic) {
-      s.state[n + i] = VarStatus::basic;
+    if (s.state[n + i] != VarStatus::kBasic) {
+      s.state[n + i] = VarStatus::kBasic;
       s.head.push_back(n + i);
     }
   s.dse.assign(static_cast<std::size_t>(m), 1.0);
@@ -1533,7 +1533,7 @@ std::vector<double> DualSimplex::tableauRow(int position) const {
   const int bv = s.head[position];
   std::vector<double> row(static_cast<std::size_t>(s.n + s.m), 0.0);
   for (int v = 0; v < s.n + s.m; ++v) {
-    if (s.state[v] == VarStatus::basic) continue;
+    if (s.state[v] == VarStatus::kBasic) continue;
     row[v] = s.row_alpha[v] * scaleOf(bv) / scaleOf(v);
   }
   row[bv] = 1.0;

@@ -18,14 +18,14 @@ constexpr double kKktAcceptFactor = 10.0;
 // (no solution).
 LpResult stoppedResult(StopReason why) {
   LpResult r;
-  r.status = why == StopReason::kInterrupted ? LpStatus::interrupted : LpStatus::time_limit;
+  r.status = why == StopReason::kInterrupted ? LpStatus::kInterrupted : LpStatus::kTimeLimit;
   return r;
 }
 
 // Statuses that end solveLp as they are: limits and interrupts are answers, not
 // failures for which the original model is solved again.
 bool isStop(LpStatus s) {
-  return s == LpStatus::time_limit || s == LpStatus::iteration_limit || s == LpStatus::interrupted;
+  return s == LpStatus::kTimeLimit || s == LpStatus::kIterationLimit || s == LpStatus::kInterrupted;
 }
 
 // Largest violations of primal feasibility and of the dual sign conditions
@@ -38,7 +38,7 @@ struct Kkt {
 
 Kkt kktErrors(const LpModel& m, const LpSolution& s) {
   Kkt k;
-  const double sg = m.sense == ObjSense::maximize ? -1.0 : 1.0;
+  const double sg = m.sense == ObjSense::kMaximize ? -1.0 : 1.0;
   const auto act = m.rowActivity(s.x);
   auto viol = [](double v, double lo, double up) {
     return std::max({0.0, (lo - v) / (1.0 + std::fabs(lo)), (v - up) / (1.0 + std::fabs(up))});
@@ -103,7 +103,7 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
   out.presolve_status = pre.run(model);
   out.presolve = pre.stats();
   if (const StopReason why = term.reason(); why != StopReason::kNone) return finish(stoppedResult(why), 0);
-  if (out.presolve_status != PresolveStatus::reduced) return finish(solveOriginal(nullptr), 0);
+  if (out.presolve_status != PresolveStatus::kReduced) return finish(solveOriginal(nullptr), 0);
 
   const LpModel& red = pre.reduced();
   LpSolution red_solution;
@@ -112,7 +112,7 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
     ds.load(red);
     LpResult r = ds.solve();
     out.reduced_iterations = r.iterations;
-    if (r.status != LpStatus::optimal) {
+    if (r.status != LpStatus::kOptimal) {
       if (isStop(r.status)) {
         r.solution = {};
         return finish(std::move(r), 0);
@@ -127,7 +127,7 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
   LpResult clean = solveOriginal(&full.basis);
   out.cleanup_iterations = clean.iterations;
   out.presolved = true;
-  if (clean.status == LpStatus::optimal || isStop(clean.status))
+  if (clean.status == LpStatus::kOptimal || isStop(clean.status))
     return finish(std::move(clean), out.reduced_iterations);
   // The cleanup did not confirm the postsolved basis. Keep the postsolved
   // point when it satisfies the optimality conditions, else solve from scratch.
@@ -135,7 +135,7 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
   if (kkt.primal <= kKktAcceptFactor * sopt.primal_feasibility_tol &&
       kkt.dual <= kKktAcceptFactor * sopt.dual_feasibility_tol) {
     LpResult r;
-    r.status = LpStatus::optimal;
+    r.status = LpStatus::kOptimal;
     r.objective = model.objectiveValue(full.x);
     r.max_primal_infeasibility = kkt.primal;
     r.max_dual_infeasibility = kkt.dual;

@@ -18,7 +18,7 @@
 namespace duet::milp {
 namespace {
 
-enum class Section { none, name, objsense, objname, rows, columns, rhs, ranges, bounds, endata };
+enum class Section { kNone, kName, kObjsense, kObjname, kRows, kColumns, kRhs, kRanges, kBounds, kEndata };
 
 // 0-based [begin, end) of the six fixed-format fields.
 constexpr std::array<std::pair<std::size_t, std::size_t>, 6> kFixedFields{
@@ -73,15 +73,15 @@ std::array<std::string_view, 6> fixedFields(std::string_view line) {
 
 std::optional<Section> sectionOf(std::string_view keyword) {
   const std::string k = upper(keyword);
-  if (k == "NAME") return Section::name;
-  if (k == "OBJSENSE" || k == "OBJSENCE") return Section::objsense;
-  if (k == "OBJNAME") return Section::objname;
-  if (k == "ROWS") return Section::rows;
-  if (k == "COLUMNS") return Section::columns;
-  if (k == "RHS") return Section::rhs;
-  if (k == "RANGES") return Section::ranges;
-  if (k == "BOUNDS") return Section::bounds;
-  if (k == "ENDATA") return Section::endata;
+  if (k == "NAME") return Section::kName;
+  if (k == "OBJSENSE" || k == "OBJSENCE") return Section::kObjsense;
+  if (k == "OBJNAME") return Section::kObjname;
+  if (k == "ROWS") return Section::kRows;
+  if (k == "COLUMNS") return Section::kColumns;
+  if (k == "RHS") return Section::kRhs;
+  if (k == "RANGES") return Section::kRanges;
+  if (k == "BOUNDS") return Section::kBounds;
+  if (k == "ENDATA") return Section::kEndata;
   return std::nullopt;
 }
 
@@ -92,8 +92,8 @@ bool isUnsupportedSection(std::string_view keyword) {
 }
 
 bool isDataSection(Section s) {
-  return s == Section::rows || s == Section::columns || s == Section::rhs || s == Section::ranges ||
-         s == Section::bounds;
+  return s == Section::kRows || s == Section::kColumns || s == Section::kRhs || s == Section::kRanges ||
+         s == Section::kBounds;
 }
 
 // Where a row name points: a constraint row (>= 0), the objective, or a
@@ -101,7 +101,7 @@ bool isDataSection(Section s) {
 constexpr int kObjectiveRow = -1;
 constexpr int kDroppedRow = -2;
 
-enum class RowType : char { e = 'E', l = 'L', g = 'G', n = 'N' };
+enum class RowType : char { kE = 'E', kL = 'L', kG = 'G', kN = 'N' };
 
 class Reader {
  public:
@@ -152,7 +152,7 @@ class Reader {
   bool fixed_;
 
   LpModel m_;
-  Section section_ = Section::none;
+  Section section_ = Section::kNone;
   bool seen_endata_ = false;
   bool have_objective_ = false;
   std::string objname_;  // from OBJNAME
@@ -209,30 +209,30 @@ void Reader::header(std::string_view line) {
       fail("section " + upper(tok[0]) + " is not supported (LP and MILP models only)", tok[0]);
     fail("unknown section", tok[0]);
   }
-  if (section_ == Section::columns) endColumn();
+  if (section_ == Section::kColumns) endColumn();
   section_ = *sec;
   switch (section_) {
-    case Section::name: {
+    case Section::kName: {
       const auto rest = trim(line.substr(std::min(line.size(), std::size_t{4})));
       m_.name = std::string(rest);
       break;
     }
-    case Section::objsense:
+    case Section::kObjsense:
       if (tok.size() > 1) {
         const std::string s = upper(tok[1]);
-        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE") m_.sense = ObjSense::maximize;
-        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE") m_.sense = ObjSense::minimize;
+        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE") m_.sense = ObjSense::kMaximize;
+        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE") m_.sense = ObjSense::kMinimize;
         else fail("unknown objective sense", tok[1]);
       }
       break;
-    case Section::objname:
+    case Section::kObjname:
       if (tok.size() > 1) objname_ = std::string(tok[1]);
       break;
-    case Section::endata:
+    case Section::kEndata:
       seen_endata_ = true;
       break;
     default:
-      if (tok.size() > 1 && section_ != Section::rows && section_ != Section::columns)
+      if (tok.size() > 1 && section_ != Section::kRows && section_ != Section::kColumns)
         warn(fmt::format("text after section name ignored: '{}'", tok[1]));
       break;
   }
@@ -252,7 +252,7 @@ void Reader::rowsLine(const std::array<std::string_view, 6>& f) {
       row_index_.emplace(name, kObjectiveRow);
     } else if (options_.keep_free_rows) {
       row_index_.emplace(name, m_.numRows());
-      row_type_.push_back(RowType::n);
+      row_type_.push_back(RowType::kN);
       m_.row_names.emplace_back(name);
       m_.row_lower.push_back(-kInf);
       m_.row_upper.push_back(kInf);
@@ -265,9 +265,9 @@ void Reader::rowsLine(const std::array<std::string_view, 6>& f) {
     return;
   }
   RowType t;
-  if (type == "E") t = RowType::e;
-  else if (type == "L") t = RowType::l;
-  else if (type == "G") t = RowType::g;
+  if (type == "E") t = RowType::kE;
+  else if (type == "L") t = RowType::kL;
+  else if (type == "G") t = RowType::kG;
   else fail("unknown row type", f[0]);
   row_index_.emplace(name, m_.numRows());
   row_type_.push_back(t);
@@ -356,7 +356,7 @@ void Reader::rhsLine(const std::array<std::string_view, 6>& f, bool ranges) {
     const double v = boundValue(f[k + 1]);
     if (r == kDroppedRow) continue;
     if (ranges) {
-      if (r == kObjectiveRow || row_type_[r] == RowType::n) {
+      if (r == kObjectiveRow || row_type_[r] == RowType::kN) {
         warn(fmt::format("range on free row '{}' ignored", f[k]));
         continue;
       }
@@ -443,15 +443,15 @@ void Reader::dataLine(std::string_view line) {
       }
     };
     switch (section_) {
-      case Section::rows: put(0, 0); break;
-      case Section::columns: put(1, 0); break;
-      case Section::rhs:
-      case Section::ranges:
+      case Section::kRows: put(0, 0); break;
+      case Section::kColumns: put(1, 0); break;
+      case Section::kRhs:
+      case Section::kRanges:
         // An even number of fields means the set name is blank.
         if (tok.size() % 2 == 0) put(2, 0);
         else put(1, 0);
         break;
-      case Section::bounds: {
+      case Section::kBounds: {
         const std::string type = tok.empty() ? std::string() : upper(tok[0]);
         const bool valueless = type == "FR" || type == "MI" || type == "PL" || type == "BV";
         bool has_set = tok.size() >= 4;
@@ -474,11 +474,11 @@ void Reader::dataLine(std::string_view line) {
     }
   }
   switch (section_) {
-    case Section::rows: rowsLine(f); break;
-    case Section::columns: columnsLine(f, line); break;
-    case Section::rhs: rhsLine(f, false); break;
-    case Section::ranges: rhsLine(f, true); break;
-    case Section::bounds: boundsLine(f); break;
+    case Section::kRows: rowsLine(f); break;
+    case Section::kColumns: columnsLine(f, line); break;
+    case Section::kRhs: rhsLine(f, false); break;
+    case Section::kRanges: rhsLine(f, true); break;
+    case Section::kBounds: boundsLine(f); break;
     default: break;
   }
 }
@@ -490,19 +490,19 @@ void Reader::finish() {
     const double r = range_[i];
     double lo = 0.0, up = 0.0;
     switch (row_type_[i]) {
-      case RowType::n: lo = -kInf; up = kInf; break;
-      case RowType::e:
+      case RowType::kN: lo = -kInf; up = kInf; break;
+      case RowType::kE:
         lo = up = b;
         if (!std::isnan(r)) {
           if (r > 0) up = b + r;
           else if (r < 0) lo = b + r;
         }
         break;
-      case RowType::l:
+      case RowType::kL:
         lo = std::isnan(r) ? -kInf : b - std::fabs(r);
         up = b;
         break;
-      case RowType::g:
+      case RowType::kG:
         lo = b;
         up = std::isnan(r) ? kInf : b + std::fabs(r);
         break;
@@ -538,22 +538,22 @@ LpModel Reader::run() {
       header(line);
       continue;
     }
-    if (at_col1 && !isDataSection(section_) && section_ != Section::objsense && section_ != Section::objname) {
+    if (at_col1 && !isDataSection(section_) && section_ != Section::kObjsense && section_ != Section::kObjname) {
       header(line);  // reports the unknown section
       continue;
     }
     switch (section_) {
-      case Section::none: fail("data before the first section", trim(line));
-      case Section::name: fail("unexpected data in NAME section", trim(line));
-      case Section::objsense: {
+      case Section::kNone: fail("data before the first section", trim(line));
+      case Section::kName: fail("unexpected data in NAME section", trim(line));
+      case Section::kObjsense: {
         const std::string s = upper(trim(line));
-        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE") m_.sense = ObjSense::maximize;
-        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE") m_.sense = ObjSense::minimize;
+        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE") m_.sense = ObjSense::kMaximize;
+        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE") m_.sense = ObjSense::kMinimize;
         else fail("unknown objective sense", trim(line));
         break;
       }
-      case Section::objname: objname_ = std::string(trim(line)); break;
-      case Section::columns:
+      case Section::kObjname: objname_ = std::string(trim(line)); break;
+      case Section::kColumns:
         if (row_stamp_.size() != static_cast<std::size_t>(m_.numRows())) {
           row_stamp_.assign(static_cast<std::size_t>(m_.numRows()), -1);
           rhs_.assign(static_cast<std::size_t>(m_.numRows()), std::nan(""));
@@ -561,9 +561,9 @@ LpModel Reader::run() {
         }
         dataLine(line);
         break;
-      case Section::rhs:
-      case Section::ranges:
-      case Section::bounds:
+      case Section::kRhs:
+      case Section::kRanges:
+      case Section::kBounds:
         if (rhs_.size() != static_cast<std::size_t>(m_.numRows())) {
           rhs_.assign(static_cast<std::size_t>(m_.numRows()), std::nan(""));
           range_.assign(static_cast<std::size_t>(m_.numRows()), std::nan(""));
@@ -577,7 +577,7 @@ LpModel Reader::run() {
     ++line_no_;
     fail("missing ENDATA", "<end of file>");
   }
-  if (section_ == Section::columns) endColumn();
+  if (section_ == Section::kColumns) endColumn();
   if (rhs_.size() != static_cast<std::size_t>(m_.numRows())) {
     rhs_.assign(static_cast<std::size_t>(m_.numRows()), std::nan(""));
     range_.assign(static_cast<std::size_t>(m_.numRows()), std::nan(""));
@@ -596,7 +596,7 @@ struct FixedScan {
 
 FixedScan scanFixed(std::string_view text) {
   FixedScan s;
-  Section sec = Section::none;
+  Section sec = Section::kNone;
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t eol = text.find('\n', pos);
@@ -608,7 +608,7 @@ FixedScan scanFixed(std::string_view text) {
     if (!isBlank(line.front())) {
       if (auto k = sectionOf(splitBlanks(line)[0])) {
         sec = *k;
-        if (sec == Section::endata) break;
+        if (sec == Section::kEndata) break;
         continue;
       }
     }
@@ -631,9 +631,9 @@ LpModel readMpsString(std::string_view text, const MpsReadOptions& options, std:
     return r.run();
   };
   switch (options.format) {
-    case MpsFormat::fixed: return parse(true);
-    case MpsFormat::free: return parse(false);
-    case MpsFormat::automatic: break;
+    case MpsFormat::kFixed: return parse(true);
+    case MpsFormat::kFree: return parse(false);
+    case MpsFormat::kAutomatic: break;
   }
   const FixedScan scan = scanFixed(text);
   if (!(scan.all_fit && scan.embedded_blank)) return parse(false);

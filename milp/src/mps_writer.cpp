@@ -188,8 +188,8 @@ std::string writeMpsString(const LpModel& model, const MpsWriteOptions& options)
   header("ENDATA");
 
   // Format.
-  bool fixed = options.format == MpsFormat::fixed;
-  if (options.format == MpsFormat::automatic) {
+  bool fixed = options.format == MpsFormat::kFixed;
+  if (options.format == MpsFormat::kAutomatic) {
     fixed = fixedName(obj);
     for (const auto& r : rec) {
       if (!fixed) break;
@@ -223,7 +223,7 @@ std::string writeMpsString(const LpModel& model, const MpsWriteOptions& options)
   out += fixed ? "fixed" : "free";
   out += " MPS)\n";
   out += fixed ? fmt::format("NAME          {}\n", model.name) : fmt::format("NAME {}\n", model.name);
-  if (model.sense == ObjSense::maximize) out += "OBJSENSE\n    MAX\n";
+  if (model.sense == ObjSense::kMaximize) out += "OBJSENSE\n    MAX\n";
   for (const auto& r : rec) {
     if (!r.raw.empty()) {
       out += r.raw;
@@ -254,9 +254,9 @@ std::string writeMpsString(const LpModel& model, const MpsWriteOptions& options)
 void writeMps(const LpModel& model, const std::filesystem::path& file, const MpsWriteOptions& options) {
   const std::string text = writeMpsString(model, options);
   std::ofstream out(file, std::ios::binary);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot open file for writing", file.string()));
+  if (!out) throw duet::InputError(fmt::format("{}: cannot open file for writing", file.string()));
   out << text;
-  if (!out) throw std::runtime_error(fmt::format("{}: write failed", file.string()));
+  if (!out) throw duet::InputError(fmt::format("{}: write failed", file.string()));
 }
 
 }  // namespace duet::milp

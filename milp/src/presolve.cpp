@@ -21,14 +21,14 @@ namespace {
 using Entries = std::vector<std::pair<int, double>>;
 
 enum class StepKind : std::uint8_t {
-  empty_row,
-  drop_row,  // free or redundant row
-  empty_col,
-  fixed_col,
-  singleton_row,
-  forcing_row,
-  slack_col,
-  doubleton,
+  kEmptyRow,
+  kDropRow,  // free or redundant row
+  kEmptyCol,
+  kFixedCol,
+  kSingletonRow,
+  kForcingRow,
+  kSlackCol,
+  kDoubleton,
 };
 
 struct Step {
@@ -152,7 +152,7 @@ PresolveStatus Presolve::Impl::run(const LpModel& model) {
   original = model;
   stats = {};
   steps.clear();
-  sign = model.sense == ObjSense::maximize ? -1.0 : 1.0;
+  sign = model.sense == ObjSense::kMaximize ? -1.0 : 1.0;
   m = model.numRows();
   n = model.numCols();
   rows.assign(static_cast<std::size_t>(m), {});
@@ -178,25 +178,25 @@ PresolveStatus Presolve::Impl::run(const LpModel& model) {
   for (int j = 0; j < n; ++j) col_len[j] = static_cast<int>(cols[j].size());
   stats.nonzeros_before = model.a.nonzeros();
 
-  PresolveStatus status = PresolveStatus::reduced;
+  PresolveStatus status = PresolveStatus::kReduced;
   for (int pass = 0; pass < opt.max_passes; ++pass) {
     bool changed = false;
     ++stats.passes;
     for (int i = 0; i < m; ++i) {
       if (!row_alive[i]) continue;
       changed |= rowPass(i, status);
-      if (status != PresolveStatus::reduced) return status;
+      if (status != PresolveStatus::kReduced) return status;
     }
     for (int j = 0; j < n; ++j) {
       if (!col_alive[j]) continue;
       changed |= colPass(j, status);
-      if (status != PresolveStatus::reduced) return status;
+      if (status != PresolveStatus::kReduced) return status;
     }
     if (opt.doubleton_equations) {
       for (int i = 0; i < m; ++i) {
         if (!row_alive[i] || row_len[i] != 2 || rlo[i] != rup[i]) continue;
         changed |= doubleton(i, status);
-        if (status != PresolveStatus::reduced) return status;
+        if (status != PresolveStatus::kReduced) return status;
       }
     }
     if (!changed) break;
@@ -208,16 +208,16 @@ PresolveStatus Presolve::Impl::run(const LpModel& model) {
 bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
   if (row_len[i] == 0) {
     if (rlo[i] > tol(rlo[i]) || rup[i] < -tol(rup[i])) {
-      status = PresolveStatus::infeasible;
+      status = PresolveStatus::kInfeasible;
       return false;
     }
-    steps.push_back(Step{.kind = StepKind::empty_row, .row = i});
+    steps.push_back(Step{.kind = StepKind::kEmptyRow, .row = i});
     killRow(i);
     ++stats.empty_rows;
     return true;
   }
   if (rlo[i] == -kInf && rup[i] == kInf) {
-    steps.push_back(Step{.kind = StepKind::drop_row, .row = i});
+    steps.push_back(Step{.kind = StepKind::kDropRow, .row = i});
     killRow(i);
     ++stats.free_rows;
     return true;
@@ -232,7 +232,7 @@ bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
     double nl = std::max(clo[j], ilo);
     double nu = std::min(cup[j], iup);
     if (nl > nu + tol(nu)) {
-      status = PresolveStatus::infeasible;
+      status = PresolveStatus::kInfeasible;
       return false;
     }
     if (nl > nu) {
@@ -240,7 +240,7 @@ bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
       if (nl == clo[j]) nu = nl;
       else nl = nu;
     }
-    Step s{.kind = StepKind::singleton_row, .row = i, .col = j, .a = a, .cost = cost[j]};
+    Step s{.kind = StepKind::kSingletonRow, .row = i, .col = j, .a = a, .cost = cost[j]};
     s.bl = clo[j];
     s.bu = cup[j];
     s.al = nl;
@@ -271,20 +271,20 @@ bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
   const double minA = mininf ? -kInf : minact;
   const double maxA = maxinf ? kInf : maxact;
   if (minA >= rlo[i] - tol(rlo[i]) && maxA <= rup[i] + tol(rup[i])) {
-    steps.push_back(Step{.kind = StepKind::drop_row, .row = i});
+    steps.push_back(Step{.kind = StepKind::kDropRow, .row = i});
     killRow(i);
     ++stats.redundant_rows;
     return true;
   }
   if (maxA < rlo[i] - tol(rlo[i]) || minA > rup[i] + tol(rup[i])) {
-    status = PresolveStatus::infeasible;
+    status = PresolveStatus::kInfeasible;
     return false;
   }
   int side = 0;
   if (isFinite(maxA) && maxA <= rlo[i] + tol(rlo[i])) side = +1;
   else if (isFinite(minA) && minA >= rup[i] - tol(rup[i])) side = -1;
   if (side == 0) return false;
-  Step s{.kind = StepKind::forcing_row, .row = i};
+  Step s{.kind = StepKind::kForcingRow, .row = i};
   s.rlo = rlo[i];
   s.rup = rup[i];
   s.side = side;
@@ -314,20 +314,20 @@ bool Presolve::Impl::colPass(int j, PresolveStatus& status) {
     const double c = cost[j];
     if (c > 0) {
       if (!isFinite(clo[j])) {
-        status = PresolveStatus::unbounded_or_infeasible;
+        status = PresolveStatus::kUnboundedOrInfeasible;
         return false;
       }
       x = clo[j];
     } else if (c < 0) {
       if (!isFinite(cup[j])) {
-        status = PresolveStatus::unbounded_or_infeasible;
+        status = PresolveStatus::kUnboundedOrInfeasible;
         return false;
       }
       x = cup[j];
     } else {
       x = isFinite(clo[j]) ? clo[j] : isFinite(cup[j]) ? cup[j] : 0.0;
     }
-    Step s{.kind = StepKind::empty_col, .col = j, .value = x, .cost = c};
+    Step s{.kind = StepKind::kEmptyCol, .col = j, .value = x, .cost = c};
     s.bl = clo[j];
     s.bu = cup[j];
     steps.push_back(std::move(s));
@@ -336,7 +336,7 @@ bool Presolve::Impl::colPass(int j, PresolveStatus& status) {
     return true;
   }
   if (clo[j] == cup[j]) {
-    Step s{.kind = StepKind::fixed_col, .col = j, .value = clo[j], .cost = cost[j]};
+    Step s{.kind = StepKind::kFixedCol, .col = j, .value = clo[j], .cost = cost[j]};
     s.bl = s.bu = clo[j];
     steps.push_back(std::move(s));
     killColAt(j, clo[j]);
@@ -348,7 +348,7 @@ bool Presolve::Impl::colPass(int j, PresolveStatus& status) {
     const auto [i, a] = e.front();
     const double t1 = a * clo[j], t2 = a * cup[j];
     const double amin = std::min(t1, t2), amax = std::max(t1, t2);
-    Step s{.kind = StepKind::slack_col, .row = i, .col = j, .a = a};
+    Step s{.kind = StepKind::kSlackCol, .row = i, .col = j, .a = a};
     s.bl = clo[j];
     s.bu = cup[j];
     s.rlo = rlo[i];
@@ -387,14 +387,14 @@ bool Presolve::Impl::doubleton(int i, PresolveStatus& status) {
   const double ilo = std::min(t1, t2), iup = std::max(t1, t2);
   double nl = std::max(clo[j], ilo), nu = std::min(cup[j], iup);
   if (nl > nu + tol(nu)) {
-    status = PresolveStatus::infeasible;
+    status = PresolveStatus::kInfeasible;
     return false;
   }
   if (nl > nu) {
     if (nl == clo[j]) nu = nl;
     else nl = nu;
   }
-  Step s{.kind = StepKind::doubleton, .row = i, .col = j, .col2 = k, .a = a, .b = b, .rhs = r};
+  Step s{.kind = StepKind::kDoubleton, .row = i, .col = j, .col2 = k, .a = a, .b = b, .rhs = r};
   s.cost = cost[j];
   s.cost2 = cost[k];
   s.bl = clo[j];
@@ -471,8 +471,8 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
                      static_cast<int>(s.basis.row_status.size()) != rm))
     throw ModelError("postsolve: basis sizes do not match the reduced model");
   std::vector<double> x(static_cast<std::size_t>(n), 0.0), y(static_cast<std::size_t>(m), 0.0);
-  std::vector<VarStatus> cs(static_cast<std::size_t>(n), VarStatus::at_lower),
-      rs(static_cast<std::size_t>(m), VarStatus::basic);
+  std::vector<VarStatus> cs(static_cast<std::size_t>(n), VarStatus::kAtLower),
+      rs(static_cast<std::size_t>(m), VarStatus::kBasic);
   for (int j = 0; j < rn; ++j) {
     x[col_map[j]] = s.x[j];
     if (with_basis) cs[col_map[j]] = s.basis.col_status[j];
@@ -487,15 +487,15 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
     return d;
   };
   auto rowStatus = [&](double lo, double up, bool at_lower) {
-    if (lo == up) return VarStatus::fixed;
-    return at_lower ? VarStatus::at_lower : VarStatus::at_upper;
+    if (lo == up) return VarStatus::kFixed;
+    return at_lower ? VarStatus::kAtLower : VarStatus::kAtUpper;
   };
   // Side of a nonbasic column: -1 lower, +1 upper, 0 none (basic or free at zero).
   auto sideOf = [&](VarStatus st, double d) {
     switch (st) {
-      case VarStatus::at_lower: return -1;
-      case VarStatus::at_upper: return +1;
-      case VarStatus::fixed: return d >= 0 ? -1 : +1;
+      case VarStatus::kAtLower: return -1;
+      case VarStatus::kAtUpper: return +1;
+      case VarStatus::kFixed: return d >= 0 ? -1 : +1;
       default: return 0;
     }
   };
@@ -503,51 +503,51 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
   for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
     const Step& st = *it;
     switch (st.kind) {
-      case StepKind::empty_row:
-      case StepKind::drop_row:
+      case StepKind::kEmptyRow:
+      case StepKind::kDropRow:
         y[st.row] = 0.0;
-        rs[st.row] = VarStatus::basic;
+        rs[st.row] = VarStatus::kBasic;
         break;
-      case StepKind::empty_col: {
+      case StepKind::kEmptyCol: {
         x[st.col] = st.value;
-        if (st.bl == st.bu) cs[st.col] = VarStatus::fixed;
-        else if (st.value == st.bl) cs[st.col] = VarStatus::at_lower;
-        else if (st.value == st.bu) cs[st.col] = VarStatus::at_upper;
-        else cs[st.col] = VarStatus::at_zero;
+        if (st.bl == st.bu) cs[st.col] = VarStatus::kFixed;
+        else if (st.value == st.bl) cs[st.col] = VarStatus::kAtLower;
+        else if (st.value == st.bu) cs[st.col] = VarStatus::kAtUpper;
+        else cs[st.col] = VarStatus::kAtZero;
         break;
       }
-      case StepKind::fixed_col:
+      case StepKind::kFixedCol:
         x[st.col] = st.value;
-        cs[st.col] = VarStatus::fixed;
+        cs[st.col] = VarStatus::kFixed;
         break;
-      case StepKind::singleton_row: {
+      case StepKind::kSingletonRow: {
         const int j = st.col, i = st.row;
         y[i] = 0.0;
-        rs[i] = VarStatus::basic;
+        rs[i] = VarStatus::kBasic;
         const double d = dual(st.cost, st.snap);
-        const int side = cs[j] == VarStatus::basic ? 0 : sideOf(cs[j], d);
+        const int side = cs[j] == VarStatus::kBasic ? 0 : sideOf(cs[j], d);
         const bool from_row = (side < 0 && st.al != st.bl) || (side > 0 && st.au != st.bu);
         if (from_row) {
           y[i] = d / st.a;
-          cs[j] = VarStatus::basic;
+          cs[j] = VarStatus::kBasic;
           // x_j at its lower bound means a x_j at the row's lower bound when a > 0.
           rs[i] = rowStatus(st.rlo, st.rup, (side < 0) == (st.a > 0));
         } else if (side != 0) {
-          cs[j] = side < 0 ? (st.bl == st.bu ? VarStatus::fixed : VarStatus::at_lower)
-                           : (st.bl == st.bu ? VarStatus::fixed : VarStatus::at_upper);
+          cs[j] = side < 0 ? (st.bl == st.bu ? VarStatus::kFixed : VarStatus::kAtLower)
+                           : (st.bl == st.bu ? VarStatus::kFixed : VarStatus::kAtUpper);
         }
         break;
       }
-      case StepKind::forcing_row: {
+      case StepKind::kForcingRow: {
         const int i = st.row;
         double best = 0.0;
         int arg = -1;
         for (std::size_t k = 0; k < st.cols.size(); ++k) {
           const int j = st.cols[k];
           x[j] = st.values[k];
-          cs[j] = st.lows[k] == st.ups[k]         ? VarStatus::fixed
-                  : st.values[k] == st.lows[k]    ? VarStatus::at_lower
-                                                  : VarStatus::at_upper;
+          cs[j] = st.lows[k] == st.ups[k]         ? VarStatus::kFixed
+                  : st.values[k] == st.lows[k]    ? VarStatus::kAtLower
+                                                  : VarStatus::kAtUpper;
           if (st.lows[k] == st.ups[k]) continue;
           const double ratio = dual(st.costs[k], st.snaps[k]) / st.coefs[k];
           if ((st.side > 0 && ratio > best) || (st.side < 0 && ratio < best)) {
@@ -557,14 +557,14 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
         }
         y[i] = best;
         if (arg >= 0) {
-          cs[st.cols[arg]] = VarStatus::basic;
+          cs[st.cols[arg]] = VarStatus::kBasic;
           rs[i] = rowStatus(st.rlo, st.rup, st.side > 0);
         } else {
-          rs[i] = VarStatus::basic;
+          rs[i] = VarStatus::kBasic;
         }
         break;
       }
-      case StepKind::slack_col: {
+      case StepKind::kSlackCol: {
         const int i = st.row, j = st.col;
         const double a = st.a;
         double r = 0.0;
@@ -574,16 +574,16 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
         const double x_for_max = a > 0 ? up_x : lo_x;
         const double x_for_min = a > 0 ? lo_x : up_x;
         VarStatus row_st = rs[i];
-        if (row_st == VarStatus::fixed) row_st = y[i] >= 0 ? VarStatus::at_lower : VarStatus::at_upper;
+        if (row_st == VarStatus::kFixed) row_st = y[i] >= 0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
         auto colStatusAt = [&](double v) {
-          if (lo_x == up_x) return VarStatus::fixed;
-          return v == lo_x ? VarStatus::at_lower : VarStatus::at_upper;
+          if (lo_x == up_x) return VarStatus::kFixed;
+          return v == lo_x ? VarStatus::kAtLower : VarStatus::kAtUpper;
         };
-        if (row_st == VarStatus::at_lower && isFinite(x_for_max)) {
+        if (row_st == VarStatus::kAtLower && isFinite(x_for_max)) {
           x[j] = x_for_max;
           cs[j] = colStatusAt(x[j]);
           rs[i] = rowStatus(st.rlo, st.rup, true);
-        } else if (row_st == VarStatus::at_upper && isFinite(x_for_min)) {
+        } else if (row_st == VarStatus::kAtUpper && isFinite(x_for_min)) {
           x[j] = x_for_min;
           cs[j] = colStatusAt(x[j]);
           rs[i] = rowStatus(st.rlo, st.rup, false);
@@ -597,7 +597,7 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
             const double act = r + a * v;
             if (act >= st.rlo - tol(st.rlo) && act <= st.rup + tol(st.rup)) {
               x[j] = v;
-              cs[j] = free_col ? VarStatus::at_zero : colStatusAt(v);
+              cs[j] = free_col ? VarStatus::kAtZero : colStatusAt(v);
               placed = true;
               break;
             }
@@ -607,13 +607,13 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
                                       ? st.rlo
                                       : st.rup;
             x[j] = (target - r) / a;
-            cs[j] = VarStatus::basic;
+            cs[j] = VarStatus::kBasic;
             rs[i] = rowStatus(st.rlo, st.rup, target == st.rlo);
           }
         }
         break;
       }
-      case StepKind::doubleton: {
+      case StepKind::kDoubleton: {
         const int i = st.row, j = st.col, k = st.col2;
         x[k] = (st.rhs - st.a * x[j]) / st.b;
         double yk = st.cost2;
@@ -622,28 +622,28 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
         double dj = st.cost;
         for (auto [p, v] : st.snap) dj -= v * y[p];
         const double dj_stage = dj - st.a * y_a;  // d_j in the reduced stage
-        const int side = cs[j] == VarStatus::basic ? 0 : sideOf(cs[j], dj_stage);
+        const int side = cs[j] == VarStatus::kBasic ? 0 : sideOf(cs[j], dj_stage);
         const bool from_k = (side < 0 && st.al != st.bl) || (side > 0 && st.au != st.bu);
-        rs[i] = VarStatus::fixed;
+        rs[i] = VarStatus::kFixed;
         if (!from_k) {
           y[i] = y_a;
-          cs[k] = VarStatus::basic;
+          cs[k] = VarStatus::kBasic;
           if (side != 0)
-            cs[j] = st.bl == st.bu ? VarStatus::fixed : side < 0 ? VarStatus::at_lower : VarStatus::at_upper;
+            cs[j] = st.bl == st.bu ? VarStatus::kFixed : side < 0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
         } else {
           y[i] = dj / st.a;  // makes d_j = 0
-          cs[j] = VarStatus::basic;
+          cs[j] = VarStatus::kBasic;
           const double dl = isFinite(st.lk) ? std::fabs(x[k] - st.lk) : kInf;
           const double du = isFinite(st.uk) ? std::fabs(x[k] - st.uk) : kInf;
           if (st.lk == st.uk) {
             x[k] = st.lk;
-            cs[k] = VarStatus::fixed;
+            cs[k] = VarStatus::kFixed;
           } else if (dl <= du) {
             x[k] = st.lk;
-            cs[k] = VarStatus::at_lower;
+            cs[k] = VarStatus::kAtLower;
           } else {
             x[k] = st.uk;
-            cs[k] = VarStatus::at_upper;
+            cs[k] = VarStatus::kAtUpper;
           }
         }
         break;
@@ -663,21 +663,21 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
   if (with_basis) {
     // Statuses relative to the original bounds.
     for (int j = 0; j < n; ++j) {
-      if (cs[j] == VarStatus::basic) continue;
+      if (cs[j] == VarStatus::kBasic) continue;
       const double lo = original.col_lower[j], up = original.col_upper[j];
-      if (lo == up) cs[j] = VarStatus::fixed;
-      else if (!isFinite(lo) && !isFinite(up)) cs[j] = VarStatus::at_zero;
-      else if (cs[j] == VarStatus::fixed) cs[j] = std::fabs(out.x[j] - lo) <= std::fabs(out.x[j] - up)
-                                                      ? VarStatus::at_lower
-                                                      : VarStatus::at_upper;
+      if (lo == up) cs[j] = VarStatus::kFixed;
+      else if (!isFinite(lo) && !isFinite(up)) cs[j] = VarStatus::kAtZero;
+      else if (cs[j] == VarStatus::kFixed) cs[j] = std::fabs(out.x[j] - lo) <= std::fabs(out.x[j] - up)
+                                                      ? VarStatus::kAtLower
+                                                      : VarStatus::kAtUpper;
     }
     for (int i = 0; i < m; ++i) {
-      if (rs[i] == VarStatus::basic) continue;
+      if (rs[i] == VarStatus::kBasic) continue;
       const double lo = original.row_lower[i], up = original.row_upper[i];
-      if (lo == up) rs[i] = VarStatus::fixed;
-      else if (rs[i] == VarStatus::fixed)
-        rs[i] = std::fabs(out.row_activity[i] - lo) <= std::fabs(out.row_activity[i] - up) ? VarStatus::at_lower
-                                                                                          : VarStatus::at_upper;
+      if (lo == up) rs[i] = VarStatus::kFixed;
+      else if (rs[i] == VarStatus::kFixed)
+        rs[i] = std::fabs(out.row_activity[i] - lo) <= std::fabs(out.row_activity[i] - up) ? VarStatus::kAtLower
+                                                                                          : VarStatus::kAtUpper;
     }
     out.basis.col_status = std::move(cs);
     out.basis.row_status = std::move(rs);

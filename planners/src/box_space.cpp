@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "duet/base/error.h"
+
 namespace duet::planners {
 
 State ArmSpace::sample(core::Xoshiro256& rng) const {
@@ -15,7 +17,7 @@ State ArmSpace::sample(core::Xoshiro256& rng) const {
 }
 
 bool checkedEdge(const ArmSpace& space, const State& a, const State& b, double resolution) {
-  if (!(resolution > 0.0)) throw std::invalid_argument("checkedEdge: resolution must be > 0");
+  if (!(resolution > 0.0)) throw duet::InputError("checkedEdge: resolution must be > 0");
   const double len = space.distance(a, b);
   const auto steps = static_cast<long>(std::ceil(len / resolution));
   for (long i = 0; i <= steps; ++i) {
@@ -27,11 +29,11 @@ bool checkedEdge(const ArmSpace& space, const State& a, const State& b, double r
 
 BoxArmSpace::BoxArmSpace(State lower, State upper, std::vector<AxisBox> obstacles)
     : lower_(std::move(lower)), upper_(std::move(upper)), obstacles_(std::move(obstacles)) {
-  if (lower_.size() == 0 || lower_.size() != upper_.size()) throw std::invalid_argument("BoxArmSpace: bad bounds");
+  if (lower_.size() == 0 || lower_.size() != upper_.size()) throw duet::InputError("BoxArmSpace: bad bounds");
   for (const AxisBox& b : obstacles_) {
     if (b.lower.size() != lower_.size() || b.upper.size() != lower_.size())
-      throw std::invalid_argument("BoxArmSpace: obstacle dimension differs from the space");
-    if ((b.upper.array() < b.lower.array()).any()) throw std::invalid_argument("BoxArmSpace: empty obstacle box");
+      throw duet::InputError("BoxArmSpace: obstacle dimension differs from the space");
+    if ((b.upper.array() < b.lower.array()).any()) throw duet::InputError("BoxArmSpace: empty obstacle box");
   }
 }
 
@@ -78,7 +80,7 @@ double linearClosestApproach(const State& a0, const State& b0, const State& a1, 
 
 BoxPairSpace::BoxPairSpace(const ArmSpace& arm0, const ArmSpace& arm1, double separation)
     : arm0_(arm0), arm1_(arm1), separation_(separation) {
-  if (!(separation >= 0.0)) throw std::invalid_argument("BoxPairSpace: separation must be >= 0");
+  if (!(separation >= 0.0)) throw duet::InputError("BoxPairSpace: separation must be >= 0");
 }
 
 bool BoxPairSpace::pairStateValid(const State& q0, const State& q1) const { return (q0 - q1).norm() >= separation_; }

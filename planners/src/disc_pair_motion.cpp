@@ -4,16 +4,6 @@
 
 namespace duet::planners {
 
-const char* toString(DiscPairStatus status) {
-  switch (status) {
-    case DiscPairStatus::kFound: return "found";
-    case DiscPairStatus::kNoPath: return "no_path";
-    case DiscPairStatus::kNoSchedule: return "no_schedule";
-    case DiscPairStatus::kStopped: return "stopped";
-  }
-  return "unknown";
-}
-
 DiscPairMotion planDiscPairMotion(geometry::DiscPathPlanner& planner, const std::array<Point2, 2>& starts,
                                   const std::array<Point2, 2>& goals, const std::array<double, 2>& radii,
                                   const TwoDiscCoordinator& coordinator) {

@@ -6,19 +6,10 @@
 #include <utility>
 
 #include "drrt_search.h"
+#include "duet/base/error.h"
 #include "duet/base/termination.h"
 
 namespace duet::planners {
-
-const char* toString(DrrtStatus status) {
-  switch (status) {
-    case DrrtStatus::kFound: return "found";
-    case DrrtStatus::kNotFound: return "not_found";
-    case DrrtStatus::kInvalidEndpoint: return "invalid_endpoint";
-    case DrrtStatus::kUnreachable: return "unreachable";
-  }
-  return "unknown";
-}
 
 DrrtPlanner::DrrtPlanner(Roadmap& arm0, Roadmap& arm1, const ArmPairSpace& space)
     : roadmaps_{&arm0, &arm1}, space_(space) {}
@@ -43,24 +34,24 @@ DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<i
 DrrtResult DrrtPlanner::plan(const std::array<int, 2>& start, const std::array<int, 2>& goal, const DrrtOptions& options,
                              const duet::Termination& term) {
   if (!(options.time_limit_s > 0.0) && options.max_iterations <= 0)
-    throw std::invalid_argument("dRRT*: needs a time limit > 0 or max_iterations > 0");
+    throw duet::InputError("dRRT*: needs a time limit > 0 or max_iterations > 0");
   if (!(options.stay_probability >= 0.0 && options.stay_probability <= 1.0))
-    throw std::invalid_argument("dRRT*: stay_probability must be in [0, 1]");
+    throw duet::InputError("dRRT*: stay_probability must be in [0, 1]");
   for (std::size_t k = 0; k < 2; ++k) {
     const int n = roadmaps_[k]->vertexCount();
     for (int v : {start[k], goal[k]})
       if (v < 0 || v >= n)
-        throw std::invalid_argument("dRRT*: arm " + std::to_string(k) + ": vertex " + std::to_string(v) +
+        throw duet::InputError("dRRT*: arm " + std::to_string(k) + ": vertex " + std::to_string(v) +
                                     " out of range (roadmap has " + std::to_string(n) + ")");
     if (options.fixed[k] && start[k] != goal[k])
-      throw std::invalid_argument("dRRT*: arm " + std::to_string(k) + " is fixed but its start is not its goal");
+      throw duet::InputError("dRRT*: arm " + std::to_string(k) + " is fixed but its start is not its goal");
   }
   return detail::DrrtSearch(*this, space_, start, goal, options, term).run();
 }
 
 std::array<std::vector<core::Waypoint>, 2> timedPaths(const Roadmap& arm0, const Roadmap& arm1,
                                                       const std::vector<std::array<int, 2>>& path, double speed) {
-  if (!(speed > 0.0)) throw std::invalid_argument("timedPaths: speed must be > 0");
+  if (!(speed > 0.0)) throw duet::InputError("timedPaths: speed must be > 0");
   const std::array<const Roadmap*, 2> rm{&arm0, &arm1};
   std::array<std::vector<core::Waypoint>, 2> out;
   const auto toVector = [](const State& s) { return std::vector<double>(s.data(), s.data() + s.size()); };

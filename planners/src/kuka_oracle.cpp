@@ -32,7 +32,7 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
   if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed))
     throw core::ModelError("KukaOracle: max_joint_speed must be > 0 rad/s");
   if (problem.domain != core::Domain::kKuka) {
-    throw core::ModelError(std::string("KukaOracle: domain must be kuka, got '") + core::domainName(problem.domain) +
+    throw core::ModelError(std::string("KukaOracle: domain must be kuka, got '") + std::string(duet::toString(problem.domain)) +
                            "'");
   }
   if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms))
@@ -309,7 +309,7 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
   if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
   ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
-    last_failure_ = what + ": drrt " + toString(r.status);
+    last_failure_ = what + ": drrt " + std::string(duet::toString(r.status));
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;

@@ -8,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include "duet/base/error.h"
+
 
 namespace duet::planners {
 
@@ -19,9 +21,9 @@ KukaArmSpace::KukaArmSpace(const geometry::ArmCollisionWorld& world, int arm, st
       resolution_(resolution),
       lower_(geometry::KukaArm::lowerLimits()),
       upper_(geometry::KukaArm::upperLimits()) {
-  if (arm != 0 && arm != 1) throw std::invalid_argument("KukaArmSpace: arm must be 0 or 1, got " + std::to_string(arm));
+  if (arm != 0 && arm != 1) throw duet::InputError("KukaArmSpace: arm must be 0 or 1, got " + std::to_string(arm));
   if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw std::invalid_argument("KukaArmSpace: resolution must be > 0 (radians)");
+    throw duet::InputError("KukaArmSpace: resolution must be > 0 (radians)");
 }
 
 bool KukaArmSpace::stateValid(const State& q) const {
@@ -105,8 +107,8 @@ KukaPairSpace::KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1)
       resolution_(std::min(arm0.resolution(), arm1.resolution())),
       clearance_(arm0.world().options().clearance) {
   if (arm0.armIndex() != 0 || arm1.armIndex() != 1)
-    throw std::invalid_argument("KukaPairSpace: expects the spaces of arm 0 and arm 1, in this order");
-  if (&arm0.world() != &arm1.world()) throw std::invalid_argument("KukaPairSpace: the arm spaces use different worlds");
+    throw duet::InputError("KukaPairSpace: expects the spaces of arm 0 and arm 1, in this order");
+  if (&arm0.world() != &arm1.world()) throw duet::InputError("KukaPairSpace: the arm spaces use different worlds");
   rho_[0] = displacementBound(arm0.world().arm(0), arm0.held());
   rho_[1] = displacementBound(arm1.world().arm(1), arm1.held());
 }

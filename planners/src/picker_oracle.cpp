@@ -26,16 +26,16 @@ std::vector<core::Waypoint> toWaypoints(const TimedPath& path) {
 }
 
 std::string describe(const DiscPairMotion& m) {
-  std::string s = toString(m.status);
+  std::string s(duet::toString(m.status));
   if (m.status == DiscPairStatus::kNoPath) {
     for (int a = 0; a < 2; ++a) {
       if (m.paths[a].status != geometry::PathStatus::kFound) {
-        s += " (arm " + std::to_string(a) + ": " + geometry::toString(m.paths[a].status) + ")";
+        s += " (arm " + std::to_string(a) + ": " + std::string(duet::toString(m.paths[a].status)) + ")";
         break;
       }
     }
   } else if (m.status == DiscPairStatus::kNoSchedule) {
-    s += std::string(" (") + toString(m.coordination.reason) + ")";
+    s += " (" + std::string(duet::toString(m.coordination.reason)) + ")";
   }
   return s;
 }
@@ -48,7 +48,7 @@ PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
       planner_(scene::obstaclePolygons(problem), options.free_space),
       coordinator_(options.coordination) {
   if (problem.domain != core::Domain::kPicker) {
-    throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") + core::domainName(problem.domain) +
+    throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") + std::string(duet::toString(problem.domain)) +
                            "'");
   }
   if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms)) {
@@ -204,7 +204,7 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
   if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
   ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
-    last_failure_ = what + ": drrt " + toString(r.status);
+    last_failure_ = what + ": drrt " + std::string(duet::toString(r.status));
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "duet/base/error.h"
 #include "duet/geometry/clearance.h"
 #include "duet/geometry/closest_approach.h"
 
@@ -16,9 +17,9 @@ geometry::Point2 planar(const State& q) { return {q[0], q[1]}; }
 PickerArmSpace::PickerArmSpace(std::vector<geometry::Polygon> obstacles, double radius, const geometry::Point2& lower,
                                const geometry::Point2& upper, double tolerance)
     : obstacles_(std::move(obstacles)), radius_(radius), lower_(lower), upper_(upper), tolerance_(tolerance) {
-  if (!(radius >= 0.0)) throw std::invalid_argument("PickerArmSpace: radius must be >= 0");
-  if (!(tolerance >= 0.0)) throw std::invalid_argument("PickerArmSpace: tolerance must be >= 0");
-  if (!(lower.x() < upper.x() && lower.y() < upper.y())) throw std::invalid_argument("PickerArmSpace: empty sampling box");
+  if (!(radius >= 0.0)) throw duet::InputError("PickerArmSpace: radius must be >= 0");
+  if (!(tolerance >= 0.0)) throw duet::InputError("PickerArmSpace: tolerance must be >= 0");
+  if (!(lower.x() < upper.x() && lower.y() < upper.y())) throw duet::InputError("PickerArmSpace: empty sampling box");
 }
 
 bool PickerArmSpace::stateValid(const State& q) const {

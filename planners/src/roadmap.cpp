@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "duet/base/error.h"
 #include "duet/base/termination.h"
 
 namespace duet::planners {
@@ -150,15 +151,15 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
   // Polls of the termination condition per phase (a draw, a vertex's neighbours and an
   // edge check each cost a few state checks at most).
   constexpr std::uint32_t kPollEvery = 16;
-  if (options.vertices < 0) throw std::invalid_argument("buildPrm: vertices must be >= 0");
-  if (options.max_draw_factor < 1) throw std::invalid_argument("buildPrm: max_draw_factor must be >= 1");
-  if (!options.star && options.k < 1) throw std::invalid_argument("buildPrm: k must be >= 1");
+  if (options.vertices < 0) throw duet::InputError("buildPrm: vertices must be >= 0");
+  if (options.max_draw_factor < 1) throw duet::InputError("buildPrm: max_draw_factor must be >= 1");
+  if (!options.star && options.k < 1) throw duet::InputError("buildPrm: k must be >= 1");
   const int d = space.dimension();
   Roadmap rm(space);
   std::vector<int> special_ids;
   for (std::size_t i = 0; i < special.size(); ++i) {
     if (special[i].size() != d)
-      throw std::invalid_argument("buildPrm: special state " + std::to_string(i) + " has dimension " +
+      throw duet::InputError("buildPrm: special state " + std::to_string(i) + " has dimension " +
                                   std::to_string(special[i].size()) + ", expected " + std::to_string(d));
     int id = -1;
     for (std::size_t j = 0; j < i && id < 0; ++j)
@@ -228,7 +229,7 @@ ShortestPathTable dijkstra(const Roadmap& roadmap, int source) {
   t.source = source;
   t.dist.assign(n, kUnreachable);
   t.toward.assign(n, -1);
-  if (source < 0 || static_cast<std::size_t>(source) >= n) throw std::invalid_argument("dijkstra: bad source");
+  if (source < 0 || static_cast<std::size_t>(source) >= n) throw duet::InputError("dijkstra: bad source");
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   t.dist[static_cast<std::size_t>(source)] = 0.0;

@@ -13,26 +13,6 @@
 
 namespace duet::planners {
 
-const char* toString(CoordinationStatus status) {
-  switch (status) {
-    case CoordinationStatus::kFound: return "found";
-    case CoordinationStatus::kNoSchedule: return "no_schedule";
-  }
-  return "unknown";
-}
-
-const char* toString(NoScheduleReason reason) {
-  switch (reason) {
-    case NoScheduleReason::kNone: return "none";
-    case NoScheduleReason::kStartsTooClose: return "starts_too_close";
-    case NoScheduleReason::kGoalsTooClose: return "goals_too_close";
-    case NoScheduleReason::kBlocked: return "blocked";
-    case NoScheduleReason::kVerificationFailed: return "verification_failed";
-    case NoScheduleReason::kStopped: return "stopped";
-  }
-  return "unknown";
-}
-
 // ---------------------------------------------------------------- conic
 
 double CollisionConic::minOnSegment(double a0, double b0, double a1, double b1) const {

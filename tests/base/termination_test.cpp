@@ -91,5 +91,5 @@ TEST_CASE("duet errors share one base", "[base]") {
   CHECK_THROWS_AS(throw duet::InputError("x"), duet::Error);
   CHECK_THROWS_AS(throw duet::InternalError("x"), duet::Error);
   CHECK_THROWS_AS(throw duet::InputError("x"), std::runtime_error);
-  CHECK(std::string(duet::stopReasonName(StopReason::kInterrupted)) == "interrupted");
+  CHECK(std::string(duet::toString(StopReason::kInterrupted)) == "interrupted");
 }

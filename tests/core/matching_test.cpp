@@ -59,11 +59,11 @@ TEST_CASE("Min-weight perfect matching equals brute force on random graphs", "[c
     const PerfectMatchingResult r = MinWeightPerfectMatching::solve(n, c);
     if (ref == kInf) {
       ++infeasible;
-      CHECK(r.status == MatchingStatus::infeasible);
+      CHECK(r.status == MatchingStatus::kInfeasible);
       CHECK(r.mate.empty());
       continue;
     }
-    REQUIRE(r.status == MatchingStatus::optimal);
+    REQUIRE(r.status == MatchingStatus::kOptimal);
     REQUIRE(r.mate.size() == static_cast<std::size_t>(n));
     double total = 0.0;
     for (int i = 0; i < n; ++i) {
@@ -81,11 +81,11 @@ TEST_CASE("Min-weight perfect matching equals brute force on random graphs", "[c
 }
 
 TEST_CASE("Min-weight perfect matching: edge cases and misuse", "[core][matching]") {
-  CHECK(MinWeightPerfectMatching::solve(0, {}).status == MatchingStatus::optimal);
+  CHECK(MinWeightPerfectMatching::solve(0, {}).status == MatchingStatus::kOptimal);
   const PerfectMatchingResult two = MinWeightPerfectMatching::solve(2, {0, 5, 5, 0});
   CHECK(two.cost == 5.0);
   CHECK(two.mate == std::vector<int>{1, 0});
-  CHECK(MinWeightPerfectMatching::solve(2, {0, kInf, kInf, 0}).status == MatchingStatus::infeasible);
+  CHECK(MinWeightPerfectMatching::solve(2, {0, kInf, kInf, 0}).status == MatchingStatus::kInfeasible);
   // Negative costs are allowed.
   CHECK(MinWeightPerfectMatching::solve(4, {0, -1, 3, 3, -1, 0, 3, 3, 3, 3, 0, -2, 3, 3, -2, 0}).cost == -3.0);
   CHECK_THROWS_AS(MinWeightPerfectMatching::solve(3, std::vector<double>(9, 1.0)), MatchingError);

@@ -41,7 +41,7 @@ TEST_CASE("lazy MILP with 20% of the motions failing", "[core][milp][lazy]") {
       const core::Problem p = instance(n, seed, seed % 2 == 0);
       for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
         if (core::spaceInfeasibility(p, space)) continue;
-        INFO("n = " << n << ", seed " << seed << ", " << core::planSpaceName(space));
+        INFO("n = " << n << ", seed " << seed << ", " << duet::toString(space));
         const test::FailingOracle::Options fo{.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)};
         test::FailingOracle ref_oracle(p, fo);
         const Outcome ref = run(p, "exhaustive", space, core::Evaluation::kEager, &ref_oracle);
@@ -70,14 +70,14 @@ TEST_CASE("the compact MTZ model has the same optimum", "[core][milp]") {
       const core::Problem p = instance(n, seed, seed == 2);
       for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
         if (core::spaceInfeasibility(p, space)) continue;
-        INFO("n = " << n << ", seed " << seed << ", " << core::planSpaceName(space));
+        INFO("n = " << n << ", seed " << seed << ", " << duet::toString(space));
         core::StraightLineOracle oracle(p);
         core::MotionCosts costs(oracle, core::CostMode::kPlanned);
         const core::RearrangementMilp m = core::buildRearrangementMilp(costs, space, core::SubtourFormulation::kCompactMtz);
         REQUIRE(m.infeasible.empty());
         milp::MipSolver solver;
         const milp::MipResult r = solver.solve(m.model);
-        REQUIRE(r.status == milp::MipStatus::optimal);
+        REQUIRE(r.status == milp::MipStatus::kOptimal);
         CHECK(relClose(r.objective, bruteForceOptimum(p, space), 1e-7));
       }
     }

@@ -97,14 +97,14 @@ void battery(int n, std::uint64_t seed, bool split) {
   const core::Problem p = instance(n, seed, split);
   const double general_brute = n <= 6 ? bruteForceOptimum(p, PlanSpace::kGeneral) : kInf;
   for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
-    INFO("n = " << n << ", seed " << seed << ", split " << split << ", space " << core::planSpaceName(space));
+    INFO("n = " << n << ", seed " << seed << ", split " << split << ", space " << duet::toString(space));
     const bool infeasible = core::spaceInfeasibility(p, space).has_value();
     const Outcome ex = run(p, "exhaustive", space, core::Evaluation::kEager);
     if (infeasible) {
       // Every method says so with a clear status, eagerly and lazily.
       for (const char* m : {"exhaustive", "milp", "tom", "random"}) {
         for (auto e : {core::Evaluation::kEager, core::Evaluation::kLazy}) {
-          INFO(m << " " << core::evaluationName(e));
+          INFO(m << " " << duet::toString(e));
           const Outcome o = run(p, m, space, e);
           CHECK(o.result.status == SolveStatus::kInfeasible);
           CHECK(!o.result.message.empty());
@@ -143,7 +143,7 @@ void battery(int n, std::uint64_t seed, bool split) {
     for (const char* m : {"tom", "exhaustive", "milp", "random", "single"}) {
       for (auto e : {core::Evaluation::kEager, core::Evaluation::kLazy}) {
         if (std::string(m) == "milp" && e == core::Evaluation::kEager) continue;  // mi above
-        INFO(m << " " << core::evaluationName(e));
+        INFO(m << " " << duet::toString(e));
         const Outcome o = run(p, m, space, e);
         if (std::string(m) == "single") {
           bool one_arm = false;
@@ -241,7 +241,7 @@ TEST_CASE("lazy evaluation with 20% of the motions failing", "[core][rearrangeme
         const core::Problem p = instance(n, seed, split);
         for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
           if (core::spaceInfeasibility(p, space)) continue;
-          INFO("n = " << n << ", seed " << seed << ", split " << split << ", " << core::planSpaceName(space));
+          INFO("n = " << n << ", seed " << seed << ", split " << split << ", " << duet::toString(space));
           // Reference: the eager exhaustive optimum over the plans that avoid every failure.
           test::FailingOracle ref_oracle(p, {.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)});
           const Outcome ref = run(p, "exhaustive", space, core::Evaluation::kEager, &ref_oracle);

@@ -80,7 +80,7 @@ TEST_CASE("every method stops at a deadline within about one query", "[core][ter
   const core::Problem p = instance(8);
   for (const char* name : {"tom", "exhaustive", "milp", "random", "single"}) {
     for (const core::Evaluation ev : {core::Evaluation::kEager, core::Evaluation::kLazy}) {
-      INFO(name << " " << core::evaluationName(ev));
+      INFO(name << " " << duet::toString(ev));
       SlowOracle oracle(p, 0.02);  // 8 objects: thousands of queries, far more than 0.3 s
       auto method = core::makeMethod(name, 1);
       const auto t0 = Clock::now();

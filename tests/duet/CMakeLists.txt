@@ -3,8 +3,10 @@
 add_executable(duet_tests
   facade_test.cpp
   facade_termination_test.cpp
+  enum_names_test.cpp
 )
-target_link_libraries(duet_tests PRIVATE duet_facade Catch2::Catch2WithMain)
+# enum_names_test.cpp reads the name tables of every module's printed enums.
+target_link_libraries(duet_tests PRIVATE duet_facade duet_planners duet_geometry Catch2::Catch2WithMain)
 target_compile_definitions(duet_tests PRIVATE
   DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   DUET_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -37,7 +37,7 @@ TEST_CASE("facade solve on a Kuka problem stops at the time limit", "[duet][term
     request.time_limit_s = 5.0;
     duet::SolveReport report;
     const double wall = secondsOf([&] { report = duet::solve(kuka6(), request); });
-    INFO("wall " << wall << " s, status " << duet::core::solveStatusName(report.result.status) << ", queries "
+    INFO("wall " << wall << " s, status " << duet::toString(report.result.status) << ", queries "
                  << report.result.planner_queries);
     CHECK(wall <= 5.0 + 1.0);
     // Both need far more than 5 s of dRRT* queries on this instance.

@@ -54,7 +54,7 @@ TEST_CASE("facade solve on picker-6 equals the command's earlier output", "[duet
       {"single", duet::core::Evaluation::kEager, 4.740361371839479, 96, 6},
   };
   for (const Expected& e : expected) {
-    INFO(e.method << " " << duet::core::evaluationName(e.evaluation));
+    INFO(e.method << " " << duet::toString(e.evaluation));
     duet::SolveRequest request;
     request.method = e.method;
     request.evaluation = e.evaluation;

@@ -11,7 +11,7 @@ int main() {
   request.method = "exhaustive";
   request.termination = duet::Termination::onCancel(&duet::interruptFlag());
   const duet::SolveReport report = duet::solve(problem, request);
-  std::printf("%s, cost %.6f, %lld queries\n", duet::core::solveStatusName(report.result.status),
+  std::printf("%s, cost %.6f, %lld queries\n", duet::toString(report.result.status).data(),
               report.result.cost, static_cast<long long>(report.result.planner_queries));
   if (report.result.has_plan && report.check.valid())
     duet::writeSolution("plan.json", report.solution, problem);

@@ -66,8 +66,8 @@ TEST_CASE("closest approach: only the common time interval counts", "[geometry][
   // a at t in [1, 1.5] is at x in [2, 3]: distance min 1 at t = 1.
   CHECK(r.distance == Approx(1.0));
   CHECK(r.time == Approx(1.0));
-  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 0, 1}, {{0, 0}, {1, 0}, 2, 3}), std::invalid_argument);
-  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 1, 0}, {{0, 0}, {1, 0}, 0, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 0, 1}, {{0, 0}, {1, 0}, 2, 3}), duet::geometry::GeometryError);
+  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 1, 0}, {{0, 0}, {1, 0}, 0, 1}), duet::geometry::GeometryError);
 }
 
 TEST_CASE("segment distances and polygons", "[geometry][closest-approach]") {

@@ -38,12 +38,12 @@ ReferenceResult reference(const CostMatrix& c, int start) {
 /// The result is consistent: status against the reference, a Hamiltonian cycle
 /// starting at `start` whose recomputed length is the reported one and the optimum.
 void checkAgainstReference(const CostMatrix& c, const TspResult& r, const ReferenceResult& ref, int start) {
-  if (ref.status == ReferenceStatus::infeasible) {
-    REQUIRE(r.status == TspStatus::infeasible);
+  if (ref.status == ReferenceStatus::kInfeasible) {
+    REQUIRE(r.status == TspStatus::kInfeasible);
     CHECK(r.tour.empty());
     return;
   }
-  REQUIRE(r.status == TspStatus::optimal);
+  REQUIRE(r.status == TspStatus::kOptimal);
   REQUIRE(isHamiltonianCycle(c.size(), r.tour));
   CHECK(r.tour[0] == start);
   CHECK(tourLength(c, r.tour) == r.length);
@@ -78,9 +78,9 @@ void solveTsplib(const std::string& dir, const std::string& name, const std::str
   TspSolver::Options o;
   o.time_limit_s = 600;
   const TspResult r = TspSolver::solve(p.cost, o);
-  INFO(name << ": " << toString(r.status) << " length " << r.length << " bound " << r.bound << " nodes "
+  INFO(name << ": " << duet::toString(r.status) << " length " << r.length << " bound " << r.bound << " nodes "
             << r.stats.nodes << " time " << r.stats.time_s << " s");
-  REQUIRE(r.status == TspStatus::optimal);
+  REQUIRE(r.status == TspStatus::kOptimal);
   REQUIRE(isHamiltonianCycle(p.dimension, r.tour));
   CHECK(tourLength(p.cost, r.tour) == r.length);
   CHECK(r.length == optima.at(name).second);
@@ -100,13 +100,13 @@ TEST_CASE("TspSolver: random ATSPs of 4-12 nodes through branch-and-cut match br
     const int start = trial % n;
     INFO("trial " << trial << " n " << n << " kind " << kind << " forbid " << forbid);
     const ReferenceResult ref = reference(c, start);
-    if (ref.status == ReferenceStatus::infeasible) ++infeasible;
+    if (ref.status == ReferenceStatus::kInfeasible) ++infeasible;
     TspSolver::Options o;
     o.start = start;
     o.exact_max_nodes = 0;  // force branch-and-cut (n > 3)
     o.heuristic_time_s = 0.0;  // a weak start: the tree has to work
     checkAgainstReference(c, TspSolver::solve(c, o), ref, start);
-    o.model = TspModel::asymmetric;
+    o.model = TspModel::kAsymmetric;
     o.heuristic_time_s = 0.01;
     checkAgainstReference(c, TspSolver::solve(c, o), ref, start);
     // default options (Held-Karp at this size)
@@ -126,7 +126,7 @@ TEST_CASE("TspSolver: random symmetric TSPs through the edge model match Held-Ka
     const CostMatrix c = testing::symmetrized(testing::randomAtsp(n, kind, forbid, rng));
     INFO("trial " << trial << " n " << n << " kind " << kind);
     const ReferenceResult ref = reference(c, 0);
-    for (const TspModel model : {TspModel::symmetric, TspModel::asymmetric}) {
+    for (const TspModel model : {TspModel::kSymmetric, TspModel::kAsymmetric}) {
       TspSolver::Options o;
       o.model = model;
       o.exact_max_nodes = 0;
@@ -139,7 +139,7 @@ TEST_CASE("TspSolver: random symmetric TSPs through the edge model match Held-Ka
 TEST_CASE("TspSolver: 1-3 nodes, structural infeasibility, non-integral costs", "[milp][tsp][exact]") {
   CostMatrix one(1);
   TspResult r = TspSolver::solve(one);
-  CHECK(r.status == TspStatus::optimal);
+  CHECK(r.status == TspStatus::kOptimal);
   CHECK(r.tour == Tour{0});
   CHECK(r.length == 0.0);
 
@@ -149,11 +149,11 @@ TEST_CASE("TspSolver: 1-3 nodes, structural infeasibility, non-integral costs", 
   TspSolver::Options o;
   o.start = 1;
   r = TspSolver::solve(two, o);
-  CHECK(r.status == TspStatus::optimal);
+  CHECK(r.status == TspStatus::kOptimal);
   CHECK(r.tour == Tour{1, 0});
   CHECK(r.length == 7.0);
   two(1, 0) = kForbidden;
-  CHECK(TspSolver::solve(two).status == TspStatus::infeasible);
+  CHECK(TspSolver::solve(two).status == TspStatus::kInfeasible);
 
   CostMatrix three(3, 1.0);
   three(0, 1) = 10;  // 0->1->2->0 costs 12, 0->2->1->0 costs 3
@@ -166,7 +166,7 @@ TEST_CASE("TspSolver: 1-3 nodes, structural infeasibility, non-integral costs", 
   CostMatrix c = testing::randomAtsp(20, 1, 0.0, rng);
   for (int j = 0; j < 20; ++j) c(7, j) = kForbidden;
   r = TspSolver::solve(c);
-  CHECK(r.status == TspStatus::infeasible);
+  CHECK(r.status == TspStatus::kInfeasible);
   CHECK(r.tour.empty());
 
   // fractional costs of 14 nodes through branch-and-cut, against Held-Karp
@@ -177,7 +177,7 @@ TEST_CASE("TspSolver: 1-3 nodes, structural infeasibility, non-integral costs", 
       if (i != j) f(i, j) = u(rng);
   const ReferenceResult ref = HeldKarp::solve(f);
   r = TspSolver::solve(f);
-  REQUIRE(r.status == TspStatus::optimal);
+  REQUIRE(r.status == TspStatus::kOptimal);
   REQUIRE(isHamiltonianCycle(14, r.tour));
   CHECK(r.length == Approx(ref.length).epsilon(1e-9));
 
@@ -185,7 +185,7 @@ TEST_CASE("TspSolver: 1-3 nodes, structural infeasibility, non-integral costs", 
   o.start = 5;
   CHECK_THROWS_AS(TspSolver::solve(three, o), ModelError);
   TspSolver::Options s;
-  s.model = TspModel::symmetric;
+  s.model = TspModel::kSymmetric;
   CHECK_THROWS_AS(TspSolver::solve(three, s), ModelError);
 }
 
@@ -196,14 +196,14 @@ TEST_CASE("TspSolver: time limit 0 returns the heuristic tour and a valid bound"
   o.time_limit_s = 0.0;
   const TspResult r = TspSolver::solve(c, o);
   const TspResult exact = TspSolver::solve(c);
-  REQUIRE(exact.status == TspStatus::optimal);
+  REQUIRE(exact.status == TspStatus::kOptimal);
   REQUIRE(isHamiltonianCycle(40, exact.tour));
-  if (r.status == TspStatus::time_limit) {
+  if (r.status == TspStatus::kTimeLimit) {
     REQUIRE(isHamiltonianCycle(40, r.tour));
     CHECK(r.bound <= exact.length);
     CHECK(r.length >= exact.length);
   } else {
-    CHECK(r.status == TspStatus::optimal);
+    CHECK(r.status == TspStatus::kOptimal);
     CHECK(r.length == exact.length);
   }
 }
@@ -213,16 +213,16 @@ TEST_CASE("TspSolver: a set cancel flag gives interrupted, an expired Terminatio
   std::mt19937 rng(11);
   const CostMatrix c = testing::randomAtsp(40, 1, 0.0, rng);
   const TspResult exact = TspSolver::solve(c);
-  REQUIRE(exact.status == TspStatus::optimal);
+  REQUIRE(exact.status == TspStatus::kOptimal);
   REQUIRE(exact.stats.method == "branch-and-cut-atsp");  // the heuristic alone does not prove this one
   duet::CancelFlag flag;
   flag.request();
-  for (const auto& [term, expected] : {std::pair{duet::Termination::onCancel(&flag), TspStatus::interrupted},
-                                       std::pair{duet::Termination::after(0.0), TspStatus::time_limit}}) {
+  for (const auto& [term, expected] : {std::pair{duet::Termination::onCancel(&flag), TspStatus::kInterrupted},
+                                       std::pair{duet::Termination::after(0.0), TspStatus::kTimeLimit}}) {
     TspSolver::Options o;
     o.termination = term;
     const TspResult r = TspSolver::solve(c, o);
-    INFO("status " << toString(r.status) << ", method " << r.stats.method);
+    INFO("status " << duet::toString(r.status) << ", method " << r.stats.method);
     CHECK(r.status == expected);
     REQUIRE(isHamiltonianCycle(40, r.tour));
     CHECK(r.length == tourLength(c, r.tour));
@@ -237,7 +237,7 @@ TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal to
   std::mt19937 rng(3);
   const CostMatrix c = testing::randomAtsp(8, 1, 0.2, rng);
   const ReferenceResult ref = HeldKarp::solve(c);
-  REQUIRE(ref.status == ReferenceStatus::optimal);
+  REQUIRE(ref.status == ReferenceStatus::kOptimal);
   const LpModel m = mtzModel(c);
   m.validate();
   // the optimal tour with u = position is feasible

@@ -49,7 +49,7 @@ TEST_CASE("DualSimplex: Netlib subset reaches the published optima", "[milp][sim
     DualSimplex s;
     s.load(lp);
     const LpResult r = s.solve();
-    REQUIRE(r.status == LpStatus::optimal);
+    REQUIRE(r.status == LpStatus::kOptimal);
     const double ref = optima.at(name);
     CHECK(std::abs(r.objective - ref) <= 1e-6 * std::max(1.0, std::abs(ref)));
     auto c = testing::checkOptimal(lp, r, 1e-6);

@@ -27,7 +27,7 @@ LpModel randomLp(std::mt19937_64& rng, int kind, int max_dim) {
   std::uniform_int_distribution<int> coef(-6, 6);
   const int m = dim(rng), n = dim(rng);
   LpModel lp;
-  lp.sense = u(rng) < 0.3 ? ObjSense::maximize : ObjSense::minimize;
+  lp.sense = u(rng) < 0.3 ? ObjSense::kMaximize : ObjSense::kMinimize;
   lp.offset = u(rng) < 0.5 ? 0.0 : std::round(10 * u(rng));
   lp.a.rows = m;
   lp.row_lower.assign(m, -kInf);
@@ -79,24 +79,24 @@ void solveAndCheck(const LpModel& lp, DualSimplex::Options opt, Tally& tally, in
   DualSimplex s(std::move(opt));
   s.load(lp);
   const LpResult r = s.solve();
-  INFO("instance " << id << " status " << toString(r.status) << " rows " << lp.numRows() << " cols "
+  INFO("instance " << id << " status " << duet::toString(r.status) << " rows " << lp.numRows() << " cols "
                    << lp.numCols());
   switch (r.status) {
-    case LpStatus::optimal: {
+    case LpStatus::kOptimal: {
       auto c = checkOptimal(lp, r);
       INFO(c.why);
       CHECK(c.ok);
       ++tally.optimal;
       break;
     }
-    case LpStatus::infeasible: {
+    case LpStatus::kInfeasible: {
       auto c = checkInfeasible(lp, r);
       INFO(c.why);
       CHECK(c.ok);
       ++tally.infeasible;
       break;
     }
-    case LpStatus::unbounded: {
+    case LpStatus::kUnbounded: {
       auto c = checkUnbounded(lp, r);
       INFO(c.why);
       CHECK(c.ok);
@@ -104,7 +104,7 @@ void solveAndCheck(const LpModel& lp, DualSimplex::Options opt, Tally& tally, in
       break;
     }
     default:
-      FAIL("unexpected status " << toString(r.status));
+      FAIL("unexpected status " << duet::toString(r.status));
   }
 }
 
@@ -113,7 +113,7 @@ void solveAndCheck(const LpModel& lp, DualSimplex::Options opt, Tally& tally, in
 TEST_CASE("DualSimplex: hand-made LP with known optimum", "[milp][simplex]") {
   // max 3x + 2y s.t. x + y <= 4, x + 3y <= 6, x <= 3, x,y >= 0: optimum (3,1), 11
   LpModel lp;
-  lp.sense = ObjSense::maximize;
+  lp.sense = ObjSense::kMaximize;
   lp.a.rows = 2;
   lp.row_lower = {-kInf, -kInf};
   lp.row_upper = {4, 6};
@@ -124,7 +124,7 @@ TEST_CASE("DualSimplex: hand-made LP with known optimum", "[milp][simplex]") {
   DualSimplex s;
   s.load(lp);
   auto r = s.solve();
-  REQUIRE(r.status == LpStatus::optimal);
+  REQUIRE(r.status == LpStatus::kOptimal);
   CHECK(r.objective == Approx(11.0));
   CHECK(r.solution.x[0] == Approx(3.0));
   CHECK(r.solution.x[1] == Approx(1.0));
@@ -147,7 +147,7 @@ TEST_CASE("DualSimplex: infeasible and unbounded hand-made LPs", "[milp][simplex
     DualSimplex s;
     s.load(lp);
     auto r = s.solve();
-    REQUIRE(r.status == LpStatus::infeasible);
+    REQUIRE(r.status == LpStatus::kInfeasible);
     auto c = checkInfeasible(lp, r);
     INFO(c.why);
     CHECK(c.ok);
@@ -163,7 +163,7 @@ TEST_CASE("DualSimplex: infeasible and unbounded hand-made LPs", "[milp][simplex
     DualSimplex s;
     s.load(lp);
     auto r = s.solve();
-    REQUIRE(r.status == LpStatus::unbounded);
+    REQUIRE(r.status == LpStatus::kUnbounded);
     auto c = checkUnbounded(lp, r);
     INFO(c.why);
     CHECK(c.ok);
@@ -174,7 +174,7 @@ TEST_CASE("DualSimplex: infeasible and unbounded hand-made LPs", "[milp][simplex
     DualSimplex s;
     s.load(lp);
     auto r = s.solve();
-    REQUIRE(r.status == LpStatus::optimal);
+    REQUIRE(r.status == LpStatus::kOptimal);
     CHECK(checkOptimal(lp, r).ok);
   }
 }
@@ -188,7 +188,7 @@ TEST_CASE("DualSimplex: random LP battery verified by certificates", "[milp][sim
       LpModel lp = randomLp(rng, kind, kind == 3 ? 25 : 15);
       auto opt = quiet();
       // vary the engine settings across the battery
-      opt.pricing = rep % 3 == 0 ? DualPricing::steepest_edge : (rep % 3 == 1 ? DualPricing::devex : DualPricing::dantzig);
+      opt.pricing = rep % 3 == 0 ? DualPricing::kSteepestEdge : (rep % 3 == 1 ? DualPricing::kDevex : DualPricing::kDantzig);
       opt.scaling = rep % 4 != 3;
       opt.perturbation = rep % 5 != 4;
       opt.refactor_interval = rep % 2 == 0 ? 100 : 3;
@@ -242,7 +242,7 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
   DualSimplex s;
   s.load(lp);
   auto cold = s.solve();
-  REQUIRE(cold.status == LpStatus::optimal);
+  REQUIRE(cold.status == LpStatus::kOptimal);
   REQUIRE(checkOptimal(lp, cold).ok);
   INFO("cold iterations " << cold.iterations);
   REQUIRE(cold.iterations >= 30);
@@ -261,7 +261,7 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
     REQUIRE(!cols.empty());
     s.addRow(-kInf, act - 0.5, cols, vals);
     auto warm = s.solve();
-    REQUIRE(warm.status == LpStatus::optimal);
+    REQUIRE(warm.status == LpStatus::kOptimal);
     auto c = checkOptimal(s.model(), warm);
     INFO(c.why);
     CHECK(c.ok);
@@ -269,7 +269,7 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
     DualSimplex fresh;
     fresh.load(s.model());
     auto ref = fresh.solve();
-    REQUIRE(ref.status == LpStatus::optimal);
+    REQUIRE(ref.status == LpStatus::kOptimal);
     CHECK(warm.objective == Approx(ref.objective).epsilon(1e-8));
     INFO("warm iterations " << warm.iterations << " cold of modified " << ref.iterations);
     CHECK(warm.iterations * 3 <= cold.iterations);
@@ -281,7 +281,7 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
     REQUIRE(j >= 0);
     s.setColBounds(j, 0, std::floor(cold.solution.x[j]));
     auto warm = s.solve();
-    REQUIRE(warm.status == LpStatus::optimal);
+    REQUIRE(warm.status == LpStatus::kOptimal);
     auto c = checkOptimal(s.model(), warm);
     INFO(c.why);
     CHECK(c.ok);
@@ -291,7 +291,7 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
   SECTION("changed cost: primal simplex from the old basis") {
     s.setCost(0, lp.cost[0] - 7.0);
     auto warm = s.solve();
-    REQUIRE(warm.status == LpStatus::optimal);
+    REQUIRE(warm.status == LpStatus::kOptimal);
     auto c = checkOptimal(s.model(), warm);
     INFO(c.why);
     CHECK(c.ok);
@@ -302,19 +302,19 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
     const double vals[] = {1.0, -2.0, 1.0};
     s.addColumn(-30.0, 0, 5, rows, vals);
     auto r1 = s.solve();
-    REQUIRE(r1.status == LpStatus::optimal);
+    REQUIRE(r1.status == LpStatus::kOptimal);
     CHECK(checkOptimal(s.model(), r1).ok);
     const int del[] = {3, 7};
     s.deleteRows(del);
     auto r2 = s.solve();
-    REQUIRE(r2.status == LpStatus::optimal);
+    REQUIRE(r2.status == LpStatus::kOptimal);
     CHECK(checkOptimal(s.model(), r2).ok);
     // basis round trip: a fresh solver given this basis needs no iterations
     DualSimplex t;
     t.load(s.model());
     t.setBasis(s.basis());
     auto r3 = t.solve();
-    REQUIRE(r3.status == LpStatus::optimal);
+    REQUIRE(r3.status == LpStatus::kOptimal);
     CHECK(r3.objective == Approx(r2.objective).epsilon(1e-9));
     CHECK(r3.iterations == 0);
   }
@@ -326,7 +326,7 @@ TEST_CASE("DualSimplex: tableau rows and basis solves satisfy B^-1 B = I", "[mil
   DualSimplex s;
   s.load(lp);
   auto r = s.solve();
-  REQUIRE(r.status == LpStatus::optimal);
+  REQUIRE(r.status == LpStatus::kOptimal);
   const auto head = s.basicVariables();
   const int n = lp.numCols(), m = lp.numRows();
   // The tableau row of position p, applied to the point (x; A x), gives 0.
@@ -352,8 +352,8 @@ TEST_CASE("DualSimplex: tableau rows and basis solves satisfy B^-1 B = I", "[mil
   // basis header: solveBasis either refuses (no factorised basis) or solves B w = rhs
   // for the basis now in basicVariables().
   Basis slack;
-  slack.col_status.assign(static_cast<std::size_t>(n), VarStatus::at_lower);
-  slack.row_status.assign(static_cast<std::size_t>(m), VarStatus::basic);
+  slack.col_status.assign(static_cast<std::size_t>(n), VarStatus::kAtLower);
+  slack.row_status.assign(static_cast<std::size_t>(m), VarStatus::kBasic);
   s.setBasis(slack);
   const auto head2 = s.basicVariables();
   std::vector<double> rhs(static_cast<std::size_t>(m));
@@ -388,7 +388,7 @@ TEST_CASE("DualSimplex: limits and misuse", "[milp][simplex]") {
   DualSimplex s(o);
   s.load(lp);
   auto r = s.solve();
-  CHECK(r.status == LpStatus::iteration_limit);
+  CHECK(r.status == LpStatus::kIterationLimit);
   CHECK(r.iterations <= 6);
   DualSimplex none;
   CHECK_THROWS_AS(none.solve(), ModelError);
@@ -431,7 +431,7 @@ TEST_CASE("DualSimplex: warm-start sequences with kept factorisations give certi
           else lo = std::min(up, std::max(lo, v));
         }
         s.setColBounds(j, lo, up);
-      } else if (t < 0.6 && n > 0 && last.status == LpStatus::optimal) {
+      } else if (t < 0.6 && n > 0 && last.status == LpStatus::kOptimal) {
         // a cut through (or just beyond) the last optimum
         std::vector<int> cols;
         std::vector<double> vals;
@@ -466,30 +466,30 @@ TEST_CASE("DualSimplex: warm-start sequences with kept factorisations give certi
         s.options().iteration_limit = 1 + static_cast<int>(u(rng) * 4);
         const LpResult part = s.solve();
         s.options().iteration_limit = INT64_MAX;
-        if (part.status == LpStatus::iteration_limit) ++limited;
+        if (part.status == LpStatus::kIterationLimit) ++limited;
       }
       last = s.solve();
       DualSimplex fresh;
       fresh.load(s.model());
       const LpResult ref = fresh.solve();
-      INFO("instance " << inst << " step " << step << " warm " << toString(last.status) << " fresh "
-                       << toString(ref.status));
+      INFO("instance " << inst << " step " << step << " warm " << duet::toString(last.status) << " fresh "
+                       << duet::toString(ref.status));
       REQUIRE(last.status == ref.status);
-      if (last.status == LpStatus::optimal) {
+      if (last.status == LpStatus::kOptimal) {
         const auto c = checkOptimal(s.model(), last);
         INFO(c.why);
         CHECK(c.ok);
         CHECK(last.objective == Approx(ref.objective).epsilon(1e-7).margin(1e-7));
-      } else if (last.status == LpStatus::infeasible) {
+      } else if (last.status == LpStatus::kInfeasible) {
         const auto c = checkInfeasible(s.model(), last);
         INFO(c.why);
         CHECK(c.ok);
-      } else if (last.status == LpStatus::unbounded) {
+      } else if (last.status == LpStatus::kUnbounded) {
         const auto c = checkUnbounded(s.model(), last);
         INFO(c.why);
         CHECK(c.ok);
       } else {
-        FAIL("unexpected status " << toString(last.status));
+        FAIL("unexpected status " << duet::toString(last.status));
       }
       ++certified;
     }

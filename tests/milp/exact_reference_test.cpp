@@ -26,7 +26,7 @@ TEST_CASE("Held-Karp reproduces published optima", "[milp][tsp][reference]") {
     INFO(c.file);
     const TsplibProblem p = readTsplib(path.string());
     const ReferenceResult r = HeldKarp::solve(p.cost, {.start = 3});
-    REQUIRE(r.status == ReferenceStatus::optimal);
+    REQUIRE(r.status == ReferenceStatus::kOptimal);
     CHECK(r.length == c.optimum);
     CHECK(isHamiltonianCycle(p.dimension, r.tour));
     CHECK(r.tour.front() == 3);
@@ -48,7 +48,7 @@ TEST_CASE("Held-Karp agrees with brute force on random ATSPs", "[milp][tsp][refe
     const ReferenceResult hk = HeldKarp::solve(c, {.start = start});
     const ReferenceResult bf = BruteForceTsp::solve(c, {.start = start});
     REQUIRE(hk.status == bf.status);
-    if (bf.status == ReferenceStatus::infeasible) {
+    if (bf.status == ReferenceStatus::kInfeasible) {
       ++infeasible;
       CHECK(hk.tour.empty());
       continue;
@@ -72,7 +72,7 @@ TEST_CASE("Exact references: small cases and misuse", "[milp][tsp][reference]") 
   CHECK(HeldKarp::solve(two).length == 7.0);
   CHECK(BruteForceTsp::solve(two, {.start = 1}).tour == Tour{1, 0});
   two(1, 0) = kForbidden;
-  CHECK(HeldKarp::solve(two).status == ReferenceStatus::infeasible);
+  CHECK(HeldKarp::solve(two).status == ReferenceStatus::kInfeasible);
   CHECK_THROWS_AS(HeldKarp::solve(CostMatrix(21)), ModelError);
   CHECK_THROWS_AS(BruteForceTsp::solve(CostMatrix(11)), ModelError);
   CHECK_THROWS_AS(HeldKarp::solve(CostMatrix(3), {.start = 3}), ModelError);

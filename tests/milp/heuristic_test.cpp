@@ -44,10 +44,10 @@ TEST_CASE("Assignment: optimum, dual certificate and infeasibility against brute
     const double ref = bruteForceAssignment(c);
     if (ref == kForbidden) {
       ++infeasible;
-      CHECK(r.status == AssignmentStatus::infeasible);
+      CHECK(r.status == AssignmentStatus::kInfeasible);
       continue;
     }
-    REQUIRE(r.status == AssignmentStatus::optimal);
+    REQUIRE(r.status == AssignmentStatus::kOptimal);
     CHECK(r.cost == ref);
     // Certificate: a derangement, reduced costs >= 0 on finite arcs, 0 on the cover.
     std::vector<char> hit(static_cast<std::size_t>(n), 0);
@@ -86,15 +86,15 @@ TEST_CASE("Heuristic tours on random ATSPs are valid and never below Held-Karp",
     const ReferenceResult hk = HeldKarp::solve(c, {.start = start});
     const AtspHeuristic::Result h =
         AtspHeuristic::solve(c, {.start = start, .time_limit_s = 60.0, .max_kicks = 300, .seed = 3, .exact_max_nodes = exact_max_nodes});
-    if (hk.status == ReferenceStatus::infeasible) {
-      CHECK(h.status != HeuristicStatus::tour_found);
+    if (hk.status == ReferenceStatus::kInfeasible) {
+      CHECK(h.status != HeuristicStatus::kTourFound);
       CHECK(h.length == kForbidden);
       continue;
     }
     ++feasible;
-    CHECK(h.status != HeuristicStatus::infeasible);  // "infeasible" must be a proof
+    CHECK(h.status != HeuristicStatus::kInfeasible);  // "infeasible" must be a proof
     CHECK(h.ap_bound <= hk.length);
-    if (h.status != HeuristicStatus::tour_found) continue;
+    if (h.status != HeuristicStatus::kTourFound) continue;
     REQUIRE(isHamiltonianCycle(n, h.tour));
     CHECK(h.tour.front() == start);
     CHECK(tourLength(c, h.tour) == h.length);
@@ -123,7 +123,7 @@ TEST_CASE("Heuristic on TSPLIB: valid tours, bounds around the published optimum
     INFO(cs.file);
     const TsplibProblem p = readTsplib(path.string());
     const auto h = AtspHeuristic::solve(p.cost, {.start = 1, .time_limit_s = 60.0, .max_kicks = 200});
-    REQUIRE(h.status == HeuristicStatus::tour_found);
+    REQUIRE(h.status == HeuristicStatus::kTourFound);
     CHECK(isHamiltonianCycle(p.dimension, h.tour));
     CHECK(h.tour.front() == 1);
     CHECK(tourLength(p.cost, h.tour) == h.length);
@@ -147,11 +147,11 @@ TEST_CASE("Heuristic: tiny instances and misuse", "[milp][tsp][heuristic]") {
   three(0, 1) = kForbidden;
   three(1, 2) = 5.0;
   const auto r3 = AtspHeuristic::solve(three, {.start = 2});
-  CHECK(r3.status == HeuristicStatus::tour_found);
+  CHECK(r3.status == HeuristicStatus::kTourFound);
   CHECK(r3.length == 3.0);  // 2 -> 1 -> 0 -> 2
   CHECK(r3.tour == Tour{2, 1, 0});
   CostMatrix none(4, kForbidden);
-  CHECK(AtspHeuristic::solve(none).status == HeuristicStatus::infeasible);
+  CHECK(AtspHeuristic::solve(none).status == HeuristicStatus::kInfeasible);
   CHECK_THROWS_AS(AtspHeuristic::solve(CostMatrix(0)), ModelError);
   CHECK_THROWS_AS(AtspHeuristic::solve(CostMatrix(4), {.start = 4}), ModelError);
   CHECK_THROWS_AS(AtspHeuristic::solve(CostMatrix(4), {.candidates = 0}), ModelError);
@@ -173,7 +173,7 @@ TEST_CASE("Heuristic: a set cancel flag stops the kicks, the local-search tour i
   flag.request();
   const auto stopped = AtspHeuristic::solve(c, o);
   CHECK(stopped.kicks == 0);
-  REQUIRE(stopped.status == HeuristicStatus::tour_found);
+  REQUIRE(stopped.status == HeuristicStatus::kTourFound);
   CHECK(isHamiltonianCycle(60, stopped.tour));
   CHECK(stopped.length == tourLength(c, stopped.tour));
   CHECK(stopped.length >= free_run.length);

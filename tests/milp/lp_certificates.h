@@ -33,7 +33,7 @@ inline Check checkOptimal(const LpModel& m, const LpResult& r, double tol = 1e-6
     c.fail("sizes");
     return c;
   }
-  const double sg = m.sense == ObjSense::maximize ? -1.0 : 1.0;
+  const double sg = m.sense == ObjSense::kMaximize ? -1.0 : 1.0;
   auto act = m.rowActivity(s.x);
   auto feas = [&](double v, double lo, double up) {
     return v >= lo - tol * (1 + std::abs(lo)) && v <= up + tol * (1 + std::abs(up));
@@ -146,7 +146,7 @@ inline Check checkUnbounded(const LpModel& m, const LpResult& r, double tol = 1e
   }
   double cr = 0.0;
   for (int j = 0; j < n; ++j) cr += m.cost[j] * ray[j];
-  if (m.sense == ObjSense::maximize) cr = -cr;
+  if (m.sense == ObjSense::kMaximize) cr = -cr;
   if (!(cr < -1e-9 * rmax)) c.fail("ray does not improve the objective");
   // and the point is feasible
   const auto& x = r.solution.x;

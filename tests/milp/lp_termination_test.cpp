@@ -1,6 +1,6 @@
 // The dual simplex and solveLp stop at the caller's Termination (deadline or
 // cancel flag, duet/base/termination.h): a deadline ends the solve with
-// LpStatus::time_limit, the cancel flag with LpStatus::interrupted, whichever
+// LpStatus::kTimeLimit, the cancel flag with LpStatus::kInterrupted, whichever
 // comes first, within a few simplex iterations.
 //
 // The timed cases use dfl001 from the shared Netlib data (skipped when it is
@@ -68,7 +68,7 @@ TEST_CASE("DualSimplex: an expired deadline gives time_limit, a set cancel flag 
   {
     DualSimplex ds;
     ds.load(lp);
-    REQUIRE(ds.solve().status == LpStatus::optimal);  // the model solves without a limit
+    REQUIRE(ds.solve().status == LpStatus::kOptimal);  // the model solves without a limit
   }
   SECTION("deadline") {
     DualSimplex::Options o;
@@ -76,7 +76,7 @@ TEST_CASE("DualSimplex: an expired deadline gives time_limit, a set cancel flag 
     DualSimplex ds(o);
     ds.load(lp);
     const LpResult r = ds.solve();
-    CHECK(r.status == LpStatus::time_limit);
+    CHECK(r.status == LpStatus::kTimeLimit);
     CHECK(r.iterations == 0);
   }
   SECTION("cancel flag, also past the deadline") {
@@ -88,7 +88,7 @@ TEST_CASE("DualSimplex: an expired deadline gives time_limit, a set cancel flag 
       DualSimplex ds(o);
       ds.load(lp);
       const LpResult r = ds.solve();
-      CHECK(r.status == LpStatus::interrupted);
+      CHECK(r.status == LpStatus::kInterrupted);
       CHECK(r.iterations == 0);
     }
   }
@@ -100,7 +100,7 @@ TEST_CASE("DualSimplex: an expired deadline gives time_limit, a set cancel flag 
     with.load(lp);
     without.load(lp);
     const LpResult a = with.solve(), b = without.solve();
-    CHECK(a.status == LpStatus::optimal);
+    CHECK(a.status == LpStatus::kOptimal);
     CHECK(a.iterations == b.iterations);
     CHECK(a.objective == b.objective);
   }
@@ -112,14 +112,14 @@ TEST_CASE("solveLp: the Termination stops presolve, the reduced solve and the cl
     INFO("presolve " << presolve);
     LpSolveOptions o;
     o.presolve = presolve;
-    REQUIRE(solveLp(lp, o).lp.status == LpStatus::optimal);
+    REQUIRE(solveLp(lp, o).lp.status == LpStatus::kOptimal);
     o.simplex.termination = duet::Termination::after(0.0);
-    CHECK(solveLp(lp, o).lp.status == LpStatus::time_limit);
+    CHECK(solveLp(lp, o).lp.status == LpStatus::kTimeLimit);
     duet::CancelFlag flag;
     flag.request();
     o.simplex.termination = duet::Termination::after(0.0, &flag);
     const LpSolveResult r = solveLp(lp, o);
-    CHECK(r.lp.status == LpStatus::interrupted);
+    CHECK(r.lp.status == LpStatus::kInterrupted);
     CHECK(r.lp.iterations == 0);
   }
 }
@@ -132,8 +132,8 @@ TEST_CASE("solveLp on dfl001: a 1 s deadline ends it with time_limit in < 2 s", 
   const auto t0 = Clock::now();
   const LpSolveResult r = solveLp(*model, o);
   const double wall = secondsSince(t0);
-  INFO("status " << toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall << " s");
-  CHECK(r.lp.status == LpStatus::time_limit);
+  INFO("status " << duet::toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall << " s");
+  CHECK(r.lp.status == LpStatus::kTimeLimit);
   CHECK(r.lp.iterations > 0);
   CHECK(wall >= 1.0);
   CHECK(wall < 2.0);
@@ -157,8 +157,8 @@ TEST_CASE("solveLp on dfl001: a cancel flag set from another thread after 0.3 s 
     const LpSolveResult r = solveLp(*model, o);
     const double wall = secondsSince(t0);
     canceller.join();
-    INFO("status " << toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall << " s");
-    CHECK(r.lp.status == LpStatus::interrupted);
+    INFO("status " << duet::toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall << " s");
+    CHECK(r.lp.status == LpStatus::kInterrupted);
     CHECK(wall >= 0.3);
     CHECK(wall < 1.5);
   }

@@ -86,8 +86,8 @@ double worstSlack(const LpModel& m, const Cut& cut) {
     DualSimplex s;
     s.load(lp);
     const LpResult r = s.solve();
-    if (r.status == LpStatus::infeasible) continue;
-    REQUIRE(r.status == LpStatus::optimal);
+    if (r.status == LpStatus::kInfeasible) continue;
+    REQUIRE(r.status == LpStatus::kOptimal);
     worst = std::min(worst, r.objective - cut.rhs);
   }
   return worst;
@@ -122,7 +122,7 @@ void checkCutRounds(const LpModel& m, int arcs, int rounds, CutCounts& n, const 
     DualSimplex s;
     s.load(lp);
     const LpResult r = s.solve();
-    if (r.status != LpStatus::optimal) return;
+    if (r.status != LpStatus::kOptimal) return;
     const std::vector<double>& x = r.solution.x;
     std::vector<Cut> cuts;
     for (int i = 0; i < m.numRows(); ++i) {

@@ -74,7 +74,7 @@ void solveMiplib(const std::string& name, double time_limit_s) {
   MipSolver solver(o);
   const MipResult r = solver.solve(model);
   const double tol = 1e-6 * std::max(1.0, std::abs(opt));
-  INFO(name << ": status " << toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
+  INFO(name << ": status " << duet::toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
             << ", optimum " << opt << ", nodes " << r.nodes << ", " << r.time_s << " s");
   if (r.has_solution) {
     CHECK(feasible(model, r.x, 1e-6));
@@ -83,12 +83,12 @@ void solveMiplib(const std::string& name, double time_limit_s) {
   }
   CHECK(r.bound <= opt + tol);  // the bound is valid
   if (must_solve) {
-    REQUIRE(r.status == MipStatus::optimal);
+    REQUIRE(r.status == MipStatus::kOptimal);
     CHECK(std::abs(r.objective - opt) <= tol);
   } else {
-    CHECK((r.status == MipStatus::optimal || r.status == MipStatus::time_limit));
-    if (r.status == MipStatus::optimal) CHECK(std::abs(r.objective - opt) <= tol);
-    WARN(name << " (not in cbc-solved.tsv): " << toString(r.status) << ", gap " << 100.0 * r.gap << "% after "
+    CHECK((r.status == MipStatus::kOptimal || r.status == MipStatus::kTimeLimit));
+    if (r.status == MipStatus::kOptimal) CHECK(std::abs(r.objective - opt) <= tol);
+    WARN(name << " (not in cbc-solved.tsv): " << duet::toString(r.status) << ", gap " << 100.0 * r.gap << "% after "
               << r.time_s << " s, " << r.nodes << " nodes");
   }
 }
@@ -112,9 +112,9 @@ void stopMiplib(const std::string& name) {
   o.termination = duet::Termination::after(limit);
   const MipResult r = MipSolver(o).solve(model);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  INFO(name << ": status " << toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
+  INFO(name << ": status " << duet::toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
             << ", nodes " << r.nodes << ", " << elapsed << " s");
-  CHECK(r.status == MipStatus::time_limit);
+  CHECK(r.status == MipStatus::kTimeLimit);
   CHECK(elapsed < limit + 1.0);
   const double tol = 1e-6 * std::max(1.0, std::abs(opt));
   REQUIRE(r.has_solution);

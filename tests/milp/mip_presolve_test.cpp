@@ -95,8 +95,8 @@ double fixedValue(const LpModel& m, const std::vector<int>& bin, long mask) {
   DualSimplex s;
   s.load(lp);
   const LpResult r = s.solve();
-  if (r.status == LpStatus::infeasible) return kInf;
-  REQUIRE(r.status == LpStatus::optimal);
+  if (r.status == LpStatus::kInfeasible) return kInf;
+  REQUIRE(r.status == LpStatus::kOptimal);
   return r.objective;
 }
 

@@ -47,7 +47,7 @@ std::optional<double> bruteForce(const LpModel& m) {
     if (m.is_integer[j]) ints.push_back(j);
     else cont = j;
   }
-  const double sgn = m.sense == ObjSense::maximize ? -1.0 : 1.0;
+  const double sgn = m.sense == ObjSense::kMaximize ? -1.0 : 1.0;
   std::vector<double> x(static_cast<std::size_t>(n), 0.0);
   for (int j : ints) x[j] = m.col_lower[j];
   std::optional<double> best;
@@ -135,7 +135,7 @@ LpModel randomKnapsack(std::mt19937& rng) {
   for (double& x : c) x = v(rng);
   return fromDense(A, lo, up, c, std::vector<double>(static_cast<std::size_t>(n), 0.0),
                    std::vector<double>(static_cast<std::size_t>(n), 1.0), std::vector<char>(static_cast<std::size_t>(n), 1),
-                   ObjSense::maximize);
+                   ObjSense::kMaximize);
 }
 
 LpModel randomSetCover(std::mt19937& rng) {
@@ -151,7 +151,7 @@ LpModel randomSetCover(std::mt19937& rng) {
   for (double& x : c) x = cd(rng);
   return fromDense(A, std::vector<double>(static_cast<std::size_t>(m), 1.0), std::vector<double>(static_cast<std::size_t>(m), kInf), c,
                    std::vector<double>(static_cast<std::size_t>(n), 0.0), std::vector<double>(static_cast<std::size_t>(n), 1.0),
-                   std::vector<char>(static_cast<std::size_t>(n), 1), ObjSense::minimize);
+                   std::vector<char>(static_cast<std::size_t>(n), 1), ObjSense::kMinimize);
 }
 
 LpModel randomAssignment(std::mt19937& rng) {
@@ -182,7 +182,7 @@ LpModel randomAssignment(std::mt19937& rng) {
   for (double& x : c) x = cd(rng);
   return fromDense(A, lo, up, c, std::vector<double>(static_cast<std::size_t>(n), 0.0),
                    std::vector<double>(static_cast<std::size_t>(n), 1.0), std::vector<char>(static_cast<std::size_t>(n), 1),
-                   ObjSense::minimize);
+                   ObjSense::kMinimize);
 }
 
 LpModel randomGeneral(std::mt19937& rng, bool with_continuous) {
@@ -219,27 +219,27 @@ LpModel randomGeneral(std::mt19937& rng, bool with_continuous) {
   std::vector<double> c(static_cast<std::size_t>(n));
   for (double& x : c) x = cd(rng);
   if (with_continuous) c.back() = cd(rng) + 0.25;
-  return fromDense(A, lo, up, c, cl, cu, integer, rng() % 2 ? ObjSense::minimize : ObjSense::maximize);
+  return fromDense(A, lo, up, c, cl, cu, integer, rng() % 2 ? ObjSense::kMinimize : ObjSense::kMaximize);
 }
 
 void checkAgainstBruteForce(const LpModel& m, const MipSolver::Options& opt, int id) {
   const std::optional<double> ref = bruteForce(m);
   MipSolver solver(opt);
   const MipResult r = solver.solve(m);
-  INFO("instance " << id << " status " << toString(r.status) << " objective " << r.objective << " ref "
+  INFO("instance " << id << " status " << duet::toString(r.status) << " objective " << r.objective << " ref "
                    << (ref ? *ref : 0.0) << " nodes " << r.nodes);
   if (!ref) {
-    CHECK(r.status == MipStatus::infeasible);
+    CHECK(r.status == MipStatus::kInfeasible);
     CHECK_FALSE(r.has_solution);
     return;
   }
-  REQUIRE(r.status == MipStatus::optimal);
+  REQUIRE(r.status == MipStatus::kOptimal);
   REQUIRE(r.has_solution);
   CHECK(feasible(m, r.x));
   CHECK(r.objective == Approx(*ref).margin(1e-6));
   CHECK(m.objectiveValue(r.x) == Approx(*ref).margin(1e-6));
   // the bound is a valid bound and closes the gap
-  if (m.sense == ObjSense::minimize) CHECK(r.bound <= *ref + 1e-6);
+  if (m.sense == ObjSense::kMinimize) CHECK(r.bound <= *ref + 1e-6);
   else CHECK(r.bound >= *ref - 1e-6);
 }
 
@@ -280,7 +280,7 @@ TEST_CASE("random general integers with negative bounds match brute force", "[mi
 TEST_CASE("options variants give the same optima", "[milp][mip]") {
   std::mt19937 rng(15);
   MipSolver::Options plain;
-  plain.branching = BranchingRule::most_fractional;
+  plain.branching = BranchingRule::kMostFractional;
   plain.presolve = false;
   plain.gomory_cuts = false;
   plain.knapsack_cover_cuts = false;
@@ -295,19 +295,19 @@ TEST_CASE("options variants give the same optima", "[milp][mip]") {
 
 TEST_CASE("an integer-infeasible model with a feasible LP relaxation", "[milp][mip]") {
   // 2 x1 + 2 x2 = 1, x integer in [0, 3]
-  const LpModel m = fromDense({{2.0, 2.0}}, {1.0}, {1.0}, {1.0, 1.0}, {0.0, 0.0}, {3.0, 3.0}, {1, 1}, ObjSense::minimize);
+  const LpModel m = fromDense({{2.0, 2.0}}, {1.0}, {1.0}, {1.0, 1.0}, {0.0, 0.0}, {3.0, 3.0}, {1, 1}, ObjSense::kMinimize);
   MipSolver solver;
   const MipResult r = solver.solve(m);
-  CHECK(r.status == MipStatus::infeasible);
+  CHECK(r.status == MipStatus::kInfeasible);
   CHECK_FALSE(r.has_solution);
 }
 
 TEST_CASE("an unbounded model", "[milp][mip]") {
   // max x1 + x2, x1 - x2 <= 3, x integer >= 0
-  const LpModel m = fromDense({{1.0, -1.0}}, {-kInf}, {3.0}, {1.0, 1.0}, {0.0, 0.0}, {kInf, kInf}, {1, 1}, ObjSense::maximize);
+  const LpModel m = fromDense({{1.0, -1.0}}, {-kInf}, {3.0}, {1.0, 1.0}, {0.0, 0.0}, {kInf, kInf}, {1, 1}, ObjSense::kMaximize);
   MipSolver solver;
   const MipResult r = solver.solve(m);
-  CHECK(r.status == MipStatus::unbounded);
+  CHECK(r.status == MipStatus::kUnbounded);
 }
 
 TEST_CASE("a model whose LP relaxation is integral needs one node", "[milp][mip]") {
@@ -330,10 +330,10 @@ TEST_CASE("a model whose LP relaxation is integral needs one node", "[milp][mip]
   std::vector<double> c(n);
   for (double& x : c) x = static_cast<double>(rng() % 50);
   const LpModel m = fromDense(A, lo, up, c, std::vector<double>(n, 0.0), std::vector<double>(n, 1.0),
-                              std::vector<char>(n, 1), ObjSense::minimize);
+                              std::vector<char>(n, 1), ObjSense::kMinimize);
   MipSolver solver;
   const MipResult r = solver.solve(m);
-  REQUIRE(r.status == MipStatus::optimal);
+  REQUIRE(r.status == MipStatus::kOptimal);
   CHECK(r.nodes == 1);
   CHECK(r.objective == Approx(*bruteForce(m)));
   CHECK(r.cuts_added == 0);
@@ -346,7 +346,7 @@ TEST_CASE("a start solution is used and checked", "[milp][mip]") {
   opt.start_solution.assign(static_cast<std::size_t>(m.numCols()), 0.0);  // feasible: empty knapsack
   MipSolver solver(opt);
   const MipResult r = solver.solve(m);
-  REQUIRE(r.status == MipStatus::optimal);
+  REQUIRE(r.status == MipStatus::kOptimal);
   CHECK(r.objective == Approx(*bruteForce(m)));
   MipSolver::Options bad;
   bad.start_solution.assign(3, 0.0);
@@ -366,7 +366,7 @@ TEST_CASE("limits stop the search with a valid bound", "[milp][mip]") {
     const double ref = *bruteForce(m);
     MipSolver solver(opt);
     const MipResult r = solver.solve(m);
-    CHECK((r.status == MipStatus::node_limit || r.status == MipStatus::optimal));
+    CHECK((r.status == MipStatus::kNodeLimit || r.status == MipStatus::kOptimal));
     CHECK(r.bound >= ref - 1e-6);  // maximisation: the bound is an upper bound
     if (r.has_solution) CHECK(feasible(m, r.x));
   }
@@ -400,17 +400,17 @@ TEST_CASE("an objective cutoff keeps only strictly better solutions", "[milp][mi
     const std::optional<double> ref = bruteForce(m);
     if (!ref) continue;
     ++tried;
-    const double worse = m.sense == ObjSense::minimize ? 0.5 : -0.5;
+    const double worse = m.sense == ObjSense::kMinimize ? 0.5 : -0.5;
     MipSolver::Options opt = quiet();
     opt.objective_cutoff = *ref + worse;  // the optimum is strictly better
     const MipResult a = MipSolver(opt).solve(m);
-    INFO("instance " << t << " ref " << *ref << " status " << toString(a.status));
-    REQUIRE(a.status == MipStatus::optimal);
+    INFO("instance " << t << " ref " << *ref << " status " << duet::toString(a.status));
+    REQUIRE(a.status == MipStatus::kOptimal);
     CHECK(a.objective == Approx(*ref).margin(1e-6));
     CHECK(feasible(m, a.x));
     opt.objective_cutoff = *ref;  // nothing is strictly better than the optimum
     const MipResult b = MipSolver(opt).solve(m);
-    CHECK(b.status == MipStatus::infeasible);
+    CHECK(b.status == MipStatus::kInfeasible);
     CHECK_FALSE(b.has_solution);
   }
   CHECK(tried > 30);

@@ -105,7 +105,7 @@ TEST_CASE("MIP: a termination deadline ends a long search with time_limit and a 
   MipSolver solver(opt);
   const MipResult r = solver.solve(model);
   const double elapsed = secondsSince(t0);
-  CHECK(r.status == MipStatus::time_limit);
+  CHECK(r.status == MipStatus::kTimeLimit);
   CHECK(elapsed < limit + 1.0);
   CHECK(r.nodes > 0);
   checkValidResult(model, r);
@@ -120,7 +120,7 @@ TEST_CASE("MIP: the shorter of time_limit_s and the termination's deadline stops
   const auto t0 = Clock::now();
   MipSolver solver(opt);
   const MipResult r = solver.solve(model);
-  CHECK(r.status == MipStatus::time_limit);
+  CHECK(r.status == MipStatus::kTimeLimit);
   CHECK(secondsSince(t0) < 0.5 + 1.0);
   checkValidResult(model, r);
 }
@@ -140,7 +140,7 @@ TEST_CASE("MIP: a cancel flag set from another thread ends the search with inter
   const MipResult r = solver.solve(model);
   const double elapsed = secondsSince(t0);
   canceller.join();
-  CHECK(r.status == MipStatus::interrupted);
+  CHECK(r.status == MipStatus::kInterrupted);
   CHECK(elapsed >= 0.3);
   CHECK(elapsed < 0.3 + 1.0);
   checkValidResult(model, r);
@@ -153,7 +153,7 @@ TEST_CASE("MIP: a termination that has already stopped returns at once", "[mip][
     opt.termination = duet::Termination::after(0.0);
     const auto t0 = Clock::now();
     const MipResult r = MipSolver(opt).solve(model);
-    CHECK(r.status == MipStatus::time_limit);
+    CHECK(r.status == MipStatus::kTimeLimit);
     CHECK(r.nodes == 0);
     CHECK(secondsSince(t0) < 1.0);
     CHECK(r.bound <= r.objective);
@@ -165,7 +165,7 @@ TEST_CASE("MIP: a termination that has already stopped returns at once", "[mip][
     opt.termination = duet::Termination::after(0.0, &flag);
     const auto t0 = Clock::now();
     const MipResult r = MipSolver(opt).solve(model);
-    CHECK(r.status == MipStatus::interrupted);
+    CHECK(r.status == MipStatus::kInterrupted);
     CHECK(r.nodes == 0);
     CHECK(secondsSince(t0) < 1.0);
   }
@@ -177,7 +177,7 @@ TEST_CASE("MIP: a termination that has already stopped returns at once", "[mip][
     for (int i = 0; i < model.numRows(); ++i)
       opt.start_solution[static_cast<std::size_t>(50 + 2 * i)] = model.row_lower[i];
     const MipResult r = MipSolver(opt).solve(model);
-    CHECK(r.status == MipStatus::time_limit);
+    CHECK(r.status == MipStatus::kTimeLimit);
     CHECK(r.nodes == 0);
     checkValidResult(model, r, false);
   }
@@ -218,7 +218,7 @@ TEST_CASE("MIP: constraint handlers see the search's termination", "[mip][termin
   MipSolver solver(opt);
   solver.addHandler(handler);
   const MipResult r = solver.solve(model);
-  CHECK(r.status == MipStatus::optimal);
+  CHECK(r.status == MipStatus::kOptimal);
   CHECK(handler.checks > 0);
   CHECK(handler.separations > 0);
   CHECK(handler.wrong == 0);

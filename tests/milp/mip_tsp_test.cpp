@@ -132,7 +132,7 @@ double minCut(const Edges& g, std::span<const double> x, std::vector<char>& side
 
 class SubtourHandler final : public ConstraintHandler {
  public:
-  SubtourHandler(const Edges& g, bool separating, RowScope scope = RowScope::global)
+  SubtourHandler(const Edges& g, bool separating, RowScope scope = RowScope::kGlobal)
       : g_(g), separating_(separating), scope_(scope) {}
   std::string name() const override { return "subtour"; }
   std::vector<ConstraintRow> check(const CheckContext& ctx) override {
@@ -240,8 +240,8 @@ TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", 
       MipSolver solver(opt);
       solver.addHandler(h);
       const MipResult r = solver.solve(m);
-      INFO("instance " << t << " n " << n << " separate " << sep << " status " << toString(r.status));
-      REQUIRE(r.status == MipStatus::optimal);
+      INFO("instance " << t << " n " << n << " separate " << sep << " status " << duet::toString(r.status));
+      REQUIRE(r.status == MipStatus::kOptimal);
       REQUIRE(r.has_solution);
       CHECK(isTour(g, r.x));
       CHECK(r.objective == Approx(ref).margin(1e-6));
@@ -281,8 +281,8 @@ TEST_CASE("RENS and RINS sub-MIPs on lazy TSPs: only tours that check() approved
     MipSolver solver(opt);
     solver.addHandler(h);
     const MipResult r = solver.solve(m);
-    INFO("instance " << t << " n " << n << " status " << toString(r.status));
-    REQUIRE(r.status == MipStatus::optimal);
+    INFO("instance " << t << " n " << n << " status " << duet::toString(r.status));
+    REQUIRE(r.status == MipStatus::kOptimal);
     CHECK(isTour(g, r.x));
     CHECK(r.objective == Approx(ref).margin(1e-6));
     CHECK(std::find(h.approved.begin(), h.approved.end(), r.x) != h.approved.end());
@@ -303,14 +303,14 @@ TEST_CASE("rows marked local give the same optima", "[milp][mip][lazy]") {
     const double ref = tsp::HeldKarp::solve(c).length;
     const Edges g = completeGraph(n);
     const LpModel m = degreeModel(g, c);
-    SubtourHandler h(g, t % 2 == 0, RowScope::local);
+    SubtourHandler h(g, t % 2 == 0, RowScope::kLocal);
     MipSolver::Options opt;
     opt.gomory_cuts = false;
     MipSolver solver(opt);
     solver.addHandler(h);
     const MipResult r = solver.solve(m);
-    INFO("instance " << t << " status " << toString(r.status));
-    REQUIRE(r.status == MipStatus::optimal);
+    INFO("instance " << t << " status " << duet::toString(r.status));
+    REQUIRE(r.status == MipStatus::kOptimal);
     CHECK(isTour(g, r.x));
     CHECK(r.objective == Approx(ref).margin(1e-6));
   }
@@ -332,7 +332,7 @@ TEST_CASE("lazy rows keep a node alive: the first integral LP point is a set of 
   MipSolver solver(opt);
   solver.addHandler(h);
   const MipResult r = solver.solve(m);
-  REQUIRE(r.status == MipStatus::optimal);
+  REQUIRE(r.status == MipStatus::kOptimal);
   CHECK(isTour(g, r.x));
   CHECK(r.objective == Approx(tsp::HeldKarp::solve(c).length));
   CHECK(r.lazy_rows_added > 0);

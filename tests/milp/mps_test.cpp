@@ -59,7 +59,7 @@ std::vector<Manifest> readManifest(const std::filesystem::path& tsv, bool with_i
 }
 
 LpModel parse(const std::string& text, std::vector<std::string>* warnings = nullptr,
-              MpsFormat format = MpsFormat::automatic) {
+              MpsFormat format = MpsFormat::kAutomatic) {
   MpsReadOptions o;
   o.format = format;
   if (warnings) o.on_warning = [warnings](const std::string& w) { warnings->push_back(w); };
@@ -115,7 +115,7 @@ void roundTripDirectory(const std::string& set, bool with_integers) {
     for (const auto& s : m.row_names) blank_names = blank_names || s.find(' ') != std::string::npos;
     for (const auto& s : m.col_names) blank_names = blank_names || s.find(' ') != std::string::npos;
     if (!blank_names) {
-      const LpModel back_free = readMpsString(writeMpsString(m, {.format = MpsFormat::free}), {}, e.name);
+      const LpModel back_free = readMpsString(writeMpsString(m, {.format = MpsFormat::kFree}), {}, e.name);
       requireSameModel(m, back_free);
     }
   }
@@ -166,7 +166,7 @@ TEST_CASE("MPS: Netlib pitfalls (forplan blanks, e226 objective RHS, dsbmip free
   const LpModel forplan = readMps(dir / "netlib" / "forplan.mps");
   CHECK(std::find(forplan.row_names.begin(), forplan.row_names.end(), "DEDO3 1R") != forplan.row_names.end());
   CHECK(forplan.objective_name == "OB1PNW20");
-  CHECK_THROWS_AS(readMps(dir / "netlib" / "forplan.mps", {.format = MpsFormat::free}), ParseError);
+  CHECK_THROWS_AS(readMps(dir / "netlib" / "forplan.mps", {.format = MpsFormat::kFree}), ParseError);
 
   const LpModel e226 = readMps(dir / "netlib" / "e226.mps");
   CHECK(e226.offset == 7.113);  // RHS -7.113 on the objective row
@@ -275,10 +275,10 @@ TEST_CASE("MPS: bound types", "[milp][mps]") {
 
 TEST_CASE("MPS: objective sense forms and extra free rows", "[milp][mps]") {
   const std::string body = "ROWS\n N obj\n N other\n G c\nCOLUMNS\n x obj 1 other 5\n x c 1\nRHS\n RHS c 1\nENDATA\n";
-  CHECK(parse("NAME s\n" + body).sense == ObjSense::minimize);
-  CHECK(parse("NAME s\nOBJSENSE MAX\n" + body).sense == ObjSense::maximize);
-  CHECK(parse("NAME s\nOBJSENSE\n    MAXIMIZE\n" + body).sense == ObjSense::maximize);
-  CHECK(parse("NAME s\nOBJSENSE\n    MIN\n" + body).sense == ObjSense::minimize);
+  CHECK(parse("NAME s\n" + body).sense == ObjSense::kMinimize);
+  CHECK(parse("NAME s\nOBJSENSE MAX\n" + body).sense == ObjSense::kMaximize);
+  CHECK(parse("NAME s\nOBJSENSE\n    MAXIMIZE\n" + body).sense == ObjSense::kMaximize);
+  CHECK(parse("NAME s\nOBJSENSE\n    MIN\n" + body).sense == ObjSense::kMinimize);
   std::vector<std::string> warnings;
   const LpModel m = parse("NAME s\nOBJSENSE\n MAX\n" + body, &warnings);
   CHECK(m.numRows() == 1);
@@ -304,7 +304,7 @@ TEST_CASE("MPS: fixed format with blanks in names", "[milp][mps]") {
   CHECK(m.col_upper == std::vector<double>{kInf, 5.0});
   const std::string written = writeMpsString(m);
   requireSameModel(m, parse(written));
-  CHECK_THROWS_AS(writeMpsString(m, {.format = MpsFormat::free}), ModelError);
+  CHECK_THROWS_AS(writeMpsString(m, {.format = MpsFormat::kFree}), ModelError);
 }
 
 TEST_CASE("MPS: writer round-trips awkward numbers and ranges exactly", "[milp][mps]") {
@@ -318,7 +318,7 @@ TEST_CASE("MPS: writer round-trips awkward numbers and ranges exactly", "[milp][
   const double vals[] = {1.0 / 7.0, -2.0 / 9.0, 123456789.123456789};
   m.addColumn(0.1, -0.7, 1e10 + 0.5, rows, vals, "a_very_long_column_name");
   m.addColumn(0.0, 0.0, kInf, {}, {}, "empty", true);
-  m.sense = ObjSense::maximize;
+  m.sense = ObjSense::kMaximize;
   const LpModel back = parse(writeMpsString(m));
   CHECK(back.name == m.name);
   CHECK(back.offset == m.offset);
@@ -329,7 +329,7 @@ TEST_CASE("MPS: writer round-trips awkward numbers and ranges exactly", "[milp][
   CHECK(back.col_lower == m.col_lower);
   CHECK(back.col_upper == m.col_upper);
   CHECK(back.is_integer == m.is_integer);
-  CHECK(back.sense == ObjSense::maximize);
+  CHECK(back.sense == ObjSense::kMaximize);
 }
 
 TEST_CASE("MPS: errors name the file, line and token", "[milp][mps]") {

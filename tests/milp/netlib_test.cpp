@@ -49,9 +49,9 @@ void solveNetlib(const std::string& name) {
   LpSolveOptions opt;
   opt.simplex.time_limit_s = 600.0;
   const LpSolveResult r = solveLp(model, opt);
-  INFO(name << ": status " << toString(r.lp.status) << ", objective " << r.lp.objective << ", expected "
+  INFO(name << ": status " << duet::toString(r.lp.status) << ", objective " << r.lp.objective << ", expected "
             << expected << ", iterations " << r.lp.iterations << ", " << r.lp.time_s << " s");
-  REQUIRE(r.lp.status == LpStatus::optimal);
+  REQUIRE(r.lp.status == LpStatus::kOptimal);
   CHECK(std::fabs(r.lp.objective - expected) <= 1e-6 * std::max(1.0, std::fabs(expected)));
   const auto cert = testing::checkOptimal(model, r.lp);
   INFO("certificate: " << cert.why);

@@ -30,7 +30,7 @@ LpModel randomStructuredLp(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), pos(0.5, 4.0);
   const int n = nd(rng), m = md(rng);
   LpModel lp;
-  lp.sense = pick(rng) < 30 ? ObjSense::maximize : ObjSense::minimize;
+  lp.sense = pick(rng) < 30 ? ObjSense::kMaximize : ObjSense::kMinimize;
   std::vector<double> x0(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
     const int t = pick(rng);
@@ -146,32 +146,32 @@ PostsolveCheck checkPresolve(const LpModel& lp, const std::string& what) {
   off.presolve = false;
   const LpSolveResult ref = solveLp(lp, off);
   const LpSolveResult with = solveLp(lp);
-  INFO(what << ": reference " << toString(ref.lp.status) << " " << ref.lp.objective << ", with presolve "
-            << toString(with.lp.status) << " " << with.lp.objective);
-  if (ref.lp.status != LpStatus::optimal) {
+  INFO(what << ": reference " << duet::toString(ref.lp.status) << " " << ref.lp.objective << ", with presolve "
+            << duet::toString(with.lp.status) << " " << with.lp.objective);
+  if (ref.lp.status != LpStatus::kOptimal) {
     // Infeasible / unbounded answers come from the original model either way.
     CHECK(with.lp.status == ref.lp.status);
     return out;
   }
   out.optimal_reference = true;
-  REQUIRE(with.lp.status == LpStatus::optimal);
+  REQUIRE(with.lp.status == LpStatus::kOptimal);
   CHECK(std::fabs(with.lp.objective - ref.lp.objective) <= 1e-7 * (1.0 + std::fabs(ref.lp.objective)));
   CHECK(testing::checkOptimal(lp, with.lp).ok);
 
   // The postsolved point itself (before the cleanup solve).
   Presolve pre;
   const PresolveStatus st = pre.run(lp);
-  REQUIRE(st == PresolveStatus::reduced);
+  REQUIRE(st == PresolveStatus::kReduced);
   LpSolution reduced_solution;
   if (pre.reduced().numCols() + pre.reduced().numRows() > 0) {
     DualSimplex ds;
     ds.load(pre.reduced());
     LpResult r = ds.solve();
-    REQUIRE(r.status == LpStatus::optimal);
+    REQUIRE(r.status == LpStatus::kOptimal);
     reduced_solution = r.solution;
   }
   LpResult post;
-  post.status = LpStatus::optimal;
+  post.status = LpStatus::kOptimal;
   post.solution = pre.postsolve(reduced_solution);
   post.objective = lp.objectiveValue(post.solution.x);
   const auto cert = testing::checkOptimal(lp, post);
@@ -179,8 +179,8 @@ PostsolveCheck checkPresolve(const LpModel& lp, const std::string& what) {
   CHECK(cert.ok);
   CHECK(std::fabs(post.objective - ref.lp.objective) <= 1e-7 * (1.0 + std::fabs(ref.lp.objective)));
   int basic = 0;
-  for (auto s : post.solution.basis.col_status) basic += s == VarStatus::basic;
-  for (auto s : post.solution.basis.row_status) basic += s == VarStatus::basic;
+  for (auto s : post.solution.basis.col_status) basic += s == VarStatus::kBasic;
+  for (auto s : post.solution.basis.row_status) basic += s == VarStatus::kBasic;
   CHECK(basic == lp.numRows());
   out.cleanup_iterations = static_cast<int>(with.cleanup_iterations);
   return out;
@@ -195,7 +195,7 @@ TEST_CASE("Presolve: random structured LPs, postsolve certified on the original 
   for (int t = 0; t < 400; ++t) {
     const LpModel lp = randomStructuredLp(rng);
     Presolve pre;
-    if (pre.run(lp) == PresolveStatus::reduced) {
+    if (pre.run(lp) == PresolveStatus::kReduced) {
       const auto& s = pre.stats();
       reduced_something += s.rows_removed + s.cols_removed > 0;
       total.singleton_rows += s.singleton_rows;
@@ -251,9 +251,9 @@ TEST_CASE("Presolve: detects infeasibility and rejects bad postsolve input", "[m
   const double v[] = {1.0};
   lp.addColumn(1.0, 0.0, 1.0, r0, v);  // x <= 1 but the row needs x >= 2
   Presolve pre;
-  CHECK(pre.run(lp) == PresolveStatus::infeasible);
+  CHECK(pre.run(lp) == PresolveStatus::kInfeasible);
   const LpSolveResult r = solveLp(lp);
-  CHECK(r.lp.status == LpStatus::infeasible);
+  CHECK(r.lp.status == LpStatus::kInfeasible);
   CHECK(testing::checkInfeasible(lp, r.lp).ok);
 
   LpModel ok;
@@ -265,7 +265,7 @@ TEST_CASE("Presolve: detects infeasibility and rejects bad postsolve input", "[m
   ok.addColumn(1.0, 0.0, 5.0, rows, vals);
   ok.addColumn(1.0, 0.0, 5.0, rows, vals);
   Presolve p2;
-  REQUIRE(p2.run(ok) == PresolveStatus::reduced);
+  REQUIRE(p2.run(ok) == PresolveStatus::kReduced);
   LpSolution wrong;
   wrong.x = {1.0, 2.0, 3.0};
   CHECK_THROWS_AS(p2.postsolve(wrong), ModelError);

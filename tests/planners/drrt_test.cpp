@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "duet/base/error.h"
 #include "duet/planners/box_space.h"
 #include "duet/planners/roadmap.h"
 
@@ -352,8 +353,8 @@ TEST_CASE("dRRT*: a fixed arm stays; bad queries", "[planners][drrt]") {
   for (const auto& q : r.path) CHECK(q[1] == r1.specialVertex(2));
   CHECK(r.lengths[1] == 0.0);
   CHECK_THROWS_AS(planner.plan({r0.specialVertex(0), r1.specialVertex(2)}, {r0.specialVertex(1), r1.specialVertex(1)}, d),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(planner.plan({-1, 0}, {0, 0}, d), std::invalid_argument);
+                  duet::InputError);
+  CHECK_THROWS_AS(planner.plan({-1, 0}, {0, 0}, d), duet::InputError);
   // Both arms wanting the same goal point: the goal pair collides.
   d.fixed = {false, false};
   CHECK(planner.plan({r0.specialVertex(0), r1.specialVertex(1)}, {r0.specialVertex(2), r1.specialVertex(2)}, d).status ==

@@ -83,7 +83,7 @@ Brancher::Decision Brancher::choose(Node& node, const LpResult& r, const std::ve
   Decision d;
   d.down_bound = d.up_bound = r.objective;
   const auto& x = r.solution.x;
-  if (ctx_.opt.branching == BranchingRule::most_fractional) {
+  if (ctx_.opt.branching == BranchingRule::kMostFractional) {
     d.col = mostFractional(x, frac);
     return d;
   }
@@ -147,10 +147,10 @@ Brancher::StrongBranching Brancher::strongBranch(Node& node, const LpResult& r,
         sb_iterations_ += s.iterations;
         ++ctx_.stats.strong_branch_lps;
         lp_.setColBounds(j, lb[j], ub[j]);
-        const bool solved = s.status == LpStatus::optimal || s.status == LpStatus::iteration_limit;
+        const bool solved = s.status == LpStatus::kOptimal || s.status == LpStatus::kIterationLimit;
         infeas[k] =
-            s.status == LpStatus::infeasible || (s.status == LpStatus::optimal && s.objective >= cutoff);
-        exact[k] = s.status == LpStatus::optimal;
+            s.status == LpStatus::kInfeasible || (s.status == LpStatus::kOptimal && s.objective >= cutoff);
+        exact[k] = s.status == LpStatus::kOptimal;
         obj[k] = solved ? std::max(s.objective, r.objective) : r.objective;
         if (!infeas[k] && solved) psc_.record(k, j, (obj[k] - r.objective) / (k == 0 ? f : 1 - f));
       }

@@ -34,7 +34,7 @@ CutPool::RoundResult CutPool::round(const LpResult& r, Node& node, int round) {
     ageCuts(r);
     const std::vector<std::size_t> chosen = select(cand, x);
     for (std::size_t k : chosen) {
-      lp_.addRow(SparseRow{cand[k].cols, cand[k].vals}, cand[k].rhs, kInf, RowKind::cut);
+      lp_.addRow(SparseRow{cand[k].cols, cand[k].vals}, cand[k].rhs, kInf, RowKind::kCut);
       ++out.added;
     }
     out.root_cuts = !chosen.empty();
@@ -138,7 +138,7 @@ void CutPool::coverAndMirCuts(const std::vector<double>& x, std::vector<Cut>& ou
   }
   const CutSafety safety{kCutTinyCoefficient, opt.max_cut_dynamism};
   for (const LpRow& row : lp_.rows()) {
-    if (row.kind != RowKind::model) continue;
+    if (row.kind != RowKind::kModel) continue;
     if (opt.knapsack_cover_cuts) {
       auto cut = knapsackCover(row.row, row.lower, row.upper, x, ctx_.glb, ctx_.gub, ctx_.is_int,
                                opt.min_cut_violation);
@@ -183,9 +183,9 @@ void CutPool::ageCuts(const LpResult& r) {
   const int g = static_cast<int>(lp_.numGlobal());
   for (int i = 0; i < g; ++i) {
     LpRow& row = rows[i];
-    if (row.kind != RowKind::cut) continue;
+    if (row.kind != RowKind::kCut) continue;
     if (r.solution.basis.row_status.size() > static_cast<std::size_t>(i) &&
-        r.solution.basis.row_status[i] == VarStatus::basic)
+        r.solution.basis.row_status[i] == VarStatus::kBasic)
       ++row.age;
     else
       row.age = 0;
@@ -200,9 +200,9 @@ int CutPool::cleanupRootCuts(const LpResult& r) {
   const std::vector<LpRow>& rows = lp_.rows();
   std::vector<int> del;
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
-    if (rows[i].kind != RowKind::cut) continue;
+    if (rows[i].kind != RowKind::kCut) continue;
     if (static_cast<std::size_t>(i) < r.solution.basis.row_status.size() &&
-        r.solution.basis.row_status[i] == VarStatus::basic)
+        r.solution.basis.row_status[i] == VarStatus::kBasic)
       del.push_back(i);
   }
   if (del.empty()) return 0;
@@ -221,7 +221,7 @@ int CutPool::separateHandlers(const std::vector<double>& x, double obj, int dept
       const double act = ctx_.handlerRowActivity(*h, r, x, "cut");
       const double viol = std::max(r.lower - act, act - r.upper);
       if (!(viol > ctx_.opt.min_cut_violation)) continue;
-      if (r.scope == RowScope::local && !root && node) {
+      if (r.scope == RowScope::kLocal && !root && node) {
         auto rows_copy = std::make_shared<RowList>(node->local_rows ? *node->local_rows : RowList{});
         rows_copy->push_back(r);
         node->local_rows = rows_copy;

@@ -27,7 +27,7 @@ std::optional<Cut> gomoryMixedInteger(std::span<const double> row, double beta, 
   double rhs = 1.0;
   // Adds g * t_k with t_k expressed in x.
   auto addTerm = [&](int k, double g) -> bool {
-    const bool at_upper = ctx.status[k] == VarStatus::at_upper;
+    const bool at_upper = ctx.status[k] == VarStatus::kAtUpper;
     const double bound = at_upper ? ctx.upper[k] : ctx.lower[k];
     if (!std::isfinite(bound)) return false;
     const double sign = at_upper ? -1.0 : 1.0;  // t = sign * (v - bound)
@@ -43,11 +43,11 @@ std::optional<Cut> gomoryMixedInteger(std::span<const double> row, double beta, 
   };
   for (int k = 0; k < nv; ++k) {
     const VarStatus st = ctx.status[k];
-    if (st == VarStatus::basic || st == VarStatus::fixed) continue;
+    if (st == VarStatus::kBasic || st == VarStatus::kFixed) continue;
     const double alpha = row[k];
     if (std::abs(alpha) <= ctx.zero_tol) continue;
-    if (st == VarStatus::at_zero) return std::nullopt;
-    const bool at_upper = st == VarStatus::at_upper;
+    if (st == VarStatus::kAtZero) return std::nullopt;
+    const bool at_upper = st == VarStatus::kAtUpper;
     if (ctx.lower[k] == ctx.upper[k]) continue;  // fixed in value: t_k = 0
     const double a = at_upper ? -alpha : alpha;  // coefficient of t_k in x_b + sum a_k t_k = beta
     const double bound = at_upper ? ctx.upper[k] : ctx.lower[k];
@@ -165,7 +165,7 @@ std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double uppe
 namespace {
 
 // How a continuous column is written as a nonnegative variable y.
-enum class ContBound : std::uint8_t { lower, upper, vlb, vub };
+enum class ContBound : std::uint8_t { kLower, kUpper, kVlb, kVub };
 
 // c-MIR on one aggregated "<=" row  sum_k vals[k] x_{cols[k]} <= beta
 // (cols distinct). See cuts.h (mixedIntegerRounding, aggregatedMir).
@@ -275,33 +275,33 @@ class CmirBuilder {
       if (a == 0.0) continue;
       // candidate bounds and their distances at x*
       double best = kInf;
-      ContBound kind = ContBound::lower;
+      ContBound kind = ContBound::kLower;
       auto consider = [&](ContBound k, double dist) {
         if (dist < best - 1e-9) {
           best = dist;
           kind = k;
         }
       };
-      if (!vlb_.empty() && vlb_[j].col >= 0) consider(ContBound::vlb, x_[j] - vlb_[j].coef * x_[vlb_[j].col]);
-      if (!vub_.empty() && vub_[j].col >= 0) consider(ContBound::vub, vub_[j].coef * x_[vub_[j].col] - x_[j]);
-      if (std::isfinite(lo_[j])) consider(ContBound::lower, x_[j] - lo_[j]);
-      if (std::isfinite(up_[j])) consider(ContBound::upper, up_[j] - x_[j]);
+      if (!vlb_.empty() && vlb_[j].col >= 0) consider(ContBound::kVlb, x_[j] - vlb_[j].coef * x_[vlb_[j].col]);
+      if (!vub_.empty() && vub_[j].col >= 0) consider(ContBound::kVub, vub_[j].coef * x_[vub_[j].col] - x_[j]);
+      if (std::isfinite(lo_[j])) consider(ContBound::kLower, x_[j] - lo_[j]);
+      if (std::isfinite(up_[j])) consider(ContBound::kUpper, up_[j] - x_[j]);
       if (!std::isfinite(best)) return false;  // free column
       double ycoef = 0.0;
       switch (kind) {
-        case ContBound::lower:  // x = l + y
+        case ContBound::kLower:  // x = l + y
           beta_ -= a * lo_[j];
           ycoef = a;
           break;
-        case ContBound::upper:  // x = u - y
+        case ContBound::kUpper:  // x = u - y
           beta_ -= a * up_[j];
           ycoef = -a;
           break;
-        case ContBound::vlb:  // x = c x_k + y
+        case ContBound::kVlb:  // x = c x_k + y
           addDense(vlb_[j].col, a * vlb_[j].coef);
           ycoef = a;
           break;
-        case ContBound::vub:  // x = c x_k - y
+        case ContBound::kVub:  // x = c x_k - y
           addDense(vub_[j].col, a * vub_[j].coef);
           ycoef = -a;
           break;
@@ -401,19 +401,19 @@ class CmirBuilder {
       const int j = scol_[e];
       const double h = -scoef_[e] / (delta * (1.0 - f));  // coefficient of y
       switch (skind_[e]) {
-        case ContBound::lower:  // y = x - l
+        case ContBound::kLower:  // y = x - l
           add(j, h);
           rhs += h * lo_[j];
           break;
-        case ContBound::upper:  // y = u - x
+        case ContBound::kUpper:  // y = u - x
           add(j, -h);
           rhs -= h * up_[j];
           break;
-        case ContBound::vlb:  // y = x - c x_k
+        case ContBound::kVlb:  // y = x - c x_k
           add(j, h);
           add(vlb_[j].col, -h * vlb_[j].coef);
           break;
-        case ContBound::vub:  // y = c x_k - x
+        case ContBound::kVub:  // y = c x_k - x
           add(j, -h);
           add(vub_[j].col, h * vub_[j].coef);
           break;

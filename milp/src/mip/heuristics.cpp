@@ -21,7 +21,7 @@ SubModel buildSubModel(const std::vector<double>& cost, double offset, const std
   s.fixed.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::quiet_NaN());
   std::vector<int> pos(static_cast<std::size_t>(n), -1);  // problem column -> sub column
   LpModel& m = s.model;
-  m.sense = ObjSense::minimize;
+  m.sense = ObjSense::kMinimize;
   m.offset = offset;
   for (int j = 0; j < n; ++j) {
     if (lb[j] == ub[j] && !keep_all_columns) {
@@ -131,30 +131,30 @@ DiveChoice chooseDive(DiveRule rule, const DiveInputs& in) {
     // a column that some direction rounds without making a model row worse
     const bool roundable = in.down_locks[j] == 0 || in.up_locks[j] == 0;
     switch (rule) {
-      case DiveRule::fractional:
+      case DiveRule::kFractional:
         // the roundable ones first, then the least fractional
         score = std::min(f, 1 - f) + (roundable ? 0.0 : 0.5);
         break;
-      case DiveRule::coefficient: {
+      case DiveRule::kCoefficient: {
         const int dl = in.down_locks[j], ul = in.up_locks[j];
         up = ul < dl || (ul == dl && f >= 0.5);
         score = static_cast<double>(up ? ul : dl) + (up ? 1 - f : f);
         break;
       }
-      case DiveRule::vector_length: {
+      case DiveRule::kVectorLength: {
         // round in the direction that costs objective; the loss per touched row
         up = in.cost[j] >= 0.0;
         const double loss = up ? (1 - f) * in.cost[j] : -f * in.cost[j];
         score = (std::max(loss, 0.0) + 1e-6) / (static_cast<double>(in.col_length[j]) + 1.0);
         break;
       }
-      case DiveRule::guided: {
+      case DiveRule::kGuided: {
         const double t = (*in.incumbent)[j];
         up = t > v;
         score = std::abs(v - t);
         break;
       }
-      case DiveRule::pseudo_cost: {
+      case DiveRule::kPseudoCost: {
         const double gd = f * (*in.psc_down)[j] + 1e-9, gu = (1 - f) * (*in.psc_up)[j] + 1e-9;
         up = gu < gd;
         if (f > 0.7)
@@ -168,7 +168,7 @@ DiveChoice chooseDive(DiveRule rule, const DiveInputs& in) {
     }
     // except in fractional and guided diving, decisions on columns that are
     // not roundable come first: simple rounding takes care of the others
-    if (roundable && rule != DiveRule::fractional && rule != DiveRule::guided) score += 1e9;
+    if (roundable && rule != DiveRule::kFractional && rule != DiveRule::kGuided) score += 1e9;
     if (score < best_score) {
       best_score = score;
       best.col = static_cast<int>(j);
@@ -196,12 +196,12 @@ MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
     // (a basis with too few basic variables is repaired by the LP)
     Basis& b = o.start_basis;
     for (int j : sub.cols)
-      b.col_status.push_back(std::isnan(sub.fixed[j]) || parent_basis.col_status[j] != VarStatus::basic
+      b.col_status.push_back(std::isnan(sub.fixed[j]) || parent_basis.col_status[j] != VarStatus::kBasic
                                  ? parent_basis.col_status[j]
-                                 : VarStatus::at_lower);
+                                 : VarStatus::kAtLower);
     for (int i : sub.rows)
       b.row_status.push_back(static_cast<std::size_t>(i) < parent_basis.row_status.size() ? parent_basis.row_status[i]
-                                                                                          : VarStatus::basic);
+                                                                                          : VarStatus::kBasic);
     o.presolve = false;
   }
   MipSolver solver(o);

@@ -42,11 +42,11 @@ namespace duet::milp::mip {
 /// vector-length and pseudo-cost diving take the others first (simple
 /// rounding handles roundable columns); guided diving ignores locks.
 enum class DiveRule : std::uint8_t {
-  fractional,     ///< smallest fractionality, rounded to the nearer integer
-  coefficient,    ///< fewest locks in the rounding direction, then fractionality
-  vector_length,  ///< smallest objective loss per row touched, rounded the costly way (set partitioning)
-  guided,         ///< towards the incumbent, smallest distance from it
-  pseudo_cost,    ///< largest ratio of the pseudo-cost gains of the two directions
+  kFractional,     ///< smallest fractionality, rounded to the nearer integer
+  kCoefficient,    ///< fewest locks in the rounding direction, then fractionality
+  kVectorLength,  ///< smallest objective loss per row touched, rounded the costly way (set partitioning)
+  kGuided,         ///< towards the incumbent, smallest distance from it
+  kPseudoCost,    ///< largest ratio of the pseudo-cost gains of the two directions
 };
 
 struct DiveInputs {

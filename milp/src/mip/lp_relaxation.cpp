@@ -21,7 +21,7 @@ void LpRelaxation::load(const Basis* start_basis) {
       r.vals.push_back(at.value[e]);
     }
     const bool integral = rowIsIntegral(r);
-    rows_.push_back(LpRow{std::move(r), work.row_lower[i], work.row_upper[i], RowKind::model, integral, 0});
+    rows_.push_back(LpRow{std::move(r), work.row_lower[i], work.row_upper[i], RowKind::kModel, integral, 0});
   }
   cur_lb_ = ctx_.glb;
   cur_ub_ = ctx_.gub;
@@ -45,10 +45,10 @@ void LpRelaxation::addGlobalRow(const ConstraintRow& r) {
     // keep local rows at the end of the LP
     auto keep = local_rows_;
     removeLocalRows();
-    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::lazy);
+    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::kLazy);
     installLocalRows(keep);
   } else {
-    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::lazy);
+    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::kLazy);
   }
 }
 
@@ -77,7 +77,7 @@ void LpRelaxation::installLocalRows(const std::shared_ptr<const RowList>& rows) 
   removeLocalRows();
   if (!rows) return;
   for (const ConstraintRow& r : *rows) {
-    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::lazy);
+    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::kLazy);
     ++num_local_;
   }
   local_rows_ = rows;
@@ -101,7 +101,7 @@ void LpRelaxation::restoreBasis(const Basis& stored) {
   Basis b;
   b.col_status = stored.col_status;
   const std::size_t m = rows_.size();
-  b.row_status.assign(m, VarStatus::basic);
+  b.row_status.assign(m, VarStatus::kBasic);
   for (std::size_t i = 0; i < std::min(m, stored.row_status.size()); ++i)
     b.row_status[i] = stored.row_status[i];
   if (b.col_status.size() != static_cast<std::size_t>(ctx_.n)) return;
@@ -120,16 +120,16 @@ LpResult LpRelaxation::solveNode() {
   lp_.options().time_limit_s = std::max(0.0, std::min(ctx_.opt.lp.time_limit_s, remaining));
   LpResult r = lp_.solve();
   ctx_.stats.lp_iterations += r.iterations;
-  if (r.status == LpStatus::numerical_error || r.status == LpStatus::iteration_limit) {
+  if (r.status == LpStatus::kNumericalError || r.status == LpStatus::kIterationLimit) {
     // one retry from the slack basis
     const int n = ctx_.n;
     Basis slack;
     slack.col_status.resize(static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j)
-      slack.col_status[j] = std::isfinite(cur_lb_[j])   ? VarStatus::at_lower
-                            : std::isfinite(cur_ub_[j]) ? VarStatus::at_upper
-                                                        : VarStatus::at_zero;
-    slack.row_status.assign(rows_.size(), VarStatus::basic);
+      slack.col_status[j] = std::isfinite(cur_lb_[j])   ? VarStatus::kAtLower
+                            : std::isfinite(cur_ub_[j]) ? VarStatus::kAtUpper
+                                                        : VarStatus::kAtZero;
+    slack.row_status.assign(rows_.size(), VarStatus::kBasic);
     lp_.setBasis(slack);
     r = lp_.solve();
     ctx_.stats.lp_iterations += r.iterations;

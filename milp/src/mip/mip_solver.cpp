@@ -25,28 +25,6 @@
 
 namespace duet::milp {
 
-std::string_view toString(MipStatus s) {
-  switch (s) {
-    case MipStatus::not_solved:
-      return "not_solved";
-    case MipStatus::optimal:
-      return "optimal";
-    case MipStatus::infeasible:
-      return "infeasible";
-    case MipStatus::unbounded:
-      return "unbounded";
-    case MipStatus::time_limit:
-      return "time_limit";
-    case MipStatus::node_limit:
-      return "node_limit";
-    case MipStatus::numerical_error:
-      return "numerical_error";
-    case MipStatus::interrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
-
 namespace mip {
 
 double SearchContext::handlerRowActivity(const ConstraintHandler& h, const ConstraintRow& r,
@@ -97,7 +75,7 @@ class Search {
   MipResult run();
 
  private:
-  enum class NodeOutcome { pruned, branched, stopped, unbounded };
+  enum class NodeOutcome { kPruned, kBranched, kStopped, kUnbounded };
   /// Per-node state of processNode's solve / cut / heuristic loop.
   struct NodeLoop {
     int rounds = 0;
@@ -148,7 +126,7 @@ class Search {
   MipStatus treeSearch(NodeOutcome root_outcome, std::vector<Node>& children);
   /// time_limit or interrupted, after the termination (or an LP) said stop.
   MipStatus stopStatus() const {
-    return ctx_.term.reason() == StopReason::kInterrupted ? MipStatus::interrupted : MipStatus::time_limit;
+    return ctx_.term.reason() == StopReason::kInterrupted ? MipStatus::kInterrupted : MipStatus::kTimeLimit;
   }
   double bestBound(double current) const;
   MipResult finish(MipStatus st);
@@ -189,11 +167,11 @@ void Search::validateOptions() const {
 void Search::buildWork() {
   LpModel& work = ctx_.work;
   work = ctx_.orig;
-  ctx_.sense = ctx_.orig.sense == ObjSense::maximize ? -1.0 : 1.0;
+  ctx_.sense = ctx_.orig.sense == ObjSense::kMaximize ? -1.0 : 1.0;
   if (ctx_.sense < 0) {
     for (double& c : work.cost) c = -c;
     work.offset = -work.offset;
-    work.sense = ObjSense::minimize;
+    work.sense = ObjSense::kMinimize;
   }
   const int n = work.numCols();
   ctx_.n = n;
@@ -308,7 +286,7 @@ Search::NodeOutcome Search::splitUnsolved(const Node& node, std::vector<Node>& c
     }
   if (best < 0 || !std::isfinite(width)) {
     incomplete_ = true;
-    return NodeOutcome::pruned;
+    return NodeOutcome::kPruned;
   }
   const double mid = std::floor(lb[best] + width / 2.0);
   for (int k = 0; k < 2; ++k) {
@@ -322,13 +300,13 @@ Search::NodeOutcome Search::splitUnsolved(const Node& node, std::vector<Node>& c
     c.basis = node.basis;
     children.push_back(std::move(c));
   }
-  return NodeOutcome::branched;
+  return NodeOutcome::kBranched;
 }
 
 bool Search::integralPoint(Node& node, const LpResult& r, NodeLoop& loop) {
   RowList local_new;
   bool added = false;
-  heur_.tryCandidate(r.solution.x, CandidateSource::lp, node.depth, &local_new, &added);
+  heur_.tryCandidate(r.solution.x, CandidateSource::kLp, node.depth, &local_new, &added);
   if (!local_new.empty()) {
     auto rows_copy = std::make_shared<RowList>(node.local_rows ? *node.local_rows : RowList{});
     rows_copy->insert(rows_copy->end(), local_new.begin(), local_new.end());
@@ -394,10 +372,10 @@ void Search::reducedCostFixing(const LpResult& r, bool global, Node* node) {
   for (int j = 0; j < n; ++j) {
     if (!ctx_.is_int[j] || lb[j] == ub[j]) continue;
     double nl = lb[j], nu = ub[j];
-    if (st[j] == VarStatus::at_lower && d[j] > kMinFixingReducedCost && std::isfinite(lb[j])) {
+    if (st[j] == VarStatus::kAtLower && d[j] > kMinFixingReducedCost && std::isfinite(lb[j])) {
       const double u = lb[j] + std::floor(gap / d[j] + kFixingRoundOff);
       if (u < nu) nu = u;
-    } else if (st[j] == VarStatus::at_upper && d[j] < -kMinFixingReducedCost && std::isfinite(ub[j])) {
+    } else if (st[j] == VarStatus::kAtUpper && d[j] < -kMinFixingReducedCost && std::isfinite(ub[j])) {
       const double l = ub[j] - std::floor(gap / -d[j] + kFixingRoundOff);
       if (l > nl) nl = l;
     } else {
@@ -500,7 +478,7 @@ void Search::makeChildren(const Node& node, const LpResult& r, const mip::Branch
 Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vector<Node>& children) {
   children.clear();
   const bool root = node.depth == 0;
-  if (!loadNode(node, warm_continue)) return NodeOutcome::pruned;
+  if (!loadNode(node, warm_continue)) return NodeOutcome::kPruned;
   const MipSolver::Options& opt = ctx_.opt;
   NodeLoop loop;
   loop.max_rounds = root ? opt.root_cut_rounds
@@ -508,16 +486,16 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
                                 ? opt.node_cut_rounds
                                 : 0);
   for (;;) {
-    if (ctx_.stop()) return NodeOutcome::stopped;
+    if (ctx_.stop()) return NodeOutcome::kStopped;
     const LpResult r = lp_.solveNode();
-    if (r.status == LpStatus::time_limit || r.status == LpStatus::interrupted) return NodeOutcome::stopped;
+    if (r.status == LpStatus::kTimeLimit || r.status == LpStatus::kInterrupted) return NodeOutcome::kStopped;
     if (!loop.counted) {
       ++ctx_.stats.nodes;
       loop.counted = true;
     }
-    if (r.status == LpStatus::infeasible) return NodeOutcome::pruned;
-    if (r.status == LpStatus::unbounded) return NodeOutcome::unbounded;
-    if (r.status != LpStatus::optimal) return splitUnsolved(node, children);
+    if (r.status == LpStatus::kInfeasible) return NodeOutcome::kPruned;
+    if (r.status == LpStatus::kUnbounded) return NodeOutcome::kUnbounded;
+    if (r.status != LpStatus::kOptimal) return splitUnsolved(node, children);
     if (!loop.pc_updated) {
       brancher_.pseudoCosts().update(node, r.objective);
       loop.pc_updated = true;
@@ -527,14 +505,14 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
     if (root)
       ctx_.stats.root_bound =
           ctx_.toModel(node.bound);  // best root LP bound (the cut cleanup may lower the LP)
-    if (r.objective >= inc_.cutoff()) return NodeOutcome::pruned;
+    if (r.objective >= inc_.cutoff()) return NodeOutcome::kPruned;
     std::vector<int> frac;
     for (int j = 0; j < ctx_.n; ++j)
       if (ctx_.is_int[j] && std::abs(r.solution.x[j] - std::round(r.solution.x[j])) > opt.integrality_tol)
         frac.push_back(j);
     if (frac.empty()) {
       if (integralPoint(node, r, loop)) continue;
-      return NodeOutcome::pruned;
+      return NodeOutcome::kPruned;
     }
     if (cutRound(node, r, loop)) continue;
     // the root's cut rounds are over (for now): the slack cuts leave the LP
@@ -548,13 +526,13 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
     if (!loop.heuristics_done) {
       loop.heuristics_done = true;
       bool resolve = false;
-      if (!nodeHeuristics(node, r, &resolve)) return NodeOutcome::pruned;
+      if (!nodeHeuristics(node, r, &resolve)) return NodeOutcome::kPruned;
       if (resolve) continue;
     }
     applyReducedCostFixing(node, r);
     const mip::Brancher::Decision d =
         brancher_.choose(node, r, frac, inc_.cutoff(), heur_.subMipIterations());
-    if (d.infeasible) return NodeOutcome::pruned;
+    if (d.infeasible) return NodeOutcome::kPruned;
     if (d.tightened) {
       std::vector<double> nlb = lp_.lower(), nub = lp_.upper();
       const auto& c = node.changes.back();
@@ -564,7 +542,7 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       continue;
     }
     makeChildren(node, r, d, children);
-    return NodeOutcome::branched;
+    return NodeOutcome::kBranched;
   }
 }
 
@@ -590,15 +568,15 @@ MipResult Search::finish(MipStatus st) {
     res.objective = ctx_.sense > 0 ? kInf : -kInf;
   }
   double bound;
-  if (st == MipStatus::optimal)
+  if (st == MipStatus::kOptimal)
     bound = inc_.has() ? std::min(inc_.value(), bestBound(current_bound_)) : kInf;
-  else if (st == MipStatus::infeasible)
+  else if (st == MipStatus::kInfeasible)
     bound = kInf;
-  else if (st == MipStatus::unbounded)
+  else if (st == MipStatus::kUnbounded)
     bound = -kInf;
   else
     bound = bestBound(current_bound_);
-  if (st == MipStatus::optimal && queue_.empty()) bound = inc_.has() ? inc_.value() : kInf;
+  if (st == MipStatus::kOptimal && queue_.empty()) bound = inc_.has() ? inc_.value() : kInf;
   res.bound = ctx_.toModel(bound);
   if (inc_.has() && std::isfinite(bound))
     res.gap = std::abs(inc_.value() - bound) / std::max(std::abs(inc_.value()), mip::kGapDenominatorFloor);
@@ -611,18 +589,18 @@ MipResult Search::finish(MipStatus st) {
     ctx_.log(fmt::format(
         "status {}: objective {}, bound {}, gap {:.4g}%, {} nodes, {} LP iterations, {} cuts, {} lazy rows, "
         "{:.2f} s",
-        toString(st), res.has_solution ? fmt::format("{:.12g}", res.objective) : std::string("-"), res.bound,
+        duet::toString(st), res.has_solution ? fmt::format("{:.12g}", res.objective) : std::string("-"), res.bound,
         100.0 * res.gap, res.nodes, res.lp_iterations, res.cuts_added, res.lazy_rows_added, res.time_s));
   }
   return res;
 }
 
 MipStatus Search::treeSearch(NodeOutcome out, std::vector<Node>& children) {
-  if (out == NodeOutcome::branched) queue_.startPlunge(children);
+  if (out == NodeOutcome::kBranched) queue_.startPlunge(children);
   while (queue_.hasWork()) {
     const bool stop = ctx_.stop();
     if (stop || ctx_.stats.nodes >= ctx_.opt.node_limit) {
-      const MipStatus st = stop ? stopStatus() : MipStatus::node_limit;
+      const MipStatus st = stop ? stopStatus() : MipStatus::kNodeLimit;
       queue_.parkPlungeChild();
       current_bound_ = kInf;
       return st;
@@ -637,22 +615,22 @@ MipStatus Search::treeSearch(NodeOutcome out, std::vector<Node>& children) {
     current_bound_ = node.bound;
     if (node.bound >= inc_.cutoff()) continue;
     out = processNode(node, warm, children);
-    if (out == NodeOutcome::unbounded) return MipStatus::unbounded;
-    if (out == NodeOutcome::stopped) {
+    if (out == NodeOutcome::kUnbounded) return MipStatus::kUnbounded;
+    if (out == NodeOutcome::kStopped) {
       queue_.push(std::move(node));
       return stopStatus();
     }
     logLine(' ', false);
-    if (out == NodeOutcome::branched) queue_.addChildren(children, inc_.cutoff(), inc_.has());
+    if (out == NodeOutcome::kBranched) queue_.addChildren(children, inc_.cutoff(), inc_.has());
     if (!queue_.hasPlungeChild()) current_bound_ = kInf;
   }
   current_bound_ = kInf;
   if (!inc_.has())
-    return incomplete_ || std::isfinite(unresolved_bound_) ? MipStatus::numerical_error
-                                                           : MipStatus::infeasible;
+    return incomplete_ || std::isfinite(unresolved_bound_) ? MipStatus::kNumericalError
+                                                           : MipStatus::kInfeasible;
   if (incomplete_ || inc_.value() - std::min(inc_.value(), unresolved_bound_) > inc_.gapTol(inc_.value()))
-    return MipStatus::numerical_error;
-  return MipStatus::optimal;
+    return MipStatus::kNumericalError;
+  return MipStatus::kOptimal;
 }
 
 MipResult Search::run() {
@@ -661,19 +639,19 @@ MipResult Search::run() {
   if (std::isfinite(ctx_.opt.objective_cutoff))
     inc_.setExternalCutoff(ctx_.sense * ctx_.opt.objective_cutoff);
   logHeader();
-  if (!presolveAndRoundBounds()) return finish(MipStatus::infeasible);
+  if (!presolveAndRoundBounds()) return finish(MipStatus::kInfeasible);
   analyseColumns();
   loadLp();
   if (!ctx_.opt.start_solution.empty())
-    heur_.tryCandidate(ctx_.opt.start_solution, CandidateSource::user, 0, nullptr, nullptr);
+    heur_.tryCandidate(ctx_.opt.start_solution, CandidateSource::kUser, 0, nullptr, nullptr);
 
   Node root;
   root.id = queue_.newId();
   root.depth = 0;
   std::vector<Node> children;
   const NodeOutcome out = processNode(root, true, children);
-  if (out == NodeOutcome::unbounded) return finish(MipStatus::unbounded);
-  if (out == NodeOutcome::stopped) return finish(stopStatus());
+  if (out == NodeOutcome::kUnbounded) return finish(MipStatus::kUnbounded);
+  if (out == NodeOutcome::kStopped) return finish(stopStatus());
   logLine('R', true);
   return finish(treeSearch(out, children));
 }

@@ -62,7 +62,7 @@ bool PrimalHeuristics::tryCandidate(std::vector<double> x, CandidateSource src, 
   if (!modelFeasible(x)) {
     if (!ctx_.has_continuous) return false;
     if (pureIntegerRowViolated(x)) return false;
-    if (src == CandidateSource::heuristic) {
+    if (src == CandidateSource::kHeuristic) {
       // polishing heuristic points stays below a fraction of the LP work
       const std::int64_t other = ctx_.stats.lp_iterations - polish_iterations_ - sub_iterations_;
       if (static_cast<double>(polish_iterations_) >
@@ -79,7 +79,7 @@ bool PrimalHeuristics::tryCandidate(std::vector<double> x, CandidateSource src, 
   double obj_model = ctx_.orig.objectiveValue(x);
   double obj = ctx_.sense * obj_model;
   const auto worse_than_incumbent = [&] {
-    return inc_.has() && obj >= inc_.value() && src != CandidateSource::lp;
+    return inc_.has() && obj >= inc_.value() && src != CandidateSource::kLp;
   };
   // strictly better than the external cutoff, beyond round-off in the objective
   const double ext = inc_.externalCutoff();
@@ -105,7 +105,7 @@ bool PrimalHeuristics::tryCandidate(std::vector<double> x, CandidateSource src, 
   if (!inc_.has() || obj < inc_.value()) {
     inc_.set(std::move(x), obj);
     if (on_incumbent_)
-      on_incumbent_(src == CandidateSource::lp ? 'L' : src == CandidateSource::user ? 'U' : 'H');
+      on_incumbent_(src == CandidateSource::kLp ? 'L' : src == CandidateSource::kUser ? 'U' : 'H');
   }
   return true;
 }
@@ -120,7 +120,7 @@ bool PrimalHeuristics::handlersAccept(const std::vector<double>& x, double obj_m
     for (ConstraintRow& r : rows) {
       const double act = ctx_.handlerRowActivity(*h, r, x, "row");
       if (act < r.lower - ctx_.rowTol(r.lower) || act > r.upper + ctx_.rowTol(r.upper)) violated = true;
-      if (r.scope == RowScope::local && local_out)
+      if (r.scope == RowScope::kLocal && local_out)
         local_out->push_back(r);
       else
         lp_.addGlobalRow(r);
@@ -173,7 +173,7 @@ std::optional<std::vector<double>> PrimalHeuristics::polish(const std::vector<do
   lp_.setBounds(lb0, ub0);
   if (saved_local > 0) lp_.installLocalRows(saved_rows);
   lp_.resetBasis(b0);
-  if (r.status != LpStatus::optimal) return std::nullopt;
+  if (r.status != LpStatus::kOptimal) return std::nullopt;
   return r.solution.x;
 }
 
@@ -200,21 +200,21 @@ void PrimalHeuristics::rounding(const std::vector<double>& x, int depth) {
   }
   const double obj = ctx_.sense * ctx_.orig.objectiveValue(y);
   if (inc_.has() && obj >= inc_.value()) return;
-  tryCandidate(std::move(y), CandidateSource::heuristic, depth, nullptr, nullptr);
+  tryCandidate(std::move(y), CandidateSource::kHeuristic, depth, nullptr, nullptr);
 }
 
 void PrimalHeuristics::dives(const LpResult& r, int depth, bool root) {
-  static constexpr DiveRule kRotation[] = {DiveRule::fractional, DiveRule::coefficient,
-                                           DiveRule::vector_length, DiveRule::guided, DiveRule::pseudo_cost};
+  static constexpr DiveRule kRotation[] = {DiveRule::kFractional, DiveRule::kCoefficient,
+                                           DiveRule::kVectorLength, DiveRule::kGuided, DiveRule::kPseudoCost};
   if (root) {
-    for (DiveRule rule : {DiveRule::fractional, DiveRule::coefficient, DiveRule::vector_length}) {
+    for (DiveRule rule : {DiveRule::kFractional, DiveRule::kCoefficient, DiveRule::kVectorLength}) {
       dive(r, depth, rule);
       if (r.objective >= inc_.cutoff()) return;
     }
     return;
   }
   DiveRule rule = kRotation[dive_count_++ % std::size(kRotation)];
-  if (rule == DiveRule::guided && !inc_.has()) rule = kRotation[dive_count_++ % std::size(kRotation)];
+  if (rule == DiveRule::kGuided && !inc_.has()) rule = kRotation[dive_count_++ % std::size(kRotation)];
   dive(r, depth, rule);
 }
 
@@ -226,7 +226,7 @@ void PrimalHeuristics::dive(const LpResult& r0, int depth, DiveRule rule) {
   std::vector<double> lb = lb0, ub = ub0;
   std::int64_t iters = 0;
   std::vector<double> psc_down, psc_up;
-  if (rule == DiveRule::pseudo_cost) {
+  if (rule == DiveRule::kPseudoCost) {
     psc_down.resize(static_cast<std::size_t>(n));
     psc_up.resize(static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j) {
@@ -237,7 +237,7 @@ void PrimalHeuristics::dive(const LpResult& r0, int depth, DiveRule rule) {
   {
     const LpRelaxation::IterationLimit limit(lp_, opt.diving_max_lp_iterations);
     LpResult r = r0;
-    for (int step = 0; step < 2 * n + kDiveStepSlack && r.status == LpStatus::optimal; ++step) {
+    for (int step = 0; step < 2 * n + kDiveStepSlack && r.status == LpStatus::kOptimal; ++step) {
       if (iters > opt.diving_max_lp_iterations || ctx_.stop()) break;
       if (r.objective >= inc_.cutoff()) break;
       const std::vector<double>& x = r.solution.x;
@@ -255,7 +255,7 @@ void PrimalHeuristics::dive(const LpResult& r0, int depth, DiveRule rule) {
       const int best = choice.col;
       if (best < 0) {
         bool added = false;
-        tryCandidate(x, CandidateSource::heuristic, depth, nullptr, &added);
+        tryCandidate(x, CandidateSource::kHeuristic, depth, nullptr, &added);
         if (!added) break;
         // lazy rows were added: continue diving with them (solveNode counts the
         // iterations in the statistics, and so does the dive's total below)
@@ -272,7 +272,7 @@ void PrimalHeuristics::dive(const LpResult& r0, int depth, DiveRule rule) {
       lp_.setBounds(lb, ub);
       r = lp_.solve();
       iters += r.iterations;
-      if (r.status == LpStatus::infeasible) {  // flip once
+      if (r.status == LpStatus::kInfeasible) {  // flip once
         if (down) {
           ub[best] = ub0[best];
           lb[best] = std::ceil(v);
@@ -345,7 +345,7 @@ void PrimalHeuristics::runSubMip(bool rins, const LpResult& r, int depth) {
                                        !ctx_.handlers.empty(), opt.feasibility_tol);
     MipResult s;
     if (sub.infeasible) {
-      s.status = MipStatus::infeasible;
+      s.status = MipStatus::kInfeasible;
     } else {
       s = solveSubMip(sub, opt, ctx_.handlers, opt.sub_mip_node_limit, ctx_.term, inc_.cutoff(), lp_.basis());
       ctx_.stats.lp_iterations += s.lp_iterations;
@@ -355,10 +355,10 @@ void PrimalHeuristics::runSubMip(bool rins, const LpResult& r, int depth) {
       ctx_.log(fmt::format(
           "  {}{}: {} of {} integer columns fixed, sub-MIP {} columns, {} nodes, {}{}",
           rins ? "rins" : "rens", wide ? " (wide)" : "", fixed, num_int, sub.model.numCols(), s.nodes,
-          toString(s.status),
+          duet::toString(s.status),
           s.has_solution ? fmt::format(", objective {:.9g}", ctx_.toModel(s.objective)) : std::string()));
-    if (s.has_solution) tryCandidate(sub.expand(s.x), CandidateSource::heuristic, depth, nullptr, nullptr);
-    if (s.status != MipStatus::infeasible) return;
+    if (s.has_solution) tryCandidate(sub.expand(s.x), CandidateSource::kHeuristic, depth, nullptr, nullptr);
+    if (s.status != MipStatus::kInfeasible) return;
   }
 }
 

@@ -37,14 +37,14 @@ inline constexpr double kCutTinyCoefficient = 1e-9;
 /// Denominator floor of the relative gap |incumbent - bound| / max(|incumbent|, this).
 inline constexpr double kGapDenominatorFloor = 1e-10;
 
-enum class RowKind : std::uint8_t { model, cut, lazy };
+enum class RowKind : std::uint8_t { kModel, kCut, kLazy };
 
 /// One row of the LP, mirrored on the search side.
 struct LpRow {
   SparseRow row;
   double lower = -kInf;
   double upper = kInf;
-  RowKind kind = RowKind::model;
+  RowKind kind = RowKind::kModel;
   bool integral = false;  ///< integer coefficients on integer columns only
   int age = 0;            ///< consecutive cut rounds in which the cut was slack (basic)
 };

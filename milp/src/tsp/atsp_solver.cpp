@@ -17,17 +17,6 @@
 
 namespace duet::milp::tsp {
 
-std::string_view toString(TspStatus status) {
-  switch (status) {
-    case TspStatus::optimal: return "optimal";
-    case TspStatus::infeasible: return "infeasible";
-    case TspStatus::time_limit: return "time_limit";
-    case TspStatus::numerical_error: return "numerical_error";
-    case TspStatus::interrupted: return "interrupted";
-  }
-  return "unknown";
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -308,12 +297,12 @@ bool allFiniteIntegral(const CostMatrix& c) {
 TspResult fromReference(const ReferenceResult& ref, std::string method) {
   TspResult r;
   r.stats.method = std::move(method);
-  if (ref.status == ReferenceStatus::infeasible) {
-    r.status = TspStatus::infeasible;
+  if (ref.status == ReferenceStatus::kInfeasible) {
+    r.status = TspStatus::kInfeasible;
     r.bound = kInf;
     return r;
   }
-  r.status = TspStatus::optimal;
+  r.status = TspStatus::kOptimal;
   r.tour = ref.tour;
   r.length = ref.length;
   r.bound = ref.length;
@@ -339,7 +328,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
       (!isHamiltonianCycle(n, options.start_tour) || !std::isfinite(tourLength(cost, options.start_tour))))
     throw ModelError("TspSolver: Options::start_tour is not a Hamiltonian cycle of finite length");
   const bool symmetric_matrix = cost.isSymmetric();
-  if (options.model == TspModel::symmetric && !symmetric_matrix)
+  if (options.model == TspModel::kSymmetric && !symmetric_matrix)
     throw ModelError("TspSolver: Options::model = symmetric, but the cost matrix is not symmetric");
 
   auto finish = [&](TspResult r) {
@@ -365,7 +354,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
         if (i != j && std::isfinite(cost(i, j))) finite.arcs.push_back({i, j, 1.0});
     if (stronglyConnectedComponents(finite).count > 1) {
       TspResult r;
-      r.status = TspStatus::infeasible;
+      r.status = TspStatus::kInfeasible;
       r.bound = kInf;
       r.stats.method = "proof";
       return finish(r);
@@ -391,10 +380,10 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
     const auto th = Clock::now();
     const AssignmentResult ap = AssignmentSolver::solve(cost);
     h.ap_bound = ap.cost;
-    if (ap.status == AssignmentStatus::infeasible) {
-      h.status = HeuristicStatus::infeasible;
+    if (ap.status == AssignmentStatus::kInfeasible) {
+      h.status = HeuristicStatus::kInfeasible;
     } else {
-      h.status = HeuristicStatus::tour_found;
+      h.status = HeuristicStatus::kTourFound;
       h.tour = rotateToStart(options.start_tour, options.start);
       h.length = tourLength(cost, h.tour);
     }
@@ -403,20 +392,20 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   TspResult result;
   result.stats.heuristic_time_s = h.time_s;
   result.stats.ap_bound = h.ap_bound;
-  if (h.status == HeuristicStatus::infeasible) {
-    result.status = TspStatus::infeasible;
+  if (h.status == HeuristicStatus::kInfeasible) {
+    result.status = TspStatus::kInfeasible;
     result.bound = kInf;
     result.stats.method = "proof";
     return finish(result);
   }
   const bool integral = allFiniteIntegral(cost);
   const double absolute_gap = integral ? 1.0 - 1e-6 : 1e-6;
-  if (h.status == HeuristicStatus::tour_found) {
+  if (h.status == HeuristicStatus::kTourFound) {
     result.tour = h.tour;
     result.length = h.length;
     result.stats.heuristic_length = h.length;
     if (h.length - h.ap_bound <= absolute_gap) {  // the heuristic tour meets the AP bound
-      result.status = TspStatus::optimal;
+      result.status = TspStatus::kOptimal;
       result.bound = h.length;
       result.stats.method = "heuristic+ap-bound";
       return finish(result);
@@ -424,7 +413,7 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   }
   // Stopped during (or right after) the heuristic: its tour and the AP bound.
   if (const StopReason why = options.termination.reason(); why != StopReason::kNone) {
-    result.status = why == StopReason::kInterrupted ? TspStatus::interrupted : TspStatus::time_limit;
+    result.status = why == StopReason::kInterrupted ? TspStatus::kInterrupted : TspStatus::kTimeLimit;
     double bound = h.ap_bound;
     if (integral && std::isfinite(bound)) bound = std::ceil(bound - 1e-6);
     result.bound = std::min(bound, result.length);
@@ -433,8 +422,8 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   }
 
   // ---- branch-and-cut ----
-  const bool use_symmetric = options.model == TspModel::symmetric ||
-                             (options.model == TspModel::automatic && symmetric_matrix);
+  const bool use_symmetric = options.model == TspModel::kSymmetric ||
+                             (options.model == TspModel::kAutomatic && symmetric_matrix);
   result.stats.method = use_symmetric ? "branch-and-cut-tsp" : "branch-and-cut-atsp";
   const Graph g = buildGraph(cost, use_symmetric);
   const LpModel model = buildModel(g, cost);
@@ -470,27 +459,27 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   double bound = std::max(r.bound, h.ap_bound);
   if (integral && std::isfinite(bound)) bound = std::ceil(bound - 1e-6);
   switch (r.status) {
-    case MipStatus::optimal:
-      result.status = TspStatus::optimal;
+    case MipStatus::kOptimal:
+      result.status = TspStatus::kOptimal;
       result.bound = result.length;
       break;
-    case MipStatus::infeasible:
-      result.status = result.tour.empty() ? TspStatus::infeasible : TspStatus::numerical_error;
+    case MipStatus::kInfeasible:
+      result.status = result.tour.empty() ? TspStatus::kInfeasible : TspStatus::kNumericalError;
       result.bound = result.tour.empty() ? kInf : bound;
       break;
-    case MipStatus::time_limit:
-    case MipStatus::node_limit:
-    case MipStatus::not_solved:
-      result.status = TspStatus::time_limit;
+    case MipStatus::kTimeLimit:
+    case MipStatus::kNodeLimit:
+    case MipStatus::kNotSolved:
+      result.status = TspStatus::kTimeLimit;
       result.bound = std::min(bound, result.length);
       break;
-    case MipStatus::interrupted:
-      result.status = TspStatus::interrupted;
+    case MipStatus::kInterrupted:
+      result.status = TspStatus::kInterrupted;
       result.bound = std::min(bound, result.length);
       break;
-    case MipStatus::unbounded:
-    case MipStatus::numerical_error:
-      result.status = TspStatus::numerical_error;
+    case MipStatus::kUnbounded:
+    case MipStatus::kNumericalError:
+      result.status = TspStatus::kNumericalError;
       result.bound = std::min(bound, result.length);
       break;
   }

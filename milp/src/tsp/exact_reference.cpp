@@ -25,7 +25,7 @@ void checkInput(const CostMatrix& cost, int start, int max_nodes, const char* wh
 
 ReferenceResult trivial(int start) {
   ReferenceResult r;
-  r.status = ReferenceStatus::optimal;
+  r.status = ReferenceStatus::kOptimal;
   r.tour = {start};
   r.length = 0.0;
   return r;
@@ -92,7 +92,7 @@ ReferenceResult HeldKarp::solve(const CostMatrix& cost, const Options& options) 
     mask = prev;
     j = pk;
   }
-  r.status = ReferenceStatus::optimal;
+  r.status = ReferenceStatus::kOptimal;
   r.tour.push_back(s);
   r.tour.insert(r.tour.end(), rev.rbegin(), rev.rend());
   r.length = tourLength(cost, r.tour);
@@ -116,7 +116,7 @@ ReferenceResult BruteForceTsp::solve(const CostMatrix& cost, const Options& opti
       r.length = len;
       r.tour.assign(1, s);
       r.tour.insert(r.tour.end(), order.begin(), order.end());
-      r.status = ReferenceStatus::optimal;
+      r.status = ReferenceStatus::kOptimal;
     }
   } while (std::next_permutation(order.begin(), order.end()));
   return r;

@@ -112,11 +112,11 @@ AssignmentResult solveAssignment(const FiniteCosts& a) {
   r.u.assign(u.begin() + 1, u.end());
   r.v.assign(v.begin() + 1, v.end());
   if (uses_big) {
-    r.status = AssignmentStatus::infeasible;
+    r.status = AssignmentStatus::kInfeasible;
     r.cost = kForbidden;
     return r;
   }
-  r.status = AssignmentStatus::optimal;
+  r.status = AssignmentStatus::kOptimal;
   r.cost = cost;
   return r;
 }
@@ -372,8 +372,8 @@ AtspHeuristic::Result finishResult(const CostMatrix& cost, AtspHeuristic::Result
                                    int start, Clock::time_point t0) {
   r.tour = rotateToStart(order, start);
   r.length = tourLength(cost, r.tour);
-  r.status = r.length < kForbidden ? HeuristicStatus::tour_found : HeuristicStatus::no_tour_found;
-  if (r.status != HeuristicStatus::tour_found) r.length = kForbidden;
+  r.status = r.length < kForbidden ? HeuristicStatus::kTourFound : HeuristicStatus::kNoTourFound;
+  if (r.status != HeuristicStatus::kTourFound) r.length = kForbidden;
   r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
@@ -433,7 +433,7 @@ AssignmentResult AssignmentSolver::solve(const CostMatrix& cost) {
   cost.validate();
   if (n == 1) {
     AssignmentResult r;
-    r.status = AssignmentStatus::optimal;
+    r.status = AssignmentStatus::kOptimal;
     r.succ = {0};
     r.cost = 0.0;
     r.u = {0.0};
@@ -446,7 +446,7 @@ AssignmentResult AssignmentSolver::solve(const CostMatrix& cost) {
     return r;
   }
   AssignmentResult r = solveAssignment(d);
-  if (r.status == AssignmentStatus::optimal) {
+  if (r.status == AssignmentStatus::kOptimal) {
     double exact = 0.0;
     for (int i = 0; i < n; ++i) exact += cost(i, r.succ[idx(i)]);
     r.cost = exact;
@@ -461,8 +461,8 @@ AtspHeuristic::Result AtspHeuristic::solve(const CostMatrix& cost, const Options
   Result r;
   const AssignmentResult ap = AssignmentSolver::solve(cost);
   r.ap_bound = ap.cost;
-  if (ap.status == AssignmentStatus::infeasible) {
-    r.status = HeuristicStatus::infeasible;
+  if (ap.status == AssignmentStatus::kInfeasible) {
+    r.status = HeuristicStatus::kInfeasible;
     r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;
   }
@@ -470,10 +470,10 @@ AtspHeuristic::Result AtspHeuristic::solve(const CostMatrix& cost, const Options
     const ReferenceResult exact = n <= 3 ? BruteForceTsp::solve(cost, {.start = o.start})
                                          : HeldKarp::solve(cost, {.start = o.start, .max_nodes = n});
     r.patched_length = exact.length;
-    if (exact.status == ReferenceStatus::infeasible) {
-      r.status = HeuristicStatus::infeasible;
+    if (exact.status == ReferenceStatus::kInfeasible) {
+      r.status = HeuristicStatus::kInfeasible;
     } else {
-      r.status = HeuristicStatus::tour_found;
+      r.status = HeuristicStatus::kTourFound;
       r.tour = exact.tour;
       r.length = exact.length;
     }

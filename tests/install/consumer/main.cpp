@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
   duet::SolveRequest request;
   request.method = "tom";
   const duet::SolveReport report = duet::solve(problem, request);
-  std::printf("%s %.6f %s\n", duet::core::solveStatusName(report.result.status), report.result.cost,
+  std::printf("%s %.6f %s\n", duet::toString(report.result.status).data(), report.result.cost,
               report.check.valid() ? "valid" : "invalid");
   return report.check.valid() ? 0 : 1;
 }

@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "duet/base/enum_names.h"
+
 namespace duet {
 
 /// A flag that another thread (or a signal handler) sets to ask a computation to stop.
@@ -45,8 +47,10 @@ enum class StopReason {
   kTimeLimit,    ///< the deadline passed
   kInterrupted,  ///< the cancel flag was set (Ctrl-C, a user's cancel)
 };
-/// "none", "time_limit", "interrupted".
-const char* stopReasonName(StopReason reason) noexcept;
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(StopReason) {
+  return duet::EnumNames<StopReason, 3>{{{StopReason::kNone, "none"}, {StopReason::kTimeLimit, "time_limit"}, {StopReason::kInterrupted, "interrupted"}}};
+}
 
 class Termination {
  public:

@@ -34,12 +34,12 @@ class MatchingError : public duet::InputError {
 };
 
 enum class MatchingStatus {
-  optimal,     ///< mate is a minimum-cost perfect matching
-  infeasible,  ///< the finite edges admit no perfect matching
+  kOptimal,     ///< mate is a minimum-cost perfect matching
+  kInfeasible,  ///< the finite edges admit no perfect matching
 };
 
 struct PerfectMatchingResult {
-  MatchingStatus status = MatchingStatus::infeasible;
+  MatchingStatus status = MatchingStatus::kInfeasible;
   std::vector<int> mate;  ///< mate[i] = node matched to i; empty when infeasible
   double cost = 0.0;      ///< sum of c over the matched edges; +inf when infeasible
 };

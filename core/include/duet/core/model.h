@@ -22,6 +22,8 @@
 #include <utility>
 #include <vector>
 
+#include "duet/base/enum_names.h"
+
 namespace duet::core {
 
 /// Which robot / workspace model a problem is for. Only appended to.
@@ -29,9 +31,10 @@ enum class Domain {
   kPicker,  ///< planar disc pickers over a rectangular table (paper Section VIII-A)
   kKuka,    ///< two 7-DOF arms (paper Section VIII-B)
 };
-
-/// Name used in files: "picker", "kuka".
-const char* domainName(Domain domain);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(Domain) {
+  return duet::EnumNames<Domain, 2>{{{Domain::kPicker, "picker"}, {Domain::kKuka, "kuka"}}};
+}
 
 /// A point in the plane (table frame), metres.
 struct Point2 {

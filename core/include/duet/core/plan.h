@@ -36,6 +36,7 @@
 #include <string_view>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/core/model.h"
 
 namespace duet::core {
@@ -62,11 +63,16 @@ enum class PlanSpace {
   kPaired,   ///< paired transfers only, one half-idle transfer when n is odd
   kGeneral,  ///< transfers with one idle arm allowed anywhere
 };
-const char* planSpaceName(PlanSpace space);  ///< "paired", "general"
-std::optional<PlanSpace> parsePlanSpace(std::string_view name);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(PlanSpace) {
+  return duet::EnumNames<PlanSpace, 2>{{{PlanSpace::kPaired, "paired"}, {PlanSpace::kGeneral, "general"}}};
+}
 
 enum class OperationKind { kTransit, kTransfer };
-const char* operationKindName(OperationKind kind);  ///< "transit", "transfer"
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(OperationKind) {
+  return duet::EnumNames<OperationKind, 2>{{{OperationKind::kTransit, "transit"}, {OperationKind::kTransfer, "transfer"}}};
+}
 /// Kind of operation `op` of a plan: even indices are transits, odd ones transfers.
 inline OperationKind operationKindAt(int op) { return op % 2 == 0 ? OperationKind::kTransit : OperationKind::kTransfer; }
 

@@ -52,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/base/termination.h"
 #include "duet/core/motion_costs.h"
 #include "duet/core/plan.h"
@@ -166,7 +167,10 @@ enum class Evaluation {
   kEager,  ///< plan every motion the method looks at (paper: single shot)
   kLazy,   ///< Algorithm 2: search on estimates, plan the candidate, block failures
 };
-const char* evaluationName(Evaluation e);  ///< "eager", "lazy"
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(Evaluation) {
+  return duet::EnumNames<Evaluation, 2>{{{Evaluation::kEager, "eager"}, {Evaluation::kLazy, "lazy"}}};
+}
 
 /// A snapshot of a running solve, for SolveOptions::progress.
 struct SolveProgress {

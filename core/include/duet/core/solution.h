@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/core/model.h"
 #include "duet/core/plan.h"
 
@@ -32,9 +33,11 @@ enum class SolveStatus {
   kInfeasible,  ///< proven: no plan exists in the searched space
   kInterrupted, ///< stopped by the cancel flag (Ctrl-C, a user's cancel)
 };
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(SolveStatus) {
+  return duet::EnumNames<SolveStatus, 5>{{{SolveStatus::kSolved, "solved"}, {SolveStatus::kNoPlan, "no_plan"}, {SolveStatus::kTimeLimit, "time_limit"}, {SolveStatus::kInfeasible, "infeasible"}, {SolveStatus::kInterrupted, "interrupted"}}};
+}
 /// "solved", "no_plan", "time_limit", "infeasible", "interrupted".
-const char* solveStatusName(SolveStatus status);
-std::optional<SolveStatus> parseSolveStatus(std::string_view name);
 
 struct Waypoint {
   double t = 0.0;          ///< seconds from the operation's start

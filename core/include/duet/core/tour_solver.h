@@ -31,6 +31,7 @@
 #include <string>
 #include <string_view>
 
+#include "duet/base/enum_names.h"
 #include "duet/base/termination.h"
 #include "duet/milp/tsp/cost_matrix.h"
 
@@ -42,7 +43,10 @@ enum class TourStatus {
   kInfeasible,  ///< proven: every Hamiltonian cycle uses a forbidden arc
   kNotFound,    ///< the heuristic found no tour avoiding forbidden arcs (none proven)
 };
-const char* tourStatusName(TourStatus status);  ///< "optimal", "feasible", "infeasible", "not_found"
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(TourStatus) {
+  return duet::EnumNames<TourStatus, 4>{{{TourStatus::kOptimal, "optimal"}, {TourStatus::kFeasible, "feasible"}, {TourStatus::kInfeasible, "infeasible"}, {TourStatus::kNotFound, "not_found"}}};
+}
 
 struct TourResult {
   TourStatus status = TourStatus::kNotFound;
@@ -62,9 +66,11 @@ enum class TourMethod {
   kExact,      ///< always the branch-and-cut (within time_limit_s)
   kHeuristic,  ///< never the branch-and-cut
 };
-const char* tourMethodName(TourMethod method);  ///< "auto", "exact", "heuristic"
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(TourMethod) {
+  return duet::EnumNames<TourMethod, 3>{{{TourMethod::kAuto, "auto"}, {TourMethod::kExact, "exact"}, {TourMethod::kHeuristic, "heuristic"}}};
+}
 /// Parses "auto", "exact", "heuristic"; nullopt otherwise.
-std::optional<TourMethod> parseTourMethod(std::string_view text);
 
 class TourSolver {
  public:

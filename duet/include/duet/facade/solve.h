@@ -116,7 +116,7 @@ inline constexpr int kCompareExhaustiveMaxObjects = 10;
 
 struct CompareRow {
   std::string method;  ///< as requested (e.g. "lazy-tom")
-  /// core::solveStatusName of the result, "skipped" (the method refused the instance)
+  /// duet::toString(result.status), "skipped" (the method refused the instance)
   /// or "interrupted" (not run: the comparison was interrupted before it).
   std::string status;
   bool has_plan = false;

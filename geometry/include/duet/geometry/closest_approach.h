@@ -49,7 +49,7 @@ struct TimedApproach {
 };
 
 /// Closest approach of two linearly moving points over their common time interval
-/// [max(a.t0, b.t0), min(a.t1, b.t1)]. Throws std::invalid_argument when the
+/// [max(a.t0, b.t0), min(a.t1, b.t1)]. Throws GeometryError when the
 /// intervals do not overlap or a motion has t1 < t0 or a non-finite value.
 TimedApproach closestApproach(const LinearMotion& a, const LinearMotion& b);
 

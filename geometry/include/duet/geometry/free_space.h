@@ -44,6 +44,7 @@
 // (plus CGAL's union); a query O(V E + V^2) (Dijkstra on a dense graph with a
 // binary heap). Points exactly on the boundary of the exact free space
 // (clearance == r within tolerance) are valid starts and goals.
+#include "duet/base/enum_names.h"
 #include "duet/geometry/polygon.h"
 
 #include <cstddef>
@@ -71,8 +72,11 @@ enum class PathStatus {
   kGoalInCollision,   ///< the goal has clearance < r - tolerance
   kNoPath,            ///< start and goal are free but not connected in the approximation
 };
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(PathStatus) {
+  return duet::EnumNames<PathStatus, 4>{{{PathStatus::kFound, "found"}, {PathStatus::kStartInCollision, "start_in_collision"}, {PathStatus::kGoalInCollision, "goal_in_collision"}, {PathStatus::kNoPath, "no_path"}}};
+}
 
-const char* toString(PathStatus status);
 
 struct DiscPath {
   PathStatus status = PathStatus::kNoPath;

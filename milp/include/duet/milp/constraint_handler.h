@@ -30,8 +30,8 @@
 //  * separate() is called on fractional LP points: in rounds at the root and
 //    at tree nodes every Options::separation_frequency depths. Rows that the
 //    point violates by less than Options::min_cut_violation are ignored.
-//  * RowScope::global rows are valid for the whole problem and stay in the LP
-//    for the rest of the search; RowScope::local rows are valid only in the
+//  * RowScope::kGlobal rows are valid for the whole problem and stay in the LP
+//    for the rest of the search; RowScope::kLocal rows are valid only in the
 //    subtree of the node where they were added (children inherit them).
 //  * Column indices refer to the model given to solve(); rows may be given in
 //    any order of columns, without duplicates. Infinite bounds are +/-kInf.
@@ -66,8 +66,8 @@ namespace duet::milp {
 
 /// Where an added row is valid.
 enum class RowScope : std::uint8_t {
-  global,  ///< for the whole problem (kept for the rest of the search)
-  local,   ///< in the subtree of the node it was added at
+  kGlobal,  ///< for the whole problem (kept for the rest of the search)
+  kLocal,   ///< in the subtree of the node it was added at
 };
 
 /// A linear row  lower <= sum_k values[k] * x[cols[k]] <= upper.
@@ -76,20 +76,20 @@ struct ConstraintRow {
   std::vector<double> values;
   double lower = -kInf;
   double upper = kInf;
-  RowScope scope = RowScope::global;
+  RowScope scope = RowScope::kGlobal;
 };
 
 /// Where a candidate incumbent comes from.
 enum class CandidateSource : std::uint8_t {
-  lp,         ///< an integral node-LP solution
-  heuristic,  ///< a primal heuristic (rounding, diving)
-  user,       ///< Options::start_solution
+  kLp,         ///< an integral node-LP solution
+  kHeuristic,  ///< a primal heuristic (rounding, diving)
+  kUser,       ///< Options::start_solution
 };
 
 struct CheckContext {
   std::span<const double> x;  ///< the candidate (model space, integers exact)
   double objective = 0.0;     ///< its objective in the model's sense
-  CandidateSource source = CandidateSource::lp;
+  CandidateSource source = CandidateSource::kLp;
   int depth = 0;              ///< depth of the node it came from (0: root or no node)
   /// The search's termination (MipSolver::Options::termination with its time
   /// limit): a handler with expensive work may ask stop() and return early

@@ -63,9 +63,9 @@ namespace duet::milp {
 
 /// Pricing rule of the dual simplex (choice of the leaving row).
 enum class DualPricing : std::uint8_t {
-  steepest_edge,  ///< exact dual steepest edge weights ||e_r^T B^-1||^2, updated per iteration
-  devex,          ///< Devex reference weights (cheaper, approximate)
-  dantzig,        ///< largest primal infeasibility
+  kSteepestEdge,  ///< exact dual steepest edge weights ||e_r^T B^-1||^2, updated per iteration
+  kDevex,          ///< Devex reference weights (cheaper, approximate)
+  kDantzig,        ///< largest primal infeasibility
 };
 
 /// A progress report handed to Options::log (about every Options::log_interval_s).
@@ -80,7 +80,7 @@ struct LpProgress {
 
 /// The result of DualSimplex::solve().
 struct LpResult {
-  LpStatus status = LpStatus::not_solved;
+  LpStatus status = LpStatus::kNotSolved;
   double objective = 0.0;   ///< c^T x + offset in the model's sense (valid when optimal)
   LpSolution solution;      ///< x, row activities, duals, reduced costs, basis
   std::int64_t iterations = 0;  ///< simplex iterations of this solve (all phases)
@@ -106,7 +106,7 @@ class DualSimplex {
     double time_limit_s = 1e30;            ///< wall-clock limit of one solve(), seconds
     /// The caller's termination condition (deadline + cancel flag, duet/base/termination.h),
     /// honoured together with time_limit_s: whichever comes first ends the solve with
-    /// LpStatus::time_limit or LpStatus::interrupted (it is read every 8 iterations of
+    /// LpStatus::kTimeLimit or LpStatus::kInterrupted (it is read every 8 iterations of
     /// each simplex loop, with the clock). Default: never.
     duet::Termination termination{};
     std::int64_t iteration_limit = INT64_MAX;  ///< simplex iterations of one solve()
@@ -120,7 +120,7 @@ class DualSimplex {
     bool keep_factor_updates = false;
     bool scaling = true;                   ///< geometric + equilibration scaling of A
     bool perturbation = true;              ///< random cost perturbation in dual phase 2
-    DualPricing pricing = DualPricing::steepest_edge;
+    DualPricing pricing = DualPricing::kSteepestEdge;
     std::uint64_t seed = 1;                ///< seed of the perturbation
     /// Progress sink; called about every log_interval_s seconds during long
     /// solves (never when empty). Tests leave it empty.

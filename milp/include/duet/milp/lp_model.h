@@ -22,7 +22,7 @@ namespace duet::milp {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class ObjSense { minimize, maximize };
+enum class ObjSense { kMinimize, kMaximize };
 
 /// Compressed sparse column matrix. Column j holds the entries
 /// index[start[j] .. start[j+1]) (row ids) with the matching value[].
@@ -43,7 +43,7 @@ struct SparseMatrix {
 class LpModel {
  public:
   std::string name;
-  ObjSense sense = ObjSense::minimize;
+  ObjSense sense = ObjSense::kMinimize;
   double offset = 0.0;              ///< constant added to the objective
   std::string objective_name = "obj";
 

@@ -13,41 +13,38 @@
 #include <string_view>
 #include <vector>
 
+#include "duet/base/enum_names.h"
+
 namespace duet::milp {
 
 /// What the LP algorithm concluded. Only appended to (DESIGN §4.2).
 enum class LpStatus : std::uint8_t {
-  not_solved,
-  optimal,
-  infeasible,
-  unbounded,
-  time_limit,
-  iteration_limit,
-  numerical_error,
-  interrupted,  ///< stopped by the cancel flag of the Termination (Ctrl-C, a user cancel)
+  kNotSolved,
+  kOptimal,
+  kInfeasible,
+  kUnbounded,
+  kTimeLimit,
+  kIterationLimit,
+  kNumericalError,
+  kInterrupted,  ///< stopped by the cancel flag of the Termination (Ctrl-C, a user cancel)
 };
-inline std::string_view toString(LpStatus s) {
-  switch (s) {
-    case LpStatus::not_solved: return "not_solved";
-    case LpStatus::optimal: return "optimal";
-    case LpStatus::infeasible: return "infeasible";
-    case LpStatus::unbounded: return "unbounded";
-    case LpStatus::time_limit: return "time_limit";
-    case LpStatus::iteration_limit: return "iteration_limit";
-    case LpStatus::numerical_error: return "numerical_error";
-    case LpStatus::interrupted: return "interrupted";
-  }
-  return "unknown";
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(LpStatus) {
+  return duet::EnumNames<LpStatus, 8>{{{LpStatus::kNotSolved, "not_solved"}, {LpStatus::kOptimal, "optimal"}, {LpStatus::kInfeasible, "infeasible"}, {LpStatus::kUnbounded, "unbounded"}, {LpStatus::kTimeLimit, "time_limit"}, {LpStatus::kIterationLimit, "iteration_limit"}, {LpStatus::kNumericalError, "numerical_error"}, {LpStatus::kInterrupted, "interrupted"}}};
 }
 
 /// Status of one variable (column, or the logical of a row) in a basis.
 enum class VarStatus : std::uint8_t {
-  basic,
-  at_lower,
-  at_upper,
-  at_zero,   ///< nonbasic free variable, value 0
-  fixed,     ///< nonbasic with lower == upper
+  kBasic,
+  kAtLower,
+  kAtUpper,
+  kAtZero,   ///< nonbasic free variable, value 0
+  kFixed,     ///< nonbasic with lower == upper
 };
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(VarStatus) {
+  return duet::EnumNames<VarStatus, 5>{{{VarStatus::kBasic, "basic"}, {VarStatus::kAtLower, "at_lower"}, {VarStatus::kAtUpper, "at_upper"}, {VarStatus::kAtZero, "at_zero"}, {VarStatus::kFixed, "fixed"}}};
+}
 
 /// A simplex basis: one status per column and per row (the row's logical /
 /// slack variable). Exactly numRows() entries are `basic` in a valid basis.

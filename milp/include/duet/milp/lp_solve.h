@@ -31,7 +31,7 @@ struct LpSolveOptions {
 struct LpSolveResult {
   LpResult lp;                             ///< status, objective, solution for the ORIGINAL model
   bool presolved = false;                  ///< whether the answer came through presolve
-  PresolveStatus presolve_status = PresolveStatus::reduced;
+  PresolveStatus presolve_status = PresolveStatus::kReduced;
   PresolveStats presolve{};                ///< what presolve removed (zero when off)
   std::int64_t reduced_iterations = 0;     ///< iterations on the reduced model
   std::int64_t cleanup_iterations = 0;     ///< iterations of the final solve on the original model

@@ -56,6 +56,7 @@
 #include <string_view>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/base/termination.h"
 #include "duet/milp/constraint_handler.h"
 #include "duet/milp/dual_simplex.h"
@@ -65,26 +66,29 @@ namespace duet::milp {
 
 /// What the search concluded. Only appended to (DESIGN §4.2).
 enum class MipStatus : std::uint8_t {
-  not_solved,
-  optimal,      ///< incumbent proven optimal within the gap tolerances
-  infeasible,   ///< no integer point satisfies the model and the handlers
-  unbounded,    ///< the LP relaxation is unbounded (the MILP is unbounded or infeasible)
+  kNotSolved,
+  kOptimal,      ///< incumbent proven optimal within the gap tolerances
+  kInfeasible,   ///< no integer point satisfies the model and the handlers
+  kUnbounded,    ///< the LP relaxation is unbounded (the MILP is unbounded or infeasible)
   /// stopped by Options::time_limit_s or the deadline of Options::termination
   /// (incumbent, bound and gap are valid)
-  time_limit,
-  node_limit,   ///< stopped by Options::node_limit
-  numerical_error,  ///< an LP could not be solved and the search could not go on safely
-  interrupted,  ///< stopped by the cancel flag of Options::termination (incumbent, bound and gap are valid)
+  kTimeLimit,
+  kNodeLimit,   ///< stopped by Options::node_limit
+  kNumericalError,  ///< an LP could not be solved and the search could not go on safely
+  kInterrupted,  ///< stopped by the cancel flag of Options::termination (incumbent, bound and gap are valid)
 };
-[[nodiscard]] std::string_view toString(MipStatus status);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(MipStatus) {
+  return duet::EnumNames<MipStatus, 8>{{{MipStatus::kNotSolved, "not_solved"}, {MipStatus::kOptimal, "optimal"}, {MipStatus::kInfeasible, "infeasible"}, {MipStatus::kUnbounded, "unbounded"}, {MipStatus::kTimeLimit, "time_limit"}, {MipStatus::kNodeLimit, "node_limit"}, {MipStatus::kNumericalError, "numerical_error"}, {MipStatus::kInterrupted, "interrupted"}}};
+}
 
 enum class BranchingRule : std::uint8_t {
-  reliability,      ///< pseudo-costs initialised by strong branching
-  most_fractional,  ///< the integer column whose fraction is nearest 1/2
+  kReliability,      ///< pseudo-costs initialised by strong branching
+  kMostFractional,  ///< the integer column whose fraction is nearest 1/2
 };
 
 struct MipResult {
-  MipStatus status = MipStatus::not_solved;
+  MipStatus status = MipStatus::kNotSolved;
   bool has_solution = false;
   std::vector<double> x;          ///< the incumbent (model space), when has_solution
   double objective = kInf;        ///< incumbent objective, model sense (+/-inf without one)
@@ -123,7 +127,7 @@ class MipSolver {
     // ---- presolve ----
     bool presolve = true;
     // ---- branching and node selection ----
-    BranchingRule branching = BranchingRule::reliability;
+    BranchingRule branching = BranchingRule::kReliability;
     int reliability = 4;                 ///< pseudo-cost observations per direction before trusting it
     int strong_branch_candidates = 8;    ///< candidates strong-branched per node at most
     int strong_branch_iterations = 80;   ///< dual simplex iterations per strong-branching LP

@@ -66,10 +66,10 @@
 
 namespace duet::milp {
 
-enum class MpsFormat { automatic, fixed, free };
+enum class MpsFormat { kAutomatic, kFixed, kFree };
 
 struct MpsReadOptions {
-  MpsFormat format = MpsFormat::automatic;
+  MpsFormat format = MpsFormat::kAutomatic;
   /// Receives each warning ("<file>:<line>: ..."); empty: warnings are dropped.
   std::function<void(const std::string&)> on_warning{};
   /// Keep N rows other than the objective as free rows [-inf, +inf].
@@ -80,7 +80,7 @@ struct MpsReadOptions {
 
 struct MpsWriteOptions {
   /// automatic: fixed when names and numbers fit the fixed fields, else free.
-  MpsFormat format = MpsFormat::automatic;
+  MpsFormat format = MpsFormat::kAutomatic;
 };
 
 /// Reads an MPS file. Throws ParseError (file, line, token) on bad input and
@@ -93,8 +93,8 @@ struct MpsWriteOptions {
 
 /// Writes `model` as MPS. Throws ModelError when the model cannot be written
 /// in the requested format (duplicate names, blanks in names for free format,
-/// names or numbers too long for fixed format) and ParseError-free I/O
-/// failures as std::runtime_error.
+/// names or numbers too long for fixed format) and duet::InputError, naming the
+/// file, when the file cannot be opened or written.
 void writeMps(const LpModel& model, const std::filesystem::path& file, const MpsWriteOptions& options = {});
 
 /// The MPS text of `model`.

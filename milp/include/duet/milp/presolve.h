@@ -44,23 +44,20 @@
 #include <memory>
 #include <string_view>
 
+#include "duet/base/enum_names.h"
 #include "duet/milp/lp_model.h"
 #include "duet/milp/lp_solution.h"
 
 namespace duet::milp {
 
 enum class PresolveStatus : std::uint8_t {
-  reduced,                  ///< reduced() is ready (it may be empty, or the original model)
-  infeasible,               ///< a reduction proved the model infeasible
-  unbounded_or_infeasible,  ///< an empty column's cost points to an infinite bound
+  kReduced,                  ///< reduced() is ready (it may be empty, or the original model)
+  kInfeasible,               ///< a reduction proved the model infeasible
+  kUnboundedOrInfeasible,  ///< an empty column's cost points to an infinite bound
 };
-inline std::string_view toString(PresolveStatus s) {
-  switch (s) {
-    case PresolveStatus::reduced: return "reduced";
-    case PresolveStatus::infeasible: return "infeasible";
-    case PresolveStatus::unbounded_or_infeasible: return "unbounded_or_infeasible";
-  }
-  return "unknown";
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(PresolveStatus) {
+  return duet::EnumNames<PresolveStatus, 3>{{{PresolveStatus::kReduced, "reduced"}, {PresolveStatus::kInfeasible, "infeasible"}, {PresolveStatus::kUnboundedOrInfeasible, "unbounded_or_infeasible"}}};
 }
 
 struct PresolveOptions {

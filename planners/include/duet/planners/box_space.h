@@ -22,7 +22,7 @@ struct AxisBox {
 
 class BoxArmSpace : public ArmSpace {
  public:
-  /// Throws std::invalid_argument when the sizes disagree or a box is empty.
+  /// Throws duet::InputError when the sizes disagree or a box is empty.
   BoxArmSpace(State lower, State upper, std::vector<AxisBox> obstacles);
   int dimension() const override { return static_cast<int>(lower_.size()); }
   std::pair<State, State> bounds() const override { return {lower_, upper_}; }

@@ -10,6 +10,7 @@
 // oracle's estimate is max(L0, L1) of the two shortest paths (a lower bound on
 // the operation's cost), its plan is this function's result.
 // Complexity: two shortest-path queries plus one coordination.
+#include "duet/base/enum_names.h"
 #include "duet/geometry/free_space.h"
 #include "duet/planners/two_disc_coordination.h"
 
@@ -24,7 +25,10 @@ enum class DiscPairStatus {
   kNoSchedule,  ///< both paths exist but no schedule along them (see coordination.reason)
   kStopped,     ///< the termination condition stopped the coordination (undecided)
 };
-const char* toString(DiscPairStatus status);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(DiscPairStatus) {
+  return duet::EnumNames<DiscPairStatus, 4>{{{DiscPairStatus::kFound, "found"}, {DiscPairStatus::kNoPath, "no_path"}, {DiscPairStatus::kNoSchedule, "no_schedule"}, {DiscPairStatus::kStopped, "stopped"}}};
+}
 
 struct DiscPairMotion {
   DiscPairStatus status = DiscPairStatus::kNoPath;

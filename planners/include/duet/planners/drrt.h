@@ -73,6 +73,7 @@
 #include <map>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/core/solution.h"
 #include "duet/planners/config_space.h"
 #include "duet/planners/roadmap.h"
@@ -105,7 +106,10 @@ enum class DrrtStatus {
   kInvalidEndpoint,  ///< a start or goal vertex is invalid, or the arms collide there
   kUnreachable,      ///< some arm's goal is not connected to its start in its roadmap
 };
-const char* toString(DrrtStatus status);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(DrrtStatus) {
+  return duet::EnumNames<DrrtStatus, 4>{{{DrrtStatus::kFound, "found"}, {DrrtStatus::kNotFound, "not_found"}, {DrrtStatus::kInvalidEndpoint, "invalid_endpoint"}, {DrrtStatus::kUnreachable, "unreachable"}}};
+}
 
 struct DrrtResult {
   DrrtStatus status = DrrtStatus::kNotFound;
@@ -134,7 +138,7 @@ class DrrtPlanner {
   /// updated by the search (so later queries reuse the checks).
   DrrtPlanner(Roadmap& arm0, Roadmap& arm1, const ArmPairSpace& space);
 
-  /// Plans from composite vertex `start` to `goal`. Throws std::invalid_argument on
+  /// Plans from composite vertex `start` to `goal`. Throws duet::InputError on
   /// vertex indices out of range, bad options or a fixed arm with start != goal.
   DrrtResult plan(const std::array<int, 2>& start, const std::array<int, 2>& goal, const DrrtOptions& options);
   /// The same, stopping early (result.stopped) when `term` says stop: polled before every

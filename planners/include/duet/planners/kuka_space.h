@@ -57,7 +57,7 @@ inline constexpr double kDefaultKukaResolution = 0.02;  ///< radians, joint-spac
 class KukaArmSpace : public ArmSpace {
  public:
   /// Arm `arm` (0 or 1) of `world` (which must outlive the space), holding `held`
-  /// (tool frame) or nothing. Throws std::invalid_argument for an arm index outside
+  /// (tool frame) or nothing. Throws duet::InputError for an arm index outside
   /// {0, 1} or a resolution that is not > 0.
   KukaArmSpace(const geometry::ArmCollisionWorld& world, int arm, std::optional<geometry::Box3> held = std::nullopt,
                double resolution = kDefaultKukaResolution);
@@ -83,7 +83,7 @@ class KukaPairSpace : public ArmPairSpace {
  public:
   /// arm0 must be arm 0 and arm1 arm 1 of the same world; both must outlive this
   /// object. The distance bound is compared with the world's clearance
-  /// (ArmCollisionWorld::options()). Throws std::invalid_argument for the wrong arms.
+  /// (ArmCollisionWorld::options()). Throws duet::InputError for the wrong arms.
   KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1);
   const ArmSpace& arm(int k) const override;
   bool pairStateValid(const State& q0, const State& q1) const override;

@@ -19,7 +19,7 @@ namespace duet::planners {
 
 class PickerArmSpace : public ArmSpace {
  public:
-  /// Throws std::invalid_argument for a negative radius or an empty box.
+  /// Throws duet::InputError for a negative radius or an empty box.
   PickerArmSpace(std::vector<geometry::Polygon> obstacles, double radius, const geometry::Point2& lower,
                  const geometry::Point2& upper, double tolerance = 1e-10);
   int dimension() const override { return 2; }

@@ -137,7 +137,7 @@ class Roadmap {
 /// k of PRM* for n vertices in dimension d: ceil(e (1 + 1/d) ln n), at least 1.
 int prmStarK(int n, int d);
 
-/// Builds the roadmap (see the header comment). Throws std::invalid_argument on bad
+/// Builds the roadmap (see the header comment). Throws duet::InputError on bad
 /// options or a special state of the wrong dimension.
 Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const PrmOptions& options);
 /// The same, polling `term` while sampling (every 16 draws), while finding neighbours

@@ -59,6 +59,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/base/error.h"
 
 namespace duet {
@@ -102,6 +103,10 @@ struct CoordinationOptions {
 
 /// Outcome (append only).
 enum class CoordinationStatus { kFound, kNoSchedule };
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(CoordinationStatus) {
+  return duet::EnumNames<CoordinationStatus, 2>{{{CoordinationStatus::kFound, "found"}, {CoordinationStatus::kNoSchedule, "no_schedule"}}};
+}
 /// Why no schedule was returned (append only).
 enum class NoScheduleReason {
   kNone,                ///< status is kFound
@@ -111,8 +116,10 @@ enum class NoScheduleReason {
   kVerificationFailed,  ///< a schedule was found but failed the exact check (a bug guard)
   kStopped,             ///< the termination condition stopped the search (undecided)
 };
-const char* toString(CoordinationStatus status);
-const char* toString(NoScheduleReason reason);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(NoScheduleReason) {
+  return duet::EnumNames<NoScheduleReason, 6>{{{NoScheduleReason::kNone, "none"}, {NoScheduleReason::kStartsTooClose, "starts_too_close"}, {NoScheduleReason::kGoalsTooClose, "goals_too_close"}, {NoScheduleReason::kBlocked, "blocked"}, {NoScheduleReason::kVerificationFailed, "verification_failed"}, {NoScheduleReason::kStopped, "stopped"}}};
+}
 
 struct CoordinationResult {
   CoordinationStatus status = CoordinationStatus::kNoSchedule;

@@ -1,5 +1,5 @@
 // duet — exact asymmetric and symmetric TSP solver on duet's branch-and-cut
-// (mip_solver.h), issue 5. Used by core (TOM's tour stage, the single-arm
+// (mip_solver.h). Used by core (TOM's tour stage, the single-arm
 // baseline) and by `duet tsp`.
 //
 // Problem: over a dense cost matrix c (cost_matrix.h; +inf = forbidden arc, the
@@ -50,6 +50,7 @@
 #include <string>
 #include <string_view>
 
+#include "duet/base/enum_names.h"
 #include "duet/base/termination.h"
 #include "duet/milp/lp_model.h"
 #include "duet/milp/tsp/cost_matrix.h"
@@ -58,20 +59,27 @@ namespace duet::milp::tsp {
 
 /// Outcome of TspSolver::solve. Only appended to.
 enum class TspStatus : std::uint8_t {
-  optimal,          ///< tour is a shortest Hamiltonian cycle (within the gap options)
-  infeasible,       ///< no Hamiltonian cycle avoids the forbidden arcs
-  time_limit,       ///< stopped by the time limit; tour (if any) and bound are valid
-  numerical_error,  ///< the LP engine gave up; tour (if any) is valid, bound is weak
-  interrupted,      ///< stopped by the cancel flag of Options::termination; tour (if any) and bound are valid
+  kOptimal,          ///< tour is a shortest Hamiltonian cycle (within the gap options)
+  kInfeasible,       ///< no Hamiltonian cycle avoids the forbidden arcs
+  kTimeLimit,       ///< stopped by the time limit; tour (if any) and bound are valid
+  kNumericalError,  ///< the LP engine gave up; tour (if any) is valid, bound is weak
+  kInterrupted,      ///< stopped by the cancel flag of Options::termination; tour (if any) and bound are valid
 };
-[[nodiscard]] std::string_view toString(TspStatus status);
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(TspStatus) {
+  return duet::EnumNames<TspStatus, 5>{{{TspStatus::kOptimal, "optimal"}, {TspStatus::kInfeasible, "infeasible"}, {TspStatus::kTimeLimit, "time_limit"}, {TspStatus::kNumericalError, "numerical_error"}, {TspStatus::kInterrupted, "interrupted"}}};
+}
 
 /// Which model the branch-and-cut uses.
 enum class TspModel : std::uint8_t {
-  automatic,   ///< symmetric edge model when c is symmetric, else the arc model
-  asymmetric,  ///< arc model (works for every matrix)
-  symmetric,   ///< edge model; ModelError when c is not symmetric
+  kAutomatic,   ///< symmetric edge model when c is symmetric, else the arc model
+  kAsymmetric,  ///< arc model (works for every matrix)
+  kSymmetric,   ///< edge model; ModelError when c is not symmetric
 };
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(TspModel) {
+  return duet::EnumNames<TspModel, 3>{{{TspModel::kAutomatic, "auto"}, {TspModel::kAsymmetric, "atsp"}, {TspModel::kSymmetric, "tsp"}}};
+}
 
 struct TspStatistics {
   std::string method;             ///< "trivial", "held-karp", "proof", "branch-and-cut-atsp", "branch-and-cut-tsp"
@@ -89,7 +97,7 @@ struct TspStatistics {
 };
 
 struct TspResult {
-  TspStatus status = TspStatus::infeasible;
+  TspStatus status = TspStatus::kInfeasible;
   Tour tour;                      ///< starts at Options::start; empty without a tour
   double length = kInf;           ///< length of tour (+inf without one)
   double bound = -kInf;           ///< proven lower bound on the optimum (= length when optimal; +inf when infeasible)
@@ -104,7 +112,7 @@ class TspSolver {
     /// The caller's termination condition (duet/base/termination.h), honoured with
     /// time_limit_s by the heuristic and the branch-and-cut. Default: never.
     duet::Termination termination{};
-    TspModel model = TspModel::automatic;
+    TspModel model = TspModel::kAutomatic;
     int exact_max_nodes = 12;           ///< Held-Karp up to this many nodes (at most 20)
     /// Seconds for the start heuristic; < 0: automatic, min(1, 2e-4 n^2, time_limit / 10).
     double heuristic_time_s = -1.0;

@@ -22,12 +22,12 @@
 namespace duet::milp::tsp {
 
 enum class ReferenceStatus {
-  optimal,     ///< tour is a minimum-length Hamiltonian cycle
-  infeasible,  ///< no Hamiltonian cycle avoids the forbidden arcs
+  kOptimal,     ///< tour is a minimum-length Hamiltonian cycle
+  kInfeasible,  ///< no Hamiltonian cycle avoids the forbidden arcs
 };
 
 struct ReferenceResult {
-  ReferenceStatus status = ReferenceStatus::infeasible;
+  ReferenceStatus status = ReferenceStatus::kInfeasible;
   Tour tour;                    ///< starts at the start node; empty when infeasible
   double length = kForbidden;   ///< +inf when infeasible
 };

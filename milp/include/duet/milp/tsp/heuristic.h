@@ -1,5 +1,5 @@
 // duet — assignment lower bound and a strong heuristic tour for the (asymmetric)
-// TSP: the first incumbent of the exact branch-and-cut solver (issue 5, item 2).
+// TSP: the first incumbent of the exact branch-and-cut solver (atsp_solver.h).
 //
 // Assignment problem (AP). The ATSP with the subtour constraints dropped:
 //     min sum_ij c_ij x_ij   s.t.  sum_j x_ij = 1 (all i),  sum_i x_ij = 1 (all j),
@@ -49,12 +49,12 @@
 namespace duet::milp::tsp {
 
 enum class AssignmentStatus {
-  optimal,     ///< succ is a minimum-cost cycle cover
-  infeasible,  ///< every cycle cover uses a forbidden arc: no Hamiltonian cycle exists
+  kOptimal,     ///< succ is a minimum-cost cycle cover
+  kInfeasible,  ///< every cycle cover uses a forbidden arc: no Hamiltonian cycle exists
 };
 
 struct AssignmentResult {
-  AssignmentStatus status = AssignmentStatus::infeasible;
+  AssignmentStatus status = AssignmentStatus::kInfeasible;
   std::vector<int> succ;   ///< succ[i] = j with x_ij = 1 (succ[i] != i)
   double cost = kForbidden;  ///< AP bound: cost of the cover (+inf when infeasible)
   std::vector<double> u;   ///< row potentials (dual), meaningful when optimal
@@ -70,9 +70,9 @@ class AssignmentSolver {
 };
 
 enum class HeuristicStatus {
-  tour_found,     ///< tour is a Hamiltonian cycle of finite length
-  infeasible,     ///< proven: the AP has no finite solution, so no Hamiltonian cycle exists
-  no_tour_found,  ///< every tour tried uses a forbidden arc (not a proof)
+  kTourFound,     ///< tour is a Hamiltonian cycle of finite length
+  kInfeasible,     ///< proven: the AP has no finite solution, so no Hamiltonian cycle exists
+  kNoTourFound,  ///< every tour tried uses a forbidden arc (not a proof)
 };
 
 class AtspHeuristic {
@@ -96,7 +96,7 @@ class AtspHeuristic {
   };
 
   struct Result {
-    HeuristicStatus status = HeuristicStatus::no_tour_found;
+    HeuristicStatus status = HeuristicStatus::kNoTourFound;
     Tour tour;                        ///< starts at Options::start
     double length = kForbidden;       ///< tour length (+inf unless tour_found)
     double ap_bound = kForbidden;     ///< assignment lower bound on the optimum
