@@ -155,6 +155,7 @@ int runLp(const LpCommandOptions& o, bool quiet) {
     if (sopt.presolve) std::printf(" (after presolve %d rows, %d columns)", reduced_rows, reduced_cols);
     std::printf("\n");
   }
+  if (interrupted) return kExitInterrupted;
   return optimal ? kExitOk : kExitNegative;
 }
 
@@ -171,7 +172,7 @@ void addLpCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--write-solution", opts->write_solution,
                   "Write primal values, duals, reduced costs and basis as JSON (duet.lp-solution/1)");
   sub->add_flag("--json", opts->json, "Print one JSON object {status, objective, iterations, time_s, ...}");
-  sub->footer("Exit code: 0 optimal, 1 infeasible / unbounded / limit reached / numerical error / interrupted, 2 bad input.");
+  sub->footer("Exit code: 0 optimal, 1 infeasible / unbounded / limit reached / numerical error, 2 bad input, 130 interrupted (Ctrl-C; nothing written).");
   CLI::App* root = &app;
   commands.add(sub, [opts, root] {
     const auto* q = root->get_option_no_throw("--quiet");

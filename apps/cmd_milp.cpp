@@ -1,7 +1,7 @@
 // duet milp FILE.mps: solve a mixed-integer (or linear) programme with duet's
 // branch-and-cut (milp/include/duet/milp/mip_solver.h).
 // Exit 0 when the run ended normally (any status, including infeasible and
-// time limit: the status is the answer), 1 when it was interrupted (Ctrl-C:
+// time limit: the status is the answer), 130 when it was interrupted (Ctrl-C:
 // status "interrupted", no --write-solution file), 2 for an unreadable file.
 // The search ends at --time-limit or at the first Ctrl-C (duet::Termination
 // with duet::interruptFlag()).
@@ -68,7 +68,7 @@ int runMilp(const MilpCommandOptions& o) {
   milp::MipSolver solver(opt);
   const milp::MipResult r = solver.solve(model);
   const bool interrupted = r.status == milp::MipStatus::interrupted;
-  const int exit_code = interrupted ? kExitNegative : kExitOk;
+  const int exit_code = interrupted ? kExitInterrupted : kExitOk;
 
   if (!o.solution_file.empty() && !interrupted) {
     std::string text = fmt::format("# duet milp solution of {}\nstatus {}\nobjective {}\ncolumns {}\n", o.file,

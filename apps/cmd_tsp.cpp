@@ -1,7 +1,7 @@
 // duet tsp FILE.atsp|FILE.tsp: exact (A)TSP by branch-and-cut
 // (milp/include/duet/milp/tsp/atsp_solver.h) on a TSPLIB file.
 // Exit 0 when the run ended normally (any status: optimal, infeasible,
-// time_limit are answers), 1 when it was interrupted (Ctrl-C: status
+// time_limit are answers), 130 when it was interrupted (Ctrl-C: status
 // "interrupted"), 2 for an unreadable file (ParseError with line). The solve
 // ends at --time-limit or at the first Ctrl-C (duet::Termination with
 // duet::interruptFlag()).
@@ -61,7 +61,7 @@ int runTsp(const TspCommandOptions& o) {
   if (spdlog::should_log(spdlog::level::info))
     so.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   const milp::tsp::TspResult r = milp::tsp::TspSolver::solve(p.cost, so);
-  const int exit_code = r.status == milp::tsp::TspStatus::interrupted ? kExitNegative : kExitOk;
+  const int exit_code = r.status == milp::tsp::TspStatus::interrupted ? kExitInterrupted : kExitOk;
   if (o.json) {
     nlohmann::ordered_json out;
     out["file"] = o.file;

@@ -88,7 +88,7 @@ void checkInterrupted(const Interrupted& r, const fs::path& solution) {
                     << "; stderr: " << r.err);
   REQUIRE(r.exited);
   CHECK(r.after_signal_s < 2.0);
-  CHECK(r.code != 0);
+  CHECK(r.code == 130);  // 128 + SIGINT, as every duet command exits on Ctrl-C
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j.at("status") == "interrupted");
   CHECK_FALSE(fs::exists(solution));
@@ -96,7 +96,7 @@ void checkInterrupted(const Interrupted& r, const fs::path& solution) {
 
 }  // namespace
 
-TEST_CASE("duet milp: SIGINT ends the search with status interrupted, non-zero exit, no solution file",
+TEST_CASE("duet milp: SIGINT ends the search with status interrupted, exit 130, no solution file",
           "[apps][interrupt]") {
   const fs::path model = dataFile("miplib/markshare1.mps");
   if (!fs::exists(model)) {
@@ -112,7 +112,7 @@ TEST_CASE("duet milp: SIGINT ends the search with status interrupted, non-zero e
   checkInterrupted(r, sol);
 }
 
-TEST_CASE("duet lp: SIGINT ends the simplex with status interrupted, exit 1, no solution file",
+TEST_CASE("duet lp: SIGINT ends the simplex with status interrupted, exit 130, no solution file",
           "[apps][interrupt]") {
   const fs::path model = dataFile("netlib/dfl001.mps");
   if (!fs::exists(model)) {
@@ -125,5 +125,5 @@ TEST_CASE("duet lp: SIGINT ends the simplex with status interrupted, exit 1, no 
       d, {"--quiet", "lp", model.string(), "--time-limit", "60", "--json", "--write-solution", sol.string()},
       0.5, 2.0);
   checkInterrupted(r, sol);
-  CHECK(r.code == 1);
+  CHECK(r.code == 130);
 }
