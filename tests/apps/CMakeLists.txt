@@ -18,7 +18,7 @@ target_compile_definitions(apps_tests PRIVATE
   DUET_DATA_DIR="${DUET_DATA_DIR}")
 add_dependencies(apps_tests duet)
 duet_target_warnings(apps_tests)
-catch_discover_tests(apps_tests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
+catch_discover_tests(apps_tests EXTRA_ARGS -w NoTests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
 
 # The bundled examples and the golden file against docs/duet.schema.json (skipped
 # when python3 or its jsonschema module is missing).

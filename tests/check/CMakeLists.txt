@@ -6,4 +6,4 @@ add_executable(check_tests
 target_include_directories(check_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scene)
 target_link_libraries(check_tests PRIVATE duet_check duet_scene Catch2::Catch2WithMain)
 duet_target_warnings(check_tests)
-catch_discover_tests(check_tests TEST_PREFIX "check:" PROPERTIES LABELS "check")
+catch_discover_tests(check_tests EXTRA_ARGS -w NoTests TEST_PREFIX "check:" PROPERTIES LABELS "check")

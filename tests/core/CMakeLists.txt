@@ -12,7 +12,7 @@ target_link_libraries(core_tests PRIVATE duet_core Catch2::Catch2WithMain)
 target_compile_definitions(core_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}"
   DUET_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 duet_target_warnings(core_tests)
-catch_discover_tests(core_tests TEST_PREFIX "core:" PROPERTIES LABELS "core")
+catch_discover_tests(core_tests EXTRA_ARGS -w NoTests TEST_PREFIX "core:" PROPERTIES LABELS "core")
 
 # rearrangement_tests: the task-level methods of core (TOM, MILP, exhaustive, lazy
 # evaluation, tour solver) on small test oracles. Every solved plan also goes through
@@ -25,6 +25,6 @@ add_executable(rearrangement_tests
 )
 target_link_libraries(rearrangement_tests PRIVATE duet_core duet_check Catch2::Catch2WithMain)
 duet_target_warnings(rearrangement_tests)
-catch_discover_tests(rearrangement_tests TEST_SPEC "~[full]" TEST_PREFIX "core:" PROPERTIES LABELS "core")
-catch_discover_tests(rearrangement_tests TEST_SPEC "[full]" TEST_PREFIX "core-full:" PROPERTIES LABELS "core-full;full"
+catch_discover_tests(rearrangement_tests EXTRA_ARGS -w NoTests TEST_SPEC "~[full]" TEST_PREFIX "core:" PROPERTIES LABELS "core")
+catch_discover_tests(rearrangement_tests EXTRA_ARGS -w NoTests TEST_SPEC "[full]" TEST_PREFIX "core-full:" PROPERTIES LABELS "core-full;full"
   TIMEOUT 1800)

@@ -9,7 +9,7 @@ target_compile_definitions(duet_tests PRIVATE
   DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   DUET_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 duet_target_warnings(duet_tests)
-catch_discover_tests(duet_tests TEST_PREFIX "duet:" PROPERTIES LABELS "duet")
+catch_discover_tests(duet_tests EXTRA_ARGS -w NoTests TEST_PREFIX "duet:" PROPERTIES LABELS "duet")
 
 # docs/library.md's example, run where examples/ is the bundled folder.
 add_executable(duet_library_example library_example.cpp)

@@ -8,4 +8,4 @@ add_executable(geometry_tests
 target_link_libraries(geometry_tests PRIVATE duet_geometry Catch2::Catch2WithMain)
 target_compile_definitions(geometry_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}")
 duet_target_warnings(geometry_tests)
-catch_discover_tests(geometry_tests TEST_PREFIX "geometry:" PROPERTIES LABELS "geometry")
+catch_discover_tests(geometry_tests EXTRA_ARGS -w NoTests TEST_PREFIX "geometry:" PROPERTIES LABELS "geometry")

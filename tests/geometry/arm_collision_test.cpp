@@ -327,7 +327,7 @@ TEST_CASE("armFree finds self-collisions the reference finds", "[kuka][geometry]
 
 // --- placements known from kinematics --------------------------------------------
 
-TEST_CASE("a box around the forearm blocks the arm; moved away it does not", "[kuka][geometry][collision]") {
+TEST_CASE("a box around the forearm blocks the arm, moved away it does not", "[kuka][geometry][collision]") {
   const std::array<KukaArm, 2> arms = facingArms();
   Scene scene;
   Eigen::VectorXd q(7);

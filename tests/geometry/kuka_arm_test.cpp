@@ -186,7 +186,7 @@ TEST_CASE("kuka limits: values and withinLimits", "[kuka][geometry]") {
   CHECK_FALSE(KukaArm::withinLimits(Eigen::VectorXd::Zero(6)));
 }
 
-TEST_CASE("kuka capsules follow the frames; the tool capsule ends at the tool point", "[kuka][geometry]") {
+TEST_CASE("kuka capsules follow the frames, the tool capsule ends at the tool point", "[kuka][geometry]") {
   Rng rng(17);
   KukaArm::Options options;
   options.link_radius = 0.07;

@@ -208,7 +208,7 @@ TEST_CASE("TspSolver: time limit 0 returns the heuristic tour and a valid bound"
   }
 }
 
-TEST_CASE("TspSolver: a set cancel flag gives interrupted, an expired Termination time_limit; tour and bound valid",
+TEST_CASE("TspSolver: a set cancel flag gives interrupted, an expired Termination time_limit, tour and bound valid",
           "[milp][tsp][exact]") {
   std::mt19937 rng(11);
   const CostMatrix c = testing::randomAtsp(40, 1, 0.0, rng);

@@ -13,4 +13,4 @@ add_executable(planners_tests
 target_link_libraries(planners_tests PRIVATE duet_planners duet_scene duet_check Catch2::Catch2WithMain)
 target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}" DUET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 duet_target_warnings(planners_tests)
-catch_discover_tests(planners_tests TEST_PREFIX "planners:" PROPERTIES LABELS "planners")
+catch_discover_tests(planners_tests EXTRA_ARGS -w NoTests TEST_PREFIX "planners:" PROPERTIES LABELS "planners")

@@ -270,7 +270,7 @@ struct RandomWorld {
 
 }  // namespace
 
-TEST_CASE("dRRT*: cost never increases with more iterations; paths valid", "[planners][drrt]") {
+TEST_CASE("dRRT*: cost never increases with more iterations, paths valid", "[planners][drrt]") {
   RandomWorld w;
   planners::PrmOptions opt;
   opt.vertices = 200;
@@ -334,7 +334,7 @@ TEST_CASE("dRRT*: cost never increases with more iterations; paths valid", "[pla
   }
 }
 
-TEST_CASE("dRRT*: a fixed arm stays; bad queries", "[planners][drrt]") {
+TEST_CASE("dRRT*: a fixed arm stays, bad queries", "[planners][drrt]") {
   RandomWorld w;
   planners::PrmOptions opt;
   opt.vertices = 150;

@@ -422,7 +422,7 @@ TEST_CASE("kuka oracle: lazy TOM with dRRT* gives a valid plan", "[planners][kuk
   requireValidPlan(p, core::toSolution(oracle, r), oracle.options().resolution, oracle.options().max_joint_speed);
 }
 
-TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions; lazy TOM routes around it",
+TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
           "[planners][kuka]") {
   const core::Problem open = handMade(4, false);
   const core::Problem walled = handMade(4, true);

@@ -8,4 +8,4 @@ add_executable(scene_tests
 target_link_libraries(scene_tests PRIVATE duet_scene Catch2::Catch2WithMain)
 target_compile_definitions(scene_tests PRIVATE DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 duet_target_warnings(scene_tests)
-catch_discover_tests(scene_tests TEST_PREFIX "scene:" PROPERTIES LABELS "scene")
+catch_discover_tests(scene_tests EXTRA_ARGS -w NoTests TEST_PREFIX "scene:" PROPERTIES LABELS "scene")

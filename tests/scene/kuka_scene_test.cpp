@@ -32,7 +32,7 @@ TEST_CASE("kuka model: core's joint limits and the q = 0 tool point agree with g
   CHECK(p.arms[1].home.x == Approx(0.55).margin(1e-12));
 }
 
-TEST_CASE("kuka validation: homes must match the kinematics; blocks keep off footprints", "[scene][kuka]") {
+TEST_CASE("kuka validation: homes must match the kinematics, blocks keep off footprints", "[scene][kuka]") {
   const core::Problem p = twoCubes();
   REQUIRE_NOTHROW(scene::validateProblemGeometry(p, "two.json"));
   {
