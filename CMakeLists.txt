@@ -14,6 +14,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(DUET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DUET_BUILD_TESTS "Build the test suite" ON)
 option(DUET_BUILD_BENCH "Build the benchmark programs" ON)
+# The Python module (python/, docs/python.md): AUTO builds it when pybind11 and the
+# headers of the interpreter (Debian's /usr/bin/python3 by default) are found.
+set(DUET_PYTHON AUTO CACHE STRING "Build the Python module: ON, OFF or AUTO (when pybind11 is found)")
+set_property(CACHE DUET_PYTHON PROPERTY STRINGS ON OFF AUTO)
 # Static libraries by default; -DBUILD_SHARED_LIBS=ON builds shared ones. Position-
 # independent code either way, so that the static libraries link into the Python module.
 option(BUILD_SHARED_LIBS "Build shared libraries" OFF)
@@ -59,6 +63,9 @@ add_subdirectory(planners)
 add_subdirectory(check)
 add_subdirectory(duet)
 add_subdirectory(apps)
+if(DUET_PYTHON_ENABLED)
+  add_subdirectory(python)
+endif()
 if(DUET_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -32,6 +32,12 @@ core::Problem generateOrReport(const char* what, const char* prefix, Generate ge
 
 core::Problem readProblem(const std::filesystem::path& path) { return scene::readProblemFile(path); }
 
+core::Problem validateProblem(const core::Problem& problem, const std::string& name) {
+  core::Problem parsed = core::parseProblem(core::formatProblem(problem), name);
+  scene::validateProblemGeometry(parsed, name);
+  return parsed;
+}
+
 core::Solution readSolution(const std::filesystem::path& path, const core::Problem& problem) {
   return core::readSolutionFile(path, problem);
 }

@@ -39,6 +39,7 @@ USES = {
 EXECUTABLES = {
     "duet": ["duet_facade"],     # apps/: the command line sits on the facade
     "core_tests": ["duet_core"],  # core's own tests: no geometry, scene or checker
+    "pyduet": ["duet_facade"],    # python/: the Python module binds the facade (and the engine below it)
 }
 
 # Targets that must link only what their rule names, not what lies below it (checked

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "duet/check/plan_checker.h"
 #include "duet/core/kuka_generator.h"
@@ -26,6 +27,12 @@ void writeSolution(const std::filesystem::path& path, const core::Solution& solu
                    const core::Problem& problem);
 /// Write `problem` atomically.
 void writeProblem(const std::filesystem::path& path, const core::Problem& problem);
+
+/// `problem` (built in code) validated as readProblem validates a file: the canonical
+/// text of the problem (core::formatProblem) parsed back and checked geometrically.
+/// Returns the parsed problem (what readProblem of a file holding it would return);
+/// throws core::InputError naming `name` and the JSON pointer of the bad field.
+core::Problem validateProblem(const core::Problem& problem, const std::string& name = "<problem>");
 
 /// Is `solution` a valid plan for `problem`? The independent checker (`duet check`).
 /// (Named checkSolution: `duet::check` is the checker's namespace.)
