@@ -20,10 +20,19 @@ bool g_installed = false;
 struct sigaction g_previous {};
 
 extern "C" void onSigint(int) {
-  // Async-signal-safe: lock-free atomic loads and stores only.
+  // Async-signal-safe: lock-free atomic loads and stores, signal() and raise() only.
+  // A second Ctrl-C while a flag is still set (the call has not returned yet) ends the
+  // process as an unhandled SIGINT does, like the command's handler (termination.h).
+  bool again = false;
   for (auto& slot : g_slots) {
     CancelFlag* f = slot.load(std::memory_order_relaxed);
-    if (f) f->request();
+    if (!f) continue;
+    again = again || f->requested();
+    f->request();
+  }
+  if (again) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
   }
 }
 

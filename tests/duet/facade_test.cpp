@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "duet/core/errors.h"
 #include "duet/duet.h"
 
 namespace fs = std::filesystem;
@@ -87,6 +88,23 @@ TEST_CASE("facade writeSolution / readSolution / checkSolution round trip", "[du
   duet::writeProblem(dir / "p.json", picker6());
   CHECK(duet::readProblem(dir / "p.json").numObjects() == picker6().numObjects());
   fs::remove_all(dir);
+}
+
+TEST_CASE("facade validateProblem: a problem built in code is validated as a file is", "[duet][io]") {
+  const duet::core::Problem same = duet::validateProblem(picker6());
+  CHECK(same.numObjects() == picker6().numObjects());
+  duet::core::Problem bad = picker6();
+  bad.objects[3].radius = -0.01;
+  try {
+    (void)duet::validateProblem(bad, "in-code");
+    FAIL("a negative radius was accepted");
+  } catch (const duet::core::InputError& e) {
+    CHECK(e.file() == "in-code");
+    CHECK(e.pointer() == "/objects/3/radius");
+  }
+  duet::core::Problem blocked = picker6();  // object a's start inside the obstacle: a geometric check
+  blocked.objects[0].start = duet::core::Pose::onTable(0.5, 0.5);
+  CHECK_THROWS_AS(duet::validateProblem(blocked), duet::InputError);
 }
 
 TEST_CASE("facade compare: rows, best cost and ratios", "[duet][compare]") {

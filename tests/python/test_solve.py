@@ -109,3 +109,28 @@ def test_registry_lists_methods_and_planners():
     names = [m["name"] for m in duet.methods()]
     assert {"tom", "milp", "exhaustive", "random", "single"} <= set(names)
     assert "drrt" in [p["name"] for p in duet.planners()]
+
+
+def test_solves_run_in_threads_with_the_gil_released(examples):
+    import threading
+    import time
+
+    problem = duet.read_problem(examples / "picker-12-obstacles.json")
+    alone = duet.solve(problem, method="tom", lazy=True)
+    results, ticks = [], []
+
+    def work():
+        results.append(duet.solve(problem, method="tom", lazy=True))
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for t in threads:
+        t.start()
+    while any(t.is_alive() for t in threads):  # Python keeps running while both solve
+        ticks.append(time.monotonic())
+        time.sleep(0.001)
+    for t in threads:
+        t.join()
+    assert [r.cost for r in results] == [alone.cost, alone.cost]
+    assert [r.queries for r in results] == [alone.queries, alone.queries]
+    if alone.time_s > 0.05:
+        assert len(ticks) >= 5
