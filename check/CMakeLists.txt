@@ -5,6 +5,7 @@
 add_library(duet_check
   src/plan_checker.cpp
   src/kuka_plan_checker.cpp
+  src/async_plan_checker.cpp
 )
 target_include_directories(duet_check PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

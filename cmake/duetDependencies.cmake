@@ -44,6 +44,9 @@ find_package(CGAL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
+# Smoothing's trajectory NLP (planners/src/smoothing_ipopt.cpp only): Ipopt 3.11.
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
 # Inverse kinematics: NLopt (nlopt.hpp is a header-only C++ wrapper of the C
 # library). Debian ships two config files for the package name NLopt, one making
 # NLopt::nlopt and one NLopt::nlopt_cxx (the same API built as C++); which one

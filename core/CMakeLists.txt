@@ -7,6 +7,7 @@ add_library(duet_core
   src/model.cpp
   src/plan.cpp
   src/solution.cpp
+  src/duration.cpp
   src/io.cpp
   src/random.cpp
   src/picker_generator.cpp

@@ -13,10 +13,14 @@ add_library(duet_planners
   src/picker_space.cpp
   src/kuka_space.cpp
   src/kuka_oracle.cpp
+  src/smoothing.cpp
+  src/smoothing_ipopt.cpp
 )
 target_include_directories(duet_planners PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 duet_library(duet_planners planners)
 # The public headers expose core and geometry types; the scene is an implementation detail.
 target_link_libraries(duet_planners PUBLIC duet_core duet_geometry PRIVATE duet_scene)
+# Ipopt (smoothing's refinement) is included by src/smoothing_ipopt.cpp only.
+target_link_libraries(duet_planners PRIVATE PkgConfig::IPOPT)
 duet_target_warnings(duet_planners)

@@ -8,6 +8,7 @@
 #include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
 #include "duet/scene/obstacles.h"
+#include "async_plan_checker.h"
 #include "kuka_plan_checker.h"
 
 namespace duet::check {
@@ -77,6 +78,9 @@ class Checker {
     } else {
       detail::checkKukaPlan(pb_, sol_, opt_, structured, report_.violations);
     }
+    // The asynchronous schedule, when there is one (async_plan_checker.cpp); the rules
+    // above have checked its paths as a synchronous plan.
+    if (sol_.schedule && structured) detail::checkSchedule(pb_, sol_, opt_, report_.violations, report_.notes);
     std::stable_sort(report_.violations.begin(), report_.violations.end(),
                      [](const Violation& a, const Violation& b) { return a.operation < b.operation; });
     return std::move(report_);

@@ -145,6 +145,11 @@ class Reader {
     if (!std::isfinite(v)) fail(ptr, "number is not finite", j.dump());
     return v;
   }
+  double positive(const Json& j, const std::string& ptr, const char* what) const {
+    const double v = number(j, ptr);
+    if (!(v > 0.0)) failValue(ptr, std::string(what) + " must be > 0", j);
+    return v;
+  }
   double nonNegative(const Json& j, const std::string& ptr, const char* what) const {
     const double v = number(j, ptr);
     if (v < 0.0) failValue(ptr, std::string("negative ") + what + " (must be >= 0)", j);
@@ -248,19 +253,21 @@ std::string idx(const std::string& base, std::size_t i) { return base + "/" + st
 
 // Picker arm: name, home pose [x, y(, yaw)], disc radius, optional reach.
 Arm pickerArm(const Json& a, const std::string& ptr, const Reader& rd) {
-  rd.onlyFields(a, ptr, {"name", "home", "radius", "reach"});
+  rd.onlyFields(a, ptr, {"name", "home", "radius", "reach", "max_speed", "max_accel"});
   Arm arm;
   arm.name = rd.string(rd.required(a, ptr, "name"), ptr + "/name");
   if (arm.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
   arm.home = rd.pose(rd.required(a, ptr, "home"), ptr + "/home");
   arm.radius = rd.nonNegative(rd.required(a, ptr, "radius"), ptr + "/radius", "radius");
   if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
+  if (const Json* v = rd.optional(a, "max_speed")) arm.max_speed = rd.positive(*v, ptr + "/max_speed", "speed");
+  if (const Json* v = rd.optional(a, "max_accel")) arm.max_accel = rd.positive(*v, ptr + "/max_accel", "acceleration");
   return arm;
 }
 
 // Kuka arm: name, base pose, home joints, home tool point, optional reach.
 Arm kukaArm(const Json& a, const std::string& ptr, const Reader& rd) {
-  rd.onlyFields(a, ptr, {"name", "base", "home_joints", "home", "reach"});
+  rd.onlyFields(a, ptr, {"name", "base", "home_joints", "home", "reach", "joint_speed"});
   Arm arm;
   arm.name = rd.string(rd.required(a, ptr, "name"), ptr + "/name");
   if (arm.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
@@ -269,6 +276,13 @@ Arm kukaArm(const Json& a, const std::string& ptr, const Reader& rd) {
   const Point3 home = rd.point3(rd.required(a, ptr, "home"), ptr + "/home");
   arm.home = Pose{home.x, home.y, home.z, std::nullopt};
   if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
+  if (const Json* v = rd.optional(a, "joint_speed")) {
+    const std::string vptr = ptr + "/joint_speed";
+    if (!v->is_array() || v->size() != static_cast<std::size_t>(kKukaJoints)) {
+      rd.failValue(vptr, "expected 7 joint speed limits (rad/s)", *v);
+    }
+    for (std::size_t k = 0; k < v->size(); ++k) arm.joint_speed[k] = rd.positive((*v)[k], idx(vptr, k), "joint speed");
+  }
   return arm;
 }
 
@@ -281,9 +295,9 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
     rd.failValue("/obstacles", "the kuka domain has no polygon obstacles (its obstacles are 'blocks')", doc["obstacles"]);
   }
   if (kuka) {
-    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "blocks", "cost"});
+    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "blocks", "cost", "timing"});
   } else {
-    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost"});
+    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost", "timing"});
   }
   if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
   Problem p;
@@ -378,6 +392,11 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
     if (const Json* v = rd.optional(*c, "pick_drop")) p.cost.pick_drop = rd.nonNegative(*v, "/cost/pick_drop", "cost");
   }
 
+  if (const Json* t = rd.optional(doc, "timing")) {
+    rd.onlyFields(*t, "/timing", {"dwell"});
+    if (const Json* v = rd.optional(*t, "dwell")) p.timing.dwell = rd.nonNegative(*v, "/timing/dwell", "dwell time");
+  }
+
   // Monotonicity: footprints of different objects (starts and goals) must not overlap.
   // Touching (distance == sum of radii) is allowed. O(n^2). In the Kuka domain the
   // footprint is the circle around the cuboid's base (cuboidFootprintRadius).
@@ -419,7 +438,7 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
   rd.expectObject(doc, "");
   rd.format(doc, kSolutionFormat);
   rd.onlyFields(doc, "", {"format", "problem_sha256", "duet_version", "comment", "method", "space", "status", "cost",
-                          "operations", "stats"});
+                          "operations", "schedule", "stats"});
   if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
   Solution s;
   if (const Json* d = rd.optional(doc, "problem_sha256")) {
@@ -495,6 +514,36 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
     }
     s.operations.push_back(std::move(op));
   }
+  if (const Json* sch = rd.optional(doc, "schedule")) {
+    rd.onlyFields(*sch, "/schedule", {"arms"});
+    const Json& sarms = rd.array(rd.required(*sch, "/schedule", "arms"), "/schedule/arms");
+    if (sarms.size() != kNumArms) rd.failValue("/schedule/arms", "expected exactly 2 arms", sarms);
+    Schedule schedule;
+    for (std::size_t a = 0; a < kNumArms; ++a) {
+      const std::string aptr = idx("/schedule/arms", a);
+      const Json& paths = rd.array(sarms[a], aptr);
+      if (paths.size() != s.operations.size()) {
+        rd.failValue(aptr, "expected one path per operation (" + std::to_string(s.operations.size()) + ")", paths);
+      }
+      for (std::size_t i = 0; i < paths.size(); ++i) {
+        const std::string pptr = idx(aptr, i);
+        const Json& path = rd.array(paths[i], pptr);
+        if (path.empty()) rd.failValue(pptr, "a path needs at least one waypoint", path);
+        std::vector<Waypoint> timed;
+        for (std::size_t w = 0; w < path.size(); ++w) {
+          const std::string wptr = idx(pptr, w);
+          const Json& wp = path[w];
+          if (!wp.is_array() || wp.size() != dim + 1) rd.failValue(wptr, waypoint_shape, wp);
+          Waypoint waypoint;
+          waypoint.t = rd.number(wp[0], wptr + "/0");
+          for (std::size_t d = 0; d < dim; ++d) waypoint.q.push_back(rd.number(wp[d + 1], idx(wptr, d + 1)));
+          timed.push_back(std::move(waypoint));
+        }
+        schedule.arms[a].push_back(std::move(timed));
+      }
+    }
+    s.schedule = std::move(schedule);
+  }
   if (const Json* stats = rd.optional(doc, "stats")) {
     rd.expectObject(*stats, "/stats");
     for (auto it = stats->begin(); it != stats->end(); ++it) {
@@ -535,6 +584,15 @@ OrderedJson pose3Json(const Pose& p) {
   return OrderedJson{{"x", p.x}, {"y", p.y}, {"z", p.z}, {"yaw", p.yaw.value_or(0.0)}};
 }
 OrderedJson sizeJson(const std::array<double, 3>& s) { return OrderedJson::array({s[0], s[1], s[2]}); }
+OrderedJson pathJson(const std::vector<Waypoint>& p) {
+  OrderedJson path = OrderedJson::array();
+  for (const Waypoint& w : p) {
+    OrderedJson wp = OrderedJson::array({w.t});
+    for (double q : w.q) wp.push_back(q);
+    path.push_back(std::move(wp));
+  }
+  return path;
+}
 OrderedJson boxJson(const Box2& b) { return OrderedJson{{"min", pointJson(b.min)}, {"max", pointJson(b.max)}}; }
 
 }  // namespace
@@ -577,6 +635,13 @@ void addKukaParts(const Problem& p, OrderedJson& doc) {
                   {"home_joints", std::move(joints)},
                   {"home", OrderedJson::array({a.home.x, a.home.y, a.home.z})}};
     if (a.reach.box) j["reach"] = boxJson(*a.reach.box);
+    // Optional time-model fields are written only when they differ from the defaults,
+    // so that files without them keep their canonical text (and digest).
+    if (a.joint_speed != Arm::kukaDefaultJointSpeeds()) {
+      OrderedJson v = OrderedJson::array();
+      for (double s : a.joint_speed) v.push_back(s);
+      j["joint_speed"] = std::move(v);
+    }
     arms.push_back(std::move(j));
   }
   doc["arms"] = std::move(arms);
@@ -597,6 +662,8 @@ void addPickerParts(const Problem& p, OrderedJson& doc) {
   for (const Arm& a : p.arms) {
     OrderedJson j{{"name", a.name}, {"home", poseJson(a.home)}, {"radius", a.radius}};
     if (a.reach.box) j["reach"] = boxJson(*a.reach.box);
+    if (a.max_speed != kDefaultPickerMaxSpeed) j["max_speed"] = a.max_speed;
+    if (a.max_accel) j["max_accel"] = *a.max_accel;
     arms.push_back(std::move(j));
   }
   doc["arms"] = std::move(arms);
@@ -628,6 +695,7 @@ std::string formatProblem(const Problem& p) {
     addPickerParts(p, doc);
   }
   doc["cost"] = OrderedJson{{"per_unit", p.cost.per_unit}, {"pick_drop", p.cost.pick_drop}};
+  if (p.timing.dwell != Timing{}.dwell) doc["timing"] = OrderedJson{{"dwell", p.timing.dwell}};
   std::string out;
   layout(doc, 0, 2, out);
   return out + "\n";
@@ -646,12 +714,7 @@ std::string formatSolution(const Solution& s, const Problem& problem) {
   for (const Operation& op : s.operations) {
     OrderedJson arms = OrderedJson::array();
     for (const ArmMotion& m : op.arms) {
-      OrderedJson path = OrderedJson::array();
-      for (const Waypoint& w : m.path) {
-        OrderedJson wp = OrderedJson::array({w.t});
-        for (double q : w.q) wp.push_back(q);
-        path.push_back(std::move(wp));
-      }
+      OrderedJson path = pathJson(m.path);
       OrderedJson arm;
       if (op.kind == OperationKind::kTransfer) {
         if (m.object == kIdle) {
@@ -668,6 +731,15 @@ std::string formatSolution(const Solution& s, const Problem& problem) {
     ops.push_back(OrderedJson{{"kind", operationKindName(op.kind)}, {"cost", op.cost}, {"arms", std::move(arms)}});
   }
   doc["operations"] = std::move(ops);
+  if (s.schedule) {
+    OrderedJson sarms = OrderedJson::array();
+    for (const auto& arm : s.schedule->arms) {
+      OrderedJson paths = OrderedJson::array();
+      for (const auto& p : arm) paths.push_back(pathJson(p));
+      sarms.push_back(std::move(paths));
+    }
+    doc["schedule"] = OrderedJson{{"arms", std::move(sarms)}};
+  }
   OrderedJson stats = OrderedJson::object();
   for (const auto& [k, v] : s.stats) stats[k] = v;
   doc["stats"] = std::move(stats);

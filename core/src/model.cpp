@@ -32,6 +32,12 @@ double kukaJointLimit(int j) {
   return kKukaJointLimitsDeg[static_cast<std::size_t>(j)] * (3.14159265358979323846 / 180.0);
 }
 
+std::array<double, 7> Arm::kukaDefaultJointSpeeds() {
+  std::array<double, 7> v{};
+  for (std::size_t j = 0; j < v.size(); ++j) v[j] = kKukaJointSpeedLimitsDeg[j] * (3.14159265358979323846 / 180.0);
+  return v;
+}
+
 double cuboidFootprintRadius(const std::array<double, 3>& size) {
   return 0.5 * std::sqrt(size[0] * size[0] + size[1] * size[1]);
 }

@@ -1,5 +1,7 @@
 #include "duet/core/solution.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "duet/core/errors.h"
@@ -83,6 +85,16 @@ Solution straightLineSolution(const Problem& problem, const Plan& plan, PlanSpac
     s.operations.push_back(std::move(o));
   }
   return s;
+}
+
+double Schedule::duration() const {
+  double d = 0.0;
+  for (const auto& arm : arms) {
+    for (const auto& path : arm) {
+      if (!path.empty()) d = std::max(d, path.back().t);
+    }
+  }
+  return d;
 }
 
 }  // namespace duet::core

@@ -23,6 +23,29 @@
 //                        ArmCollisionWorld::armFree (table, blocks, self, held box)
 //   [joint-limits]       kuka: every waypoint within the iiwa joint limits
 //
+// Asynchronous schedules (core::Schedule, when the solution has one; the rules above
+// still check its operations as a synchronous plan, so its paths are valid ones):
+//   [schedule-shape]     one non-empty scheduled path per operation and arm
+//   [schedule-timing]    times >= 0, never decreasing within an arm's timeline (an
+//                        operation starts no earlier than the previous one ended), no jumps
+//   [schedule-path]      each scheduled path runs along the operation's path: from its
+//                        first to its last waypoint through every vertex in order, every
+//                        scheduled waypoint on the segment being run (position_tol), never
+//                        going back (extra waypoints and waits allowed)
+//   [dwell]              an arm rests at least Timing::dwell seconds before each transfer
+//                        in which it carries an object (the pick) and after it (the drop)
+//   [velocity]           every scheduled piece within the arm's speed limits
+//                        (core::armMotionTime: picker max_speed, Kuka joint_speed)
+//   [arm-collision]      over the whole timelines (each arm resting where it is between
+//                        its operations and after its last): picker exactly (closest
+//                        approach on every piece between the merged breakpoints); kuka by
+//                        pairFree at the breakpoints and every joint_step radians, each arm
+//                        with the box of the object it carries, also while it rests at
+//                        that object's pick or drop
+//   [obstacle-collision] picker: every scheduled segment against the obstacle polygons
+//   [joint-limits]       kuka: every scheduled waypoint
+// A valid schedule's duration (core::Schedule::duration) is reported as a note.
+//
 // Kuka plans (scene/kuka_scene.h for the arm model): [path-endpoints] compares joints:
 // a path starts with the joints the previous operation ended with (the home joints
 // before the first), and where the arm must be at home its joints equal the home joints

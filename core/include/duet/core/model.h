@@ -94,6 +94,16 @@ struct Arm {
   Reach reach;
   Pose base;                        ///< Kuka: the arm's base frame; unused in the picker domain
   std::vector<double> home_joints;  ///< Kuka: q_safe, 7 radians; empty in the picker domain
+  /// Time model (docs/problem-format.md, "Time model"; core/duration.h). Picker: the
+  /// disc centre's speed is at most `max_speed` (m/s, > 0; default kDefaultPickerMaxSpeed)
+  /// and, when given, its rate of change along the path at most `max_accel` (m/s^2, > 0).
+  /// Kuka: joint j turns at most `joint_speed[j]` rad/s (> 0; default the iiwa14's
+  /// limits, kKukaJointSpeedLimitsDeg). The fields of the other domain are unused.
+  double max_speed = 1.0;
+  std::optional<double> max_accel;
+  std::array<double, 7> joint_speed = kukaDefaultJointSpeeds();
+  /// The iiwa14 joint speed limits in rad/s (kKukaJointSpeedLimitsDeg converted).
+  static std::array<double, 7> kukaDefaultJointSpeeds();
 
   /// A picker arm (disc of `radius` homed at `home`, reaching everywhere).
   static Arm picker(std::string name, Pose home, double radius) {
@@ -184,6 +194,19 @@ bool footprintsOverlap(Point2 a, double ra, Point2 b, double rb);
 /// pose's yaw (0 when absent): the one top-down grasp per pose of paper Section VIII-B.
 Point3 kukaGraspPoint(const Pose& pose, const std::array<double, 3>& size);
 
+/// Kuka domain: the LBR iiwa 14 R820's maximum joint speeds (manufacturer's data sheet),
+/// degrees per second, joints 1..7: the default of Arm::joint_speed.
+inline constexpr std::array<double, 7> kKukaJointSpeedLimitsDeg{85.0, 85.0, 100.0, 75.0, 130.0, 135.0, 135.0};
+/// Picker domain: the default of Arm::max_speed, metres per second.
+inline constexpr double kDefaultPickerMaxSpeed = 1.0;
+
+/// Time model shared by both arms (docs/problem-format.md, "Time model").
+struct Timing {
+  /// Seconds an arm rests at a pick (before a transfer it carries an object in) and
+  /// at a drop (after it), >= 0. Default 0.
+  double dwell = 0.0;
+};
+
 /// A two-arm rearrangement problem (one file of format duet.problem/1).
 struct Problem {
   Domain domain = Domain::kPicker;
@@ -193,6 +216,7 @@ struct Problem {
   std::vector<Obstacle> obstacles;  ///< picker domain
   std::vector<Block> blocks;        ///< Kuka domain
   Costs cost;
+  Timing timing;
 
   int numObjects() const { return static_cast<int>(objects.size()); }
   /// Index of the object named `name`, or -1.

@@ -15,6 +15,7 @@
 // metres for the picker, radians for the Kuka arms).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,20 @@ struct Operation {
   std::array<ArmMotion, kNumArms> arms;
 };
 
+/// An asynchronous schedule (docs/problem-format.md, "Asynchronous schedules"): each
+/// arm's own timeline over the whole plan. arms[k][op] is arm k's path of operation op
+/// re-timed: the same geometric path as operations[op].arms[k].path (the same vertices
+/// in order, possibly with extra waypoints on its segments and repeated positions where
+/// the arm waits), with times t in seconds from the start of the plan (not of the
+/// operation). Between the end of operation op and the start of op + 1 the arm rests
+/// where op left it (picking or dropping there). The schedule's duration (makespan) is
+/// the latest time of either timeline.
+struct Schedule {
+  std::array<std::vector<std::vector<Waypoint>>, kNumArms> arms;
+  /// max over arms of the last waypoint time (0 for an empty schedule).
+  double duration() const;
+};
+
 struct Solution {
   std::string method;                      ///< e.g. "tom", "milp", "exhaustive", "hand"
   PlanSpace space = PlanSpace::kPaired;    ///< the plan space the method searched
@@ -67,6 +82,9 @@ struct Solution {
   /// the running duet's version, whatever these hold.
   std::string problem_sha256;
   std::string duet_version;
+  /// The asynchronous schedule of the operations, when the plan has been smoothed
+  /// (planners/smoothing.h); absent for a synchronous plan.
+  std::optional<Schedule> schedule;
 };
 
 /// Arc length of a path: sum of Euclidean distances between consecutive waypoints.
