@@ -36,3 +36,8 @@ duet_target_warnings(duet_bench_kuka_geometry)
 add_executable(duet_bench_kuka_oracle kuka_oracle_bench.cpp)
 target_link_libraries(duet_bench_kuka_oracle PRIVATE duet_planners)
 duet_target_warnings(duet_bench_kuka_oracle)
+
+# Smoothing of TOM plans, picker and Kuka (docs/smoothing.md; paper Fig. 9).
+add_executable(duet_bench_smoothing smoothing_bench.cpp)
+target_link_libraries(duet_bench_smoothing PRIVATE duet_planners duet_scene duet_check)
+duet_target_warnings(duet_bench_smoothing)

@@ -900,6 +900,7 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
   const Timelines tl = buildTimelines(problem, solution);
   const SchedulePath sync = synchronousPath(problem, solution, tl);
   r.synchronous_duration = core::synchronousDuration(problem, solution);
+  r.lower_bound = std::max(tl.arm[0].total, tl.arm[1].total);
   SchedulePath best = sync;
 
   const auto t1 = Clock::now();
@@ -912,10 +913,18 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
         col.firstCollision(cut, term) == -1)
       found = cut;
   }
-  if (found && wellTimed(*found, tl) && pathDuration(*found) < pathDuration(best) &&
-      (col.picker() ? col.firstCollision(*found, term) == -1 : true)) {
+  if (!found) {
+    r.diagram_status = term.stop() ? "stopped" : "no schedule";
+  } else if (!wellTimed(*found, tl) || (col.picker() && col.firstCollision(*found, term) != -1)) {
+    r.diagram_status = "rejected by the final test";
+  } else if (!(pathDuration(*found) < pathDuration(best))) {
+    r.diagram_status = "not shorter";
+  } else {
+    r.diagram_status = "shorter";
     best = *found;
   }
+  r.diagram_nodes = diagram.nodes();
+  r.collision_tests = diagram.collisionTests();
   r.diagram_duration = pathDuration(best);
   r.diagram_time_s = seconds(t1);
 

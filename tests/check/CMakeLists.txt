@@ -2,6 +2,7 @@
 # plans of duet_planners: the tests link the checker and the scene only.
 add_executable(check_tests
   kuka_check_test.cpp
+  schedule_check_test.cpp
 )
 target_include_directories(check_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/scene)
 target_link_libraries(check_tests PRIVATE duet_check duet_scene Catch2::Catch2WithMain)

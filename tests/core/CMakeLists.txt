@@ -7,6 +7,7 @@ add_executable(core_tests
   generator_test.cpp
   kuka_model_test.cpp
   termination_test.cpp
+  duration_test.cpp
 )
 target_link_libraries(core_tests PRIVATE duet_core Catch2::Catch2WithMain)
 target_compile_definitions(core_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}"

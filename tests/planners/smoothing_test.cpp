@@ -61,7 +61,9 @@ void requireSound(const core::Problem& p, const core::Solution& sync, const plan
     for (const auto& op : sync.operations)
       own += core::armPathTime(p, k, op.arms[static_cast<std::size_t>(k)].path);
     CHECK(r.duration() >= own - 1e-9);
+    CHECK(r.lower_bound >= own - 1e-9);
   }
+  CHECK(r.duration() >= r.lower_bound - 1e-9);
   // The file format round-trips the schedule.
   const core::Solution back = core::parseSolution(core::formatSolution(r.solution, p), p);
   REQUIRE(back.schedule);

@@ -105,8 +105,14 @@ struct SmoothingResult {
   /// refined_duration_s, refine_time_s, duration_s.
   core::Solution solution;
   double synchronous_duration = 0.0;  ///< s, core::synchronousDuration
-  double diagram_duration = 0.0;      ///< s, stage 1 (the synchronous one if stage 1 found nothing shorter)
-  double diagram_time_s = 0.0;        ///< s of computation
+  /// s, max over the arms of T_k (each arm's own full-speed time with its dwells): no
+  /// schedule is shorter.
+  double lower_bound = 0.0;
+  double diagram_duration = 0.0;  ///< s, stage 1 (the synchronous one if stage 1 found nothing shorter)
+  double diagram_time_s = 0.0;    ///< s of computation
+  std::string diagram_status;     ///< "shorter", "not shorter", "no schedule", "stopped"
+  std::size_t diagram_nodes = 0;  ///< nodes of the coordination grid
+  long long collision_tests = 0;  ///< stage 1's move (picker) or node (Kuka) tests
   double refined_duration = 0.0;  ///< s, stage 2's schedule (= diagram_duration when not accepted or not run)
   double refine_time_s = 0.0;     ///< s of computation
   bool refined_accepted = false;  ///< stage 2 found a shorter schedule that passed the test
