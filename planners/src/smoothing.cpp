@@ -60,6 +60,37 @@ using detail::SchedulePath;
 using detail::Timelines;
 using Clock = std::chrono::steady_clock;
 
+// Distance between the 3-D segments [p1, q1] and [p2, q2] (Ericson, Real-Time Collision
+// Detection, 5.1.9: closest points of two segments).
+double segmentDistance3(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                        const Eigen::Vector3d& q2) {
+  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kEps = 1e-18;
+  double s = 0.0, t = 0.0;
+  if (a <= kEps && e <= kEps) return r.norm();
+  if (a <= kEps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kEps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p1 + s * d1) - (p2 + t * d2)).norm();
+}
+
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
@@ -206,10 +237,48 @@ class Collider {
     return scene::heldBox(pb_.objects[static_cast<std::size_t>(held)].size);
   }
   // Kuka: the pair test, with the stage-1 clearance (`grid`) or none (the final test).
+  // Stage 1 first compares the link capsules directly (the arm model's links are exactly
+  // capsules, kuka_arm.h): overlapping links decide a collision; with no held box,
+  // separated links decide freedom; a held box is first bounded by its circumscribed
+  // sphere. ArmCollisionWorld::pairFree (Bullet) decides what remains, and always in the
+  // final test.
   bool kukaPairFree(const std::vector<double>& q0, const std::vector<double>& q1, int held0, int held1,
                     bool grid) const {
     const auto& w = grid ? *grid_world_ : *world_;
-    return w.pairFree(scene::jointVector(q0), scene::jointVector(q1), heldBox(held0), heldBox(held1));
+    const Eigen::VectorXd v0 = scene::jointVector(q0), v1 = scene::jointVector(q1);
+    if (grid) {
+      const double clearance = opt_.kuka_grid_clearance;
+      const auto f0 = arms_[0].frames(v0), f1 = arms_[1].frames(v1);
+      const auto c0 = arms_[0].linkCapsules(f0), c1 = arms_[1].linkCapsules(f1);
+      for (const auto& a : c0) {
+        for (const auto& b : c1) {
+          if (segmentDistance3(a.a, a.b, b.a, b.b) < a.radius + b.radius + clearance) return false;
+        }
+      }
+      std::vector<geometry::Capsule> s0, s1;
+      auto sphere = [&](int held, const Eigen::Isometry3d& tool, std::vector<geometry::Capsule>& out) {
+        if (held == kIdle) return;
+        const geometry::Box3 box = *heldBox(held);
+        const Eigen::Vector3d centre = tool * box.pose.translation();
+        out.push_back({centre, centre, box.half_extents.norm()});
+      };
+      sphere(held0, f0[8], s0);
+      sphere(held1, f1[8], s1);
+      if (s0.empty() && s1.empty()) return true;
+      bool separated = true;
+      auto test = [&](const std::vector<geometry::Capsule>& xs, const std::vector<geometry::Capsule>& ys) {
+        for (const auto& a : xs) {
+          for (const auto& b : ys) {
+            if (segmentDistance3(a.a, a.b, b.a, b.b) < a.radius + b.radius + clearance) separated = false;
+          }
+        }
+      };
+      test(s0, c1);
+      test(c0, s1);
+      test(s0, s1);
+      if (separated) return true;
+    }
+    return w.pairFree(v0, v1, heldBox(held0), heldBox(held1));
   }
   // Kuka: an axis-aligned box holding arm k (links, held box) at q, grown by `grow`.
   std::array<double, 6> kukaBounds(int k, const std::vector<double>& q, int held, double grow) const {
@@ -444,7 +513,8 @@ class Diagram {
   Diagram(const core::Problem& pb, const Timelines& tl, const Collider& col, const SmoothingOptions& opt)
       : pb_(pb), tl_(tl), col_(col), opt_(opt) {
     const double longest = std::max(tl.arm[0].total, tl.arm[1].total);
-    double h = opt.grid_step > 0.0 ? opt.grid_step : longest / std::max(1, opt.max_ticks);
+    const int ticks = col.picker() ? opt.max_ticks : opt.kuka_max_ticks;
+    double h = opt.grid_step > 0.0 ? opt.grid_step : longest / std::max(1, ticks);
     if (!(h > 0.0)) h = 1.0;
     const double joint_tick = col.picker() ? 0.0 : opt.kuka_tick_joint;
     for (int k = 0; k < kNumArms; ++k)
@@ -481,6 +551,7 @@ class Diagram {
   const NearPairs& near() const { return near_; }
   std::size_t nodes() const { return n0_ * n1_; }
   std::int64_t collisionTests() const { return tests_; }
+  int rounds() const { return rounds_; }
 
   // The shortest schedule, or nullopt (no monotone free path, or stopped).
   std::optional<SchedulePath> solve(const duet::Termination& term) {
@@ -492,6 +563,7 @@ class Diagram {
     }
     state_.assign(n0_ * n1_, 0);
     for (int round = 0; round < 200; ++round) {
+      rounds_ = round + 1;
       auto path = dynamicProgram(term);
       if (!path || term.stop()) return std::nullopt;
       // Test the candidate's unknown nodes; flood the blocked regions found.
@@ -688,6 +760,7 @@ class Diagram {
   std::vector<double> cost_;
   std::vector<std::pair<std::size_t, std::size_t>> last_nodes_;
   std::int64_t tests_ = 0;
+  int rounds_ = 1;
 };
 
 // The straight segment A -> B in the diagram as knots (after A, up to B): a knot wherever
@@ -925,6 +998,7 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
   }
   r.diagram_nodes = diagram.nodes();
   r.collision_tests = diagram.collisionTests();
+  r.diagram_rounds = diagram.rounds();
   r.diagram_duration = pathDuration(best);
   r.diagram_time_s = seconds(t1);
 

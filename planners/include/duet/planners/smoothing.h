@@ -79,7 +79,8 @@ namespace duet::planners {
 
 struct SmoothingOptions {
   double grid_step = 0.0;             ///< seconds of arm time between ticks; 0: total time / max_ticks
-  int max_ticks = 1500;               ///< ticks per arm when grid_step is 0 (> 0)
+  int max_ticks = 1500;               ///< picker: ticks per arm when grid_step is 0 (> 0)
+  int kuka_max_ticks = 400;           ///< kuka: the same (the joint ticks below come on top)
   bool refine = true;                 ///< run stage 2 (Ipopt)
   int refine_max_iterations = 300;    ///< Ipopt iterations
   double margin = 1e-6;               ///< picker, metres: extra separation the refinement keeps (>= 0)
@@ -113,6 +114,7 @@ struct SmoothingResult {
   std::string diagram_status;     ///< "shorter", "not shorter", "no schedule", "stopped"
   std::size_t diagram_nodes = 0;  ///< nodes of the coordination grid
   long long collision_tests = 0;  ///< stage 1's move (picker) or node (Kuka) tests
+  int diagram_rounds = 1;         ///< Kuka: dynamic programs run (lazy collision tests)
   double refined_duration = 0.0;  ///< s, stage 2's schedule (= diagram_duration when not accepted or not run)
   double refine_time_s = 0.0;     ///< s of computation
   bool refined_accepted = false;  ///< stage 2 found a shorter schedule that passed the test
