@@ -4,7 +4,7 @@
 // independent checker, and write one CSV row per (instance, stage):
 //
 //   duet_bench_smoothing [--domain picker|kuka|both] [--picker-n 4,8,...] [--kuka-n 2,4,...]
-//                        [--seeds 1,2] [--obstacles 3] [--dwell 0] [--csv FILE]
+//                        [--seeds 1,2] [--obstacles 3] [--dwell 0] [--csv FILE] [--example PREFIX]
 //
 // Columns: domain, n, seed, method, synchronous duration (s), diagram duration (s), refined
 // duration (s), improvement (% of the synchronous duration, by the best schedule), the
@@ -25,6 +25,7 @@
 #include "duet/base/version.h"
 #include "duet/check/plan_checker.h"
 #include "duet/core/duration.h"
+#include "duet/core/io.h"
 #include "duet/core/kuka_generator.h"
 #include "duet/core/picker_generator.h"
 #include "duet/core/rearrangement.h"
@@ -55,9 +56,15 @@ struct Args {
   std::string csv;
 };
 
+std::string g_example;  // --example PREFIX: write PREFIX-problem.json and PREFIX-smoothed.json of the last row
+
 void row(std::ostream& out, const char* domain, int n, int seed, const core::Solution& sync,
          const core::Problem& p) {
   const planners::SmoothingResult r = planners::smoothSolution(p, sync);
+  if (!g_example.empty()) {
+    core::writeFileAtomic(g_example + "-problem.json", core::formatProblem(p));
+    core::writeFileAtomic(g_example + "-smoothed.json", core::formatSolution(r.solution, p));
+  }
   const check::CheckReport rep = check::checkSolution(p, r.solution);
   const double best = r.duration();
   const double improvement =
@@ -94,6 +101,8 @@ int main(int argc, char** argv) {
       a.dwell = std::stod(v);
     else if (k == "--csv")
       a.csv = v;
+    else if (k == "--example")
+      g_example = v;
     else {
       std::cerr << "unknown option " << k << "\n";
       return 2;

@@ -1004,7 +1004,10 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
 
   r.refined_duration = r.diagram_duration;
   r.refine_status = "not run";
-  if (options.refine && !term.stop() && best.size() > 1) {
+  // A schedule at the lower bound max_k T_k cannot be shortened: no refinement then.
+  const bool at_bound = pathDuration(best) <= r.lower_bound * (1.0 + 1e-12);
+  if (options.refine && at_bound) r.refine_status = "not needed (at the lower bound)";
+  if (options.refine && !at_bound && !term.stop() && best.size() > 1) {
     const auto t2 = Clock::now();
     const detail::RefineSettings settings{.picker = col.picker(),
                                           .separation = col.radiusSum() + options.margin,
