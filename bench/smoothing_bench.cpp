@@ -5,6 +5,7 @@
 //
 //   duet_bench_smoothing [--domain picker|kuka|both] [--picker-n 4,8,...] [--kuka-n 2,4,...]
 //                        [--seeds 1,2] [--obstacles 3] [--dwell 0] [--csv FILE] [--example PREFIX]
+//                        [--kuka-side 0.05]
 //
 // Columns: domain, n, seed, method, synchronous duration (s), diagram duration (s), refined
 // duration (s), improvement (% of the synchronous duration, by the best schedule), the
@@ -25,6 +26,7 @@
 #include "duet/base/version.h"
 #include "duet/check/plan_checker.h"
 #include "duet/core/duration.h"
+#include "duet/core/errors.h"
 #include "duet/core/io.h"
 #include "duet/core/kuka_generator.h"
 #include "duet/core/picker_generator.h"
@@ -53,10 +55,12 @@ struct Args {
   std::vector<int> seeds{1, 2};
   int obstacles = 3;
   double dwell = 0.0;
+  double kuka_side = 0.05;  // Kuka cuboid footprint side, metres (height twice that)
   std::string csv;
 };
 
-std::string g_example;  // --example PREFIX: write PREFIX-problem.json and PREFIX-smoothed.json of the last row
+std::string
+    g_example;  // --example PREFIX: write PREFIX-problem.json and PREFIX-smoothed.json of the last row
 
 void row(std::ostream& out, const char* domain, int n, int seed, const core::Solution& sync,
          const core::Problem& p) {
@@ -101,6 +105,8 @@ int main(int argc, char** argv) {
       a.dwell = std::stod(v);
     else if (k == "--csv")
       a.csv = v;
+    else if (k == "--kuka-side")
+      a.kuka_side = std::stod(v);
     else if (k == "--example")
       g_example = v;
     else {
@@ -114,7 +120,7 @@ int main(int argc, char** argv) {
   char host[256] = "?";
   ::gethostname(host, sizeof host - 1);
   out << "# duet_bench_smoothing, " << duet::versionLine() << ", host " << host << ", obstacles "
-      << a.obstacles << ", dwell " << a.dwell << " s, TOM lazy, general space\n";
+      << a.obstacles << ", dwell " << a.dwell << " s, kuka cuboid side " << a.kuka_side << " m, TOM lazy, general space\n";
   out << "domain,n,seed,method,synchronous_duration_s,diagram_duration_s,refined_duration_s,improvement_pct,"
          "lower_bound_s,diagram_time_s,refine_time_s,diagram_status,diagram_nodes,collision_tests,diagram_"
          "rounds,refine_status,check\n";
@@ -147,14 +153,21 @@ int main(int argc, char** argv) {
         core::KukaGeneratorOptions gen;
         gen.objects = n;
         gen.seed = static_cast<std::uint64_t>(seed);
+        gen.object_size = {a.kuka_side, a.kuka_side, 2.0 * a.kuka_side};
         gen.home_tool_point = scene::homeToolPoint;
         gen.pose_reachable = scene::kukaReachabilityHook();
-        core::Problem p = core::generateKuka(gen);
+        core::Problem p;
+        try {
+          p = core::generateKuka(gen);
+        } catch (const core::ModelError& e) {
+          std::cerr << "kuka n=" << n << " seed=" << seed << ": " << e.what() << "\n";
+          continue;
+        }
         p.timing.dwell = a.dwell;
         planners::KukaOracle oracle(p);
         const core::SolveResult sr = core::solveRearrangement(oracle, *method, solve);
         if (sr.status != core::SolveStatus::kSolved) {
-          std::cerr << "kuka n=" << n << " seed=" << seed << ": TOM found no plan\n";
+          std::cerr << "kuka n=" << n << " seed=" << seed << ": TOM found no plan: " << sr.message << "\n";
           continue;
         }
         row(out, "kuka", n, seed, core::toSolution(oracle, sr), p);

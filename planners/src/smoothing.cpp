@@ -212,7 +212,9 @@ class Collider {
     if (picker_) {
       radius_sum_ = pb.arms[0].radius + pb.arms[1].radius;
     } else {
-      world_.emplace(scene::kukaCollisionWorld(pb));
+      geometry::ArmCollisionWorld::Options f;
+      f.clearance = opt.kuka_final_clearance;
+      world_.emplace(scene::kukaCollisionWorld(pb, f));
       geometry::ArmCollisionWorld::Options w;
       w.clearance = opt.kuka_grid_clearance;
       grid_world_.emplace(scene::kukaCollisionWorld(pb, w));

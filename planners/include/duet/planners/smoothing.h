@@ -40,7 +40,9 @@
 //     on candidate schedules, then the blocked regions they touch (flood fill), and only
 //     where the arms' axis-aligned bounding boxes overlap. Ticks are at most
 //     kuka_tick_joint radians apart in every joint. The final schedule is then tested
-//     like the checker does (pairFree without clearance at every joint_step radians);
+//     like the checker does (pairFree at every joint_step radians, with a clearance of
+//     kuka_final_clearance metres where the checker asks for none, as the checker's
+//     samples fall elsewhere on the same motions);
 //     if that fails the nodes around the failure are blocked and the search repeated.
 //
 // Stage 2, refinement (Ipopt, planners/src/smoothing_ipopt.cpp). The stage-1 schedule is
@@ -87,6 +89,8 @@ struct SmoothingOptions {
   double kuka_grid_clearance = 0.02;  ///< kuka, metres: clearance of the stage-1 node tests
   double kuka_tick_joint = 0.05;      ///< kuka, radians: largest joint change between ticks
   double joint_step = 0.01;           ///< kuka, radians: the final test's resolution (the checker's)
+  double kuka_final_clearance =
+      0.002;  ///< kuka, metres: clearance of the final test (the checker asks for 0)
 };
 
 /// Only appended to.
