@@ -23,8 +23,12 @@
 // uniform steps of at most grid_step seconds in between); the schedule moves from a
 // node to its right, upper or upper-right neighbour, each move costing the larger of its
 // two tick steps. A dynamic program over the nodes (O(N_0 N_1)) finds the shortest such
-// schedule, breaking ties towards moving both arms (an arm waits only where it must let
-// the other pass).
+// schedule, breaking ties towards moving both arms. Greedy shortcuts then replace runs
+// of knots by straight segments wherever those are free (a straight monotone segment is
+// never longer in the L-infinity norm than any monotone path between its ends). The
+// makespan is what is minimised: an arm off the critical path may move slower than full
+// speed along a shortcut rather than run and wait, and where it waits is not always
+// where the other arm must pass first.
 //   * Picker (discs): a move is allowed iff the two disc centres, moving linearly inside
 //     one piece each, stay at least r_0 + r_1 apart over the whole move: the minimum of a
 //     quadratic (geometry/closest_approach.h). The collision set of a piece pair in the
@@ -35,14 +39,18 @@
 //     collision-free exactly; only optimality is bound to the grid (the L-infinity
 //     length of a monotone staircase equals that of the straight line it follows, so the
 //     loss is at most about one tick per obstacle the schedule slides along).
-//   * Kuka: nodes are tested with ArmCollisionWorld::pairFree (links and held boxes) in
-//     a world with an extra clearance of kuka_grid_clearance metres, lazily: only nodes
-//     on candidate schedules, then the blocked regions they touch (flood fill), and only
-//     where the arms' axis-aligned bounding boxes overlap. Ticks are at most
-//     kuka_tick_joint radians apart in every joint. The final schedule is then tested
-//     like the checker does (pairFree at every joint_step radians, with a clearance of
-//     kuka_final_clearance metres where the checker asks for none, as the checker's
-//     samples fall elsewhere on the same motions);
+//   * Kuka: a node (both arms at rest there) is free when the arms keep a clearance of
+//     kuka_grid_clearance metres: the link capsules (exactly the arm model's links,
+//     geometry/kuka_arm.h) are compared by exact segment-segment distances; where a held
+//     box is involved and its circumscribed sphere comes near, ArmCollisionWorld::pairFree
+//     decides. Nodes are tested lazily: only on candidate schedules, then the blocked
+//     regions they touch (flood fill), and only where the arms' axis-aligned bounding
+//     boxes overlap. Ticks are at most kuka_tick_joint radians apart in every joint (on
+//     top of kuka_max_ticks uniform steps). Shortcut segments are tested the same way at
+//     every kuka_tick_joint radians. The final schedule is then tested like the checker
+//     does (pairFree at every joint_step radians, with a clearance of kuka_final_clearance
+//     metres where the checker asks for none, as the checker's samples fall elsewhere on
+//     the same motions);
 //     if that fails the nodes around the failure are blocked and the search repeated.
 //
 // Stage 2, refinement (Ipopt, planners/src/smoothing_ipopt.cpp). The stage-1 schedule is
