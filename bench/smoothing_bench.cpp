@@ -75,10 +75,10 @@ void row(std::ostream& out, const char* domain, int n, int seed, const core::Sol
       r.synchronous_duration > 0.0 ? 100.0 * (r.synchronous_duration - best) / r.synchronous_duration : 0.0;
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s,%d,%d,tom,%.6f,%.6f,%.6f,%.3f,%.6f,%.4f,%.4f,%s,%zu,%lld,%d,\"%s\",%s\n", domain, n, seed,
-                r.synchronous_duration, r.diagram_duration, r.refined_duration, improvement, r.lower_bound,
-                r.diagram_time_s, r.refine_time_s, r.diagram_status.c_str(), r.diagram_nodes,
-                r.collision_tests, r.diagram_rounds, r.refine_status.c_str(),
+                "%s,%d,%d,tom,%.6f,%.6f,%.6f,%.3f,%.6f,%.4f,%.4f,%.4f,%s,%zu,%lld,%d,\"%s\",%s\n", domain, n,
+                seed, r.synchronous_duration, r.diagram_duration, r.refined_duration, improvement,
+                r.lower_bound, r.diagram_time_s, r.refine_time_s, r.total_time_s, r.diagram_status.c_str(),
+                r.diagram_nodes, r.collision_tests, r.diagram_rounds, r.refine_status.c_str(),
                 rep.valid() ? "valid" : ("INVALID " + rep.violations.front().rule).c_str());
   out << line;
   out.flush();
@@ -120,9 +120,11 @@ int main(int argc, char** argv) {
   char host[256] = "?";
   ::gethostname(host, sizeof host - 1);
   out << "# duet_bench_smoothing, " << duet::versionLine() << ", host " << host << ", obstacles "
-      << a.obstacles << ", dwell " << a.dwell << " s, kuka cuboid side " << a.kuka_side << " m, TOM lazy, general space\n";
+      << a.obstacles << ", dwell " << a.dwell << " s, kuka cuboid side " << a.kuka_side
+      << " m, TOM lazy, general space\n";
   out << "domain,n,seed,method,synchronous_duration_s,diagram_duration_s,refined_duration_s,improvement_pct,"
-         "lower_bound_s,diagram_time_s,refine_time_s,diagram_status,diagram_nodes,collision_tests,diagram_"
+         "lower_bound_s,diagram_time_s,refine_time_s,total_time_s,diagram_status,diagram_nodes,collision_"
+         "tests,diagram_"
          "rounds,refine_status,check\n";
   auto method = core::makeMethod("tom", 1);
   const core::SolveOptions solve{

@@ -17,8 +17,8 @@ for path in sys.argv[1:]:
             rows[(r["domain"], int(r["n"]))].append(r)
 
 print("| domain | n | seeds | synchronous (s) | diagram (s) | refined (s) | improvement (%) | at lower bound | "
-      "diagram time (s) mean / max | refine time (s) mean / max | refined shorter | checker |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "diagram time (s) mean / max | refine time (s) mean / max | total time (s) mean / max | refined shorter | checker |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for (domain, n), rs in sorted(rows.items()):
     def mean(key):
         return sum(float(r[key]) for r in rs) / len(rs)
@@ -31,4 +31,5 @@ for (domain, n), rs in sorted(rows.items()):
     print(f"| {domain} | {n} | {len(rs)} | {mean('synchronous_duration_s'):.3f} | {mean('diagram_duration_s'):.3f} | "
           f"{mean('refined_duration_s'):.3f} | {mean('improvement_pct'):.1f} | {at_bound}/{len(rs)} | "
           f"{mean('diagram_time_s'):.3f} / {most('diagram_time_s'):.3f} | {mean('refine_time_s'):.3f} / {most('refine_time_s'):.3f} | "
+          f"{mean('total_time_s'):.3f} / {most('total_time_s'):.3f} | "
           f"{refined}/{len(rs)} | {valid}/{len(rs)} valid |")

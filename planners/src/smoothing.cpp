@@ -807,6 +807,37 @@ SchedulePath straightKnots(const Timelines& tl, const Knot& A, const Knot& B) {
 // segment (exponential, then binary search). A straight monotone segment is never longer
 // in the L-infinity norm than any monotone path between its ends, so this never
 // lengthens the schedule.
+// Full speed or at rest: each interval A -> B in which one arm advances less than the
+// other (so moves slower than full speed) becomes A -> C -> B with both arms at full speed
+// to C = A + (m, m), m the smaller advance, and the other arm alone after it (that arm
+// waits at B for the other to pass); or, when that collides, the wait first and both at
+// full speed after. The interval's duration is unchanged; each variant is kept only when
+// its moves are free (Collider::intervalFree); otherwise the interval stays as it is.
+SchedulePath fullSpeedOrRest(const Collider& col, const SchedulePath& path, const duet::Termination& term) {
+  SchedulePath out{path.front()};
+  for (std::size_t n = 1; n < path.size(); ++n) {
+    const Knot& A = path[n - 1];
+    const Knot& B = path[n];
+    const double d0 = B.tau[0] - A.tau[0], d1 = B.tau[1] - A.tau[1], m = std::min(d0, d1);
+    if (!(m > 0.0) || d0 == d1 || term.stop()) {
+      out.push_back(B);
+      continue;
+    }
+    const double span = std::max(d0, d1);
+    Knot first{A.t + m, {A.tau[0] + m, A.tau[1] + m}};           // both run, then one alone
+    Knot later{A.t + (span - m), {B.tau[0] - m, B.tau[1] - m}};  // one alone, then both
+    Knot end = B;
+    end.t = A.t + span;
+    if (col.intervalFree(A, first) && col.intervalFree(first, end)) {
+      out.push_back(first);
+    } else if (col.intervalFree(A, later) && col.intervalFree(later, end)) {
+      out.push_back(later);
+    }
+    out.push_back(end);
+  }
+  return out;
+}
+
 SchedulePath shortcut(const Timelines& tl, const Collider& col, const SchedulePath& path,
                       const duet::Termination& term) {
   auto free = [&](std::size_t a, std::size_t b) {
@@ -969,6 +1000,7 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
       }
     }
   }
+  const auto t0 = Clock::now();
   SmoothingResult r;
   r.solution = solution;
   r.solution.schedule.reset();
@@ -1034,7 +1066,15 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
     r.refine_time_s = seconds(t2);
   }
 
+  if (!term.stop()) {
+    SchedulePath shaped = fullSpeedOrRest(col, best, term);
+    if (wellTimed(shaped, tl) && pathDuration(shaped) <= pathDuration(best) &&
+        col.firstCollision(shaped, term) == -1) {
+      best = std::move(shaped);
+    }
+  }
   r.solution.schedule = toSchedule(solution, tl, best);
+  r.total_time_s = seconds(t0);
   const double dur = r.solution.schedule->duration();
   if (term.reason() == StopReason::kInterrupted) {
     r.status = SmoothingStatus::kInterrupted;
@@ -1050,6 +1090,7 @@ SmoothingResult smoothSolution(const core::Problem& problem, const core::Solutio
   st.emplace_back("refined_duration_s", r.refined_duration);
   st.emplace_back("refine_time_s", r.refine_time_s);
   st.emplace_back("duration_s", dur);
+  st.emplace_back("smoothing_time_s", r.total_time_s);
   return r;
 }
 

@@ -26,9 +26,12 @@
 // schedule, breaking ties towards moving both arms. Greedy shortcuts then replace runs
 // of knots by straight segments wherever those are free (a straight monotone segment is
 // never longer in the L-infinity norm than any monotone path between its ends). The
-// makespan is what is minimised: an arm off the critical path may move slower than full
-// speed along a shortcut rather than run and wait, and where it waits is not always
-// where the other arm must pass first.
+// makespan is what is minimised. Last (on the accepted schedule of either stage), every
+// interval in which one arm moves slower than full speed becomes "both at full speed,
+// then one alone" (or "one alone, then both") where that is free: the duration is
+// unchanged and each arm runs at full speed or rests. The rests lie at the knots of
+// the path (around collision regions, or where the arms' lag must be restored): not
+// provably only where the other arm must pass first.
 //   * Picker (discs): a move is allowed iff the two disc centres, moving linearly inside
 //     one piece each, stay at least r_0 + r_1 apart over the whole move: the minimum of a
 //     quadratic (geometry/closest_approach.h). The collision set of a piece pair in the
@@ -115,7 +118,7 @@ struct SmoothingResult {
   SmoothingStatus status = SmoothingStatus::kUnchanged;
   /// The input solution with its schedule (Solution::schedule) set to the best schedule
   /// and stats appended: synchronous_duration_s, diagram_duration_s, diagram_time_s,
-  /// refined_duration_s, refine_time_s, duration_s.
+  /// refined_duration_s, refine_time_s, duration_s, smoothing_time_s.
   core::Solution solution;
   double synchronous_duration = 0.0;  ///< s, core::synchronousDuration
   /// s, max over the arms of T_k (each arm's own full-speed time with its dwells): no
@@ -129,6 +132,7 @@ struct SmoothingResult {
   int diagram_rounds = 1;         ///< Kuka: dynamic programs run (lazy collision tests)
   double refined_duration = 0.0;  ///< s, stage 2's schedule (= diagram_duration when not accepted or not run)
   double refine_time_s = 0.0;     ///< s of computation
+  double total_time_s = 0.0;      ///< s, the whole of smoothSolution (both stages, tests, output)
   bool refined_accepted = false;  ///< stage 2 found a shorter schedule that passed the test
   std::string refine_status;      ///< Ipopt's status, "not run", or why it was rejected
   double duration() const { return solution.schedule ? solution.schedule->duration() : synchronous_duration; }
