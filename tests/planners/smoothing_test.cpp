@@ -206,12 +206,13 @@ TEST_CASE("smoothing: the straight-line picker plans of the test data", "[planne
 }
 
 TEST_CASE("smoothing: a Kuka TOM plan", "[planners][smoothing][kuka]") {
-  const core::Problem p =
+  core::Problem p =
       scene::readProblemFile(std::string(DUET_SOURCE_DIR) + "/tests/core/data/kuka-n4-s2026.json");
   planners::KukaOracle::Options o;
   o.prm.vertices = 300;
   o.drrt.time_limit_s = 0.0;
   o.drrt.max_iterations = 2000;
+  p.timing.dwell = 0.2;  // the arms rest holding their objects at picks and drops
   planners::KukaOracle oracle(p, o);
   auto method = core::makeMethod("tom", 1);
   const core::SolveResult sr = core::solveRearrangement(
