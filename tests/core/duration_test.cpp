@@ -36,7 +36,7 @@ TEST_CASE("time model: defaults and the iiwa14 joint speeds", "[core][duration]"
   CHECK(Problem{}.timing.dwell == 0.0);
 }
 
-TEST_CASE("time model: optional fields round-trip, absent ones are not written", "[core][duration][io]") {
+TEST_CASE("time model: optional fields round-trip and absent ones are not written", "[core][duration][io]") {
   const std::string plain = formatProblem(picker());
   CHECK(plain.find("max_speed") == std::string::npos);
   CHECK(plain.find("timing") == std::string::npos);

@@ -104,7 +104,7 @@ TEST_CASE("smoothing: arms that never come near each other run at full speed", "
   CHECK(r.duration() == Approx(std::max(total[0], total[1])).epsilon(1e-9));
 }
 
-TEST_CASE("smoothing: two discs on crossing segments, the closed-form delay", "[planners][smoothing]") {
+TEST_CASE("smoothing: two discs on crossing segments have a closed-form delay", "[planners][smoothing]") {
   // Arm 0 carries along y = 1 from x = 0.5 to 1.5, arm 1 along x = 1 from y = 0.3 to 1.3:
   // they cross at X = (1, 1) at right angles. At unit speed the pairs (tau_0, tau_1) in
   // collision near X form the disc of radius 2r about (c_0, c_1), the arm times at X. Both
