@@ -13,6 +13,7 @@ add_library(duet_planners
   src/picker_space.cpp
   src/kuka_space.cpp
   src/kuka_oracle.cpp
+  src/straight_picker_oracle.cpp
   src/smoothing.cpp
   src/smoothing_ipopt.cpp
 )
