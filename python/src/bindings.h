@@ -41,10 +41,10 @@ namespace duet::python {
 namespace py = pybind11;
 
 // ---- statuses as strings: the one place that names them --------------------------------
-inline std::string statusName(core::SolveStatus s) { return core::solveStatusName(s); }
-inline std::string statusName(milp::LpStatus s) { return std::string(milp::toString(s)); }
-inline std::string statusName(milp::MipStatus s) { return std::string(milp::toString(s)); }
-inline std::string statusName(milp::tsp::TspStatus s) { return std::string(milp::tsp::toString(s)); }
+inline std::string statusName(core::SolveStatus s) { return std::string(duet::toString(s)); }
+inline std::string statusName(milp::LpStatus s) { return std::string(duet::toString(s)); }
+inline std::string statusName(milp::MipStatus s) { return std::string(duet::toString(s)); }
+inline std::string statusName(milp::tsp::TspStatus s) { return std::string(duet::toString(s)); }
 
 // ---- Ctrl-C ------------------------------------------------------------------------------
 

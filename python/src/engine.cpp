@@ -95,9 +95,9 @@ void bindEngine(py::module_& m) {
              model.name = name;
              model.offset = offset;
              if (sense == "min" || sense == "minimize")
-               model.sense = milp::ObjSense::minimize;
+               model.sense = milp::ObjSense::kMinimize;
              else if (sense == "max" || sense == "maximize")
-               model.sense = milp::ObjSense::maximize;
+               model.sense = milp::ObjSense::kMaximize;
              else
                throw milp::ModelError("sense must be 'min' or 'max', not '" + sense + "'");
              model.cost = toDoubles(c);
@@ -125,7 +125,7 @@ void bindEngine(py::module_& m) {
            py::arg("name") = "")
       .def_readwrite("name", &LpModel::name)
       .def_property_readonly(
-          "sense", [](const LpModel& l) { return l.sense == milp::ObjSense::minimize ? "min" : "max"; })
+          "sense", [](const LpModel& l) { return l.sense == milp::ObjSense::kMinimize ? "min" : "max"; })
       .def_readonly("offset", &LpModel::offset)
       .def_property_readonly("num_rows", &LpModel::numRows)
       .def_property_readonly("num_cols", &LpModel::numCols)
@@ -176,7 +176,7 @@ void bindEngine(py::module_& m) {
       .def_property_readonly("status", [](const milp::LpSolveResult& r) { return statusName(r.lp.status); })
       .def_property_readonly("objective",
                              [](const milp::LpSolveResult& r) {
-                               return floatOrNone(r.lp.status == milp::LpStatus::optimal, r.lp.objective);
+                               return floatOrNone(r.lp.status == milp::LpStatus::kOptimal, r.lp.objective);
                              })
       .def_property_readonly("x", [](const milp::LpSolveResult& r) { return toArray(r.lp.solution.x); })
       .def_property_readonly("duals",

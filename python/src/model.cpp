@@ -302,7 +302,7 @@ void bindModel(py::module_& m) {
            py::arg("objects") = std::vector<Object>{}, py::arg("obstacles") = std::vector<Obstacle>{},
            py::arg("blocks") = std::vector<Block>{}, py::arg("cost") = py::none())
       .def_property(
-          "domain", [](const Problem& p) { return std::string(core::domainName(p.domain)); },
+          "domain", [](const Problem& p) { return std::string(duet::toString(p.domain)); },
           [](Problem& p, const std::string& d) { p.domain = toDomain(d); })
       .def_property(
           "table", [](Problem& p) -> Box2& { return p.table; },
@@ -324,7 +324,7 @@ void bindModel(py::module_& m) {
       .def("__copy__", [](const Problem& p) { return p; })
       .def("__deepcopy__", [](const Problem& p, py::handle) { return p; })
       .def("__repr__", [](const Problem& p) {
-        return "Problem(" + std::string(core::domainName(p.domain)) + ", " +
+        return "Problem(" + std::string(duet::toString(p.domain)) + ", " +
                std::to_string(p.objects.size()) + " objects, " +
                std::to_string(p.obstacles.size() + p.blocks.size()) + " obstacles)";
       });
@@ -346,7 +346,7 @@ void bindModel(py::module_& m) {
 
   py::class_<Operation>(m, "Operation", "A transit or a transfer: kind, recorded cost, arms (two ArmMotion).")
       .def_property_readonly("kind",
-                             [](const Operation& o) { return std::string(core::operationKindName(o.kind)); })
+                             [](const Operation& o) { return std::string(duet::toString(o.kind)); })
       .def_readwrite("cost", &Operation::cost)
       .def_property_readonly("arms", [](py::object self) {
         Operation& o = self.cast<Operation&>();
@@ -360,7 +360,7 @@ void bindModel(py::module_& m) {
       "A plan made concrete (duet.solution/1): operations with timed paths, costs, statistics.")
       .def_readwrite("method", &Solution::method)
       .def_property_readonly("space",
-                             [](const Solution& s) { return std::string(core::planSpaceName(s.space)); })
+                             [](const Solution& s) { return std::string(duet::toString(s.space)); })
       .def_property_readonly("status", [](const Solution& s) { return statusName(s.status); })
       .def_property(
           "cost", [](const Solution& s) { return floatOrNone(s.cost.has_value(), s.cost.value_or(0.0)); },

@@ -14,13 +14,13 @@ py::list planTransfers(const core::Plan& plan);  // model.cpp
 namespace {
 
 core::PlanSpace toSpace(const std::string& name) {
-  const auto s = core::parsePlanSpace(name);
+  const auto s = duet::parseEnum<core::PlanSpace>(name);
   if (!s) throw core::InputError("solve", "", "space must be paired or general", name);
   return *s;
 }
 
 core::TourMethod toTour(const std::string& name) {
-  const auto t = core::parseTourMethod(name);
+  const auto t = duet::parseEnum<core::TourMethod>(name);
   if (!t) throw core::InputError("solve", "", "tour must be auto, exact or heuristic", name);
   return *t;
 }
@@ -52,9 +52,9 @@ void bindSolve(py::module_& m) {
       .def_property_readonly("method", [](const SolveReport& r) { return r.result.method; })
       .def_property_readonly(
           "evaluation",
-          [](const SolveReport& r) { return std::string(core::evaluationName(r.result.evaluation)); })
+          [](const SolveReport& r) { return std::string(duet::toString(r.result.evaluation)); })
       .def_property_readonly(
-          "space", [](const SolveReport& r) { return std::string(core::planSpaceName(r.result.space)); })
+          "space", [](const SolveReport& r) { return std::string(duet::toString(r.result.space)); })
       .def_property_readonly("planner", [](const SolveReport& r) { return r.planner; })
       .def_property_readonly(
           "queries", [](const SolveReport& r) { return r.result.planner_queries; },
