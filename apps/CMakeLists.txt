@@ -12,6 +12,7 @@ add_executable(duet
   cmd_compare.cpp
   cmd_tsp.cpp
   cmd_render.cpp
+  cmd_smooth.cpp
   status_line.cpp
 )
 target_include_directories(duet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

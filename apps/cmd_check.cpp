@@ -7,8 +7,8 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "duet/duet.h"
@@ -23,22 +23,27 @@ struct CheckCommandOptions {
   bool brief = false;
 };
 
-std::string objectLabel(const core::Problem& p, int o) { return o == core::kIdle ? "idle" : p.objects[static_cast<std::size_t>(o)].name; }
+std::string objectLabel(const core::Problem& p, int o) {
+  return o == core::kIdle ? "idle" : p.objects[static_cast<std::size_t>(o)].name;
+}
 
 // A readable table of the plan: one line per operation.
 void printPlan(const core::Problem& p, const core::Solution& s, const std::string& problem_file,
                const std::string& solution_file) {
-  auto plural = [](std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); };
+  auto plural = [](std::size_t n, const char* word) {
+    return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
+  };
   fmt::print("problem   {}: {} domain, {}, {}, arms '{}' and '{}', per_unit {}, pick_drop {}\n", problem_file,
              duet::toString(p.domain), plural(p.objects.size(), "object"),
-             p.domain == core::Domain::kKuka ? plural(p.blocks.size(), "block") : plural(p.obstacles.size(), "obstacle"),
-             p.arms[0].name,
-             p.arms[1].name, p.cost.per_unit, p.cost.pick_drop);
-  fmt::print("solution  {}: method '{}', {} space, status {}, {} operations, cost {}\n", solution_file, s.method,
-             duet::toString(s.space), duet::toString(s.status), s.operations.size(),
+             p.domain == core::Domain::kKuka ? plural(p.blocks.size(), "block")
+                                             : plural(p.obstacles.size(), "obstacle"),
+             p.arms[0].name, p.arms[1].name, p.cost.per_unit, p.cost.pick_drop);
+  fmt::print("solution  {}: method '{}', {} space, status {}, {} operations, cost {}\n", solution_file,
+             s.method, duet::toString(s.space), duet::toString(s.status), s.operations.size(),
              s.cost ? fmt::format("{:.6f}", *s.cost) : std::string("-"));
   if (s.operations.empty()) return;
-  fmt::print("\n  {:>3}  {:<8}  {:<18}  {:<18}  {:>10}\n", "op", "kind", p.arms[0].name, p.arms[1].name, "cost");
+  fmt::print("\n  {:>3}  {:<8}  {:<18}  {:<18}  {:>10}\n", "op", "kind", p.arms[0].name, p.arms[1].name,
+             "cost");
   for (std::size_t i = 0; i < s.operations.size(); ++i) {
     const core::Operation& op = s.operations[i];
     std::string cell[core::kNumArms];
@@ -75,6 +80,8 @@ int runCheck(const CheckCommandOptions& o) {
       out["violations"].push_back({{"rule", v.rule}, {"operation", v.operation}, {"message", v.message}});
     }
     out["notes"] = report.notes;
+    // Execution time at full speed (the schedule's makespan when the file has one).
+    if (report.valid()) out["duration_s"] = solutionDuration(problem, solution);
     fmt::print("{}\n", out.dump());
     return report.valid() ? kExitOk : kExitNegative;
   }
@@ -88,6 +95,10 @@ int runCheck(const CheckCommandOptions& o) {
   }
   for (const std::string& note : report.notes) fmt::print("note: {}\n", note);
   if (report.valid()) {
+    fmt::print("duration {:.6f} s ({}, full speed)\n", solutionDuration(problem, solution),
+               solution.schedule ? "asynchronous schedule" : "synchronous");
+  }
+  if (report.valid()) {
     fmt::print("OK\n");
     return kExitOk;
   }
@@ -99,7 +110,8 @@ int runCheck(const CheckCommandOptions& o) {
 
 void addCheckCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<CheckCommandOptions>();
-  CLI::App* sub = app.add_subcommand("check", "Check a solution file against its problem file (exit 0 valid, 1 invalid, 2 bad input)");
+  CLI::App* sub = app.add_subcommand(
+      "check", "Check a solution file against its problem file (exit 0 valid, 1 invalid, 2 bad input)");
   sub->add_option("problem", opts->problem, "Problem file (duet.problem/1)")->required();
   sub->add_option("solution", opts->solution, "Solution file (duet.solution/1)")->required();
   sub->add_flag("--json", opts->json, "Print one JSON object {valid, violations} instead of text");

@@ -108,9 +108,8 @@ int runCompare(const CompareCommandOptions& o) {
   }
   if (!o.csv.empty()) {
     std::ostringstream csv;
-    csv << "# duet " << core::version() << " compare " << o.problem
-        << " space=" << duet::toString(*space) << " time_limit_s=" << o.time_limit_s
-        << " seed=" << o.seed << "\n";
+    csv << "# duet " << core::version() << " compare " << o.problem << " space=" << duet::toString(*space)
+        << " time_limit_s=" << o.time_limit_s << " seed=" << o.seed << "\n";
     csv << "method,status,cost,ratio,planner_queries,combinatorial_time_s,planning_time_s,check\n";
     for (const CompareRow& r : report.rows) {
       csv << r.method << ',' << r.status << ','

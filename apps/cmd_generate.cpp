@@ -68,37 +68,58 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
   auto& g = opts->gen;
   sub->add_option("--objects,-n", g.objects, "Number of objects")->required()->check(CLI::NonNegativeNumber);
   sub->add_option("--seed,-s", g.seed, "Random seed (64-bit)")->required();
-  sub->add_option("--radius", g.arm_radius, "Arm disc radius, metres")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--radius", g.arm_radius, "Arm disc radius, metres")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--object-radius", g.object_radius, "Object footprint radius, metres")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--obstacles", g.obstacles, "Number of random polygonal obstacles (convex and non-convex)")->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub->add_option("--table", opts->table, "Table width and height, metres")->expected(2)->capture_default_str()->check(CLI::PositiveNumber);
-  sub->add_option("--per-unit", g.per_unit, "Cost per metre of arm motion")->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub->add_option("--pick-drop", g.pick_drop, "Cost of one pick-and-drop")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--obstacles", g.obstacles, "Number of random polygonal obstacles (convex and non-convex)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--table", opts->table, "Table width and height, metres")
+      ->expected(2)
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--per-unit", g.per_unit, "Cost per metre of arm motion")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--pick-drop", g.pick_drop, "Cost of one pick-and-drop")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--split-reach", g.split_reach, "Left arm reaches x <= 0.65 W, right arm x >= 0.35 W");
   sub->add_option("--out,-o", opts->out, "Output file (written atomically); default stdout");
   commands.add(sub, [opts] { return runGeneratePicker(*opts); });
 
   auto kopts = std::make_shared<GenerateKukaCommandOptions>();
-  CLI::App* kuka = gen->add_subcommand("kuka", "Random monotone instance for two KUKA iiwa arms (paper Section VIII-B)");
+  CLI::App* kuka =
+      gen->add_subcommand("kuka", "Random monotone instance for two KUKA iiwa arms (paper Section VIII-B)");
   auto& k = kopts->gen;
   kuka->add_option("--objects,-n", k.objects, "Number of objects")->required()->check(CLI::NonNegativeNumber);
   kuka->add_option("--seed,-s", k.seed, "Random seed (64-bit)")->required();
   kuka->add_option("--blocks", k.blocks, "Number of random cuboid obstacles between the arms")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  kuka->add_option("--size", kopts->size, "Object extents sx sy sz, metres")->expected(3)->capture_default_str()->check(CLI::PositiveNumber);
+  kuka->add_option("--size", kopts->size, "Object extents sx sy sz, metres")
+      ->expected(3)
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   kuka->add_option("--base-distance", k.base_distance, "Distance between the two arm bases, metres")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  kuka->add_option("--reach", kopts->reach, "Top-down reach annulus about each base: inner and outer radius, metres")
+  kuka->add_option("--reach", kopts->reach,
+                   "Top-down reach annulus about each base: inner and outer radius, metres")
       ->expected(2)
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  kuka->add_option("--per-unit", k.per_unit, "Cost per radian of joint-space motion")->capture_default_str()->check(CLI::NonNegativeNumber);
-  kuka->add_option("--pick-drop", k.pick_drop, "Cost of one pick-and-drop")->capture_default_str()->check(CLI::NonNegativeNumber);
-  kuka->add_option("--max-attempts", k.max_attempts, "Rejection-sampling attempts per pose or block before giving up")
+  kuka->add_option("--per-unit", k.per_unit, "Cost per radian of joint-space motion")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  kuka->add_option("--pick-drop", k.pick_drop, "Cost of one pick-and-drop")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  kuka->add_option("--max-attempts", k.max_attempts,
+                   "Rejection-sampling attempts per pose or block before giving up")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   kuka->add_option("--out,-o", kopts->out, "Output file (written atomically); default stdout");

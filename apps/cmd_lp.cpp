@@ -25,8 +25,8 @@
 #include <memory>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -139,8 +139,8 @@ int runLp(const LpCommandOptions& o, bool quiet) {
   } else {
     std::printf("%s: %s", o.file.c_str(), std::string(duet::toString(lp.status)).c_str());
     if (optimal) std::printf(", objective %.12g", lp.objective);
-    std::printf("\n  %lld iterations, %.3f s; %d rows, %d columns", static_cast<long long>(lp.iterations), lp.time_s,
-                model.numRows(), model.numCols());
+    std::printf("\n  %lld iterations, %.3f s; %d rows, %d columns", static_cast<long long>(lp.iterations),
+                lp.time_s, model.numRows(), model.numCols());
     if (sopt.presolve) std::printf(" (after presolve %d rows, %d columns)", reduced_rows, reduced_cols);
     std::printf("\n");
   }
@@ -152,16 +152,20 @@ int runLp(const LpCommandOptions& o, bool quiet) {
 
 void addLpCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<LpCommandOptions>();
-  CLI::App* sub = app.add_subcommand("lp", "Solve a linear program given as an MPS file (fixed or free format)");
+  CLI::App* sub =
+      app.add_subcommand("lp", "Solve a linear program given as an MPS file (fixed or free format)");
   sub->add_option("file", opts->file, "MPS file")->required();
-  sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit in seconds (presolve and simplex together)")
+  sub->add_option("--time-limit", opts->time_limit_s,
+                  "Wall-clock limit in seconds (presolve and simplex together)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--presolve", opts->presolve, "Presolve before the simplex: on or off (default on)")
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_option("--write-solution", opts->write_solution,
                   "Write primal values, duals, reduced costs and basis as JSON (duet.lp-solution/1)");
   sub->add_flag("--json", opts->json, "Print one JSON object {status, objective, iterations, time_s, ...}");
-  sub->footer("Exit code: 0 optimal, 1 infeasible / unbounded / limit reached / numerical error, 2 bad input, 130 interrupted (Ctrl-C; nothing written).");
+  sub->footer(
+      "Exit code: 0 optimal, 1 infeasible / unbounded / limit reached / numerical error, 2 bad input, 130 "
+      "interrupted (Ctrl-C; nothing written).");
   CLI::App* root = &app;
   commands.add(sub, [opts, root] {
     const auto* q = root->get_option_no_throw("--quiet");

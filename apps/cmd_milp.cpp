@@ -11,8 +11,8 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "duet/base/termination.h"
@@ -40,7 +40,9 @@ struct MilpCommandOptions {
 };
 
 /// JSON cannot hold infinities: they become null.
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 int runMilp(const MilpCommandOptions& o) {
   duet::installInterruptHandler();
@@ -71,8 +73,8 @@ int runMilp(const MilpCommandOptions& o) {
   const int exit_code = interrupted ? kExitInterrupted : kExitOk;
 
   if (!o.solution_file.empty() && !interrupted) {
-    std::string text = fmt::format("# duet milp solution of {}\nstatus {}\nobjective {}\ncolumns {}\n", o.file,
-                                   duet::toString(r.status),
+    std::string text = fmt::format("# duet milp solution of {}\nstatus {}\nobjective {}\ncolumns {}\n",
+                                   o.file, duet::toString(r.status),
                                    r.has_solution ? fmt::format("{:.17g}", r.objective) : std::string("none"),
                                    r.has_solution ? model.numCols() : 0);
     if (r.has_solution)
@@ -94,9 +96,10 @@ int runMilp(const MilpCommandOptions& o) {
     return exit_code;
   }
   fmt::print("status    {}\nobjective {}\nbound     {}\ngap       {}\nnodes     {}\ntime_s    {:.3f}\n",
-             duet::toString(r.status), r.has_solution ? fmt::format("{:.12g}", r.objective) : std::string("-"),
-             fmt::format("{:.12g}", r.bound), std::isfinite(r.gap) ? fmt::format("{:.3g}%", 100 * r.gap) : "-",
-             r.nodes, r.time_s);
+             duet::toString(r.status),
+             r.has_solution ? fmt::format("{:.12g}", r.objective) : std::string("-"),
+             fmt::format("{:.12g}", r.bound),
+             std::isfinite(r.gap) ? fmt::format("{:.3g}%", 100 * r.gap) : "-", r.nodes, r.time_s);
   return exit_code;
 }
 
@@ -106,19 +109,25 @@ void addMilpCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<MilpCommandOptions>();
   CLI::App* sub = app.add_subcommand("milp", "Solve an MPS model (MILP or LP) by branch-and-cut");
   sub->add_option("file", opts->file, "Model file (fixed or free MPS)")->required();
-  sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")->check(CLI::NonNegativeNumber);
-  sub->add_option("--gap", opts->gap, "Relative gap at which to stop (default 1e-6)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--gap", opts->gap, "Relative gap at which to stop (default 1e-6)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--node-limit", opts->node_limit, "Node limit")->check(CLI::NonNegativeNumber);
-  sub->add_option("--write-solution", opts->solution_file, "Write status, objective and column values to this file");
-  sub->add_flag("--json", opts->json, "Print one JSON object {status, objective, bound, gap, nodes, time_s, ...}");
-  sub->add_flag("--most-fractional", opts->most_fractional, "Branch on the most fractional column (default: reliability)");
+  sub->add_option("--write-solution", opts->solution_file,
+                  "Write status, objective and column values to this file");
+  sub->add_flag("--json", opts->json,
+                "Print one JSON object {status, objective, bound, gap, nodes, time_s, ...}");
+  sub->add_flag("--most-fractional", opts->most_fractional,
+                "Branch on the most fractional column (default: reliability)");
   sub->add_flag("--no-cuts", opts->no_cuts, "No Gomory or cover cuts");
   sub->add_flag("--no-presolve", opts->no_presolve, "Skip the MIP presolve");
   sub->add_flag("--no-rens", opts->no_rens, "No RENS sub-MIP at the root");
   sub->add_option("--rins-frequency", opts->rins_frequency,
                   fmt::format("RINS sub-MIP every N nodes, -1: never (default {})", opts->rins_frequency));
-  sub->add_option("--diving-frequency", opts->diving_frequency,
-                  fmt::format("A dive every N nodes, 0: root only, -1: never (default {})", opts->diving_frequency));
+  sub->add_option(
+      "--diving-frequency", opts->diving_frequency,
+      fmt::format("A dive every N nodes, 0: root only, -1: never (default {})", opts->diving_frequency));
   sub->add_flag("--lp-keep-etas", opts->lp_keep_etas,
                 "The LP keeps its LU with eta updates across node LPs and in its final check while a "
                 "residual check passes (default: it refactorises an LU that has etas)");

@@ -52,15 +52,18 @@ int runRender(const RenderCommandOptions& o) {
 
 void addRenderCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<RenderCommandOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "render",
-      "Draw a picker plan: SVG picture (table, obstacles and their grown outlines, starts, goals, each operation's "
-      "paths numbered in order) and/or a self-contained HTML animation");
+  CLI::App* sub = app.add_subcommand("render",
+                                     "Draw a picker plan: SVG picture (table, obstacles and their grown "
+                                     "outlines, starts, goals, each operation's "
+                                     "paths numbered in order) and/or a self-contained HTML animation");
   sub->add_option("problem", opts->problem, "Problem file (duet.problem/1, picker domain)")->required();
   sub->add_option("solution", opts->solution, "Solution file (duet.solution/1, with paths)")->required();
   sub->add_option("--svg", opts->svg, "Write the SVG picture to this file (atomically)");
-  sub->add_option("--html", opts->html, "Write the HTML animation (SVG + player, no external assets) to this file");
-  sub->add_option("--width", opts->width, "Picture width, pixels")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--html", opts->html,
+                  "Write the HTML animation (SVG + player, no external assets) to this file");
+  sub->add_option("--width", opts->width, "Picture width, pixels")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--title", opts->title, "Title shown in the picture (default: the solution file name)");
   commands.add(sub, [opts] { return runRender(*opts); });
 }

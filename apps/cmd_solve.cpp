@@ -4,7 +4,9 @@
 // Exit 0 with a plan (also the best plan so far at the time limit: status time_limit in
 // the file), 1 when the method found none (status says why), 2 bad input, 130 when
 // interrupted by Ctrl-C (the status is printed, nothing is written).
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -14,9 +16,7 @@
 
 #include "commands.h"
 #include "duet/core/errors.h"
-#include "duet/core/rearrangement_milp.h"
 #include "duet/duet.h"
-#include "duet/milp/mps.h"
 #include "status_line.h"
 
 namespace duet::app {
@@ -34,6 +34,7 @@ struct SolveCommandOptions {
   std::string out;
   bool json = false;
   std::string export_mps;
+  bool smooth = false;
 };
 
 // --export-mps: the model of core/rearrangement_milp.h with MTZ subtour rows, on the
@@ -41,15 +42,11 @@ struct SolveCommandOptions {
 void exportMps(const core::Problem& problem, const SolveCommandOptions& o, core::PlanSpace space) {
   if (o.method != "milp")
     throw core::InputError("duet solve --export-mps", "", "needs --method milp", o.method);
-  const std::unique_ptr<core::MotionOracle> oracle = makeOracle(problem, o.planner);
-  core::MotionCosts costs(*oracle, core::CostMode::kPlanned);
-  const core::RearrangementMilp m =
-      core::buildRearrangementMilp(costs, space, core::SubtourFormulation::kCompactMtz);
-  if (!m.infeasible.empty()) {
-    spdlog::warn("no model written to {}: {}", o.export_mps, m.infeasible);
+  const MpsExport e = exportRearrangementMps(problem, o.planner, space, o.export_mps);
+  if (!e.written) {
+    spdlog::warn("no model written to {}: {}", o.export_mps, e.message);
   } else {
-    milp::writeMps(m.model, o.export_mps, {.format = milp::MpsFormat::kFree});
-    spdlog::info("wrote {} ({} rows, {} columns)", o.export_mps, m.model.numRows(), m.model.numCols());
+    spdlog::info("wrote {} ({} rows, {} columns)", o.export_mps, e.rows, e.columns);
   }
 }
 
@@ -78,12 +75,26 @@ int runSolve(const SolveCommandOptions& o) {
   if (r.has_plan && !report.check.valid()) {
     // Our own plan failed the independent checker: a bug, never written out.
     const check::Violation& v = report.check.violations.front();
-    throw duet::InternalError(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}", o.method,
-                                       v.operation, v.rule, v.message));
+    throw duet::InternalError(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}",
+                                          o.method, v.operation, v.rule, v.message));
   }
   const bool interrupted = r.status == core::SolveStatus::kInterrupted;
-  if (!o.out.empty() && r.has_plan && !interrupted) {
-    writeSolution(o.out, report.solution, problem);
+  // --smooth: re-time the plan (each arm on its own timeline); what --out writes then.
+  std::optional<SmoothReport> smoothed;
+  if (o.smooth && r.has_plan && !interrupted) {
+    SmoothRequest sr;
+    sr.time_limit_s = std::max(1.0, request.termination.remainingSeconds());
+    sr.termination = Termination::onCancel(&interruptFlag());
+    smoothed = smooth(problem, report.solution, sr);
+    if (!smoothed->check.valid()) {
+      const check::Violation& v = smoothed->check.violations.front();
+      throw duet::InternalError(fmt::format("the smoothed schedule fails the checker: operation {}: [{}] {}",
+                                            v.operation, v.rule, v.message));
+    }
+  }
+  const bool smooth_interrupted = smoothed && smoothed->status == "interrupted";
+  if (!o.out.empty() && r.has_plan && !interrupted && !smooth_interrupted) {
+    writeSolution(o.out, smoothed ? smoothed->solution : report.solution, problem);
     spdlog::info("wrote {}", o.out);
   } else if (!o.out.empty()) {
     spdlog::info("{} not written: {}", o.out, interrupted ? "interrupted" : "no plan");
@@ -106,6 +117,17 @@ int runSolve(const SolveCommandOptions& o) {
     j["tour_optimal"] = r.tour_optimal;
     if (!r.tour_method.empty()) j["tour_method"] = r.tour_method;
     j["transfers"] = r.plan.transfers.size();
+    j["duration_s"] = r.has_plan ? nlohmann::ordered_json(solutionDuration(problem, report.solution))
+                                 : nlohmann::ordered_json(nullptr);
+    if (smoothed) {
+      j["smoothing"] = {{"status", smoothed->status},
+                        {"synchronous_duration_s", smoothed->synchronous_duration},
+                        {"diagram_duration_s", smoothed->diagram_duration},
+                        {"refined_duration_s", smoothed->refined_duration},
+                        {"duration_s", smoothed->duration},
+                        {"improvement", smoothed->improvement()},
+                        {"time_s", smoothed->time_s}};
+    }
     if (!solved) j["message"] = r.message;
     fmt::print("{}\n", j.dump());
   } else {
@@ -121,7 +143,18 @@ int runSolve(const SolveCommandOptions& o) {
     fmt::print("\n  planner queries {} ({} failed), {} round{}, time {:.3f} s (planning {:.3f} s)\n",
                r.planner_queries, r.failed_queries, r.rounds, r.rounds == 1 ? "" : "s", r.time_s,
                r.planning_time_s);
+    if (r.has_plan)
+      fmt::print("  duration {:.3f} s (synchronous, full speed)\n",
+                 solutionDuration(problem, report.solution));
+    if (smoothed) {
+      fmt::print(
+          "  smoothed: {}, duration {:.3f} s ({:.1f} % shorter; diagram {:.3f} s, refined {:.3f} s), {:.3f} "
+          "s\n",
+          smoothed->status, smoothed->duration, 100.0 * smoothed->improvement(), smoothed->diagram_duration,
+          smoothed->refined_duration, smoothed->time_s);
+    }
   }
+  if (smooth_interrupted) return kExitInterrupted;
   if (interrupted) return kExitInterrupted;
   return r.has_plan ? kExitOk : kExitNegative;
 }
@@ -153,6 +186,10 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str()
       ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
+  sub->add_flag(
+      "--smooth", opts->smooth,
+      "Smooth the plan (each arm re-timed on its own timeline, docs/smoothing.md); --out then writes the "
+      "schedule too");
   sub->add_option(
       "--out,-o", opts->out,
       "Write the solution (duet.solution/1, with paths) atomically to this file (not when interrupted)");

@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "duet/base/termination.h"
@@ -37,13 +37,16 @@ struct TspCommandOptions {
   double heuristic_time_s = -1.0;
 };
 
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 int runTsp(const TspCommandOptions& o) {
   duet::installInterruptHandler();
   const milp::tsp::TsplibProblem p = milp::tsp::readTsplib(o.file);
   if (o.start < 0 || o.start >= p.dimension)
-    throw milp::ParseError(fmt::format("--start {} is not a node of {} (0..{})", o.start, o.file, p.dimension - 1));
+    throw milp::ParseError(
+        fmt::format("--start {} is not a node of {} (0..{})", o.start, o.file, p.dimension - 1));
   if (!o.mps_file.empty()) {
     const milp::LpModel m = milp::tsp::mtzModel(p.cost);
     core::writeFileAtomic(o.mps_file, milp::writeMpsString(m));
@@ -83,10 +86,11 @@ int runTsp(const TspCommandOptions& o) {
     fmt::print("{}\n", out.dump());
     return exit_code;
   }
-  fmt::print("status    {}\nlength    {}\nbound     {}\nmethod    {}\nnodes     {}\ntime_s    {:.3f}\ntour      {}\n",
-             duet::toString(r.status), std::isfinite(r.length) ? fmt::format("{:.12g}", r.length) : "-",
-             fmt::format("{:.12g}", r.bound), r.stats.method, r.stats.nodes, r.stats.time_s,
-             fmt::join(r.tour, " "));
+  fmt::print(
+      "status    {}\nlength    {}\nbound     {}\nmethod    {}\nnodes     {}\ntime_s    {:.3f}\ntour      "
+      "{}\n",
+      duet::toString(r.status), std::isfinite(r.length) ? fmt::format("{:.12g}", r.length) : "-",
+      fmt::format("{:.12g}", r.bound), r.stats.method, r.stats.nodes, r.stats.time_s, fmt::join(r.tour, " "));
   return exit_code;
 }
 
@@ -96,17 +100,20 @@ void addTspCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<TspCommandOptions>();
   CLI::App* sub = app.add_subcommand("tsp", "Solve a TSPLIB .atsp / .tsp instance exactly (branch-and-cut)");
   sub->add_option("file", opts->file, "TSPLIB file (.atsp or .tsp)")->required();
-  sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")->check(CLI::NonNegativeNumber);
+  sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--json", opts->json,
                 "Print one JSON object {status, length, bound, tour (0-based), nodes, time_s, ...}");
   sub->add_option("--export-mps", opts->mps_file,
                   "Also write the compact MTZ formulation of the instance as MPS (for peer solvers)");
-  sub->add_option("--start", opts->start, "Node (0-based) the reported tour starts at")->check(CLI::NonNegativeNumber);
+  sub->add_option("--start", opts->start, "Node (0-based) the reported tour starts at")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--model", opts->model, "Branch-and-cut model: auto (edge model when symmetric), atsp, tsp")
       ->check(CLI::IsMember(duet::enumNameList<milp::tsp::TspModel>()));
   sub->add_flag("--gomory", opts->gomory, "Let the engine add Gomory cuts besides the subtour cuts");
   sub->add_flag("--no-blossoms", opts->no_blossoms, "Symmetric model: no blossom (2-matching) cuts");
-  sub->add_option("--heuristic-time", opts->heuristic_time_s, "Seconds for the start heuristic (default: automatic)")
+  sub->add_option("--heuristic-time", opts->heuristic_time_s,
+                  "Seconds for the start heuristic (default: automatic)")
       ->check(CLI::NonNegativeNumber);
   commands.add(sub, [opts] { return runTsp(*opts); });
 }

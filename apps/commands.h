@@ -74,5 +74,6 @@ void addSolveCommand(CLI::App& app, Commands& commands);
 void addCompareCommand(CLI::App& app, Commands& commands);
 void addTspCommand(CLI::App& app, Commands& commands);
 void addRenderCommand(CLI::App& app, Commands& commands);
+void addSmoothCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   duet::app::addCompareCommand(app, commands);
   duet::app::addTspCommand(app, commands);
   duet::app::addRenderCommand(app, commands);
+  duet::app::addSmoothCommand(app, commands);
 
   try {
     app.parse(argc, argv);

@@ -105,7 +105,8 @@ planners::TimedPath timed(const std::vector<core::Waypoint>& w) {
 
 // The exact checks of `duet check` on one operation.
 bool exactValid(const core::Problem& p, const core::OperationPaths& paths) {
-  if (planners::minSeparation(timed(paths[0]), timed(paths[1])) < p.arms[0].radius + p.arms[1].radius - 1e-9) return false;
+  if (planners::minSeparation(timed(paths[0]), timed(paths[1])) < p.arms[0].radius + p.arms[1].radius - 1e-9)
+    return false;
   const auto obstacles = scene::obstaclePolygons(p);
   for (std::size_t k = 0; k < 2; ++k) {
     std::vector<geometry::Point2> poly;
@@ -143,7 +144,8 @@ core::Transfer feasibleTransfer(const core::Problem& p) {
       if (i == j || core::distance(a.start.planar(), b.start.planar()) < d ||
           core::distance(a.goal.planar(), b.goal.planar()) < d)
         continue;
-      if (clear(a.start, 0) && clear(a.goal, 0) && clear(b.start, 1) && clear(b.goal, 1)) return core::Transfer{{i, j}};
+      if (clear(a.start, 0) && clear(a.goal, 0) && clear(b.start, 1) && clear(b.goal, 1))
+        return core::Transfer{{i, j}};
     }
   }
   return core::Transfer{{0, 1}};
@@ -199,8 +201,9 @@ int knnBench(int n, int d) {
   std::vector<std::vector<int>> b;
   for (const auto& p : pts) b.push_back(planners::bruteForceNearest(pts, p, k));
   const double c2 = cpuNow();
-  std::printf("knn n=%d d=%d k=%d: kd-tree (build + %d queries) %.4f s CPU, brute force %.4f s CPU, answers %s\n", n, d,
-              k, n, c1 - c0, c2 - c1, a == b ? "equal" : "DIFFER");
+  std::printf(
+      "knn n=%d d=%d k=%d: kd-tree (build + %d queries) %.4f s CPU, brute force %.4f s CPU, answers %s\n", n,
+      d, k, n, c1 - c0, c2 - c1, a == b ? "equal" : "DIFFER");
   return a == b ? 0 : 1;
 }
 
@@ -213,10 +216,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::cout << "duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V] [--long-subset K]\n"
-                   "                [--long-runs R] [--long-time S] [--best-first P] [--iterations I]\n"
-                   "                [--csv FILE]\n"
-                   "duet_bench_drrt --knn N   (kd-tree against brute-force k nearest, N points, d = 2 and 7)\n";
+      std::cout
+          << "duet_bench_drrt [--random N] [--corridors M] [--time-limit S] [--vertices V] [--long-subset "
+             "K]\n"
+             "                [--long-runs R] [--long-time S] [--best-first P] [--iterations I]\n"
+             "                [--csv FILE]\n"
+             "duet_bench_drrt --knn N   (kd-tree against brute-force k nearest, N points, d = 2 and 7)\n";
       return 0;
     }
     if (i + 1 >= argc) {
@@ -225,17 +230,28 @@ int main(int argc, char** argv) {
     }
     const std::string v = argv[++i];
     try {
-      if (a == "--random") n_random = std::stoi(v);
-      else if (a == "--corridors") n_corridor = std::stoi(v);
-      else if (a == "--time-limit") time_limit = std::stod(v);
-      else if (a == "--vertices") vertices = std::stoi(v);
-      else if (a == "--long-subset") long_subset = std::stoi(v);
-      else if (a == "--long-runs") long_runs = std::stoi(v);
-      else if (a == "--long-time") long_time = std::stod(v);
-      else if (a == "--csv") csv = v;
-      else if (a == "--best-first") g_best_first = std::stod(v);
-      else if (a == "--iterations") g_iterations = std::stol(v);
-      else if (a == "--knn") return knnBench(std::stoi(v), 2) | knnBench(std::stoi(v), 7);
+      if (a == "--random")
+        n_random = std::stoi(v);
+      else if (a == "--corridors")
+        n_corridor = std::stoi(v);
+      else if (a == "--time-limit")
+        time_limit = std::stod(v);
+      else if (a == "--vertices")
+        vertices = std::stoi(v);
+      else if (a == "--long-subset")
+        long_subset = std::stoi(v);
+      else if (a == "--long-runs")
+        long_runs = std::stoi(v);
+      else if (a == "--long-time")
+        long_time = std::stod(v);
+      else if (a == "--csv")
+        csv = v;
+      else if (a == "--best-first")
+        g_best_first = std::stod(v);
+      else if (a == "--iterations")
+        g_iterations = std::stol(v);
+      else if (a == "--knn")
+        return knnBench(std::stoi(v), 2) | knnBench(std::stoi(v), 7);
       else {
         std::cerr << "duet_bench_drrt: unknown option " << a << "\n";
         return 2;
@@ -250,7 +266,8 @@ int main(int argc, char** argv) {
     std::cerr << "duet_bench_drrt: cannot write " << csv << "\n";
     return 2;
   }
-  out << "query,kind,fast_ok,fast_cost,fast_wall_s,drrt_ok,drrt_cost,drrt_wall_s,drrt_cpu_s,iterations,converged,"
+  out << "query,kind,fast_ok,fast_cost,fast_wall_s,drrt_ok,drrt_cost,drrt_wall_s,drrt_cpu_s,iterations,"
+         "converged,"
          "valid,roadmap_wall_s,best_long,ratio,shortest_paths_max,roadmap_lower_bound,drrt_status\n";
   int fast_ok = 0, drrt_ok = 0, both = 0, fast_above = 0, invalid = 0, converged = 0;
   double max_wall = 0.0, max_cpu = 0.0, max_ratio = 0.0, sum_ratio = 0.0, min_fast_over_drrt = 1e300;
@@ -258,7 +275,8 @@ int main(int argc, char** argv) {
   const int total = n_random + n_corridor;
   for (int q = 0; q < total; ++q) {
     const bool is_corridor = q < n_corridor;
-    const core::Problem p = is_corridor ? corridor(static_cast<std::uint64_t>(q + 1)) : randomInstance(q - n_corridor);
+    const core::Problem p =
+        is_corridor ? corridor(static_cast<std::uint64_t>(q + 1)) : randomInstance(q - n_corridor);
     planners::PickerOracle::Options fo;
     fo.drrt_fallback = false;
     planners::PickerOracle fast(p, fo);
@@ -294,22 +312,24 @@ int main(int argc, char** argv) {
       ++ratios;
     }
     char line[640];
-    std::snprintf(line, sizeof line, "%d,%s,%d,%.9f,%.4f,%d,%.9f,%.4f,%.4f,%ld,%d,%d,%.3f,%.9f,%.6f,%.9f,%.9f,%s", q,
-                  is_corridor ? "corridor" : "random", fm.planned() ? 1 : 0, fast_cost, fast_wall, d.ok ? 1 : 0, d.cost,
-                  d.wall, d.cpu, d.iterations, d.converged ? 1 : 0, d.valid ? 1 : 0, d.roadmap_wall, best_long, ratio,
-                  std::max(sp[0], sp[1]), d.lower_bound, d.status);
+    std::snprintf(line, sizeof line,
+                  "%d,%s,%d,%.9f,%.4f,%d,%.9f,%.4f,%.4f,%ld,%d,%d,%.3f,%.9f,%.6f,%.9f,%.9f,%s", q,
+                  is_corridor ? "corridor" : "random", fm.planned() ? 1 : 0, fast_cost, fast_wall,
+                  d.ok ? 1 : 0, d.cost, d.wall, d.cpu, d.iterations, d.converged ? 1 : 0, d.valid ? 1 : 0,
+                  d.roadmap_wall, best_long, ratio, std::max(sp[0], sp[1]), d.lower_bound, d.status);
     out << line << "\n";
     std::cout << line << std::endl;
   }
   std::printf("\nqueries %d (%d corridor swaps, %d random)\n", total, n_corridor, n_random);
   std::printf("fast planner: %d/%d planned\n", fast_ok, total);
-  std::printf("dRRT* (%.1f s): %d/%d planned (corridors %d/%d), %d converged (certificate), %d invalid paths\n",
-              time_limit, drrt_ok, total, corridor_ok, n_corridor, converged, invalid);
+  std::printf(
+      "dRRT* (%.1f s): %d/%d planned (corridors %d/%d), %d converged (certificate), %d invalid paths\n",
+      time_limit, drrt_ok, total, corridor_ok, n_corridor, converged, invalid);
   std::printf("dRRT* per query: max wall %.3f s, max CPU %.3f s\n", max_wall, max_cpu);
   std::printf("both planned %d: fast cost above dRRT* in %d; min dRRT*/fast cost %.9f\n", both, fast_above,
               both ? min_fast_over_drrt : 0.0);
   if (ratios)
-    std::printf("cost vs best of %d runs x %.0f s (first %d queries): mean ratio %.5f, max %.5f\n", long_runs + 1,
-                long_time, ratios, sum_ratio / ratios, max_ratio);
+    std::printf("cost vs best of %d runs x %.0f s (first %d queries): mean ratio %.5f, max %.5f\n",
+                long_runs + 1, long_time, ratios, sum_ratio / ratios, max_ratio);
   return 0;
 }

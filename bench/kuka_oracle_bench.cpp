@@ -40,8 +40,9 @@ std::vector<int> parseList(const std::string& s) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::printf("usage: duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S] [--iterations N]\n"
-                "                              [--csv FILE]\n");
+    std::printf(
+        "usage: duet_bench_kuka_oracle PROBLEM [--vertices 500,1000,2000] [--time-limit S] [--iterations N]\n"
+        "                              [--csv FILE]\n");
     return argc < 2 ? 2 : 0;
   }
   const std::string file = argv[1];
@@ -51,10 +52,14 @@ int main(int argc, char** argv) {
   std::string csv;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--vertices") vertices = parseList(argv[i + 1]);
-    else if (a == "--time-limit") time_limit = std::stod(argv[i + 1]);
-    else if (a == "--iterations") iterations = std::stol(argv[i + 1]);
-    else if (a == "--csv") csv = argv[i + 1];
+    if (a == "--vertices")
+      vertices = parseList(argv[i + 1]);
+    else if (a == "--time-limit")
+      time_limit = std::stod(argv[i + 1]);
+    else if (a == "--iterations")
+      iterations = std::stol(argv[i + 1]);
+    else if (a == "--csv")
+      csv = argv[i + 1];
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -68,7 +73,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot write %s\n", csv.c_str());
       return 2;
     }
-    rows << "vertices,straight_first,query,status,length0,length1,drrt_status,iterations,converged,tree_size\n";
+    rows << "vertices,straight_first,query,status,length0,length1,drrt_status,iterations,converged,tree_"
+            "size\n";
   }
   const int n = problem.numObjects();
   std::vector<core::Transfer> transfers;
@@ -76,10 +82,11 @@ int main(int argc, char** argv) {
     for (int b = core::kIdle; b < n; ++b)
       if (a != b) transfers.push_back(core::Transfer{{a, b}});
   std::printf("%s: %d objects, %zu blocks, %zu transfers; dRRT* %s\n", file.c_str(), n, problem.blocks.size(),
-              transfers.size(), iterations > 0 ? ("iteration limit " + std::to_string(iterations)).c_str()
-                                               : ("time limit " + std::to_string(time_limit) + " s").c_str());
-  std::printf("%8s %9s %10s %8s %8s %9s %10s %10s %8s\n", "vertices", "straight1", "roadmap_s", "planned", "failed",
-              "straight", "total_s", "max_q_s", "cpu_s");
+              transfers.size(),
+              iterations > 0 ? ("iteration limit " + std::to_string(iterations)).c_str()
+                             : ("time limit " + std::to_string(time_limit) + " s").c_str());
+  std::printf("%8s %9s %10s %8s %8s %9s %10s %10s %8s\n", "vertices", "straight1", "roadmap_s", "planned",
+              "failed", "straight", "total_s", "max_q_s", "cpu_s");
   for (const int v : vertices) {
     for (const bool straight_first : {true, false}) {
       planners::KukaOracle::Options o;
@@ -106,9 +113,13 @@ int main(int argc, char** argv) {
           const planners::DrrtResult& d = oracle.lastDrrt();
           char line[256];
           std::snprintf(line, sizeof line, "%d,%d,%s,%s,%.12g,%.12g,%s,%ld,%d,%zu", v, straight_first ? 1 : 0,
-                        name.c_str(), r.planned() ? "planned" : r.stopped() ? "stopped" : "failed", r.length[0],
-                        r.length[1], drrt ? duet::toString(d.status).data() : "-", drrt ? d.iterations : 0L,
-                        drrt && d.converged ? 1 : 0, drrt ? d.tree_size : std::size_t{0});
+                        name.c_str(),
+                        r.planned()   ? "planned"
+                        : r.stopped() ? "stopped"
+                                      : "failed",
+                        r.length[0], r.length[1], drrt ? duet::toString(d.status).data() : "-",
+                        drrt ? d.iterations : 0L, drrt && d.converged ? 1 : 0,
+                        drrt ? d.tree_size : std::size_t{0});
           rows << line << "\n";
         }
         if (!r.planned()) {

@@ -85,11 +85,14 @@ int main(int argc, char** argv) {
       void *sym = nullptr, *num = nullptr;
       auto t0 = Clock::now();
       int st = umfpack_di_symbolic(m, m, bp.data(), bi.data(), bx.data(), &sym, nullptr, nullptr);
-      if (st == UMFPACK_OK) st = umfpack_di_numeric(bp.data(), bi.data(), bx.data(), sym, &num, nullptr, nullptr);
+      if (st == UMFPACK_OK)
+        st = umfpack_di_numeric(bp.data(), bi.data(), bx.data(), sym, &num, nullptr, nullptr);
       if (st != UMFPACK_OK) std::fprintf(stderr, "umfpack status %d\n", st);
       auto t1 = Clock::now();
-      umfpack_di_solve(UMFPACK_A, bp.data(), bi.data(), bx.data(), sol.data(), rhs.data(), num, nullptr, nullptr);
-      umfpack_di_solve(UMFPACK_At, bp.data(), bi.data(), bx.data(), sol.data(), rhs.data(), num, nullptr, nullptr);
+      umfpack_di_solve(UMFPACK_A, bp.data(), bi.data(), bx.data(), sol.data(), rhs.data(), num, nullptr,
+                       nullptr);
+      umfpack_di_solve(UMFPACK_At, bp.data(), bi.data(), bx.data(), sol.data(), rhs.data(), num, nullptr,
+                       nullptr);
       auto t2 = Clock::now();
       uf += std::chrono::duration<double, std::milli>(t1 - t0).count();
       us += std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -98,7 +101,8 @@ int main(int argc, char** argv) {
     }
     std::string name = argv[a];
     name = name.substr(name.find_last_of('/') + 1);
-    std::printf("%s,%d,%zu,%.3f,%.4f,%.3f,%.4f\n", name.c_str(), m, bi.size(), kf / reps, ks / reps, uf / reps, us / reps);
+    std::printf("%s,%d,%zu,%.3f,%.4f,%.3f,%.4f\n", name.c_str(), m, bi.size(), kf / reps, ks / reps,
+                uf / reps, us / reps);
   }
   return 0;
 }

@@ -149,15 +149,20 @@ int main(int argc, char** argv) {
   std::string csv;
   bool verify = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) samples = std::strtol(argv[++i], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
-    else if (!std::strcmp(argv[i], "--verify")) verify = true;
+    if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+      seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc)
+      samples = std::strtol(argv[++i], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
+      csv = argv[++i];
+    else if (!std::strcmp(argv[i], "--verify"))
+      verify = true;
     else if (!std::strcmp(argv[i], "--help")) {
-      std::puts("usage: theory_check [--seed S] [--samples N] [--csv FILE] [--verify]\n"
-                "Paper Section VII: E[max(l1,l2)] (~0.663) and the random-pairing ratio (~0.636),\n"
-                "by numerical integration and Monte Carlo, and TOM's pairing ratio as n grows.\n"
-                "--verify: exit 1 unless every estimate of 0.663 and 0.636 is within 0.01.");
+      std::puts(
+          "usage: theory_check [--seed S] [--samples N] [--csv FILE] [--verify]\n"
+          "Paper Section VII: E[max(l1,l2)] (~0.663) and the random-pairing ratio (~0.636),\n"
+          "by numerical integration and Monte Carlo, and TOM's pairing ratio as n grows.\n"
+          "--verify: exit 1 unless every estimate of 0.663 and 0.636 is within 0.01.");
       return 0;
     } else {
       std::fprintf(stderr, "theory_check: unknown argument '%s' (see --help)\n", argv[i]);
@@ -167,7 +172,10 @@ int main(int argc, char** argv) {
   FILE* out = stdout;
   if (!csv.empty()) {
     out = std::fopen(csv.c_str(), "w");
-    if (!out) { std::fprintf(stderr, "theory_check: cannot write %s\n", csv.c_str()); return 2; }
+    if (!out) {
+      std::fprintf(stderr, "theory_check: cannot write %s\n", csv.c_str());
+      return 2;
+    }
   }
   std::fprintf(out, "quantity,n,value,reference\n");
   const Integrals in = integrate(20000);
@@ -220,7 +228,8 @@ int main(int argc, char** argv) {
       double consecutive = 0.0;
       for (int i = 1; i < n; i += 2) consecutive += sorted[i];
       if (std::abs(consecutive - m.cost) > 1e-9 * (1.0 + consecutive)) {
-        std::fprintf(stderr, "theory_check: matching %.12g differs from sorted pairing %.12g\n", m.cost, consecutive);
+        std::fprintf(stderr, "theory_check: matching %.12g differs from sorted pairing %.12g\n", m.cost,
+                     consecutive);
         return 1;
       }
     }
@@ -229,8 +238,11 @@ int main(int argc, char** argv) {
   }
   if (out != stdout) std::fclose(out);
   if (verify) {
-    const double checks[][2] = {{in.mean_max, 0.663}, {doubleIntegralMeanMax(400), 0.663}, {mc_max, 0.663},
-                                {in.mean_max / (2.0 * in.mean), 0.636}, {mc_max / (2.0 * mc_mean), 0.636}};
+    const double checks[][2] = {{in.mean_max, 0.663},
+                                {doubleIntegralMeanMax(400), 0.663},
+                                {mc_max, 0.663},
+                                {in.mean_max / (2.0 * in.mean), 0.636},
+                                {mc_max / (2.0 * mc_mean), 0.636}};
     for (const auto& c : checks) {
       if (std::abs(c[0] - c[1]) > 0.01) {
         std::fprintf(stderr, "theory_check: %.6f is not within 0.01 of %.3f\n", c[0], c[1]);

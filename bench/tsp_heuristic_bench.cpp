@@ -8,13 +8,13 @@
 // with at most --max-nodes nodes (default 200 for TSP, all ATSP) it prints and
 // writes: name, nodes, optimum, AP bound, patched length, final length, gap to
 // the optimum in percent, kicks and time.
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "duet/milp/tsp/heuristic.h"
 #include "duet/milp/tsp/tsplib.h"
@@ -30,11 +30,16 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     const std::string v = argv[i + 1];
-    if (a == "--data") data = v;
-    else if (a == "--time-limit") time_limit = std::stod(v);
-    else if (a == "--seed") seed = std::stoull(v);
-    else if (a == "--max-nodes") max_tsp_nodes = std::stoi(v);
-    else if (a == "--csv") csv = v;
+    if (a == "--data")
+      data = v;
+    else if (a == "--time-limit")
+      time_limit = std::stod(v);
+    else if (a == "--seed")
+      seed = std::stoull(v);
+    else if (a == "--max-nodes")
+      max_tsp_nodes = std::stoi(v);
+    else if (a == "--csv")
+      csv = v;
     else {
       std::cerr << "unknown option " << a << "\n";
       return 2;
@@ -45,12 +50,12 @@ int main(int argc, char** argv) {
   std::ofstream out;
   if (!csv.empty()) {
     out.open(csv);
-    out << "# duet " << DUET_BENCH_VERSION << " host " << host << " seed " << seed << " time_limit_s " << time_limit
-        << "\n";
+    out << "# duet " << DUET_BENCH_VERSION << " host " << host << " seed " << seed << " time_limit_s "
+        << time_limit << "\n";
     out << "set,name,nodes,optimum,ap_bound,patched,length,gap_percent,kicks,best_time_s,time_s\n";
   }
-  std::printf("%-6s %-10s %5s %9s %9s %9s %9s %7s %8s %7s %7s\n", "set", "name", "n", "optimum", "AP", "patched",
-              "length", "gap%", "kicks", "t_best", "time");
+  std::printf("%-6s %-10s %5s %9s %9s %9s %9s %7s %8s %7s %7s\n", "set", "name", "n", "optimum", "AP",
+              "patched", "length", "gap%", "kicks", "t_best", "time");
   double sum_time = 0.0;
   for (const auto& [set, ext] : {std::pair<std::string, std::string>{"atsp", ".atsp"}, {"tsp", ".tsp"}}) {
     std::ifstream tsv(data + "/tsplib-" + set + "/optima.tsv");
@@ -68,15 +73,17 @@ int main(int argc, char** argv) {
       ls >> name >> nodes >> opt;
       if (set == "tsp" && nodes > max_tsp_nodes) continue;
       const TsplibProblem p = readTsplib(data + "/tsplib-" + set + "/" + name + ext);
-      const auto r = AtspHeuristic::solve(p.cost, {.time_limit_s = time_limit, .max_kicks = 1000000000, .seed = seed});
+      const auto r =
+          AtspHeuristic::solve(p.cost, {.time_limit_s = time_limit, .max_kicks = 1000000000, .seed = seed});
       const double gap = 100.0 * (r.length - opt) / opt;
       sum_time += r.time_s;
-      std::printf("%-6s %-10s %5d %9.0f %9.0f %9.0f %9.0f %7.2f %8lld %7.3f %7.3f\n", set.c_str(), name.c_str(), nodes,
-                  opt, r.ap_bound, r.patched_length, r.length, gap, static_cast<long long>(r.kicks), r.best_time_s,
-                  r.time_s);
+      std::printf("%-6s %-10s %5d %9.0f %9.0f %9.0f %9.0f %7.2f %8lld %7.3f %7.3f\n", set.c_str(),
+                  name.c_str(), nodes, opt, r.ap_bound, r.patched_length, r.length, gap,
+                  static_cast<long long>(r.kicks), r.best_time_s, r.time_s);
       if (out) {
-        out << set << ',' << name << ',' << nodes << ',' << opt << ',' << r.ap_bound << ',' << r.patched_length << ','
-            << r.length << ',' << gap << ',' << r.kicks << ',' << r.best_time_s << ',' << r.time_s << "\n";
+        out << set << ',' << name << ',' << nodes << ',' << opt << ',' << r.ap_bound << ','
+            << r.patched_length << ',' << r.length << ',' << gap << ',' << r.kicks << ',' << r.best_time_s
+            << ',' << r.time_s << "\n";
       }
     }
   }

@@ -16,7 +16,8 @@ Termination Termination::after(double seconds, const CancelFlag* cancel) {
   t.cancel_ = cancel;
   if (seconds <= kUnlimitedSeconds) {
     t.limited_ = true;
-    t.at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    t.at_ =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   }
   return t;
 }

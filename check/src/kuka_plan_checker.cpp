@@ -52,7 +52,8 @@ bool wellTimed(const std::vector<Waypoint>& p, double tol) {
 std::vector<double> configAt(const std::vector<Waypoint>& p, double t) {
   if (t <= p.front().t) return p.front().q;
   if (t >= p.back().t) return p.back().q;
-  const auto it = std::upper_bound(p.begin(), p.end(), t, [](double v, const Waypoint& w) { return v < w.t; });
+  const auto it =
+      std::upper_bound(p.begin(), p.end(), t, [](double v, const Waypoint& w) { return v < w.t; });
   const std::size_t j1 = static_cast<std::size_t>(it - p.begin()), j0 = j1 - 1;
   return lerp(p[j0].q, p[j1].q, (t - p[j0].t) / (p[j1].t - p[j0].t));
 }
@@ -76,7 +77,8 @@ class KukaChecker {
       for (int k = 0; k < kNumArms; ++k) {
         for (const Waypoint& w : op(i).arms[static_cast<std::size_t>(k)].path) {
           if (w.q.size() != static_cast<std::size_t>(core::kKukaJoints)) {
-            add("joint-limits", i, fmt::format("arm '{}' has a waypoint of {} joint values, not 7", arm(k).name, w.q.size()));
+            add("joint-limits", i,
+                fmt::format("arm '{}' has a waypoint of {} joint values, not 7", arm(k).name, w.q.size()));
             return;
           }
         }
@@ -105,8 +107,10 @@ class KukaChecker {
             const double q = path[w].q.at(static_cast<std::size_t>(j)), limit = core::kukaJointLimit(j);
             if (std::abs(q) > limit) {
               add("joint-limits", i,
-                  fmt::format("arm '{}' waypoint {}: joint {} = {:.9g} rad is outside its limit +-{:.9g} rad ({} deg)",
-                              arm(k).name, w, j + 1, q, limit, core::kKukaJointLimitsDeg[static_cast<std::size_t>(j)]));
+                  fmt::format("arm '{}' waypoint {}: joint {} = {:.9g} rad is outside its limit +-{:.9g} rad "
+                              "({} deg)",
+                              arm(k).name, w, j + 1, q, limit,
+                              core::kKukaJointLimitsDeg[static_cast<std::size_t>(j)]));
               reported = true;
             }
           }
@@ -118,7 +122,9 @@ class KukaChecker {
   // Where arm k stands at the start and the end of operation i of `plan` (plan.h).
   static std::pair<Place, Place> places(const core::Plan& plan, int i, int k) {
     const auto m = static_cast<int>(plan.transfers.size());
-    auto objectOf = [&](int t) { return plan.transfers[static_cast<std::size_t>(t)].object[static_cast<std::size_t>(k)]; };
+    auto objectOf = [&](int t) {
+      return plan.transfers[static_cast<std::size_t>(t)].object[static_cast<std::size_t>(k)];
+    };
     if (i % 2 == 1) return {Place{objectOf(i / 2), false}, Place{objectOf(i / 2), true}};
     const int j = i / 2;
     const Place from = j == 0 ? Place{} : Place{objectOf(j - 1), true};
@@ -128,7 +134,8 @@ class KukaChecker {
 
   std::string placeName(const Place& p) const {
     if (p.object == kIdle) return "its home joints";
-    return fmt::format("the top-down grasp of object '{}' at its {}", object(p.object).name, p.goal ? "goal" : "start");
+    return fmt::format("the top-down grasp of object '{}' at its {}", object(p.object).name,
+                       p.goal ? "goal" : "start");
   }
 
   // Why configuration q of arm k is not at place p, or nullopt when it is.
@@ -144,8 +151,9 @@ class KukaChecker {
     const double dp = (tool.translation() - target.translation()).norm();
     const double da = Eigen::AngleAxisd(tool.linear().transpose() * target.linear()).angle();
     if (dp <= opt_.grasp_position_tol && da <= opt_.grasp_angle_tol) return std::nullopt;
-    return fmt::format("{} puts the tool {:.4g} m and {:.3g} rad away from the grasp (tolerances {:.3g} m, {:.3g} rad)",
-                       showQ(q), dp, da, opt_.grasp_position_tol, opt_.grasp_angle_tol);
+    return fmt::format(
+        "{} puts the tool {:.4g} m and {:.3g} rad away from the grasp (tolerances {:.3g} m, {:.3g} rad)",
+        showQ(q), dp, da, opt_.grasp_position_tol, opt_.grasp_angle_tol);
   }
 
   // [path-endpoints] and [idle-at-home]: each path starts where the previous operation
@@ -162,21 +170,24 @@ class KukaChecker {
         if (op(i).kind == OperationKind::kTransfer && m.object == kIdle) {
           for (std::size_t w = 0; w < m.path.size(); ++w) {
             if (qDistance(m.path[w].q, arm(k).home_joints) > opt_.joint_tol) {
-              add("idle-at-home", i, fmt::format("idle arm '{}' is at {} (waypoint {}), not at its home joints {}", arm(k).name,
-                                                 showQ(m.path[w].q), w, showQ(arm(k).home_joints)));
+              add("idle-at-home", i,
+                  fmt::format("idle arm '{}' is at {} (waypoint {}), not at its home joints {}", arm(k).name,
+                              showQ(m.path[w].q), w, showQ(arm(k).home_joints)));
               break;
             }
           }
         } else {
           if (auto why = offPlace(k, m.path.front().q, from)) {
-            add("path-endpoints", i, fmt::format("arm '{}' path must start at {}: {}", arm(k).name, placeName(from), *why));
+            add("path-endpoints", i,
+                fmt::format("arm '{}' path must start at {}: {}", arm(k).name, placeName(from), *why));
           } else if (qDistance(m.path.front().q, *left_at) > opt_.joint_tol) {
             add("path-endpoints", i,
-                fmt::format("arm '{}' path starts at {}, but the previous operation left it at {}", arm(k).name,
-                            showQ(m.path.front().q), showQ(*left_at)));
+                fmt::format("arm '{}' path starts at {}, but the previous operation left it at {}",
+                            arm(k).name, showQ(m.path.front().q), showQ(*left_at)));
           }
           if (auto why = offPlace(k, m.path.back().q, to)) {
-            add("path-endpoints", i, fmt::format("arm '{}' path must end at {}: {}", arm(k).name, placeName(to), *why));
+            add("path-endpoints", i,
+                fmt::format("arm '{}' path must end at {}: {}", arm(k).name, placeName(to), *why));
           }
         }
         left_at = &m.path.back().q;
@@ -215,14 +226,15 @@ class KukaChecker {
         scene_hit[ku] = true;
         const int o = op(i).arms[ku].object;
         add("obstacle-collision", i,
-            fmt::format("arm '{}'{} meets the table, a block or itself at t = {:.6g} s (joints {})", arm(k).name,
-                        held[ku] ? fmt::format(" carrying '{}'", object(o).name) : std::string(), t, showQ(*q[ku])));
+            fmt::format("arm '{}'{} meets the table, a block or itself at t = {:.6g} s (joints {})",
+                        arm(k).name, held[ku] ? fmt::format(" carrying '{}'", object(o).name) : std::string(),
+                        t, showQ(*q[ku])));
       }
       if (!pair_hit && !world_.pairFree(scene::jointVector(q0), scene::jointVector(q1), held[0], held[1])) {
         pair_hit = true;
         add("arm-collision", i,
-            fmt::format("arms '{}' and '{}' collide at t = {:.6g} s (joints {} and {})", arm(0).name, arm(1).name, t,
-                        showQ(q0), showQ(q1)));
+            fmt::format("arms '{}' and '{}' collide at t = {:.6g} s (joints {} and {})", arm(0).name,
+                        arm(1).name, t, showQ(q0), showQ(q1)));
       }
       return scene_hit[0] && scene_hit[1] && pair_hit;
     };

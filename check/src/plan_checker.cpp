@@ -1,14 +1,14 @@
 #include "duet/check/plan_checker.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <fmt/format.h>
 
+#include "async_plan_checker.h"
 #include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
 #include "duet/scene/obstacles.h"
-#include "async_plan_checker.h"
 #include "kuka_plan_checker.h"
 
 namespace duet::check {
@@ -58,12 +58,13 @@ class Checker {
   CheckReport run() {
     // A plan comes with the status solved, or with time_limit / interrupted when the
     // search was stopped after it had found one (its best plan so far).
-    const bool stopped_with_plan = (sol_.status == core::SolveStatus::kTimeLimit ||
-                                    sol_.status == core::SolveStatus::kInterrupted) &&
-                                   !sol_.operations.empty();
+    const bool stopped_with_plan =
+        (sol_.status == core::SolveStatus::kTimeLimit || sol_.status == core::SolveStatus::kInterrupted) &&
+        !sol_.operations.empty();
     if (sol_.status != core::SolveStatus::kSolved && !stopped_with_plan) {
-      add("status", -1, fmt::format("the solution's status is '{}': there is no plan to check",
-                                    duet::toString(sol_.status)));
+      add("status", -1,
+          fmt::format("the solution's status is '{}': there is no plan to check",
+                      duet::toString(sol_.status)));
       return std::move(report_);
     }
     const bool structured = checkAlternation();
@@ -80,14 +81,17 @@ class Checker {
     }
     // The asynchronous schedule, when there is one (async_plan_checker.cpp); the rules
     // above have checked its paths as a synchronous plan.
-    if (sol_.schedule && structured) detail::checkSchedule(pb_, sol_, opt_, report_.violations, report_.notes);
+    if (sol_.schedule && structured)
+      detail::checkSchedule(pb_, sol_, opt_, report_.violations, report_.notes);
     std::stable_sort(report_.violations.begin(), report_.violations.end(),
                      [](const Violation& a, const Violation& b) { return a.operation < b.operation; });
     return std::move(report_);
   }
 
  private:
-  void add(const char* rule, int op, std::string message) { report_.violations.push_back({rule, op, std::move(message)}); }
+  void add(const char* rule, int op, std::string message) {
+    report_.violations.push_back({rule, op, std::move(message)});
+  }
   const std::string& armName(int arm) const { return pb_.arms[static_cast<std::size_t>(arm)].name; }
   const std::string& objName(int o) const { return pb_.objects[static_cast<std::size_t>(o)].name; }
   int numOps() const { return static_cast<int>(sol_.operations.size()); }
@@ -98,7 +102,8 @@ class Checker {
     if (numOps() == 0) return pb_.numObjects() == 0;
     if (numOps() % 2 == 0) {
       add("alternation", -1,
-          fmt::format("{} operations: a plan has an odd number (transit, transfer, ..., transfer, transit)", numOps()));
+          fmt::format("{} operations: a plan has an odd number (transit, transfer, ..., transfer, transit)",
+                      numOps()));
       ok = false;
     }
     for (int i = 0; i < numOps(); ++i) {
@@ -127,24 +132,29 @@ class Checker {
         }
         int& when = moved[static_cast<std::size_t>(o)];
         if (when >= 0) {
-          add("object-once", i, fmt::format("object '{}' is transferred again (first in operation {})", objName(o), when));
+          add("object-once", i,
+              fmt::format("object '{}' is transferred again (first in operation {})", objName(o), when));
         } else {
           when = i;
         }
         if (!pb_.reaches(arm, o)) {
-          add("reach", i, fmt::format("arm '{}' transfers object '{}', which it does not reach", armName(arm), objName(o)));
+          add("reach", i,
+              fmt::format("arm '{}' transfers object '{}', which it does not reach", armName(arm),
+                          objName(o)));
         }
       }
       if (idle == kNumArms) add("space", i, "a transfer with both arms idle");
       if (idle == 1) ++half_idle_;
     }
     for (int o = 0; o < pb_.numObjects(); ++o) {
-      if (moved[static_cast<std::size_t>(o)] < 0) add("object-once", -1, fmt::format("object '{}' is never transferred", objName(o)));
+      if (moved[static_cast<std::size_t>(o)] < 0)
+        add("object-once", -1, fmt::format("object '{}' is never transferred", objName(o)));
     }
     if (sol_.space == core::PlanSpace::kPaired && half_idle_ > pb_.numObjects() % 2) {
       add("space", -1,
-          fmt::format("the paired space allows {} transfer(s) with an idle arm for {} objects; the plan has {}",
-                      pb_.numObjects() % 2, pb_.numObjects(), half_idle_));
+          fmt::format(
+              "the paired space allows {} transfer(s) with an idle arm for {} objects; the plan has {}",
+              pb_.numObjects() % 2, pb_.numObjects(), half_idle_));
     }
   }
 
@@ -153,15 +163,20 @@ class Checker {
       for (int arm = 0; arm < kNumArms; ++arm) {
         const auto& path = op(i).arms[static_cast<std::size_t>(arm)].path;
         if (path.front().t != 0.0) {
-          add("timing", i, fmt::format("arm '{}': the first waypoint has t = {:.9g}, not 0", armName(arm), path.front().t));
+          add("timing", i,
+              fmt::format("arm '{}': the first waypoint has t = {:.9g}, not 0", armName(arm),
+                          path.front().t));
         }
         for (std::size_t j = 1; j < path.size(); ++j) {
           if (path[j].t < path[j - 1].t) {
-            add("timing", i, fmt::format("arm '{}': waypoint {} has t = {:.9g} < {:.9g} of waypoint {}", armName(arm), j,
-                                         path[j].t, path[j - 1].t, j - 1));
+            add("timing", i,
+                fmt::format("arm '{}': waypoint {} has t = {:.9g} < {:.9g} of waypoint {}", armName(arm), j,
+                            path[j].t, path[j - 1].t, j - 1));
           } else if (path[j].t == path[j - 1].t && qDistance(path[j].q, path[j - 1].q) > opt_.position_tol) {
-            add("timing", i, fmt::format("arm '{}': waypoints {} and {} have the same time {:.9g} but different positions "
-                                         "(a jump)", armName(arm), j - 1, j, path[j].t));
+            add("timing", i,
+                fmt::format("arm '{}': waypoints {} and {} have the same time {:.9g} but different positions "
+                            "(a jump)",
+                            armName(arm), j - 1, j, path[j].t));
           }
         }
       }
@@ -175,14 +190,16 @@ class Checker {
         const auto& path = op(i).arms[static_cast<std::size_t>(arm)].path;
         const core::Pose& home = pb_.arms[static_cast<std::size_t>(arm)].home;
         // A lone transit (no objects) must keep the arm at home.
-        const core::ArmEndpoints e = plan.transfers.empty() ? core::ArmEndpoints{home, home}
-                                                            : core::armEndpoints(pb_, plan, i, arm);
-        const bool idle_transfer = op(i).kind == OperationKind::kTransfer && op(i).arms[static_cast<std::size_t>(arm)].object == kIdle;
+        const core::ArmEndpoints e =
+            plan.transfers.empty() ? core::ArmEndpoints{home, home} : core::armEndpoints(pb_, plan, i, arm);
+        const bool idle_transfer = op(i).kind == OperationKind::kTransfer &&
+                                   op(i).arms[static_cast<std::size_t>(arm)].object == kIdle;
         if (idle_transfer) {
           for (std::size_t j = 0; j < path.size(); ++j) {
             if ((toVec(path[j].q) - toVec(home)).norm() > opt_.position_tol) {
-              add("idle-at-home", i, fmt::format("idle arm '{}' is at {} (waypoint {}), not at its home {}", armName(arm),
-                                                 show(toVec(path[j].q)), j, show(toVec(home))));
+              add("idle-at-home", i,
+                  fmt::format("idle arm '{}' is at {} (waypoint {}), not at its home {}", armName(arm),
+                              show(toVec(path[j].q)), j, show(toVec(home))));
               break;
             }
           }
@@ -190,12 +207,14 @@ class Checker {
         }
         const Vec2 from = toVec(e.from), to = toVec(e.to);
         if ((toVec(path.front().q) - from).norm() > opt_.position_tol) {
-          add("path-endpoints", i, fmt::format("arm '{}' path starts at {}, the arm is at {}", armName(arm),
-                                               show(toVec(path.front().q)), show(from)));
+          add("path-endpoints", i,
+              fmt::format("arm '{}' path starts at {}, the arm is at {}", armName(arm),
+                          show(toVec(path.front().q)), show(from)));
         }
         if ((toVec(path.back().q) - to).norm() > opt_.position_tol) {
-          add("path-endpoints", i, fmt::format("arm '{}' path ends at {}, it must end at {}", armName(arm),
-                                               show(toVec(path.back().q)), show(to)));
+          add("path-endpoints", i,
+              fmt::format("arm '{}' path ends at {}, it must end at {}", armName(arm),
+                          show(toVec(path.back().q)), show(to)));
         }
       }
     }
@@ -216,12 +235,14 @@ class Checker {
       }
       total += worst;
       if (!costEqual(op(i).cost, worst)) {
-        add("cost", i, fmt::format("recorded cost {:.17g} differs from the recomputed {:.17g}", op(i).cost, worst));
+        add("cost", i,
+            fmt::format("recorded cost {:.17g} differs from the recomputed {:.17g}", op(i).cost, worst));
       }
     }
     const double recorded = sol_.cost.value_or(0.0);
     if (!costEqual(recorded, total)) {
-      add("cost", -1, fmt::format("recorded total cost {:.17g} differs from the recomputed {:.17g}", recorded, total));
+      add("cost", -1,
+          fmt::format("recorded total cost {:.17g} differs from the recomputed {:.17g}", recorded, total));
     }
   }
 
@@ -242,14 +263,15 @@ class Checker {
       }
       PathCursor c0{&p0}, c1{&p1};
       for (std::size_t k = 0; k + 1 < times.size(); ++k) {
-        const geometry::TimedApproach a = geometry::closestApproach(c0.over(times[k], times[k + 1]),
-                                                                    c1.over(times[k], times[k + 1]));
+        const geometry::TimedApproach a =
+            geometry::closestApproach(c0.over(times[k], times[k + 1]), c1.over(times[k], times[k + 1]));
         if (a.distance < worst.distance) worst = a;
       }
       if (worst.distance < need) {
         add("arm-collision", i,
-            fmt::format("arms '{}' and '{}' come within {:.9g} of each other at t = {:.9g} s (sum of radii {:.9g})",
-                        armName(0), armName(1), worst.distance, worst.time, need + opt_.clearance_tol));
+            fmt::format(
+                "arms '{}' and '{}' come within {:.9g} of each other at t = {:.9g} s (sum of radii {:.9g})",
+                armName(0), armName(1), worst.distance, worst.time, need + opt_.clearance_tol));
       }
     }
   }
@@ -264,12 +286,13 @@ class Checker {
           for (std::size_t j = 0; j < path.size(); ++j) {
             const std::size_t j1 = std::min(j + 1, path.size() - 1);
             if (j1 == j && j > 0) break;  // the single point of a one-waypoint path only
-            const geometry::SegmentApproach a = geometry::segmentPolygonDistance(toVec(path[j].q), toVec(path[j1].q), polygons[k]);
+            const geometry::SegmentApproach a =
+                geometry::segmentPolygonDistance(toVec(path[j].q), toVec(path[j1].q), polygons[k]);
             if (a.distance < r - opt_.clearance_tol || (r == 0.0 && a.distance == 0.0)) {
               const double t = path[j].t + a.u * (path[j1].t - path[j].t);
               add("obstacle-collision", i,
-                  fmt::format("arm '{}' (radius {:.9g}) comes within {:.9g} of obstacle {} at t = {:.9g} s", armName(arm), r,
-                              a.distance, k, t));
+                  fmt::format("arm '{}' (radius {:.9g}) comes within {:.9g} of obstacle {} at t = {:.9g} s",
+                              armName(arm), r, a.distance, k, t));
               break;
             }
           }
@@ -287,7 +310,8 @@ class Checker {
 
 }  // namespace
 
-CheckReport checkSolution(const core::Problem& problem, const core::Solution& solution, const CheckOptions& options) {
+CheckReport checkSolution(const core::Problem& problem, const core::Solution& solution,
+                          const CheckOptions& options) {
   CheckReport report = Checker(problem, solution, options).run();
   if (!solution.problem_sha256.empty() && solution.problem_sha256 != core::problemDigest(problem)) {
     report.notes.push_back("the solution records problem digest " + solution.problem_sha256.substr(0, 12) +

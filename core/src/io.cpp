@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "duet/base/sha256.h"
-#include "duet/base/version.h"
 #include <sys/stat.h>
 #include <unistd.h>
+#include "duet/base/sha256.h"
+#include "duet/base/version.h"
 
 namespace duet::core {
 namespace {
@@ -47,7 +47,8 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
-  [[noreturn]] void fail(const std::string& ptr, const std::string& what, const std::string& value = {}) const {
+  [[noreturn]] void fail(const std::string& ptr, const std::string& what,
+                         const std::string& value = {}) const {
     throw InputError(file_, ptr, what, value);
   }
   [[noreturn]] void failValue(const std::string& ptr, const std::string& what, const Json& j) const {
@@ -67,7 +68,8 @@ class Reader {
       } catch (const Json::out_of_range& e) {
         const std::string msg = e.what();
         const auto q0 = msg.find('\''), q1 = msg.rfind('\'');
-        if (e.id != 406 || q0 == std::string::npos || q1 <= q0) throw InputError(file_, "", "malformed JSON: " + msg);
+        if (e.id != 406 || q0 == std::string::npos || q1 <= q0)
+          throw InputError(file_, "", "malformed JSON: " + msg);
         const std::string literal = msg.substr(q0 + 1, q1 - q0 - 1);
         const std::size_t at = findNumberToken(text, literal);
         if (at == std::string::npos) throw InputError(file_, "", "number " + literal + " is not finite");
@@ -79,7 +81,10 @@ class Reader {
 
   // Position of `literal` as a whole token in `text`, or npos.
   static std::size_t findNumberToken(const std::string& text, const std::string& literal) {
-    auto boundary = [](char c) { return c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' || std::isspace(static_cast<unsigned char>(c)); };
+    auto boundary = [](char c) {
+      return c == ',' || c == ':' || c == '[' || c == ']' || c == '{' || c == '}' ||
+             std::isspace(static_cast<unsigned char>(c));
+    };
     for (std::size_t at = text.find(literal); at != std::string::npos; at = text.find(literal, at + 1)) {
       const bool left = at == 0 || boundary(text[at - 1]);
       const bool right = at + literal.size() == text.size() || boundary(text[at + literal.size()]);
@@ -104,10 +109,13 @@ class Reader {
         }
       }
       std::string msg = e.what();
-      if (auto p = msg.find(": "); p != std::string::npos) msg = msg.substr(p + 2);  // drop "[json.exception...] parse error at line..."
-      if (auto p = msg.find(": "); msg.rfind("syntax error", 0) != 0 && p != std::string::npos) msg = msg.substr(p + 2);
-      throw InputError(file_, "", "malformed JSON at line " + std::to_string(line) + ", column " +
-                                      std::to_string(col) + ": " + msg);
+      if (auto p = msg.find(": "); p != std::string::npos)
+        msg = msg.substr(p + 2);  // drop "[json.exception...] parse error at line..."
+      if (auto p = msg.find(": "); msg.rfind("syntax error", 0) != 0 && p != std::string::npos)
+        msg = msg.substr(p + 2);
+      throw InputError(
+          file_, "",
+          "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + msg);
     }
   }
 
@@ -123,7 +131,8 @@ class Reader {
       if (!ok) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        failValue(ptr + "/" + it.key(), "unknown field '" + it.key() + "' (allowed: " + list + ")", it.value());
+        failValue(ptr + "/" + it.key(), "unknown field '" + it.key() + "' (allowed: " + list + ")",
+                  it.value());
       }
     }
   }
@@ -138,7 +147,8 @@ class Reader {
   }
   double number(const Json& j, const std::string& ptr) const {
     if (j.is_string() && j.get_ref<const std::string&>().rfind(kOverflowMarker, 0) == 0) {
-      fail(ptr, "number is not finite (it overflows a double)", j.get<std::string>().substr(kOverflowMarker.size()));
+      fail(ptr, "number is not finite (it overflows a double)",
+           j.get<std::string>().substr(kOverflowMarker.size()));
     }
     if (!j.is_number()) failValue(ptr, "expected a number, got " + typeName(j), j);
     const double v = j.get<double>();
@@ -169,7 +179,8 @@ class Reader {
   }
   // Planar pose [x, y] or [x, y, yaw].
   Pose pose(const Json& j, const std::string& ptr) const {
-    if (!j.is_array() || j.size() < 2 || j.size() > 3) failValue(ptr, "expected a pose [x, y] or [x, y, yaw]", j);
+    if (!j.is_array() || j.size() < 2 || j.size() > 3)
+      failValue(ptr, "expected a pose [x, y] or [x, y, yaw]", j);
     Pose p;
     p.x = number(j[0], ptr + "/0");
     p.y = number(j[1], ptr + "/1");
@@ -196,7 +207,8 @@ class Reader {
   }
   // Cuboid extents [sx, sy, sz], each > 0.
   std::array<double, 3> size3(const Json& j, const std::string& ptr, const char* what) const {
-    if (!j.is_array() || j.size() != 3) failValue(ptr, std::string("expected the ") + what + " size [sx, sy, sz]", j);
+    if (!j.is_array() || j.size() != 3)
+      failValue(ptr, std::string("expected the ") + what + " size [sx, sy, sz]", j);
     std::array<double, 3> s{};
     for (std::size_t k = 0; k < 3; ++k) {
       s[k] = number(j[k], idxPtr(ptr, k));
@@ -216,8 +228,8 @@ class Reader {
       if (v < -limit || v > limit) {
         failValue(idxPtr(ptr, k),
                   "joint " + std::to_string(k + 1) + " angle outside the iiwa limit +-" +
-                      std::to_string(static_cast<int>(kKukaJointLimitsDeg[k])) + " deg (+-" + std::to_string(limit) +
-                      " rad)",
+                      std::to_string(static_cast<int>(kKukaJointLimitsDeg[k])) + " deg (+-" +
+                      std::to_string(limit) + " rad)",
                   j[k]);
       }
       q.push_back(v);
@@ -260,8 +272,10 @@ Arm pickerArm(const Json& a, const std::string& ptr, const Reader& rd) {
   arm.home = rd.pose(rd.required(a, ptr, "home"), ptr + "/home");
   arm.radius = rd.nonNegative(rd.required(a, ptr, "radius"), ptr + "/radius", "radius");
   if (const Json* r = rd.optional(a, "reach")) arm.reach.box = rd.box(*r, ptr + "/reach", "reach");
-  if (const Json* v = rd.optional(a, "max_speed")) arm.max_speed = rd.positive(*v, ptr + "/max_speed", "speed");
-  if (const Json* v = rd.optional(a, "max_accel")) arm.max_accel = rd.positive(*v, ptr + "/max_accel", "acceleration");
+  if (const Json* v = rd.optional(a, "max_speed"))
+    arm.max_speed = rd.positive(*v, ptr + "/max_speed", "speed");
+  if (const Json* v = rd.optional(a, "max_accel"))
+    arm.max_accel = rd.positive(*v, ptr + "/max_accel", "acceleration");
   return arm;
 }
 
@@ -281,7 +295,8 @@ Arm kukaArm(const Json& a, const std::string& ptr, const Reader& rd) {
     if (!v->is_array() || v->size() != static_cast<std::size_t>(kKukaJoints)) {
       rd.failValue(vptr, "expected 7 joint speed limits (rad/s)", *v);
     }
-    for (std::size_t k = 0; k < v->size(); ++k) arm.joint_speed[k] = rd.positive((*v)[k], idx(vptr, k), "joint speed");
+    for (std::size_t k = 0; k < v->size(); ++k)
+      arm.joint_speed[k] = rd.positive((*v)[k], idx(vptr, k), "joint speed");
   }
   return arm;
 }
@@ -292,12 +307,15 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
   const Json* dom_field = rd.optional(doc, "domain");
   const bool kuka = dom_field && dom_field->is_string() && dom_field->get<std::string>() == "kuka";
   if (kuka && rd.optional(doc, "obstacles")) {
-    rd.failValue("/obstacles", "the kuka domain has no polygon obstacles (its obstacles are 'blocks')", doc["obstacles"]);
+    rd.failValue("/obstacles", "the kuka domain has no polygon obstacles (its obstacles are 'blocks')",
+                 doc["obstacles"]);
   }
   if (kuka) {
-    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "blocks", "cost", "timing"});
+    rd.onlyFields(doc, "",
+                  {"format", "comment", "domain", "table", "arms", "objects", "blocks", "cost", "timing"});
   } else {
-    rd.onlyFields(doc, "", {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost", "timing"});
+    rd.onlyFields(doc, "",
+                  {"format", "comment", "domain", "table", "arms", "objects", "obstacles", "cost", "timing"});
   }
   if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
   Problem p;
@@ -318,7 +336,8 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
     const std::string ptr = idx("/arms", i);
     p.arms.push_back(kuka ? kukaArm(arms[i], ptr, rd) : pickerArm(arms[i], ptr, rd));
   }
-  if (p.arms[0].name == p.arms[1].name) rd.fail("/arms/1/name", "duplicate arm name", "\"" + p.arms[1].name + "\"");
+  if (p.arms[0].name == p.arms[1].name)
+    rd.fail("/arms/1/name", "duplicate arm name", "\"" + p.arms[1].name + "\"");
 
   const Json& objs = rd.array(rd.required(doc, "", "objects"), "/objects");
   std::set<std::string> names;
@@ -333,7 +352,8 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
     Object obj;
     obj.name = rd.string(rd.required(o, ptr, "name"), ptr + "/name");
     if (obj.name.empty()) rd.fail(ptr + "/name", "empty name", "\"\"");
-    if (!names.insert(obj.name).second) rd.fail(ptr + "/name", "duplicate object name", "\"" + obj.name + "\"");
+    if (!names.insert(obj.name).second)
+      rd.fail(ptr + "/name", "duplicate object name", "\"" + obj.name + "\"");
     if (kuka) {
       obj.start = rd.pose3(rd.required(o, ptr, "start"), ptr + "/start");
       obj.goal = rd.pose3(rd.required(o, ptr, "goal"), ptr + "/goal");
@@ -342,20 +362,22 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
       for (const char* which : {"start", "goal"}) {
         const Pose& q = std::string(which) == "start" ? obj.start : obj.goal;
         if (q.z < 0.0) {
-          rd.failValue(ptr + "/" + which + "/z", "object '" + obj.name + "' " + which + " is below the table top (z < 0)",
+          rd.failValue(ptr + "/" + which + "/z",
+                       "object '" + obj.name + "' " + which + " is below the table top (z < 0)",
                        o[which]["z"]);
         }
       }
     } else {
       obj.start = rd.pose(rd.required(o, ptr, "start"), ptr + "/start");
       obj.goal = rd.pose(rd.required(o, ptr, "goal"), ptr + "/goal");
-      if (const Json* r = rd.optional(o, "radius")) obj.radius = rd.nonNegative(*r, ptr + "/radius", "radius");
+      if (const Json* r = rd.optional(o, "radius"))
+        obj.radius = rd.nonNegative(*r, ptr + "/radius", "radius");
     }
     for (const char* which : {"start", "goal"}) {
       const Pose& q = std::string(which) == "start" ? obj.start : obj.goal;
       if (!p.table.containsDisc(q.planar(), obj.radius)) {
-        rd.failValue(ptr + "/" + which, "object '" + obj.name + "' " + which + " footprint is not inside the table",
-                     o[which]);
+        rd.failValue(ptr + "/" + which,
+                     "object '" + obj.name + "' " + which + " footprint is not inside the table", o[which]);
       }
     }
     p.objects.push_back(std::move(obj));
@@ -370,7 +392,8 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
       const Json& poly = rd.array(rd.required(ob, ptr, "polygon"), ptr + "/polygon");
       if (poly.size() < 3) rd.failValue(ptr + "/polygon", "a polygon needs at least 3 vertices", poly);
       Obstacle obstacle;
-      for (std::size_t k = 0; k < poly.size(); ++k) obstacle.polygon.push_back(rd.point(poly[k], idx(ptr + "/polygon", k)));
+      for (std::size_t k = 0; k < poly.size(); ++k)
+        obstacle.polygon.push_back(rd.point(poly[k], idx(ptr + "/polygon", k)));
       p.obstacles.push_back(std::move(obstacle));
     }
   }
@@ -389,13 +412,16 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
 
   if (const Json* c = rd.optional(doc, "cost")) {
     rd.onlyFields(*c, "/cost", {"per_unit", "pick_drop"});
-    if (const Json* v = rd.optional(*c, "per_unit")) p.cost.per_unit = rd.nonNegative(*v, "/cost/per_unit", "cost");
-    if (const Json* v = rd.optional(*c, "pick_drop")) p.cost.pick_drop = rd.nonNegative(*v, "/cost/pick_drop", "cost");
+    if (const Json* v = rd.optional(*c, "per_unit"))
+      p.cost.per_unit = rd.nonNegative(*v, "/cost/per_unit", "cost");
+    if (const Json* v = rd.optional(*c, "pick_drop"))
+      p.cost.pick_drop = rd.nonNegative(*v, "/cost/pick_drop", "cost");
   }
 
   if (const Json* t = rd.optional(doc, "timing")) {
     rd.onlyFields(*t, "/timing", {"dwell"});
-    if (const Json* v = rd.optional(*t, "dwell")) p.timing.dwell = rd.nonNegative(*v, "/timing/dwell", "dwell time");
+    if (const Json* v = rd.optional(*t, "dwell"))
+      p.timing.dwell = rd.nonNegative(*v, "/timing/dwell", "dwell time");
   }
 
   // Monotonicity: footprints of different objects (starts and goals) must not overlap.
@@ -416,9 +442,10 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
             const char* na = wa == 0 ? "start" : "goal";
             const char* nb = wb == 0 ? "start" : "goal";
             rd.failValue(idx("/objects", i) + "/" + na,
-                         "the " + std::string(na) + " footprint of object '" + a.name + "' overlaps the " + nb +
-                             " footprint of object '" + b.name + "' (centre distance " + std::to_string(dist) +
-                             " < " + std::to_string(a.radius + b.radius) + "): the instance is not monotone",
+                         "the " + std::string(na) + " footprint of object '" + a.name + "' overlaps the " +
+                             nb + " footprint of object '" + b.name + "' (centre distance " +
+                             std::to_string(dist) + " < " + std::to_string(a.radius + b.radius) +
+                             "): the instance is not monotone",
                          doc["objects"][i][na]);
           }
         }
@@ -438,8 +465,9 @@ Problem problemFromJson(const Json& doc, const Reader& rd) {
 Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader& rd) {
   rd.expectObject(doc, "");
   rd.format(doc, kSolutionFormat);
-  rd.onlyFields(doc, "", {"format", "problem_sha256", "duet_version", "comment", "method", "space", "status", "cost",
-                          "operations", "schedule", "stats"});
+  rd.onlyFields(doc, "",
+                {"format", "problem_sha256", "duet_version", "comment", "method", "space", "status", "cost",
+                 "operations", "schedule", "stats"});
   if (const Json* c = rd.optional(doc, "comment")) rd.string(*c, "/comment");
   Solution s;
   if (const Json* d = rd.optional(doc, "problem_sha256")) {
@@ -476,7 +504,9 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
     Operation op;
     const Json& kind = rd.required(o, ptr, "kind");
     const std::optional<OperationKind> k = duet::parseEnum<OperationKind>(rd.string(kind, ptr + "/kind"));
-    if (!k) rd.failValue(ptr + "/kind", "unknown operation kind (" + duet::enumNameJoined<OperationKind>() + ")", kind);
+    if (!k)
+      rd.failValue(ptr + "/kind", "unknown operation kind (" + duet::enumNameJoined<OperationKind>() + ")",
+                   kind);
     op.kind = *k;
     op.cost = rd.number(rd.required(o, ptr, "cost"), ptr + "/cost");
     const Json& arms = rd.array(rd.required(o, ptr, "arms"), ptr + "/arms");
@@ -519,7 +549,8 @@ Solution solutionFromJson(const Json& doc, const Problem& problem, const Reader&
       const std::string aptr = idx("/schedule/arms", a);
       const Json& paths = rd.array(sarms[a], aptr);
       if (paths.size() != s.operations.size()) {
-        rd.failValue(aptr, "expected one path per operation (" + std::to_string(s.operations.size()) + ")", paths);
+        rd.failValue(aptr, "expected one path per operation (" + std::to_string(s.operations.size()) + ")",
+                     paths);
       }
       for (std::size_t i = 0; i < paths.size(); ++i) {
         const std::string pptr = idx(aptr, i);
@@ -589,7 +620,9 @@ OrderedJson pathJson(const std::vector<Waypoint>& p) {
   }
   return path;
 }
-OrderedJson boxJson(const Box2& b) { return OrderedJson{{"min", pointJson(b.min)}, {"max", pointJson(b.max)}}; }
+OrderedJson boxJson(const Box2& b) {
+  return OrderedJson{{"min", pointJson(b.min)}, {"max", pointJson(b.max)}};
+}
 
 }  // namespace
 
@@ -607,7 +640,9 @@ Problem parseProblem(std::string_view text, const std::string& file) {
   return problemFromJson(rd.parse(text), rd);
 }
 
-Problem parseProblemFile(const std::filesystem::path& path) { return parseProblem(readTextFile(path), path.string()); }
+Problem parseProblemFile(const std::filesystem::path& path) {
+  return parseProblem(readTextFile(path), path.string());
+}
 
 Solution parseSolution(std::string_view text, const Problem& problem, const std::string& file) {
   Reader rd(file);
@@ -643,12 +678,15 @@ void addKukaParts(const Problem& p, OrderedJson& doc) {
   doc["arms"] = std::move(arms);
   OrderedJson objs = OrderedJson::array();
   for (const Object& o : p.objects) {
-    objs.push_back(OrderedJson{
-        {"name", o.name}, {"start", pose3Json(o.start)}, {"goal", pose3Json(o.goal)}, {"size", sizeJson(o.size)}});
+    objs.push_back(OrderedJson{{"name", o.name},
+                               {"start", pose3Json(o.start)},
+                               {"goal", pose3Json(o.goal)},
+                               {"size", sizeJson(o.size)}});
   }
   doc["objects"] = std::move(objs);
   OrderedJson blocks = OrderedJson::array();
-  for (const Block& b : p.blocks) blocks.push_back(OrderedJson{{"centre", pose3Json(b.centre)}, {"size", sizeJson(b.size)}});
+  for (const Block& b : p.blocks)
+    blocks.push_back(OrderedJson{{"centre", pose3Json(b.centre)}, {"size", sizeJson(b.size)}});
   doc["blocks"] = std::move(blocks);
 }
 
@@ -665,8 +703,8 @@ void addPickerParts(const Problem& p, OrderedJson& doc) {
   doc["arms"] = std::move(arms);
   OrderedJson objs = OrderedJson::array();
   for (const Object& o : p.objects) {
-    objs.push_back(
-        OrderedJson{{"name", o.name}, {"start", poseJson(o.start)}, {"goal", poseJson(o.goal)}, {"radius", o.radius}});
+    objs.push_back(OrderedJson{
+        {"name", o.name}, {"start", poseJson(o.start)}, {"goal", poseJson(o.goal)}, {"radius", o.radius}});
   }
   doc["objects"] = std::move(objs);
   OrderedJson obs = OrderedJson::array();
@@ -724,7 +762,8 @@ std::string formatSolution(const Solution& s, const Problem& problem) {
       arm["path"] = std::move(path);
       arms.push_back(std::move(arm));
     }
-    ops.push_back(OrderedJson{{"kind", duet::toString(op.kind)}, {"cost", op.cost}, {"arms", std::move(arms)}});
+    ops.push_back(
+        OrderedJson{{"kind", duet::toString(op.kind)}, {"cost", op.cost}, {"arms", std::move(arms)}});
   }
   doc["operations"] = std::move(ops);
   if (s.schedule) {

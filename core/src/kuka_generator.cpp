@@ -29,7 +29,8 @@ Box2 kukaPlacementRectangle(double base_distance, double reach_inner, double rea
   };
   need(finitePositive(base_distance), "base distance must be positive");
   need(std::isfinite(reach_inner) && reach_inner >= 0.0, "inner reach radius must be >= 0");
-  need(std::isfinite(reach_outer) && reach_outer > reach_inner, "outer reach radius must exceed the inner one");
+  need(std::isfinite(reach_outer) && reach_outer > reach_inner,
+       "outer reach radius must exceed the inner one");
   const double h = 0.5 * base_distance;
   need(reach_outer > h && reach_inner < h,
        "the reach annuli do not overlap between the bases (need inner < d/2 < outer)");
@@ -53,7 +54,8 @@ Problem generateKuka(const KukaGeneratorOptions& o) {
   require(std::isfinite(o.per_unit) && o.per_unit >= 0, "per_unit must be >= 0");
   require(std::isfinite(o.pick_drop) && o.pick_drop >= 0, "pick_drop must be >= 0");
   require(o.max_attempts > 0, "max_attempts must be positive");
-  require(static_cast<bool>(o.home_tool_point), "a home_tool_point hook is required (the tool point at the home joints)");
+  require(static_cast<bool>(o.home_tool_point),
+          "a home_tool_point hook is required (the tool point at the home joints)");
   for (int j = 0; j < kKukaJoints; ++j) {
     const double q = o.home_joints[static_cast<std::size_t>(j)];
     require(std::isfinite(q) && std::abs(q) <= kukaJointLimit(j),
@@ -85,7 +87,8 @@ Problem generateKuka(const KukaGeneratorOptions& o) {
   }
   for (int k = 0; k < kNumArms; ++k) {
     const Point3 t = o.home_tool_point(p, k);
-    p.arms[static_cast<std::size_t>(k)].home = Pose{roundMicro(t.x), roundMicro(t.y), roundMicro(t.z), std::nullopt};
+    p.arms[static_cast<std::size_t>(k)].home =
+        Pose{roundMicro(t.x), roundMicro(t.y), roundMicro(t.z), std::nullopt};
   }
 
   Xoshiro256 rng(o.seed);
@@ -99,8 +102,9 @@ Problem generateKuka(const KukaGeneratorOptions& o) {
       Block b;
       b.size = {roundMicro(rng.uniform(0.04, 0.12)), roundMicro(rng.uniform(0.04, 0.12)),
                 roundMicro(rng.uniform(0.05, 0.30))};
-      b.centre = Pose{roundMicro(rng.uniform(bx_lo, bx_hi)), roundMicro(rng.uniform(p.table.min.y, p.table.max.y)),
-                      0.5 * b.size[2], roundMicro(rng.uniform(-kPi, kPi))};
+      b.centre =
+          Pose{roundMicro(rng.uniform(bx_lo, bx_hi)), roundMicro(rng.uniform(p.table.min.y, p.table.max.y)),
+               0.5 * b.size[2], roundMicro(rng.uniform(-kPi, kPi))};
       const double rb = cuboidFootprintRadius(b.size);
       if (!p.table.containsDisc(b.centre.planar(), rb)) continue;
       // Keep the footprint circle off the placement rectangle (blocks obstruct motions, not placements).
@@ -108,12 +112,13 @@ Problem generateKuka(const KukaGeneratorOptions& o) {
       const double dy = std::max({rect.min.y - b.centre.y, 0.0, b.centre.y - rect.max.y});
       if (dx * dx + dy * dy < rb * rb) continue;
       placed = std::none_of(p.blocks.begin(), p.blocks.end(), [&](const Block& other) {
-        return footprintsOverlap(b.centre.planar(), rb, other.centre.planar(), cuboidFootprintRadius(other.size));
+        return footprintsOverlap(b.centre.planar(), rb, other.centre.planar(),
+                                 cuboidFootprintRadius(other.size));
       });
       if (placed) p.blocks.push_back(b);
     }
-    require(placed, "could not place block " + std::to_string(k) + " after " + std::to_string(o.max_attempts) +
-                        " attempts (table too crowded)");
+    require(placed, "could not place block " + std::to_string(k) + " after " +
+                        std::to_string(o.max_attempts) + " attempts (table too crowded)");
   }
 
   auto poseOk = [&](const Pose& q) {
@@ -152,8 +157,8 @@ Problem generateKuka(const KukaGeneratorOptions& o) {
         placed = poseOk(obj.goal);
       }
     }
-    require(placed, "could not place object " + std::to_string(i) + " after " + std::to_string(o.max_attempts) +
-                        " attempts (placement rectangle too crowded)");
+    require(placed, "could not place object " + std::to_string(i) + " after " +
+                        std::to_string(o.max_attempts) + " attempts (placement rectangle too crowded)");
     p.objects.push_back(std::move(obj));
   }
   return p;

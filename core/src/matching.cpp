@@ -18,8 +18,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-PerfectMatchingResult MinWeightPerfectMatching::solve(int n, const std::vector<double>& cost, const Options& options) {
-  if (n < 0 || n % 2 != 0) fail("n = " + std::to_string(n) + " must be even and non-negative (add dummy nodes)");
+PerfectMatchingResult MinWeightPerfectMatching::solve(int n, const std::vector<double>& cost,
+                                                      const Options& options) {
+  if (n < 0 || n % 2 != 0)
+    fail("n = " + std::to_string(n) + " must be even and non-negative (add dummy nodes)");
   const std::size_t un = static_cast<std::size_t>(n);
   if (cost.size() != un * un)
     fail("cost has " + std::to_string(cost.size()) + " entries, expected n*n = " + std::to_string(un * un));
@@ -42,8 +44,8 @@ PerfectMatchingResult MinWeightPerfectMatching::solve(int n, const std::vector<d
       if (std::isnan(a) || std::isnan(b) || a == -kInf || b == -kInf)
         fail("cost(" + std::to_string(i) + ", " + std::to_string(j) + ") is NaN or -inf");
       if (a != b && !(std::fabs(a - b) <= options.symmetry_tolerance))
-        fail("cost(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + std::to_string(a) + " but cost(" +
-             std::to_string(j) + ", " + std::to_string(i) + ") = " + std::to_string(b) +
+        fail("cost(" + std::to_string(i) + ", " + std::to_string(j) + ") = " + std::to_string(a) +
+             " but cost(" + std::to_string(j) + ", " + std::to_string(i) + ") = " + std::to_string(b) +
              " (asymmetric beyond Options::symmetry_tolerance)");
       const double w = std::fmin(a, b);
       if (w != kInf) max_cost = std::fmax(max_cost, std::fabs(w));

@@ -9,7 +9,7 @@ namespace duet::core {
 
 InputError::InputError(std::string file, std::string pointer, std::string what, std::string value)
     : duet::InputError(file + (pointer.empty() ? std::string() : ": " + pointer) + ": " + what +
-                         (value.empty() ? std::string() : " (value " + value + ")")),
+                       (value.empty() ? std::string() : " (value " + value + ")")),
       file_(std::move(file)),
       pointer_(std::move(pointer)),
       reason_(std::move(what)),
@@ -18,13 +18,15 @@ InputError::InputError(std::string file, std::string pointer, std::string what, 
 double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 double kukaJointLimit(int j) {
-  if (j < 0 || j >= kKukaJoints) throw ModelError("kukaJointLimit: joint index " + std::to_string(j) + " out of range 0..6");
+  if (j < 0 || j >= kKukaJoints)
+    throw ModelError("kukaJointLimit: joint index " + std::to_string(j) + " out of range 0..6");
   return kKukaJointLimitsDeg[static_cast<std::size_t>(j)] * (3.14159265358979323846 / 180.0);
 }
 
 std::array<double, 7> Arm::kukaDefaultJointSpeeds() {
   std::array<double, 7> v{};
-  for (std::size_t j = 0; j < v.size(); ++j) v[j] = kKukaJointSpeedLimitsDeg[j] * (3.14159265358979323846 / 180.0);
+  for (std::size_t j = 0; j < v.size(); ++j)
+    v[j] = kKukaJointSpeedLimitsDeg[j] * (3.14159265358979323846 / 180.0);
   return v;
 }
 

@@ -22,7 +22,9 @@ double transferCost(const Costs& costs, const Transfer& t, const OperationLength
   return operationCost(costs, length, {t.idle(0) ? 0 : 1, t.idle(1) ? 0 : 1});
 }
 
-double transitCost(const Costs& costs, const OperationLengths& length) { return operationCost(costs, length, {0, 0}); }
+double transitCost(const Costs& costs, const OperationLengths& length) {
+  return operationCost(costs, length, {0, 0});
+}
 
 namespace {
 
@@ -42,8 +44,8 @@ MotionOracle::MotionOracle(const Problem& problem) : problem_(problem) {
 void MotionOracle::validate(const Transfer& t, const char* what) const {
   for (int o : t.object) {
     if (o != kIdle && (o < 0 || o >= problem_.numObjects())) {
-      throw ModelError(std::string("MotionOracle::") + what + ": object index " + std::to_string(o) + " out of range (" +
-                       std::to_string(problem_.numObjects()) + " objects)");
+      throw ModelError(std::string("MotionOracle::") + what + ": object index " + std::to_string(o) +
+                       " out of range (" + std::to_string(problem_.numObjects()) + " objects)");
     }
   }
 }
@@ -62,7 +64,8 @@ const Pose& MotionOracle::standAt(const Transfer& t, int arm, bool before) const
 
 MotionResult MotionOracle::transfer(const Transfer& t) {
   validate(t, "transfer");
-  if (t == kHome) throw ModelError("MotionOracle::transfer: a transfer with both arms idle is not a motion query");
+  if (t == kHome)
+    throw ModelError("MotionOracle::transfer: a transfer with both arms idle is not a motion query");
   const std::uint64_t k = key(t);
   if (auto it = transfers_.find(k); it != transfers_.end()) return it->second;
   if (termination_.stop()) {
@@ -85,7 +88,8 @@ MotionResult MotionOracle::transfer(const Transfer& t) {
 MotionResult MotionOracle::transit(const Transfer& from, const Transfer& to) {
   validate(from, "transit");
   validate(to, "transit");
-  if (from == kHome && to == kHome) throw ModelError("MotionOracle::transit: home -> home is not a motion query");
+  if (from == kHome && to == kHome)
+    throw ModelError("MotionOracle::transit: home -> home is not a motion query");
   const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
   const std::uint64_t k = key(from) * stride + key(to);
   if (auto it = transits_.find(k); it != transits_.end()) return it->second;
@@ -139,7 +143,8 @@ OperationPaths MotionOracle::transferPaths(const Transfer& t) {
 }
 
 OperationPaths MotionOracle::transitPaths(const Transfer& from, const Transfer& to) {
-  if (!transit(from, to).planned()) throw ModelError("MotionOracle::transitPaths: the transit failed to plan");
+  if (!transit(from, to).planned())
+    throw ModelError("MotionOracle::transitPaths: the transit failed to plan");
   return computeTransitPaths(from, to);
 }
 
@@ -149,7 +154,8 @@ OperationPaths MotionOracle::transitPaths(const Transfer& from, const Transfer& 
 StraightLineOracle::StraightLineOracle(const Problem& problem, const Options& options)
     : MotionOracle(problem), options_(options) {
   if (!(options.speed > 0.0) || !std::isfinite(options.speed)) {
-    throw ModelError("StraightLineOracle: speed must be positive and finite, got " + std::to_string(options.speed));
+    throw ModelError("StraightLineOracle: speed must be positive and finite, got " +
+                     std::to_string(options.speed));
   }
 }
 
@@ -182,7 +188,8 @@ MotionResult StraightLineOracle::computeTransit(const Transfer& from, const Tran
 }
 
 OperationLengths StraightLineOracle::computeTransferEstimate(const Transfer& t) {
-  return segmentLengths({&standAt(t, 0, true), &standAt(t, 1, true)}, {&standAt(t, 0, false), &standAt(t, 1, false)});
+  return segmentLengths({&standAt(t, 0, true), &standAt(t, 1, true)},
+                        {&standAt(t, 0, false), &standAt(t, 1, false)});
 }
 
 OperationLengths StraightLineOracle::computeTransitEstimate(const Transfer& from, const Transfer& to) {
@@ -191,7 +198,8 @@ OperationLengths StraightLineOracle::computeTransitEstimate(const Transfer& from
 }
 
 OperationPaths StraightLineOracle::computeTransferPaths(const Transfer& t) {
-  return segmentPaths({&standAt(t, 0, true), &standAt(t, 1, true)}, {&standAt(t, 0, false), &standAt(t, 1, false)});
+  return segmentPaths({&standAt(t, 0, true), &standAt(t, 1, true)},
+                      {&standAt(t, 0, false), &standAt(t, 1, false)});
 }
 
 OperationPaths StraightLineOracle::computeTransitPaths(const Transfer& from, const Transfer& to) {

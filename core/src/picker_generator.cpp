@@ -46,10 +46,14 @@ Point2 direction(double u) {
   const double f = v - q;
   const double c = (1.0 - f * f) / (1.0 + f * f), s = 2.0 * f / (1.0 + f * f);
   switch (q) {
-    case 0: return {c, s};
-    case 1: return {-s, c};
-    case 2: return {-c, -s};
-    default: return {s, -c};
+    case 0:
+      return {c, s};
+    case 1:
+      return {-s, c};
+    case 2:
+      return {-c, -s};
+    default:
+      return {s, -c};
   }
 }
 
@@ -83,7 +87,7 @@ std::vector<Point2> localShape(Xoshiro256& rng) {
     }
     case 3: {  // U shape: a pocket open at the top
       const double t = rng.uniform(0.25, 0.4);
-      v = {square(0, 0), square(1, 0), square(1, 1),     square(1 - t, 1),
+      v = {square(0, 0),     square(1, 0), square(1, 1), square(1 - t, 1),
            square(1 - t, t), square(t, t), square(t, 1), square(0, 1)};
       break;
     }
@@ -114,7 +118,8 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
   require(std::isfinite(o.table_height) && o.table_height > 0, "table height must be positive");
   require(std::isfinite(o.arm_radius) && o.arm_radius >= 0, "arm radius must be >= 0");
   require(std::isfinite(o.object_radius) && o.object_radius >= 0, "object radius must be >= 0");
-  require(2 * o.object_radius < std::min(o.table_width, o.table_height), "object radius too large for the table");
+  require(2 * o.object_radius < std::min(o.table_width, o.table_height),
+          "object radius too large for the table");
   require(std::isfinite(o.per_unit) && o.per_unit >= 0, "per_unit must be >= 0");
   require(std::isfinite(o.pick_drop) && o.pick_drop >= 0, "pick_drop must be >= 0");
   require(o.max_attempts > 0, "max_attempts must be positive");
@@ -124,8 +129,10 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
   p.domain = Domain::kPicker;
   p.table = {{0.0, 0.0}, {w, h}};
   p.cost = {o.per_unit, o.pick_drop};
-  Arm left = Arm::picker("left", Pose{roundMicro(-0.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius);
-  Arm right = Arm::picker("right", Pose{roundMicro(1.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius);
+  Arm left =
+      Arm::picker("left", Pose{roundMicro(-0.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius);
+  Arm right =
+      Arm::picker("right", Pose{roundMicro(1.1 * w), roundMicro(0.5 * h), 0.0, std::nullopt}, o.arm_radius);
   if (o.split_reach) {
     left.reach.box = Box2{{0.0, 0.0}, {roundMicro(0.65 * w), h}};
     right.reach.box = Box2{{roundMicro(0.35 * w), 0.0}, {w, h}};
@@ -146,9 +153,11 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
       const std::vector<Point2> shape = localShape(rng);
       const double size = rng.uniform(size_lo, size_hi);
       const Point2 rot = direction(rng.uniform01());
-      const Point2 c{rng.uniform(size + slack, w - size - slack), rng.uniform(size + slack, h - size - slack)};
-      placed = std::none_of(discs.begin(), discs.end(),
-                            [&](const Placed& d) { return discsOverlap(c, size + slack, d.centre, d.radius + slack); });
+      const Point2 c{rng.uniform(size + slack, w - size - slack),
+                     rng.uniform(size + slack, h - size - slack)};
+      placed = std::none_of(discs.begin(), discs.end(), [&](const Placed& d) {
+        return discsOverlap(c, size + slack, d.centre, d.radius + slack);
+      });
       if (!placed) continue;
       Obstacle ob;
       for (const Point2& q : shape) {
@@ -158,8 +167,8 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
       discs.push_back({c, size});
       p.obstacles.push_back(std::move(ob));
     }
-    require(placed, "could not place obstacle " + std::to_string(k) + " after " + std::to_string(o.max_attempts) +
-                        " attempts (table too crowded)");
+    require(placed, "could not place obstacle " + std::to_string(k) + " after " +
+                        std::to_string(o.max_attempts) + " attempts (table too crowded)");
   }
 
   const double r = o.object_radius;
@@ -170,7 +179,8 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
       if (polygonDistance2(q, b.polygon) < clearance * clearance) return false;
     }
     for (const Object& other : p.objects) {
-      if (discsOverlap(q, r, other.start.planar(), other.radius) || discsOverlap(q, r, other.goal.planar(), other.radius)) {
+      if (discsOverlap(q, r, other.start.planar(), other.radius) ||
+          discsOverlap(q, r, other.goal.planar(), other.radius)) {
         return false;
       }
     }
@@ -199,8 +209,8 @@ Problem generatePicker(const PickerGeneratorOptions& o) {
         placed = true;
       }
     }
-    require(placed, "could not place object " + std::to_string(i) + " after " + std::to_string(o.max_attempts) +
-                        " attempts (table too crowded)");
+    require(placed, "could not place object " + std::to_string(i) + " after " +
+                        std::to_string(o.max_attempts) + " attempts (table too crowded)");
     p.objects.push_back(std::move(obj));
   }
   return p;

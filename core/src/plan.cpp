@@ -11,7 +11,8 @@ namespace {
 
 void checkIndices(const Problem& problem, const Plan& plan) {
   if (problem.arms.size() != static_cast<std::size_t>(kNumArms)) {
-    throw ModelError("plan: the problem must have exactly 2 arms, it has " + std::to_string(problem.arms.size()));
+    throw ModelError("plan: the problem must have exactly 2 arms, it has " +
+                     std::to_string(problem.arms.size()));
   }
   for (std::size_t i = 0; i < plan.transfers.size(); ++i) {
     for (int o : plan.transfers[i].object) {
@@ -46,7 +47,8 @@ ArmEndpoints armEndpoints(const Problem& problem, const Plan& plan, int op, int 
     return {standAt(problem, t, arm, true), standAt(problem, t, arm, false)};
   }
   const int i = op / 2;  // transit i joins transfer i-1 (0-based) and transfer i
-  const Pose from = i == 0 ? home : standAt(problem, plan.transfers[static_cast<std::size_t>(i - 1)], arm, false);
+  const Pose from =
+      i == 0 ? home : standAt(problem, plan.transfers[static_cast<std::size_t>(i - 1)], arm, false);
   const Pose to = i == m ? home : standAt(problem, plan.transfers[static_cast<std::size_t>(i)], arm, true);
   return {from, to};
 }
@@ -70,8 +72,8 @@ std::optional<std::string> planDefect(const Problem& problem, const Plan& plan, 
       }
       moved[static_cast<std::size_t>(o)] = static_cast<int>(i);
       if (!problem.reaches(arm, o)) {
-        return "object '" + name + "' is transferred by arm '" + problem.arms[static_cast<std::size_t>(arm)].name +
-               "', which does not reach it";
+        return "object '" + name + "' is transferred by arm '" +
+               problem.arms[static_cast<std::size_t>(arm)].name + "', which does not reach it";
       }
     }
   }
@@ -102,7 +104,8 @@ PlanCost planCost(const Costs& costs, const Plan& plan, const std::vector<Operat
     double worst = 0.0;
     for (int arm = 0; arm < kNumArms; ++arm) {
       const bool carries = op % 2 == 1 && !plan.transfers[op / 2].idle(arm);
-      worst = std::max(worst, armOperationCost(costs, lengths[op][static_cast<std::size_t>(arm)], carries ? 1 : 0));
+      worst = std::max(worst,
+                       armOperationCost(costs, lengths[op][static_cast<std::size_t>(arm)], carries ? 1 : 0));
     }
     result.operation.push_back(worst);
     result.total += worst;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -65,16 +65,19 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Te
     if (term.stop()) return stoppedCandidate(term, "TOM");
     const TransferMatching match = matchTransfers(costs, space, temporary_);
     if (!match.found) {
-      return noCandidate(SolveStatus::kNoPlan,
-                         temporary_.empty()
-                             ? "no perfect matching of the transfer graph avoids the impossible and failed transfers"
-                             : "no perfect matching avoids the failed transfers and the " +
-                                   std::to_string(temporary_.size()) + " pairs blocked after failed tours");
+      return noCandidate(
+          SolveStatus::kNoPlan,
+          temporary_.empty()
+              ? "no perfect matching of the transfer graph avoids the impossible and failed transfers"
+              : "no perfect matching avoids the failed transfers and the " +
+                    std::to_string(temporary_.size()) + " pairs blocked after failed tours");
     }
     const auto m = static_cast<int>(match.transfers.size());
     if (m == 0) return solvedCandidate(Plan{}, 0.0, true);
     // Transit graph (Eq. 10): vertex 0 = S, vertex a = matched transfer a - 1.
-    const auto vertex = [&](int a) -> const Transfer& { return a == 0 ? kHome : match.transfers[static_cast<std::size_t>(a - 1)]; };
+    const auto vertex = [&](int a) -> const Transfer& {
+      return a == 0 ? kHome : match.transfers[static_cast<std::size_t>(a - 1)];
+    };
     milp::tsp::CostMatrix c(m + 1);
     for (int a = 0; a <= m; ++a) {
       for (int b = 0; b <= m; ++b) {
@@ -89,13 +92,15 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Te
     if (tour.hasTour()) {
       Plan plan;
       for (std::size_t k = 1; k < tour.tour.size(); ++k) plan.transfers.push_back(vertex(tour.tour[k]));
-      Candidate cand = solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
+      Candidate cand =
+          solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
       cand.tour_method = tour.method;
       return cand;
     }
     if (attempt >= options_.max_matching_retries) {
-      return noCandidate(SolveStatus::kNoPlan, "no tour over the matched transfers avoids the failed transits (" +
-                                                   std::to_string(attempt) + " re-matchings)");
+      return noCandidate(SolveStatus::kNoPlan,
+                         "no tour over the matched transfers avoids the failed transits (" +
+                             std::to_string(attempt) + " re-matchings)");
     }
     // Block, within the matching, the matched transfer with the most unusable transits.
     int worst = 1, worst_count = -1;
@@ -112,8 +117,9 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Te
       }
     }
     const Transfer& w = vertex(worst);
-    temporary_.push_back(w.idle(0) ? PairBlock{w.object[1], kIdle}
-                                   : (w.idle(1) ? PairBlock{w.object[0], kIdle} : PairBlock{w.object[0], w.object[1]}));
+    temporary_.push_back(
+        w.idle(0) ? PairBlock{w.object[1], kIdle}
+                  : (w.idle(1) ? PairBlock{w.object[0], kIdle} : PairBlock{w.object[0], w.object[1]}));
   }
 }
 
@@ -149,7 +155,8 @@ class ExhaustiveSearch {
     const double best = solve(0, t_);
     if (timed_out_) return stoppedCandidate(term_, "exhaustive search");
     if (!std::isfinite(best)) {
-      return noCandidate(SolveStatus::kNoPlan, "no plan of the space avoids the impossible and failed motions");
+      return noCandidate(SolveStatus::kNoPlan,
+                         "no plan of the space avoids the impossible and failed motions");
     }
     Plan plan;
     std::uint32_t mask = 0;
@@ -164,13 +171,16 @@ class ExhaustiveSearch {
   }
 
  private:
-  std::uint32_t full() const { return n_ == 0 ? 0u : static_cast<std::uint32_t>((std::uint64_t{1} << n_) - 1); }
+  std::uint32_t full() const {
+    return n_ == 0 ? 0u : static_cast<std::uint32_t>((std::uint64_t{1} << n_) - 1);
+  }
   std::size_t index(std::uint32_t mask, int last) const {
     return static_cast<std::size_t>(mask) * static_cast<std::size_t>(t_ + 1) + static_cast<std::size_t>(last);
   }
   const Transfer& vertex(int k) const { return k == t_ ? kHome : transfers_[static_cast<std::size_t>(k)]; }
   double transit(int from, int to) {
-    double& v = transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) + static_cast<std::size_t>(to)];
+    double& v = transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) +
+                         static_cast<std::size_t>(to)];
     if (std::isnan(v)) v = costs_.transit(vertex(from), vertex(to));
     return v;
   }
@@ -245,7 +255,8 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
   Xoshiro256 rng(splitMix64(state_));
   const auto below = [&rng](int k) { return std::min(k - 1, static_cast<int>(rng.uniform01() * k)); };
   const auto shuffle = [&](auto& v) {
-    for (int i = static_cast<int>(v.size()) - 1; i > 0; --i) std::swap(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>(below(i + 1))]);
+    for (int i = static_cast<int>(v.size()) - 1; i > 0; --i)
+      std::swap(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>(below(i + 1))]);
   };
   std::vector<int> only0, only1, both;
   for (int i = 0; i < n; ++i) {
@@ -264,7 +275,8 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
           shares.push_back(k0);
         }
       }
-      if (shares.empty()) return noCandidate(SolveStatus::kInfeasible, "no balanced split respects the reach");
+      if (shares.empty())
+        return noCandidate(SolveStatus::kInfeasible, "no balanced split respects the reach");
       const int k0 = shares[static_cast<std::size_t>(below(static_cast<int>(shares.size())))];
       const auto take = static_cast<std::size_t>(k0) - only0.size();
       arm0.insert(arm0.end(), shared.begin(), shared.begin() + static_cast<std::ptrdiff_t>(take));
@@ -276,7 +288,8 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
     shuffle(arm1);
     Plan plan;
     for (std::size_t k = 0; k < std::max(arm0.size(), arm1.size()); ++k) {
-      plan.transfers.push_back(Transfer{{k < arm0.size() ? arm0[k] : kIdle, k < arm1.size() ? arm1[k] : kIdle}});
+      plan.transfers.push_back(
+          Transfer{{k < arm0.size() ? arm0[k] : kIdle, k < arm1.size() ? arm1[k] : kIdle}});
     }
     shuffle(plan.transfers);
     const double cost = planCostUnder(costs, plan);
@@ -299,7 +312,8 @@ Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const duet::Te
     for (int o = 0; o < n && all; ++o) all = p.reaches(arm, o);
     if (!all) continue;
     if (term.stop()) return stoppedCandidate(term, "the single-arm tour");
-    if (best.status == SolveStatus::kInfeasible) best = noCandidate(SolveStatus::kNoPlan, "no single-arm tour avoids the failed motions");
+    if (best.status == SolveStatus::kInfeasible)
+      best = noCandidate(SolveStatus::kNoPlan, "no single-arm tour avoids the failed motions");
     const auto vertex = [arm](int v) {
       Transfer t = kHome;
       if (v > 0) t.object[static_cast<std::size_t>(arm)] = v - 1;
@@ -474,12 +488,15 @@ class ProgressReporter {
 
 }  // namespace
 
-SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options) {
+SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method,
+                               const SolveOptions& options) {
   if (!(options.time_limit_s > 0.0) || std::isnan(options.time_limit_s)) {
-    throw ModelError("solveRearrangement: time_limit_s must be positive, got " + std::to_string(options.time_limit_s));
+    throw ModelError("solveRearrangement: time_limit_s must be positive, got " +
+                     std::to_string(options.time_limit_s));
   }
   if (options.max_lazy_rounds < 1) {
-    throw ModelError("solveRearrangement: max_lazy_rounds must be >= 1, got " + std::to_string(options.max_lazy_rounds));
+    throw ModelError("solveRearrangement: max_lazy_rounds must be >= 1, got " +
+                     std::to_string(options.max_lazy_rounds));
   }
   const auto t0 = duet::Termination::Clock::now();
   const OracleStats before = oracle.stats();
@@ -533,7 +550,8 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
       r.status = cand.status;
       r.message = cand.message;
       // A method that saw stopped queries as impossible motions concluded nothing.
-      if (oracle.stats().stopped_queries > before.stopped_queries || (term.stop() && r.status != SolveStatus::kInfeasible)) {
+      if (oracle.stats().stopped_queries > before.stopped_queries ||
+          (term.stop() && r.status != SolveStatus::kInfeasible)) {
         r.status = stopStatus(term);
         r.message = std::string(term.interrupted() ? "interrupted" : "time limit") + " during " + r.method;
       }
@@ -547,7 +565,8 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
       done = true;
     } else if (stopped) {
       r.status = stopStatus(term);
-      r.message = std::string(term.interrupted() ? "interrupted" : "time limit") + " while planning a candidate";
+      r.message =
+          std::string(term.interrupted() ? "interrupted" : "time limit") + " while planning a candidate";
       break;
     } else if (!lazy) {
       r.status = SolveStatus::kNoPlan;
@@ -596,13 +615,17 @@ Solution toSolution(MotionOracle& oracle, const SolveResult& result) {
       if (o.kind == OperationKind::kTransfer) {
         const Transfer& t = plan.transfers[static_cast<std::size_t>(i)];
         paths = oracle.transferPaths(t);
-        for (int arm = 0; arm < kNumArms; ++arm) o.arms[static_cast<std::size_t>(arm)].object = t.object[static_cast<std::size_t>(arm)];
+        for (int arm = 0; arm < kNumArms; ++arm)
+          o.arms[static_cast<std::size_t>(arm)].object = t.object[static_cast<std::size_t>(arm)];
       } else {
         const Transfer from = i == 0 ? kHome : plan.transfers[static_cast<std::size_t>(i - 1)];
-        const Transfer to = i == static_cast<int>(plan.transfers.size()) ? kHome : plan.transfers[static_cast<std::size_t>(i)];
+        const Transfer to = i == static_cast<int>(plan.transfers.size())
+                                ? kHome
+                                : plan.transfers[static_cast<std::size_t>(i)];
         paths = oracle.transitPaths(from, to);
       }
-      for (int arm = 0; arm < kNumArms; ++arm) o.arms[static_cast<std::size_t>(arm)].path = std::move(paths[static_cast<std::size_t>(arm)]);
+      for (int arm = 0; arm < kNumArms; ++arm)
+        o.arms[static_cast<std::size_t>(arm)].path = std::move(paths[static_cast<std::size_t>(arm)]);
       s.operations.push_back(std::move(o));
     }
   }

@@ -26,7 +26,8 @@ bool sharesObject(const Transfer& a, const Transfer& b) {
 // Lazy [I]: rows (*) of rearrangement_milp.h for cycles / support components avoiding S.
 class SubtourHandler final : public milp::ConstraintHandler {
  public:
-  SubtourHandler(const RearrangementMilp& m, bool separate_fractional) : m_(m), separate_(separate_fractional) {
+  SubtourHandler(const RearrangementMilp& m, bool separate_fractional)
+      : m_(m), separate_(separate_fractional) {
     const int v = static_cast<int>(m.vertices.size());
     out_.resize(static_cast<std::size_t>(v));
     in_.resize(static_cast<std::size_t>(v));
@@ -37,7 +38,9 @@ class SubtourHandler final : public milp::ConstraintHandler {
   }
   std::string name() const override { return "rearrangement-subtour"; }
 
-  std::vector<milp::ConstraintRow> check(const milp::CheckContext& c) override { return rowsFor(c.x, 0.5, true); }
+  std::vector<milp::ConstraintRow> check(const milp::CheckContext& c) override {
+    return rowsFor(c.x, 0.5, true);
+  }
   std::vector<milp::ConstraintRow> separate(const milp::SeparateContext& c) override {
     if (!separate_) return {};
     return rowsFor(c.x, 0.5, false);
@@ -111,7 +114,8 @@ std::vector<double> tourColumns(const RearrangementMilp& m, const Plan& plan) {
   std::map<std::pair<int, int>, int> arc_index;
   for (std::size_t j = 0; j < m.arcs.size(); ++j) arc_index.emplace(m.arcs[j], static_cast<int>(j));
   std::map<std::array<int, kNumArms>, int> vertex_index;
-  for (std::size_t v = 1; v < m.vertices.size(); ++v) vertex_index.emplace(m.vertices[v].object, static_cast<int>(v));
+  for (std::size_t v = 1; v < m.vertices.size(); ++v)
+    vertex_index.emplace(m.vertices[v].object, static_cast<int>(v));
   std::vector<double> x(static_cast<std::size_t>(m.model.numCols()), 0.0);
   int prev = 0;
   auto step = [&](int next) {
@@ -237,7 +241,8 @@ RearrangementMilp buildRearrangementMilp(MotionCosts& costs, PlanSpace space, Su
       rows.push_back(mtz_row[j]);
       vals.push_back(static_cast<double>(n));
     }
-    model.addColumn(arc_cost[j], 0.0, 1.0, rows, vals, "x_" + std::to_string(u) + "_" + std::to_string(v), true);
+    model.addColumn(arc_cost[j], 0.0, 1.0, rows, vals, "x_" + std::to_string(u) + "_" + std::to_string(v),
+                    true);
   }
   if (mtz) {
     for (int v = 1; v < nv; ++v) {

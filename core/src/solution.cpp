@@ -36,7 +36,8 @@ Plan planOf(const Solution& solution) {
 Solution straightLineSolution(const Problem& problem, const Plan& plan, PlanSpace space, std::string method,
                               const StraightLineOptions& options) {
   if (!(options.speed > 0.0) || !std::isfinite(options.speed)) {
-    throw ModelError("straightLineSolution: speed must be positive and finite, got " + std::to_string(options.speed));
+    throw ModelError("straightLineSolution: speed must be positive and finite, got " +
+                     std::to_string(options.speed));
   }
   if (auto defect = planDefect(problem, plan, space)) throw ModelError("straightLineSolution: " + *defect);
   const std::vector<OperationLengths> lengths = straightLineLengths(problem, plan);
@@ -53,7 +54,8 @@ Solution straightLineSolution(const Problem& problem, const Plan& plan, PlanSpac
     for (int arm = 0; arm < kNumArms; ++arm) {
       const ArmEndpoints e = armEndpoints(problem, plan, op, arm);
       ArmMotion& m = o.arms[static_cast<std::size_t>(arm)];
-      if (o.kind == OperationKind::kTransfer) m.object = plan.transfers[static_cast<std::size_t>(op / 2)].object[static_cast<std::size_t>(arm)];
+      if (o.kind == OperationKind::kTransfer)
+        m.object = plan.transfers[static_cast<std::size_t>(op / 2)].object[static_cast<std::size_t>(arm)];
       m.path.push_back({0.0, {e.from.x, e.from.y}});
       const double len = lengths[static_cast<std::size_t>(op)][static_cast<std::size_t>(arm)];
       if (len > 0.0) m.path.push_back({len / options.speed, {e.to.x, e.to.y}});

@@ -28,17 +28,18 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
   const int n = cost.size();
   if (n == 0) throw milp::ModelError("TourSolver: empty cost matrix");
   if (options.start < 0 || options.start >= n) {
-    throw milp::ModelError("TourSolver: start " + std::to_string(options.start) + " out of range (n = " +
-                           std::to_string(n) + ")");
+    throw milp::ModelError("TourSolver: start " + std::to_string(options.start) +
+                           " out of range (n = " + std::to_string(n) + ")");
   }
   if (!(options.time_limit_s > 0.0)) {
-    throw milp::ModelError("TourSolver: time_limit_s must be positive, got " + std::to_string(options.time_limit_s));
+    throw milp::ModelError("TourSolver: time_limit_s must be positive, got " +
+                           std::to_string(options.time_limit_s));
   }
   cost.validate();
   TourResult result;
   if (n <= options.exact_max_nodes) {
-    const milp::tsp::ReferenceResult r =
-        milp::tsp::HeldKarp::solve(cost, {.start = options.start, .max_nodes = std::max(options.exact_max_nodes, 1)});
+    const milp::tsp::ReferenceResult r = milp::tsp::HeldKarp::solve(
+        cost, {.start = options.start, .max_nodes = std::max(options.exact_max_nodes, 1)});
     result.method = "held-karp";
     if (r.status == milp::tsp::ReferenceStatus::kOptimal) {
       result.status = TourStatus::kOptimal;
@@ -81,7 +82,8 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
   }
   const bool exact = options.method == TourMethod::kExact ||
                      (options.method == TourMethod::kAuto && n <= options.branch_and_cut_max_nodes);
-  const double left = std::min(options.time_limit_s - secondsSince(t0), options.termination.remainingSeconds());
+  const double left =
+      std::min(options.time_limit_s - secondsSince(t0), options.termination.remainingSeconds());
   if (!exact || !(left > 0.0) || options.termination.stop()) return result;
 
   // Exact ATSP by branch-and-cut, started from the heuristic tour.
@@ -89,7 +91,7 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
   e.start = options.start;
   e.time_limit_s = left;
   e.termination = options.termination;
-  e.exact_max_nodes = 0;  // n > exact_max_nodes here; Held-Karp was the caller's choice
+  e.exact_max_nodes = 0;     // n > exact_max_nodes here; Held-Karp was the caller's choice
   e.heuristic_time_s = 0.0;  // only used when the heuristic above found no tour
   if (result.hasTour()) e.start_tour = result.tour;
   const milp::tsp::TspResult x = milp::tsp::TspSolver::solve(cost, e);
@@ -118,7 +120,8 @@ TourResult TourSolver::solve(const CostMatrix& cost, const Options& options) {
     case milp::tsp::TspStatus::kNumericalError:
       take_tour();
       if (result.hasTour()) result.status = TourStatus::kFeasible;
-      if (std::isfinite(x.bound)) result.lower_bound = std::max(result.lower_bound, std::min(x.bound, result.length));
+      if (std::isfinite(x.bound))
+        result.lower_bound = std::max(result.lower_bound, std::min(x.bound, result.length));
       break;
   }
   return result;

@@ -31,7 +31,8 @@ std::optional<std::string> spaceInfeasibility(const Problem& problem, PlanSpace 
   int only0 = 0, only1 = 0;
   for (int i = 0; i < n; ++i) {
     const bool r0 = problem.reaches(0, i), r1 = problem.reaches(1, i);
-    if (!r0 && !r1) return "object '" + problem.objects[static_cast<std::size_t>(i)].name + "' is reached by no arm";
+    if (!r0 && !r1)
+      return "object '" + problem.objects[static_cast<std::size_t>(i)].name + "' is reached by no arm";
     if (r0 && !r1) ++only0;
     if (r1 && !r0) ++only1;
   }
@@ -39,9 +40,10 @@ std::optional<std::string> spaceInfeasibility(const Problem& problem, PlanSpace 
   for (int k0 : {n / 2, (n + 1) / 2}) {
     if (only0 <= k0 && k0 <= n - only1) return std::nullopt;
   }
-  return "the paired space has no plan: " + std::to_string(only0) + " objects only arm '" + problem.arms[0].name +
-         "' reaches and " + std::to_string(only1) + " only arm '" + problem.arms[1].name + "' reaches cannot be split " +
-         std::to_string(n / 2) + " / " + std::to_string(n - n / 2) + " between the arms";
+  return "the paired space has no plan: " + std::to_string(only0) + " objects only arm '" +
+         problem.arms[0].name + "' reaches and " + std::to_string(only1) + " only arm '" +
+         problem.arms[1].name + "' reaches cannot be split " + std::to_string(n / 2) + " / " +
+         std::to_string(n - n / 2) + " between the arms";
 }
 
 namespace {
@@ -73,7 +75,9 @@ TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space, const std::
   const bool general = space == PlanSpace::kGeneral;
   const int dummies = general ? n : n % 2;
   const int v = n + dummies;
-  const auto idx = [v](int a, int b) { return static_cast<std::size_t>(a) * static_cast<std::size_t>(v) + static_cast<std::size_t>(b); };
+  const auto idx = [v](int a, int b) {
+    return static_cast<std::size_t>(a) * static_cast<std::size_t>(v) + static_cast<std::size_t>(b);
+  };
   std::vector<double> c(static_cast<std::size_t>(v) * static_cast<std::size_t>(v), kNoMotion);
   std::vector<Transfer> orient(c.size());
   const auto setEdge = [&](int a, int b, const Transfer& t, double w) {

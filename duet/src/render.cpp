@@ -22,12 +22,23 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -43,7 +54,8 @@ struct Frame {
 };
 
 // The planar centre of a waypoint; InputError unless it has two finite coordinates.
-core::Point2 waypointAt(const core::Waypoint& w, const RenderOptions& o, std::size_t op, int arm, std::size_t k) {
+core::Point2 waypointAt(const core::Waypoint& w, const RenderOptions& o, std::size_t op, int arm,
+                        std::size_t k) {
   if (w.q.size() != 2 || !std::isfinite(w.q[0]) || !std::isfinite(w.q[1]) || !std::isfinite(w.t)) {
     throw core::InputError(o.solution_file, fmt::format("/operations/{}/arms/{}/path/{}", op, arm, k),
                            "render needs picker waypoints with a finite time and two finite coordinates");
@@ -109,10 +121,12 @@ core::Point2 midpoint(const std::vector<core::Point2>& pts, double& length) {
 
 void checkRenderable(const core::Problem& p, const RenderOptions& o) {
   if (p.domain != core::Domain::kPicker) {
-    throw core::InputError(o.solution_file, "", "render draws picker problems only", std::string(duet::toString(p.domain)));
+    throw core::InputError(o.solution_file, "", "render draws picker problems only",
+                           std::string(duet::toString(p.domain)));
   }
   if (!(o.width_px > 0) || !std::isfinite(o.width_px)) {
-    throw core::InputError("render", "--width", "width must be a positive number of pixels", fmt::format("{}", o.width_px));
+    throw core::InputError("render", "--width", "width must be a positive number of pixels",
+                           fmt::format("{}", o.width_px));
   }
 }
 
@@ -126,10 +140,11 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
   // Presentation attributes on every element (no CSS), so that every SVG renderer
   // draws the same picture.
   // Table.
-  svg += fmt::format("<rect class=\"table\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#f2f0ea\" "
-                     "stroke=\"#b8b4a8\"/>\n",
-                     f.px(p.table.min.x), f.py(p.table.max.y), (p.table.max.x - p.table.min.x) * f.scale,
-                     (p.table.max.y - p.table.min.y) * f.scale);
+  svg += fmt::format(
+      "<rect class=\"table\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#f2f0ea\" "
+      "stroke=\"#b8b4a8\"/>\n",
+      f.px(p.table.min.x), f.py(p.table.max.y), (p.table.max.x - p.table.min.x) * f.scale,
+      (p.table.max.y - p.table.min.y) * f.scale);
   // Grown outlines, one per distinct radius.
   if (!p.obstacles.empty()) {
     std::map<double, std::vector<int>> radii;
@@ -143,9 +158,10 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
       for (const geometry::PolygonWithHoles& region : space.grownRegions()) {
         std::string d = ringPath(f, region.outer);
         for (const geometry::Polygon& hole : region.holes) d += " " + ringPath(f, hole);
-        svg += fmt::format("<path class=\"grown\" data-radius=\"{}\" d=\"{}\" fill=\"none\" stroke=\"{}\" "
-                           "stroke-width=\"1\" stroke-dasharray=\"3 3\"/>\n",
-                           r, d, colour);
+        svg += fmt::format(
+            "<path class=\"grown\" data-radius=\"{}\" d=\"{}\" fill=\"none\" stroke=\"{}\" "
+            "stroke-width=\"1\" stroke-dasharray=\"3 3\"/>\n",
+            r, d, colour);
       }
     }
     svg += "</g>\n";
@@ -159,26 +175,32 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
   svg += "</g>\n<g class=\"objects\">\n";
   for (const core::Object& ob : p.objects) {
     const double r = std::max(ob.radius * f.scale, 2.0);
-    svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"#bbb\" stroke-width=\"1\"/>\n",
-                       f.px(ob.start.x), f.py(ob.start.y), f.px(ob.goal.x), f.py(ob.goal.y));
-    svg += fmt::format("<circle class=\"start\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"#e0a030\"/>\n",
-                       f.px(ob.start.x), f.py(ob.start.y), r);
-    svg += fmt::format("<circle class=\"goal\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"none\" stroke=\"#2a9d4a\" "
-                       "stroke-width=\"1.5\"/>\n",
-                       f.px(ob.goal.x), f.py(ob.goal.y), r);
+    svg += fmt::format(
+        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"#bbb\" "
+        "stroke-width=\"1\"/>\n",
+        f.px(ob.start.x), f.py(ob.start.y), f.px(ob.goal.x), f.py(ob.goal.y));
+    svg +=
+        fmt::format("<circle class=\"start\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"#e0a030\"/>\n",
+                    f.px(ob.start.x), f.py(ob.start.y), r);
+    svg += fmt::format(
+        "<circle class=\"goal\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"none\" stroke=\"#2a9d4a\" "
+        "stroke-width=\"1.5\"/>\n",
+        f.px(ob.goal.x), f.py(ob.goal.y), r);
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#555\">{}</text>\n",
                        f.px(ob.start.x) + r + 1, f.py(ob.start.y) - r - 1, xmlEscape(ob.name));
   }
   svg += "</g>\n<g class=\"homes\">\n";
   for (int a = 0; a < core::kNumArms; ++a) {
     const core::Arm& arm = p.arms[static_cast<std::size_t>(a)];
-    svg += fmt::format("<circle class=\"home\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"{}\" fill-opacity=\"0.25\" "
-                       "stroke=\"{}\"/>\n",
-                       f.px(arm.home.x), f.py(arm.home.y), std::max(arm.radius * f.scale, 3.0), kArmColour[a],
-                       kArmColour[a]);
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\" text-anchor=\"middle\">{} (home)</text>\n",
-                       f.px(arm.home.x), f.py(arm.home.y) - std::max(arm.radius * f.scale, 3.0) - 4, kArmColour[a],
-                       xmlEscape(arm.name));
+    svg += fmt::format(
+        "<circle class=\"home\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"{}\" fill-opacity=\"0.25\" "
+        "stroke=\"{}\"/>\n",
+        f.px(arm.home.x), f.py(arm.home.y), std::max(arm.radius * f.scale, 3.0), kArmColour[a],
+        kArmColour[a]);
+    svg +=
+        fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\" text-anchor=\"middle\">{} (home)</text>\n",
+                    f.px(arm.home.x), f.py(arm.home.y) - std::max(arm.radius * f.scale, 3.0) - 4,
+                    kArmColour[a], xmlEscape(arm.name));
   }
   svg += "</g>\n<g class=\"motions\">\n";
   std::string labels;
@@ -191,23 +213,27 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
       for (std::size_t k = 0; k < path.size(); ++k) pts.push_back(waypointAt(path[k], o, i, a, k));
       std::string d;
       for (std::size_t k = 0; k < pts.size(); ++k) d += (k == 0 ? "M" : " L") + f.pt(pts[k].x, pts[k].y);
-      if (pts.empty()) d = "M" + f.pt(p.arms[static_cast<std::size_t>(a)].home.x, p.arms[static_cast<std::size_t>(a)].home.y);
-      svg += fmt::format("<path class=\"motion arm-{0} {1}\" data-op=\"{2}\" data-arm=\"{0}\" d=\"{3}\" fill=\"none\" "
-                         "stroke=\"{4}\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"{5}/>\n",
-                         a, kind, i, d, kArmColour[a],
-                         op.kind == core::OperationKind::kTransfer ? "" : " stroke-dasharray=\"6 4\"");
+      if (pts.empty())
+        d = "M" +
+            f.pt(p.arms[static_cast<std::size_t>(a)].home.x, p.arms[static_cast<std::size_t>(a)].home.y);
+      svg += fmt::format(
+          "<path class=\"motion arm-{0} {1}\" data-op=\"{2}\" data-arm=\"{0}\" d=\"{3}\" fill=\"none\" "
+          "stroke=\"{4}\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"{5}/>\n",
+          a, kind, i, d, kArmColour[a],
+          op.kind == core::OperationKind::kTransfer ? "" : " stroke-dasharray=\"6 4\"");
       if (pts.empty()) continue;
       double length = 0;
       const core::Point2 mid = midpoint(pts, length);
       if (length > 0) {
         // A white halo (the same text with a wide white stroke) below the label itself.
-        const std::string where =
-            fmt::format("data-op=\"{}\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\" font-weight=\"bold\" "
-                        "text-anchor=\"middle\"",
-                        i, f.px(mid.x), f.py(mid.y) + 4);
-        labels += fmt::format("<text class=\"op-halo\" {0} fill=\"#fff\" stroke=\"#fff\" stroke-width=\"3\">{1}</text>"
-                              "<text class=\"op-label\" {0} fill=\"{2}\">{1}</text>\n",
-                              where, i, kArmColour[a]);
+        const std::string where = fmt::format(
+            "data-op=\"{}\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\" font-weight=\"bold\" "
+            "text-anchor=\"middle\"",
+            i, f.px(mid.x), f.py(mid.y) + 4);
+        labels += fmt::format(
+            "<text class=\"op-halo\" {0} fill=\"#fff\" stroke=\"#fff\" stroke-width=\"3\">{1}</text>"
+            "<text class=\"op-label\" {0} fill=\"{2}\">{1}</text>\n",
+            where, i, kArmColour[a]);
       }
     }
   }
@@ -215,34 +241,41 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
   // Legend.
   const double ly = f.height - 68;
   svg += "<g class=\"legend\">\n";
-  svg += fmt::format("<text x=\"10\" y=\"{:.2f}\">{}</text>\n", ly,
-                     xmlEscape(fmt::format("{}method {}, {} space, status {}, {} operations{}",
-                                           o.title.empty() ? "" : o.title + ": ", s.method, duet::toString(s.space),
-                                           duet::toString(s.status), s.operations.size(),
-                                           s.cost ? fmt::format(", cost {:.4f}", *s.cost) : "")));
+  svg += fmt::format(
+      "<text x=\"10\" y=\"{:.2f}\">{}</text>\n", ly,
+      xmlEscape(fmt::format("{}method {}, {} space, status {}, {} operations{}",
+                            o.title.empty() ? "" : o.title + ": ", s.method, duet::toString(s.space),
+                            duet::toString(s.status), s.operations.size(),
+                            s.cost ? fmt::format(", cost {:.4f}", *s.cost) : "")));
   for (int a = 0; a < core::kNumArms; ++a) {
-    svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"10\" height=\"10\" fill=\"{}\"/>"
-                       "<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\">{}</text>\n",
-                       10.0 + 120 * a, ly + 9, kArmColour[a], 24.0 + 120 * a, ly + 18, kArmColour[a],
-                       xmlEscape(p.arms[static_cast<std::size_t>(a)].name));
+    svg += fmt::format(
+        "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"10\" height=\"10\" fill=\"{}\"/>"
+        "<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\">{}</text>\n",
+        10.0 + 120 * a, ly + 9, kArmColour[a], 24.0 + 120 * a, ly + 18, kArmColour[a],
+        xmlEscape(p.arms[static_cast<std::size_t>(a)].name));
   }
-  svg += fmt::format("<text x=\"10\" y=\"{:.2f}\">solid: transfer, dashed: transit, numbers: operation order</text>\n",
-                     ly + 36);
-  svg += fmt::format("<text x=\"10\" y=\"{:.2f}\" fill=\"#555\">filled disc: object start, ring: goal, "
-                     "dotted: obstacles grown by the arm radius</text>\n", ly + 54);
+  svg += fmt::format(
+      "<text x=\"10\" y=\"{:.2f}\">solid: transfer, dashed: transit, numbers: operation order</text>\n",
+      ly + 36);
+  svg += fmt::format(
+      "<text x=\"10\" y=\"{:.2f}\" fill=\"#555\">filled disc: object start, ring: goal, "
+      "dotted: obstacles grown by the arm radius</text>\n",
+      ly + 54);
   svg += "</g>\n</svg>\n";
   return svg;
 }
 
 }  // namespace
 
-std::string renderPlanSvg(const core::Problem& problem, const core::Solution& solution, const RenderOptions& options) {
+std::string renderPlanSvg(const core::Problem& problem, const core::Solution& solution,
+                          const RenderOptions& options) {
   checkRenderable(problem, options);
   const Frame f = frameOf(problem, solution, options);
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + svgBody(problem, solution, options, f);
 }
 
-std::string renderPlanHtml(const core::Problem& problem, const core::Solution& solution, const RenderOptions& options) {
+std::string renderPlanHtml(const core::Problem& problem, const core::Solution& solution,
+                           const RenderOptions& options) {
   checkRenderable(problem, options);
   const Frame f = frameOf(problem, solution, options);
   // Player data, in pixels: per operation its duration and per arm the timed points
@@ -275,20 +308,53 @@ std::string renderPlanHtml(const core::Problem& problem, const core::Solution& s
   for (const core::Arm& a : problem.arms) {
     homes.push_back({{"p", {f.px(a.home.x), f.py(a.home.y)}}, {"r", std::max(a.radius * f.scale, 3.0)}});
   }
-  const nlohmann::json data = {{"ops", ops}, {"objects", objects}, {"homes", homes},
+  // A smoothed plan (Solution::schedule): per arm, per operation, the re-timed points with
+  // times from the start of the plan; the player shows this timeline by default and the
+  // synchronous one on request, for comparison.
+  nlohmann::json sched = nullptr;
+  if (solution.schedule && solution.schedule->arms[0].size() == solution.operations.size() &&
+      solution.schedule->arms[1].size() == solution.operations.size()) {
+    sched = nlohmann::json::array();
+    for (int a = 0; a < core::kNumArms; ++a) {
+      nlohmann::json per_op = nlohmann::json::array();
+      const auto& timeline = solution.schedule->arms[static_cast<std::size_t>(a)];
+      for (std::size_t i = 0; i < timeline.size(); ++i) {
+        nlohmann::json pts = nlohmann::json::array();
+        for (std::size_t k = 0; k < timeline[i].size(); ++k) {
+          const core::Point2 q = waypointAt(timeline[i][k], options, i, a, k);
+          pts.push_back({std::round(timeline[i][k].t * 1e6) / 1e6, std::round(f.px(q.x) * 100) / 100,
+                         std::round(f.py(q.y) * 100) / 100});
+        }
+        per_op.push_back(pts);
+      }
+      sched.push_back(per_op);
+    }
+  }
+  const nlohmann::json data = {{"ops", ops},
+                               {"sched", sched},
+                               {"objects", objects},
+                               {"homes", homes},
                                {"colours", {kArmColour[0], kArmColour[1]}}};
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
           xmlEscape(options.title.empty() ? "duet plan" : options.title) + "</title>\n";
-  html += "<style>body{font-family:sans-serif;margin:12px}#controls{margin:6px 0}#controls *{vertical-align:middle}"
-          "#scrub{width:420px}</style>\n</head>\n<body>\n";
-  html += "<div id=\"controls\"><button id=\"play\">Play</button> <input id=\"scrub\" type=\"range\" min=\"0\" "
-          "max=\"1000\" value=\"0\" step=\"1\"> speed <select id=\"speed\"><option>0.25</option><option>0.5</option>"
-          "<option selected>1</option><option>2</option><option>4</option></select> <span id=\"status\"></span></div>\n";
+  html +=
+      "<style>body{font-family:sans-serif;margin:12px}#controls{margin:6px 0}#controls "
+      "*{vertical-align:middle}"
+      "#scrub{width:420px}</style>\n</head>\n<body>\n";
+  html +=
+      "<div id=\"controls\"><button id=\"play\">Play</button> <input id=\"scrub\" type=\"range\" min=\"0\" "
+      "max=\"1000\" value=\"0\" step=\"1\"> speed <select "
+      "id=\"speed\"><option>0.25</option><option>0.5</option>"
+      "<option selected>1</option><option>2</option><option>4</option></select> <select id=\"timeline\" "
+      "title=\"timeline\"><option value=\"smoothed\">smoothed</option><option "
+      "value=\"synchronous\">synchronous</option></select> <span "
+      "id=\"status\"></span></div>\n";
   html += svgBody(problem, solution, options, f);
   // The JSON goes into a script element: "</" must not appear in it.
   std::string json = data.dump();
-  for (std::size_t k = json.find("</"); k != std::string::npos; k = json.find("</", k)) json.replace(k, 2, "<\\/");
+  for (std::size_t k = json.find("</"); k != std::string::npos; k = json.find("</", k))
+    json.replace(k, 2, "<\\/");
   html += "<script>\nconst DATA = " + json + ";\n";
   html += R"JS((function () {
   const NS = 'http://www.w3.org/2000/svg';
@@ -303,8 +369,20 @@ std::string renderPlanHtml(const core::Problem& problem, const core::Solution& s
   };
   const objs = DATA.objects.map(o => circle(o.r, '#e0a030', '#7a5410'));
   const arms = DATA.homes.map((h, a) => { const c = circle(h.r, DATA.colours[a], '#000'); c.setAttribute('fill-opacity', 0.55); return c; });
-  const starts = []; let total = 0;
-  DATA.ops.forEach(op => { starts.push(total); total += op.duration; });
+  const starts = []; let syncTotal = 0;
+  DATA.ops.forEach(op => { starts.push(syncTotal); syncTotal += op.duration; });
+  const timeline = document.getElementById('timeline');
+  if (!DATA.sched) timeline.style.display = 'none';
+  const smoothed = () => DATA.sched && timeline.value === 'smoothed';
+  let schedTotal = 0;
+  if (DATA.sched) DATA.sched.forEach(ops => ops.forEach(p => { if (p.length) schedTotal = Math.max(schedTotal, p[p.length - 1][0]); }));
+  let total = DATA.sched ? schedTotal : syncTotal;
+  // Smoothed timeline: the operation arm a is in at plan time t (the first whose end is at or after t).
+  const schedOp = (a, t) => {
+    const ops = DATA.sched[a];
+    for (let i = 0; i < ops.length; ++i) { const p = ops[i]; if (p.length && t <= p[p.length - 1][0]) return i; }
+    return ops.length - 1;
+  };
   const objectOp = DATA.objects.map(() => -1);
   DATA.ops.forEach((op, i) => op.arms.forEach(a => { if (a.object >= 0) objectOp[a.object] = i; }));
   const at = (pts, t) => {
@@ -320,7 +398,31 @@ std::string renderPlanHtml(const core::Problem& problem, const core::Solution& s
   const status = document.getElementById('status');
   const scrub = document.getElementById('scrub');
   let time = 0, playing = false, last = null, current = -2;
+  const drawSmoothed = () => {
+    const opOf = DATA.homes.map((h, a) => schedOp(a, time));
+    DATA.homes.forEach((h, a) => {
+      const q = DATA.ops.length ? at(DATA.sched[a][opOf[a]], time) : null;
+      const p = q || h.p;
+      arms[a].setAttribute('cx', p[0]); arms[a].setAttribute('cy', p[1]);
+    });
+    DATA.objects.forEach((o, k) => {
+      const j = objectOp[k];
+      let p = o.start;
+      if (j >= 0) DATA.ops[j].arms.forEach((arm, a) => {
+        if (arm.object !== k) return;
+        const pts = DATA.sched[a][j];
+        if (time > pts[pts.length - 1][0]) p = o.goal;
+        else if (time >= pts[0][0]) p = at(pts, time) || p;
+      });
+      objs[k].setAttribute('cx', p[0]); objs[k].setAttribute('cy', p[1]);
+    });
+    motions.forEach(m => { const n = Number(m.dataset.op); m.setAttribute('opacity', n === opOf[0] || n === opOf[1] ? 1 : 0.25); });
+    current = -2;
+    status.textContent = `smoothed: operations ${opOf[0]} / ${opOf[1]} of ${DATA.ops.length}, t = ${time.toFixed(3)} / ${total.toFixed(3)} s (synchronous ${syncTotal.toFixed(3)} s)`;
+    if (!scrub.matches(':active')) scrub.value = total > 0 ? Math.round(1000 * time / total) : 0;
+  };
   const draw = () => {
+    if (smoothed()) { drawSmoothed(); return; }
     let i = 0;
     while (i + 1 < DATA.ops.length && time >= starts[i + 1]) ++i;
     const local = DATA.ops.length ? time - starts[i] : 0;
@@ -357,6 +459,7 @@ std::string renderPlanHtml(const core::Problem& problem, const core::Solution& s
     if (playing) { if (time >= total) time = 0; last = null; requestAnimationFrame(tick); }
   });
   scrub.addEventListener('input', () => { time = total * Number(scrub.value) / 1000; draw(); });
+  timeline.addEventListener('change', () => { total = smoothed() ? schedTotal : syncTotal; time = Math.min(time, total); draw(); });
   draw();
 })();
 </script>

@@ -12,6 +12,7 @@
 #include "duet/core/errors.h"
 #include "duet/core/rearrangement_milp.h"
 #include "duet/facade/registry.h"
+#include "duet/milp/mps.h"
 
 namespace duet {
 namespace {
@@ -169,6 +170,24 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
     report.checked = true;
   }
   return report;
+}
+
+MpsExport exportRearrangementMps(const core::Problem& problem, const std::string& planner,
+                                 core::PlanSpace space, const std::string& path) {
+  const std::unique_ptr<core::MotionOracle> oracle = makeOracle(problem, planner);
+  core::MotionCosts costs(*oracle, core::CostMode::kPlanned);
+  const core::RearrangementMilp m =
+      core::buildRearrangementMilp(costs, space, core::SubtourFormulation::kCompactMtz);
+  MpsExport e;
+  if (!m.infeasible.empty()) {
+    e.message = m.infeasible;
+    return e;
+  }
+  milp::writeMps(m.model, path, {.format = milp::MpsFormat::kFree});
+  e.written = true;
+  e.rows = m.model.numRows();
+  e.columns = m.model.numCols();
+  return e;
 }
 
 std::vector<std::string> defaultCompareMethods(const core::Problem& problem) {

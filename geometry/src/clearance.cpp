@@ -9,7 +9,9 @@ namespace duet::geometry {
 
 // Both reduce to the exact segment-polygon distance of closest_approach.h (a point
 // is a degenerate segment), so `duet check` and the planners agree on clearance.
-double pointClearance(const std::vector<Polygon>& obstacles, const Point2& p) { return segmentClearance(obstacles, p, p); }
+double pointClearance(const std::vector<Polygon>& obstacles, const Point2& p) {
+  return segmentClearance(obstacles, p, p);
+}
 
 double segmentClearance(const std::vector<Polygon>& obstacles, const Point2& a, const Point2& b) {
   double best = std::numeric_limits<double>::infinity();

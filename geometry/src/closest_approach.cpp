@@ -16,12 +16,14 @@ bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y())
 void validate(const LinearMotion& m, const char* which) {
   if (!finite(m.from) || !finite(m.to) || !std::isfinite(m.t0) || !std::isfinite(m.t1) || m.t1 < m.t0) {
     throw GeometryError(std::string("closestApproach: motion ") + which +
-                                " needs finite values and t0 <= t1 (t0 = " + std::to_string(m.t0) +
-                                ", t1 = " + std::to_string(m.t1) + ")");
+                        " needs finite values and t0 <= t1 (t0 = " + std::to_string(m.t0) +
+                        ", t1 = " + std::to_string(m.t1) + ")");
   }
 }
 
-Vec2 velocity(const LinearMotion& m) { return m.t1 > m.t0 ? Vec2((m.to - m.from) / (m.t1 - m.t0)) : Vec2::Zero(); }
+Vec2 velocity(const LinearMotion& m) {
+  return m.t1 > m.t0 ? Vec2((m.to - m.from) / (m.t1 - m.t0)) : Vec2::Zero();
+}
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -59,8 +61,8 @@ TimedApproach closestApproach(const LinearMotion& a, const LinearMotion& b) {
   const double hi = std::min(a.t1, b.t1);
   if (lo > hi) {
     throw GeometryError("closestApproach: the time intervals [" + std::to_string(a.t0) + ", " +
-                                std::to_string(a.t1) + "] and [" + std::to_string(b.t0) + ", " +
-                                std::to_string(b.t1) + "] do not overlap");
+                        std::to_string(a.t1) + "] and [" + std::to_string(b.t0) + ", " +
+                        std::to_string(b.t1) + "] do not overlap");
   }
   const Vec2 d0 = a.at(lo) - b.at(lo);
   const Vec2 w = velocity(a) - velocity(b);

@@ -31,7 +31,8 @@ void validateOptions(const FreeSpaceOptions& o, double radius) {
   };
   if (!(radius >= 0.0) || !std::isfinite(radius)) fail("radius", radius, "must be finite and >= 0");
   if (o.circle_sides < 3) fail("options.circle_sides", o.circle_sides, "must be >= 3");
-  if (!(o.margin >= 0.0) || !std::isfinite(o.margin)) fail("options.margin", o.margin, "must be finite and >= 0");
+  if (!(o.margin >= 0.0) || !std::isfinite(o.margin))
+    fail("options.margin", o.margin, "must be finite and >= 0");
   if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance)) {
     fail("options.tolerance", o.tolerance, "must be finite and >= 0");
   }

@@ -40,7 +40,8 @@ Polygon normalizedPolygon(const Polygon& polygon, std::string_view what) {
   }
   const double area = signedArea(polygon);
   if (area == 0.0) fail("polygon has zero area");
-  if (!detail::cgalIsSimple(polygon)) fail("polygon is not simple (edges cross or touch, or vertices repeat)");
+  if (!detail::cgalIsSimple(polygon))
+    fail("polygon is not simple (edges cross or touch, or vertices repeat)");
   Polygon out = polygon;
   if (area < 0.0) std::reverse(out.begin(), out.end());
   return out;
@@ -59,8 +60,8 @@ namespace {
 double orient(const Point2& a, const Point2& b, const Point2& c) { return cross2(b - a, c - a); }
 
 bool onSegment(const Point2& a, const Point2& b, const Point2& p) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
-         p.y() <= std::max(a.y(), b.y());
+  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
 }
 }  // namespace
 
@@ -79,8 +80,8 @@ bool segmentsIntersect(const Point2& a, const Point2& b, const Point2& c, const 
 
 double segmentSegmentDistance(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
   if (segmentsIntersect(a, b, c, d)) return 0.0;
-  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
-                   pointSegmentDistance(d, a, b)});
+  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d),
+                   pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)});
 }
 
 PointLocation locatePoint(const Polygon& polygon, const Point2& p, double boundary_tolerance) {

@@ -8,8 +8,8 @@ namespace duet::geometry {
 ReachRegion ReachRegion::rectangle(const Point2& min, const Point2& max) {
   if (!min.allFinite() || !max.allFinite() || min.x() > max.x() || min.y() > max.y()) {
     std::ostringstream os;
-    os << "geometry: ReachRegion::rectangle: need finite min <= max, got min = (" << min.x() << ", " << min.y()
-       << "), max = (" << max.x() << ", " << max.y() << ")";
+    os << "geometry: ReachRegion::rectangle: need finite min <= max, got min = (" << min.x() << ", "
+       << min.y() << "), max = (" << max.x() << ", " << max.y() << ")";
     throw GeometryError(os.str());
   }
   return ReachRegion(Kind::kRectangle, Polygon{min, Point2(max.x(), min.y()), max, Point2(min.x(), max.y())});

@@ -34,7 +34,8 @@ void BasisFactor::invalidate() {
   eta_value_.clear();
 }
 
-std::vector<BasisFactor::Singular> BasisFactor::factorize(const ColumnSource& cols, const std::vector<int>& basis) {
+std::vector<BasisFactor::Singular> BasisFactor::factorize(const ColumnSource& cols,
+                                                          const std::vector<int>& basis) {
   invalidate();
   m_ = cols.m;
   std::vector<Singular> bad;
@@ -56,7 +57,8 @@ std::vector<BasisFactor::Singular> BasisFactor::factorize(const ColumnSource& co
     bstart_[p + 1] = static_cast<int>(bindex_.size());
   }
   symbolic_ = klu_analyze(m_, bstart_.data(), bindex_.data(), &common_);
-  if (symbolic_ != nullptr) numeric_ = klu_factor(bstart_.data(), bindex_.data(), bvalue_.data(), symbolic_, &common_);
+  if (symbolic_ != nullptr)
+    numeric_ = klu_factor(bstart_.data(), bindex_.data(), bvalue_.data(), symbolic_, &common_);
   if (symbolic_ == nullptr || numeric_ == nullptr) {
     // Out of memory or a structurally hopeless matrix: report every position
     // against its own row so that the caller falls back to logicals.
@@ -86,11 +88,12 @@ void BasisFactor::ftranMany(std::vector<double>* const* rhs, int count) const {
   }
   const auto m = static_cast<std::size_t>(m_);
   pack_.resize(m * static_cast<std::size_t>(count));
-  for (int c = 0; c < count; ++c) std::copy(rhs[c]->begin(), rhs[c]->end(), pack_.begin() + static_cast<std::ptrdiff_t>(m * c));
+  for (int c = 0; c < count; ++c)
+    std::copy(rhs[c]->begin(), rhs[c]->end(), pack_.begin() + static_cast<std::ptrdiff_t>(m * c));
   klu_solve(symbolic_, numeric_, m_, count, pack_.data(), const_cast<klu_common*>(&common_));
   for (int c = 0; c < count; ++c) {
-    std::copy(pack_.begin() + static_cast<std::ptrdiff_t>(m * c), pack_.begin() + static_cast<std::ptrdiff_t>(m * (c + 1)),
-              rhs[c]->begin());
+    std::copy(pack_.begin() + static_cast<std::ptrdiff_t>(m * c),
+              pack_.begin() + static_cast<std::ptrdiff_t>(m * (c + 1)), rhs[c]->begin());
     applyEtas(*rhs[c]);
   }
 }

@@ -20,14 +20,14 @@ using Clock = std::chrono::steady_clock;
 
 // Fixed numerical constants of the simplex (the tolerances a caller may change
 // are in DualSimplex::Options). All act on the scaled problem.
-constexpr double kAuxFreeBound = 1000.0;     // dual phase 1 box [-1000, 1000] of a free variable
-constexpr double kMinWeight = 1e-6;          // floor of the dual steepest-edge weights
+constexpr double kAuxFreeBound = 1000.0;       // dual phase 1 box [-1000, 1000] of a free variable
+constexpr double kMinWeight = 1e-6;            // floor of the dual steepest-edge weights
 constexpr double kDevexReferenceWeight = 1.0;  // floor of the leaving row's Devex weight
-constexpr double kFactorResidualTol = 1e-9;  // relative residual a kept factorisation must meet
+constexpr double kFactorResidualTol = 1e-9;    // relative residual a kept factorisation must meet
 // The pivot from the FTRAN column and from the BTRAN row must agree to this,
 // relative to 1 + |pivot|, else the factors are deemed inaccurate.
 constexpr double kPivotAgreementTol = 1e-7;
-constexpr double kTinyPivot = 1e-12;         // a pivot below this (absolute) is never accepted
+constexpr double kTinyPivot = 1e-12;  // a pivot below this (absolute) is never accepted
 // Tableau entries below this (absolute) are ignored when a row is checked as a
 // proof of primal infeasibility.
 constexpr double kProofZeroEntry = 1e-13;
@@ -42,8 +42,8 @@ constexpr int kRowWiseDensityDivisor = 3;
 constexpr double kPerturbBase = 5e-7;
 constexpr double kPerturbCostCap = 1e3;
 constexpr double kPerturbRelative = 1e-7;
-constexpr int kScalingPasses = 6;            // geometric-mean scaling passes before equilibration
-constexpr int kMaxRefactorAttempts = 20;     // refactorisations that replace singular columns
+constexpr int kScalingPasses = 6;         // geometric-mean scaling passes before equilibration
+constexpr int kMaxRefactorAttempts = 20;  // refactorisations that replace singular columns
 // Refactorisations in a row after a ratio test found no pivot (dual, primal).
 constexpr int kMaxDualRatioRetries = 2;
 constexpr int kMaxPrimalRatioRetries = 1;
@@ -60,7 +60,15 @@ double pow2(double v) {
   return std::exp2(std::round(std::log2(v)));
 }
 
-enum class Outcome { kOptimal, kInfeasible, kUnbounded, kTimeLimit, kIterationLimit, kNumericalError, kInterrupted };
+enum class Outcome {
+  kOptimal,
+  kInfeasible,
+  kUnbounded,
+  kTimeLimit,
+  kIterationLimit,
+  kNumericalError,
+  kInterrupted
+};
 
 }  // namespace
 
@@ -78,15 +86,15 @@ struct DualSimplex::Impl {
   std::vector<double> a_value;
   std::vector<int> r_start, r_index;
   std::vector<double> r_value;
-  std::vector<double> cost;        // scaled, minimisation sense, size n+m
-  std::vector<double> lo0, up0;    // scaled true bounds
-  std::vector<double> lo, up;      // working bounds (differ in dual phase 1)
-  std::vector<double> wcost;       // working cost (perturbed / shifted)
-  double sense = 1.0;              // +1 minimise, -1 maximise
+  std::vector<double> cost;      // scaled, minimisation sense, size n+m
+  std::vector<double> lo0, up0;  // scaled true bounds
+  std::vector<double> lo, up;    // working bounds (differ in dual phase 1)
+  std::vector<double> wcost;     // working cost (perturbed / shifted)
+  double sense = 1.0;            // +1 minimise, -1 maximise
 
   // ---- basis ----
-  std::vector<int> head;           // variable basic at each position
-  std::vector<VarStatus> state;    // per variable
+  std::vector<int> head;         // variable basic at each position
+  std::vector<VarStatus> state;  // per variable
   std::vector<double> x, d, dse;
   bool have_basis = false;
   detail::BasisFactor lu;
@@ -190,7 +198,8 @@ struct DualSimplex::Impl {
   double newColScale(std::span<const int> rows, std::span<const double> vals) const {
     if (!opt.scaling) return 1.0;
     double vmax = 0.0;
-    for (std::size_t k = 0; k < rows.size(); ++k) vmax = std::max(vmax, std::abs(vals[k]) * row_scale[rows[k]]);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      vmax = std::max(vmax, std::abs(vals[k]) * row_scale[rows[k]]);
     return vmax > 0.0 ? pow2(1.0 / vmax) : 1.0;
   }
 
@@ -207,7 +216,8 @@ struct DualSimplex::Impl {
     a_index = A.index;
     a_value.resize(A.value.size());
     for (int j = 0; j < n; ++j)
-      for (int k = A.start[j]; k < A.start[j + 1]; ++k) a_value[k] = A.value[k] * col_scale[j] * row_scale[A.index[k]];
+      for (int k = A.start[j]; k < A.start[j + 1]; ++k)
+        a_value[k] = A.value[k] * col_scale[j] * row_scale[A.index[k]];
     // row-wise copy
     r_start.assign(static_cast<std::size_t>(m) + 1, 0);
     for (int r : a_index) ++r_start[r + 1];
@@ -256,17 +266,25 @@ struct DualSimplex::Impl {
     const bool fl = finite(lo[j]), fu = finite(up[j]);
     VarStatus& s = state[j];
     if (s == VarStatus::kBasic) return;
-    if (fl && fu && lo[j] == up[j]) s = VarStatus::kFixed;
-    else if (fl && fu) { if (s != VarStatus::kAtUpper) s = VarStatus::kAtLower; }
-    else if (fl) s = VarStatus::kAtLower;
-    else if (fu) s = VarStatus::kAtUpper;
-    else s = VarStatus::kAtZero;
+    if (fl && fu && lo[j] == up[j])
+      s = VarStatus::kFixed;
+    else if (fl && fu) {
+      if (s != VarStatus::kAtUpper) s = VarStatus::kAtLower;
+    } else if (fl)
+      s = VarStatus::kAtLower;
+    else if (fu)
+      s = VarStatus::kAtUpper;
+    else
+      s = VarStatus::kAtZero;
   }
   [[nodiscard]] double nonbasicValue(int j) const {
     switch (state[j]) {
-      case VarStatus::kAtUpper: return up[j];
-      case VarStatus::kAtZero: return 0.0;
-      default: return lo[j];
+      case VarStatus::kAtUpper:
+        return up[j];
+      case VarStatus::kAtZero:
+        return 0.0;
+      default:
+        return lo[j];
     }
   }
   [[nodiscard]] bool boxed(int j) const { return finite(lo[j]) && finite(up[j]); }
@@ -306,7 +324,10 @@ struct DualSimplex::Impl {
         if (row_used[row]) {  // pick any uncovered logical
           row = -1;
           for (int i = 0; i < m; ++i)
-            if (!row_used[i]) { row = i; break; }
+            if (!row_used[i]) {
+              row = i;
+              break;
+            }
           if (row < 0) break;
         }
         const int leaving = head[b.position];
@@ -447,10 +468,14 @@ struct DualSimplex::Impl {
   [[nodiscard]] double dualInfeasibility(int j) const {
     switch (state[j]) {
       case VarStatus::kBasic:
-      case VarStatus::kFixed: return 0.0;
-      case VarStatus::kAtLower: return std::max(0.0, -d[j]);
-      case VarStatus::kAtUpper: return std::max(0.0, d[j]);
-      case VarStatus::kAtZero: return std::abs(d[j]);
+      case VarStatus::kFixed:
+        return 0.0;
+      case VarStatus::kAtLower:
+        return std::max(0.0, -d[j]);
+      case VarStatus::kAtUpper:
+        return std::max(0.0, d[j]);
+      case VarStatus::kAtZero:
+        return std::abs(d[j]);
     }
     return 0.0;
   }
@@ -482,12 +507,21 @@ struct DualSimplex::Impl {
   // Termination reads neither clock nor flag). Sets `out` and returns true when
   // the solve must stop.
   bool limitHit(Outcome& out) {
-    if (iter >= opt.iteration_limit) { out = Outcome::kIterationLimit; return true; }
+    if (iter >= opt.iteration_limit) {
+      out = Outcome::kIterationLimit;
+      return true;
+    }
     if (iter % kTimeCheckPeriod == 0) {
       // the cancel flag first: an interrupt is reported as such even past the deadline
       const StopReason why = opt.termination.reason();
-      if (why == StopReason::kInterrupted) { out = Outcome::kInterrupted; return true; }
-      if (why == StopReason::kTimeLimit || elapsed() > opt.time_limit_s) { out = Outcome::kTimeLimit; return true; }
+      if (why == StopReason::kInterrupted) {
+        out = Outcome::kInterrupted;
+        return true;
+      }
+      if (why == StopReason::kTimeLimit || elapsed() > opt.time_limit_s) {
+        out = Outcome::kTimeLimit;
+        return true;
+      }
     }
     maybeLog();
     return false;
@@ -539,8 +573,13 @@ struct DualSimplex::Impl {
       // Only nonbasic costs move, so y = B^-T c_B and the other d_j stay
       // unchanged; the perturbation widens the dual feasible margin.
       const VarStatus s = state[j];
-      if (s == VarStatus::kAtLower) { wcost[j] += xi; d[j] += xi; }
-      else if (s == VarStatus::kAtUpper) { wcost[j] -= xi; d[j] -= xi; }
+      if (s == VarStatus::kAtLower) {
+        wcost[j] += xi;
+        d[j] += xi;
+      } else if (s == VarStatus::kAtUpper) {
+        wcost[j] -= xi;
+        d[j] -= xi;
+      }
     }
   }
 
@@ -577,21 +616,24 @@ struct DualSimplex::Impl {
   // Working storage of one dualLoop() run, reused across its iterations.
   struct DualLoopWork {
     struct Candidate {
-      int j;        // nonbasic variable
+      int j;         // nonbasic variable
       double ratio;  // |d_j| / |alpha_rj|: the dual step at which d_j reaches zero
       double absa;   // |alpha_rj|
     };
     std::vector<double> rho, alpha, tau, flipcol;  // B^-T e_r, B^-1 a_q, B^-1 rho, B^-1 (flip column)
     std::vector<Candidate> cand, group;
-    std::vector<int> flips;       // boxed nonbasics that move to their other bound this iteration
-    std::vector<char> rejected;   // rows left out of the pricing (their ratio test failed on round-off)
+    std::vector<int> flips;      // boxed nonbasics that move to their other bound this iteration
+    std::vector<char> rejected;  // rows left out of the pricing (their ratio test failed on round-off)
     int num_rejected = 0;
     bool rejected_refactor = false;  // the refactorisation for the rejected rows was done
     int retries = 0;                 // refactorisations after a failed ratio test in a row
 
     explicit DualLoopWork(int m)
-        : rho(static_cast<std::size_t>(m)), alpha(static_cast<std::size_t>(m)), tau(static_cast<std::size_t>(m)),
-          flipcol(static_cast<std::size_t>(m)), rejected(static_cast<std::size_t>(m), 0) {}
+        : rho(static_cast<std::size_t>(m)),
+          alpha(static_cast<std::size_t>(m)),
+          tau(static_cast<std::size_t>(m)),
+          flipcol(static_cast<std::size_t>(m)),
+          rejected(static_cast<std::size_t>(m), 0) {}
     void clearRejected() {
       std::fill(rejected.begin(), rejected.end(), 0);
       num_rejected = 0;
@@ -618,14 +660,20 @@ struct DualSimplex::Impl {
     for (int p = 0; p < m; ++p) {
       const int v = head[p];
       double inf = 0.0;
-      if (x[v] < lo[v] - tol_p) inf = lo[v] - x[v];
-      else if (x[v] > up[v] + tol_p) inf = x[v] - up[v];
-      else continue;
+      if (x[v] < lo[v] - tol_p)
+        inf = lo[v] - x[v];
+      else if (x[v] > up[v] + tol_p)
+        inf = x[v] - up[v];
+      else
+        continue;
       if (strict && inf * pmul[v] <= tol_p) continue;
       if (w.num_rejected > 0 && w.rejected[p]) continue;
       const double wt = opt.pricing == DualPricing::kDantzig ? 1.0 : dse[p];
       const double score = inf * inf / wt;
-      if (score > best) { best = score; r = p; }
+      if (score > best) {
+        best = score;
+        r = p;
+      }
     }
     return r;
   }
@@ -692,8 +740,10 @@ struct DualSimplex::Impl {
       for (const auto& c : w.cand)
         if (c.ratio <= tmax) {
           w.group.push_back(c);
-          if (!boxed(c.j)) all_boxed = false;
-          else drop += c.absa * (up[c.j] - lo[c.j]);
+          if (!boxed(c.j))
+            all_boxed = false;
+          else
+            drop += c.absa * (up[c.j] - lo[c.j]);
         }
       if (all_boxed && slope - drop > opt.primal_feasibility_tol) {
         slope -= drop;
@@ -704,7 +754,10 @@ struct DualSimplex::Impl {
       int q = -1;
       double amax = -1.0;
       for (const auto& c : w.group)
-        if (c.absa > amax) { amax = c.absa; q = c.j; }
+        if (c.absa > amax) {
+          amax = c.absa;
+          q = c.j;
+        }
       return q;
     }
     return -1;
@@ -746,7 +799,8 @@ struct DualSimplex::Impl {
     }
     if (!w.flips.empty()) {
       std::fill(w.flipcol.begin(), w.flipcol.end(), 0.0);
-      for (int j : w.flips) addColumn(j, state[j] == VarStatus::kAtLower ? up[j] - lo[j] : lo[j] - up[j], w.flipcol);
+      for (int j : w.flips)
+        addColumn(j, state[j] == VarStatus::kAtLower ? up[j] - lo[j] : lo[j] - up[j], w.flipcol);
       many[count++] = &w.flipcol;
     }
     lu.ftranMany(many, count);
@@ -897,7 +951,10 @@ struct DualSimplex::Impl {
     double best = opt.dual_feasibility_tol;
     for (int j = 0; j < n + m; ++j) {
       const double inf = strict ? dualInfeasibility(j) * dmul[j] : dualInfeasibility(j);
-      if (inf > best) { best = inf; q = j; }
+      if (inf > best) {
+        best = inf;
+        q = j;
+      }
     }
     return q;
   }
@@ -911,15 +968,18 @@ struct DualSimplex::Impl {
       const double ch = -dir * alpha[p];
       if (std::abs(ch) < opt.pivot_tol) continue;
       const int v = head[p];
-      if (ch < 0.0 && finite(lo[v])) tmax = std::min(tmax, (x[v] - lo[v] + tol_p) / -ch);
-      else if (ch > 0.0 && finite(up[v])) tmax = std::min(tmax, (up[v] - x[v] + tol_p) / ch);
+      if (ch < 0.0 && finite(lo[v]))
+        tmax = std::min(tmax, (x[v] - lo[v] + tol_p) / -ch);
+      else if (ch > 0.0 && finite(up[v]))
+        tmax = std::min(tmax, (up[v] - x[v] + tol_p) / ch);
     }
     return tmax;
   }
 
   // Harris pass 2: among the basic variables whose exact ratio is <= tmax, the
   // position with the largest |change|; t is its (non-negative) step. -1: none.
-  [[nodiscard]] int primalChooseLeaving(const std::vector<double>& alpha, double dir, double tmax, double& t) const {
+  [[nodiscard]] int primalChooseLeaving(const std::vector<double>& alpha, double dir, double tmax,
+                                        double& t) const {
     int r = -1;
     double amax = 0.0;
     t = kInf;
@@ -928,9 +988,12 @@ struct DualSimplex::Impl {
       if (std::abs(ch) < opt.pivot_tol) continue;
       const int v = head[p];
       double ratio;
-      if (ch < 0.0 && finite(lo[v])) ratio = (x[v] - lo[v]) / -ch;
-      else if (ch > 0.0 && finite(up[v])) ratio = (up[v] - x[v]) / ch;
-      else continue;
+      if (ch < 0.0 && finite(lo[v]))
+        ratio = (x[v] - lo[v]) / -ch;
+      else if (ch > 0.0 && finite(up[v]))
+        ratio = (up[v] - x[v]) / ch;
+      else
+        continue;
       if (ratio <= tmax && std::abs(ch) > amax) {
         amax = std::abs(ch);
         r = p;
@@ -943,8 +1006,8 @@ struct DualSimplex::Impl {
   // Update: the entering variable q moves by dir * t and enters at position r;
   // the leaving one goes to the bound it reached; the reduced costs follow the
   // pivot row (BTRAN of e_r). False if the periodic refactorisation fails.
-  [[nodiscard]] bool primalPivot(const std::vector<double>& alpha, std::vector<double>& rho, int r, int q, double dir,
-                                 double t) {
+  [[nodiscard]] bool primalPivot(const std::vector<double>& alpha, std::vector<double>& rho, int r, int q,
+                                 double dir, double t) {
     const int pv = head[r];
     const bool to_lower = -dir * alpha[r] < 0.0;
     for (int p = 0; p < m; ++p)
@@ -1044,10 +1107,19 @@ struct DualSimplex::Impl {
     phase = "dual1";
     for (int j = 0; j < n + m; ++j) {
       const bool fl = finite(lo0[j]), fu = finite(up0[j]);
-      if (fl && fu) { lo[j] = 0.0; up[j] = 0.0; }
-      else if (fl) { lo[j] = 0.0; up[j] = 1.0; }
-      else if (fu) { lo[j] = -1.0; up[j] = 0.0; }
-      else { lo[j] = -kAuxFreeBound; up[j] = kAuxFreeBound; }
+      if (fl && fu) {
+        lo[j] = 0.0;
+        up[j] = 0.0;
+      } else if (fl) {
+        lo[j] = 0.0;
+        up[j] = 1.0;
+      } else if (fu) {
+        lo[j] = -1.0;
+        up[j] = 0.0;
+      } else {
+        lo[j] = -kAuxFreeBound;
+        up[j] = kAuxFreeBound;
+      }
       if (state[j] != VarStatus::kBasic) state[j] = d[j] >= 0.0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
     }
     computePrimal();
@@ -1076,7 +1148,8 @@ struct DualSimplex::Impl {
     // refactorised. (docs/lp-engine.md: the search for a factorisation defect
     // behind the n = 8 seed 49 rearrangement stall found none; that stall is a
     // search effect.)
-    const bool keep_lu = warm && lu_current && lu.valid() && (opt.keep_factor_updates || lu.numUpdates() == 0);
+    const bool keep_lu =
+        warm && lu_current && lu.valid() && (opt.keep_factor_updates || lu.numUpdates() == 0);
     if (!keep_lu && !refactor()) return Outcome::kNumericalError;
     computePrimal();
     computeDual();
@@ -1170,8 +1243,15 @@ struct DualSimplex::Impl {
                       maxDualInfeasibility() <= opt.dual_feasibility_tol;
       if (pf && df) break;
       strict = true;
-      if (pf) { phase = "primal"; out = primalLoop(); }
-      else { phase = "dual2"; restoreDualFeasibility(); out = dualLoop(); wcost = cost; }
+      if (pf) {
+        phase = "primal";
+        out = primalLoop();
+      } else {
+        phase = "dual2";
+        restoreDualFeasibility();
+        out = dualLoop();
+        wcost = cost;
+      }
       strict = false;
       if (out != Outcome::kOptimal) break;
     }
@@ -1184,13 +1264,27 @@ struct DualSimplex::Impl {
     LpResult res;
     res.iterations = iter;
     switch (out) {
-      case Outcome::kOptimal: res.status = LpStatus::kOptimal; break;
-      case Outcome::kInfeasible: res.status = LpStatus::kInfeasible; break;
-      case Outcome::kUnbounded: res.status = LpStatus::kUnbounded; break;
-      case Outcome::kTimeLimit: res.status = LpStatus::kTimeLimit; break;
-      case Outcome::kIterationLimit: res.status = LpStatus::kIterationLimit; break;
-      case Outcome::kNumericalError: res.status = LpStatus::kNumericalError; break;
-      case Outcome::kInterrupted: res.status = LpStatus::kInterrupted; break;
+      case Outcome::kOptimal:
+        res.status = LpStatus::kOptimal;
+        break;
+      case Outcome::kInfeasible:
+        res.status = LpStatus::kInfeasible;
+        break;
+      case Outcome::kUnbounded:
+        res.status = LpStatus::kUnbounded;
+        break;
+      case Outcome::kTimeLimit:
+        res.status = LpStatus::kTimeLimit;
+        break;
+      case Outcome::kIterationLimit:
+        res.status = LpStatus::kIterationLimit;
+        break;
+      case Outcome::kNumericalError:
+        res.status = LpStatus::kNumericalError;
+        break;
+      case Outcome::kInterrupted:
+        res.status = LpStatus::kInterrupted;
+        break;
     }
     const auto& M = model;
     auto& sol = res.solution;
@@ -1198,9 +1292,12 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n; ++j) sol.x[j] = x[j] * col_scale[j];
     // snap nonbasic columns exactly onto their bounds
     for (int j = 0; j < n; ++j) {
-      if (state[j] == VarStatus::kAtLower || state[j] == VarStatus::kFixed) sol.x[j] = M.col_lower[j];
-      else if (state[j] == VarStatus::kAtUpper) sol.x[j] = M.col_upper[j];
-      else if (state[j] == VarStatus::kAtZero) sol.x[j] = 0.0;
+      if (state[j] == VarStatus::kAtLower || state[j] == VarStatus::kFixed)
+        sol.x[j] = M.col_lower[j];
+      else if (state[j] == VarStatus::kAtUpper)
+        sol.x[j] = M.col_upper[j];
+      else if (state[j] == VarStatus::kAtZero)
+        sol.x[j] = 0.0;
     }
     sol.row_activity = M.rowActivity(sol.x);
     if (lu.valid()) {
@@ -1222,18 +1319,21 @@ struct DualSimplex::Impl {
     res.objective = M.objectiveValue(sol.x);
     // unscaled infeasibilities
     double pinf = 0.0, dinf = 0.0;
-    for (int j = 0; j < n; ++j)
-      pinf = std::max({pinf, M.col_lower[j] - sol.x[j], sol.x[j] - M.col_upper[j]});
+    for (int j = 0; j < n; ++j) pinf = std::max({pinf, M.col_lower[j] - sol.x[j], sol.x[j] - M.col_upper[j]});
     for (int i = 0; i < m; ++i)
       pinf = std::max({pinf, M.row_lower[i] - sol.row_activity[i], sol.row_activity[i] - M.row_upper[i]});
     auto dualInf = [&](VarStatus st, double dv) {
       dv *= sense;
       switch (st) {
         case VarStatus::kBasic:
-        case VarStatus::kAtZero: return std::abs(dv);
-        case VarStatus::kAtLower: return std::max(0.0, -dv);
-        case VarStatus::kAtUpper: return std::max(0.0, dv);
-        case VarStatus::kFixed: return 0.0;
+        case VarStatus::kAtZero:
+          return std::abs(dv);
+        case VarStatus::kAtLower:
+          return std::max(0.0, -dv);
+        case VarStatus::kAtUpper:
+          return std::max(0.0, dv);
+        case VarStatus::kFixed:
+          return 0.0;
       }
       return 0.0;
     };
@@ -1281,10 +1381,12 @@ void DualSimplex::load(const LpModel& model) {
 LpResult DualSimplex::solve() {
   auto& s = *impl_;
   if (!s.loaded) throw ModelError("DualSimplex::solve: no model loaded");
-  if (!(s.opt.primal_feasibility_tol > 0.0) || !(s.opt.dual_feasibility_tol > 0.0) || !(s.opt.pivot_tol > 0.0))
+  if (!(s.opt.primal_feasibility_tol > 0.0) || !(s.opt.dual_feasibility_tol > 0.0) ||
+      !(s.opt.pivot_tol > 0.0))
     throw ModelError("DualSimplex::Options: tolerances must be positive");
   if (s.opt.refactor_interval < 1)
-    throw ModelError(fmt::format("DualSimplex::Options: refactor_interval = {} must be >= 1", s.opt.refactor_interval));
+    throw ModelError(
+        fmt::format("DualSimplex::Options: refactor_interval = {} must be >= 1", s.opt.refactor_interval));
   s.t0 = Clock::now();
   s.last_log = s.t0;
   s.iter = 0;
@@ -1305,7 +1407,8 @@ LpResult DualSimplex::solve() {
 
 // ---------------------------------------------------------------- modification
 
-int DualSimplex::addRow(double lower, double upper, std::span<const int> cols, std::span<const double> values) {
+int DualSimplex::addRow(double lower, double upper, std::span<const int> cols,
+                        std::span<const double> values) {
   auto& s = *impl_;
   if (!s.loaded) throw ModelError("DualSimplex::addRow: no model loaded");
   if (std::isnan(lower) || std::isnan(upper) || lower > upper)
@@ -1326,7 +1429,8 @@ int DualSimplex::addColumn(double cost, double lower, double upper, std::span<co
   auto& s = *impl_;
   if (!s.loaded) throw ModelError("DualSimplex::addColumn: no model loaded");
   if (std::isnan(lower) || std::isnan(upper) || lower > upper || std::isnan(cost))
-    throw ModelError(fmt::format("DualSimplex::addColumn: invalid bounds [{}, {}] or cost {}", lower, upper, cost));
+    throw ModelError(
+        fmt::format("DualSimplex::addColumn: invalid bounds [{}, {}] or cost {}", lower, upper, cost));
   const int nold = s.model.numCols();
   const int j = s.model.addColumn(cost, lower, upper, rows, values);
   if (s.scale_valid) s.col_scale.push_back(s.newColScale(rows, values));
@@ -1346,8 +1450,9 @@ namespace {
 // nonbasic one basic structural leaves too (preferring those with large entries
 // in the deleted rows), so that the basis keeps one variable per remaining row.
 // newidx maps old row indices to new ones, mm is the new number of rows.
-void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, const std::vector<int>& newidx, int mm,
-                              std::vector<VarStatus>& state, std::vector<int>& head, std::vector<double>& dse) {
+void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, const std::vector<int>& newidx,
+                              int mm, std::vector<VarStatus>& state, std::vector<int>& head,
+                              std::vector<double>& dse) {
   const int m = M.numRows(), n = M.numCols();
   int surplus = 0;
   for (int i = 0; i < m; ++i)
@@ -1370,7 +1475,10 @@ void dropDeletedRowsFromBasis(const LpModel& M, const std::vector<char>& del, co
       double w = 0.0;
       for (int e = M.a.start[v]; e < M.a.start[v + 1]; ++e)
         if (del[M.a.index[e]]) w = std::max(w, std::abs(M.a.value[e]));
-      if (w > bestv) { bestv = w; best = static_cast<int>(p); }
+      if (w > bestv) {
+        bestv = w;
+        best = static_cast<int>(p);
+      }
     }
     if (best < 0) best = static_cast<int>(newhead.size()) - 1;
     const int v = newhead[best];
@@ -1450,7 +1558,8 @@ void DualSimplex::setColBounds(int col, double lower, double upper) {
   if (col < 0 || col >= s.model.numCols())
     throw ModelError(fmt::format("DualSimplex::setColBounds: column {} out of range", col));
   if (std::isnan(lower) || std::isnan(upper) || lower > upper || lower == kInf || upper == -kInf)
-    throw ModelError(fmt::format("DualSimplex::setColBounds: invalid bounds [{}, {}] for column {}", lower, upper, col));
+    throw ModelError(
+        fmt::format("DualSimplex::setColBounds: invalid bounds [{}, {}] for column {}", lower, upper, col));
   s.model.col_lower[col] = lower;
   s.model.col_upper[col] = upper;
   if (!s.dirty) {
@@ -1464,7 +1573,8 @@ void DualSimplex::setRowBounds(int row, double lower, double upper) {
   if (row < 0 || row >= s.model.numRows())
     throw ModelError(fmt::format("DualSimplex::setRowBounds: row {} out of range", row));
   if (std::isnan(lower) || std::isnan(upper) || lower > upper || lower == kInf || upper == -kInf)
-    throw ModelError(fmt::format("DualSimplex::setRowBounds: invalid bounds [{}, {}] for row {}", lower, upper, row));
+    throw ModelError(
+        fmt::format("DualSimplex::setRowBounds: invalid bounds [{}, {}] for row {}", lower, upper, row));
   s.model.row_lower[row] = lower;
   s.model.row_upper[row] = upper;
   if (!s.dirty) {
@@ -1477,7 +1587,8 @@ void DualSimplex::setCost(int col, double c) {
   auto& s = *impl_;
   if (col < 0 || col >= s.model.numCols())
     throw ModelError(fmt::format("DualSimplex::setCost: column {} out of range", col));
-  if (!std::isfinite(c)) throw ModelError(fmt::format("DualSimplex::setCost: cost {} of column {} is not finite", c, col));
+  if (!std::isfinite(c))
+    throw ModelError(fmt::format("DualSimplex::setCost: cost {} of column {} is not finite", c, col));
   s.model.cost[col] = c;
   if (!s.dirty) s.cost[col] = s.sense * c * s.col_scale[col];
 }
@@ -1497,15 +1608,18 @@ void DualSimplex::setBasis(const Basis& b) {
   auto& s = *impl_;
   const int n = s.model.numCols(), m = s.model.numRows();
   if (static_cast<int>(b.col_status.size()) != n || static_cast<int>(b.row_status.size()) != m)
-    throw ModelError(fmt::format("DualSimplex::setBasis: basis has {} column and {} row statuses, model has {} and {}",
-                                 b.col_status.size(), b.row_status.size(), n, m));
+    throw ModelError(
+        fmt::format("DualSimplex::setBasis: basis has {} column and {} row statuses, model has {} and {}",
+                    b.col_status.size(), b.row_status.size(), n, m));
   s.state.assign(b.col_status.begin(), b.col_status.end());
   s.state.insert(s.state.end(), b.row_status.begin(), b.row_status.end());
   s.head.clear();
   for (int v = 0; v < n + m; ++v)
     if (s.state[v] == VarStatus::kBasic) {
-      if (static_cast<int>(s.head.size()) < m) s.head.push_back(v);
-      else s.state[v] = VarStatus::kAtLower;
+      if (static_cast<int>(s.head.size()) < m)
+        s.head.push_back(v);
+      else
+        s.state[v] = VarStatus::kAtLower;
     }
   for (int i = 0; i < m && static_cast<int>(s.head.size()) < m; ++i)
     if (s.state[n + i] != VarStatus::kBasic) {

@@ -45,7 +45,8 @@ int LpModel::addColumn(double c, double lower, double upper, std::span<const int
     }
   }
   const int j = numCols();
-  if (!col_names.empty() || !col_name.empty()) col_names.push_back(col_name.empty() ? fmt::format("C{}", j) : std::move(col_name));
+  if (!col_names.empty() || !col_name.empty())
+    col_names.push_back(col_name.empty() ? fmt::format("C{}", j) : std::move(col_name));
   cost.push_back(c);
   col_lower.push_back(lower);
   col_upper.push_back(upper);
@@ -82,9 +83,11 @@ int LpModel::addRow(double lower, double upper, std::span<const int> cols, std::
     std::size_t first = q - 1;
     while (first > 0 && cols[order[first - 1]] == j) --first;
     const auto tail = static_cast<std::size_t>(a.start[j + 1]);  // old end of column j
-    std::copy_backward(a.index.begin() + static_cast<std::ptrdiff_t>(tail), a.index.begin() + static_cast<std::ptrdiff_t>(end),
+    std::copy_backward(a.index.begin() + static_cast<std::ptrdiff_t>(tail),
+                       a.index.begin() + static_cast<std::ptrdiff_t>(end),
                        a.index.begin() + static_cast<std::ptrdiff_t>(end + q));
-    std::copy_backward(a.value.begin() + static_cast<std::ptrdiff_t>(tail), a.value.begin() + static_cast<std::ptrdiff_t>(end),
+    std::copy_backward(a.value.begin() + static_cast<std::ptrdiff_t>(tail),
+                       a.value.begin() + static_cast<std::ptrdiff_t>(end),
                        a.value.begin() + static_cast<std::ptrdiff_t>(end + q));
     for (std::size_t k = first; k < q; ++k) {
       a.index[tail + k] = i;
@@ -159,7 +162,8 @@ void LpModel::validate() const {
       const int r = a.index[k];
       if (r < 0 || r >= numRows())
         throw ModelError(fmt::format("LpModel: column {} has row index {} out of range", colName(j), r));
-      if (seen[r] == j) throw ModelError(fmt::format("LpModel: column {} has row {} twice", colName(j), rowName(r)));
+      if (seen[r] == j)
+        throw ModelError(fmt::format("LpModel: column {} has row {} twice", colName(j), rowName(r)));
       seen[r] = j;
       if (!std::isfinite(a.value[k]))
         throw ModelError(fmt::format("LpModel: entry ({}, {}) is not finite", rowName(r), colName(j)));
@@ -168,8 +172,8 @@ void LpModel::validate() const {
   for (int i = 0; i < numRows(); ++i) {
     if (std::isnan(row_lower[i]) || std::isnan(row_upper[i]) || row_lower[i] > row_upper[i] ||
         row_lower[i] == kInf || row_upper[i] == -kInf)
-      throw ModelError(fmt::format("LpModel: row {} has invalid bounds [{}, {}]", rowName(i), row_lower[i],
-                                   row_upper[i]));
+      throw ModelError(
+          fmt::format("LpModel: row {} has invalid bounds [{}, {}]", rowName(i), row_lower[i], row_upper[i]));
   }
 }
 

@@ -57,7 +57,8 @@ Kkt kktErrors(const LpModel& m, const LpSolution& s) {
     k.primal = std::max(k.primal, viol(s.x[j], m.col_lower[j], m.col_upper[j]));
     double d = m.cost[j];
     for (int p = m.a.start[j]; p < m.a.start[j + 1]; ++p) d -= m.a.value[p] * s.row_dual[m.a.index[p]];
-    k.dual = std::max(k.dual, dualViol(sg * d, s.x[j], m.col_lower[j], m.col_upper[j], 1.0 + std::fabs(m.cost[j])));
+    k.dual = std::max(k.dual,
+                      dualViol(sg * d, s.x[j], m.col_lower[j], m.col_upper[j], 1.0 + std::fabs(m.cost[j])));
   }
   for (int i = 0; i < m.numRows(); ++i) {
     k.primal = std::max(k.primal, viol(act[i], m.row_lower[i], m.row_upper[i]));
@@ -84,7 +85,8 @@ LpSolveResult solveLp(const LpModel& model, const LpSolveOptions& options) {
     DualSimplex ds(sopt);
     ds.options().time_limit_s = std::max(0.0, options.simplex.time_limit_s - elapsed());
     if (options.simplex.iteration_limit != INT64_MAX)
-      ds.options().iteration_limit = std::max<std::int64_t>(0, options.simplex.iteration_limit - out.reduced_iterations);
+      ds.options().iteration_limit =
+          std::max<std::int64_t>(0, options.simplex.iteration_limit - out.reduced_iterations);
     ds.load(model);
     if (start) ds.setBasis(*start);
     return ds.solve();

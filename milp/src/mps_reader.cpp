@@ -87,8 +87,9 @@ std::optional<Section> sectionOf(std::string_view keyword) {
 
 bool isUnsupportedSection(std::string_view keyword) {
   const std::string k = upper(keyword);
-  return k == "QUADOBJ" || k == "QMATRIX" || k == "QSECTION" || k == "QCMATRIX" || k == "SOS" || k == "CSECTION" ||
-         k == "INDICATORS" || k == "GENCONS" || k == "PWLOBJ" || k == "PWLNAM" || k == "SETS" || k == "MARKERS";
+  return k == "QUADOBJ" || k == "QMATRIX" || k == "QSECTION" || k == "QCMATRIX" || k == "SOS" ||
+         k == "CSECTION" || k == "INDICATORS" || k == "GENCONS" || k == "PWLOBJ" || k == "PWLNAM" ||
+         k == "SETS" || k == "MARKERS";
 }
 
 bool isDataSection(Section s) {
@@ -180,7 +181,8 @@ double Reader::number(std::string_view tok) const {
   if (r.ec == std::errc() && r.ptr == s.data() + s.size() && !s.empty()) return v;
   // Fortran exponents: 1.5D+02.
   std::string t(s);
-  std::replace_if(t.begin(), t.end(), [](char c) { return c == 'D' || c == 'd'; }, 'e');
+  std::replace_if(
+      t.begin(), t.end(), [](char c) { return c == 'D' || c == 'd'; }, 'e');
   r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (r.ec == std::errc() && r.ptr == t.data() + t.size() && !t.empty()) return v;
   if (r.ec == std::errc::result_out_of_range) fail("number out of range", tok);
@@ -220,9 +222,12 @@ void Reader::header(std::string_view line) {
     case Section::kObjsense:
       if (tok.size() > 1) {
         const std::string s = upper(tok[1]);
-        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE") m_.sense = ObjSense::kMaximize;
-        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE") m_.sense = ObjSense::kMinimize;
-        else fail("unknown objective sense", tok[1]);
+        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE")
+          m_.sense = ObjSense::kMaximize;
+        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE")
+          m_.sense = ObjSense::kMinimize;
+        else
+          fail("unknown objective sense", tok[1]);
       }
       break;
     case Section::kObjname:
@@ -258,17 +263,22 @@ void Reader::rowsLine(const std::array<std::string_view, 6>& f) {
       m_.row_upper.push_back(kInf);
     } else {
       ++dropped_n_rows_;
-      if (dropped_n_rows_ == 1) warn(fmt::format("free row '{}' dropped (the objective is '{}')", name,
-                                                 have_objective_ ? m_.objective_name : objname_));
+      if (dropped_n_rows_ == 1)
+        warn(fmt::format("free row '{}' dropped (the objective is '{}')", name,
+                         have_objective_ ? m_.objective_name : objname_));
       row_index_.emplace(name, kDroppedRow);
     }
     return;
   }
   RowType t;
-  if (type == "E") t = RowType::kE;
-  else if (type == "L") t = RowType::kL;
-  else if (type == "G") t = RowType::kG;
-  else fail("unknown row type", f[0]);
+  if (type == "E")
+    t = RowType::kE;
+  else if (type == "L")
+    t = RowType::kL;
+  else if (type == "G")
+    t = RowType::kG;
+  else
+    fail("unknown row type", f[0]);
   row_index_.emplace(name, m_.numRows());
   row_type_.push_back(t);
   m_.row_names.emplace_back(name);
@@ -297,9 +307,12 @@ void Reader::columnsLine(const std::array<std::string_view, 6>& f, std::string_v
       if (tok.size() >= 3) kind = tok[2];
     }
     const std::string k = upper(kind);
-    if (k == "'INTORG'") in_integer_ = true;
-    else if (k == "'INTEND'") in_integer_ = false;
-    else fail("unknown MARKER keyword", kind);
+    if (k == "'INTORG'")
+      in_integer_ = true;
+    else if (k == "'INTEND'")
+      in_integer_ = false;
+    else
+      fail("unknown MARKER keyword", kind);
     return;
   }
   const std::string_view col = f[1];
@@ -389,8 +402,8 @@ void Reader::boundsLine(const std::array<std::string_view, 6>& f) {
     up = u;
     if (u < 0.0 && lo == 0.0 && !lower_given_[j]) {
       lo = -kInf;
-      warn(fmt::format("negative upper bound {} on column '{}' with no lower bound: lower bound set to -inf", u,
-                       f[2]));
+      warn(fmt::format("negative upper bound {} on column '{}' with no lower bound: lower bound set to -inf",
+                       u, f[2]));
     }
   };
   if (type == "UP") {
@@ -443,20 +456,27 @@ void Reader::dataLine(std::string_view line) {
       }
     };
     switch (section_) {
-      case Section::kRows: put(0, 0); break;
-      case Section::kColumns: put(1, 0); break;
+      case Section::kRows:
+        put(0, 0);
+        break;
+      case Section::kColumns:
+        put(1, 0);
+        break;
       case Section::kRhs:
       case Section::kRanges:
         // An even number of fields means the set name is blank.
-        if (tok.size() % 2 == 0) put(2, 0);
-        else put(1, 0);
+        if (tok.size() % 2 == 0)
+          put(2, 0);
+        else
+          put(1, 0);
         break;
       case Section::kBounds: {
         const std::string type = tok.empty() ? std::string() : upper(tok[0]);
         const bool valueless = type == "FR" || type == "MI" || type == "PL" || type == "BV";
         bool has_set = tok.size() >= 4;
         if (tok.size() == 3) {
-          if (!valueless) has_set = false;
+          if (!valueless)
+            has_set = false;
           else {
             // "BV set col" or "BV col value": the latter when tok[1] is a
             // column and tok[2] is not.
@@ -466,20 +486,34 @@ void Reader::dataLine(std::string_view line) {
           }
         }
         f[0] = tok.empty() ? std::string_view() : tok[0];
-        if (has_set) put(1, 1);
-        else put(2, 1);
+        if (has_set)
+          put(1, 1);
+        else
+          put(2, 1);
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
   switch (section_) {
-    case Section::kRows: rowsLine(f); break;
-    case Section::kColumns: columnsLine(f, line); break;
-    case Section::kRhs: rhsLine(f, false); break;
-    case Section::kRanges: rhsLine(f, true); break;
-    case Section::kBounds: boundsLine(f); break;
-    default: break;
+    case Section::kRows:
+      rowsLine(f);
+      break;
+    case Section::kColumns:
+      columnsLine(f, line);
+      break;
+    case Section::kRhs:
+      rhsLine(f, false);
+      break;
+    case Section::kRanges:
+      rhsLine(f, true);
+      break;
+    case Section::kBounds:
+      boundsLine(f);
+      break;
+    default:
+      break;
   }
 }
 
@@ -490,12 +524,17 @@ void Reader::finish() {
     const double r = range_[i];
     double lo = 0.0, up = 0.0;
     switch (row_type_[i]) {
-      case RowType::kN: lo = -kInf; up = kInf; break;
+      case RowType::kN:
+        lo = -kInf;
+        up = kInf;
+        break;
       case RowType::kE:
         lo = up = b;
         if (!std::isnan(r)) {
-          if (r > 0) up = b + r;
-          else if (r < 0) lo = b + r;
+          if (r > 0)
+            up = b + r;
+          else if (r < 0)
+            lo = b + r;
         }
         break;
       case RowType::kL:
@@ -538,21 +577,29 @@ LpModel Reader::run() {
       header(line);
       continue;
     }
-    if (at_col1 && !isDataSection(section_) && section_ != Section::kObjsense && section_ != Section::kObjname) {
+    if (at_col1 && !isDataSection(section_) && section_ != Section::kObjsense &&
+        section_ != Section::kObjname) {
       header(line);  // reports the unknown section
       continue;
     }
     switch (section_) {
-      case Section::kNone: fail("data before the first section", trim(line));
-      case Section::kName: fail("unexpected data in NAME section", trim(line));
+      case Section::kNone:
+        fail("data before the first section", trim(line));
+      case Section::kName:
+        fail("unexpected data in NAME section", trim(line));
       case Section::kObjsense: {
         const std::string s = upper(trim(line));
-        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE") m_.sense = ObjSense::kMaximize;
-        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE") m_.sense = ObjSense::kMinimize;
-        else fail("unknown objective sense", trim(line));
+        if (s == "MAX" || s == "MAXIMIZE" || s == "MAXIMISE")
+          m_.sense = ObjSense::kMaximize;
+        else if (s == "MIN" || s == "MINIMIZE" || s == "MINIMISE")
+          m_.sense = ObjSense::kMinimize;
+        else
+          fail("unknown objective sense", trim(line));
         break;
       }
-      case Section::kObjname: objname_ = std::string(trim(line)); break;
+      case Section::kObjname:
+        objname_ = std::string(trim(line));
+        break;
       case Section::kColumns:
         if (row_stamp_.size() != static_cast<std::size_t>(m_.numRows())) {
           row_stamp_.assign(static_cast<std::size_t>(m_.numRows()), -1);
@@ -570,7 +617,9 @@ LpModel Reader::run() {
         }
         dataLine(line);
         break;
-      default: dataLine(line); break;
+      default:
+        dataLine(line);
+        break;
     }
   }
   if (!seen_endata_) {
@@ -631,9 +680,12 @@ LpModel readMpsString(std::string_view text, const MpsReadOptions& options, std:
     return r.run();
   };
   switch (options.format) {
-    case MpsFormat::kFixed: return parse(true);
-    case MpsFormat::kFree: return parse(false);
-    case MpsFormat::kAutomatic: break;
+    case MpsFormat::kFixed:
+      return parse(true);
+    case MpsFormat::kFree:
+      return parse(false);
+    case MpsFormat::kAutomatic:
+      break;
   }
   const FixedScan scan = scanFixed(text);
   if (!(scan.all_fit && scan.embedded_blank)) return parse(false);

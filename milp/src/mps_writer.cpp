@@ -116,10 +116,14 @@ std::string writeMpsString(const LpModel& model, const MpsWriteOptions& options)
   std::vector<double> rhs(static_cast<std::size_t>(m), 0.0), range(static_cast<std::size_t>(m), 0.0);
   for (int i = 0; i < m; ++i) {
     const double lo = model.row_lower[i], up = model.row_upper[i];
-    if (lo == -kInf && up == kInf) type[i] = 'N';
-    else if (lo == up) type[i] = 'E', rhs[i] = lo;
-    else if (lo == -kInf) type[i] = 'L', rhs[i] = up;
-    else if (up == kInf) type[i] = 'G', rhs[i] = lo;
+    if (lo == -kInf && up == kInf)
+      type[i] = 'N';
+    else if (lo == up)
+      type[i] = 'E', rhs[i] = lo;
+    else if (lo == -kInf)
+      type[i] = 'L', rhs[i] = up;
+    else if (up == kInf)
+      type[i] = 'G', rhs[i] = lo;
     else {
       const RangedRow rr = rangedRow(lo, up);
       type[i] = rr.type;
@@ -174,8 +178,10 @@ std::string writeMpsString(const LpModel& model, const MpsWriteOptions& options)
     } else if (lo == -kInf && up == kInf) {
       bound("FR", j);
     } else {
-      if (lo == -kInf) bound("MI", j);
-      else if (lo != 0.0 || (up < 0.0)) bound("LO", j, num(lo));
+      if (lo == -kInf)
+        bound("MI", j);
+      else if (lo != 0.0 || (up < 0.0))
+        bound("LO", j, num(lo));
       if (up != kInf) bound("UP", j, num(up));
     }
     // An integer column needs a bound entry, else readers take it as binary.
@@ -212,9 +218,11 @@ std::string writeMpsString(const LpModel& model, const MpsWriteOptions& options)
   } else {
     if (!freeName(obj)) throw ModelError(fmt::format("writeMps: objective name '{}' has blanks", obj));
     for (const auto& s : rname)
-      if (!freeName(s)) throw ModelError(fmt::format("writeMps: row name '{}' cannot be written in free MPS", s));
+      if (!freeName(s))
+        throw ModelError(fmt::format("writeMps: row name '{}' cannot be written in free MPS", s));
     for (const auto& s : cname)
-      if (!freeName(s)) throw ModelError(fmt::format("writeMps: column name '{}' cannot be written in free MPS", s));
+      if (!freeName(s))
+        throw ModelError(fmt::format("writeMps: column name '{}' cannot be written in free MPS", s));
   }
 
   std::string out;

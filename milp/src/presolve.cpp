@@ -40,11 +40,11 @@ struct Step {
   double b = 0.0;    // doubleton: coefficient of col2
   double rhs = 0.0;  // doubleton: equation right-hand side
   double value = 0.0;
-  double cost = 0.0;   // stage cost of col
-  double cost2 = 0.0;  // stage cost of col2
-  double bl = 0.0, bu = 0.0;  // bounds of col before the step
-  double al = 0.0, au = 0.0;  // bounds of col after the step
-  double lk = 0.0, uk = 0.0;  // doubleton: bounds of col2
+  double cost = 0.0;            // stage cost of col
+  double cost2 = 0.0;           // stage cost of col2
+  double bl = 0.0, bu = 0.0;    // bounds of col before the step
+  double al = 0.0, au = 0.0;    // bounds of col after the step
+  double lk = 0.0, uk = 0.0;    // doubleton: bounds of col2
   double rlo = 0.0, rup = 0.0;  // row bounds before the step
   int side = 0;                 // forcing row: +1 activity at lower bound, -1 at upper
   Entries snap{};               // entries of col (stage), or of row for slack_col
@@ -237,8 +237,10 @@ bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
     }
     if (nl > nu) {
       // Within tolerance: keep the original bound where there is one.
-      if (nl == clo[j]) nu = nl;
-      else nl = nu;
+      if (nl == clo[j])
+        nu = nl;
+      else
+        nl = nu;
     }
     Step s{.kind = StepKind::kSingletonRow, .row = i, .col = j, .a = a, .cost = cost[j]};
     s.bl = clo[j];
@@ -263,10 +265,14 @@ bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
   for (auto [j, a] : e) {
     const double lo = a > 0 ? clo[j] : cup[j];
     const double up = a > 0 ? cup[j] : clo[j];
-    if (isFinite(lo)) minact += a * lo;
-    else ++mininf;
-    if (isFinite(up)) maxact += a * up;
-    else ++maxinf;
+    if (isFinite(lo))
+      minact += a * lo;
+    else
+      ++mininf;
+    if (isFinite(up))
+      maxact += a * up;
+    else
+      ++maxinf;
   }
   const double minA = mininf ? -kInf : minact;
   const double maxA = maxinf ? kInf : maxact;
@@ -281,8 +287,10 @@ bool Presolve::Impl::rowPass(int i, PresolveStatus& status) {
     return false;
   }
   int side = 0;
-  if (isFinite(maxA) && maxA <= rlo[i] + tol(rlo[i])) side = +1;
-  else if (isFinite(minA) && minA >= rup[i] - tol(rup[i])) side = -1;
+  if (isFinite(maxA) && maxA <= rlo[i] + tol(rlo[i]))
+    side = +1;
+  else if (isFinite(minA) && minA >= rup[i] - tol(rup[i]))
+    side = -1;
   if (side == 0) return false;
   Step s{.kind = StepKind::kForcingRow, .row = i};
   s.rlo = rlo[i];
@@ -391,8 +399,10 @@ bool Presolve::Impl::doubleton(int i, PresolveStatus& status) {
     return false;
   }
   if (nl > nu) {
-    if (nl == clo[j]) nu = nl;
-    else nl = nu;
+    if (nl == clo[j])
+      nu = nl;
+    else
+      nl = nu;
   }
   Step s{.kind = StepKind::kDoubleton, .row = i, .col = j, .col2 = k, .a = a, .b = b, .rhs = r};
   s.cost = cost[j];
@@ -463,9 +473,10 @@ void Presolve::Impl::buildReduced() {
 LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
   const int rm = reduced.numRows(), rn = reduced.numCols();
   if (static_cast<int>(s.x.size()) != rn || static_cast<int>(s.row_dual.size()) != rm)
-    throw ModelError(fmt::format("postsolve: solution has {} values and {} duals, the reduced model {} columns "
-                                 "and {} rows",
-                                 s.x.size(), s.row_dual.size(), rn, rm));
+    throw ModelError(
+        fmt::format("postsolve: solution has {} values and {} duals, the reduced model {} columns "
+                    "and {} rows",
+                    s.x.size(), s.row_dual.size(), rn, rm));
   const bool with_basis = !s.basis.empty() || rn + rm == 0;
   if (with_basis && (static_cast<int>(s.basis.col_status.size()) != rn ||
                      static_cast<int>(s.basis.row_status.size()) != rm))
@@ -493,10 +504,14 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
   // Side of a nonbasic column: -1 lower, +1 upper, 0 none (basic or free at zero).
   auto sideOf = [&](VarStatus st, double d) {
     switch (st) {
-      case VarStatus::kAtLower: return -1;
-      case VarStatus::kAtUpper: return +1;
-      case VarStatus::kFixed: return d >= 0 ? -1 : +1;
-      default: return 0;
+      case VarStatus::kAtLower:
+        return -1;
+      case VarStatus::kAtUpper:
+        return +1;
+      case VarStatus::kFixed:
+        return d >= 0 ? -1 : +1;
+      default:
+        return 0;
     }
   };
 
@@ -510,10 +525,14 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
         break;
       case StepKind::kEmptyCol: {
         x[st.col] = st.value;
-        if (st.bl == st.bu) cs[st.col] = VarStatus::kFixed;
-        else if (st.value == st.bl) cs[st.col] = VarStatus::kAtLower;
-        else if (st.value == st.bu) cs[st.col] = VarStatus::kAtUpper;
-        else cs[st.col] = VarStatus::kAtZero;
+        if (st.bl == st.bu)
+          cs[st.col] = VarStatus::kFixed;
+        else if (st.value == st.bl)
+          cs[st.col] = VarStatus::kAtLower;
+        else if (st.value == st.bu)
+          cs[st.col] = VarStatus::kAtUpper;
+        else
+          cs[st.col] = VarStatus::kAtZero;
         break;
       }
       case StepKind::kFixedCol:
@@ -545,9 +564,9 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
         for (std::size_t k = 0; k < st.cols.size(); ++k) {
           const int j = st.cols[k];
           x[j] = st.values[k];
-          cs[j] = st.lows[k] == st.ups[k]         ? VarStatus::kFixed
-                  : st.values[k] == st.lows[k]    ? VarStatus::kAtLower
-                                                  : VarStatus::kAtUpper;
+          cs[j] = st.lows[k] == st.ups[k]      ? VarStatus::kFixed
+                  : st.values[k] == st.lows[k] ? VarStatus::kAtLower
+                                               : VarStatus::kAtUpper;
           if (st.lows[k] == st.ups[k]) continue;
           const double ratio = dual(st.costs[k], st.snaps[k]) / st.coefs[k];
           if ((st.side > 0 && ratio > best) || (st.side < 0 && ratio < best)) {
@@ -603,9 +622,8 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
             }
           }
           if (!placed) {
-            const double target = (isFinite(st.rlo) && r + a * x_for_max >= st.rlo) || !isFinite(st.rup)
-                                      ? st.rlo
-                                      : st.rup;
+            const double target =
+                (isFinite(st.rlo) && r + a * x_for_max >= st.rlo) || !isFinite(st.rup) ? st.rlo : st.rup;
             x[j] = (target - r) / a;
             cs[j] = VarStatus::kBasic;
             rs[i] = rowStatus(st.rlo, st.rup, target == st.rlo);
@@ -665,19 +683,23 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
     for (int j = 0; j < n; ++j) {
       if (cs[j] == VarStatus::kBasic) continue;
       const double lo = original.col_lower[j], up = original.col_upper[j];
-      if (lo == up) cs[j] = VarStatus::kFixed;
-      else if (!isFinite(lo) && !isFinite(up)) cs[j] = VarStatus::kAtZero;
-      else if (cs[j] == VarStatus::kFixed) cs[j] = std::fabs(out.x[j] - lo) <= std::fabs(out.x[j] - up)
-                                                      ? VarStatus::kAtLower
-                                                      : VarStatus::kAtUpper;
+      if (lo == up)
+        cs[j] = VarStatus::kFixed;
+      else if (!isFinite(lo) && !isFinite(up))
+        cs[j] = VarStatus::kAtZero;
+      else if (cs[j] == VarStatus::kFixed)
+        cs[j] =
+            std::fabs(out.x[j] - lo) <= std::fabs(out.x[j] - up) ? VarStatus::kAtLower : VarStatus::kAtUpper;
     }
     for (int i = 0; i < m; ++i) {
       if (rs[i] == VarStatus::kBasic) continue;
       const double lo = original.row_lower[i], up = original.row_upper[i];
-      if (lo == up) rs[i] = VarStatus::kFixed;
+      if (lo == up)
+        rs[i] = VarStatus::kFixed;
       else if (rs[i] == VarStatus::kFixed)
-        rs[i] = std::fabs(out.row_activity[i] - lo) <= std::fabs(out.row_activity[i] - up) ? VarStatus::kAtLower
-                                                                                          : VarStatus::kAtUpper;
+        rs[i] = std::fabs(out.row_activity[i] - lo) <= std::fabs(out.row_activity[i] - up)
+                    ? VarStatus::kAtLower
+                    : VarStatus::kAtUpper;
     }
     out.basis.col_status = std::move(cs);
     out.basis.row_status = std::move(rs);

@@ -83,7 +83,9 @@ BoxPairSpace::BoxPairSpace(const ArmSpace& arm0, const ArmSpace& arm1, double se
   if (!(separation >= 0.0)) throw duet::InputError("BoxPairSpace: separation must be >= 0");
 }
 
-bool BoxPairSpace::pairStateValid(const State& q0, const State& q1) const { return (q0 - q1).norm() >= separation_; }
+bool BoxPairSpace::pairStateValid(const State& q0, const State& q1) const {
+  return (q0 - q1).norm() >= separation_;
+}
 
 bool BoxPairSpace::pairEdgeValid(const State& a0, const State& b0, const State& a1, const State& b1) const {
   return linearClosestApproach(a0, b0, a1, b1) >= separation_;

@@ -26,9 +26,9 @@ DiscPairMotion planDiscPairMotion(geometry::DiscPathPlanner& planner, const std:
     }
   }
   out.coordination = coordinator.solve({out.paths[0].waypoints, out.paths[1].waypoints}, radii, term);
-  out.status = out.coordination.status == CoordinationStatus::kFound      ? DiscPairStatus::kFound
+  out.status = out.coordination.status == CoordinationStatus::kFound   ? DiscPairStatus::kFound
                : out.coordination.reason == NoScheduleReason::kStopped ? DiscPairStatus::kStopped
-                                                                        : DiscPairStatus::kNoSchedule;
+                                                                       : DiscPairStatus::kNoSchedule;
   return out;
 }
 

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "duet/scene/kuka_scene.h"
 #include "duet/core/errors.h"
+#include "duet/scene/kuka_scene.h"
 
 namespace duet::planners {
 namespace {
@@ -32,8 +32,8 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
   if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed))
     throw core::ModelError("KukaOracle: max_joint_speed must be > 0 rad/s");
   if (problem.domain != core::Domain::kKuka) {
-    throw core::ModelError(std::string("KukaOracle: domain must be kuka, got '") + std::string(duet::toString(problem.domain)) +
-                           "'");
+    throw core::ModelError(std::string("KukaOracle: domain must be kuka, got '") +
+                           std::string(duet::toString(problem.domain)) + "'");
   }
   if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms))
     throw core::ModelError("KukaOracle: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
@@ -51,11 +51,13 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
                              std::to_string(arm.home_joints.size()));
     }
     home_[kk] = scene::jointVector(arm.home_joints);
-    if (!geometry::KukaArm::withinLimits(home_[kk])) throw core::ModelError("KukaOracle: " + field + ": outside the joint limits");
+    if (!geometry::KukaArm::withinLimits(home_[kk]))
+      throw core::ModelError("KukaOracle: " + field + ": outside the joint limits");
     if (!heldSpace(k, core::kIdle).stateValid(home_[kk]))
       throw core::ModelError("KukaOracle: " + field + ": the arm is in collision at its home");
   }
-  if (!world_->pairFree(home_[0], home_[1])) throw core::ModelError("KukaOracle: arms: the two arms collide at their homes");
+  if (!world_->pairFree(home_[0], home_[1]))
+    throw core::ModelError("KukaOracle: arms: the two arms collide at their homes");
   for (int o = 0; o < problem.numObjects(); ++o) {
     const core::Object& obj = problem.objects[static_cast<std::size_t>(o)];
     if (!(obj.size[0] > 0.0 && obj.size[1] > 0.0 && obj.size[2] > 0.0))
@@ -90,7 +92,8 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
         }
       }
       if (!why.empty()) {
-        unreachable_[kk][oo] = armName(k) + " cannot grasp object " + std::to_string(o) + " ('" + obj.name + "'): " + why;
+        unreachable_[kk][oo] =
+            armName(k) + " cannot grasp object " + std::to_string(o) + " ('" + obj.name + "'): " + why;
         continue;
       }
       grasps_[kk][oo] = q;
@@ -115,7 +118,8 @@ KukaArmSpace& KukaOracle::heldSpace(int arm, int object) {
   auto& slot = spaces_[static_cast<std::size_t>(arm)][object];
   if (!slot) {
     std::optional<geometry::Box3> held;
-    if (object != core::kIdle) held = scene::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
+    if (object != core::kIdle)
+      held = scene::heldBox(problem().objects[static_cast<std::size_t>(object)].size);
     slot = std::make_unique<KukaArmSpace>(*world_, arm, held, options_.resolution);
   }
   return *slot;
@@ -165,7 +169,9 @@ Roadmap& KukaOracle::heldRoadmap(int arm, int object) {
     for (int v = 0; v < base.vertexCount(); ++v) {
       for (const Roadmap::Arc& a : base.arcs(v)) {
         if (a.to <= v) continue;
-        slot->addEdge(v, a.to, base.edgeStatus(a.edge) == EdgeStatus::kInvalid ? EdgeStatus::kInvalid : EdgeStatus::kUnknown);
+        slot->addEdge(
+            v, a.to,
+            base.edgeStatus(a.edge) == EdgeStatus::kInvalid ? EdgeStatus::kInvalid : EdgeStatus::kUnknown);
       }
     }
     std::vector<int> special;
@@ -235,12 +241,14 @@ core::OperationLengths KukaOracle::estimate(const Query& q) {
     const ArmQuery& a = q[static_cast<std::size_t>(k)];
     if (!a.from || !a.to) continue;  // the motion fails: any value is admissible
     double d = (*a.to - *a.from).norm();
-    if (options_.planner == Options::Planner::kDrrt && !options_.straight_first && a.from_special != a.to_special &&
-        ensureRoadmaps(termination())) {
+    if (options_.planner == Options::Planner::kDrrt && !options_.straight_first &&
+        a.from_special != a.to_special && ensureRoadmaps(termination())) {
       const Roadmap& rm = *roadmaps_[static_cast<std::size_t>(k)];
       DrrtPlanner& empty_hand = *pairPlanner(core::kIdle, core::kIdle).drrt;
-      const ShortestPathTable& table = empty_hand.table(k, rm.specialVertex(static_cast<std::size_t>(a.to_special)));
-      const double walk = table.dist[static_cast<std::size_t>(rm.specialVertex(static_cast<std::size_t>(a.from_special)))];
+      const ShortestPathTable& table =
+          empty_hand.table(k, rm.specialVertex(static_cast<std::size_t>(a.to_special)));
+      const double walk =
+          table.dist[static_cast<std::size_t>(rm.specialVertex(static_cast<std::size_t>(a.from_special)))];
       if (walk < kUnreachable) d = std::max(d, walk);
     }
     out[static_cast<std::size_t>(k)] = d;
@@ -313,7 +321,8 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;
-  paths_[key] = timedPaths(planner.drrt->roadmap(0), planner.drrt->roadmap(1), r.path, options_.max_joint_speed);
+  paths_[key] =
+      timedPaths(planner.drrt->roadmap(0), planner.drrt->roadmap(1), r.path, options_.max_joint_speed);
   return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
 }
 
@@ -330,13 +339,16 @@ core::MotionResult KukaOracle::computeTransfer(const core::Transfer& t) {
 
 core::MotionResult KukaOracle::computeTransit(const core::Transfer& from, const core::Transfer& to) {
   return plan({from.object[0], from.object[1], to.object[0], to.object[1]}, transitQuery(from, to),
-              "transit (" + std::to_string(from.object[0]) + ", " + std::to_string(from.object[1]) + ") -> (" +
-                  std::to_string(to.object[0]) + ", " + std::to_string(to.object[1]) + ")");
+              "transit (" + std::to_string(from.object[0]) + ", " + std::to_string(from.object[1]) +
+                  ") -> (" + std::to_string(to.object[0]) + ", " + std::to_string(to.object[1]) + ")");
 }
 
-core::OperationLengths KukaOracle::computeTransferEstimate(const core::Transfer& t) { return estimate(transferQuery(t)); }
+core::OperationLengths KukaOracle::computeTransferEstimate(const core::Transfer& t) {
+  return estimate(transferQuery(t));
+}
 
-core::OperationLengths KukaOracle::computeTransitEstimate(const core::Transfer& from, const core::Transfer& to) {
+core::OperationLengths KukaOracle::computeTransitEstimate(const core::Transfer& from,
+                                                          const core::Transfer& to) {
   return estimate(transitQuery(from, to));
 }
 

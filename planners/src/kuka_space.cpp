@@ -10,18 +10,18 @@
 
 #include "duet/base/error.h"
 
-
 namespace duet::planners {
 
-KukaArmSpace::KukaArmSpace(const geometry::ArmCollisionWorld& world, int arm, std::optional<geometry::Box3> held,
-                           double resolution)
+KukaArmSpace::KukaArmSpace(const geometry::ArmCollisionWorld& world, int arm,
+                           std::optional<geometry::Box3> held, double resolution)
     : world_(world),
       arm_(arm),
       held_(std::move(held)),
       resolution_(resolution),
       lower_(geometry::KukaArm::lowerLimits()),
       upper_(geometry::KukaArm::upperLimits()) {
-  if (arm != 0 && arm != 1) throw duet::InputError("KukaArmSpace: arm must be 0 or 1, got " + std::to_string(arm));
+  if (arm != 0 && arm != 1)
+    throw duet::InputError("KukaArmSpace: arm must be 0 or 1, got " + std::to_string(arm));
   if (!(resolution > 0.0) || !std::isfinite(resolution))
     throw duet::InputError("KukaArmSpace: resolution must be > 0 (radians)");
 }
@@ -31,11 +31,14 @@ bool KukaArmSpace::stateValid(const State& q) const {
   // grasps found by the IK may lie exactly on a limit.
   constexpr double kLimitSlack = 1e-12;
   if (q.size() != geometry::kKukaDof) return false;
-  if ((q.array() < lower_.array() - kLimitSlack).any() || (q.array() > upper_.array() + kLimitSlack).any()) return false;
+  if ((q.array() < lower_.array() - kLimitSlack).any() || (q.array() > upper_.array() + kLimitSlack).any())
+    return false;
   return world_.armFree(arm_, q, held_);
 }
 
-bool KukaArmSpace::edgeValid(const State& a, const State& b) const { return checkedEdge(*this, a, b, resolution_); }
+bool KukaArmSpace::edgeValid(const State& a, const State& b) const {
+  return checkedEdge(*this, a, b, resolution_);
+}
 
 namespace {
 
@@ -108,7 +111,8 @@ KukaPairSpace::KukaPairSpace(const KukaArmSpace& arm0, const KukaArmSpace& arm1)
       clearance_(arm0.world().options().clearance) {
   if (arm0.armIndex() != 0 || arm1.armIndex() != 1)
     throw duet::InputError("KukaPairSpace: expects the spaces of arm 0 and arm 1, in this order");
-  if (&arm0.world() != &arm1.world()) throw duet::InputError("KukaPairSpace: the arm spaces use different worlds");
+  if (&arm0.world() != &arm1.world())
+    throw duet::InputError("KukaPairSpace: the arm spaces use different worlds");
   rho_[0] = displacementBound(arm0.world().arm(0), arm0.held());
   rho_[1] = displacementBound(arm1.world().arm(1), arm1.held());
 }
@@ -124,7 +128,8 @@ double KukaPairSpace::distanceBound(const State& q0, const State& q1) const {
   const std::vector<geometry::Capsule> s1 = boundingShapes(world.arm(1), q1, arm1_.held());
   double d = std::numeric_limits<double>::infinity();
   for (const geometry::Capsule& a : s0)
-    for (const geometry::Capsule& b : s1) d = std::min(d, segmentDistance(a.a, a.b, b.a, b.b) - a.radius - b.radius);
+    for (const geometry::Capsule& b : s1)
+      d = std::min(d, segmentDistance(a.a, a.b, b.a, b.b) - a.radius - b.radius);
   return d - kBoundSlack;
 }
 

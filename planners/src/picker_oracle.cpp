@@ -48,8 +48,8 @@ PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
       planner_(scene::obstaclePolygons(problem), options.free_space),
       coordinator_(options.coordination) {
   if (problem.domain != core::Domain::kPicker) {
-    throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") + std::string(duet::toString(problem.domain)) +
-                           "'");
+    throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") +
+                           std::string(duet::toString(problem.domain)) + "'");
   }
   if (problem.arms.size() != static_cast<std::size_t>(core::kNumArms)) {
     throw core::ModelError("PickerOracle: arms: expected 2 arms, got " + std::to_string(problem.arms.size()));
@@ -95,7 +95,8 @@ core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpo
     }
     for (int a = 0; a < core::kNumArms; ++a) {
       const auto k = static_cast<std::size_t>(a);
-      const double d = drrt_->table(a, vertexOf(a, *to[k])).dist[static_cast<std::size_t>(vertexOf(a, *from[k]))];
+      const double d =
+          drrt_->table(a, vertexOf(a, *to[k])).dist[static_cast<std::size_t>(vertexOf(a, *from[k]))];
       out[k] = d < kUnreachable ? d : core::distance(from[k]->planar(), to[k]->planar());
     }
     return out;
@@ -124,7 +125,8 @@ bool PickerOracle::ensureRoadmaps(const duet::Termination& term) {
   const geometry::Point2 margin(0.1, 0.1);
   for (int k = 0; k < 2; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    arm_spaces_[kk] = std::make_unique<PickerArmSpace>(planner_.obstacles(), pr.arms[kk].radius, lo - margin, hi + margin);
+    arm_spaces_[kk] =
+        std::make_unique<PickerArmSpace>(planner_.obstacles(), pr.arms[kk].radius, lo - margin, hi + margin);
     std::vector<State> special;
     const auto add = [&](const core::Pose& p) {
       State q(2);
@@ -189,8 +191,8 @@ int PickerOracle::vertexOf(int arm, const core::Pose& p) const {
   return it->second;
 }
 
-core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from, const Endpoints& to, bool transfer,
-                                          const std::string& what) {
+core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from, const Endpoints& to,
+                                          bool transfer, const std::string& what) {
   if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   const std::array<int, 2> start{vertexOf(0, *from[0]), vertexOf(1, *from[1])};
   const std::array<int, 2> goal{vertexOf(0, *to[0]), vertexOf(1, *to[1])};
@@ -225,7 +227,8 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
     last_failure_ = what + ": " + describe(m);
     // Discs that overlap at the start or the goal admit no motion at all: not retried.
     const NoScheduleReason why = m.coordination.reason;
-    const bool endpoints_clash = why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose;
+    const bool endpoints_clash =
+        why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose;
     if (m.status == DiscPairStatus::kNoSchedule && !endpoints_clash && options_.drrt_fallback) {
       const std::string fast_failure = last_failure_;
       const core::MotionResult r = planDrrt(key, from, to, transfer, what);
@@ -255,19 +258,24 @@ core::MotionResult PickerOracle::computeTransit(const core::Transfer& from, cons
   const Endpoints a{&standAt(from, 0, false), &standAt(from, 1, false)};
   const Endpoints b{&standAt(to, 0, true), &standAt(to, 1, true)};
   return plan(transitKey(from, to), a, b,
-              "transit (" + std::to_string(from.object[0]) + ", " + std::to_string(from.object[1]) + ") -> (" +
-                  std::to_string(to.object[0]) + ", " + std::to_string(to.object[1]) + ")");
+              "transit (" + std::to_string(from.object[0]) + ", " + std::to_string(from.object[1]) +
+                  ") -> (" + std::to_string(to.object[0]) + ", " + std::to_string(to.object[1]) + ")");
 }
 
 core::OperationLengths PickerOracle::computeTransferEstimate(const core::Transfer& t) {
-  return estimate({&standAt(t, 0, true), &standAt(t, 1, true)}, {&standAt(t, 0, false), &standAt(t, 1, false)});
+  return estimate({&standAt(t, 0, true), &standAt(t, 1, true)},
+                  {&standAt(t, 0, false), &standAt(t, 1, false)});
 }
 
-core::OperationLengths PickerOracle::computeTransitEstimate(const core::Transfer& from, const core::Transfer& to) {
-  return estimate({&standAt(from, 0, false), &standAt(from, 1, false)}, {&standAt(to, 0, true), &standAt(to, 1, true)});
+core::OperationLengths PickerOracle::computeTransitEstimate(const core::Transfer& from,
+                                                            const core::Transfer& to) {
+  return estimate({&standAt(from, 0, false), &standAt(from, 1, false)},
+                  {&standAt(to, 0, true), &standAt(to, 1, true)});
 }
 
-core::OperationPaths PickerOracle::computeTransferPaths(const core::Transfer& t) { return pathsOf(transferKey(t)); }
+core::OperationPaths PickerOracle::computeTransferPaths(const core::Transfer& t) {
+  return pathsOf(transferKey(t));
+}
 
 core::OperationPaths PickerOracle::computeTransitPaths(const core::Transfer& from, const core::Transfer& to) {
   return pathsOf(transitKey(from, to));

@@ -41,7 +41,8 @@ int KdTree::build(int lo, int hi, int depth) {
   if (first.size() > 0) (mx - mn).maxCoeff(&axis);
   const int mid = lo + (hi - lo) / 2;
   std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi, [&](int a, int b) {
-    const double va = points_[static_cast<std::size_t>(a)][axis], vb = points_[static_cast<std::size_t>(b)][axis];
+    const double va = points_[static_cast<std::size_t>(a)][axis],
+                 vb = points_[static_cast<std::size_t>(b)][axis];
     return va < vb || (va == vb && a < b);
   });
   const int id = static_cast<int>(nodes_.size());
@@ -88,7 +89,8 @@ std::vector<int> KdTree::nearest(const State& q, int k) const {
 std::vector<int> bruteForceNearest(const std::vector<State>& points, const State& q, int k) {
   std::vector<Candidate> all;
   all.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) all.emplace_back((points[i] - q).squaredNorm(), static_cast<int>(i));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    all.emplace_back((points[i] - q).squaredNorm(), static_cast<int>(i));
   const auto kk = std::min(all.size(), static_cast<std::size_t>(std::max(0, k)));
   std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(kk), all.end());
   std::vector<int> out;
@@ -120,7 +122,7 @@ bool Roadmap::checkEdge(int edge) {
     const auto [u, v] = edge_ends_[static_cast<std::size_t>(edge)];
     ++edge_checks_;
     s = vertexValid(u) && vertexValid(v) && space_->edgeValid(state(u), state(v)) ? EdgeStatus::kValid
-                                                                                   : EdgeStatus::kInvalid;
+                                                                                  : EdgeStatus::kInvalid;
     if (s == EdgeStatus::kInvalid) ++invalid_edges_;
   }
   return s == EdgeStatus::kValid;
@@ -160,7 +162,7 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
   for (std::size_t i = 0; i < special.size(); ++i) {
     if (special[i].size() != d)
       throw duet::InputError("buildPrm: special state " + std::to_string(i) + " has dimension " +
-                                  std::to_string(special[i].size()) + ", expected " + std::to_string(d));
+                             std::to_string(special[i].size()) + ", expected " + std::to_string(d));
     int id = -1;
     for (std::size_t j = 0; j < i && id < 0; ++j)
       if (special[j] == special[i]) id = special_ids[j];
@@ -201,7 +203,8 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
       return rm;
     }
     if (!rm.vertexValid(v)) continue;
-    const std::vector<int> near = use_tree ? tree.nearest(rm.state(v), k + 1) : bruteForceNearest(points, rm.state(v), k + 1);
+    const std::vector<int> near =
+        use_tree ? tree.nearest(rm.state(v), k + 1) : bruteForceNearest(points, rm.state(v), k + 1);
     for (int u : near) {
       if (u == v || !rm.vertexValid(u)) continue;
       nbrs[static_cast<std::size_t>(std::min(u, v))].push_back(std::max(u, v));

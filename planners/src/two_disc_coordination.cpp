@@ -55,8 +55,8 @@ void checkPath(const std::vector<Point2>& path, int arm) {
   for (std::size_t k = 0; k < path.size(); ++k) {
     if (!path[k].allFinite()) {
       std::ostringstream os;
-      os << "coordination: paths[" << arm << "][" << k << "] is not finite (" << path[k].x() << ", " << path[k].y()
-         << ")";
+      os << "coordination: paths[" << arm << "][" << k << "] is not finite (" << path[k].x() << ", "
+         << path[k].y() << ")";
       throw CoordinationError(os.str());
     }
   }
@@ -166,7 +166,8 @@ namespace {
 Point2 positionAt(const TimedPath& path, double t) {
   if (t <= path.front().t) return path.front().p;
   if (t >= path.back().t) return path.back().p;
-  const auto it = std::upper_bound(path.begin(), path.end(), t, [](double v, const TimedPoint& w) { return v < w.t; });
+  const auto it =
+      std::upper_bound(path.begin(), path.end(), t, [](double v, const TimedPoint& w) { return v < w.t; });
   const TimedPoint& b = *it;
   const TimedPoint& a = *(it - 1);
   if (b.t <= a.t) return b.p;
@@ -185,8 +186,10 @@ double minSeparation(const TimedPath& a, const TimedPath& b) {
   times.erase(std::unique(times.begin(), times.end()), times.end());
   double best = (positionAt(a, times.front()) - positionAt(b, times.front())).norm();
   for (std::size_t k = 0; k + 1 < times.size(); ++k) {
-    const geometry::LinearMotion ma{positionAt(a, times[k]), positionAt(a, times[k + 1]), times[k], times[k + 1]};
-    const geometry::LinearMotion mb{positionAt(b, times[k]), positionAt(b, times[k + 1]), times[k], times[k + 1]};
+    const geometry::LinearMotion ma{positionAt(a, times[k]), positionAt(a, times[k + 1]), times[k],
+                                    times[k + 1]};
+    const geometry::LinearMotion mb{positionAt(b, times[k]), positionAt(b, times[k + 1]), times[k],
+                                    times[k + 1]};
     best = std::min(best, geometry::closestApproach(ma, mb).distance);
   }
   return best;
@@ -200,8 +203,10 @@ TwoDiscCoordinator::TwoDiscCoordinator(CoordinationOptions options) : options_(o
     os << "coordination: options." << field << " = " << value << " (" << need << ")";
     throw CoordinationError(os.str());
   };
-  if (!(options_.max_speed > 0.0) || !std::isfinite(options_.max_speed)) fail("max_speed", options_.max_speed, "> 0");
-  if (!(options_.grid_step > 0.0) || !std::isfinite(options_.grid_step)) fail("grid_step", options_.grid_step, "> 0");
+  if (!(options_.max_speed > 0.0) || !std::isfinite(options_.max_speed))
+    fail("max_speed", options_.max_speed, "> 0");
+  if (!(options_.grid_step > 0.0) || !std::isfinite(options_.grid_step))
+    fail("grid_step", options_.grid_step, "> 0");
   if (options_.max_grid_nodes < 4) fail("max_grid_nodes", double(options_.max_grid_nodes), ">= 4");
   if (options_.refinements < 0) fail("refinements", options_.refinements, ">= 0");
   if (!(options_.separation_margin >= 0.0)) fail("separation_margin", options_.separation_margin, ">= 0");
@@ -226,7 +231,9 @@ std::vector<double> gridLines(const std::vector<double>& offsets, double total, 
   return lines;
 }
 
-double linf(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return std::max(b.x() - a.x(), b.y() - a.y()); }
+double linf(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::max(b.x() - a.x(), b.y() - a.y());
+}
 
 // Shortest monotone grid path by dynamic programming; empty when none exists.
 std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, const std::vector<double>& g0,
@@ -290,7 +297,8 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
 // Greedy shortcutting: from each kept vertex jump to the farthest later vertex that is
 // joined to it by a free straight diagram segment.
 // Stops early (returning the path unchanged) when `term` says stop.
-std::vector<Eigen::Vector2d> shortcut(const CoordinationDiagram& diagram, const std::vector<Eigen::Vector2d>& path,
+std::vector<Eigen::Vector2d> shortcut(const CoordinationDiagram& diagram,
+                                      const std::vector<Eigen::Vector2d>& path,
                                       const duet::Termination& term) {
   constexpr std::size_t kLookahead = 4000;
   std::vector<Eigen::Vector2d> out{path.front()};
@@ -314,7 +322,8 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
 }
 
 CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2>, 2>& paths,
-                                             const std::array<double, 2>& radii, const duet::Termination& term) const {
+                                             const std::array<double, 2>& radii,
+                                             const duet::Termination& term) const {
   for (int a = 0; a < 2; ++a) {
     if (!(radii[a] >= 0.0) || !std::isfinite(radii[a])) {
       std::ostringstream os;
@@ -387,7 +396,8 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     for (int a = 0; a < 2; ++a) {
       if (to[a] <= from[a]) continue;
       const std::vector<double>& off = diagram.breakpoints(a);
-      for (auto it = std::upper_bound(off.begin(), off.end(), from[a]); it != off.end() && *it < to[a]; ++it) {
+      for (auto it = std::upper_bound(off.begin(), off.end(), from[a]); it != off.end() && *it < to[a];
+           ++it) {
         cuts.push_back((*it - from[a]) / (to[a] - from[a]));
       }
     }

@@ -324,9 +324,8 @@ void bindModel(py::module_& m) {
       .def("__copy__", [](const Problem& p) { return p; })
       .def("__deepcopy__", [](const Problem& p, py::handle) { return p; })
       .def("__repr__", [](const Problem& p) {
-        return "Problem(" + std::string(duet::toString(p.domain)) + ", " +
-               std::to_string(p.objects.size()) + " objects, " +
-               std::to_string(p.obstacles.size() + p.blocks.size()) + " obstacles)";
+        return "Problem(" + std::string(duet::toString(p.domain)) + ", " + std::to_string(p.objects.size()) +
+               " objects, " + std::to_string(p.obstacles.size() + p.blocks.size()) + " obstacles)";
       });
 
   // ---- solutions -------------------------------------------------------------------------
@@ -345,8 +344,7 @@ void bindModel(py::module_& m) {
           [](core::ArmMotion& a, py::handle v) { a.path = toPath(v); });
 
   py::class_<Operation>(m, "Operation", "A transit or a transfer: kind, recorded cost, arms (two ArmMotion).")
-      .def_property_readonly("kind",
-                             [](const Operation& o) { return std::string(duet::toString(o.kind)); })
+      .def_property_readonly("kind", [](const Operation& o) { return std::string(duet::toString(o.kind)); })
       .def_readwrite("cost", &Operation::cost)
       .def_property_readonly("arms", [](py::object self) {
         Operation& o = self.cast<Operation&>();
@@ -359,8 +357,7 @@ void bindModel(py::module_& m) {
       m, "Solution",
       "A plan made concrete (duet.solution/1): operations with timed paths, costs, statistics.")
       .def_readwrite("method", &Solution::method)
-      .def_property_readonly("space",
-                             [](const Solution& s) { return std::string(duet::toString(s.space)); })
+      .def_property_readonly("space", [](const Solution& s) { return std::string(duet::toString(s.space)); })
       .def_property_readonly("status", [](const Solution& s) { return statusName(s.status); })
       .def_property(
           "cost", [](const Solution& s) { return floatOrNone(s.cost.has_value(), s.cost.value_or(0.0)); },

@@ -51,10 +51,9 @@ void bindSolve(py::module_& m) {
           "Eq. 4 cost of the plan (None without one)")
       .def_property_readonly("method", [](const SolveReport& r) { return r.result.method; })
       .def_property_readonly(
-          "evaluation",
-          [](const SolveReport& r) { return std::string(duet::toString(r.result.evaluation)); })
-      .def_property_readonly(
-          "space", [](const SolveReport& r) { return std::string(duet::toString(r.result.space)); })
+          "evaluation", [](const SolveReport& r) { return std::string(duet::toString(r.result.evaluation)); })
+      .def_property_readonly("space",
+                             [](const SolveReport& r) { return std::string(duet::toString(r.result.space)); })
       .def_property_readonly("planner", [](const SolveReport& r) { return r.planner; })
       .def_property_readonly(
           "queries", [](const SolveReport& r) { return r.result.planner_queries; },

@@ -25,15 +25,16 @@ geometry::Box3 blockBox(const core::Block& block) {
 
 geometry::ArmCollisionWorld kukaCollisionWorld(const core::Problem& problem,
                                                const geometry::ArmCollisionWorld::Options& options) {
-  if (problem.domain != core::Domain::kKuka || problem.arms.size() != static_cast<std::size_t>(core::kNumArms)) {
+  if (problem.domain != core::Domain::kKuka ||
+      problem.arms.size() != static_cast<std::size_t>(core::kNumArms)) {
     throw core::ModelError("kukaCollisionWorld: a kuka problem with two arms is required");
   }
   std::vector<geometry::Box3> boxes;
   for (const core::Block& b : problem.blocks) boxes.push_back(blockBox(b));
   return geometry::ArmCollisionWorld({kukaArm(problem.arms[0]), kukaArm(problem.arms[1])},
                                      Eigen::Vector2d(problem.table.min.x, problem.table.min.y),
-                                     Eigen::Vector2d(problem.table.max.x, problem.table.max.y), std::move(boxes),
-                                     options);
+                                     Eigen::Vector2d(problem.table.max.x, problem.table.max.y),
+                                     std::move(boxes), options);
 }
 
 Eigen::Isometry3d graspFrame(const core::Pose& pose, const std::array<double, 3>& size) {
@@ -70,7 +71,7 @@ KukaReachability::KukaReachability(const core::Problem& problem, const geometry:
     : arms_(problem.arms), world_(kukaCollisionWorld(problem)), ik_(ik) {}
 
 std::optional<Eigen::VectorXd> KukaReachability::grasp(int arm, const core::Pose& pose,
-                                                        const std::array<double, 3>& size) const {
+                                                       const std::array<double, 3>& size) const {
   const core::Point3 g = core::kukaGraspPoint(pose, size);
   const geometry::KukaArm& model = world_.arm(arm);
   const auto q = geometry::topDownIk(model, Eigen::Vector3d(g.x, g.y, g.z), pose.yaw.value_or(0.0),
@@ -89,13 +90,14 @@ bool KukaReachability::reachable(const core::Pose& pose, const std::array<double
   return any;
 }
 
-std::function<bool(const core::Problem&, const core::Pose&, const std::array<double, 3>&)> kukaReachabilityHook(
-    const geometry::IkOptions& ik) {
+std::function<bool(const core::Problem&, const core::Pose&, const std::array<double, 3>&)>
+kukaReachabilityHook(const geometry::IkOptions& ik) {
   auto state = std::make_shared<std::unique_ptr<KukaReachability>>();
-  return [state, ik](const core::Problem& problem, const core::Pose& pose, const std::array<double, 3>& size) {
-    if (!*state) *state = std::make_unique<KukaReachability>(problem, ik);
-    return (*state)->reachable(pose, size);
-  };
+  return
+      [state, ik](const core::Problem& problem, const core::Pose& pose, const std::array<double, 3>& size) {
+        if (!*state) *state = std::make_unique<KukaReachability>(problem, ik);
+        return (*state)->reachable(pose, size);
+      };
 }
 
 }  // namespace duet::scene

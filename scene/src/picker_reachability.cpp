@@ -27,7 +27,8 @@ bool PickerReachability::reachable(core::Point2 q) {
   return any;
 }
 
-std::function<bool(const core::Problem&, core::Point2)> pickerReachabilityHook(geometry::FreeSpaceOptions options) {
+std::function<bool(const core::Problem&, core::Point2)> pickerReachabilityHook(
+    geometry::FreeSpaceOptions options) {
   auto state = std::make_shared<std::unique_ptr<PickerReachability>>();
   return [state, options](const core::Problem& problem, core::Point2 q) {
     if (!*state) *state = std::make_unique<PickerReachability>(problem, options);

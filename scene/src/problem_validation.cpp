@@ -30,13 +30,15 @@ void validateBlocks(const core::Problem& problem, const std::string& file) {
         const double yaw = b.centre.yaw.value_or(0.0), c = std::cos(yaw), s = std::sin(yaw);
         const double dx = q.x - b.centre.x, dy = q.y - b.centre.y;
         const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-        const double ex = std::max(std::abs(lx) - 0.5 * b.size[0], 0.0), ey = std::max(std::abs(ly) - 0.5 * b.size[1], 0.0);
+        const double ex = std::max(std::abs(lx) - 0.5 * b.size[0], 0.0),
+                     ey = std::max(std::abs(ly) - 0.5 * b.size[1], 0.0);
         const double d = std::hypot(ex, ey);
         if (d < o.radius) {
           throw core::InputError(file, "/objects/" + std::to_string(i) + "/" + which,
-                                 "the " + std::string(which) + " footprint of object '" + o.name + "' meets block " +
-                                     std::to_string(k) + " (distance " + std::to_string(d) + " < footprint radius " +
-                                     std::to_string(o.radius) + ")",
+                                 "the " + std::string(which) + " footprint of object '" + o.name +
+                                     "' meets block " + std::to_string(k) + " (distance " +
+                                     std::to_string(d) + " < footprint radius " + std::to_string(o.radius) +
+                                     ")",
                                  "{x: " + std::to_string(q.x) + ", y: " + std::to_string(q.y) + "}");
         }
       }
@@ -44,7 +46,9 @@ void validateBlocks(const core::Problem& problem, const std::string& file) {
   }
 }
 
-std::string showPoint(double x, double y, double z) { return "[" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + "]"; }
+std::string showPoint(double x, double y, double z) {
+  return "[" + std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(z) + "]";
+}
 
 // Kuka: each arm's `home` is its tool point at its home joints (within 1 mm), and the
 // home configurations are free (table, blocks, self, the other arm).
@@ -57,10 +61,11 @@ void validateHomes(const core::Problem& problem, const std::string& file) {
     const double d = std::sqrt((t.x - a.home.x) * (t.x - a.home.x) + (t.y - a.home.y) * (t.y - a.home.y) +
                                (t.z - a.home.z) * (t.z - a.home.z));
     if (!(d <= 1e-3)) {
-      throw core::InputError(file, ptr + "/home",
-                             "arm '" + a.name + "' home is not the tool point at its home joints (the kinematics give " +
-                                 showPoint(t.x, t.y, t.z) + ", " + std::to_string(d) + " m away; tolerance 0.001 m)",
-                             showPoint(a.home.x, a.home.y, a.home.z));
+      throw core::InputError(
+          file, ptr + "/home",
+          "arm '" + a.name + "' home is not the tool point at its home joints (the kinematics give " +
+              showPoint(t.x, t.y, t.z) + ", " + std::to_string(d) + " m away; tolerance 0.001 m)",
+          showPoint(a.home.x, a.home.y, a.home.z));
     }
     if (!world.armFree(k, jointVector(a.home_joints))) {
       throw core::InputError(file, ptr + "/home_joints",
@@ -91,8 +96,8 @@ void validateProblemGeometry(const core::Problem& problem, const std::string& fi
         if (d < o.radius || (o.radius == 0.0 && d == 0.0)) {
           throw core::InputError(file, "/objects/" + std::to_string(i) + "/" + which,
                                  "the " + std::string(which) + " footprint of object '" + o.name +
-                                     "' meets obstacle " + std::to_string(k) + " (distance " + std::to_string(d) +
-                                     " < radius " + std::to_string(o.radius) + ")",
+                                     "' meets obstacle " + std::to_string(k) + " (distance " +
+                                     std::to_string(d) + " < radius " + std::to_string(o.radius) + ")",
                                  "[" + std::to_string(q.x) + ", " + std::to_string(q.y) + "]");
         }
       }

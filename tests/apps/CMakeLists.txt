@@ -2,6 +2,7 @@ add_executable(apps_tests
   cli_test.cpp
   lp_cli_test.cpp
   solve_test.cpp
+  smooth_cli_test.cpp
   kuka_cli_test.cpp
   interrupt_cli_test.cpp
   status_line_test.cpp

@@ -67,7 +67,7 @@ TEST_CASE("cli: --version and --help of every subcommand", "[apps][cli]") {
     CHECK(h.code == 0);
     CHECK(has(h.out, "Usage"));
   }
-  CHECK(s.duet("").code == 2);           // a subcommand is required
+  CHECK(s.duet("").code == 2);  // a subcommand is required
   CHECK(s.duet("frobnicate").code == 2);
 }
 
@@ -119,7 +119,8 @@ TEST_CASE("check mutant: [alternation] the final transit home is missing", "[app
   expectRule("alternation", [](Json& m) { m["operations"].erase(8); });
 }
 TEST_CASE("check mutant: [idle-at-home] the idle right arm is not at home", "[apps][check]") {
-  expectRule("idle-at-home", [](Json& m) { m["operations"][5]["arms"][1]["path"] = Json::parse("[[0, 1.05, 0.5]]"); });
+  expectRule("idle-at-home",
+             [](Json& m) { m["operations"][5]["arms"][1]["path"] = Json::parse("[[0, 1.05, 0.5]]"); });
 }
 TEST_CASE("check mutant: [path-endpoints] transit 0 stops next to a's start", "[apps][check]") {
   expectRule("path-endpoints", [](Json& m) { m["operations"][0]["arms"][0]["path"][1][1] = 0.12; });
@@ -140,8 +141,10 @@ TEST_CASE("check mutant: [arm-collision] the right arm detours past the waiting 
     m["operations"][1]["arms"][1]["path"] = Json::parse("[[0, 0.9, 0.2], [0.4, 0.32, 0.3], [0.8, 0.7, 0.3]]");
   });
 }
-TEST_CASE("check mutant: [obstacle-collision] the detour of transit 2 crosses the obstacle", "[apps][check]") {
-  expectRule("obstacle-collision", [](Json& m) { m["operations"][2]["arms"][0]["path"][1] = Json::parse("[0.3, 0.5, 0.5]"); });
+TEST_CASE("check mutant: [obstacle-collision] the detour of transit 2 crosses the obstacle",
+          "[apps][check]") {
+  expectRule("obstacle-collision",
+             [](Json& m) { m["operations"][2]["arms"][0]["path"][1] = Json::parse("[0.3, 0.5, 0.5]"); });
 }
 TEST_CASE("check mutant: [timing] time goes backwards", "[apps][check]") {
   expectRule("timing", [](Json& m) { m["operations"][1]["arms"][1]["path"][1][0] = -1.0; });
@@ -149,7 +152,8 @@ TEST_CASE("check mutant: [timing] time goes backwards", "[apps][check]") {
 TEST_CASE("check mutant: [space] two half-idle transfers are not paired for even n", "[apps][check]") {
   expectRule("space", [](Json& m) { m["space"] = "paired"; });
 }
-TEST_CASE("check mutant: [status] a no_plan or empty time_limit solution has no plan to check", "[apps][check]") {
+TEST_CASE("check mutant: [status] a no_plan or empty time_limit solution has no plan to check",
+          "[apps][check]") {
   expectRule("status", [](Json& m) { m["status"] = "no_plan"; });
   expectRule("status", [](Json& m) {
     m["status"] = "time_limit";
@@ -160,7 +164,8 @@ TEST_CASE("check mutant: [status] a no_plan or empty time_limit solution has no 
     m["operations"] = Json::array();
   });
 }
-TEST_CASE("check: a solution that records another problem's digest gets a note, not a violation", "[apps][check]") {
+TEST_CASE("check: a solution that records another problem's digest gets a note, not a violation",
+          "[apps][check]") {
   Scratch s;
   Json m = example("picker-6.solution.json");
   m["problem_sha256"] = std::string(64, '0');
@@ -187,18 +192,21 @@ TEST_CASE("check mutant: [reach] the left arm no longer reaches a", "[apps][chec
   // so the problem itself is valid.
   Json limited = example("picker-6.json");
   limited["arms"][0]["reach"] = Json::parse(R"({"min": [0.15, 0], "max": [1, 1]})");
-  expectRule("reach", [](Json&) {}, limited);
+  expectRule(
+      "reach", [](Json&) {}, limited);
 }
 
 TEST_CASE("cli: a lone arm collision is found exactly, not by sampling", "[apps][check]") {
   // The right arm detours below the line the left arm crawls along; the closest moment
   // is not a waypoint time of either path, so only an exact computation sees it.
   Scratch s;
-  const Json problem = Json::parse(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
+  const Json problem =
+      Json::parse(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
     "arms": [{"name": "l", "home": [-0.1, 0.5], "radius": 0.01}, {"name": "r", "home": [1.1, 0.5], "radius": 0.01}],
     "objects": [{"name": "x", "start": [0.2, 0.5], "goal": [0.3, 0.5]}, {"name": "y", "start": [0.8, 0.5], "goal": [0.7, 0.5]}]})");
   auto solution = [](double y_offset) {
-    Json s = Json::parse(R"({"format": "duet.solution/1", "method": "hand", "space": "paired", "status": "solved", "cost": 0,
+    Json s = Json::parse(
+        R"({"format": "duet.solution/1", "method": "hand", "space": "paired", "status": "solved", "cost": 0,
       "operations": [
        {"kind": "transit", "cost": 0, "arms": [{"path": [[0, -0.1, 0.5], [1, 0.2, 0.5]]}, {"path": [[0, 1.1, 0.5], [1, 0.8, 0.5]]}]},
        {"kind": "transfer", "cost": 0, "arms": [{"object": "x", "path": [[0, 0.2, 0.5], [3, 0.3, 0.5]]},
@@ -258,7 +266,8 @@ void expectSolutionError(std::initializer_list<std::string> parts, Mutate mutate
 
 TEST_CASE("reader: malformed JSON names line and column", "[apps][reader]") {
   Scratch s;
-  const fs::path pf = s.write("broken.json", std::string("{\n  \"format\": \"duet.problem/1\",\n  \"domain\" \"picker\"\n}\n"));
+  const fs::path pf = s.write(
+      "broken.json", std::string("{\n  \"format\": \"duet.problem/1\",\n  \"domain\" \"picker\"\n}\n"));
   const Run r = s.duet("check " + q(pf) + " " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json"));
   requireBadInput(r);
   CHECK(has(r.err, "broken.json"));
@@ -266,17 +275,20 @@ TEST_CASE("reader: malformed JSON names line and column", "[apps][reader]") {
   CHECK(has(r.err, "column"));
 }
 TEST_CASE("reader: unknown format version", "[apps][reader]") {
-  expectProblemError({"/format", "duet.problem/2", "version"}, [](Json& m) { m["format"] = "duet.problem/2"; });
+  expectProblemError({"/format", "duet.problem/2", "version"},
+                     [](Json& m) { m["format"] = "duet.problem/2"; });
 }
 TEST_CASE("reader: missing field", "[apps][reader]") {
   expectProblemError({"/arms/0/radius", "missing"}, [](Json& m) { m["arms"][0].erase("radius"); });
   expectProblemError({"/objects", "missing"}, [](Json& m) { m.erase("objects"); });
 }
 TEST_CASE("reader: extra field", "[apps][reader]") {
-  expectProblemError({"/objects/0/colour", "unknown field"}, [](Json& m) { m["objects"][0]["colour"] = "red"; });
+  expectProblemError({"/objects/0/colour", "unknown field"},
+                     [](Json& m) { m["objects"][0]["colour"] = "red"; });
 }
 TEST_CASE("reader: mistyped field", "[apps][reader]") {
-  expectProblemError({"/objects/1/radius", "expected a number", "\"big\""}, [](Json& m) { m["objects"][1]["radius"] = "big"; });
+  expectProblemError({"/objects/1/radius", "expected a number", "\"big\""},
+                     [](Json& m) { m["objects"][1]["radius"] = "big"; });
   expectProblemError({"/obstacles/0/polygon", "3 vertices"},
                      [](Json& m) { m["obstacles"][0]["polygon"] = Json::parse("[[0, 0], [1, 1]]"); });
 }
@@ -290,28 +302,39 @@ TEST_CASE("reader: non-finite number", "[apps][reader]") {
   CHECK(has(r.err, "1e999"));
 }
 TEST_CASE("reader: negative radius", "[apps][reader]") {
-  expectProblemError({"/objects/2/radius", "negative", "-0.01"}, [](Json& m) { m["objects"][2]["radius"] = -0.01; });
+  expectProblemError({"/objects/2/radius", "negative", "-0.01"},
+                     [](Json& m) { m["objects"][2]["radius"] = -0.01; });
 }
 TEST_CASE("reader: duplicate names", "[apps][reader]") {
-  expectProblemError({"/objects/3/name", "duplicate", "\"a\""}, [](Json& m) { m["objects"][3]["name"] = "a"; });
+  expectProblemError({"/objects/3/name", "duplicate", "\"a\""},
+                     [](Json& m) { m["objects"][3]["name"] = "a"; });
   expectProblemError({"/arms/1/name", "duplicate"}, [](Json& m) { m["arms"][1]["name"] = "left"; });
 }
 TEST_CASE("reader: object outside the table", "[apps][reader]") {
-  expectProblemError({"/objects/0/start", "'a'", "not inside the table"},
-                     [](Json& m) { m["objects"][0]["start"] = Json::array({1.5, 0.2}); });
+  expectProblemError({"/objects/0/start", "'a'", "not inside the table"}, [](Json& m) {
+    m["objects"][0]["start"] = Json::array({1.5, 0.2});
+  });
   // Centre on the table, footprint (r = 0.02) not.
-  expectProblemError({"/objects/0/start", "'a'", "table"}, [](Json& m) { m["objects"][0]["start"] = Json::array({0.005, 0.2}); });
+  expectProblemError({"/objects/0/start", "'a'", "table"}, [](Json& m) {
+    m["objects"][0]["start"] = Json::array({0.005, 0.2});
+  });
 }
 TEST_CASE("reader: object inside an obstacle", "[apps][reader]") {
-  expectProblemError({"/objects/0/goal", "'a'", "obstacle"}, [](Json& m) { m["objects"][0]["goal"] = Json::array({0.5, 0.5}); });
+  expectProblemError({"/objects/0/goal", "'a'", "obstacle"}, [](Json& m) {
+    m["objects"][0]["goal"] = Json::array({0.5, 0.5});
+  });
   // Centre outside, footprint overlapping the obstacle's edge x = 0.45.
-  expectProblemError({"/objects/0/goal", "'a'", "obstacle"}, [](Json& m) { m["objects"][0]["goal"] = Json::array({0.44, 0.5}); });
+  expectProblemError({"/objects/0/goal", "'a'", "obstacle"}, [](Json& m) {
+    m["objects"][0]["goal"] = Json::array({0.44, 0.5});
+  });
 }
 TEST_CASE("reader: overlapping footprints (not monotone) name both objects", "[apps][reader]") {
-  expectProblemError({"/objects/1/start", "'a'", "'b'", "monotone"},
-                     [](Json& m) { m["objects"][1]["start"] = Json::array({0.12, 0.21}); });  // b's start on a's start
-  expectProblemError({"/objects/4/goal", "'e'", "'c'", "goal footprint"},
-                     [](Json& m) { m["objects"][4]["goal"] = Json::array({0.31, 0.69}); });  // e's goal on c's goal
+  expectProblemError({"/objects/1/start", "'a'", "'b'", "monotone"}, [](Json& m) {
+    m["objects"][1]["start"] = Json::array({0.12, 0.21});
+  });  // b's start on a's start
+  expectProblemError({"/objects/4/goal", "'e'", "'c'", "goal footprint"}, [](Json& m) {
+    m["objects"][4]["goal"] = Json::array({0.31, 0.69});
+  });  // e's goal on c's goal
 }
 TEST_CASE("reader: an object that no arm reaches is named", "[apps][reader]") {
   expectProblemError({"/objects/4", "'e'", "no arm"}, [](Json& m) {
@@ -343,7 +366,8 @@ TEST_CASE("reader: solution format version, waypoint shape, object fields, space
   expectSolutionError({"/format", "version"}, [](Json& m) { m["format"] = "duet.solution/9"; });
   expectSolutionError({"/operations/0/arms/0/path/1", "[t, x, y]"},
                       [](Json& m) { m["operations"][0]["arms"][0]["path"][1] = Json::parse("[0.3, 0.1]"); });
-  expectSolutionError({"/operations/1/arms/1/object", "missing"}, [](Json& m) { m["operations"][1]["arms"][1].erase("object"); });
+  expectSolutionError({"/operations/1/arms/1/object", "missing"},
+                      [](Json& m) { m["operations"][1]["arms"][1].erase("object"); });
   expectSolutionError({"/operations/0/arms/0/object", "unknown field"},
                       [](Json& m) { m["operations"][0]["arms"][0]["object"] = "a"; });
   expectSolutionError({"/space"}, [](Json& m) { m["space"] = "anything"; });
@@ -364,7 +388,8 @@ TEST_CASE("cli: zero objects is valid (the plan is empty)", "[apps][check]") {
 
 TEST_CASE("cli: duet generate is deterministic and writes atomically", "[apps][generate]") {
   Scratch s;
-  const Run a = s.duet("generate picker --objects 8 --seed 2026 --obstacles 2 --pick-drop 0.05 --split-reach");
+  const Run a =
+      s.duet("generate picker --objects 8 --seed 2026 --obstacles 2 --pick-drop 0.05 --split-reach");
   REQUIRE(a.code == 0);
   CHECK(a.out == slurp(fs::path(DUET_TEST_DATA_DIR) / "picker-n8-s2026.json"));  // golden
   const Run b = s.duet("generate picker -n 8 -s 2026 --obstacles 2 --pick-drop 0.05 --split-reach --out " +
@@ -373,11 +398,13 @@ TEST_CASE("cli: duet generate is deterministic and writes atomically", "[apps][g
   CHECK(b.out.empty());
   CHECK(slurp(s.path("g.json")) == a.out);
   // Too crowded: exit 2, one message, and no file written.
-  const Run c = s.duet("generate picker -n 5000 -s 1 --object-radius 0.05 --out " + q(s.path("crowded.json")));
+  const Run c =
+      s.duet("generate picker -n 5000 -s 1 --object-radius 0.05 --out " + q(s.path("crowded.json")));
   requireBadInput(c);
   CHECK(has(c.err, "too crowded"));
   CHECK_FALSE(fs::exists(s.path("crowded.json")));
-  for (const auto& e : fs::directory_iterator(s.path(""))) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  for (const auto& e : fs::directory_iterator(s.path("")))
+    CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
   // Bad option values are rejected by the command line parser with exit 2.
   CHECK(s.duet("generate picker -n -3 -s 1").code == 2);
 }
@@ -386,7 +413,8 @@ TEST_CASE("cli: duet render writes both files, and nothing on bad input", "[apps
   Scratch s;
   const std::string prob = q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.json");
   const std::string sol = q(fs::path(DUET_EXAMPLES_DIR) / "picker-6.solution.json");
-  const Run ok = s.duet("render " + prob + " " + sol + " --svg " + q(s.path("a.svg")) + " --html " + q(s.path("a.html")));
+  const Run ok = s.duet("render " + prob + " " + sol + " --svg " + q(s.path("a.svg")) + " --html " +
+                        q(s.path("a.html")));
   INFO(ok.err);
   REQUIRE(ok.code == 0);
   CHECK(has(slurp(s.path("a.svg")), "<svg"));
@@ -394,17 +422,19 @@ TEST_CASE("cli: duet render writes both files, and nothing on bad input", "[apps
   // Nothing requested: exit 2.
   requireBadInput(s.duet("render " + prob + " " + sol));
   // A solution that does not belong to the problem (unknown object names): exit 2, no file.
-  const Run bad = s.duet("render " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-24.json") + " " + sol + " --svg " +
-                         q(s.path("b.svg")));
+  const Run bad = s.duet("render " + q(fs::path(DUET_EXAMPLES_DIR) / "picker-24.json") + " " + sol +
+                         " --svg " + q(s.path("b.svg")));
   requireBadInput(bad);
   CHECK_FALSE(fs::exists(s.path("b.svg")));
   // A waypoint that is not a planar configuration: exit 2 naming the operation, no file.
   Json broken = example("picker-6.solution.json");
   broken["operations"][1]["arms"][0]["path"][0] = Json::array({0.0, 0.1});
-  const Run wp = s.duet("render " + prob + " " + q(s.write("broken.json", broken)) + " --svg " + q(s.path("c.svg")));
+  const Run wp =
+      s.duet("render " + prob + " " + q(s.write("broken.json", broken)) + " --svg " + q(s.path("c.svg")));
   requireBadInput(wp);
   CHECK_FALSE(fs::exists(s.path("c.svg")));
-  CHECK(s.duet("render " + prob + " " + q(s.path("missing.json")) + " --svg " + q(s.path("d.svg"))).code == 2);
+  CHECK(s.duet("render " + prob + " " + q(s.path("missing.json")) + " --svg " + q(s.path("d.svg"))).code ==
+        2);
 }
 
 TEST_CASE("cli: bundled examples are valid problems", "[apps][examples]") {
@@ -412,8 +442,10 @@ TEST_CASE("cli: bundled examples are valid problems", "[apps][examples]") {
   for (const auto& entry : fs::directory_iterator(DUET_EXAMPLES_DIR)) {
     const std::string name = entry.path().filename().string();
     if (name.find(".solution.") != std::string::npos || entry.path().extension() != ".json") continue;
-    // Check the problem against an empty "time_limit" solution: exit 1 ([status]) means the problem read fine.
-    const fs::path sf = s.write("none.json", std::string(R"({"format": "duet.solution/1", "method": "none", "space": "general",
+    // Check the problem against an empty "time_limit" solution: exit 1 ([status]) means the problem read
+    // fine.
+    const fs::path sf = s.write(
+        "none.json", std::string(R"({"format": "duet.solution/1", "method": "none", "space": "general",
                                                                "status": "time_limit", "operations": []})"));
     const Run r = s.duet("check --brief " + q(entry.path()) + " " + q(sf));
     INFO(name << ": " << r.err);

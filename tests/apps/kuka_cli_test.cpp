@@ -20,7 +20,8 @@ namespace {
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 }  // namespace
 
-TEST_CASE("kuka cli: generate is deterministic and the bundled example is its output", "[apps][generate][kuka]") {
+TEST_CASE("kuka cli: generate is deterministic and the bundled example is its output",
+          "[apps][generate][kuka]") {
   Scratch s;
   const Run a = s.duet("generate kuka -n 4 --seed 1");
   INFO(a.err);
@@ -55,7 +56,8 @@ TEST_CASE("kuka cli: bad generator options are reported once", "[apps][generate]
   CHECK(s.duet("generate kuka --help").code == 0);
 }
 
-TEST_CASE("kuka cli: a home that is not the tool point at the home joints is refused", "[apps][check][kuka]") {
+TEST_CASE("kuka cli: a home that is not the tool point at the home joints is refused",
+          "[apps][check][kuka]") {
   Scratch s;
   auto doc = nlohmann::ordered_json::parse(slurp(fs::path(DUET_EXAMPLES_DIR) / "kuka-4.json"));
   doc["arms"][1]["home"][2] = doc["arms"][1]["home"][2].get<double>() - 0.05;

@@ -22,7 +22,8 @@ namespace {
 
 // A top-down configuration of arm k with the tool `lift` metres above the grasp point
 // of the cuboid at `pose`, seeded at `seed`.
-Eigen::VectorXd ik(const core::Problem& p, int k, const core::Pose& pose, double lift, const Eigen::VectorXd& seed) {
+Eigen::VectorXd ik(const core::Problem& p, int k, const core::Pose& pose, double lift,
+                   const Eigen::VectorXd& seed) {
   const core::Object& o = p.objects[static_cast<std::size_t>(k)];
   const core::Point3 g = core::kukaGraspPoint(pose, o.size);
   const geometry::KukaArm arm = scene::kukaArm(p.arms[static_cast<std::size_t>(k)]);
@@ -31,7 +32,9 @@ Eigen::VectorXd ik(const core::Problem& p, int k, const core::Pose& pose, double
   return *q;
 }
 
-std::vector<double> toStd(const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
+std::vector<double> toStd(const Eigen::VectorXd& q) {
+  return std::vector<double>(q.data(), q.data() + q.size());
+}
 
 // A path through the configurations at unit joint speed (t = cumulative joint distance).
 std::vector<core::Waypoint> pathThrough(const std::vector<Eigen::VectorXd>& qs) {
@@ -93,7 +96,8 @@ HandPlan handPlan(const core::Problem& p) {
 
 std::string listed(const check::CheckReport& r) {
   std::string s;
-  for (const check::Violation& v : r.violations) s += "op " + std::to_string(v.operation) + " [" + v.rule + "] " + v.message + "\n";
+  for (const check::Violation& v : r.violations)
+    s += "op " + std::to_string(v.operation) + " [" + v.rule + "] " + v.message + "\n";
   return s;
 }
 
@@ -164,14 +168,16 @@ TEST_CASE("kuka check: broken plans name the rule, the operation and the arm", "
     const Eigen::VectorXd left_q = 0.5 * (h.transfer[0][1] + h.transfer[0][2]);
     REQUIRE(left[2].t > left[1].t);
     const Eigen::Vector3d c = scene::kukaArm(p.arms[0]).tool(left_q).translation();
-    const auto reach_over = geometry::topDownIk(scene::kukaArm(p.arms[1]), c, 0.0, scene::jointVector(right[1].q));
+    const auto reach_over =
+        geometry::topDownIk(scene::kukaArm(p.arms[1]), c, 0.0, scene::jointVector(right[1].q));
     REQUIRE(reach_over.has_value());
     // Right arm's path: grasp, lift, the reach-over at time t, then the rest, later.
     std::vector<core::Waypoint> changed{right[0], right[1]};
     changed.push_back({std::max(t, right[1].t), toStd(*reach_over)});
     for (std::size_t j = 2; j < right.size(); ++j) {
-      changed.push_back({changed.back().t + (scene::jointVector(right[j].q) - scene::jointVector(changed.back().q)).norm(),
-                         right[j].q});
+      changed.push_back(
+          {changed.back().t + (scene::jointVector(right[j].q) - scene::jointVector(changed.back().q)).norm(),
+           right[j].q});
     }
     right = changed;
     recost(p, s);

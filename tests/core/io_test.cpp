@@ -52,7 +52,8 @@ TEST_CASE("io: errors carry file, pointer and value", "[core][io]") {
   try {
     parseProblem(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
       "arms": [{"name": "a", "home": [0, 0], "radius": 0}, {"name": "b", "home": [1, 1], "radius": -0.5}],
-      "objects": []})", "f.json");
+      "objects": []})",
+                 "f.json");
     FAIL("no exception");
   } catch (const InputError& e) {
     CHECK(e.file() == "f.json");
@@ -63,18 +64,21 @@ TEST_CASE("io: errors carry file, pointer and value", "[core][io]") {
 }
 
 TEST_CASE("io: zero objects is a valid problem with an empty plan", "[core][io]") {
-  const Problem p = parseProblem(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
+  const Problem p = parseProblem(
+      R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
       "arms": [{"name": "a", "home": [0, 0], "radius": 0}, {"name": "b", "home": [1, 1], "radius": 0}], "objects": []})");
   CHECK(p.numObjects() == 0);
   const Solution s = parseSolution(R"({"format": "duet.solution/1", "method": "none", "space": "paired",
-      "status": "solved", "cost": 0, "operations": []})", p);
+      "status": "solved", "cost": 0, "operations": []})",
+                                   p);
   CHECK(s.operations.empty());
   CHECK(planOf(s).numOperations() == 0);
 }
 
 TEST_CASE("io: solution round trip", "[core][io]") {
   const Problem p = parseProblem(kFormatExample);
-  const char* text = R"({"format": "duet.solution/1", "method": "tom", "space": "paired", "status": "solved", "cost": 3.52,
+  const char* text =
+      R"({"format": "duet.solution/1", "method": "tom", "space": "paired", "status": "solved", "cost": 3.52,
     "operations": [
       {"kind": "transit",  "cost": 0.61, "arms": [{"path": [[0, -0.1, 0.5], [0.61, 0.1, 0.2]]}, {"path": [[0, 1.1, 0.5], [0.4, 0.8, 0.7]]}]},
       {"kind": "transfer", "cost": 0.63, "arms": [{"object": "o0", "path": [[0, 0.1, 0.2], [0.63, 0.7, 0.3]]}, {"object": null, "path": [[0, 1.1, 0.5]]}]}],
@@ -105,7 +109,8 @@ TEST_CASE("io: the problem digest follows the content, not the layout", "[core][
 
 TEST_CASE("io: a malformed problem_sha256 is refused with its pointer", "[core][io]") {
   const Problem p = parseProblem(kFormatExample);
-  const char* text = R"({"format": "duet.solution/1", "problem_sha256": "xyz", "method": "tom", "space": "paired",
+  const char* text =
+      R"({"format": "duet.solution/1", "problem_sha256": "xyz", "method": "tom", "space": "paired",
     "status": "no_plan", "operations": []})";
   try {
     (void)parseSolution(text, p);

@@ -184,7 +184,8 @@ TEST_CASE("kuka io: validation errors name the pointer and the value", "[core][i
   }
   {
     // A picker file has no blocks.
-    J d = J::parse(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
+    J d =
+        J::parse(R"({"format": "duet.problem/1", "domain": "picker", "table": {"min": [0, 0], "max": [1, 1]},
       "arms": [{"name": "a", "home": [0, 0], "radius": 0}, {"name": "b", "home": [1, 1], "radius": 0}],
       "objects": [], "blocks": []})");
     expectError(d, "/blocks", "unknown field");
@@ -205,7 +206,8 @@ TEST_CASE("kuka io: validation errors name the pointer and the value", "[core][i
 
 TEST_CASE("kuka io: 7-joint waypoints in solutions", "[core][io][kuka]") {
   const Problem p = parseProblem(kKukaExample);
-  const char* text = R"({"format": "duet.solution/1", "method": "hand", "space": "general", "status": "solved", "cost": 1,
+  const char* text =
+      R"({"format": "duet.solution/1", "method": "hand", "space": "general", "status": "solved", "cost": 1,
     "operations": [{"kind": "transit", "cost": 1, "arms": [
       {"path": [[0, 0, 0, 0, 0, 0, 0, 0], [1, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7]]},
       {"path": [[0, 0.5, -1.0, 0, 1.2, 0, -0.3, 3.0]]}]}]})";
@@ -214,7 +216,8 @@ TEST_CASE("kuka io: 7-joint waypoints in solutions", "[core][io][kuka]") {
   REQUIRE(s.operations[0].arms[0].path.size() == 2);
   CHECK(s.operations[0].arms[0].path[1].q.size() == 7);
   CHECK(s.operations[0].arms[0].path[1].q[6] == 0.7);
-  CHECK(arcLength(s.operations[0].arms[0].path) == Approx(std::sqrt(0.01 + 0.04 + 0.09 + 0.16 + 0.25 + 0.36 + 0.49)));
+  CHECK(arcLength(s.operations[0].arms[0].path) ==
+        Approx(std::sqrt(0.01 + 0.04 + 0.09 + 0.16 + 0.25 + 0.36 + 0.49)));
   const std::string canon = formatSolution(s, p);
   CHECK(formatSolution(parseSolution(canon, p), p) == canon);
   // A picker-shaped waypoint is refused with the Kuka shape named.
@@ -255,7 +258,8 @@ bool rectangleInside(double a, double b, double h, double inner, double outer) {
 
 }  // namespace
 
-TEST_CASE("kuka generator: the placement rectangle is the largest centred one (brute force)", "[core][generator][kuka]") {
+TEST_CASE("kuka generator: the placement rectangle is the largest centred one (brute force)",
+          "[core][generator][kuka]") {
   struct Case {
     double d, inner, outer;
   };
@@ -282,8 +286,8 @@ TEST_CASE("kuka generator: the placement rectangle is the largest centred one (b
     CHECK(4.0 * a * b >= best * (1.0 - 1e-3));
     CHECK(4.0 * a * b <= best * (1.0 + 1e-3));
   }
-  CHECK_THROWS_AS(kukaPlacementRectangle(1.1, 0.6, 0.7), ModelError);   // inner >= d/2
-  CHECK_THROWS_AS(kukaPlacementRectangle(1.1, 0.2, 0.5), ModelError);   // outer <= d/2
+  CHECK_THROWS_AS(kukaPlacementRectangle(1.1, 0.6, 0.7), ModelError);  // inner >= d/2
+  CHECK_THROWS_AS(kukaPlacementRectangle(1.1, 0.2, 0.5), ModelError);  // outer <= d/2
   CHECK_THROWS_AS(kukaPlacementRectangle(-1.0, 0.2, 0.5), ModelError);
 }
 
@@ -301,7 +305,8 @@ TEST_CASE("kuka generator: golden file for one seed", "[core][generator][kuka]")
   CHECK(formatProblem(generateKuka(o)) != text);
 }
 
-TEST_CASE("kuka generator: instances pass the reader, lie in the rectangle, keep off blocks", "[core][generator][kuka]") {
+TEST_CASE("kuka generator: instances pass the reader, lie in the rectangle, keep off blocks",
+          "[core][generator][kuka]") {
   const Box2 rect = kukaPlacementRectangle(1.1, 0.40, 0.70);
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     KukaGeneratorOptions o = options(static_cast<int>(seed % 5), seed);
@@ -329,7 +334,8 @@ TEST_CASE("kuka generator: instances pass the reader, lie in the rectangle, keep
     for (const Block& b : p.blocks) {
       CHECK(b.centre.z == 0.5 * b.size[2]);  // standing on the table
       // Off the placement rectangle: the rectangle's nearest point is outside the footprint circle.
-      const double nx = std::clamp(b.centre.x, rect.min.x, rect.max.x), ny = std::clamp(b.centre.y, rect.min.y, rect.max.y);
+      const double nx = std::clamp(b.centre.x, rect.min.x, rect.max.x),
+                   ny = std::clamp(b.centre.y, rect.min.y, rect.max.y);
       CHECK(std::hypot(b.centre.x - nx, b.centre.y - ny) >= 0.5 * std::hypot(b.size[0], b.size[1]));
     }
     const std::string text = formatProblem(p);

@@ -47,9 +47,12 @@ TEST_CASE("Min-weight perfect matching equals brute force on random graphs", "[c
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         double w = 0.0;
-        if (kind == 0) w = static_cast<double>(rng() % 4);
-        else if (kind == 2 && u(rng) < 0.3) w = 1e9 + u(rng);
-        else w = 100.0 * u(rng);
+        if (kind == 0)
+          w = static_cast<double>(rng() % 4);
+        else if (kind == 2 && u(rng) < 0.3)
+          w = 1e9 + u(rng);
+        else
+          w = 100.0 * u(rng);
         if (u(rng) < missing) w = kInf;
         c[static_cast<std::size_t>(i * n + j)] = c[static_cast<std::size_t>(j * n + i)] = w;
       }
@@ -87,7 +90,8 @@ TEST_CASE("Min-weight perfect matching: edge cases and misuse", "[core][matching
   CHECK(two.mate == std::vector<int>{1, 0});
   CHECK(MinWeightPerfectMatching::solve(2, {0, kInf, kInf, 0}).status == MatchingStatus::kInfeasible);
   // Negative costs are allowed.
-  CHECK(MinWeightPerfectMatching::solve(4, {0, -1, 3, 3, -1, 0, 3, 3, 3, 3, 0, -2, 3, 3, -2, 0}).cost == -3.0);
+  CHECK(MinWeightPerfectMatching::solve(4, {0, -1, 3, 3, -1, 0, 3, 3, 3, 3, 0, -2, 3, 3, -2, 0}).cost ==
+        -3.0);
   CHECK_THROWS_AS(MinWeightPerfectMatching::solve(3, std::vector<double>(9, 1.0)), MatchingError);
   CHECK_THROWS_AS(MinWeightPerfectMatching::solve(2, {0, 1, 1}), MatchingError);
   CHECK_THROWS_AS(MinWeightPerfectMatching::solve(2, {0, 1, 2, 0}), MatchingError);

@@ -106,13 +106,14 @@ TEST_CASE("plan: spaces and defects", "[core][plan]") {
   CHECK(planDefect(p, general, PlanSpace::kPaired));
   CHECK_FALSE(planDefect(p, general, PlanSpace::kGeneral));
   CHECK(planDefect(p, Plan{{Transfer{{0, 1}}}}, PlanSpace::kGeneral)->find("'C'") != std::string::npos);
-  CHECK(planDefect(p, Plan{{Transfer{{0, 1}}, Transfer{{0, 2}}}}, PlanSpace::kGeneral)->find("twice") != std::string::npos);
+  CHECK(planDefect(p, Plan{{Transfer{{0, 1}}, Transfer{{0, 2}}}}, PlanSpace::kGeneral)->find("twice") !=
+        std::string::npos);
   CHECK(planDefect(p, Plan{{Transfer{{0, 1}}, Transfer{{2, kIdle}}, Transfer{}}}, PlanSpace::kGeneral)
             ->find("both arms idle") != std::string::npos);
   Problem limited = p;
   limited.arms[0].reach.box = Box2{{0, 0}, {5, 10}};  // left cannot reach C (x = 6)
-  CHECK(planDefect(limited, Plan{{Transfer{{0, 1}}, Transfer{{2, kIdle}}}}, PlanSpace::kPaired)->find("does not reach") !=
-        std::string::npos);
+  CHECK(planDefect(limited, Plan{{Transfer{{0, 1}}, Transfer{{2, kIdle}}}}, PlanSpace::kPaired)
+            ->find("does not reach") != std::string::npos);
   CHECK_FALSE(planDefect(limited, Plan{{Transfer{{0, 1}}, Transfer{{kIdle, 2}}}}, PlanSpace::kPaired));
   CHECK_THROWS_AS(planDefect(p, Plan{{Transfer{{7, 1}}}}, PlanSpace::kGeneral), ModelError);
 }

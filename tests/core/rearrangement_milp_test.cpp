@@ -42,7 +42,8 @@ TEST_CASE("lazy MILP with 20% of the motions failing", "[core][milp][lazy]") {
       for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
         if (core::spaceInfeasibility(p, space)) continue;
         INFO("n = " << n << ", seed " << seed << ", " << duet::toString(space));
-        const test::FailingOracle::Options fo{.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)};
+        const test::FailingOracle::Options fo{.random_fraction = 0.2,
+                                              .seed = seed * 31 + static_cast<std::uint64_t>(n)};
         test::FailingOracle ref_oracle(p, fo);
         const Outcome ref = run(p, "exhaustive", space, core::Evaluation::kEager, &ref_oracle);
         test::FailingOracle oracle(p, fo);
@@ -73,7 +74,8 @@ TEST_CASE("the compact MTZ model has the same optimum", "[core][milp]") {
         INFO("n = " << n << ", seed " << seed << ", " << duet::toString(space));
         core::StraightLineOracle oracle(p);
         core::MotionCosts costs(oracle, core::CostMode::kPlanned);
-        const core::RearrangementMilp m = core::buildRearrangementMilp(costs, space, core::SubtourFormulation::kCompactMtz);
+        const core::RearrangementMilp m =
+            core::buildRearrangementMilp(costs, space, core::SubtourFormulation::kCompactMtz);
         REQUIRE(m.infeasible.empty());
         milp::MipSolver solver;
         const milp::MipResult r = solver.solve(m.model);

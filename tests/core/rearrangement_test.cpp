@@ -56,7 +56,8 @@ double transferCostRef(const core::Problem& p, const Transfer& t) {
     const int o = t.object[static_cast<std::size_t>(arm)];
     if (o == kIdle) continue;
     const auto& obj = p.objects[static_cast<std::size_t>(o)];
-    worst = std::max(worst, p.cost.per_unit * core::distance(obj.start.planar(), obj.goal.planar()) + p.cost.pick_drop);
+    worst = std::max(
+        worst, p.cost.per_unit * core::distance(obj.start.planar(), obj.goal.planar()) + p.cost.pick_drop);
   }
   return worst;
 }
@@ -116,7 +117,8 @@ void battery(int n, std::uint64_t seed, bool split) {
     CHECK(ex.valid);
     const double opt = ex.result.cost;
     const bool brute = space == PlanSpace::kPaired ? n <= 8 : n <= 6;
-    if (brute) CHECK(relClose(opt, space == PlanSpace::kGeneral ? general_brute : bruteForceOptimum(p, space)));
+    if (brute)
+      CHECK(relClose(opt, space == PlanSpace::kGeneral ? general_brute : bruteForceOptimum(p, space)));
 
     // The MILP (Eqs. A-I, lazy subtour rows) proves the same optimum.
     const Outcome mi = run(p, "milp", space, core::Evaluation::kEager);
@@ -136,7 +138,8 @@ void battery(int n, std::uint64_t seed, bool split) {
       // Eq. 6 and Eq. 12's denominator.
       CHECK(static_cast<double>(ex.result.planner_queries) == eq6Queries(n));
       CHECK(static_cast<double>(mi.result.planner_queries) == eq6Queries(n));
-      CHECK(static_cast<double>(tom.result.planner_queries) == permutations(n, 2) + permutations(n / 2 + 1, 2));
+      CHECK(static_cast<double>(tom.result.planner_queries) ==
+            permutations(n, 2) + permutations(n / 2 + 1, 2));
       const Outcome lazy_tom = run(p, "tom", space, core::Evaluation::kLazy);
       CHECK(lazy_tom.result.planner_queries < tom.result.planner_queries);
     }
@@ -206,7 +209,8 @@ TEST_CASE("query counts of Eqs. 6 and 12 for even n", "[core][rearrangement]") {
     CHECK(lazy.result.planner_queries == n + 1);
     CHECK(lazy.result.planner_queries < tom.result.planner_queries);
     // Eq. 12 closed form.
-    const double ratio = static_cast<double>(ex.result.planner_queries) / static_cast<double>(tom.result.planner_queries);
+    const double ratio =
+        static_cast<double>(ex.result.planner_queries) / static_cast<double>(tom.result.planner_queries);
     CHECK(relClose(ratio, 4.0 * (n - 1) * ((n - 5) * n + 9) / (5.0 * n - 2)));
   }
 }
@@ -226,9 +230,11 @@ TEST_CASE("the paired space with unbalanced reach has no plan", "[core][rearrang
     CHECK(general.result.status == SolveStatus::kSolved);
     CHECK(general.valid);
   }
-  CHECK(run(p, "single", PlanSpace::kGeneral, core::Evaluation::kEager).result.status == SolveStatus::kSolved);
+  CHECK(run(p, "single", PlanSpace::kGeneral, core::Evaluation::kEager).result.status ==
+        SolveStatus::kSolved);
   p.arms[0].reach.box = core::Box2{{0.4, 0.4}, {0.6, 0.6}};  // now arm 0 misses object 3
-  CHECK(run(p, "single", PlanSpace::kGeneral, core::Evaluation::kEager).result.status == SolveStatus::kInfeasible);
+  CHECK(run(p, "single", PlanSpace::kGeneral, core::Evaluation::kEager).result.status ==
+        SolveStatus::kInfeasible);
 }
 
 using test::usesFailedMotion;
@@ -243,12 +249,15 @@ TEST_CASE("lazy evaluation with 20% of the motions failing", "[core][rearrangeme
           if (core::spaceInfeasibility(p, space)) continue;
           INFO("n = " << n << ", seed " << seed << ", split " << split << ", " << duet::toString(space));
           // Reference: the eager exhaustive optimum over the plans that avoid every failure.
-          test::FailingOracle ref_oracle(p, {.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)});
+          test::FailingOracle ref_oracle(
+              p, {.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)});
           const Outcome ref = run(p, "exhaustive", space, core::Evaluation::kEager, &ref_oracle);
-          if (ref.result.status == SolveStatus::kSolved) CHECK(!usesFailedMotion(ref_oracle, ref.result.plan));
+          if (ref.result.status == SolveStatus::kSolved)
+            CHECK(!usesFailedMotion(ref_oracle, ref.result.plan));
           for (const char* m : {"tom", "exhaustive", "random", "single"}) {
             INFO(m);
-            test::FailingOracle oracle(p, {.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)});
+            test::FailingOracle oracle(
+                p, {.random_fraction = 0.2, .seed = seed * 31 + static_cast<std::uint64_t>(n)});
             const Outcome o = run(p, m, space, core::Evaluation::kLazy, &oracle);
             ++total;
             if (o.result.status == SolveStatus::kSolved) {
@@ -340,10 +349,12 @@ core::TourResult heldKarp(const milp::tsp::CostMatrix& c, int start) {
   return core::TourSolver::solve(c, {.start = start, .exact_max_nodes = 15});
 }
 core::TourResult branchAndCut(const milp::tsp::CostMatrix& c, int start) {
-  return core::TourSolver::solve(c, {.start = start, .method = core::TourMethod::kExact, .exact_max_nodes = 1});
+  return core::TourSolver::solve(c,
+                                 {.start = start, .method = core::TourMethod::kExact, .exact_max_nodes = 1});
 }
 core::TourResult heuristicOnly(const milp::tsp::CostMatrix& c, int start) {
-  return core::TourSolver::solve(c, {.start = start, .method = core::TourMethod::kHeuristic, .exact_max_nodes = 1});
+  return core::TourSolver::solve(
+      c, {.start = start, .method = core::TourMethod::kHeuristic, .exact_max_nodes = 1});
 }
 
 }  // namespace

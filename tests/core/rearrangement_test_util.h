@@ -102,16 +102,19 @@ struct Outcome {
 /// Solve with `method` (eager or lazy) on `oracle_in`, or a fresh straight-line oracle;
 /// a solved result is checked (checker, plan validity in its space, cost recomputed).
 inline Outcome runMethod(const core::Problem& p, const std::string& method, core::PlanSpace space,
-                         core::Evaluation eval, core::MotionOracle* oracle_in = nullptr, double time_limit_s = 120.0) {
+                         core::Evaluation eval, core::MotionOracle* oracle_in = nullptr,
+                         double time_limit_s = 120.0) {
   core::StraightLineOracle own(p);
   core::MotionOracle& oracle = oracle_in ? *oracle_in : own;
   auto m = core::makeMethod(method, 7);
   REQUIRE(m);
   Outcome o;
-  o.result = core::solveRearrangement(oracle, *m, {.space = space, .evaluation = eval, .time_limit_s = time_limit_s});
+  o.result = core::solveRearrangement(oracle, *m,
+                                      {.space = space, .evaluation = eval, .time_limit_s = time_limit_s});
   if (o.result.status == core::SolveStatus::kSolved) {
     const check::CheckReport report = check::checkSolution(p, core::toSolution(oracle, o.result));
-    for (const auto& v : report.violations) WARN(method << ": op " << v.operation << " [" << v.rule << "] " << v.message);
+    for (const auto& v : report.violations)
+      WARN(method << ": op " << v.operation << " [" << v.rule << "] " << v.message);
     o.valid = report.valid();
     CHECK(!core::planDefect(p, o.result.plan, o.result.space));
     CHECK(relClose(o.result.cost, referenceCost(p, o.result.plan)));

@@ -36,7 +36,8 @@ class SlowOracle : public core::StraightLineOracle {
 
  private:
   bool wait() const {
-    const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds_));
+    const auto end =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds_));
     while (Clock::now() < end) {
       if (termination().stop()) return false;
       std::this_thread::sleep_for(std::chrono::microseconds(200));
@@ -84,8 +85,8 @@ TEST_CASE("every method stops at a deadline within about one query", "[core][ter
       SlowOracle oracle(p, 0.02);  // 8 objects: thousands of queries, far more than 0.3 s
       auto method = core::makeMethod(name, 1);
       const auto t0 = Clock::now();
-      const core::SolveResult r =
-          core::solveRearrangement(oracle, *method, {.space = core::PlanSpace::kPaired, .evaluation = ev, .time_limit_s = 0.3});
+      const core::SolveResult r = core::solveRearrangement(
+          oracle, *method, {.space = core::PlanSpace::kPaired, .evaluation = ev, .time_limit_s = 0.3});
       const double took = secondsSince(t0);
       CHECK(took < 0.3 + 0.5);
       if (r.status != core::SolveStatus::kSolved) {
@@ -100,7 +101,8 @@ TEST_CASE("every method stops at a deadline within about one query", "[core][ter
   }
 }
 
-TEST_CASE("a cancel flag set from another thread interrupts eager exhaustive search and the MILP", "[core][termination]") {
+TEST_CASE("a cancel flag set from another thread interrupts eager exhaustive search and the MILP",
+          "[core][termination]") {
   const core::Problem p = instance(8);
   for (const char* name : {"exhaustive", "milp"}) {
     INFO(name);
@@ -112,8 +114,10 @@ TEST_CASE("a cancel flag set from another thread interrupts eager exhaustive sea
       flag.request();
     });
     const auto t0 = Clock::now();
-    const core::SolveResult r = core::solveRearrangement(
-        oracle, *method, {.space = core::PlanSpace::kPaired, .time_limit_s = 60.0, .termination = Termination::onCancel(&flag)});
+    const core::SolveResult r = core::solveRearrangement(oracle, *method,
+                                                         {.space = core::PlanSpace::kPaired,
+                                                          .time_limit_s = 60.0,
+                                                          .termination = Termination::onCancel(&flag)});
     canceller.join();
     CHECK(secondsSince(t0) < 0.2 + 0.5);
     CHECK(r.status == core::SolveStatus::kInterrupted);
@@ -129,7 +133,8 @@ TEST_CASE("a condition that is stopped already returns at once without queries",
     INFO(name);
     core::StraightLineOracle oracle(p);
     auto method = core::makeMethod(name, 1);
-    const core::SolveResult r = core::solveRearrangement(oracle, *method, {.termination = Termination::onCancel(&flag)});
+    const core::SolveResult r =
+        core::solveRearrangement(oracle, *method, {.termination = Termination::onCancel(&flag)});
     CHECK(r.status == core::SolveStatus::kInterrupted);
     CHECK_FALSE(r.has_plan);
     CHECK(r.planner_queries == 0);
@@ -141,7 +146,8 @@ TEST_CASE("without a stop the result is unchanged: solved, with a plan", "[core]
   core::StraightLineOracle oracle(p);
   auto method = core::makeMethod("exhaustive", 1);
   CancelFlag flag;
-  const core::SolveResult r = core::solveRearrangement(oracle, *method, {.termination = Termination::onCancel(&flag)});
+  const core::SolveResult r =
+      core::solveRearrangement(oracle, *method, {.termination = Termination::onCancel(&flag)});
   CHECK(r.status == core::SolveStatus::kSolved);
   CHECK(r.has_plan);
   CHECK(r.planner_queries > 0);

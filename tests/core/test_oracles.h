@@ -17,7 +17,8 @@ class FailingOracle : public core::StraightLineOracle {
     double random_fraction = 0.0;  ///< fraction of all motions that fail, in [0, 1]
     std::uint64_t seed = 1;
   };
-  FailingOracle(const core::Problem& problem, const Options& options) : StraightLineOracle(problem), options_(options) {}
+  FailingOracle(const core::Problem& problem, const Options& options)
+      : StraightLineOracle(problem), options_(options) {}
 
   void failTransfer(const core::Transfer& t) { transfers_.insert(t.object); }
   void failTransit(const core::Transfer& from, const core::Transfer& to) {

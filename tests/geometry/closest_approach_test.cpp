@@ -66,16 +66,18 @@ TEST_CASE("closest approach: only the common time interval counts", "[geometry][
   // a at t in [1, 1.5] is at x in [2, 3]: distance min 1 at t = 1.
   CHECK(r.distance == Approx(1.0));
   CHECK(r.time == Approx(1.0));
-  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 0, 1}, {{0, 0}, {1, 0}, 2, 3}), duet::geometry::GeometryError);
-  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 1, 0}, {{0, 0}, {1, 0}, 0, 1}), duet::geometry::GeometryError);
+  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 0, 1}, {{0, 0}, {1, 0}, 2, 3}),
+                  duet::geometry::GeometryError);
+  CHECK_THROWS_AS(closestApproach({{0, 0}, {1, 0}, 1, 0}, {{0, 0}, {1, 0}, 0, 1}),
+                  duet::geometry::GeometryError);
 }
 
 TEST_CASE("segment distances and polygons", "[geometry][closest-approach]") {
-  CHECK(segmentDistance({0, 0}, {2, 2}, {0, 2}, {2, 0}).distance == 0.0);                 // crossing
-  CHECK(segmentDistance({0, 0}, {1, 0}, {0, 1}, {1, 1}).distance == Approx(1.0));         // parallel
-  CHECK(segmentDistance({0, 0}, {1, 0}, {2, 0}, {3, 0}).distance == Approx(1.0));         // collinear apart
-  CHECK(segmentDistance({0, 0}, {2, 0}, {1, 0}, {3, 0}).distance == 0.0);                 // collinear overlap
-  CHECK(segmentDistance({0, 0}, {1, 0}, {1, 0}, {1, 1}).distance == 0.0);                 // touching endpoints
+  CHECK(segmentDistance({0, 0}, {2, 2}, {0, 2}, {2, 0}).distance == 0.0);          // crossing
+  CHECK(segmentDistance({0, 0}, {1, 0}, {0, 1}, {1, 1}).distance == Approx(1.0));  // parallel
+  CHECK(segmentDistance({0, 0}, {1, 0}, {2, 0}, {3, 0}).distance == Approx(1.0));  // collinear apart
+  CHECK(segmentDistance({0, 0}, {2, 0}, {1, 0}, {3, 0}).distance == 0.0);          // collinear overlap
+  CHECK(segmentDistance({0, 0}, {1, 0}, {1, 0}, {1, 1}).distance == 0.0);          // touching endpoints
   const SegmentApproach t = segmentDistance({0, 0}, {4, 0}, {3, 1}, {3, 5});
   CHECK(t.distance == Approx(1.0));
   CHECK(t.u == Approx(0.75));
@@ -141,7 +143,8 @@ TEST_CASE("segment-polygon distance agrees with a brute-force reference", "[geom
     for (int k = 0; k <= steps; ++k) {
       const Vec2 p = p0 + (p1 - p0) * (static_cast<double>(k) / steps);
       double d = pointInPolygon(p, ell) ? 0.0 : std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0, j = ell.size() - 1; i < ell.size(); j = i++) d = std::min(d, pointSegmentDistance(p, ell[j], ell[i]));
+      for (std::size_t i = 0, j = ell.size() - 1; i < ell.size(); j = i++)
+        d = std::min(d, pointSegmentDistance(p, ell[j], ell[i]));
       sampled = std::min(sampled, d);
     }
     REQUIRE(r.distance <= sampled + 1e-12);

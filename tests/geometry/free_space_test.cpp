@@ -1,5 +1,5 @@
-#include "duet/geometry/clearance.h"
 #include "duet/geometry/free_space.h"
+#include "duet/geometry/clearance.h"
 
 #include <catch2/catch.hpp>
 
@@ -47,7 +47,8 @@ void checkValidPath(const FreeSpace& space, const DiscPath& path, const Point2& 
 
 TEST_CASE("hand-computed length of the around-square formula", "[geometry]") {
   // s = (-1, 0), corner (-0.5, 0.5), r = 0.1: tangent 0.7, arc 0.1 * atan(4/3), top 1.0.
-  CHECK(aroundSquareLength(0.5, 1.0, 0.1) == Approx(2.0 * (0.7 + 0.1 * std::atan(4.0 / 3.0)) + 1.0).epsilon(1e-12));
+  CHECK(aroundSquareLength(0.5, 1.0, 0.1) ==
+        Approx(2.0 * (0.7 + 0.1 * std::atan(4.0 / 3.0)) + 1.0).epsilon(1e-12));
 }
 
 TEST_CASE("no obstacles: the shortest path is the straight segment", "[geometry]") {

@@ -1,5 +1,5 @@
-#include "duet/geometry/clearance.h"
 #include "duet/geometry/polygon.h"
+#include "duet/geometry/clearance.h"
 #include "duet/geometry/reach_region.h"
 
 #include <catch2/catch.hpp>
@@ -71,8 +71,8 @@ TEST_CASE("point and segment clearance, hand-computed", "[geometry]") {
 }
 
 TEST_CASE("segment clearance matches dense sampling of point clearance", "[geometry]") {
-  const std::vector<Polygon> obstacles = {box(0, 0, 1, 1), {{2, 0}, {3, 0}, {2.5, 1.5}},
-                                          {{0, 2}, {2, 2}, {2, 3}, {1, 2.5}, {0, 3}}};
+  const std::vector<Polygon> obstacles = {
+      box(0, 0, 1, 1), {{2, 0}, {3, 0}, {2.5, 1.5}}, {{0, 2}, {2, 2}, {2, 3}, {1, 2.5}, {0, 3}}};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 4.0);
   for (int trial = 0; trial < 200; ++trial) {
@@ -81,7 +81,8 @@ TEST_CASE("segment clearance matches dense sampling of point clearance", "[geome
     const double exact = segmentClearance(obstacles, a, b);
     double sampled = std::numeric_limits<double>::infinity();
     const int n = 4000;
-    for (int i = 0; i <= n; ++i) sampled = std::min(sampled, pointClearance(obstacles, a + (b - a) * (double(i) / n)));
+    for (int i = 0; i <= n; ++i)
+      sampled = std::min(sampled, pointClearance(obstacles, a + (b - a) * (double(i) / n)));
     // The true minimum is below every sample and within one sample spacing of the best one.
     CHECK(exact <= sampled + 1e-12);
     CHECK(exact >= sampled - (b - a).norm() / n - 1e-12);

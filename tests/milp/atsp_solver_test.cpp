@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "duet/milp/errors.h"
 #include "duet/milp/dual_simplex.h"
+#include "duet/milp/errors.h"
 #include "duet/milp/tsp/atsp_solver.h"
 #include "duet/milp/tsp/exact_reference.h"
 #include "duet/milp/tsp/tsplib.h"
@@ -95,7 +95,8 @@ TEST_CASE("TspSolver: random ATSPs of 4-12 nodes through branch-and-cut match br
   for (int trial = 0; trial < 180; ++trial) {
     const int n = 4 + trial % 9;
     const int kind = (trial / 9) % 3;
-    const double forbid = std::array<double, 4>{0.0, 0.2, 0.5, 0.75}[static_cast<std::size_t>((trial / 27) % 4)];
+    const double forbid =
+        std::array<double, 4>{0.0, 0.2, 0.5, 0.75}[static_cast<std::size_t>((trial / 27) % 4)];
     const CostMatrix c = testing::randomAtsp(n, kind, forbid, rng);
     const int start = trial % n;
     INFO("trial " << trial << " n " << n << " kind " << kind << " forbid " << forbid);
@@ -103,7 +104,7 @@ TEST_CASE("TspSolver: random ATSPs of 4-12 nodes through branch-and-cut match br
     if (ref.status == ReferenceStatus::kInfeasible) ++infeasible;
     TspSolver::Options o;
     o.start = start;
-    o.exact_max_nodes = 0;  // force branch-and-cut (n > 3)
+    o.exact_max_nodes = 0;     // force branch-and-cut (n > 3)
     o.heuristic_time_s = 0.0;  // a weak start: the tree has to work
     checkAgainstReference(c, TspSolver::solve(c, o), ref, start);
     o.model = TspModel::kAsymmetric;
@@ -208,8 +209,9 @@ TEST_CASE("TspSolver: time limit 0 returns the heuristic tour and a valid bound"
   }
 }
 
-TEST_CASE("TspSolver: a set cancel flag gives interrupted, an expired Termination time_limit, tour and bound valid",
-          "[milp][tsp][exact]") {
+TEST_CASE(
+    "TspSolver: a set cancel flag gives interrupted, an expired Termination time_limit, tour and bound valid",
+    "[milp][tsp][exact]") {
   std::mt19937 rng(11);
   const CostMatrix c = testing::randomAtsp(40, 1, 0.0, rng);
   const TspResult exact = TspSolver::solve(c);
@@ -249,7 +251,8 @@ TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal to
     const std::string name = m.colName(j);
     int a = 0, b = 0;
     if (std::sscanf(name.c_str(), "x%d_%d", &a, &b) == 2)
-      x[static_cast<std::size_t>(j)] = pos[static_cast<std::size_t>(b)] == (pos[static_cast<std::size_t>(a)] + 1) % 8 ? 1.0 : 0.0;
+      x[static_cast<std::size_t>(j)] =
+          pos[static_cast<std::size_t>(b)] == (pos[static_cast<std::size_t>(a)] + 1) % 8 ? 1.0 : 0.0;
     else if (std::sscanf(name.c_str(), "u%d", &a) == 1)
       x[static_cast<std::size_t>(j)] = pos[static_cast<std::size_t>(a)];
   }
@@ -266,7 +269,8 @@ TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal to
 
 // CI subset of TSPLIB (a few seconds).
 TEST_CASE("TspSolver TSPLIB CI: br17 ftv33 ftv35 ftv38 ft53", "[milp][tsp][tsplib]") {
-  for (const char* name : {"br17", "ftv33", "ftv35", "ftv38", "ft53"}) solveTsplib("tsplib-atsp", name, ".atsp");
+  for (const char* name : {"br17", "ftv33", "ftv35", "ftv38", "ft53"})
+    solveTsplib("tsplib-atsp", name, ".atsp");
 }
 TEST_CASE("TspSolver TSPLIB CI: burma14 gr17 gr21 fri26 bayg29 dantzig42 att48", "[milp][tsp][tsplib]") {
   for (const char* name : {"burma14", "gr17", "gr21", "fri26", "bayg29", "dantzig42", "att48"})
@@ -287,28 +291,38 @@ TEST_CASE("TspSolver TSPLIB full: ftv55", "[tsplib-full]") { solveTsplib("tsplib
 TEST_CASE("TspSolver TSPLIB full: ftv64", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv64", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: ft70", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ft70", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: ftv70", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv70", ".atsp"); }
-TEST_CASE("TspSolver TSPLIB full: kro124p", "[tsplib-full]") { solveTsplib("tsplib-atsp", "kro124p", ".atsp"); }
+TEST_CASE("TspSolver TSPLIB full: kro124p", "[tsplib-full]") {
+  solveTsplib("tsplib-atsp", "kro124p", ".atsp");
+}
 TEST_CASE("TspSolver TSPLIB full: ftv170", "[tsplib-full]") { solveTsplib("tsplib-atsp", "ftv170", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: rbg323", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg323", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: rbg358", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg358", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: rbg403", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg403", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: rbg443", "[tsplib-full]") { solveTsplib("tsplib-atsp", "rbg443", ".atsp"); }
 TEST_CASE("TspSolver TSPLIB full: burma14", "[tsplib-full]") { solveTsplib("tsplib-tsp", "burma14", ".tsp"); }
-TEST_CASE("TspSolver TSPLIB full: ulysses16", "[tsplib-full]") { solveTsplib("tsplib-tsp", "ulysses16", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: ulysses16", "[tsplib-full]") {
+  solveTsplib("tsplib-tsp", "ulysses16", ".tsp");
+}
 TEST_CASE("TspSolver TSPLIB full: gr17", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr17", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: gr21", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr21", ".tsp"); }
-TEST_CASE("TspSolver TSPLIB full: ulysses22", "[tsplib-full]") { solveTsplib("tsplib-tsp", "ulysses22", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: ulysses22", "[tsplib-full]") {
+  solveTsplib("tsplib-tsp", "ulysses22", ".tsp");
+}
 TEST_CASE("TspSolver TSPLIB full: gr24", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr24", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: fri26", "[tsplib-full]") { solveTsplib("tsplib-tsp", "fri26", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: bayg29", "[tsplib-full]") { solveTsplib("tsplib-tsp", "bayg29", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: bays29", "[tsplib-full]") { solveTsplib("tsplib-tsp", "bays29", ".tsp"); }
-TEST_CASE("TspSolver TSPLIB full: dantzig42", "[tsplib-full]") { solveTsplib("tsplib-tsp", "dantzig42", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: dantzig42", "[tsplib-full]") {
+  solveTsplib("tsplib-tsp", "dantzig42", ".tsp");
+}
 TEST_CASE("TspSolver TSPLIB full: swiss42", "[tsplib-full]") { solveTsplib("tsplib-tsp", "swiss42", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: att48", "[tsplib-full]") { solveTsplib("tsplib-tsp", "att48", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: gr48", "[tsplib-full]") { solveTsplib("tsplib-tsp", "gr48", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: hk48", "[tsplib-full]") { solveTsplib("tsplib-tsp", "hk48", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: eil51", "[tsplib-full]") { solveTsplib("tsplib-tsp", "eil51", ".tsp"); }
-TEST_CASE("TspSolver TSPLIB full: berlin52", "[tsplib-full]") { solveTsplib("tsplib-tsp", "berlin52", ".tsp"); }
+TEST_CASE("TspSolver TSPLIB full: berlin52", "[tsplib-full]") {
+  solveTsplib("tsplib-tsp", "berlin52", ".tsp");
+}
 TEST_CASE("TspSolver TSPLIB full: st70", "[tsplib-full]") { solveTsplib("tsplib-tsp", "st70", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: eil76", "[tsplib-full]") { solveTsplib("tsplib-tsp", "eil76", ".tsp"); }
 TEST_CASE("TspSolver TSPLIB full: pr76", "[tsplib-full]") { solveTsplib("tsplib-tsp", "pr76", ".tsp"); }

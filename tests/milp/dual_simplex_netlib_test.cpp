@@ -41,8 +41,9 @@ TEST_CASE("DualSimplex: Netlib subset reaches the published optima", "[milp][sim
     return;
   }
   const auto optima = netlibOptima(dir);
-  const char* names[] = {"afiro", "sc50a", "adlittle", "blend", "kb2", "share2b", "stocfor1", "boeing2",
-                         "israel", "bore3d", "e226", "grow7", "finnis", "etamacro", "degen2", "perold", "pilot4"};
+  const char* names[] = {"afiro",    "sc50a",    "adlittle", "blend",  "kb2",   "share2b",
+                         "stocfor1", "boeing2",  "israel",   "bore3d", "e226",  "grow7",
+                         "finnis",   "etamacro", "degen2",   "perold", "pilot4"};
   for (const char* name : names) {
     INFO("instance " << name);
     const LpModel lp = readMps(dir / (std::string(name) + ".mps"));

@@ -36,18 +36,37 @@ LpModel randomLp(std::mt19937_64& rng, int kind, int max_dim) {
   for (int j = 0; j < n; ++j) {
     const double t = u(rng);
     double lo, up;
-    if (t < 0.15) { lo = -kInf; up = kInf; }                             // free
-    else if (t < 0.45) { lo = std::round(-3 + 6 * u(rng)); up = kInf; }  // lower only
-    else if (t < 0.55) { lo = -kInf; up = std::round(-3 + 6 * u(rng)); } // upper only (often negative)
-    else if (t < 0.9) { lo = std::round(-5 + 5 * u(rng)); up = lo + std::round(1 + 6 * u(rng)); }  // boxed
-    else { lo = up = std::round(-3 + 6 * u(rng)); }                     // fixed
-    if (kind != 2 && t < 0.15 && u(rng) < 0.5) { lo = -10; }  // keep some runs bounded-ish
+    if (t < 0.15) {
+      lo = -kInf;
+      up = kInf;
+    }  // free
+    else if (t < 0.45) {
+      lo = std::round(-3 + 6 * u(rng));
+      up = kInf;
+    }  // lower only
+    else if (t < 0.55) {
+      lo = -kInf;
+      up = std::round(-3 + 6 * u(rng));
+    }  // upper only (often negative)
+    else if (t < 0.9) {
+      lo = std::round(-5 + 5 * u(rng));
+      up = lo + std::round(1 + 6 * u(rng));
+    }  // boxed
+    else {
+      lo = up = std::round(-3 + 6 * u(rng));
+    }  // fixed
+    if (kind != 2 && t < 0.15 && u(rng) < 0.5) {
+      lo = -10;
+    }  // keep some runs bounded-ish
     std::vector<int> rows;
     std::vector<double> vals;
     for (int i = 0; i < m; ++i)
       if (u(rng) < 0.45) {
         const int v = coef(rng);
-        if (v != 0) { rows.push_back(i); vals.push_back(v); }
+        if (v != 0) {
+          rows.push_back(i);
+          vals.push_back(v);
+        }
       }
     const double c = kind == 2 ? std::round(-5 + 10 * u(rng)) : coef(rng);
     lp.addColumn(c, lo, up, rows, vals);
@@ -62,10 +81,16 @@ LpModel randomLp(std::mt19937_64& rng, int kind, int max_dim) {
     double base = kind == 1 ? std::round(-8 + 16 * u(rng)) : ax[i];
     double slack_lo = (kind == 3 || u(rng) < 0.3) ? 0.0 : std::round(4 * u(rng));
     double slack_up = (kind == 3 || u(rng) < 0.3) ? 0.0 : std::round(4 * u(rng));
-    if (t < 0.3) lp.row_upper[i] = base + slack_up;                        // <=
-    else if (t < 0.6) lp.row_lower[i] = base - slack_lo;                   // >=
-    else if (t < 0.75) lp.row_lower[i] = lp.row_upper[i] = base;           // =
-    else if (t < 0.95) { lp.row_lower[i] = base - slack_lo; lp.row_upper[i] = base + slack_up; }  // ranged
+    if (t < 0.3)
+      lp.row_upper[i] = base + slack_up;  // <=
+    else if (t < 0.6)
+      lp.row_lower[i] = base - slack_lo;  // >=
+    else if (t < 0.75)
+      lp.row_lower[i] = lp.row_upper[i] = base;  // =
+    else if (t < 0.95) {
+      lp.row_lower[i] = base - slack_lo;
+      lp.row_upper[i] = base + slack_up;
+    }  // ranged
     // else free row
   }
   return lp;
@@ -188,7 +213,8 @@ TEST_CASE("DualSimplex: random LP battery verified by certificates", "[milp][sim
       LpModel lp = randomLp(rng, kind, kind == 3 ? 25 : 15);
       auto opt = quiet();
       // vary the engine settings across the battery
-      opt.pricing = rep % 3 == 0 ? DualPricing::kSteepestEdge : (rep % 3 == 1 ? DualPricing::kDevex : DualPricing::kDantzig);
+      opt.pricing = rep % 3 == 0 ? DualPricing::kSteepestEdge
+                                 : (rep % 3 == 1 ? DualPricing::kDevex : DualPricing::kDantzig);
       opt.scaling = rep % 4 != 3;
       opt.perturbation = rep % 5 != 4;
       opt.refactor_interval = rep % 2 == 0 ? 100 : 3;
@@ -223,14 +249,19 @@ LpModel boxedLp(std::mt19937_64& rng, int m, int n) {
     std::vector<int> rows;
     std::vector<double> vals;
     for (int i = 0; i < m; ++i)
-      if (u(rng) < 0.1) { rows.push_back(i); vals.push_back(std::round(-9 + 18 * u(rng))); }
+      if (u(rng) < 0.1) {
+        rows.push_back(i);
+        vals.push_back(std::round(-9 + 18 * u(rng)));
+      }
     lp.addColumn(std::round(-10 + 20 * u(rng)), 0, 10, rows, vals);
     x0[j] = 10 * u(rng);
   }
   auto ax = lp.rowActivity(x0);
   for (int i = 0; i < m; ++i) {
-    if (u(rng) < 0.5) lp.row_upper[i] = ax[i] + 5 * u(rng);
-    else lp.row_lower[i] = ax[i] - 5 * u(rng);
+    if (u(rng) < 0.5)
+      lp.row_upper[i] = ax[i] + 5 * u(rng);
+    else
+      lp.row_lower[i] = ax[i] - 5 * u(rng);
   }
   return lp;
 }
@@ -277,7 +308,10 @@ TEST_CASE("DualSimplex: warm start after an added cut or a changed bound", "[mil
   SECTION("one changed bound") {
     int j = -1;
     for (int k = 0; k < lp.numCols(); ++k)
-      if (cold.solution.x[k] > 1.0 && cold.solution.x[k] < 9.0) { j = k; break; }
+      if (cold.solution.x[k] > 1.0 && cold.solution.x[k] < 9.0) {
+        j = k;
+        break;
+      }
     REQUIRE(j >= 0);
     s.setColBounds(j, 0, std::floor(cold.solution.x[j]));
     auto warm = s.solve();
@@ -333,8 +367,14 @@ TEST_CASE("DualSimplex: tableau rows and basis solves satisfy B^-1 B = I", "[mil
   for (int p = 0; p < m; p += 3) {
     auto row = s.tableauRow(p);
     double v = 0.0, mag = 0.0;
-    for (int j = 0; j < n; ++j) { v += row[j] * r.solution.x[j]; mag += std::abs(row[j] * r.solution.x[j]); }
-    for (int i = 0; i < m; ++i) { v += row[n + i] * r.solution.row_activity[i]; mag += std::abs(row[n + i] * r.solution.row_activity[i]); }
+    for (int j = 0; j < n; ++j) {
+      v += row[j] * r.solution.x[j];
+      mag += std::abs(row[j] * r.solution.x[j]);
+    }
+    for (int i = 0; i < m; ++i) {
+      v += row[n + i] * r.solution.row_activity[i];
+      mag += std::abs(row[n + i] * r.solution.row_activity[i]);
+    }
     CHECK(std::abs(v) <= 1e-8 * (1 + mag));
     CHECK(row[head[p]] == 1.0);
   }
@@ -427,8 +467,10 @@ TEST_CASE("DualSimplex: warm-start sequences with kept factorisations give certi
         double lo = lp0.col_lower[j], up = lp0.col_upper[j];
         if (u(rng) < 0.75 && last.solution.x.size() == static_cast<std::size_t>(n)) {
           const double v = std::floor(last.solution.x[j] + 0.5 * u(rng));
-          if (u(rng) < 0.5) up = std::max(lo, std::min(up, v));
-          else lo = std::min(up, std::max(lo, v));
+          if (u(rng) < 0.5)
+            up = std::max(lo, std::min(up, v));
+          else
+            lo = std::min(up, std::max(lo, v));
         }
         s.setColBounds(j, lo, up);
       } else if (t < 0.6 && n > 0 && last.status == LpStatus::kOptimal) {
@@ -449,7 +491,8 @@ TEST_CASE("DualSimplex: warm-start sequences with kept factorisations give certi
           ++changed_rows;
         }
       } else if (t < 0.7 && !added.empty()) {
-        const int k = static_cast<int>(u(rng) * static_cast<double>(added.size())) % static_cast<int>(added.size());
+        const int k =
+            static_cast<int>(u(rng) * static_cast<double>(added.size())) % static_cast<int>(added.size());
         const int row = added[static_cast<std::size_t>(k)];
         const int del[] = {row};
         s.deleteRows(del);

@@ -25,7 +25,8 @@ double bruteForceAssignment(const CostMatrix& c) {
   double best = kForbidden;
   do {
     double s = 0.0;
-    for (int i = 0; i < n && s < kForbidden; ++i) s += i == p[static_cast<std::size_t>(i)] ? kForbidden : c(i, p[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < n && s < kForbidden; ++i)
+      s += i == p[static_cast<std::size_t>(i)] ? kForbidden : c(i, p[static_cast<std::size_t>(i)]);
     best = std::min(best, s);
   } while (std::next_permutation(p.begin(), p.end()));
   return best;
@@ -33,7 +34,8 @@ double bruteForceAssignment(const CostMatrix& c) {
 
 }  // namespace
 
-TEST_CASE("Assignment: optimum, dual certificate and infeasibility against brute force", "[milp][tsp][heuristic]") {
+TEST_CASE("Assignment: optimum, dual certificate and infeasibility against brute force",
+          "[milp][tsp][heuristic]") {
   std::mt19937 rng(5);
   int infeasible = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -84,8 +86,11 @@ TEST_CASE("Heuristic tours on random ATSPs are valid and never below Held-Karp",
     const int start = static_cast<int>(rng() % static_cast<unsigned>(n));
     INFO("trial " << trial << " n " << n);
     const ReferenceResult hk = HeldKarp::solve(c, {.start = start});
-    const AtspHeuristic::Result h =
-        AtspHeuristic::solve(c, {.start = start, .time_limit_s = 60.0, .max_kicks = 300, .seed = 3, .exact_max_nodes = exact_max_nodes});
+    const AtspHeuristic::Result h = AtspHeuristic::solve(c, {.start = start,
+                                                             .time_limit_s = 60.0,
+                                                             .max_kicks = 300,
+                                                             .seed = 3,
+                                                             .exact_max_nodes = exact_max_nodes});
     if (hk.status == ReferenceStatus::kInfeasible) {
       CHECK(h.status != HeuristicStatus::kTourFound);
       CHECK(h.length == kForbidden);
@@ -159,7 +164,8 @@ TEST_CASE("Heuristic: tiny instances and misuse", "[milp][tsp][heuristic]") {
   CHECK_THROWS_AS(AtspHeuristic::improve(CostMatrix(4), Tour{0, 1, 2}, {}), ModelError);
 }
 
-TEST_CASE("Heuristic: a set cancel flag stops the kicks, the local-search tour is returned", "[milp][tsp][heuristic]") {
+TEST_CASE("Heuristic: a set cancel flag stops the kicks, the local-search tour is returned",
+          "[milp][tsp][heuristic]") {
   std::mt19937 rng(21);
   const CostMatrix c = randomAtsp(60, 1, 0.0, rng);
   duet::CancelFlag flag;

@@ -63,12 +63,15 @@ inline Check checkOptimal(const LpModel& m, const LpResult& r, double tol = 1e-6
   };
   double dmin = 0.0;  // dual objective in minimisation sense (without offset)
   for (int j = 0; j < n; ++j)
-    if (!signOk(sg * d[j], s.x[j], m.col_lower[j], m.col_upper[j], dmin)) c.fail("reduced cost sign " + std::to_string(j));
+    if (!signOk(sg * d[j], s.x[j], m.col_lower[j], m.col_upper[j], dmin))
+      c.fail("reduced cost sign " + std::to_string(j));
   for (int i = 0; i < rows; ++i)
-    if (!signOk(sg * s.row_dual[i], act[i], m.row_lower[i], m.row_upper[i], dmin)) c.fail("row dual sign " + std::to_string(i));
+    if (!signOk(sg * s.row_dual[i], act[i], m.row_lower[i], m.row_upper[i], dmin))
+      c.fail("row dual sign " + std::to_string(i));
   dual_obj += sg * dmin;
   const double pobj = m.objectiveValue(s.x);
-  if (std::abs(pobj - dual_obj) > 1e-6 * (1 + std::abs(pobj))) c.fail("duality gap " + std::to_string(pobj - dual_obj));
+  if (std::abs(pobj - dual_obj) > 1e-6 * (1 + std::abs(pobj)))
+    c.fail("duality gap " + std::to_string(pobj - dual_obj));
   if (std::abs(pobj - r.objective) > 1e-7 * (1 + std::abs(pobj))) c.fail("reported objective");
   return c;
 }
@@ -115,7 +118,8 @@ inline Check checkInfeasible(const LpModel& m, const LpResult& r) {
     colmax += z * b;
     mag += std::abs(z * b);
   }
-  if (!(rowmin - colmax > 1e-9 * (1 + mag))) c.fail("Farkas inequality fails: " + std::to_string(rowmin - colmax));
+  if (!(rowmin - colmax > 1e-9 * (1 + mag)))
+    c.fail("Farkas inequality fails: " + std::to_string(rowmin - colmax));
   return c;
 }
 

@@ -132,7 +132,8 @@ TEST_CASE("solveLp on dfl001: a 1 s deadline ends it with time_limit in < 2 s", 
   const auto t0 = Clock::now();
   const LpSolveResult r = solveLp(*model, o);
   const double wall = secondsSince(t0);
-  INFO("status " << duet::toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall << " s");
+  INFO("status " << duet::toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall
+                 << " s");
   CHECK(r.lp.status == LpStatus::kTimeLimit);
   CHECK(r.lp.iterations > 0);
   CHECK(wall >= 1.0);
@@ -157,7 +158,8 @@ TEST_CASE("solveLp on dfl001: a cancel flag set from another thread after 0.3 s 
     const LpSolveResult r = solveLp(*model, o);
     const double wall = secondsSince(t0);
     canceller.join();
-    INFO("status " << duet::toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall << " s");
+    INFO("status " << duet::toString(r.lp.status) << ", " << r.lp.iterations << " iterations, " << wall
+                   << " s");
     CHECK(r.lp.status == LpStatus::kInterrupted);
     CHECK(wall >= 0.3);
     CHECK(wall < 1.5);

@@ -25,7 +25,8 @@ using duet::milp::mip::SparseRow;
 /// x_e in [0, U_e] with x_e <= U_e y_e (y_e binary), equality conservation,
 /// cost = flow costs + fixed costs; optionally a budget row over the y.
 LpModel fixedCharge(std::mt19937& rng, int nodes, int arcs, int cap_lo = 3, int cap_hi = 12) {
-  std::uniform_int_distribution<int> node(0, nodes - 1), cap(cap_lo, cap_hi), fixed(5, 40), var(1, 6), dem(1, 6);
+  std::uniform_int_distribution<int> node(0, nodes - 1), cap(cap_lo, cap_hi), fixed(5, 40), var(1, 6),
+      dem(1, 6);
   LpModel m;
   std::vector<std::pair<int, int>> arc;
   while (static_cast<int>(arc.size()) < arcs) {
@@ -188,7 +189,7 @@ TEST_CASE("c-MIR: cuts are valid when capacities are large against the demands (
     checkCutRounds(fixedCharge(rng, nodes, arcs, 40, 100), arcs, 3, n);
   }
   INFO("single-row cuts " << n.single << ", aggregated cuts " << n.aggregated << ", with f <= 0.95 only "
-                           << n.narrow);
+                          << n.narrow);
   CAPTURE(n.single, n.aggregated, n.narrow);
   // the cuts with f in (0.95, 0.999] are among those checked
   CHECK(n.aggregated > n.narrow);
@@ -212,7 +213,8 @@ TEST_CASE("c-MIR: cuts from the presolved model with its implied bounds are vali
       if (!m.is_integer[j] && ub[j] < m.col_upper[j]) ++implied;
     checkCutRounds(pre, arcs, 3, n, &m, &lb, &ub);
   }
-  INFO("single-row cuts " << n.single << ", aggregated cuts " << n.aggregated << ", implied bounds " << implied);
+  INFO("single-row cuts " << n.single << ", aggregated cuts " << n.aggregated << ", implied bounds "
+                          << implied);
   CAPTURE(n.single, n.aggregated, implied);
   CHECK(implied > 0);
   CHECK(n.aggregated > 0);

@@ -74,8 +74,8 @@ void solveMiplib(const std::string& name, double time_limit_s) {
   MipSolver solver(o);
   const MipResult r = solver.solve(model);
   const double tol = 1e-6 * std::max(1.0, std::abs(opt));
-  INFO(name << ": status " << duet::toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
-            << ", optimum " << opt << ", nodes " << r.nodes << ", " << r.time_s << " s");
+  INFO(name << ": status " << duet::toString(r.status) << ", objective " << r.objective << ", bound "
+            << r.bound << ", optimum " << opt << ", nodes " << r.nodes << ", " << r.time_s << " s");
   if (r.has_solution) {
     CHECK(feasible(model, r.x, 1e-6));
     CHECK(model.objectiveValue(r.x) == Approx(r.objective).margin(tol));
@@ -88,8 +88,8 @@ void solveMiplib(const std::string& name, double time_limit_s) {
   } else {
     CHECK((r.status == MipStatus::kOptimal || r.status == MipStatus::kTimeLimit));
     if (r.status == MipStatus::kOptimal) CHECK(std::abs(r.objective - opt) <= tol);
-    WARN(name << " (not in cbc-solved.tsv): " << duet::toString(r.status) << ", gap " << 100.0 * r.gap << "% after "
-              << r.time_s << " s, " << r.nodes << " nodes");
+    WARN(name << " (not in cbc-solved.tsv): " << duet::toString(r.status) << ", gap " << 100.0 * r.gap
+              << "% after " << r.time_s << " s, " << r.nodes << " nodes");
   }
 }
 
@@ -112,8 +112,8 @@ void stopMiplib(const std::string& name) {
   o.termination = duet::Termination::after(limit);
   const MipResult r = MipSolver(o).solve(model);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  INFO(name << ": status " << duet::toString(r.status) << ", objective " << r.objective << ", bound " << r.bound
-            << ", nodes " << r.nodes << ", " << elapsed << " s");
+  INFO(name << ": status " << duet::toString(r.status) << ", objective " << r.objective << ", bound "
+            << r.bound << ", nodes " << r.nodes << ", " << elapsed << " s");
   CHECK(r.status == MipStatus::kTimeLimit);
   CHECK(elapsed < limit + 1.0);
   const double tol = 1e-6 * std::max(1.0, std::abs(opt));

@@ -102,10 +102,12 @@ double fixedValue(const LpModel& m, const std::vector<int>& bin, long mask) {
 
 }  // namespace
 
-TEST_CASE("MIP presolve: implied continuous bounds and coefficient tightening keep every mixed-integer point") {
+TEST_CASE(
+    "MIP presolve: implied continuous bounds and coefficient tightening keep every mixed-integer point") {
   std::mt19937 rng(20261215);
   std::uniform_real_distribution<double> cost(-3.0, 6.0);
-  int tightened_bounds = 0 /* continuous upper bounds */, tightened_coefficients = 0, compared = 0, infeasible_models = 0;
+  int tightened_bounds = 0 /* continuous upper bounds */, tightened_coefficients = 0, compared = 0,
+      infeasible_models = 0;
   for (int inst = 0; inst < 60; ++inst) {
     Instance in = randomModel(rng, 3 + inst % 4, 2 + inst % 4);
     for (int obj = 0; obj < 3; ++obj) {

@@ -44,15 +44,18 @@ std::optional<double> bruteForce(const LpModel& m) {
   std::vector<int> ints;
   int cont = -1;
   for (int j = 0; j < n; ++j) {
-    if (m.is_integer[j]) ints.push_back(j);
-    else cont = j;
+    if (m.is_integer[j])
+      ints.push_back(j);
+    else
+      cont = j;
   }
   const double sgn = m.sense == ObjSense::kMaximize ? -1.0 : 1.0;
   std::vector<double> x(static_cast<std::size_t>(n), 0.0);
   for (int j : ints) x[j] = m.col_lower[j];
   std::optional<double> best;
   // rows as dense
-  std::vector<std::vector<double>> A(static_cast<std::size_t>(m.numRows()), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  std::vector<std::vector<double>> A(static_cast<std::size_t>(m.numRows()),
+                                     std::vector<double>(static_cast<std::size_t>(n), 0.0));
   for (int j = 0; j < n; ++j)
     for (int e = m.a.start[j]; e < m.a.start[j + 1]; ++e) A[m.a.index[e]][j] = m.a.value[e];
   for (;;) {
@@ -99,8 +102,8 @@ std::optional<double> bruteForce(const LpModel& m) {
 }
 
 LpModel fromDense(const std::vector<std::vector<double>>& A, std::vector<double> lo, std::vector<double> up,
-                  std::vector<double> c, std::vector<double> cl, std::vector<double> cu, std::vector<char> integer,
-                  ObjSense sense) {
+                  std::vector<double> c, std::vector<double> cl, std::vector<double> cu,
+                  std::vector<char> integer, ObjSense sense) {
   LpModel m;
   m.sense = sense;
   m.row_lower = std::move(lo);
@@ -124,7 +127,8 @@ LpModel randomKnapsack(std::mt19937& rng) {
   std::uniform_int_distribution<int> nd(6, 13), w(1, 30), v(1, 40);
   const int n = nd(rng);
   const int rows = 1 + static_cast<int>(rng() % 2);
-  std::vector<std::vector<double>> A(static_cast<std::size_t>(rows), std::vector<double>(static_cast<std::size_t>(n)));
+  std::vector<std::vector<double>> A(static_cast<std::size_t>(rows),
+                                     std::vector<double>(static_cast<std::size_t>(n)));
   std::vector<double> lo(static_cast<std::size_t>(rows), -kInf), up;
   for (int i = 0; i < rows; ++i) {
     double total = 0.0;
@@ -134,14 +138,15 @@ LpModel randomKnapsack(std::mt19937& rng) {
   std::vector<double> c(static_cast<std::size_t>(n));
   for (double& x : c) x = v(rng);
   return fromDense(A, lo, up, c, std::vector<double>(static_cast<std::size_t>(n), 0.0),
-                   std::vector<double>(static_cast<std::size_t>(n), 1.0), std::vector<char>(static_cast<std::size_t>(n), 1),
-                   ObjSense::kMaximize);
+                   std::vector<double>(static_cast<std::size_t>(n), 1.0),
+                   std::vector<char>(static_cast<std::size_t>(n), 1), ObjSense::kMaximize);
 }
 
 LpModel randomSetCover(std::mt19937& rng) {
   std::uniform_int_distribution<int> nd(6, 12), md(4, 9), cd(1, 20);
   const int n = nd(rng), m = md(rng);
-  std::vector<std::vector<double>> A(static_cast<std::size_t>(m), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  std::vector<std::vector<double>> A(static_cast<std::size_t>(m),
+                                     std::vector<double>(static_cast<std::size_t>(n), 0.0));
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < n; ++j)
       if (rng() % 3 == 0) A[i][j] = 1.0;
@@ -149,8 +154,10 @@ LpModel randomSetCover(std::mt19937& rng) {
   }
   std::vector<double> c(static_cast<std::size_t>(n));
   for (double& x : c) x = cd(rng);
-  return fromDense(A, std::vector<double>(static_cast<std::size_t>(m), 1.0), std::vector<double>(static_cast<std::size_t>(m), kInf), c,
-                   std::vector<double>(static_cast<std::size_t>(n), 0.0), std::vector<double>(static_cast<std::size_t>(n), 1.0),
+  return fromDense(A, std::vector<double>(static_cast<std::size_t>(m), 1.0),
+                   std::vector<double>(static_cast<std::size_t>(m), kInf), c,
+                   std::vector<double>(static_cast<std::size_t>(n), 0.0),
+                   std::vector<double>(static_cast<std::size_t>(n), 1.0),
                    std::vector<char>(static_cast<std::size_t>(n), 1), ObjSense::kMinimize);
 }
 
@@ -181,8 +188,8 @@ LpModel randomAssignment(std::mt19937& rng) {
   std::vector<double> c(static_cast<std::size_t>(n));
   for (double& x : c) x = cd(rng);
   return fromDense(A, lo, up, c, std::vector<double>(static_cast<std::size_t>(n), 0.0),
-                   std::vector<double>(static_cast<std::size_t>(n), 1.0), std::vector<char>(static_cast<std::size_t>(n), 1),
-                   ObjSense::kMinimize);
+                   std::vector<double>(static_cast<std::size_t>(n), 1.0),
+                   std::vector<char>(static_cast<std::size_t>(n), 1), ObjSense::kMinimize);
 }
 
 LpModel randomGeneral(std::mt19937& rng, bool with_continuous) {
@@ -202,7 +209,8 @@ LpModel randomGeneral(std::mt19937& rng, bool with_continuous) {
     cu.push_back(3.5);
     integer.push_back(0);
   }
-  std::vector<std::vector<double>> A(static_cast<std::size_t>(m), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  std::vector<std::vector<double>> A(static_cast<std::size_t>(m),
+                                     std::vector<double>(static_cast<std::size_t>(n), 0.0));
   std::vector<double> lo, up;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < n; ++j) A[i][j] = ad(rng);
@@ -211,10 +219,19 @@ LpModel randomGeneral(std::mt19937& rng, bool with_continuous) {
     for (int j = 0; j < n; ++j) centre += A[i][j] * 0.5 * (cl[j] + cu[j]);
     const int kind = static_cast<int>(rng() % 4);
     const double b = std::round(centre) + static_cast<int>(rng() % 5) - 2;
-    if (kind == 0) { lo.push_back(-kInf); up.push_back(b); }
-    else if (kind == 1) { lo.push_back(b); up.push_back(kInf); }
-    else if (kind == 2) { lo.push_back(b - 2); up.push_back(b + 1); }
-    else { lo.push_back(b); up.push_back(with_continuous ? b + 0.5 : b); }
+    if (kind == 0) {
+      lo.push_back(-kInf);
+      up.push_back(b);
+    } else if (kind == 1) {
+      lo.push_back(b);
+      up.push_back(kInf);
+    } else if (kind == 2) {
+      lo.push_back(b - 2);
+      up.push_back(b + 1);
+    } else {
+      lo.push_back(b);
+      up.push_back(with_continuous ? b + 0.5 : b);
+    }
   }
   std::vector<double> c(static_cast<std::size_t>(n));
   for (double& x : c) x = cd(rng);
@@ -239,13 +256,16 @@ void checkAgainstBruteForce(const LpModel& m, const MipSolver::Options& opt, int
   CHECK(r.objective == Approx(*ref).margin(1e-6));
   CHECK(m.objectiveValue(r.x) == Approx(*ref).margin(1e-6));
   // the bound is a valid bound and closes the gap
-  if (m.sense == ObjSense::kMinimize) CHECK(r.bound <= *ref + 1e-6);
-  else CHECK(r.bound >= *ref - 1e-6);
+  if (m.sense == ObjSense::kMinimize)
+    CHECK(r.bound <= *ref + 1e-6);
+  else
+    CHECK(r.bound >= *ref - 1e-6);
 }
 
 MipSolver::Options quiet() {
   MipSolver::Options o;
-  if (std::getenv("DUET_TEST_LOG")) o.log = [](std::string_view s) { std::fprintf(stderr, "%.*s\n", static_cast<int>(s.size()), s.data()); };
+  if (std::getenv("DUET_TEST_LOG"))
+    o.log = [](std::string_view s) { std::fprintf(stderr, "%.*s\n", static_cast<int>(s.size()), s.data()); };
   if (std::getenv("DUET_NO_GMI")) o.gomory_cuts = false;
   if (std::getenv("DUET_NO_COVER")) o.knapsack_cover_cuts = false;
   return o;
@@ -295,7 +315,8 @@ TEST_CASE("options variants give the same optima", "[milp][mip]") {
 
 TEST_CASE("an integer-infeasible model with a feasible LP relaxation", "[milp][mip]") {
   // 2 x1 + 2 x2 = 1, x integer in [0, 3]
-  const LpModel m = fromDense({{2.0, 2.0}}, {1.0}, {1.0}, {1.0, 1.0}, {0.0, 0.0}, {3.0, 3.0}, {1, 1}, ObjSense::kMinimize);
+  const LpModel m =
+      fromDense({{2.0, 2.0}}, {1.0}, {1.0}, {1.0, 1.0}, {0.0, 0.0}, {3.0, 3.0}, {1, 1}, ObjSense::kMinimize);
   MipSolver solver;
   const MipResult r = solver.solve(m);
   CHECK(r.status == MipStatus::kInfeasible);
@@ -304,7 +325,8 @@ TEST_CASE("an integer-infeasible model with a feasible LP relaxation", "[milp][m
 
 TEST_CASE("an unbounded model", "[milp][mip]") {
   // max x1 + x2, x1 - x2 <= 3, x integer >= 0
-  const LpModel m = fromDense({{1.0, -1.0}}, {-kInf}, {3.0}, {1.0, 1.0}, {0.0, 0.0}, {kInf, kInf}, {1, 1}, ObjSense::kMaximize);
+  const LpModel m = fromDense({{1.0, -1.0}}, {-kInf}, {3.0}, {1.0, 1.0}, {0.0, 0.0}, {kInf, kInf}, {1, 1},
+                              ObjSense::kMaximize);
   MipSolver solver;
   const MipResult r = solver.solve(m);
   CHECK(r.status == MipStatus::kUnbounded);

@@ -1,9 +1,9 @@
 // Lazy constraints: symmetric TSPs with only the degree rows in the model and
 // subtour elimination as a constraint handler, against Held-Karp.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <numeric>
 #include <random>
 #include <string>
@@ -87,7 +87,8 @@ std::vector<int> components(const Edges& g, std::span<const double> x, double th
 /// Stoer-Wagner global minimum cut on weights x; returns the cut value and one side.
 double minCut(const Edges& g, std::span<const double> x, std::vector<char>& side) {
   const int n = g.n;
-  std::vector<std::vector<double>> w(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  std::vector<std::vector<double>> w(static_cast<std::size_t>(n),
+                                     std::vector<double>(static_cast<std::size_t>(n), 0.0));
   for (std::size_t e = 0; e < g.uv.size(); ++e) {
     w[g.uv[e].first][g.uv[e].second] += x[e];
     w[g.uv[e].second][g.uv[e].first] += x[e];
@@ -255,7 +256,8 @@ TEST_CASE("TSP with subtour elimination as lazy constraints matches Held-Karp", 
   CHECK(nodes_sep <= nodes_check);
 }
 
-TEST_CASE("RENS and RINS sub-MIPs on lazy TSPs: only tours that check() approved are returned", "[milp][mip][lazy]") {
+TEST_CASE("RENS and RINS sub-MIPs on lazy TSPs: only tours that check() approved are returned",
+          "[milp][mip][lazy]") {
   // Only the sub-MIP heuristics produce heuristic candidates here (forced at
   // every node); they run in the full column space with the handler, and the
   // parent checks what they return once more.
@@ -289,7 +291,8 @@ TEST_CASE("RENS and RINS sub-MIPs on lazy TSPs: only tours that check() approved
     if (log.find("\n  H ") != std::string::npos) ++with_heuristic_incumbent;
     if (std::getenv("DUET_TEST_LOG")) std::fprintf(stderr, "%s", log.c_str());
   }
-  WARN("TSP 10-14 nodes, 20 instances: " << with_heuristic_incumbent << " with an incumbent from RENS / RINS");
+  WARN("TSP 10-14 nodes, 20 instances: " << with_heuristic_incumbent
+                                         << " with an incumbent from RENS / RINS");
   CHECK(with_heuristic_incumbent > 0);
 }
 
@@ -316,7 +319,8 @@ TEST_CASE("rows marked local give the same optima", "[milp][mip][lazy]") {
   }
 }
 
-TEST_CASE("lazy rows keep a node alive: the first integral LP point is a set of subtours", "[milp][mip][lazy]") {
+TEST_CASE("lazy rows keep a node alive: the first integral LP point is a set of subtours",
+          "[milp][mip][lazy]") {
   // Two far-apart clusters of 4 nodes: the degree LP picks two 4-cycles.
   const int n = 8;
   tsp::CostMatrix c(n, 0.0);

@@ -157,7 +157,8 @@ TEST_CASE("MPS: Netlib nonzero counts agree with the netlib readme", "[milp][mps
   CHECK(checked == 88);
 }
 
-TEST_CASE("MPS: Netlib pitfalls (forplan blanks, e226 objective RHS, dsbmip free rows)", "[milp][mps][data]") {
+TEST_CASE("MPS: Netlib pitfalls (forplan blanks, e226 objective RHS, dsbmip free rows)",
+          "[milp][mps][data]") {
   const std::filesystem::path dir = std::filesystem::path(DUET_DATA_DIR);
   if (!std::filesystem::exists(dir / "netlib" / "forplan.mps")) {
     WARN("skipped: shared data absent at " << dir.string());
@@ -172,8 +173,8 @@ TEST_CASE("MPS: Netlib pitfalls (forplan blanks, e226 objective RHS, dsbmip free
   CHECK(e226.offset == 7.113);  // RHS -7.113 on the objective row
 
   std::vector<std::string> warnings;
-  const LpModel dsbmip =
-      readMps(dir / "miplib" / "dsbmip.mps", {.on_warning = [&](const std::string& w) { warnings.push_back(w); }});
+  const LpModel dsbmip = readMps(dir / "miplib" / "dsbmip.mps",
+                                 {.on_warning = [&](const std::string& w) { warnings.push_back(w); }});
   CHECK(!warnings.empty());
   const LpModel kept = readMps(dir / "miplib" / "dsbmip.mps", {.keep_free_rows = true});
   CHECK(kept.numRows() == dsbmip.numRows() + 672);
@@ -274,7 +275,8 @@ TEST_CASE("MPS: bound types", "[milp][mps]") {
 }
 
 TEST_CASE("MPS: objective sense forms and extra free rows", "[milp][mps]") {
-  const std::string body = "ROWS\n N obj\n N other\n G c\nCOLUMNS\n x obj 1 other 5\n x c 1\nRHS\n RHS c 1\nENDATA\n";
+  const std::string body =
+      "ROWS\n N obj\n N other\n G c\nCOLUMNS\n x obj 1 other 5\n x c 1\nRHS\n RHS c 1\nENDATA\n";
   CHECK(parse("NAME s\n" + body).sense == ObjSense::kMinimize);
   CHECK(parse("NAME s\nOBJSENSE MAX\n" + body).sense == ObjSense::kMaximize);
   CHECK(parse("NAME s\nOBJSENSE\n    MAXIMIZE\n" + body).sense == ObjSense::kMaximize);
@@ -292,11 +294,11 @@ TEST_CASE("MPS: objective sense forms and extra free rows", "[milp][mps]") {
 }
 
 TEST_CASE("MPS: fixed format with blanks in names", "[milp][mps]") {
-  const std::string text = "NAME          BLANKS\nROWS\n" + fixedLine({"N", "OBJ"}) + fixedLine({"L", "ROW 1"}) +
-                           fixedLine({"G", "ROW 2"}) + "COLUMNS\n" +
-                           fixedLine({"", "X 1", "OBJ", "1.0", "ROW 1", "2.0"}) +
-                           fixedLine({"", "X 2", "ROW 2", "3.0"}) + "RHS\n" + fixedLine({"", "", "ROW 1", "4.0"}) +
-                           "BOUNDS\n" + fixedLine({"UP", "", "X 2", "5.0"}) + "ENDATA\n";
+  const std::string text =
+      "NAME          BLANKS\nROWS\n" + fixedLine({"N", "OBJ"}) + fixedLine({"L", "ROW 1"}) +
+      fixedLine({"G", "ROW 2"}) + "COLUMNS\n" + fixedLine({"", "X 1", "OBJ", "1.0", "ROW 1", "2.0"}) +
+      fixedLine({"", "X 2", "ROW 2", "3.0"}) + "RHS\n" + fixedLine({"", "", "ROW 1", "4.0"}) + "BOUNDS\n" +
+      fixedLine({"UP", "", "X 2", "5.0"}) + "ENDATA\n";
   const LpModel m = parse(text);
   CHECK(m.row_names == std::vector<std::string>{"ROW 1", "ROW 2"});
   CHECK(m.col_names == std::vector<std::string>{"X 1", "X 2"});
@@ -337,14 +339,18 @@ TEST_CASE("MPS: errors name the file, line and token", "[milp][mps]") {
   auto err = [&](const std::string& tail) { return parseError(head + tail); };
   CHECK_THAT(err("RHS\n RHS nope 1\nENDATA\n"), Catch::Contains("t.mps:8:") && Catch::Contains("'nope'"));
   CHECK_THAT(err("BOUNDS\n SC BND x 1\nENDATA\n"), Catch::Contains("t.mps:8:") && Catch::Contains("SC"));
-  CHECK_THAT(err("BOUNDS\n XX BND x 1\nENDATA\n"), Catch::Contains("unknown bound type") && Catch::Contains("'XX'"));
-  CHECK_THAT(err("BOUNDS\n UP BND y 1\nENDATA\n"), Catch::Contains("unknown column") && Catch::Contains("'y'"));
-  CHECK_THAT(err("BOUNDS\n UP BND x 1.5.2\nENDATA\n"), Catch::Contains("t.mps:8:") && Catch::Contains("'1.5.2'"));
+  CHECK_THAT(err("BOUNDS\n XX BND x 1\nENDATA\n"),
+             Catch::Contains("unknown bound type") && Catch::Contains("'XX'"));
+  CHECK_THAT(err("BOUNDS\n UP BND y 1\nENDATA\n"),
+             Catch::Contains("unknown column") && Catch::Contains("'y'"));
+  CHECK_THAT(err("BOUNDS\n UP BND x 1.5.2\nENDATA\n"),
+             Catch::Contains("t.mps:8:") && Catch::Contains("'1.5.2'"));
   CHECK_THAT(err("RHS\n RHS c 1\n"), Catch::Contains("missing ENDATA"));
   CHECK_THAT(err(" y c 1\n x obj 1\nENDATA\n"), Catch::Contains("t.mps:8:") && Catch::Contains("'x'"));
   CHECK_THAT(err(" y c 1 c 2\nENDATA\n"), Catch::Contains("twice"));
   CHECK_THAT(err("QUADOBJ\n x x 1\nENDATA\n"), Catch::Contains("not supported"));
-  CHECK_THAT(parseError("NAME e\nROWS\n X c\nENDATA\n"), Catch::Contains("t.mps:3:") && Catch::Contains("'X'"));
+  CHECK_THAT(parseError("NAME e\nROWS\n X c\nENDATA\n"),
+             Catch::Contains("t.mps:3:") && Catch::Contains("'X'"));
   CHECK_THAT(parseError("NAME e\nROWS\n N obj\n L c\n L c\nENDATA\n"), Catch::Contains("duplicate row"));
   CHECK_THROWS_AS(readMps("/nonexistent/file.mps"), ParseError);
 }

@@ -35,10 +35,14 @@ LpModel randomStructuredLp(std::mt19937& rng) {
   for (int j = 0; j < n; ++j) {
     const int t = pick(rng);
     double lo = std::round(u(rng)), up = lo + std::round(pos(rng));
-    if (t < 8) lo = up = std::round(u(rng));        // fixed
-    else if (t < 14) lo = -kInf;                     // upper only
-    else if (t < 20) up = kInf;                      // lower only
-    else if (t < 23) lo = -kInf, up = kInf;          // free
+    if (t < 8)
+      lo = up = std::round(u(rng));  // fixed
+    else if (t < 14)
+      lo = -kInf;  // upper only
+    else if (t < 20)
+      up = kInf;  // lower only
+    else if (t < 23)
+      lo = -kInf, up = kInf;  // free
     lp.col_lower.push_back(lo);
     lp.col_upper.push_back(up);
     const double a = std::isfinite(lo) ? lo : (std::isfinite(up) ? up - 1.0 : 0.0);
@@ -59,10 +63,14 @@ LpModel randomStructuredLp(std::mt19937& rng) {
   for (int i = 0; i < m; ++i) {
     const int t = pick(rng);
     int len;
-    if (t < 10) len = 0;
-    else if (t < 30) len = 1;
-    else if (t < 50) len = 2;
-    else len = std::uniform_int_distribution<int>(2, n)(rng);
+    if (t < 10)
+      len = 0;
+    else if (t < 30)
+      len = 1;
+    else if (t < 50)
+      len = 2;
+    else
+      len = std::uniform_int_distribution<int>(2, n)(rng);
     std::vector<int> cols(static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j) cols[j] = j;
     std::shuffle(cols.begin(), cols.end(), rng);
@@ -70,7 +78,8 @@ LpModel randomStructuredLp(std::mt19937& rng) {
     // Forcing row: all its columns bounded; the row demands the maximum activity.
     if (len >= 2 && pick(rng) < 15) {
       bool bounded = true;
-      for (auto [j, v] : rows[i]) bounded = bounded && std::isfinite(lp.col_lower[j]) && std::isfinite(lp.col_upper[j]);
+      for (auto [j, v] : rows[i])
+        bounded = bounded && std::isfinite(lp.col_lower[j]) && std::isfinite(lp.col_upper[j]);
       if (bounded) {
         double maxact = 0.0;
         for (auto [j, v] : rows[i]) {
@@ -108,12 +117,18 @@ LpModel randomStructuredLp(std::mt19937& rng) {
     double act = 0.0;
     for (auto [j, v] : rows[i]) act += v * x0[j];
     const int t = pick(rng);
-    if (rows[i].size() == 2 && t < 50) rlo[i] = rup[i] = act;               // doubleton equation
-    else if (t < 25) rlo[i] = rup[i] = act;                                 // equality
-    else if (t < 50) rlo[i] = -kInf, rup[i] = act + pos(rng) * (t % 2);     // <=
-    else if (t < 75) rlo[i] = act - pos(rng) * (t % 2), rup[i] = kInf;      // >=
-    else if (t < 95) rlo[i] = act - pos(rng), rup[i] = act + pos(rng);      // ranged
-    else rlo[i] = -kInf, rup[i] = kInf;                                     // free
+    if (rows[i].size() == 2 && t < 50)
+      rlo[i] = rup[i] = act;  // doubleton equation
+    else if (t < 25)
+      rlo[i] = rup[i] = act;  // equality
+    else if (t < 50)
+      rlo[i] = -kInf, rup[i] = act + pos(rng) * (t % 2);  // <=
+    else if (t < 75)
+      rlo[i] = act - pos(rng) * (t % 2), rup[i] = kInf;  // >=
+    else if (t < 95)
+      rlo[i] = act - pos(rng), rup[i] = act + pos(rng);  // ranged
+    else
+      rlo[i] = -kInf, rup[i] = kInf;  // free
   }
   lp.row_lower = rlo;
   lp.row_upper = rup;
@@ -146,8 +161,8 @@ PostsolveCheck checkPresolve(const LpModel& lp, const std::string& what) {
   off.presolve = false;
   const LpSolveResult ref = solveLp(lp, off);
   const LpSolveResult with = solveLp(lp);
-  INFO(what << ": reference " << duet::toString(ref.lp.status) << " " << ref.lp.objective << ", with presolve "
-            << duet::toString(with.lp.status) << " " << with.lp.objective);
+  INFO(what << ": reference " << duet::toString(ref.lp.status) << " " << ref.lp.objective
+            << ", with presolve " << duet::toString(with.lp.status) << " " << with.lp.objective);
   if (ref.lp.status != LpStatus::kOptimal) {
     // Infeasible / unbounded answers come from the original model either way.
     CHECK(with.lp.status == ref.lp.status);
@@ -233,9 +248,9 @@ TEST_CASE("Presolve: Netlib instances, postsolve certified on the original model
     return;
   }
   // (bore3d is left out: without presolve the simplex wrongly reports it infeasible.)
-  for (const char* name : {"afiro", "adlittle", "blend", "sc50a", "sc105", "share2b", "kb2", "boeing2",
-                           "scagr7", "stocfor1", "recipe", "brandy", "e226", "israel", "vtpbase", "lotfi",
-                           "capri", "forplan", "standgub"}) {
+  for (const char* name :
+       {"afiro", "adlittle", "blend", "sc50a", "sc105", "share2b", "kb2", "boeing2", "scagr7", "stocfor1",
+        "recipe", "brandy", "e226", "israel", "vtpbase", "lotfi", "capri", "forplan", "standgub"}) {
     const LpModel lp = readMps(dir / (std::string(name) + ".mps"));
     const auto c = checkPresolve(lp, name);
     CHECK(c.optimal_reference);

@@ -36,7 +36,9 @@ SupportGraph randomPoint(int n, std::mt19937& rng) {
   std::vector<double> x(static_cast<std::size_t>(n * n), 0.0);
   for (int c = 0; c < k; ++c) {
     const auto succ = randomCycleCover(n, rng);
-    for (int v = 0; v < n; ++v) x[static_cast<std::size_t>(v * n + succ[static_cast<std::size_t>(v)])] += w[static_cast<std::size_t>(c)] / sum;
+    for (int v = 0; v < n; ++v)
+      x[static_cast<std::size_t>(v * n + succ[static_cast<std::size_t>(v)])] +=
+          w[static_cast<std::size_t>(c)] / sum;
   }
   if (rng() % 3 == 0) {
     const int a = static_cast<int>(rng() % static_cast<unsigned>(n));
@@ -46,7 +48,8 @@ SupportGraph randomPoint(int n, std::mt19937& rng) {
   SupportGraph g{n, {}};
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      if (x[static_cast<std::size_t>(i * n + j)] > 0.0) g.arcs.push_back({i, j, x[static_cast<std::size_t>(i * n + j)]});
+      if (x[static_cast<std::size_t>(i * n + j)] > 0.0)
+        g.arcs.push_back({i, j, x[static_cast<std::size_t>(i * n + j)]});
   return g;
 }
 
@@ -122,7 +125,8 @@ TEST_CASE("Directed SEC separation matches brute force over all subsets", "[milp
   CHECK(balanced_runs > 50);
 }
 
-TEST_CASE("Directed SEC separation with several violated sets, without the components pass", "[milp][tsp][separation]") {
+TEST_CASE("Directed SEC separation with several violated sets, without the components pass",
+          "[milp][tsp][separation]") {
   // Three 2-cycles joined weakly in a ring: {0,1}, {2,3}, {4,5} with 0.2 out of each.
   SupportGraph g{6, {}};
   for (int c = 0; c < 3; ++c) {
@@ -205,5 +209,6 @@ TEST_CASE("Components and cycles of integer points", "[milp][tsp][separation]") 
 
   CHECK_THROWS_AS(DirectedSubtourSeparator::separate(SupportGraph{2, {{0, 2, 1.0}}}), ModelError);
   CHECK_THROWS_AS(DirectedSubtourSeparator::separate(SupportGraph{2, {{0, 1, -1.0}}}), ModelError);
-  CHECK_THROWS_AS(DirectedSubtourSeparator::separate(SupportGraph{2, {{0, 1, 1.0}}}, {.root = 5}), ModelError);
+  CHECK_THROWS_AS(DirectedSubtourSeparator::separate(SupportGraph{2, {{0, 1, 1.0}}}, {.root = 5}),
+                  ModelError);
 }

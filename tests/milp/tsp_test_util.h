@@ -20,9 +20,12 @@ inline CostMatrix randomAtsp(int n, int kind, double forbid, std::mt19937& rng) 
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
       double v = 0.0;
-      if (kind == 0) v = small(rng);
-      else if (kind == 1) v = big(rng);
-      else v = u(rng) < 0.2 ? 1e12 : small(rng);
+      if (kind == 0)
+        v = small(rng);
+      else if (kind == 1)
+        v = big(rng);
+      else
+        v = u(rng) < 0.2 ? 1e12 : small(rng);
       if (u(rng) < forbid) v = kForbidden;
       c(i, j) = v;
     }

@@ -77,7 +77,8 @@ TEST_CASE("TSPLIB: every .opt.tour has the published optimum", "[milp][tsp][tspl
 TEST_CASE("TSPLIB: canonical tours of pcb442 and dantzig42", "[milp][tsp][tsplib]") {
   const fs::path dir = kData / "tsplib-tsp";
   if (!haveData(dir)) return;
-  for (const auto& [name, length] : {std::pair<std::string, double>{"pcb442", 221440.0}, {"dantzig42", 699.0}}) {
+  for (const auto& [name, length] :
+       {std::pair<std::string, double>{"pcb442", 221440.0}, {"dantzig42", 699.0}}) {
     const TsplibProblem p = readTsplib((dir / (name + ".tsp")).string());
     Tour t(static_cast<std::size_t>(p.dimension));
     std::iota(t.begin(), t.end(), 0);
@@ -139,7 +140,7 @@ TEST_CASE("TSPLIB: explicit formats agree on one symmetric matrix", "[milp][tsp]
 
 TEST_CASE("TSPLIB: distance functions", "[milp][tsp][tsplib]") {
   CHECK(tsplibEuc2d({0, 0}, {3, 4}) == 5.0);
-  CHECK(tsplibEuc2d({0, 0}, {1, 1}) == 1.0);   // 1.414 -> 1
+  CHECK(tsplibEuc2d({0, 0}, {1, 1}) == 1.0);    // 1.414 -> 1
   CHECK(tsplibEuc2d({0, 0}, {1.5, 1}) == 2.0);  // 1.803 -> 2
   CHECK(tsplibCeil2d({0, 0}, {1, 1}) == 2.0);
   CHECK(tsplibCeil2d({0, 0}, {3, 4}) == 5.0);
@@ -155,7 +156,8 @@ TEST_CASE("TSPLIB: distance functions", "[milp][tsp][tsplib]") {
 TEST_CASE("TSPLIB: display data, coordinates in any order and odd spacing", "[milp][tsp][tsplib]") {
   const TsplibProblem p = parseString(
       "NAME : sq\nTYPE : TSP\nCOMMENT : a square\nDIMENSION :4\nEDGE_WEIGHT_TYPE:EUC_2D\n"
-      "NODE_COORD_SECTION\n 3 10 10\n1 0 0 2\n10 0\n4 0 10\nDISPLAY_DATA_SECTION\n1 0 0\n2 1 1\n3 2 2\n4 3 3\nEOF\n");
+      "NODE_COORD_SECTION\n 3 10 10\n1 0 0 2\n10 0\n4 0 10\nDISPLAY_DATA_SECTION\n1 0 0\n2 1 1\n3 2 2\n4 3 "
+      "3\nEOF\n");
   CHECK(p.dimension == 4);
   CHECK(p.comment == "a square");
   CHECK(p.cost(0, 1) == 10.0);
@@ -166,22 +168,31 @@ TEST_CASE("TSPLIB: display data, coordinates in any order and odd spacing", "[mi
 }
 
 TEST_CASE("TSPLIB: errors name file, line and token", "[milp][tsp][tsplib]") {
-  const std::string head = "NAME: t\nTYPE: ATSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n";
+  const std::string head =
+      "NAME: t\nTYPE: ATSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n";
   CHECK(parseError(head + "EDGE_WEIGHT_SECTION\n0 1 2\n3 x 5\n6 7 8\nEOF\n") ==
         "mem.tsp:8: expected edge weight, got 'x'");
   CHECK(parseError(head + "EDGE_WEIGHT_SECTION\n0 1 2\n3 4 5\n6 7\n") ==
         "mem.tsp:9: unexpected end of file, expected edge weight 'EOF'");
-  CHECK(parseError(head + "EDGE_WEIGHT_SECTION\n0 1 2\n3 4 5\n6 7 8\n9\nEOF\n") == "mem.tsp:10: unknown keyword '9'");
+  CHECK(parseError(head + "EDGE_WEIGHT_SECTION\n0 1 2\n3 4 5\n6 7 8\n9\nEOF\n") ==
+        "mem.tsp:10: unknown keyword '9'");
   CHECK(parseError("NAME: t\nTYPE: ATSP\nDIMENSION: -3\n") ==
         "mem.tsp:3: DIMENSION must be a positive integer, got '-3'");
-  CHECK(parseError("NAME: t\nTYPE: CVRP\nDIMENSION: 3\n") == "mem.tsp:2: TYPE must be TSP or ATSP, got 'CVRP'");
-  CHECK(parseError("NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_3D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n") ==
-        "mem.tsp:4: unsupported EDGE_WEIGHT_TYPE 'EUC_3D'");
-  CHECK(parseError("NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 1 1\n") ==
-        "mem.tsp:7: node id out of range 1..DIMENSION or repeated '1'");
-  CHECK(parseError("NAME: t\nTYPE: TSP\nNODE_COORD_SECTION\n1 0 0\n") == "mem.tsp:3: section before DIMENSION 'NODE_COORD_SECTION'");
-  CHECK(parseError("NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n1\n") ==
-        "mem.tsp:5: EDGE_WEIGHT_SECTION needs a supported EDGE_WEIGHT_FORMAT before it, got '(none)'");
+  CHECK(parseError("NAME: t\nTYPE: CVRP\nDIMENSION: 3\n") ==
+        "mem.tsp:2: TYPE must be TSP or ATSP, got 'CVRP'");
+  CHECK(
+      parseError(
+          "NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_3D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n") ==
+      "mem.tsp:4: unsupported EDGE_WEIGHT_TYPE 'EUC_3D'");
+  CHECK(
+      parseError(
+          "NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n1 1 1\n") ==
+      "mem.tsp:7: node id out of range 1..DIMENSION or repeated '1'");
+  CHECK(parseError("NAME: t\nTYPE: TSP\nNODE_COORD_SECTION\n1 0 0\n") ==
+        "mem.tsp:3: section before DIMENSION 'NODE_COORD_SECTION'");
+  CHECK(
+      parseError("NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n1\n") ==
+      "mem.tsp:5: EDGE_WEIGHT_SECTION needs a supported EDGE_WEIGHT_FORMAT before it, got '(none)'");
   CHECK_THROWS_AS(readTsplib("/nonexistent/x.tsp"), ParseError);
 
   auto tourError = [](const std::string& text) -> std::string {
@@ -195,7 +206,8 @@ TEST_CASE("TSPLIB: errors name file, line and token", "[milp][tsp][tsplib]") {
   };
   CHECK(tourError("TYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n2\n2\n-1\n") ==
         "mem.tour:6: tour node out of range 1..DIMENSION or repeated '2'");
-  CHECK(tourError("TYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n2\n-1\n") == "mem.tour:6: tour has 2 nodes, DIMENSION is '3'");
+  CHECK(tourError("TYPE: TOUR\nDIMENSION: 3\nTOUR_SECTION\n1\n2\n-1\n") ==
+        "mem.tour:6: tour has 2 nodes, DIMENSION is '3'");
   CHECK(tourError("TYPE: TOUR\nDIMENSION: 4\nTOUR_SECTION\n1\n2\n3\n4\n-1\n") ==
         "mem.tour:2: DIMENSION differs from the problem's 3: '4'");
   std::istringstream ok("NAME: x\nTYPE : TOUR\nDIMENSION : 3\nTOUR_SECTION\n3 1\n2\n");  // no -1, no EOF

@@ -1,5 +1,5 @@
-#include "duet/geometry/clearance.h"
 #include "duet/planners/disc_pair_motion.h"
+#include "duet/geometry/clearance.h"
 
 #include <catch2/catch.hpp>
 
@@ -10,15 +10,17 @@ using namespace duet::planners;
 namespace geo = duet::geometry;
 
 namespace {
-geo::Polygon box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+geo::Polygon box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 }  // namespace
 
 TEST_CASE("disc pair motion: shortest paths coordinated in time", "[planners]") {
   geo::DiscPathPlanner planner({box(-0.3, 0.3, 0.1, 0.5)});
   const TwoDiscCoordinator coordinator;
   const std::array<double, 2> radii{0.1, 0.1};
-  const DiscPairMotion m = planDiscPairMotion(planner, {Point2(-1, 0), Point2(0, -1)}, {Point2(1, 0), Point2(0, 1)},
-                                              radii, coordinator);
+  const DiscPairMotion m = planDiscPairMotion(planner, {Point2(-1, 0), Point2(0, -1)},
+                                              {Point2(1, 0), Point2(0, 1)}, radii, coordinator);
   REQUIRE(m.status == DiscPairStatus::kFound);
   const CoordinationResult& c = m.coordination;
   for (int a = 0; a < 2; ++a) {
@@ -39,8 +41,8 @@ TEST_CASE("disc pair motion: failures are statuses", "[planners]") {
   const TwoDiscCoordinator coordinator;
   const std::array<double, 2> radii{0.1, 0.1};
   // Goal of arm 0 inside the obstacle.
-  const DiscPairMotion bad = planDiscPairMotion(planner, {Point2(0, 0), Point2(1, 1)}, {Point2(0.5, 0.5), Point2(1, 0)},
-                                                radii, coordinator);
+  const DiscPairMotion bad = planDiscPairMotion(planner, {Point2(0, 0), Point2(1, 1)},
+                                                {Point2(0.5, 0.5), Point2(1, 0)}, radii, coordinator);
   CHECK(bad.status == DiscPairStatus::kNoPath);
   CHECK(bad.paths[0].status == geo::PathStatus::kGoalInCollision);
   // Arm 1 stays where arm 0 must pass.

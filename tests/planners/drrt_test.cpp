@@ -52,8 +52,8 @@ std::vector<std::vector<double>> floydWarshall(const planners::Roadmap& rm) {
 // Exact minimum of max(L0, L1) over all walks of the explicit tensor graph (both arms'
 // roadmaps, every edge checked directly with the spaces): label-correcting search with
 // Pareto sets of (L0, L1) per composite vertex. Independent of DrrtPlanner.
-double tensorOptimum(const planners::Roadmap& r0, const planners::Roadmap& r1, const planners::ArmPairSpace& pair,
-                     std::array<int, 2> start, std::array<int, 2> goal) {
+double tensorOptimum(const planners::Roadmap& r0, const planners::Roadmap& r1,
+                     const planners::ArmPairSpace& pair, std::array<int, 2> start, std::array<int, 2> goal) {
   using Label = std::array<double, 2>;
   std::map<std::array<int, 2>, std::vector<Label>> labels;
   std::vector<std::pair<std::array<int, 2>, Label>> queue{{start, {0.0, 0.0}}};
@@ -78,7 +78,8 @@ double tensorOptimum(const planners::Roadmap& r0, const planners::Roadmap& r1, c
         bool dominated = false;
         for (const Label& l : ls) dominated = dominated || (l[0] <= ng[0] + 1e-12 && l[1] <= ng[1] + 1e-12);
         if (dominated) continue;
-        ls.erase(std::remove_if(ls.begin(), ls.end(), [&](const Label& l) { return ng[0] <= l[0] && ng[1] <= l[1]; }),
+        ls.erase(std::remove_if(ls.begin(), ls.end(),
+                                [&](const Label& l) { return ng[0] <= l[0] && ng[1] <= l[1]; }),
                  ls.end());
         ls.push_back(ng);
         queue.push_back({{u0, u1}, ng});
@@ -93,8 +94,8 @@ double tensorOptimum(const planners::Roadmap& r0, const planners::Roadmap& r1, c
 // Every composite edge of the path: arm motions valid by a fine resolution check, and
 // the two points never closer than `separation` by dense sampling of the synchronous
 // motion (independent of the exact tests the planner uses).
-void requireValidPath(const planners::Roadmap& r0, const planners::Roadmap& r1, const std::vector<std::array<int, 2>>& path,
-                      double separation) {
+void requireValidPath(const planners::Roadmap& r0, const planners::Roadmap& r1,
+                      const std::vector<std::array<int, 2>>& path, double separation) {
   for (std::size_t i = 1; i < path.size(); ++i) {
     const State& a0 = r0.state(path[i - 1][0]);
     const State& b0 = r0.state(path[i][0]);
@@ -175,12 +176,14 @@ TEST_CASE("PRM*: connected through the gap, k-nearest edges, edges valid", "[pla
   }
   rm.validateAllEdges();
   std::size_t valid = 0;
-  for (std::size_t e = 0; e < rm.edgeCount(); ++e) valid += rm.edgeStatus(static_cast<int>(e)) == planners::EdgeStatus::kValid;
+  for (std::size_t e = 0; e < rm.edgeCount(); ++e)
+    valid += rm.edgeStatus(static_cast<int>(e)) == planners::EdgeStatus::kValid;
   CHECK(valid > 0);
   CHECK(valid < rm.edgeCount());  // some edges cross the wall
   for (int v = 0; v < rm.vertexCount(); ++v)
     for (const auto& a : rm.arcs(v))
-      CHECK((rm.edgeStatus(a.edge) == planners::EdgeStatus::kValid) == planners::checkedEdge(space, rm.state(v), rm.state(a.to), 1e-4));
+      CHECK((rm.edgeStatus(a.edge) == planners::EdgeStatus::kValid) ==
+            planners::checkedEdge(space, rm.state(v), rm.state(a.to), 1e-4));
   const planners::ShortestPathTable t = planners::dijkstra(rm, rm.specialVertex(0));
   const double d = t.dist[static_cast<std::size_t>(rm.specialVertex(1))];
   REQUIRE(d < planners::kUnreachable);
@@ -214,7 +217,8 @@ TEST_CASE("Dijkstra tables equal Floyd-Warshall on small roadmaps", "[planners][
     for (int s = 0; s < rm.vertexCount(); ++s) {
       const planners::ShortestPathTable t = planners::dijkstra(rm, s);
       for (int v = 0; v < rm.vertexCount(); ++v) {
-        const double a = t.dist[static_cast<std::size_t>(v)], b = ref[static_cast<std::size_t>(s)][static_cast<std::size_t>(v)];
+        const double a = t.dist[static_cast<std::size_t>(v)],
+                     b = ref[static_cast<std::size_t>(s)][static_cast<std::size_t>(v)];
         INFO("seed " << seed << " source " << s << " vertex " << v);
         if (std::isinf(b)) {
           CHECK(std::isinf(a));
@@ -264,8 +268,8 @@ namespace {
 
 // A 2-D box world with obstacles and two arms of "radius" 0.05 (separation 0.1).
 struct RandomWorld {
-  planners::BoxArmSpace space{s2(0, 0), s2(1, 1),
-                              {box2(0.3, 0.0, 0.4, 0.45), box2(0.3, 0.55, 0.4, 1.0), box2(0.6, 0.2, 0.75, 0.8)}};
+  planners::BoxArmSpace space{
+      s2(0, 0), s2(1, 1), {box2(0.3, 0.0, 0.4, 0.45), box2(0.3, 0.55, 0.4, 1.0), box2(0.6, 0.2, 0.75, 0.8)}};
   planners::BoxPairSpace pair{space, space, 0.1};
 };
 
@@ -283,55 +287,56 @@ TEST_CASE("dRRT*: cost never increases with more iterations, paths valid", "[pla
   const planners::PrmOptions opt1 = opt;
   opt.seed = 11;
   for (double best_first : {0.3, 0.95}) {
-  double previous = std::numeric_limits<double>::infinity();
-  bool found_before = false;
-  int found_runs = 0;
-  for (long iters : {20L, 50L, 100L, 200L, 400L, 800L, 1600L, 2400L, 3200L}) {
-    planners::Roadmap r0 = planners::buildPrm(w.space, special, opt);
-    planners::Roadmap r1 = planners::buildPrm(w.space, special, opt1);
-    planners::DrrtPlanner planner(r0, r1, w.pair);
-    const std::array<int, 2> start{r0.specialVertex(0), r1.specialVertex(2)};
-    const std::array<int, 2> goal{r0.specialVertex(1), r1.specialVertex(3)};
-    planners::DrrtOptions d;
-    d.time_limit_s = 0.0;
-    d.max_iterations = iters;
-    d.seed = 4;
-    d.stop_at_lower_bound = false;
-    d.best_first_probability = best_first;
-    const planners::DrrtResult r = planner.plan(start, goal, d);
-    INFO("best-first " << best_first << ", iterations " << iters);
-    if (found_before) REQUIRE(r.status == planners::DrrtStatus::kFound);
-    if (r.status != planners::DrrtStatus::kFound) continue;
-    found_before = true;
-    ++found_runs;
-    CHECK(r.cost <= previous);
-    CHECK(r.cost >= r.lower_bound - 1e-12);
-    CHECK(r.cost == Approx(std::max(r.lengths[0], r.lengths[1])).epsilon(1e-15));
-    for (std::size_t i = 1; i < r.improvements.size(); ++i) CHECK(r.improvements[i].second < r.improvements[i - 1].second);
-    previous = r.cost;
-    requireValidPath(r0, r1, r.path, 0.1);
-    // Lengths are the sums along the path.
-    std::array<double, 2> sum{0.0, 0.0};
-    for (std::size_t i = 1; i < r.path.size(); ++i) {
-      sum[0] += (r0.state(r.path[i][0]) - r0.state(r.path[i - 1][0])).norm();
-      sum[1] += (r1.state(r.path[i][1]) - r1.state(r.path[i - 1][1])).norm();
-    }
-    CHECK(sum[0] == Approx(r.lengths[0]).epsilon(1e-12));
-    CHECK(sum[1] == Approx(r.lengths[1]).epsilon(1e-12));
-    // Timed paths: shared stamps per composite vertex, arc lengths preserved.
-    const auto timed = planners::timedPaths(r0, r1, r.path, 2.0);
-    for (int k = 0; k < 2; ++k) {
-      double arc = 0.0;
-      const auto& p = timed[static_cast<std::size_t>(k)];
-      REQUIRE(p.front().t == 0.0);
-      for (std::size_t i = 1; i < p.size(); ++i) {
-        CHECK(p[i].t >= p[i - 1].t);
-        arc += std::hypot(p[i].q[0] - p[i - 1].q[0], p[i].q[1] - p[i - 1].q[1]);
+    double previous = std::numeric_limits<double>::infinity();
+    bool found_before = false;
+    int found_runs = 0;
+    for (long iters : {20L, 50L, 100L, 200L, 400L, 800L, 1600L, 2400L, 3200L}) {
+      planners::Roadmap r0 = planners::buildPrm(w.space, special, opt);
+      planners::Roadmap r1 = planners::buildPrm(w.space, special, opt1);
+      planners::DrrtPlanner planner(r0, r1, w.pair);
+      const std::array<int, 2> start{r0.specialVertex(0), r1.specialVertex(2)};
+      const std::array<int, 2> goal{r0.specialVertex(1), r1.specialVertex(3)};
+      planners::DrrtOptions d;
+      d.time_limit_s = 0.0;
+      d.max_iterations = iters;
+      d.seed = 4;
+      d.stop_at_lower_bound = false;
+      d.best_first_probability = best_first;
+      const planners::DrrtResult r = planner.plan(start, goal, d);
+      INFO("best-first " << best_first << ", iterations " << iters);
+      if (found_before) REQUIRE(r.status == planners::DrrtStatus::kFound);
+      if (r.status != planners::DrrtStatus::kFound) continue;
+      found_before = true;
+      ++found_runs;
+      CHECK(r.cost <= previous);
+      CHECK(r.cost >= r.lower_bound - 1e-12);
+      CHECK(r.cost == Approx(std::max(r.lengths[0], r.lengths[1])).epsilon(1e-15));
+      for (std::size_t i = 1; i < r.improvements.size(); ++i)
+        CHECK(r.improvements[i].second < r.improvements[i - 1].second);
+      previous = r.cost;
+      requireValidPath(r0, r1, r.path, 0.1);
+      // Lengths are the sums along the path.
+      std::array<double, 2> sum{0.0, 0.0};
+      for (std::size_t i = 1; i < r.path.size(); ++i) {
+        sum[0] += (r0.state(r.path[i][0]) - r0.state(r.path[i - 1][0])).norm();
+        sum[1] += (r1.state(r.path[i][1]) - r1.state(r.path[i - 1][1])).norm();
       }
-      CHECK(arc == Approx(r.lengths[static_cast<std::size_t>(k)]).epsilon(1e-12));
+      CHECK(sum[0] == Approx(r.lengths[0]).epsilon(1e-12));
+      CHECK(sum[1] == Approx(r.lengths[1]).epsilon(1e-12));
+      // Timed paths: shared stamps per composite vertex, arc lengths preserved.
+      const auto timed = planners::timedPaths(r0, r1, r.path, 2.0);
+      for (int k = 0; k < 2; ++k) {
+        double arc = 0.0;
+        const auto& p = timed[static_cast<std::size_t>(k)];
+        REQUIRE(p.front().t == 0.0);
+        for (std::size_t i = 1; i < p.size(); ++i) {
+          CHECK(p[i].t >= p[i - 1].t);
+          arc += std::hypot(p[i].q[0] - p[i - 1].q[0], p[i].q[1] - p[i - 1].q[1]);
+        }
+        CHECK(arc == Approx(r.lengths[static_cast<std::size_t>(k)]).epsilon(1e-12));
+      }
     }
-  }
-  CHECK(found_runs >= 2);
+    CHECK(found_runs >= 2);
   }
 }
 
@@ -352,13 +357,15 @@ TEST_CASE("dRRT*: a fixed arm stays, bad queries", "[planners][drrt]") {
   REQUIRE(r.status == planners::DrrtStatus::kFound);
   for (const auto& q : r.path) CHECK(q[1] == r1.specialVertex(2));
   CHECK(r.lengths[1] == 0.0);
-  CHECK_THROWS_AS(planner.plan({r0.specialVertex(0), r1.specialVertex(2)}, {r0.specialVertex(1), r1.specialVertex(1)}, d),
-                  duet::InputError);
+  CHECK_THROWS_AS(
+      planner.plan({r0.specialVertex(0), r1.specialVertex(2)}, {r0.specialVertex(1), r1.specialVertex(1)}, d),
+      duet::InputError);
   CHECK_THROWS_AS(planner.plan({-1, 0}, {0, 0}, d), duet::InputError);
   // Both arms wanting the same goal point: the goal pair collides.
   d.fixed = {false, false};
-  CHECK(planner.plan({r0.specialVertex(0), r1.specialVertex(1)}, {r0.specialVertex(2), r1.specialVertex(2)}, d).status ==
-        planners::DrrtStatus::kInvalidEndpoint);
+  CHECK(
+      planner.plan({r0.specialVertex(0), r1.specialVertex(1)}, {r0.specialVertex(2), r1.specialVertex(2)}, d)
+          .status == planners::DrrtStatus::kInvalidEndpoint);
 }
 
 TEST_CASE("PRM and dRRT*: same seed, same roadmap and path", "[planners][drrt]") {
@@ -376,7 +383,8 @@ TEST_CASE("PRM and dRRT*: same seed, same roadmap and path", "[planners][drrt]")
     d.max_iterations = 500;
     d.seed = seed;
     d.stop_at_lower_bound = false;
-    const auto r = planner.plan({r0.specialVertex(0), r1.specialVertex(2)}, {r0.specialVertex(1), r1.specialVertex(3)}, d);
+    const auto r = planner.plan({r0.specialVertex(0), r1.specialVertex(2)},
+                                {r0.specialVertex(1), r1.specialVertex(3)}, d);
     std::vector<std::vector<double>> states;
     for (int v = 0; v < r0.vertexCount(); ++v) states.push_back({r0.state(v)[0], r0.state(v)[1]});
     std::vector<std::pair<int, int>> edges;
@@ -388,7 +396,8 @@ TEST_CASE("PRM and dRRT*: same seed, same roadmap and path", "[planners][drrt]")
   CHECK(std::get<0>(run(7)) != std::get<0>(run(8)));
 }
 
-TEST_CASE("PRM*: edges are exactly the symmetric k-nearest relation (d = 2 kd-tree, d = 7 brute force)", "[planners][prm]") {
+TEST_CASE("PRM*: edges are exactly the symmetric k-nearest relation (d = 2 kd-tree, d = 7 brute force)",
+          "[planners][prm]") {
   for (int d : {2, 7}) {
     const planners::BoxArmSpace space(State::Zero(d), State::Ones(d), {});
     planners::PrmOptions opt;

@@ -42,7 +42,9 @@ core::Pose pose(double x, double y, double yaw) {
 }
 
 std::vector<double> toStd(const Vec& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
-Vec toVec(const std::vector<double>& q) { return Eigen::Map<const Vec>(q.data(), static_cast<Eigen::Index>(q.size())); }
+Vec toVec(const std::vector<double>& q) {
+  return Eigen::Map<const Vec>(q.data(), static_cast<Eigen::Index>(q.size()));
+}
 
 constexpr double kSide = 0.05;    // object footprint, metres
 constexpr double kHeight = 0.08;  // object height, metres
@@ -111,10 +113,12 @@ core::Problem handMade(int objects, bool wall) {
 // The test's own collision world and held boxes (not the planner's helpers).
 struct Scene {
   explicit Scene(const core::Problem& p)
-      : world({geometry::KukaArm(frameOf(p.arms[0].base.x, p.arms[0].base.y, p.arms[0].base.z, p.arms[0].base.yaw.value_or(0.0))),
-               geometry::KukaArm(frameOf(p.arms[1].base.x, p.arms[1].base.y, p.arms[1].base.z, p.arms[1].base.yaw.value_or(0.0)))},
-              Eigen::Vector2d(p.table.min.x, p.table.min.y), Eigen::Vector2d(p.table.max.x, p.table.max.y), blocks(p),
-              geometry::ArmCollisionWorld::Options{}),
+      : world({geometry::KukaArm(frameOf(p.arms[0].base.x, p.arms[0].base.y, p.arms[0].base.z,
+                                         p.arms[0].base.yaw.value_or(0.0))),
+               geometry::KukaArm(frameOf(p.arms[1].base.x, p.arms[1].base.y, p.arms[1].base.z,
+                                         p.arms[1].base.yaw.value_or(0.0)))},
+              Eigen::Vector2d(p.table.min.x, p.table.min.y), Eigen::Vector2d(p.table.max.x, p.table.max.y),
+              blocks(p), geometry::ArmCollisionWorld::Options{}),
         problem(p) {}
   static std::vector<geometry::Box3> blocks(const core::Problem& p) {
     std::vector<geometry::Box3> out;
@@ -160,8 +164,8 @@ Vec at(const std::vector<core::Waypoint>& path, double t) {
 // Both arms' timed paths of one operation sampled at joint steps <= `step`, every sample
 // collision-free for the arms (holding `held`) and between them; joint speeds within
 // `speed`. Returns "" or what failed.
-std::string recheck(const Scene& scene, const core::OperationPaths& paths, std::array<int, 2> held, double step,
-                    double speed) {
+std::string recheck(const Scene& scene, const core::OperationPaths& paths, std::array<int, 2> held,
+                    double step, double speed) {
   std::vector<double> times;
   for (const auto& p : paths)
     for (const core::Waypoint& w : p) times.push_back(w.t);
@@ -182,9 +186,12 @@ std::string recheck(const Scene& scene, const core::OperationPaths& paths, std::
     for (int j = 0; j <= n; ++j) {
       const double u = n == 0 ? 0.0 : static_cast<double>(j) / n;
       const Vec q0 = a0 + u * (b0 - a0), q1 = a1 + u * (b1 - a1);
-      if (!scene.world.armFree(0, q0, h0)) return "arm 0 collides at t = " + std::to_string(t0 + u * (t1 - t0));
-      if (!scene.world.armFree(1, q1, h1)) return "arm 1 collides at t = " + std::to_string(t0 + u * (t1 - t0));
-      if (!scene.world.pairFree(q0, q1, h0, h1)) return "the arms collide at t = " + std::to_string(t0 + u * (t1 - t0));
+      if (!scene.world.armFree(0, q0, h0))
+        return "arm 0 collides at t = " + std::to_string(t0 + u * (t1 - t0));
+      if (!scene.world.armFree(1, q1, h1))
+        return "arm 1 collides at t = " + std::to_string(t0 + u * (t1 - t0));
+      if (!scene.world.pairFree(q0, q1, h0, h1))
+        return "the arms collide at t = " + std::to_string(t0 + u * (t1 - t0));
     }
   }
   return "";
@@ -197,14 +204,16 @@ bool graspsObject(const Scene& scene, int k, const Vec& q, int o, bool goal) {
   const core::Pose& p = goal ? ob.goal : ob.start;
   const Eigen::Isometry3d tool = scene.world.arm(k).tool(q);
   const Eigen::Vector3d target(p.x, p.y, p.z + ob.size[2]);
-  return (tool.translation() - target).norm() < 1e-3 && tool.linear().col(2).dot(-Eigen::Vector3d::UnitZ()) > 1 - 1e-4;
+  return (tool.translation() - target).norm() < 1e-3 &&
+         tool.linear().col(2).dot(-Eigen::Vector3d::UnitZ()) > 1 - 1e-4;
 }
 
 Vec homeOf(const core::Problem& p, int k) { return toVec(p.arms[static_cast<std::size_t>(k)].home_joints); }
 
 // Every operation of a solved plan: joins up, starts / ends where the objects and
 // homes are, lengths from the waypoints give the recorded Eq. 4 costs, and re-checks.
-void requireValidPlan(const core::Problem& problem, const core::Solution& s, double resolution, double speed) {
+void requireValidPlan(const core::Problem& problem, const core::Solution& s, double resolution,
+                      double speed) {
   const Scene scene(problem);
   REQUIRE(s.status == core::SolveStatus::kSolved);
   REQUIRE(s.operations.size() % 2 == 1);
@@ -248,7 +257,9 @@ void requireValidPlan(const core::Problem& problem, const core::Solution& s, dou
   CHECK(s.cost == Approx(total).margin(1e-9));
   // And the independent plan checker of `duet check` (its own sampling, clearance 0).
   const check::CheckReport report = check::checkSolution(problem, s);
-  INFO((report.violations.empty() ? std::string() : report.violations.front().rule + ": " + report.violations.front().message));
+  INFO((report.violations.empty()
+            ? std::string()
+            : report.violations.front().rule + ": " + report.violations.front().message));
   CHECK(report.valid());
 }
 
@@ -286,7 +297,8 @@ std::vector<core::Transfer> allTransfers(int n) {
 
 }  // namespace
 
-TEST_CASE("kuka oracle: grasps are top-down at the objects' top faces and collision-free", "[planners][kuka]") {
+TEST_CASE("kuka oracle: grasps are top-down at the objects' top faces and collision-free",
+          "[planners][kuka]") {
   const core::Problem p = handMade(4, false);
   const planners::KukaOracle oracle(p, straightOptions());
   const Scene scene(p);
@@ -309,7 +321,8 @@ namespace {
 
 // Where arm k stands before (`before`) or after transfer t: the grasp of its object at
 // the start / goal, or its home.
-Vec standAt(const planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k, bool before) {
+Vec standAt(const planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k,
+            bool before) {
   const int o = t.object[static_cast<std::size_t>(k)];
   return o == core::kIdle ? homeOf(p, k) : *oracle.grasp(k, o, !before);
 }
@@ -317,10 +330,11 @@ Vec standAt(const planners::KukaOracle& oracle, const core::Problem& p, const co
 // Plans the transfer (`from` only) or the transit from -> to; when it plans, checks the
 // estimate (at most the length), the arc lengths, the endpoints, an idle arm at home,
 // and re-checks the paths at a quarter of the resolution. Returns whether it planned.
-bool checkMotion(planners::KukaOracle& oracle, const core::Problem& p, const Scene& scene, const core::Transfer& from,
-                 const std::optional<core::Transfer>& to) {
+bool checkMotion(planners::KukaOracle& oracle, const core::Problem& p, const Scene& scene,
+                 const core::Transfer& from, const std::optional<core::Transfer>& to) {
   const bool transfer = !to;
-  const core::OperationLengths est = transfer ? oracle.estimateTransfer(from) : oracle.estimateTransit(from, *to);
+  const core::OperationLengths est =
+      transfer ? oracle.estimateTransfer(from) : oracle.estimateTransit(from, *to);
   const core::MotionResult r = transfer ? oracle.transfer(from) : oracle.transit(from, *to);
   if (!r.planned()) return false;
   const core::OperationPaths paths = transfer ? oracle.transferPaths(from) : oracle.transitPaths(from, *to);
@@ -328,8 +342,10 @@ bool checkMotion(planners::KukaOracle& oracle, const core::Problem& p, const Sce
     const auto kk = static_cast<std::size_t>(k);
     CHECK(est[kk] <= r.length[kk] + 1e-9);
     CHECK(pathLength(paths[kk]) == Approx(r.length[kk]).margin(1e-9));
-    CHECK(toVec(paths[kk].front().q) == (transfer ? standAt(oracle, p, from, k, true) : standAt(oracle, p, from, k, false)));
-    CHECK(toVec(paths[kk].back().q) == (transfer ? standAt(oracle, p, from, k, false) : standAt(oracle, p, *to, k, true)));
+    CHECK(toVec(paths[kk].front().q) ==
+          (transfer ? standAt(oracle, p, from, k, true) : standAt(oracle, p, from, k, false)));
+    CHECK(toVec(paths[kk].back().q) ==
+          (transfer ? standAt(oracle, p, from, k, false) : standAt(oracle, p, *to, k, true)));
     if (transfer && from.object[kk] == core::kIdle)
       for (const core::Waypoint& w : paths[kk]) CHECK(toVec(w.q) == homeOf(p, k));
   }
@@ -340,7 +356,8 @@ bool checkMotion(planners::KukaOracle& oracle, const core::Problem& p, const Sce
 
 }  // namespace
 
-TEST_CASE("kuka oracle: straight motions start and end right, lengths match, re-checked finer", "[planners][kuka]") {
+TEST_CASE("kuka oracle: straight motions start and end right, lengths match, re-checked finer",
+          "[planners][kuka]") {
   const core::Problem p = handMade(4, false);
   planners::KukaOracle oracle(p, straightOptions());
   const Scene scene(p);
@@ -383,7 +400,8 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
   }
 }
 
-TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans", "[planners][kuka]") {
+TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans",
+          "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
   for (const bool lazy : {false, true}) {
     for (const std::string method : {"tom", "milp", "exhaustive", "random", "single"}) {
@@ -391,10 +409,11 @@ TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm g
       planners::KukaOracle oracle(p, defaultOptions(300, 2000));
       auto m = core::makeMethod(method, 1);
       REQUIRE(m);
-      const core::SolveResult r = core::solveRearrangement(
-          oracle, *m,
-          {.space = core::PlanSpace::kGeneral, .evaluation = lazy ? core::Evaluation::kLazy : core::Evaluation::kEager,
-           .time_limit_s = 60.0});
+      const core::SolveResult r =
+          core::solveRearrangement(oracle, *m,
+                                   {.space = core::PlanSpace::kGeneral,
+                                    .evaluation = lazy ? core::Evaluation::kLazy : core::Evaluation::kEager,
+                                    .time_limit_s = 60.0});
       INFO(r.message);
       if (r.status != core::SolveStatus::kSolved) {
         // Only the random split may commit to an assignment whose motions fail.
@@ -416,14 +435,17 @@ TEST_CASE("kuka oracle: lazy TOM with dRRT* gives a valid plan", "[planners][kuk
   planners::KukaOracle oracle(p, drrtOptions(300, 3000));
   auto m = core::makeMethod("tom", 1);
   const core::SolveResult r = core::solveRearrangement(
-      oracle, *m, {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
+      oracle, *m,
+      {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
   INFO(r.message << " / " << oracle.lastFailure());
   REQUIRE(r.status == core::SolveStatus::kSolved);
-  requireValidPlan(p, core::toSolution(oracle, r), oracle.options().resolution, oracle.options().max_joint_speed);
+  requireValidPlan(p, core::toSolution(oracle, r), oracle.options().resolution,
+                   oracle.options().max_joint_speed);
 }
 
-TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
-          "[planners][kuka]") {
+TEST_CASE(
+    "kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
+    "[planners][kuka]") {
   const core::Problem open = handMade(4, false);
   const core::Problem walled = handMade(4, true);
   planners::KukaOracle free_oracle(open, straightOptions());
@@ -441,11 +463,13 @@ TEST_CASE("kuka oracle: a block walling off an object from one arm fails its mot
 
   auto m = core::makeMethod("tom", 1);
   const core::SolveResult r = core::solveRearrangement(
-      oracle, *m, {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
+      oracle, *m,
+      {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
   INFO(r.message);
   REQUIRE(r.status == core::SolveStatus::kSolved);
   for (const core::Transfer& t : r.plan.transfers) CHECK(t.object[0] != kWalled);
-  requireValidPlan(walled, core::toSolution(oracle, r), oracle.options().resolution, oracle.options().max_joint_speed);
+  requireValidPlan(walled, core::toSolution(oracle, r), oracle.options().resolution,
+                   oracle.options().max_joint_speed);
 }
 
 TEST_CASE("kuka oracle: bad problems are refused with the field named", "[planners][kuka]") {
@@ -483,7 +507,8 @@ TEST_CASE("kuka spaces: the pair tests answer as testing every sample with Bulle
       a1[1] = rng.uniform(0.3, 1.8);
       // Edges of 0.1 to 1 rad in random directions.
       const Vec d0 = s0.sample(rng) - a0, d1 = s1.sample(rng) - a1;
-      const Vec b0 = a0 + rng.uniform(0.1, 1.0) * d0.normalized(), b1 = a1 + rng.uniform(0.1, 1.0) * d1.normalized();
+      const Vec b0 = a0 + rng.uniform(0.1, 1.0) * d0.normalized(),
+                b1 = a1 + rng.uniform(0.1, 1.0) * d1.normalized();
       const auto steps = static_cast<int>(
           std::ceil(std::max((b0 - a0).norm(), (b1 - a1).norm()) / planners::kDefaultKukaResolution));
       bool every = true;
@@ -497,11 +522,10 @@ TEST_CASE("kuka spaces: the pair tests answer as testing every sample with Bulle
       CHECK(pair.pairStateValid(a0, a1) == state_free);
       if (!state_free) ++colliding_states;
     }
-    INFO(colliding_edges << " colliding edges, " << free_edges << " free, " << colliding_states << " colliding states");
+    INFO(colliding_edges << " colliding edges, " << free_edges << " free, " << colliding_states
+                         << " colliding states");
     CHECK(colliding_edges > 10);
     CHECK(free_edges > 10);
     CHECK(colliding_states > 0);
   }
 }
-
-

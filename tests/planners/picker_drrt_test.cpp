@@ -18,7 +18,9 @@ namespace {
 
 core::Pose at(double x, double y) { return core::Pose::onTable(x, y); }
 
-core::Obstacle rect(double x0, double y0, double x1, double y1) { return core::Obstacle{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}; }
+core::Obstacle rect(double x0, double y0, double x1, double y1) {
+  return core::Obstacle{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+}
 
 // A corridor y in [0.47, 0.53] through x in [0.3, 0.7] with a side pocket
 // x in [0.46, 0.54], y up to 0.6; arms of radius 0.02 swap ends of the corridor.
@@ -31,8 +33,10 @@ core::Problem corridorProblem() {
   p.arms[1].name = "a1";
   p.arms[1].home = at(1.1, 0.5);
   p.arms[1].radius = 0.02;
-  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.85, 0.5), 0.01), core::Object::picker("o1", at(0.8, 0.5), at(0.15, 0.5), 0.01)};
-  p.obstacles = {rect(0.3, 0.1, 0.7, 0.47), rect(0.3, 0.53, 0.46, 0.9), rect(0.54, 0.53, 0.7, 0.9), rect(0.46, 0.6, 0.54, 0.9)};
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.85, 0.5), 0.01),
+               core::Object::picker("o1", at(0.8, 0.5), at(0.15, 0.5), 0.01)};
+  p.obstacles = {rect(0.3, 0.1, 0.7, 0.47), rect(0.3, 0.53, 0.46, 0.9), rect(0.54, 0.53, 0.7, 0.9),
+                 rect(0.46, 0.6, 0.54, 0.9)};
   return p;
 }
 
@@ -44,17 +48,20 @@ planners::TimedPath timed(const std::vector<core::Waypoint>& w) {
 
 // Exact tests of the checker on one operation's paths: arm discs apart, obstacles clear.
 void requireCollisionFree(const core::Problem& p, const core::OperationPaths& paths) {
-  CHECK(planners::minSeparation(timed(paths[0]), timed(paths[1])) >= p.arms[0].radius + p.arms[1].radius - 1e-9);
+  CHECK(planners::minSeparation(timed(paths[0]), timed(paths[1])) >=
+        p.arms[0].radius + p.arms[1].radius - 1e-9);
   for (int k = 0; k < 2; ++k) {
     std::vector<geometry::Point2> poly;
     for (const core::Waypoint& w : paths[static_cast<std::size_t>(k)]) poly.emplace_back(w.q[0], w.q[1]);
-    CHECK(geometry::polylineClearance(scene::obstaclePolygons(p), poly) >= p.arms[static_cast<std::size_t>(k)].radius - 1e-9);
+    CHECK(geometry::polylineClearance(scene::obstaclePolygons(p), poly) >=
+          p.arms[static_cast<std::size_t>(k)].radius - 1e-9);
   }
 }
 
 }  // namespace
 
-TEST_CASE("picker dRRT*: corridor swap fails for the fast planner, the fallback plans it", "[planners][drrt][picker]") {
+TEST_CASE("picker dRRT*: corridor swap fails for the fast planner, the fallback plans it",
+          "[planners][drrt][picker]") {
   const core::Problem p = corridorProblem();
   const core::Transfer swap{{0, 1}};
   planners::PickerOracle::Options fast_only;
@@ -97,7 +104,8 @@ TEST_CASE("picker dRRT*: --planner drrt plans pass the exact checker", "[planner
     planners::PickerOracle oracle(problem, opt);
     auto method = core::makeMethod("tom", 1);
     const core::SolveResult r = core::solveRearrangement(
-        oracle, *method, {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
+        oracle, *method,
+        {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
     INFO("seed " << seed << ": " << oracle.lastFailure());
     REQUIRE(r.status == core::SolveStatus::kSolved);
     CHECK(oracle.drrtQueries() > 0);

@@ -15,7 +15,8 @@ namespace {
 
 double waypointLength(const std::vector<core::Waypoint>& path) {
   double s = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) s += std::hypot(path[i].q[0] - path[i - 1].q[0], path[i].q[1] - path[i - 1].q[1]);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    s += std::hypot(path[i].q[0] - path[i - 1].q[0], path[i].q[1] - path[i - 1].q[1]);
   return s;
 }
 
@@ -43,7 +44,8 @@ TEST_CASE("picker oracle: lazy TOM plans pass the exact checker", "[planners][pi
     auto method = core::makeMethod("tom", 1);
     REQUIRE(method);
     const core::SolveResult r = core::solveRearrangement(
-        oracle, *method, {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
+        oracle, *method,
+        {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
     REQUIRE(r.status == core::SolveStatus::kSolved);
     const core::Solution solution = core::toSolution(oracle, r);
     const check::CheckReport report = check::checkSolution(problem, solution);
@@ -90,7 +92,8 @@ TEST_CASE("picker oracle: estimates never exceed the planned lengths", "[planner
   CHECK(planned > 0);
 }
 
-TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported failed", "[planners][picker_oracle]") {
+TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported failed",
+          "[planners][picker_oracle]") {
   core::Problem p;
   p.arms = {core::Arm{}, core::Arm{}};
   p.arms[0].name = "a0";
@@ -100,7 +103,8 @@ TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported fail
   p.arms[1].home = at(1.2, 0.5);
   p.arms[1].radius = 0.02;
   // Arm 1 "carries" o1 without moving it, standing on arm 0's only (straight) path.
-  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.8, 0.5), 0.01), core::Object::picker("o1", at(0.5, 0.5), at(0.5, 0.5), 0.01)};
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.8, 0.5), 0.01),
+               core::Object::picker("o1", at(0.5, 0.5), at(0.5, 0.5), 0.01)};
   planners::PickerOracle::Options no_fallback;
   no_fallback.drrt_fallback = false;
   planners::PickerOracle oracle(p, no_fallback);

@@ -37,7 +37,8 @@ Point2 sampleAt(const TimedPath& path, double t) {
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     if (t <= path[k + 1].t) {
       const double span = path[k + 1].t - path[k].t;
-      return span > 0 ? Point2(path[k].p + (path[k + 1].p - path[k].p) * ((t - path[k].t) / span)) : path[k + 1].p;
+      return span > 0 ? Point2(path[k].p + (path[k + 1].p - path[k].p) * ((t - path[k].t) / span))
+                      : path[k + 1].p;
     }
   }
   return path.back().p;
@@ -65,8 +66,8 @@ double exactMinSeparation(const TimedPath& a, const TimedPath& b, double duratio
 // Certificate of a found schedule, independent of the planner's own checks: end points,
 // monotone time, speed limit, positions on the input paths in order, arc length kept,
 // and separation by dense sampling in time.
-void checkSchedule(const CoordinationResult& r, const std::array<Path, 2>& paths, const std::array<double, 2>& radii,
-                   double speed = 1.0) {
+void checkSchedule(const CoordinationResult& r, const std::array<Path, 2>& paths,
+                   const std::array<double, 2>& radii, double speed = 1.0) {
   REQUIRE(r.status == CoordinationStatus::kFound);
   CHECK(r.reason == NoScheduleReason::kNone);
   const double d = radii[0] + radii[1];
@@ -106,8 +107,10 @@ void checkSchedule(const CoordinationResult& r, const std::array<Path, 2>& paths
   CHECK(exact <= sampled + 1e-12);
   std::array<double, 2> arc{0.0, 0.0};
   for (int a = 0; a < 2; ++a)
-    for (std::size_t k = 0; k + 1 < r.paths[a].size(); ++k) arc[a] += (r.paths[a][k + 1].p - r.paths[a][k].p).norm();
-  CHECK(std::max(arc[0], arc[1]) == Approx(std::max(polylineLength(paths[0]), polylineLength(paths[1]))).margin(1e-9));
+    for (std::size_t k = 0; k + 1 < r.paths[a].size(); ++k)
+      arc[a] += (r.paths[a][k + 1].p - r.paths[a][k].p).norm();
+  CHECK(std::max(arc[0], arc[1]) ==
+        Approx(std::max(polylineLength(paths[0]), polylineLength(paths[1]))).margin(1e-9));
 }
 
 }  // namespace
@@ -125,7 +128,9 @@ TEST_CASE("collision conic minima agree with dense sampling", "[planners]") {
     // q equals |P0 - P1|^2 - sep^2 at random points.
     for (int k = 0; k < 10; ++k) {
       const double a = u(rng) * l0, b = u(rng) * l1;
-      CHECK(q(a, b) == Approx((diagram.position(0, a) - diagram.position(1, b)).squaredNorm() - sep * sep).margin(1e-12));
+      CHECK(
+          q(a, b) ==
+          Approx((diagram.position(0, a) - diagram.position(1, b)).squaredNorm() - sep * sep).margin(1e-12));
     }
     // Cell minimum: below every sample, close to the best.
     double sampled = std::numeric_limits<double>::infinity();
@@ -158,7 +163,8 @@ TEST_CASE("swapping along a line: no schedule exists", "[planners]") {
 
 TEST_CASE("swapping with a side pocket: one arm waits, duration max(L0, L1)", "[planners]") {
   // Arm 1 ducks into a pocket at x = 0.5 while arm 0 passes underneath.
-  const std::array<Path, 2> paths = {Path{{0, 0}, {1, 0}}, Path{{1, 0}, {0.5, 0}, {0.5, 0.5}, {0.5, 0}, {0, 0}}};
+  const std::array<Path, 2> paths = {Path{{0, 0}, {1, 0}},
+                                     Path{{1, 0}, {0.5, 0}, {0.5, 0.5}, {0.5, 0}, {0, 0}}};
   const std::array<double, 2> radii{0.1, 0.1};
   const CoordinationResult r = TwoDiscCoordinator().solve(paths, radii);
   checkSchedule(r, paths, radii);

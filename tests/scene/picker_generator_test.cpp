@@ -45,7 +45,8 @@ bool isConvex(const geometry::Polygon& p) {
 
 }  // namespace
 
-TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table, convex and not", "[scene][generator]") {
+TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table, convex and not",
+          "[scene][generator]") {
   int convex = 0, non_convex = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     core::PickerGeneratorOptions o;
@@ -69,14 +70,16 @@ TEST_CASE("generator: polygonal obstacles are simple, disjoint, inside the table
     }
     const double clearance = std::max(o.arm_radius, o.object_radius);
     for (const core::Object& ob : p.objects) {
-      for (const core::Pose& q : {ob.start, ob.goal}) CHECK(geometry::pointClearance(polys, Point2(q.x, q.y)) >= clearance);
+      for (const core::Pose& q : {ob.start, ob.goal})
+        CHECK(geometry::pointClearance(polys, Point2(q.x, q.y)) >= clearance);
     }
   }
   CHECK(convex > 20);      // rectangles and convex polygons, about 2/5 of 120
   CHECK(non_convex > 20);  // L, U and star shapes, about 3/5
 }
 
-TEST_CASE("generator with the reachability hook: every pose has a free path from each arm's home", "[scene][generator]") {
+TEST_CASE("generator with the reachability hook: every pose has a free path from each arm's home",
+          "[scene][generator]") {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     core::PickerGeneratorOptions o;
     o.seed = seed;
@@ -93,7 +96,8 @@ TEST_CASE("generator with the reachability hook: every pose has a free path from
       for (const core::Pose& q : {ob.start, ob.goal}) {
         for (const core::Arm& arm : p.arms) {
           if (!arm.reach.contains(q.planar())) continue;
-          const geometry::DiscPath path = planner.shortestPath(arm.radius, Point2(arm.home.x, arm.home.y), Point2(q.x, q.y));
+          const geometry::DiscPath path =
+              planner.shortestPath(arm.radius, Point2(arm.home.x, arm.home.y), Point2(q.x, q.y));
           REQUIRE(path.status == geometry::PathStatus::kFound);
           CHECK(geometry::polylineClearance(polys, path.waypoints) >= arm.radius - 1e-9);
           CHECK(path.waypoints.back() == Point2(q.x, q.y));
@@ -103,7 +107,8 @@ TEST_CASE("generator with the reachability hook: every pose has a free path from
   }
 }
 
-TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is accepted", "[scene][generator]") {
+TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is accepted",
+          "[scene][generator]") {
   core::Problem p;
   p.domain = core::Domain::kPicker;
   p.table = {{0, 0}, {1, 1}};
@@ -111,20 +116,31 @@ TEST_CASE("reachability: a pose in a closed pocket is refused, one outside is ac
             core::Arm::picker("right", core::Pose{1.1, 0.5, 0, std::nullopt}, 0.02)};
   // A square ring [0.3, 0.7]^2 around the free hole [0.4, 0.6]^2, opened by a slit 0.03 wide
   // at the top: narrower than 2r = 0.04, so the hole is free but cut off.
-  p.obstacles = {core::Obstacle{{{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.515, 0.7}, {0.515, 0.6}, {0.6, 0.6},
-                                 {0.6, 0.4}, {0.4, 0.4}, {0.4, 0.6}, {0.485, 0.6}, {0.485, 0.7}, {0.3, 0.7}}}};
+  p.obstacles = {core::Obstacle{{{0.3, 0.3},
+                                 {0.7, 0.3},
+                                 {0.7, 0.7},
+                                 {0.515, 0.7},
+                                 {0.515, 0.6},
+                                 {0.6, 0.6},
+                                 {0.6, 0.4},
+                                 {0.4, 0.4},
+                                 {0.4, 0.6},
+                                 {0.485, 0.6},
+                                 {0.485, 0.7},
+                                 {0.3, 0.7}}}};
   scene::PickerReachability reach(p);
   CHECK_FALSE(reach.reachable({0.45, 0.5}));  // in the hole: clearance 0.05 >= r, but enclosed
   CHECK(reach.reachable({0.2, 0.5}));
   CHECK(reach.reachable({0.5, 0.8}));
   CHECK_FALSE(reach.reachable({0.5, 0.5}));
-  CHECK_FALSE(reach.reachable({0.35, 0.5}));  // inside the obstacle
+  CHECK_FALSE(reach.reachable({0.35, 0.5}));   // inside the obstacle
   p.arms[0].radius = p.arms[1].radius = 0.01;  // the slit (0.03) now admits the disc
   scene::PickerReachability thin(p);
   CHECK(thin.reachable({0.45, 0.5}));
 }
 
-TEST_CASE("generator: instances pass the reader (monotone, reachable, clear of obstacles)", "[scene][generator]") {
+TEST_CASE("generator: instances pass the reader (monotone, reachable, clear of obstacles)",
+          "[scene][generator]") {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     core::PickerGeneratorOptions o;
     o.seed = seed;

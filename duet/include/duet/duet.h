@@ -23,4 +23,5 @@
 #include "duet/facade/io.h"
 #include "duet/facade/registry.h"
 #include "duet/facade/render.h"
+#include "duet/facade/smooth.h"
 #include "duet/facade/solve.h"

@@ -106,9 +106,8 @@ std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double uppe
     if (total <= b + 1e-9) continue;  // no cover exists
     std::vector<std::size_t> order(k);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) {
-      return (1.0 - y[p]) * w[q] < (1.0 - y[q]) * w[p];
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t p, std::size_t q) { return (1.0 - y[p]) * w[q] < (1.0 - y[q]) * w[p]; });
     std::vector<char> in_cover(k, 0);
     double sum = 0.0;
     for (std::size_t e : order) {
@@ -121,7 +120,8 @@ std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double uppe
     std::vector<std::size_t> members;
     for (std::size_t e : order)
       if (in_cover[e]) members.push_back(e);
-    std::stable_sort(members.begin(), members.end(), [&](std::size_t p, std::size_t q) { return y[p] < y[q]; });
+    std::stable_sort(members.begin(), members.end(),
+                     [&](std::size_t p, std::size_t q) { return y[p] < y[q]; });
     for (std::size_t e : members)
       if (sum - w[e] > b + 1e-9) {
         in_cover[e] = 0;
@@ -172,13 +172,13 @@ enum class ContBound : std::uint8_t { kLower, kUpper, kVlb, kVub };
 class CmirBuilder {
  public:
   CmirBuilder(std::span<const double> x, std::span<const double> lo, std::span<const double> up,
-              std::span<const char> is_int, std::span<const VariableBound> vlb, std::span<const VariableBound> vub,
-              double max_fraction)
+              std::span<const char> is_int, std::span<const VariableBound> vlb,
+              std::span<const VariableBound> vub, double max_fraction)
       : x_(x), lo_(lo), up_(up), int_(is_int), vlb_(vlb), vub_(vub), max_fraction_(max_fraction) {}
 
   // Best cut (by efficacy) with violation above min_violation, or nullopt.
-  std::optional<Cut> run(std::span<const int> cols, std::span<const double> vals, double beta, double min_violation,
-                         double& efficacy) {
+  std::optional<Cut> run(std::span<const int> cols, std::span<const double> vals, double beta,
+                         double min_violation, double& efficacy) {
     efficacy = 0.0;
     if (!substitute(cols, vals, beta)) return std::nullopt;
     if (zcol_.empty()) return std::nullopt;
@@ -216,8 +216,10 @@ class CmirBuilder {
       ++tried;
       flip(e);
       const double v = evaluate(best_delta, min_violation);
-      if (v > best_eff * (1.0 + 1e-9)) best_eff = v;
-      else flip(e);
+      if (v > best_eff * (1.0 + 1e-9))
+        best_eff = v;
+      else
+        flip(e);
     }
     if (best_eff <= 0.0) return std::nullopt;
     efficacy = best_eff;
@@ -282,8 +284,10 @@ class CmirBuilder {
           kind = k;
         }
       };
-      if (!vlb_.empty() && vlb_[j].col >= 0) consider(ContBound::kVlb, x_[j] - vlb_[j].coef * x_[vlb_[j].col]);
-      if (!vub_.empty() && vub_[j].col >= 0) consider(ContBound::kVub, vub_[j].coef * x_[vub_[j].col] - x_[j]);
+      if (!vlb_.empty() && vlb_[j].col >= 0)
+        consider(ContBound::kVlb, x_[j] - vlb_[j].coef * x_[vlb_[j].col]);
+      if (!vub_.empty() && vub_[j].col >= 0)
+        consider(ContBound::kVub, vub_[j].coef * x_[vub_[j].col] - x_[j]);
       if (std::isfinite(lo_[j])) consider(ContBound::kLower, x_[j] - lo_[j]);
       if (std::isfinite(up_[j])) consider(ContBound::kUpper, up_[j] - x_[j]);
       if (!std::isfinite(best)) return false;  // free column
@@ -435,9 +439,10 @@ class CmirBuilder {
 
 }  // namespace
 
-std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, double upper, std::span<const double> x,
-                                        std::span<const double> col_lower, std::span<const double> col_upper,
-                                        std::span<const char> is_integer, double min_violation) {
+std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, double upper,
+                                        std::span<const double> x, std::span<const double> col_lower,
+                                        std::span<const double> col_upper, std::span<const char> is_integer,
+                                        double min_violation) {
   const std::size_t k = row.cols.size();
   if (k < 2) return std::nullopt;
   bool has_int = false;
@@ -495,14 +500,17 @@ std::vector<Cut> aggregatedMir(const AggregationContext& ctx) {
   std::vector<Cut> out;
   const std::size_t n = ctx.x.size();
   const int m = static_cast<int>(ctx.rows.size());
-  CmirBuilder builder(ctx.x, ctx.col_lower, ctx.col_upper, ctx.is_integer, ctx.vlb, ctx.vub, ctx.max_fraction);
+  CmirBuilder builder(ctx.x, ctx.col_lower, ctx.col_upper, ctx.is_integer, ctx.vlb, ctx.vub,
+                      ctx.max_fraction);
   // distance of a continuous column to its nearest (variable) bound at x*
   auto boundDistance = [&](int j) {
     double d = kInf;
     if (std::isfinite(ctx.col_lower[j])) d = std::min(d, ctx.x[j] - ctx.col_lower[j]);
     if (std::isfinite(ctx.col_upper[j])) d = std::min(d, ctx.col_upper[j] - ctx.x[j]);
-    if (!ctx.vlb.empty() && ctx.vlb[j].col >= 0) d = std::min(d, ctx.x[j] - ctx.vlb[j].coef * ctx.x[ctx.vlb[j].col]);
-    if (!ctx.vub.empty() && ctx.vub[j].col >= 0) d = std::min(d, ctx.vub[j].coef * ctx.x[ctx.vub[j].col] - ctx.x[j]);
+    if (!ctx.vlb.empty() && ctx.vlb[j].col >= 0)
+      d = std::min(d, ctx.x[j] - ctx.vlb[j].coef * ctx.x[ctx.vlb[j].col]);
+    if (!ctx.vub.empty() && ctx.vub[j].col >= 0)
+      d = std::min(d, ctx.vub[j].coef * ctx.x[ctx.vub[j].col] - ctx.x[j]);
     return std::max(0.0, d);
   };
   std::vector<double> act(static_cast<std::size_t>(m), 0.0);

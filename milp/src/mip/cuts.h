@@ -56,13 +56,13 @@ struct Cut {
 struct TableauContext {
   int n = 0;
   int m = 0;
-  std::span<const double> lower;        ///< n + m
-  std::span<const double> upper;        ///< n + m
-  std::span<const VarStatus> status;    ///< n + m
-  std::span<const char> is_integer;     ///< n + m (logicals: integral rows)
-  std::span<const SparseRow> rows;      ///< m: row i over the structural columns
-  double min_fraction = 0.005;          ///< f0 must lie in [min_fraction, 1 - min_fraction]
-  double zero_tol = 1e-11;              ///< tableau entries below this are 0
+  std::span<const double> lower;      ///< n + m
+  std::span<const double> upper;      ///< n + m
+  std::span<const VarStatus> status;  ///< n + m
+  std::span<const char> is_integer;   ///< n + m (logicals: integral rows)
+  std::span<const SparseRow> rows;    ///< m: row i over the structural columns
+  double min_fraction = 0.005;        ///< f0 must lie in [min_fraction, 1 - min_fraction]
+  double zero_tol = 1e-11;            ///< tableau entries below this are 0
 };
 
 /// GMI cut from tableau row `row` (n + m entries) of basic variable with
@@ -76,8 +76,8 @@ struct TableauContext {
 /// Nullopt when the row does not qualify or no violated cover is found.
 [[nodiscard]] std::optional<Cut> knapsackCover(const SparseRow& row, double lower, double upper,
                                                std::span<const double> x, std::span<const double> col_lower,
-                                               std::span<const double> col_upper, std::span<const char> is_integer,
-                                               double min_violation);
+                                               std::span<const double> col_upper,
+                                               std::span<const char> is_integer, double min_violation);
 
 /// Complemented mixed-integer rounding cut (Marchand & Wolsey 2001) from one
 /// row lower <= a^T x <= upper (each finite side is tried as a "<=" row).
@@ -92,7 +92,8 @@ struct TableauContext {
 /// is valid; the most violated one (by efficacy) is returned, mapped back to x.
 /// O(k * #divisors) for a row of length k.
 [[nodiscard]] std::optional<Cut> mixedIntegerRounding(const SparseRow& row, double lower, double upper,
-                                                      std::span<const double> x, std::span<const double> col_lower,
+                                                      std::span<const double> x,
+                                                      std::span<const double> col_lower,
                                                       std::span<const double> col_upper,
                                                       std::span<const char> is_integer, double min_violation);
 
@@ -114,10 +115,10 @@ void detectVariableBounds(std::span<const SparseRow> rows, std::span<const doubl
 /// Input of aggregatedMir: the model rows (row-wise and column-wise), the LP
 /// point and the global bounds.
 struct AggregationContext {
-  std::span<const SparseRow> rows;   ///< model rows
-  std::span<const double> lower;     ///< row lower bounds
-  std::span<const double> upper;     ///< row upper bounds
-  std::span<const int> col_start;    ///< column-wise copy of the same rows (CSC)
+  std::span<const SparseRow> rows;  ///< model rows
+  std::span<const double> lower;    ///< row lower bounds
+  std::span<const double> upper;    ///< row upper bounds
+  std::span<const int> col_start;   ///< column-wise copy of the same rows (CSC)
   std::span<const int> col_index;
   std::span<const double> col_value;
   std::span<const double> x;
@@ -126,8 +127,8 @@ struct AggregationContext {
   std::span<const char> is_integer;
   std::span<const VariableBound> vlb;  ///< empty or one per column
   std::span<const VariableBound> vub;
-  int max_aggregation = 5;     ///< rows in one aggregation at most
-  int max_start_rows = 1000;   ///< starting row sides tried at most
+  int max_aggregation = 5;        ///< rows in one aggregation at most
+  int max_start_rows = 1000;      ///< starting row sides tried at most
   std::size_t max_length = 1000;  ///< aggregated rows longer than this are given up
   double min_violation = 1e-6;
   double min_efficacy = 1e-4;
@@ -150,8 +151,8 @@ struct AggregationContext {
 [[nodiscard]] std::vector<Cut> aggregatedMir(const AggregationContext& ctx);
 
 struct CutSafety {
-  double tiny = 1e-9;        ///< relative: |a_j| < tiny * max|a| is dropped
-  double max_dynamism = 1e6; ///< max|a| / min|a| at most
+  double tiny = 1e-9;         ///< relative: |a_j| < tiny * max|a| is dropped
+  double max_dynamism = 1e6;  ///< max|a| / min|a| at most
 };
 
 /// Drops tiny coefficients with a bound-safe relaxation of rhs, rejects

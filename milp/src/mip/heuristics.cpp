@@ -200,8 +200,9 @@ MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
                                  ? parent_basis.col_status[j]
                                  : VarStatus::kAtLower);
     for (int i : sub.rows)
-      b.row_status.push_back(static_cast<std::size_t>(i) < parent_basis.row_status.size() ? parent_basis.row_status[i]
-                                                                                          : VarStatus::kBasic);
+      b.row_status.push_back(static_cast<std::size_t>(i) < parent_basis.row_status.size()
+                                 ? parent_basis.row_status[i]
+                                 : VarStatus::kBasic);
     o.presolve = false;
   }
   MipSolver solver(o);

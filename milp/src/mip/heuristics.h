@@ -42,10 +42,10 @@ namespace duet::milp::mip {
 /// vector-length and pseudo-cost diving take the others first (simple
 /// rounding handles roundable columns); guided diving ignores locks.
 enum class DiveRule : std::uint8_t {
-  kFractional,     ///< smallest fractionality, rounded to the nearer integer
-  kCoefficient,    ///< fewest locks in the rounding direction, then fractionality
+  kFractional,    ///< smallest fractionality, rounded to the nearer integer
+  kCoefficient,   ///< fewest locks in the rounding direction, then fractionality
   kVectorLength,  ///< smallest objective loss per row touched, rounded the costly way (set partitioning)
-  kGuided,         ///< towards the incumbent, smallest distance from it
+  kGuided,        ///< towards the incumbent, smallest distance from it
   kPseudoCost,    ///< largest ratio of the pseudo-cost gains of the two directions
 };
 
@@ -118,12 +118,11 @@ int rensBounds(const std::vector<double>& lp_x, const std::vector<char>& is_int,
 
 /// Solves a sub-model with the engine: the parent's options with the given
 /// node limit and the parent's termination `termination` (the time limit is
-/// the parent's, capped by the time the termination leaves), silent, no start solution, no sub-MIP heuristics,
-/// objective cutoff `cutoff` (minimisation form, as the sub-model). The
-/// handlers are passed on only when the sub-model keeps all columns.
-/// `parent_basis` (over the problem's columns and the rows given to
-/// buildSubModel, or empty) starts the root LP: the sub-MIP skips its
-/// presolve then, so that its rows stay those of the basis.
+/// the parent's, capped by the time the termination leaves), silent, no start solution, no sub-MIP
+/// heuristics, objective cutoff `cutoff` (minimisation form, as the sub-model). The handlers are passed on
+/// only when the sub-model keeps all columns. `parent_basis` (over the problem's columns and the rows given
+/// to buildSubModel, or empty) starts the root LP: the sub-MIP skips its presolve then, so that its rows stay
+/// those of the basis.
 [[nodiscard]] MipResult solveSubMip(const SubModel& sub, const MipSolver::Options& parent,
                                     const std::vector<ConstraintHandler*>& handlers, std::int64_t node_limit,
                                     const duet::Termination& termination, double cutoff,

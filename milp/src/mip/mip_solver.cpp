@@ -589,8 +589,9 @@ MipResult Search::finish(MipStatus st) {
     ctx_.log(fmt::format(
         "status {}: objective {}, bound {}, gap {:.4g}%, {} nodes, {} LP iterations, {} cuts, {} lazy rows, "
         "{:.2f} s",
-        duet::toString(st), res.has_solution ? fmt::format("{:.12g}", res.objective) : std::string("-"), res.bound,
-        100.0 * res.gap, res.nodes, res.lp_iterations, res.cuts_added, res.lazy_rows_added, res.time_s));
+        duet::toString(st), res.has_solution ? fmt::format("{:.12g}", res.objective) : std::string("-"),
+        res.bound, 100.0 * res.gap, res.nodes, res.lp_iterations, res.cuts_added, res.lazy_rows_added,
+        res.time_s));
   }
   return res;
 }

@@ -105,8 +105,14 @@ PresolveStats presolveMip(LpModel& m, double tol, std::vector<double>* implied_l
       const double a = rw.vals[i][e];
       const double lo = a > 0 ? a * lb[j] : a * ub[j];
       const double hi = a > 0 ? a * ub[j] : a * lb[j];
-      if (std::isfinite(lo)) amin += lo; else ++ninf_min;
-      if (std::isfinite(hi)) amax += hi; else ++ninf_max;
+      if (std::isfinite(lo))
+        amin += lo;
+      else
+        ++ninf_min;
+      if (std::isfinite(hi))
+        amax += hi;
+      else
+        ++ninf_max;
     }
   };
   auto activity = [&](int i, double& amin, double& amax, int& ninf_min, int& ninf_max) {
@@ -156,22 +162,30 @@ PresolveStats presolveMip(LpModel& m, double tol, std::vector<double>* implied_l
         if (std::isfinite(hi_j) ? nmax == 0 : nmax == 1) rmax = amax - (std::isfinite(hi_j) ? hi_j : 0.0);
         double new_l = cl[j], new_u = cu[j];
         auto upTo = [&](double bnd) {
-          if (integer) new_u = std::min(new_u, std::floor(bnd + 1e-6));
-          else if (bnd < new_u - kContinuousMargin * std::max(1.0, std::abs(bnd))) new_u = bnd;
+          if (integer)
+            new_u = std::min(new_u, std::floor(bnd + 1e-6));
+          else if (bnd < new_u - kContinuousMargin * std::max(1.0, std::abs(bnd)))
+            new_u = bnd;
         };
         auto downTo = [&](double bnd) {
-          if (integer) new_l = std::max(new_l, std::ceil(bnd - 1e-6));
-          else if (bnd > new_l + kContinuousMargin * std::max(1.0, std::abs(bnd))) new_l = bnd;
+          if (integer)
+            new_l = std::max(new_l, std::ceil(bnd - 1e-6));
+          else if (bnd > new_l + kContinuousMargin * std::max(1.0, std::abs(bnd)))
+            new_l = bnd;
         };
         if (std::isfinite(U) && std::isfinite(rmin)) {  // a x_j <= U - rmin
           const double bnd = (U - rmin) / a;
-          if (a > 0) upTo(bnd);
-          else downTo(bnd);
+          if (a > 0)
+            upTo(bnd);
+          else
+            downTo(bnd);
         }
         if (std::isfinite(L) && std::isfinite(rmax)) {  // a x_j >= L - rmax
           const double bnd = (L - rmax) / a;
-          if (a > 0) downTo(bnd);
-          else upTo(bnd);
+          if (a > 0)
+            downTo(bnd);
+          else
+            upTo(bnd);
         }
         if (std::abs(new_l) > 1e12) new_l = cl[j];
         if (std::abs(new_u) > 1e12) new_u = cu[j];
@@ -218,8 +232,10 @@ PresolveStats presolveMip(LpModel& m, double tol, std::vector<double>* implied_l
             const double d = b - (M - a);
             if (d > 1e-7 * std::max(1.0, std::abs(a)) && d < a - 1e-9) {
               rw.vals[i][e] = s * (a - d);
-              if (le) m.row_upper[i] = U - d;
-              else m.row_lower[i] = L + d;
+              if (le)
+                m.row_upper[i] = U - d;
+              else
+                m.row_lower[i] = L + d;
               coef_row[i] = 1;
               ++st.tightened_coefficients;
               ++changes;

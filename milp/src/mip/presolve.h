@@ -40,7 +40,8 @@ struct PresolveStats {
 /// the bounds that presolve derived for every column (for continuous columns
 /// they may be tighter than the model's, which keeps only those it needs):
 /// valid for every feasible point, e.g. for bound substitution in cuts.
-PresolveStats presolveMip(LpModel& model, double feasibility_tol, std::vector<double>* implied_lower = nullptr,
+PresolveStats presolveMip(LpModel& model, double feasibility_tol,
+                          std::vector<double>* implied_lower = nullptr,
                           std::vector<double>* implied_upper = nullptr);
 
 }  // namespace duet::milp::mip

@@ -27,8 +27,8 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 struct Graph {
   int n = 0;
   bool symmetric = false;
-  std::vector<int> var;                    ///< var[i * n + j]: column of arc / edge {i, j}, -1 if none
-  std::vector<std::pair<int, int>> ends;   ///< ends[col] = (tail, head) / (i < j)
+  std::vector<int> var;                   ///< var[i * n + j]: column of arc / edge {i, j}, -1 if none
+  std::vector<std::pair<int, int>> ends;  ///< ends[col] = (tail, head) / (i < j)
 
   [[nodiscard]] int col(int i, int j) const {
     return var[static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j)];
@@ -137,7 +137,8 @@ std::vector<std::vector<int>> integerCycles(const Graph& g, std::span<const doub
 
 class SubtourHandler final : public ConstraintHandler {
  public:
-  SubtourHandler(const Graph& g, int max_cuts, bool blossoms) : g_(g), max_cuts_(max_cuts), blossoms_(blossoms) {}
+  SubtourHandler(const Graph& g, int max_cuts, bool blossoms)
+      : g_(g), max_cuts_(max_cuts), blossoms_(blossoms) {}
   [[nodiscard]] std::string name() const override { return g_.symmetric ? "tsp-subtour" : "atsp-subtour"; }
 
   [[nodiscard]] std::vector<ConstraintRow> check(const CheckContext& context) override {
@@ -192,7 +193,8 @@ class SubtourHandler final : public ConstraintHandler {
     for (int v = 0; v < n; ++v) parent[static_cast<std::size_t>(v)] = v;
     auto find = [&](int v) {
       while (parent[static_cast<std::size_t>(v)] != v) {
-        parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+        parent[static_cast<std::size_t>(v)] =
+            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
         v = parent[static_cast<std::size_t>(v)];
       }
       return v;
@@ -237,7 +239,8 @@ class SubtourHandler final : public ConstraintHandler {
       if (disjoint && teeth.size() >= 3 && teeth.size() % 2 == 1 && lhs > rhs + 1e-4) {
         ConstraintRow row;
         for (std::size_t k = 0; k < g_.ends.size(); ++k)
-          if (in_h[static_cast<std::size_t>(g_.ends[k].first)] && in_h[static_cast<std::size_t>(g_.ends[k].second)]) {
+          if (in_h[static_cast<std::size_t>(g_.ends[k].first)] &&
+              in_h[static_cast<std::size_t>(g_.ends[k].second)]) {
             row.cols.push_back(static_cast<int>(k));
             row.values.push_back(1.0);
           }
@@ -317,13 +320,16 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   if (n <= 0) throw ModelError("TspSolver: empty cost matrix (n = 0)");
   cost.validate();
   if (options.start < 0 || options.start >= n)
-    throw ModelError(fmt::format("TspSolver: Options::start = {} is not a node of 0..{}", options.start, n - 1));
+    throw ModelError(
+        fmt::format("TspSolver: Options::start = {} is not a node of 0..{}", options.start, n - 1));
   if (!(options.time_limit_s >= 0.0))
     throw ModelError(fmt::format("TspSolver: Options::time_limit_s = {} must be >= 0", options.time_limit_s));
   if (options.exact_max_nodes < 0 || options.exact_max_nodes > 20)
-    throw ModelError(fmt::format("TspSolver: Options::exact_max_nodes = {} must be in 0..20", options.exact_max_nodes));
+    throw ModelError(
+        fmt::format("TspSolver: Options::exact_max_nodes = {} must be in 0..20", options.exact_max_nodes));
   if (options.max_secs_per_round < 1)
-    throw ModelError(fmt::format("TspSolver: Options::max_secs_per_round = {} must be >= 1", options.max_secs_per_round));
+    throw ModelError(
+        fmt::format("TspSolver: Options::max_secs_per_round = {} must be >= 1", options.max_secs_per_round));
   if (!options.start_tour.empty() &&
       (!isHamiltonianCycle(n, options.start_tour) || !std::isfinite(tourLength(cost, options.start_tour))))
     throw ModelError("TspSolver: Options::start_tour is not a Hamiltonian cycle of finite length");
@@ -422,8 +428,8 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   }
 
   // ---- branch-and-cut ----
-  const bool use_symmetric = options.model == TspModel::kSymmetric ||
-                             (options.model == TspModel::kAutomatic && symmetric_matrix);
+  const bool use_symmetric =
+      options.model == TspModel::kSymmetric || (options.model == TspModel::kAutomatic && symmetric_matrix);
   result.stats.method = use_symmetric ? "branch-and-cut-tsp" : "branch-and-cut-atsp";
   const Graph g = buildGraph(cost, use_symmetric);
   const LpModel model = buildModel(g, cost);
@@ -503,11 +509,13 @@ LpModel mtzModel(const CostMatrix& cost) {
     m.row_upper.push_back(1.0);
     m.row_names.push_back(fmt::format("i{}", v));
   }
-  std::vector<std::vector<int>> mtz_row(static_cast<std::size_t>(n), std::vector<int>(static_cast<std::size_t>(n), -1));
+  std::vector<std::vector<int>> mtz_row(static_cast<std::size_t>(n),
+                                        std::vector<int>(static_cast<std::size_t>(n), -1));
   for (int i = 1; i < n; ++i)
     for (int j = 1; j < n; ++j) {
       if (i == j || !std::isfinite(cost(i, j))) continue;
-      mtz_row[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = static_cast<int>(m.row_lower.size());
+      mtz_row[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+          static_cast<int>(m.row_lower.size());
       m.row_lower.push_back(-kInf);
       m.row_upper.push_back(static_cast<double>(n) - 2.0);
       m.row_names.push_back(fmt::format("m{}_{}", i, j));

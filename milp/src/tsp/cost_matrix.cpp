@@ -48,14 +48,16 @@ double tourLength(const CostMatrix& cost, std::span<const int> tour) {
                      " is not a permutation of 0.." + std::to_string(n - 1));
   if (n <= 1) return 0.0;
   double len = 0.0;
-  for (int k = 0; k < n; ++k) len += cost(tour[static_cast<std::size_t>(k)], tour[static_cast<std::size_t>((k + 1) % n)]);
+  for (int k = 0; k < n; ++k)
+    len += cost(tour[static_cast<std::size_t>(k)], tour[static_cast<std::size_t>((k + 1) % n)]);
   return len;
 }
 
 Tour rotateToStart(std::span<const int> tour, int start) {
   Tour out(tour.begin(), tour.end());
   auto it = std::find(out.begin(), out.end(), start);
-  if (it == out.end()) throw ModelError("rotateToStart: start node " + std::to_string(start) + " is not in the tour");
+  if (it == out.end())
+    throw ModelError("rotateToStart: start node " + std::to_string(start) + " is not in the tour");
   std::rotate(out.begin(), it, out.end());
   return out;
 }

@@ -15,11 +15,11 @@ void checkInput(const CostMatrix& cost, int start, int max_nodes, const char* wh
   const int n = cost.size();
   if (n <= 0) throw ModelError(std::string(who) + ": empty cost matrix (n = 0)");
   if (n > max_nodes)
-    throw ModelError(std::string(who) + ": n = " + std::to_string(n) + " exceeds Options::max_nodes = " +
-                     std::to_string(max_nodes));
+    throw ModelError(std::string(who) + ": n = " + std::to_string(n) +
+                     " exceeds Options::max_nodes = " + std::to_string(max_nodes));
   if (start < 0 || start >= n)
-    throw ModelError(std::string(who) + ": Options::start = " + std::to_string(start) + " is not a node of 0.." +
-                     std::to_string(n - 1));
+    throw ModelError(std::string(who) + ": Options::start = " + std::to_string(start) +
+                     " is not a node of 0.." + std::to_string(n - 1));
   cost.validate();
 }
 
@@ -56,7 +56,8 @@ ReferenceResult HeldKarp::solve(const CostMatrix& cost, const Options& options) 
       double best = kForbidden;
       for (int k = 0; k < m; ++k) {
         if (!(prev & (std::size_t{1} << k))) continue;
-        const double v = at(prev, k) + cost(node[static_cast<std::size_t>(k)], node[static_cast<std::size_t>(j)]);
+        const double v =
+            at(prev, k) + cost(node[static_cast<std::size_t>(k)], node[static_cast<std::size_t>(j)]);
         if (v < best) best = v;
       }
       at(mask, j) = best;
@@ -84,7 +85,8 @@ ReferenceResult HeldKarp::solve(const CostMatrix& cost, const Options& options) 
     int pk = -1;
     for (int k = 0; k < m; ++k) {
       if (!(prev & (std::size_t{1} << k))) continue;
-      if (at(prev, k) + cost(node[static_cast<std::size_t>(k)], node[static_cast<std::size_t>(j)]) == at(mask, j)) {
+      if (at(prev, k) + cost(node[static_cast<std::size_t>(k)], node[static_cast<std::size_t>(j)]) ==
+          at(mask, j)) {
         pk = k;
         break;
       }

@@ -28,7 +28,7 @@ struct FiniteCosts {
   int n = 0;
   std::vector<double> d;
   double big_m = 0.0;
-  double scale = 1.0;       ///< max |finite cost| (at least 1)
+  double scale = 1.0;  ///< max |finite cost| (at least 1)
   bool any_finite = false;
 
   explicit FiniteCosts(const CostMatrix& c) : n(c.size()), d(idx(c.size()) * idx(c.size())) {
@@ -231,7 +231,8 @@ class Search {
     for (int r = c0; r < d0; ++r) next.push_back(node(r));
     for (int r = b0; r < c0; ++r) next.push_back(node(r));
     for (int r = e0; r <= n_; ++r) next.push_back(node(r));  // E ... A (r = n_ is the end of A)
-    std::vector<int> touched{node(0), node(b0), node(c0 - 1), node(c0), node(d0 - 1), node(d0), node(e0 - 1), node(e0)};
+    std::vector<int> touched{node(0),      node(b0), node(c0 - 1), node(c0),
+                             node(d0 - 1), node(d0), node(e0 - 1), node(e0)};
     setOrder(std::move(next));
     return touched;
   }
@@ -309,8 +310,10 @@ class Search {
         if (!improves(delta, {d_(a, c), d_(na, nc), d_(a, na), d_(c, nc)})) continue;
         // dir 0: a na ... c nc -> a c ... na nc (reverse na..c);
         // dir 1: nc c ... na a -> nc na ... c a (reverse c..na).
-        if (dir == 0) reverse(pos_[idx(na)], pos_[idx(c)]);
-        else reverse(pos_[idx(c)], pos_[idx(na)]);
+        if (dir == 0)
+          reverse(pos_[idx(na)], pos_[idx(c)]);
+        else
+          reverse(pos_[idx(c)], pos_[idx(na)]);
         len_ += delta;
         for (int x : {a, na, c, nc}) push(x);
         return true;
@@ -358,7 +361,8 @@ void checkOptions(const CostMatrix& cost, const AtspHeuristic::Options& o) {
     throw ModelError("AtspHeuristic: Options::start = " + std::to_string(o.start) + " is not a node of 0.." +
                      std::to_string(n - 1));
   if (!(o.time_limit_s >= 0.0))
-    throw ModelError("AtspHeuristic: Options::time_limit_s = " + std::to_string(o.time_limit_s) + " must be >= 0");
+    throw ModelError("AtspHeuristic: Options::time_limit_s = " + std::to_string(o.time_limit_s) +
+                     " must be >= 0");
   if (o.max_kicks < 0) throw ModelError("AtspHeuristic: Options::max_kicks must be >= 0");
   if (o.candidates < 1) throw ModelError("AtspHeuristic: Options::candidates must be >= 1");
   if (o.kick_segment < 1) throw ModelError("AtspHeuristic: Options::kick_segment must be >= 1");
@@ -368,8 +372,8 @@ void checkOptions(const CostMatrix& cost, const AtspHeuristic::Options& o) {
   cost.validate();
 }
 
-AtspHeuristic::Result finishResult(const CostMatrix& cost, AtspHeuristic::Result r, const std::vector<int>& order,
-                                   int start, Clock::time_point t0) {
+AtspHeuristic::Result finishResult(const CostMatrix& cost, AtspHeuristic::Result r,
+                                   const std::vector<int>& order, int start, Clock::time_point t0) {
   r.tour = rotateToStart(order, start);
   r.length = tourLength(cost, r.tour);
   r.status = r.length < kForbidden ? HeuristicStatus::kTourFound : HeuristicStatus::kNoTourFound;
@@ -379,9 +383,10 @@ AtspHeuristic::Result finishResult(const CostMatrix& cost, AtspHeuristic::Result
 }
 
 AtspHeuristic::Result runSearch(const CostMatrix& cost, const FiniteCosts& d, std::vector<int> order,
-                                const AtspHeuristic::Options& o, std::int64_t max_kicks, AtspHeuristic::Result r,
-                                Clock::time_point t0) {
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit_s));
+                                const AtspHeuristic::Options& o, std::int64_t max_kicks,
+                                AtspHeuristic::Result r, Clock::time_point t0) {
+  const auto deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit_s));
   Search s(d, o.candidates, cost.isSymmetric());
   s.setOrder(std::move(order));
   s.optimize({});
@@ -493,7 +498,8 @@ AtspHeuristic::Result AtspHeuristic::improve(const CostMatrix& cost, const Tour&
   const auto t0 = Clock::now();
   checkOptions(cost, o);
   if (!isHamiltonianCycle(cost.size(), tour))
-    throw ModelError("AtspHeuristic::improve: the tour is not a permutation of 0.." + std::to_string(cost.size() - 1));
+    throw ModelError("AtspHeuristic::improve: the tour is not a permutation of 0.." +
+                     std::to_string(cost.size() - 1));
   Result r;
   r.patched_length = tourLength(cost, tour);
   if (cost.size() <= 3) return finishResult(cost, std::move(r), tour, o.start, t0);

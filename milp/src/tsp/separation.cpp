@@ -19,7 +19,8 @@ constexpr double kNegativeTolerance = 1e-6;  // LP values this far below 0 are r
 std::size_t idx(int v) { return static_cast<std::size_t>(v); }
 
 void validateGraph(const SupportGraph& g, const char* who) {
-  if (g.n < 0) throw ModelError(std::string(who) + ": SupportGraph::n = " + std::to_string(g.n) + " is negative");
+  if (g.n < 0)
+    throw ModelError(std::string(who) + ": SupportGraph::n = " + std::to_string(g.n) + " is negative");
   for (std::size_t k = 0; k < g.arcs.size(); ++k) {
     const SupportArc& a = g.arcs[k];
     if (a.tail < 0 || a.tail >= g.n || a.head < 0 || a.head >= g.n)
@@ -27,8 +28,8 @@ void validateGraph(const SupportGraph& g, const char* who) {
                        std::to_string(a.tail) + ", " + std::to_string(a.head) + ") has a node outside 0.." +
                        std::to_string(g.n - 1));
     if (!std::isfinite(a.value) || a.value < -kNegativeTolerance)
-      throw ModelError(std::string(who) + ": SupportGraph::arcs[" + std::to_string(k) + "].value = " +
-                       std::to_string(a.value) + " must be finite and >= 0");
+      throw ModelError(std::string(who) + ": SupportGraph::arcs[" + std::to_string(k) +
+                       "].value = " + std::to_string(a.value) + " must be finite and >= 0");
   }
 }
 
@@ -322,7 +323,8 @@ std::vector<std::vector<int>> successorCycles(std::span<const int> succ) {
   return cycles;
 }
 
-std::optional<std::vector<int>> successorsOfIntegerPoint(const SupportGraph& g, double integrality_tolerance) {
+std::optional<std::vector<int>> successorsOfIntegerPoint(const SupportGraph& g,
+                                                         double integrality_tolerance) {
   validateGraph(g, "successorsOfIntegerPoint");
   std::vector<int> succ(idx(g.n), -1);
   std::vector<int> pred(idx(g.n), -1);
@@ -338,7 +340,8 @@ std::optional<std::vector<int>> successorsOfIntegerPoint(const SupportGraph& g, 
   return succ;
 }
 
-std::optional<std::vector<std::vector<int>>> twoFactorCycles(const SupportGraph& g, double integrality_tolerance) {
+std::optional<std::vector<std::vector<int>>> twoFactorCycles(const SupportGraph& g,
+                                                             double integrality_tolerance) {
   validateGraph(g, "twoFactorCycles");
   std::vector<std::vector<int>> nb(idx(g.n));
   for (const auto& a : g.arcs) {
@@ -390,7 +393,8 @@ double edgeCutValue(const SupportGraph& g, std::span<const char> in_set) {
 std::vector<SubtourCut> DirectedSubtourSeparator::separate(const SupportGraph& g, const Options& o) {
   validateGraph(g, "DirectedSubtourSeparator");
   if (g.n > 0 && (o.root < 0 || o.root >= g.n))
-    throw ModelError("DirectedSubtourSeparator: Options::root = " + std::to_string(o.root) + " is not a node");
+    throw ModelError("DirectedSubtourSeparator: Options::root = " + std::to_string(o.root) +
+                     " is not a node");
   if (o.max_cuts < 1 || !(o.violation_tolerance >= 0.0) || !(o.support_tolerance >= 0.0))
     throw ModelError("DirectedSubtourSeparator: Options::max_cuts must be >= 1 and the tolerances >= 0");
   if (g.n < 2) return {};
@@ -425,7 +429,8 @@ std::vector<SubtourCut> DirectedSubtourSeparator::separate(const SupportGraph& g
 
 SubtourCut DirectedSubtourSeparator::minimumCut(const SupportGraph& g) {
   validateGraph(g, "DirectedSubtourSeparator::minimumCut");
-  if (g.n < 2) throw ModelError("DirectedSubtourSeparator::minimumCut: needs n >= 2, got " + std::to_string(g.n));
+  if (g.n < 2)
+    throw ModelError("DirectedSubtourSeparator::minimumCut: needs n >= 2, got " + std::to_string(g.n));
   Dinic net = buildNetwork(g, 0.0);
   SubtourCut best;
   best.cut_value = std::numeric_limits<double>::infinity();
@@ -469,7 +474,8 @@ std::vector<SubtourCut> UndirectedSubtourSeparator::separate(const SupportGraph&
 
 SubtourCut UndirectedSubtourSeparator::minimumCut(const SupportGraph& g) {
   validateGraph(g, "UndirectedSubtourSeparator::minimumCut");
-  if (g.n < 2) throw ModelError("UndirectedSubtourSeparator::minimumCut: needs n >= 2, got " + std::to_string(g.n));
+  if (g.n < 2)
+    throw ModelError("UndirectedSubtourSeparator::minimumCut: needs n >= 2, got " + std::to_string(g.n));
   SubtourCut best = stoerWagner(g, 0.0, [](const std::vector<int>&, double) {});
   std::vector<char> in(idx(g.n), 0);
   for (int v : best.nodes) in[idx(v)] = 1;

@@ -109,7 +109,9 @@ class Lexer {
   }
 
  private:
-  static bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+  static bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+  }
   std::string source_;
   std::vector<std::string> lines_;
   std::size_t line_ = 0;
@@ -133,7 +135,8 @@ void splitKeyword(const std::string& line, std::string& key, std::string& value)
 int parseDimension(const Lexer& lex, int line, const std::string& value) {
   int d = 0;
   auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), d);
-  if (ec != std::errc() || p != value.data() + value.size() || d <= 0) lex.fail(line, "DIMENSION must be a positive integer, got", value);
+  if (ec != std::errc() || p != value.data() + value.size() || d <= 0)
+    lex.fail(line, "DIMENSION must be a positive integer, got", value);
   return d;
 }
 
@@ -261,11 +264,16 @@ TsplibProblem parseTsplib(std::istream& in, const std::string& source_name) {
       const long long n = p.dimension;
       const std::string f = p.edge_weight_format;
       long long count = 0;
-      if (f == "FULL_MATRIX") count = n * n;
-      else if (f == "UPPER_ROW" || f == "LOWER_ROW" || f == "UPPER_COL" || f == "LOWER_COL") count = n * (n - 1) / 2;
-      else if (f == "UPPER_DIAG_ROW" || f == "LOWER_DIAG_ROW" || f == "UPPER_DIAG_COL" || f == "LOWER_DIAG_COL")
+      if (f == "FULL_MATRIX")
+        count = n * n;
+      else if (f == "UPPER_ROW" || f == "LOWER_ROW" || f == "UPPER_COL" || f == "LOWER_COL")
+        count = n * (n - 1) / 2;
+      else if (f == "UPPER_DIAG_ROW" || f == "LOWER_DIAG_ROW" || f == "UPPER_DIAG_COL" ||
+               f == "LOWER_DIAG_COL")
         count = n * (n + 1) / 2;
-      else lex.fail(ln, "EDGE_WEIGHT_SECTION needs a supported EDGE_WEIGHT_FORMAT before it, got", f.empty() ? "(none)" : f);
+      else
+        lex.fail(ln, "EDGE_WEIGHT_SECTION needs a supported EDGE_WEIGHT_FORMAT before it, got",
+                 f.empty() ? "(none)" : f);
       weights.resize(static_cast<std::size_t>(count));
       for (auto& w : weights) w = lex.requireNumber("edge weight");
       have_weights = true;
@@ -283,7 +291,8 @@ TsplibProblem parseTsplib(std::istream& in, const std::string& source_name) {
   p.cost = CostMatrix(n, 0.0);
   const std::string& t = p.edge_weight_type;
   if (t == "EXPLICIT") {
-    if (!have_weights) lex.fail(lex.lastLine(), "EDGE_WEIGHT_TYPE EXPLICIT without EDGE_WEIGHT_SECTION", "EOF");
+    if (!have_weights)
+      lex.fail(lex.lastLine(), "EDGE_WEIGHT_TYPE EXPLICIT without EDGE_WEIGHT_SECTION", "EOF");
     const std::string& f = p.edge_weight_format;
     std::size_t k = 0;
     auto put = [&](int i, int j) {
@@ -313,15 +322,23 @@ TsplibProblem parseTsplib(std::istream& in, const std::string& source_name) {
     (void)weights_line;
   } else {
     std::function<double(std::array<double, 2>, std::array<double, 2>)> dist;
-    if (t == "EUC_2D") dist = tsplibEuc2d;
-    else if (t == "CEIL_2D") dist = tsplibCeil2d;
-    else if (t == "ATT") dist = tsplibAtt;
-    else if (t == "GEO") dist = tsplibGeo;
-    else lex.fail(ewt_line ? ewt_line : lex.lastLine(), "unsupported EDGE_WEIGHT_TYPE", t.empty() ? "(none)" : t);
-    if (!have_coords) lex.fail(lex.lastLine(), "EDGE_WEIGHT_TYPE " + t + " without NODE_COORD_SECTION", "EOF");
+    if (t == "EUC_2D")
+      dist = tsplibEuc2d;
+    else if (t == "CEIL_2D")
+      dist = tsplibCeil2d;
+    else if (t == "ATT")
+      dist = tsplibAtt;
+    else if (t == "GEO")
+      dist = tsplibGeo;
+    else
+      lex.fail(ewt_line ? ewt_line : lex.lastLine(), "unsupported EDGE_WEIGHT_TYPE",
+               t.empty() ? "(none)" : t);
+    if (!have_coords)
+      lex.fail(lex.lastLine(), "EDGE_WEIGHT_TYPE " + t + " without NODE_COORD_SECTION", "EOF");
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        if (i != j) p.cost(i, j) = dist(p.coords[static_cast<std::size_t>(i)], p.coords[static_cast<std::size_t>(j)]);
+        if (i != j)
+          p.cost(i, j) = dist(p.coords[static_cast<std::size_t>(i)], p.coords[static_cast<std::size_t>(j)]);
   }
   (void)ewf_line;
   return p;
@@ -352,7 +369,8 @@ Tour parseTsplibTour(std::istream& in, const std::string& source_name, int expec
     } else if (key == "DIMENSION") {
       const int d = parseDimension(lex, ln, value);
       if (expected_dimension > 0 && d != expected_dimension)
-        lex.fail(ln, "DIMENSION differs from the problem's " + std::to_string(expected_dimension) + ":", value);
+        lex.fail(ln, "DIMENSION differs from the problem's " + std::to_string(expected_dimension) + ":",
+                 value);
       dimension = d;
     } else if (key == "TOUR_SECTION") {
       if (dimension <= 0) lex.fail(ln, "section before DIMENSION", key);
@@ -364,7 +382,8 @@ Tour parseTsplibTour(std::istream& in, const std::string& source_name, int expec
         if (upper(tok) == "EOF") break;
         long long id = 0;
         auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), id);
-        if (ec != std::errc() || p != tok.data() + tok.size()) lex.fail(id_line, "expected node id, got", tok);
+        if (ec != std::errc() || p != tok.data() + tok.size())
+          lex.fail(id_line, "expected node id, got", tok);
         if (id == -1) break;
         if (id < 1 || id > dimension || seen[static_cast<std::size_t>(id - 1)])
           lex.fail(id_line, "tour node out of range 1..DIMENSION or repeated", tok);
@@ -372,7 +391,8 @@ Tour parseTsplibTour(std::istream& in, const std::string& source_name, int expec
         tour.push_back(static_cast<int>(id - 1));
       }
       if (static_cast<int>(tour.size()) != dimension)
-        lex.fail(lex.lastLine(), "tour has " + std::to_string(tour.size()) + " nodes, DIMENSION is", std::to_string(dimension));
+        lex.fail(lex.lastLine(), "tour has " + std::to_string(tour.size()) + " nodes, DIMENSION is",
+                 std::to_string(dimension));
       have_section = true;
     } else {
       lex.fail(ln, "unknown keyword in tour file", key);

@@ -49,7 +49,9 @@ enum class StopReason {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(StopReason) {
-  return duet::EnumNames<StopReason, 3>{{{StopReason::kNone, "none"}, {StopReason::kTimeLimit, "time_limit"}, {StopReason::kInterrupted, "interrupted"}}};
+  return duet::EnumNames<StopReason, 3>{{{StopReason::kNone, "none"},
+                                         {StopReason::kTimeLimit, "time_limit"},
+                                         {StopReason::kInterrupted, "interrupted"}}};
 }
 
 class Termination {

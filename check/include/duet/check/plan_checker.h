@@ -85,10 +85,10 @@ struct CheckOptions {
   double cost_rel_tol = 1e-9;   ///< relative tolerance on costs (plus 1e-12 absolute)
   double position_tol = 1e-9;   ///< metres: endpoint and idle-at-home comparisons (picker); jumps
   double clearance_tol = 1e-9;  ///< metres: allowed penetration before a collision counts (picker)
-  double joint_tol = 1e-9;            ///< kuka, radians: home joints, idle arms, joints carried between operations
-  double grasp_position_tol = 1e-3;   ///< kuka, metres: tool point to the object's grasp point
-  double grasp_angle_tol = 1e-2;      ///< kuka, radians: tool frame to the top-down grasp frame
-  double joint_step = 0.01;           ///< kuka, radians: largest joint change between collision samples
+  double joint_tol = 1e-9;      ///< kuka, radians: home joints, idle arms, joints carried between operations
+  double grasp_position_tol = 1e-3;  ///< kuka, metres: tool point to the object's grasp point
+  double grasp_angle_tol = 1e-2;     ///< kuka, radians: tool frame to the top-down grasp frame
+  double joint_step = 0.01;          ///< kuka, radians: largest joint change between collision samples
 };
 
 struct CheckReport {

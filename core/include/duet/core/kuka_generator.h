@@ -49,24 +49,25 @@
 namespace duet::core {
 
 struct KukaGeneratorOptions {
-  int objects = 4;                                  ///< number of objects, >= 0
-  std::uint64_t seed = 1;                           ///< RNG seed
+  int objects = 4;                                      ///< number of objects, >= 0
+  std::uint64_t seed = 1;                               ///< RNG seed
   std::array<double, 3> object_size{0.05, 0.05, 0.10};  ///< cuboid extents, metres, > 0
-  int blocks = 0;                                   ///< number of random blocks, >= 0
-  double base_distance = 1.1;                       ///< metres between the two bases, > 0
-  double reach_inner = 0.40;                        ///< top-down reach annulus about each base, metres
+  int blocks = 0;                                       ///< number of random blocks, >= 0
+  double base_distance = 1.1;                           ///< metres between the two bases, > 0
+  double reach_inner = 0.40;                            ///< top-down reach annulus about each base, metres
   double reach_outer = 0.70;
   /// The home joint vector (radians, within the joint limits) of both arms: the arm
   /// stands straight up (geometry/kuka_arm.h: q = 0), clear of the table and of the
   /// other arm.
   std::array<double, kKukaJoints> home_joints{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double per_unit = 1.0;     ///< cost per radian of joint-space path
-  double pick_drop = 0.0;    ///< cost per pick-and-drop
-  int max_attempts = 100000; ///< rejection-sampling attempts per pose or block before giving up
+  double per_unit = 1.0;      ///< cost per radian of joint-space path
+  double pick_drop = 0.0;     ///< cost per pick-and-drop
+  int max_attempts = 100000;  ///< rejection-sampling attempts per pose or block before giving up
   /// Required: the tool point of arm k at its home joints (see the header comment).
   std::function<Point3(const Problem& problem, int arm)> home_tool_point;
   /// Optional: is a cuboid of `size` resting at `pose` graspable top-down (see above)?
-  std::function<bool(const Problem& problem, const Pose& pose, const std::array<double, 3>& size)> pose_reachable;
+  std::function<bool(const Problem& problem, const Pose& pose, const std::array<double, 3>& size)>
+      pose_reachable;
 };
 
 /// The largest axis-aligned rectangle centred midway between two bases at distance

@@ -56,7 +56,9 @@ class MinWeightPerfectMatching {
   /// cost.size() != n*n, or an off-diagonal entry is NaN, -inf or asymmetric
   /// beyond the tolerance.
   static PerfectMatchingResult solve(int n, const std::vector<double>& cost, const Options& options);
-  static PerfectMatchingResult solve(int n, const std::vector<double>& cost) { return solve(n, cost, Options{}); }
+  static PerfectMatchingResult solve(int n, const std::vector<double>& cost) {
+    return solve(n, cost, Options{});
+  }
 };
 
 }  // namespace duet::core

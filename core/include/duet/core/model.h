@@ -48,10 +48,10 @@ double distance(Point2 a, Point2 b);
 
 /// An object or arm pose. Planar domains use x, y and an optional yaw; z stays 0.
 struct Pose {
-  double x = 0.0;              ///< metres, table frame
-  double y = 0.0;              ///< metres, table frame
-  double z = 0.0;              ///< metres above the table; 0 in planar domains
-  std::optional<double> yaw;   ///< radians about the table normal, when given
+  double x = 0.0;             ///< metres, table frame
+  double y = 0.0;             ///< metres, table frame
+  double z = 0.0;             ///< metres above the table; 0 in planar domains
+  std::optional<double> yaw;  ///< radians about the table normal, when given
 
   Point2 planar() const { return {x, y}; }
   /// A pose on the table plane (z = 0, no yaw), for planar domains and tests.
@@ -178,7 +178,8 @@ inline constexpr int kNumArms = 2;
 /// the manufacturer's limits; geometry::KukaArm uses the same). Throws ModelError for j
 /// outside 0..6.
 inline constexpr int kKukaJoints = 7;
-inline constexpr std::array<double, kKukaJoints> kKukaJointLimitsDeg{170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 175.0};
+inline constexpr std::array<double, kKukaJoints> kKukaJointLimitsDeg{170.0, 120.0, 170.0, 120.0,
+                                                                     170.0, 120.0, 175.0};
 double kukaJointLimit(int j);
 
 /// Radius of the circle circumscribing a cuboid's footprint: 0.5 * sqrt(sx^2 + sy^2)

@@ -29,8 +29,8 @@
 // again returns the cached result and counts nothing. stats() reports the distinct
 // transfer and transit queries, the failures among them and the wall time spent in
 // the planner. A query that the termination condition (setTermination) stops is
-// answered MotionStatus::kStopped: neither counted nor cached. Estimates (estimateTransfer / estimateTransit) are not planner queries:
-// they must be cheap (a heuristic look-up, paper Section VI, "Lazy Evaluation"), and
+// answered MotionStatus::kStopped: neither counted nor cached. Estimates (estimateTransfer / estimateTransit)
+// are not planner queries: they must be cheap (a heuristic look-up, paper Section VI, "Lazy Evaluation"), and
 // must not exceed the lengths the planner would return (admissible), so that lazy
 // evaluation on estimates is optimistic.
 //

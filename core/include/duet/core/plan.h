@@ -71,10 +71,13 @@ constexpr auto enumNames(PlanSpace) {
 enum class OperationKind { kTransit, kTransfer };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(OperationKind) {
-  return duet::EnumNames<OperationKind, 2>{{{OperationKind::kTransit, "transit"}, {OperationKind::kTransfer, "transfer"}}};
+  return duet::EnumNames<OperationKind, 2>{
+      {{OperationKind::kTransit, "transit"}, {OperationKind::kTransfer, "transfer"}}};
 }
 /// Kind of operation `op` of a plan: even indices are transits, odd ones transfers.
-inline OperationKind operationKindAt(int op) { return op % 2 == 0 ? OperationKind::kTransit : OperationKind::kTransfer; }
+inline OperationKind operationKindAt(int op) {
+  return op % 2 == 0 ? OperationKind::kTransit : OperationKind::kTransfer;
+}
 
 /// Where arm `arm` is at the start (`from`) and at the end (`to`) of operation `op`
 /// of `plan` (0 <= op < plan.numOperations()), following the rules in the header

@@ -44,9 +44,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,10 +66,10 @@ namespace duet::core {
 struct Candidate {
   SolveStatus status = SolveStatus::kNoPlan;  ///< kSolved when `plan` holds a candidate
   Plan plan;
-  double cost = kNoMotion;      ///< Eq. 4 cost under the costs the method saw
-  bool tour_optimal = false;    ///< the ordering stage was solved to proven optimality
-  std::string tour_method;      ///< TourResult::method of the tour stage (tom, single), else empty
-  std::string message;          ///< why there is no candidate, when there is none
+  double cost = kNoMotion;    ///< Eq. 4 cost under the costs the method saw
+  bool tour_optimal = false;  ///< the ordering stage was solved to proven optimality
+  std::string tour_method;    ///< TourResult::method of the tour stage (tom, single), else empty
+  std::string message;        ///< why there is no candidate, when there is none
   /// The termination condition cut the method's search short and `plan` is the best it
   /// had (e.g. the MILP's incumbent at the time limit): the driver reports the plan
   /// with the status kTimeLimit / kInterrupted instead of kSolved.
@@ -95,7 +95,7 @@ class RearrangementMethod {
 class TomMethod : public RearrangementMethod {
  public:
   struct Options {
-    TourSolver::Options tour;       ///< tour stage (start is set by TOM)
+    TourSolver::Options tour;         ///< tour stage (start is set by TOM)
     int max_matching_retries = 1000;  ///< iterative TOM: temporary pair blocks at most
   };
   TomMethod() : TomMethod(Options{}) {}
@@ -174,29 +174,29 @@ constexpr auto enumNames(Evaluation) {
 
 /// A snapshot of a running solve, for SolveOptions::progress.
 struct SolveProgress {
-  std::string method;                 ///< RearrangementMethod::name()
+  std::string method;  ///< RearrangementMethod::name()
   Evaluation evaluation = Evaluation::kEager;
-  int rounds = 0;                     ///< candidates proposed so far
-  std::int64_t planner_queries = 0;   ///< distinct planner queries of this solve so far
+  int rounds = 0;                    ///< candidates proposed so far
+  std::int64_t planner_queries = 0;  ///< distinct planner queries of this solve so far
   std::int64_t failed_queries = 0;
   /// Eq. 4 cost of the best complete planned plan so far (NaN: none yet). The methods do
   /// not expose their incumbents while they run, so before the end this is NaN.
   double incumbent = std::numeric_limits<double>::quiet_NaN();
   /// A proven lower bound on the optimum of the searched space (NaN: none known).
   double bound = std::numeric_limits<double>::quiet_NaN();
-  double elapsed_s = 0.0;             ///< wall time since the solve started, seconds
-  bool final = false;                 ///< the last report, made just before the driver returns
+  double elapsed_s = 0.0;  ///< wall time since the solve started, seconds
+  bool final = false;      ///< the last report, made just before the driver returns
 };
 
 struct SolveOptions {
   PlanSpace space = PlanSpace::kGeneral;
   Evaluation evaluation = Evaluation::kEager;
-  double time_limit_s = 300.0;      ///< seconds of wall time, > 0 (+infinity: none)
+  double time_limit_s = 300.0;  ///< seconds of wall time, > 0 (+infinity: none)
   /// The caller's termination condition (deadline + cancel flag); the solve stops at the
   /// earlier of it and time_limit_s. It reaches the method, the oracle's queries (see
   /// MotionOracle::setTermination), the tour solver and the MIP. Default: never.
   duet::Termination termination{};
-  int max_lazy_rounds = 1000000;    ///< lazy evaluation: candidates tried at most
+  int max_lazy_rounds = 1000000;  ///< lazy evaluation: candidates tried at most
   /// Called on the solving thread while the solve runs: when a cost read or a planner
   /// query happens at least progress_interval_s after the previous report, after each
   /// lazy round at that pace, and once at the end (final = true). Cheap when empty; a
@@ -224,7 +224,7 @@ struct SolveResult {
   std::size_t blocked_transits = 0;
   std::int64_t planner_queries = 0;  ///< distinct planner queries during this solve
   std::int64_t failed_queries = 0;
-  double time_s = 0.0;        ///< wall time of the whole solve
+  double time_s = 0.0;           ///< wall time of the whole solve
   double planning_time_s = 0.0;  ///< of which inside the planner
   double combinatorialTime() const { return time_s - planning_time_s; }
 };
@@ -233,7 +233,8 @@ struct SolveResult {
 /// invalid options. A space with no plan on reach grounds gives kInfeasible. Returns
 /// within about one motion query (or one MIP node) of the termination condition.
 /// Reports to options.progress as it goes (see SolveOptions::progress).
-SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method, const SolveOptions& options);
+SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method,
+                               const SolveOptions& options);
 
 /// The solution file content of a result: for a result with a plan every operation with the
 /// oracle's paths (all of them planned already, no new queries) and Eq. 4 costs, and

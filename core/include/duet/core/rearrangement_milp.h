@@ -53,9 +53,9 @@ enum class SubtourFormulation {
 /// The model of the header comment with its graph (vertex 0 = S).
 struct RearrangementMilp {
   milp::LpModel model;
-  std::vector<Transfer> vertices;             ///< vertices[0] = kHome, then transfers
-  std::vector<std::pair<int, int>> arcs;      ///< arc of column j (for j < arcs.size())
-  std::string infeasible;                     ///< non-empty: no plan on the given costs (no model built)
+  std::vector<Transfer> vertices;         ///< vertices[0] = kHome, then transfers
+  std::vector<std::pair<int, int>> arcs;  ///< arc of column j (for j < arcs.size())
+  std::string infeasible;                 ///< non-empty: no plan on the given costs (no model built)
 };
 
 /// Builds the model under `costs` (queries every cost it needs, see the header).
@@ -73,7 +73,8 @@ milp::MipSolver::Options defaultMilpSolverOptions();
 class MilpMethod : public RearrangementMethod {
  public:
   struct Options {
-    milp::MipSolver::Options solver = defaultMilpSolverOptions();  ///< time_limit_s is capped and termination set by the method's Termination
+    milp::MipSolver::Options solver = defaultMilpSolverOptions();  ///< time_limit_s is capped and termination
+                                                                   ///< set by the method's Termination
     bool separate_fractional = true;  ///< SubtourHandler::separate on fractional points
     /// Run TOM (eager, same costs: no query the model did not make) first and give its
     /// plan to the branch-and-cut as the start solution. Without an incumbent the engine

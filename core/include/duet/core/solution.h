@@ -8,11 +8,10 @@
 // Paths. A path is a list of timed waypoints (t, q): t in seconds from the start of
 // the operation (the first waypoint has t = 0, times never decrease), q the arm's
 // configuration (the picker domain: the disc centre (x, y) in metres, table
-// frame; the Kuka domain: the 7 joint angles in radians). Motion between consecutive waypoints is linear in q and in t. An arm whose
-// path ends before the other arm's stays where its path ended until the operation
-// ends (at the later of the two last times). An arm that waits repeats its position.
-// A path's arc length is the sum of |q_{j+1} - q_j| (Euclidean, configuration space:
-// metres for the picker, radians for the Kuka arms).
+// frame; the Kuka domain: the 7 joint angles in radians). Motion between consecutive waypoints is linear in q
+// and in t. An arm whose path ends before the other arm's stays where its path ended until the operation ends
+// (at the later of the two last times). An arm that waits repeats its position. A path's arc length is the
+// sum of |q_{j+1} - q_j| (Euclidean, configuration space: metres for the picker, radians for the Kuka arms).
 #pragma once
 
 #include <optional>
@@ -28,27 +27,31 @@ namespace duet::core {
 
 /// What a method concluded. Only appended to.
 enum class SolveStatus {
-  kSolved,      ///< a complete plan is given
-  kNoPlan,      ///< the method found no plan (e.g. every candidate failed to plan)
-  kTimeLimit,   ///< stopped by the time limit (a result may still carry its best plan so far)
-  kInfeasible,  ///< proven: no plan exists in the searched space
-  kInterrupted, ///< stopped by the cancel flag (Ctrl-C, a user's cancel)
+  kSolved,       ///< a complete plan is given
+  kNoPlan,       ///< the method found no plan (e.g. every candidate failed to plan)
+  kTimeLimit,    ///< stopped by the time limit (a result may still carry its best plan so far)
+  kInfeasible,   ///< proven: no plan exists in the searched space
+  kInterrupted,  ///< stopped by the cancel flag (Ctrl-C, a user's cancel)
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(SolveStatus) {
-  return duet::EnumNames<SolveStatus, 5>{{{SolveStatus::kSolved, "solved"}, {SolveStatus::kNoPlan, "no_plan"}, {SolveStatus::kTimeLimit, "time_limit"}, {SolveStatus::kInfeasible, "infeasible"}, {SolveStatus::kInterrupted, "interrupted"}}};
+  return duet::EnumNames<SolveStatus, 5>{{{SolveStatus::kSolved, "solved"},
+                                          {SolveStatus::kNoPlan, "no_plan"},
+                                          {SolveStatus::kTimeLimit, "time_limit"},
+                                          {SolveStatus::kInfeasible, "infeasible"},
+                                          {SolveStatus::kInterrupted, "interrupted"}}};
 }
 /// "solved", "no_plan", "time_limit", "infeasible", "interrupted".
 
 struct Waypoint {
-  double t = 0.0;          ///< seconds from the operation's start
-  std::vector<double> q;   ///< configuration; picker: {x, y} in metres; kuka: 7 joint angles, radians
+  double t = 0.0;         ///< seconds from the operation's start
+  std::vector<double> q;  ///< configuration; picker: {x, y} in metres; kuka: 7 joint angles, radians
 };
 
 /// One arm's part of one operation.
 struct ArmMotion {
-  int object = kIdle;           ///< transfers: the object carried, or kIdle; transits: kIdle
-  std::vector<Waypoint> path;   ///< at least one waypoint
+  int object = kIdle;          ///< transfers: the object carried, or kIdle; transits: kIdle
+  std::vector<Waypoint> path;  ///< at least one waypoint
 };
 
 struct Operation {
@@ -72,10 +75,10 @@ struct Schedule {
 };
 
 struct Solution {
-  std::string method;                      ///< e.g. "tom", "milp", "exhaustive", "hand"
-  PlanSpace space = PlanSpace::kPaired;    ///< the plan space the method searched
+  std::string method;                    ///< e.g. "tom", "milp", "exhaustive", "hand"
+  PlanSpace space = PlanSpace::kPaired;  ///< the plan space the method searched
   SolveStatus status = SolveStatus::kSolved;
-  std::optional<double> cost;              ///< total cost; absent unless solved
+  std::optional<double> cost;  ///< total cost; absent unless solved
   std::vector<Operation> operations;
   /// Named statistics in insertion order, e.g. {"time_s", 0.01}, {"planner_queries", 12}.
   std::vector<std::pair<std::string, double>> stats;

@@ -45,14 +45,17 @@ enum class TourStatus {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(TourStatus) {
-  return duet::EnumNames<TourStatus, 4>{{{TourStatus::kOptimal, "optimal"}, {TourStatus::kFeasible, "feasible"}, {TourStatus::kInfeasible, "infeasible"}, {TourStatus::kNotFound, "not_found"}}};
+  return duet::EnumNames<TourStatus, 4>{{{TourStatus::kOptimal, "optimal"},
+                                         {TourStatus::kFeasible, "feasible"},
+                                         {TourStatus::kInfeasible, "infeasible"},
+                                         {TourStatus::kNotFound, "not_found"}}};
 }
 
 struct TourResult {
   TourStatus status = TourStatus::kNotFound;
-  milp::tsp::Tour tour;                    ///< starts at `start`; empty unless optimal / feasible
+  milp::tsp::Tour tour;                   ///< starts at `start`; empty unless optimal / feasible
   double length = milp::tsp::kForbidden;  ///< closed tour length; +inf without a tour
-  double lower_bound = 0.0;                ///< a proven lower bound on the optimum (= length when optimal)
+  double lower_bound = 0.0;               ///< a proven lower bound on the optimum (= length when optimal)
   /// How the result was obtained: "held-karp", "heuristic", "heuristic+ap-bound",
   /// "branch-and-cut".
   std::string method;
@@ -68,14 +71,15 @@ enum class TourMethod {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(TourMethod) {
-  return duet::EnumNames<TourMethod, 3>{{{TourMethod::kAuto, "auto"}, {TourMethod::kExact, "exact"}, {TourMethod::kHeuristic, "heuristic"}}};
+  return duet::EnumNames<TourMethod, 3>{
+      {{TourMethod::kAuto, "auto"}, {TourMethod::kExact, "exact"}, {TourMethod::kHeuristic, "heuristic"}}};
 }
 /// Parses "auto", "exact", "heuristic"; nullopt otherwise.
 
 class TourSolver {
  public:
   struct Options {
-    int start = 0;             ///< node the tour starts at
+    int start = 0;  ///< node the tour starts at
     TourMethod method = TourMethod::kAuto;
     int exact_max_nodes = 15;  ///< Held-Karp up to this many nodes (memory 2^(n-1) n doubles)
     /// kAuto: branch-and-cut up to this many nodes (TOM: 2 x this many objects);

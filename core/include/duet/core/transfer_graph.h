@@ -54,13 +54,14 @@ struct PairBlock {
 };
 
 struct TransferMatching {
-  bool found = false;                ///< a perfect matching exists (finite costs only)
-  std::vector<Transfer> transfers;   ///< the matched transfers, cheaper orientation each
-  double cost = 0.0;                 ///< sum of their Eq. 4 costs (the matching's weight)
+  bool found = false;               ///< a perfect matching exists (finite costs only)
+  std::vector<Transfer> transfers;  ///< the matched transfers, cheaper orientation each
+  double cost = 0.0;                ///< sum of their Eq. 4 costs (the matching's weight)
 };
 
 /// Minimum-cost transfer set of `space` (see the header comment), skipping the pairs
 /// in `excluded`. Evaluates each possible transfer once through `costs`.
-TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space, const std::vector<PairBlock>& excluded = {});
+TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space,
+                                const std::vector<PairBlock>& excluded = {});
 
 }  // namespace duet::core

@@ -31,16 +31,18 @@
 namespace duet {
 
 struct RenderOptions {
-  double width_px = 900.0;  ///< width of the picture, pixels (> 0)
-  std::string title;        ///< shown in the legend and as <title>
+  double width_px = 900.0;                   ///< width of the picture, pixels (> 0)
+  std::string title;                         ///< shown in the legend and as <title>
   std::string solution_file = "<solution>";  ///< names the solution in error messages
 };
 
 /// The SVG document (UTF-8 text). Throws core::InputError naming options.solution_file when the
 /// problem is not a picker problem or a waypoint is not a planar configuration.
-std::string renderPlanSvg(const core::Problem& problem, const core::Solution& solution, const RenderOptions& options);
+std::string renderPlanSvg(const core::Problem& problem, const core::Solution& solution,
+                          const RenderOptions& options);
 
 /// The self-contained HTML animation (the SVG inline plus the player script).
-std::string renderPlanHtml(const core::Problem& problem, const core::Solution& solution, const RenderOptions& options);
+std::string renderPlanHtml(const core::Problem& problem, const core::Solution& solution,
+                           const RenderOptions& options);
 
 }  // namespace duet

@@ -70,7 +70,7 @@ struct SolveRequest {
   /// The caller's termination condition (deadline and cancel flag), combined with
   /// time_limit_s: the solve stops at the earlier. Default: never.
   Termination termination{};
-  ProgressCallback progress{};         ///< empty: no reports
+  ProgressCallback progress{};       ///< empty: no reports
   double progress_interval_s = 0.2;  ///< seconds between two reports at least
 };
 
@@ -86,6 +86,18 @@ struct SolveReport {
 
 /// Solve `problem` as `request` says (see the header comment).
 SolveReport solve(const core::Problem& problem, const SolveRequest& request);
+
+/// The rearrangement MILP (core/rearrangement_milp.h: Eqs. A-I with MTZ subtour rows)
+/// with planned costs from `planner`'s oracle (every motion is planned first: the costs
+/// the eager MILP solves on), written as free MPS to `path` for other solvers.
+struct MpsExport {
+  bool written = false;
+  std::string message;  ///< why not written (no plan of the space avoids the failed motions)
+  int rows = 0;
+  int columns = 0;
+};
+MpsExport exportRearrangementMps(const core::Problem& problem, const std::string& planner,
+                                 core::PlanSpace space, const std::string& path);
 
 /// The distinct planner queries an eager run of `method` asks in the end, where the
 /// paper counts them exactly: the paired space with an even number n of objects, both
@@ -106,7 +118,7 @@ struct CompareRequest {
   std::uint64_t seed = 1;
   std::string planner = "auto";
   core::TourMethod tour = core::TourMethod::kAuto;
-  Termination termination{};  ///< for the whole comparison (each method also has time_limit_s)
+  Termination termination{};    ///< for the whole comparison (each method also has time_limit_s)
   ProgressCallback progress{};  ///< per method (Progress::method_index)
   double progress_interval_s = 0.2;
 };

@@ -65,10 +65,10 @@ struct Box3 {
 class ArmCollisionWorld {
  public:
   struct Options {
-    double clearance = 0.0;       ///< required distance between shapes, metres (>= 0)
-    double contact_slack = 1e-3;  ///< how far a held box may sink below z = 0, metres
+    double clearance = 0.0;         ///< required distance between shapes, metres (>= 0)
+    double contact_slack = 1e-3;    ///< how far a held box may sink below z = 0, metres
     double table_thickness = 0.05;  ///< metres (the slab is [-thickness, 0] in z)
-    double table_margin = 0.0;    ///< the slab extends this far beyond the rectangle, metres
+    double table_margin = 0.0;      ///< the slab extends this far beyond the rectangle, metres
   };
 
   /// `table_min` / `table_max`: the table rectangle (x, y corners, metres). Throws

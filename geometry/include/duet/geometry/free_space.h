@@ -74,9 +74,11 @@ enum class PathStatus {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(PathStatus) {
-  return duet::EnumNames<PathStatus, 4>{{{PathStatus::kFound, "found"}, {PathStatus::kStartInCollision, "start_in_collision"}, {PathStatus::kGoalInCollision, "goal_in_collision"}, {PathStatus::kNoPath, "no_path"}}};
+  return duet::EnumNames<PathStatus, 4>{{{PathStatus::kFound, "found"},
+                                         {PathStatus::kStartInCollision, "start_in_collision"},
+                                         {PathStatus::kGoalInCollision, "goal_in_collision"},
+                                         {PathStatus::kNoPath, "no_path"}}};
 }
-
 
 struct DiscPath {
   PathStatus status = PathStatus::kNoPath;

@@ -90,7 +90,7 @@ struct CheckContext {
   std::span<const double> x;  ///< the candidate (model space, integers exact)
   double objective = 0.0;     ///< its objective in the model's sense
   CandidateSource source = CandidateSource::kLp;
-  int depth = 0;              ///< depth of the node it came from (0: root or no node)
+  int depth = 0;  ///< depth of the node it came from (0: root or no node)
   /// The search's termination (MipSolver::Options::termination with its time
   /// limit): a handler with expensive work may ask stop() and return early
   /// (it must still reject an infeasible candidate with a violated row).

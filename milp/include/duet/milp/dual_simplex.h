@@ -64,25 +64,26 @@ namespace duet::milp {
 /// Pricing rule of the dual simplex (choice of the leaving row).
 enum class DualPricing : std::uint8_t {
   kSteepestEdge,  ///< exact dual steepest edge weights ||e_r^T B^-1||^2, updated per iteration
-  kDevex,          ///< Devex reference weights (cheaper, approximate)
-  kDantzig,        ///< largest primal infeasibility
+  kDevex,         ///< Devex reference weights (cheaper, approximate)
+  kDantzig,       ///< largest primal infeasibility
 };
 
 /// A progress report handed to Options::log (about every Options::log_interval_s).
 struct LpProgress {
   std::int64_t iterations = 0;
-  double objective = 0.0;            ///< current (scaled back) objective in the model's sense
-  double primal_infeasibility = 0.0; ///< sum of primal bound violations of the basic variables (scaled space)
-  double dual_infeasibility = 0.0;   ///< sum of dual infeasibilities (scaled space)
-  double time_s = 0.0;               ///< seconds since solve() started
-  std::string_view phase;            ///< "dual1", "dual2", "primal", "feasibility"
+  double objective = 0.0;  ///< current (scaled back) objective in the model's sense
+  double primal_infeasibility =
+      0.0;                          ///< sum of primal bound violations of the basic variables (scaled space)
+  double dual_infeasibility = 0.0;  ///< sum of dual infeasibilities (scaled space)
+  double time_s = 0.0;              ///< seconds since solve() started
+  std::string_view phase;           ///< "dual1", "dual2", "primal", "feasibility"
 };
 
 /// The result of DualSimplex::solve().
 struct LpResult {
   LpStatus status = LpStatus::kNotSolved;
-  double objective = 0.0;   ///< c^T x + offset in the model's sense (valid when optimal)
-  LpSolution solution;      ///< x, row activities, duals, reduced costs, basis
+  double objective = 0.0;       ///< c^T x + offset in the model's sense (valid when optimal)
+  LpSolution solution;          ///< x, row activities, duals, reduced costs, basis
   std::int64_t iterations = 0;  ///< simplex iterations of this solve (all phases)
   double time_s = 0.0;          ///< wall time of this solve, seconds
   /// Farkas multipliers (size numRows()) when status == infeasible, see the header comment.
@@ -110,7 +111,7 @@ class DualSimplex {
     /// each simplex loop, with the clock). Default: never.
     duet::Termination termination{};
     std::int64_t iteration_limit = INT64_MAX;  ///< simplex iterations of one solve()
-    int refactor_interval = 100;           ///< LU refactorisation after this many updates
+    int refactor_interval = 100;               ///< LU refactorisation after this many updates
     /// Keep a factorisation that has etas across solves (warm start after bound or
     /// cost changes, and in the final accuracy pass) while it passes the residual
     /// check (docs/lp-engine.md, "Residual check"); false: only an eta-free one is
@@ -118,14 +119,14 @@ class DualSimplex {
     /// but changes round-off, and with it the branch-and-cut path (docs/benchmarks.md:
     /// bell5 much slower, 10teams faster); not yet measured on the regression set.
     bool keep_factor_updates = false;
-    bool scaling = true;                   ///< geometric + equilibration scaling of A
-    bool perturbation = true;              ///< random cost perturbation in dual phase 2
+    bool scaling = true;       ///< geometric + equilibration scaling of A
+    bool perturbation = true;  ///< random cost perturbation in dual phase 2
     DualPricing pricing = DualPricing::kSteepestEdge;
-    std::uint64_t seed = 1;                ///< seed of the perturbation
+    std::uint64_t seed = 1;  ///< seed of the perturbation
     /// Progress sink; called about every log_interval_s seconds during long
     /// solves (never when empty). Tests leave it empty.
     std::function<void(const LpProgress&)> log;
-    double log_interval_s = 1.0;           ///< seconds between progress reports
+    double log_interval_s = 1.0;  ///< seconds between progress reports
   };
 
   DualSimplex();

@@ -31,9 +31,9 @@ enum class ObjSense { kMinimize, kMaximize };
 struct SparseMatrix {
   int rows = 0;
   int cols = 0;
-  std::vector<int> start{0};   ///< size cols + 1
-  std::vector<int> index;      ///< row of each entry
-  std::vector<double> value;   ///< value of each entry
+  std::vector<int> start{0};  ///< size cols + 1
+  std::vector<int> index;     ///< row of each entry
+  std::vector<double> value;  ///< value of each entry
 
   [[nodiscard]] std::int64_t nonzeros() const { return static_cast<std::int64_t>(index.size()); }
   /// The transpose (CSR view of this matrix as a CSC of A^T).
@@ -44,14 +44,14 @@ class LpModel {
  public:
   std::string name;
   ObjSense sense = ObjSense::kMinimize;
-  double offset = 0.0;              ///< constant added to the objective
+  double offset = 0.0;  ///< constant added to the objective
   std::string objective_name = "obj";
 
   // Columns (size numCols()).
   std::vector<double> cost;
   std::vector<double> col_lower;
   std::vector<double> col_upper;
-  std::vector<char> is_integer;     ///< 0 / 1
+  std::vector<char> is_integer;        ///< 0 / 1
   std::vector<std::string> col_names;  ///< empty, or one per column
 
   // Rows (size numRows()).
@@ -59,7 +59,7 @@ class LpModel {
   std::vector<double> row_upper;
   std::vector<std::string> row_names;  ///< empty, or one per row
 
-  SparseMatrix a;                   ///< numRows() x numCols(), CSC
+  SparseMatrix a;  ///< numRows() x numCols(), CSC
 
   [[nodiscard]] int numRows() const { return static_cast<int>(row_lower.size()); }
   [[nodiscard]] int numCols() const { return static_cast<int>(cost.size()); }

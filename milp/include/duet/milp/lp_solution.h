@@ -30,7 +30,14 @@ enum class LpStatus : std::uint8_t {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(LpStatus) {
-  return duet::EnumNames<LpStatus, 8>{{{LpStatus::kNotSolved, "not_solved"}, {LpStatus::kOptimal, "optimal"}, {LpStatus::kInfeasible, "infeasible"}, {LpStatus::kUnbounded, "unbounded"}, {LpStatus::kTimeLimit, "time_limit"}, {LpStatus::kIterationLimit, "iteration_limit"}, {LpStatus::kNumericalError, "numerical_error"}, {LpStatus::kInterrupted, "interrupted"}}};
+  return duet::EnumNames<LpStatus, 8>{{{LpStatus::kNotSolved, "not_solved"},
+                                       {LpStatus::kOptimal, "optimal"},
+                                       {LpStatus::kInfeasible, "infeasible"},
+                                       {LpStatus::kUnbounded, "unbounded"},
+                                       {LpStatus::kTimeLimit, "time_limit"},
+                                       {LpStatus::kIterationLimit, "iteration_limit"},
+                                       {LpStatus::kNumericalError, "numerical_error"},
+                                       {LpStatus::kInterrupted, "interrupted"}}};
 }
 
 /// Status of one variable (column, or the logical of a row) in a basis.
@@ -38,12 +45,16 @@ enum class VarStatus : std::uint8_t {
   kBasic,
   kAtLower,
   kAtUpper,
-  kAtZero,   ///< nonbasic free variable, value 0
-  kFixed,     ///< nonbasic with lower == upper
+  kAtZero,  ///< nonbasic free variable, value 0
+  kFixed,   ///< nonbasic with lower == upper
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(VarStatus) {
-  return duet::EnumNames<VarStatus, 5>{{{VarStatus::kBasic, "basic"}, {VarStatus::kAtLower, "at_lower"}, {VarStatus::kAtUpper, "at_upper"}, {VarStatus::kAtZero, "at_zero"}, {VarStatus::kFixed, "fixed"}}};
+  return duet::EnumNames<VarStatus, 5>{{{VarStatus::kBasic, "basic"},
+                                        {VarStatus::kAtLower, "at_lower"},
+                                        {VarStatus::kAtUpper, "at_upper"},
+                                        {VarStatus::kAtZero, "at_zero"},
+                                        {VarStatus::kFixed, "fixed"}}};
 }
 
 /// A simplex basis: one status per column and per row (the row's logical /

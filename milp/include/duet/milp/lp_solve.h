@@ -23,18 +23,18 @@
 namespace duet::milp {
 
 struct LpSolveOptions {
-  bool presolve = true;                  ///< run presolve before the simplex
+  bool presolve = true;  ///< run presolve before the simplex
   PresolveOptions presolve_options{};
-  DualSimplex::Options simplex{};        ///< includes the time limit, iteration limit and log hook
+  DualSimplex::Options simplex{};  ///< includes the time limit, iteration limit and log hook
 };
 
 struct LpSolveResult {
-  LpResult lp;                             ///< status, objective, solution for the ORIGINAL model
-  bool presolved = false;                  ///< whether the answer came through presolve
+  LpResult lp;             ///< status, objective, solution for the ORIGINAL model
+  bool presolved = false;  ///< whether the answer came through presolve
   PresolveStatus presolve_status = PresolveStatus::kReduced;
-  PresolveStats presolve{};                ///< what presolve removed (zero when off)
-  std::int64_t reduced_iterations = 0;     ///< iterations on the reduced model
-  std::int64_t cleanup_iterations = 0;     ///< iterations of the final solve on the original model
+  PresolveStats presolve{};             ///< what presolve removed (zero when off)
+  std::int64_t reduced_iterations = 0;  ///< iterations on the reduced model
+  std::int64_t cleanup_iterations = 0;  ///< iterations of the final solve on the original model
 };
 
 /// Solves `model` (throws ModelError if it is invalid). lp.iterations and

@@ -67,42 +67,49 @@ namespace duet::milp {
 /// What the search concluded. Only appended to (DESIGN §4.2).
 enum class MipStatus : std::uint8_t {
   kNotSolved,
-  kOptimal,      ///< incumbent proven optimal within the gap tolerances
-  kInfeasible,   ///< no integer point satisfies the model and the handlers
-  kUnbounded,    ///< the LP relaxation is unbounded (the MILP is unbounded or infeasible)
+  kOptimal,     ///< incumbent proven optimal within the gap tolerances
+  kInfeasible,  ///< no integer point satisfies the model and the handlers
+  kUnbounded,   ///< the LP relaxation is unbounded (the MILP is unbounded or infeasible)
   /// stopped by Options::time_limit_s or the deadline of Options::termination
   /// (incumbent, bound and gap are valid)
   kTimeLimit,
-  kNodeLimit,   ///< stopped by Options::node_limit
+  kNodeLimit,       ///< stopped by Options::node_limit
   kNumericalError,  ///< an LP could not be solved and the search could not go on safely
   kInterrupted,  ///< stopped by the cancel flag of Options::termination (incumbent, bound and gap are valid)
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(MipStatus) {
-  return duet::EnumNames<MipStatus, 8>{{{MipStatus::kNotSolved, "not_solved"}, {MipStatus::kOptimal, "optimal"}, {MipStatus::kInfeasible, "infeasible"}, {MipStatus::kUnbounded, "unbounded"}, {MipStatus::kTimeLimit, "time_limit"}, {MipStatus::kNodeLimit, "node_limit"}, {MipStatus::kNumericalError, "numerical_error"}, {MipStatus::kInterrupted, "interrupted"}}};
+  return duet::EnumNames<MipStatus, 8>{{{MipStatus::kNotSolved, "not_solved"},
+                                        {MipStatus::kOptimal, "optimal"},
+                                        {MipStatus::kInfeasible, "infeasible"},
+                                        {MipStatus::kUnbounded, "unbounded"},
+                                        {MipStatus::kTimeLimit, "time_limit"},
+                                        {MipStatus::kNodeLimit, "node_limit"},
+                                        {MipStatus::kNumericalError, "numerical_error"},
+                                        {MipStatus::kInterrupted, "interrupted"}}};
 }
 
 enum class BranchingRule : std::uint8_t {
-  kReliability,      ///< pseudo-costs initialised by strong branching
+  kReliability,     ///< pseudo-costs initialised by strong branching
   kMostFractional,  ///< the integer column whose fraction is nearest 1/2
 };
 
 struct MipResult {
   MipStatus status = MipStatus::kNotSolved;
   bool has_solution = false;
-  std::vector<double> x;          ///< the incumbent (model space), when has_solution
-  double objective = kInf;        ///< incumbent objective, model sense (+/-inf without one)
-  double bound = -kInf;           ///< proven dual bound, model sense
-  double gap = kInf;              ///< relative gap, see the header comment
-  std::int64_t nodes = 0;         ///< nodes whose LP was solved
-  std::int64_t open_nodes = 0;    ///< nodes left when the search stopped
-  std::int64_t lp_iterations = 0; ///< simplex iterations, all LPs
-  std::int64_t cuts_added = 0;    ///< cutting planes added to the LP (Gomory, cover, handler cuts)
+  std::vector<double> x;             ///< the incumbent (model space), when has_solution
+  double objective = kInf;           ///< incumbent objective, model sense (+/-inf without one)
+  double bound = -kInf;              ///< proven dual bound, model sense
+  double gap = kInf;                 ///< relative gap, see the header comment
+  std::int64_t nodes = 0;            ///< nodes whose LP was solved
+  std::int64_t open_nodes = 0;       ///< nodes left when the search stopped
+  std::int64_t lp_iterations = 0;    ///< simplex iterations, all LPs
+  std::int64_t cuts_added = 0;       ///< cutting planes added to the LP (Gomory, cover, handler cuts)
   std::int64_t lazy_rows_added = 0;  ///< rows added by the handlers' check()
   std::int64_t strong_branch_lps = 0;
   int presolve_removed_rows = 0;
   int presolve_tightened_bounds = 0;
-  double root_bound = -kInf;      ///< root LP bound after cuts, model sense
+  double root_bound = -kInf;  ///< root LP bound after cuts, model sense
   double time_s = 0.0;
 };
 
@@ -110,7 +117,7 @@ class MipSolver {
  public:
   struct Options {
     // ---- limits ----
-    double time_limit_s = 1e30;          ///< wall clock, seconds
+    double time_limit_s = 1e30;  ///< wall clock, seconds
     /// The caller's termination condition (duet/base/termination.h), honoured together
     /// with time_limit_s (whichever comes first) before each node, in cut rounds, strong
     /// branching, dives and sub-MIPs, and down to every node LP (as its
@@ -118,12 +125,12 @@ class MipSolver {
     /// search with time_limit, the cancel flag with interrupted. Handlers see it in
     /// CheckContext / SeparateContext. Default: never.
     duet::Termination termination{};
-    std::int64_t node_limit = INT64_MAX; ///< nodes whose LP was solved
-    double relative_gap = 1e-6;          ///< stop when gap <= this
-    double absolute_gap = 1e-6;          ///< stop when incumbent - bound <= this (objective units)
+    std::int64_t node_limit = INT64_MAX;  ///< nodes whose LP was solved
+    double relative_gap = 1e-6;           ///< stop when gap <= this
+    double absolute_gap = 1e-6;           ///< stop when incumbent - bound <= this (objective units)
     // ---- tolerances ----
-    double feasibility_tol = 1e-6;       ///< row and bound violation allowed, times max(1, |bound|)
-    double integrality_tol = 1e-6;       ///< |x_j - round(x_j)| allowed for integer columns
+    double feasibility_tol = 1e-6;  ///< row and bound violation allowed, times max(1, |bound|)
+    double integrality_tol = 1e-6;  ///< |x_j - round(x_j)| allowed for integer columns
     // ---- presolve ----
     bool presolve = true;
     // ---- branching and node selection ----
@@ -135,32 +142,33 @@ class MipSolver {
     /// Strong branching pauses while its iterations exceed this fraction of all
     /// other simplex iterations (plus a start budget of ten nodes' worth).
     double strong_branch_effort = 0.5;
-    double plunge_gap_fraction = 0.3;    ///< plunge while child bound <= best + f * (cutoff - best)
-    int max_plunge_depth = 1000000;      ///< consecutive plunge steps at most
+    double plunge_gap_fraction = 0.3;       ///< plunge while child bound <= best + f * (cutoff - best)
+    int max_plunge_depth = 1000000;         ///< consecutive plunge steps at most
     std::int64_t max_open_nodes = 2000000;  ///< beyond this, depth-first only (memory bound)
     // ---- cutting planes ----
-    int root_cut_rounds = 30;            ///< cut rounds at the root at most
+    int root_cut_rounds = 30;  ///< cut rounds at the root at most
     bool gomory_cuts = true;
     bool knapsack_cover_cuts = true;
-    bool mir_cuts = true;                ///< c-MIR on single model rows
-    bool aggregated_mir_cuts = true;     ///< c-MIR on aggregated rows with variable-bound substitution
-    int mir_max_aggregation = 5;         ///< rows per aggregation at most (aggregated c-MIR)
+    bool mir_cuts = true;             ///< c-MIR on single model rows
+    bool aggregated_mir_cuts = true;  ///< c-MIR on aggregated rows with variable-bound substitution
+    int mir_max_aggregation = 5;      ///< rows per aggregation at most (aggregated c-MIR)
     int max_gomory_per_round = 100;
-    int max_cuts_per_round = 50;         ///< generic cuts added per round at most
-    double max_cut_density = 0.3;        ///< generic cuts with more than this * n + 10 entries are dropped
-    double min_cut_efficacy = 1e-4;      ///< violation / ||a|| at least this
-    double min_cut_violation = 1e-6;     ///< absolute violation at least this
-    double max_parallelism = 0.98;       ///< |cos| between two selected cuts at most
-    double max_cut_dynamism = 1e6;       ///< max|a| / min|a| at most
-    int cut_age_limit = 3;               ///< rounds a slack cut survives in the LP
-    double root_stall_improvement = 1e-4;  ///< stop cut rounds when the bound gains less (relative) over 3 rounds
+    int max_cuts_per_round = 50;      ///< generic cuts added per round at most
+    double max_cut_density = 0.3;     ///< generic cuts with more than this * n + 10 entries are dropped
+    double min_cut_efficacy = 1e-4;   ///< violation / ||a|| at least this
+    double min_cut_violation = 1e-6;  ///< absolute violation at least this
+    double max_parallelism = 0.98;    ///< |cos| between two selected cuts at most
+    double max_cut_dynamism = 1e6;    ///< max|a| / min|a| at most
+    int cut_age_limit = 3;            ///< rounds a slack cut survives in the LP
+    double root_stall_improvement =
+        1e-4;  ///< stop cut rounds when the bound gains less (relative) over 3 rounds
     /// Handlers' separate() at nodes whose depth is a multiple of this (0: root only).
     int separation_frequency = 1;
-    int node_cut_rounds = 2;             ///< separation rounds at a tree node at most
+    int node_cut_rounds = 2;  ///< separation rounds at a tree node at most
     // ---- heuristics ----
     bool rounding_heuristic = true;
-    int diving_frequency = 100;          ///< fractional diving every this many nodes (0: root only, <0: never)
-    int diving_max_lp_iterations = 5000; ///< per dive
+    int diving_frequency = 100;  ///< fractional diving every this many nodes (0: root only, <0: never)
+    int diving_max_lp_iterations = 5000;  ///< per dive
     /// RENS at the root: integer columns integral in the root LP point fixed,
     /// the others bounded by floor/ceil, the restriction solved as a sub-MIP.
     bool rens = true;

@@ -51,20 +51,23 @@
 namespace duet::milp {
 
 enum class PresolveStatus : std::uint8_t {
-  kReduced,                  ///< reduced() is ready (it may be empty, or the original model)
-  kInfeasible,               ///< a reduction proved the model infeasible
+  kReduced,                ///< reduced() is ready (it may be empty, or the original model)
+  kInfeasible,             ///< a reduction proved the model infeasible
   kUnboundedOrInfeasible,  ///< an empty column's cost points to an infinite bound
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(PresolveStatus) {
-  return duet::EnumNames<PresolveStatus, 3>{{{PresolveStatus::kReduced, "reduced"}, {PresolveStatus::kInfeasible, "infeasible"}, {PresolveStatus::kUnboundedOrInfeasible, "unbounded_or_infeasible"}}};
+  return duet::EnumNames<PresolveStatus, 3>{
+      {{PresolveStatus::kReduced, "reduced"},
+       {PresolveStatus::kInfeasible, "infeasible"},
+       {PresolveStatus::kUnboundedOrInfeasible, "unbounded_or_infeasible"}}};
 }
 
 struct PresolveOptions {
-  double feasibility_tol = 1e-9;   ///< bound violation (relative to 1 + |bound|) taken as infeasible
-  double zero_tol = 1e-12;         ///< |entry| below zero_tol * (inputs) after a substitution is dropped
-  int max_passes = 100;            ///< passes over all rows and columns
-  bool forcing_rows = true;        ///< forcing and redundant rows
+  double feasibility_tol = 1e-9;  ///< bound violation (relative to 1 + |bound|) taken as infeasible
+  double zero_tol = 1e-12;        ///< |entry| below zero_tol * (inputs) after a substitution is dropped
+  int max_passes = 100;           ///< passes over all rows and columns
+  bool forcing_rows = true;       ///< forcing and redundant rows
   bool singleton_rows = true;
   bool slack_columns = true;
   bool doubleton_equations = true;

@@ -27,7 +27,10 @@ enum class DiscPairStatus {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(DiscPairStatus) {
-  return duet::EnumNames<DiscPairStatus, 4>{{{DiscPairStatus::kFound, "found"}, {DiscPairStatus::kNoPath, "no_path"}, {DiscPairStatus::kNoSchedule, "no_schedule"}, {DiscPairStatus::kStopped, "stopped"}}};
+  return duet::EnumNames<DiscPairStatus, 4>{{{DiscPairStatus::kFound, "found"},
+                                             {DiscPairStatus::kNoPath, "no_path"},
+                                             {DiscPairStatus::kNoSchedule, "no_schedule"},
+                                             {DiscPairStatus::kStopped, "stopped"}}};
 }
 
 struct DiscPairMotion {

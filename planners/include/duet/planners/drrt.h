@@ -88,14 +88,14 @@ struct DrrtOptions {
   /// Wall-clock budget per query; <= 0: none (then max_iterations > 0). The search
   /// polls term.within(time_limit_s), `term` the caller's termination condition.
   double time_limit_s = 3.0;
-  long max_iterations = 0;     ///< 0: unlimited
-  std::uint64_t seed = 1;      ///< random expansion
+  long max_iterations = 0;          ///< 0: unlimited
+  std::uint64_t seed = 1;           ///< random expansion
   bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
   /// Share of iterations that expand the tree node of lowest bound (see the header).
   double best_first_probability = 1.0;
   /// Stop when the convergence certificate holds (see the header comment).
   bool certify = true;
-  double stay_probability = 0.1;    ///< random expansion: chance that an arm stays
+  double stay_probability = 0.1;            ///< random expansion: chance that an arm stays
   std::array<bool, 2> fixed{false, false};  ///< an arm that must stay at its start
 };
 
@@ -108,7 +108,10 @@ enum class DrrtStatus {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(DrrtStatus) {
-  return duet::EnumNames<DrrtStatus, 4>{{{DrrtStatus::kFound, "found"}, {DrrtStatus::kNotFound, "not_found"}, {DrrtStatus::kInvalidEndpoint, "invalid_endpoint"}, {DrrtStatus::kUnreachable, "unreachable"}}};
+  return duet::EnumNames<DrrtStatus, 4>{{{DrrtStatus::kFound, "found"},
+                                         {DrrtStatus::kNotFound, "not_found"},
+                                         {DrrtStatus::kInvalidEndpoint, "invalid_endpoint"},
+                                         {DrrtStatus::kUnreachable, "unreachable"}}};
 }
 
 struct DrrtResult {
@@ -140,7 +143,8 @@ class DrrtPlanner {
 
   /// Plans from composite vertex `start` to `goal`. Throws duet::InputError on
   /// vertex indices out of range, bad options or a fixed arm with start != goal.
-  DrrtResult plan(const std::array<int, 2>& start, const std::array<int, 2>& goal, const DrrtOptions& options);
+  DrrtResult plan(const std::array<int, 2>& start, const std::array<int, 2>& goal,
+                  const DrrtOptions& options);
   /// The same, stopping early (result.stopped) when `term` says stop: polled before every
   /// iteration and before each composite edge check. The query's own limit is then
   /// term.within(options.time_limit_s). The three-argument form never stops early.
@@ -164,6 +168,7 @@ class DrrtPlanner {
 /// share the time stamps, each composite edge lasting max(l0, l1) / speed (the longer
 /// motion at full speed). Interior waypoints where an arm does not move are dropped.
 std::array<std::vector<core::Waypoint>, 2> timedPaths(const Roadmap& arm0, const Roadmap& arm1,
-                                                      const std::vector<std::array<int, 2>>& path, double speed);
+                                                      const std::vector<std::array<int, 2>>& path,
+                                                      double speed);
 
 }  // namespace duet::planners

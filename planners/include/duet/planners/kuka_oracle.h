@@ -103,13 +103,13 @@ class KukaOracle : public core::MotionOracle {
     bool straight_first = true;                  ///< kDrrt: the straight motion when it is valid
     double resolution = kDefaultKukaResolution;  ///< edge checks, radians (joint-space norm), > 0
     double max_joint_speed = 1.0;                ///< rad/s (joint-space norm), > 0
-    PrmOptions prm = defaultPrm();               ///< per arm (arm k uses seed prm.seed + k); edges always lazy
-    DrrtOptions drrt;                            ///< per query (3 s by default)
+    PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k); edges always lazy
+    DrrtOptions drrt;               ///< per query (3 s by default)
     /// Clearance, contact slack, table. The clearance defaults to a safety margin of
     /// 5 mm (the checker, `duet check`, asks for 0): edges are tested at samples, and
     /// the checker samples elsewhere along the same path (see docs/kuka.md).
     geometry::ArmCollisionWorld::Options world = defaultWorld();
-    geometry::IkOptions ik;                      ///< grasp IK
+    geometry::IkOptions ik;  ///< grasp IK
     static geometry::ArmCollisionWorld::Options defaultWorld() {
       geometry::ArmCollisionWorld::Options w;
       w.clearance = 0.005;
@@ -157,7 +157,8 @@ class KukaOracle : public core::MotionOracle {
   core::MotionResult computeTransfer(const core::Transfer& t) override;
   core::MotionResult computeTransit(const core::Transfer& from, const core::Transfer& to) override;
   core::OperationLengths computeTransferEstimate(const core::Transfer& t) override;
-  core::OperationLengths computeTransitEstimate(const core::Transfer& from, const core::Transfer& to) override;
+  core::OperationLengths computeTransitEstimate(const core::Transfer& from,
+                                                const core::Transfer& to) override;
   core::OperationPaths computeTransferPaths(const core::Transfer& t) override;
   core::OperationPaths computeTransitPaths(const core::Transfer& from, const core::Transfer& to) override;
 

@@ -59,8 +59,8 @@ class KukaArmSpace : public ArmSpace {
   /// Arm `arm` (0 or 1) of `world` (which must outlive the space), holding `held`
   /// (tool frame) or nothing. Throws duet::InputError for an arm index outside
   /// {0, 1} or a resolution that is not > 0.
-  KukaArmSpace(const geometry::ArmCollisionWorld& world, int arm, std::optional<geometry::Box3> held = std::nullopt,
-               double resolution = kDefaultKukaResolution);
+  KukaArmSpace(const geometry::ArmCollisionWorld& world, int arm,
+               std::optional<geometry::Box3> held = std::nullopt, double resolution = kDefaultKukaResolution);
   int dimension() const override { return geometry::kKukaDof; }
   std::pair<State, State> bounds() const override { return {lower_, upper_}; }
   bool stateValid(const State& q) const override;
@@ -96,7 +96,7 @@ class KukaPairSpace : public ArmPairSpace {
   const KukaArmSpace& arm0_;
   const KukaArmSpace& arm1_;
   double resolution_;
-  double clearance_;  ///< the world's clearance, metres
+  double clearance_;                     ///< the world's clearance, metres
   std::array<double, 2> rho_{0.0, 0.0};  ///< metres per radian of |dq|_1
 };
 

@@ -86,8 +86,8 @@ class PickerOracle : public core::MotionOracle {
     CoordinationOptions coordination;       ///< time coordination (speed, grid step, ...)
     enum class Planner { kFast, kDrrt };
     Planner planner = Planner::kFast;
-    bool drrt_fallback = true;  ///< kFast: dRRT* when the coordination fails
-    DrrtOptions drrt;           ///< per query (time limit 3 s by default)
+    bool drrt_fallback = true;      ///< kFast: dRRT* when the coordination fails
+    DrrtOptions drrt;               ///< per query (time limit 3 s by default)
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
     /// boundaries (narrow passages); 0: none.
@@ -119,7 +119,8 @@ class PickerOracle : public core::MotionOracle {
   core::MotionResult computeTransfer(const core::Transfer& t) override;
   core::MotionResult computeTransit(const core::Transfer& from, const core::Transfer& to) override;
   core::OperationLengths computeTransferEstimate(const core::Transfer& t) override;
-  core::OperationLengths computeTransitEstimate(const core::Transfer& from, const core::Transfer& to) override;
+  core::OperationLengths computeTransitEstimate(const core::Transfer& from,
+                                                const core::Transfer& to) override;
   core::OperationPaths computeTransferPaths(const core::Transfer& t) override;
   core::OperationPaths computeTransitPaths(const core::Transfer& from, const core::Transfer& to) override;
 
@@ -132,7 +133,8 @@ class PickerOracle : public core::MotionOracle {
   /// Shortest path of arm `arm` between two poses (cached).
   const geometry::DiscPath& armPath(int arm, const core::Pose& from, const core::Pose& to);
   core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
-  core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to, const std::string& what);
+  core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to,
+                          const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
   /// Builds both roadmaps and the dRRT* planner on first use. False when `term` stopped
   /// the construction: then nothing is kept (the next call builds them again).

@@ -105,7 +105,8 @@ struct CoordinationOptions {
 enum class CoordinationStatus { kFound, kNoSchedule };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(CoordinationStatus) {
-  return duet::EnumNames<CoordinationStatus, 2>{{{CoordinationStatus::kFound, "found"}, {CoordinationStatus::kNoSchedule, "no_schedule"}}};
+  return duet::EnumNames<CoordinationStatus, 2>{
+      {{CoordinationStatus::kFound, "found"}, {CoordinationStatus::kNoSchedule, "no_schedule"}}};
 }
 /// Why no schedule was returned (append only).
 enum class NoScheduleReason {
@@ -118,7 +119,12 @@ enum class NoScheduleReason {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(NoScheduleReason) {
-  return duet::EnumNames<NoScheduleReason, 6>{{{NoScheduleReason::kNone, "none"}, {NoScheduleReason::kStartsTooClose, "starts_too_close"}, {NoScheduleReason::kGoalsTooClose, "goals_too_close"}, {NoScheduleReason::kBlocked, "blocked"}, {NoScheduleReason::kVerificationFailed, "verification_failed"}, {NoScheduleReason::kStopped, "stopped"}}};
+  return duet::EnumNames<NoScheduleReason, 6>{{{NoScheduleReason::kNone, "none"},
+                                               {NoScheduleReason::kStartsTooClose, "starts_too_close"},
+                                               {NoScheduleReason::kGoalsTooClose, "goals_too_close"},
+                                               {NoScheduleReason::kBlocked, "blocked"},
+                                               {NoScheduleReason::kVerificationFailed, "verification_failed"},
+                                               {NoScheduleReason::kStopped, "stopped"}}};
 }
 
 struct CoordinationResult {
@@ -168,9 +174,13 @@ class CoordinationDiagram {
   /// Index of the segment containing arc length s (the one starting at s at a breakpoint).
   std::size_t segmentAt(int arm, double s) const;
   std::size_t segmentCount(int arm) const { return arms_[arm].starts.size(); }
-  const CollisionConic& conic(std::size_t i, std::size_t j) const { return conics_[i * arms_[1].starts.size() + j]; }
+  const CollisionConic& conic(std::size_t i, std::size_t j) const {
+    return conics_[i * arms_[1].starts.size() + j];
+  }
   /// True iff the segment pair's cell meets no collision (conic minimum >= 0).
-  bool cellFree(std::size_t i, std::size_t j) const { return cell_free_[i * arms_[1].starts.size() + j] != 0; }
+  bool cellFree(std::size_t i, std::size_t j) const {
+    return cell_free_[i * arms_[1].starts.size() + j] != 0;
+  }
 
   /// |P0(s0) - P1(s1)| >= separation.
   bool isFree(const Eigen::Vector2d& s) const;
@@ -208,11 +218,12 @@ class TwoDiscCoordinator {
 
   /// Throws CoordinationError on an empty path, non-finite coordinates or a negative
   /// radius; every algorithmic outcome is a status.
-  CoordinationResult solve(const std::array<std::vector<Point2>, 2>& paths, const std::array<double, 2>& radii) const;
+  CoordinationResult solve(const std::array<std::vector<Point2>, 2>& paths,
+                           const std::array<double, 2>& radii) const;
   /// The same, polling `term` once per grid row of the search and once per vertex of
   /// the shortcutting; when it says stop the result is kNoSchedule with reason kStopped.
-  CoordinationResult solve(const std::array<std::vector<Point2>, 2>& paths, const std::array<double, 2>& radii,
-                           const duet::Termination& term) const;
+  CoordinationResult solve(const std::array<std::vector<Point2>, 2>& paths,
+                           const std::array<double, 2>& radii, const duet::Termination& term) const;
 
  private:
   CoordinationOptions options_;

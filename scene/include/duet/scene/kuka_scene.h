@@ -65,7 +65,8 @@ class KukaReachability {
  public:
   explicit KukaReachability(const core::Problem& problem, const geometry::IkOptions& ik = {});
   /// A collision-free grasp configuration of arm k, or nullopt.
-  std::optional<Eigen::VectorXd> grasp(int arm, const core::Pose& pose, const std::array<double, 3>& size) const;
+  std::optional<Eigen::VectorXd> grasp(int arm, const core::Pose& pose,
+                                       const std::array<double, 3>& size) const;
   /// True when every arm whose reach contains the pose has a grasp (grasp), and at
   /// least one arm's reach contains it.
   bool reachable(const core::Pose& pose, const std::array<double, 3>& size) const;
@@ -79,7 +80,7 @@ class KukaReachability {
 /// A pose_reachable hook for core::generateKuka: builds a KukaReachability from the
 /// problem it is first called with (the generator's arms and blocks are final by then)
 /// and answers reachable(). Keeps its state: use one per generated problem.
-std::function<bool(const core::Problem&, const core::Pose&, const std::array<double, 3>&)> kukaReachabilityHook(
-    const geometry::IkOptions& ik = {});
+std::function<bool(const core::Problem&, const core::Pose&, const std::array<double, 3>&)>
+kukaReachabilityHook(const geometry::IkOptions& ik = {});
 
 }  // namespace duet::scene

@@ -42,6 +42,7 @@ class PickerReachability {
 /// A pose_reachable hook for core::generatePicker: builds a PickerReachability from the
 /// problem it is first called with (the generator's obstacles are final by then) and
 /// answers reachable(q). The hook keeps its state: use one per generated problem.
-std::function<bool(const core::Problem&, core::Point2)> pickerReachabilityHook(geometry::FreeSpaceOptions options = {});
+std::function<bool(const core::Problem&, core::Point2)> pickerReachabilityHook(
+    geometry::FreeSpaceOptions options = {});
 
 }  // namespace duet::scene

@@ -59,15 +59,19 @@ namespace duet::milp::tsp {
 
 /// Outcome of TspSolver::solve. Only appended to.
 enum class TspStatus : std::uint8_t {
-  kOptimal,          ///< tour is a shortest Hamiltonian cycle (within the gap options)
-  kInfeasible,       ///< no Hamiltonian cycle avoids the forbidden arcs
+  kOptimal,         ///< tour is a shortest Hamiltonian cycle (within the gap options)
+  kInfeasible,      ///< no Hamiltonian cycle avoids the forbidden arcs
   kTimeLimit,       ///< stopped by the time limit; tour (if any) and bound are valid
   kNumericalError,  ///< the LP engine gave up; tour (if any) is valid, bound is weak
-  kInterrupted,      ///< stopped by the cancel flag of Options::termination; tour (if any) and bound are valid
+  kInterrupted,     ///< stopped by the cancel flag of Options::termination; tour (if any) and bound are valid
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(TspStatus) {
-  return duet::EnumNames<TspStatus, 5>{{{TspStatus::kOptimal, "optimal"}, {TspStatus::kInfeasible, "infeasible"}, {TspStatus::kTimeLimit, "time_limit"}, {TspStatus::kNumericalError, "numerical_error"}, {TspStatus::kInterrupted, "interrupted"}}};
+  return duet::EnumNames<TspStatus, 5>{{{TspStatus::kOptimal, "optimal"},
+                                        {TspStatus::kInfeasible, "infeasible"},
+                                        {TspStatus::kTimeLimit, "time_limit"},
+                                        {TspStatus::kNumericalError, "numerical_error"},
+                                        {TspStatus::kInterrupted, "interrupted"}}};
 }
 
 /// Which model the branch-and-cut uses.
@@ -78,42 +82,43 @@ enum class TspModel : std::uint8_t {
 };
 /// Names in files and on the command line (duet::toString, duet::parseEnum).
 constexpr auto enumNames(TspModel) {
-  return duet::EnumNames<TspModel, 3>{{{TspModel::kAutomatic, "auto"}, {TspModel::kAsymmetric, "atsp"}, {TspModel::kSymmetric, "tsp"}}};
+  return duet::EnumNames<TspModel, 3>{
+      {{TspModel::kAutomatic, "auto"}, {TspModel::kAsymmetric, "atsp"}, {TspModel::kSymmetric, "tsp"}}};
 }
 
 struct TspStatistics {
-  std::string method;             ///< "trivial", "held-karp", "proof", "branch-and-cut-atsp", "branch-and-cut-tsp"
-  std::int64_t nodes = 0;         ///< branch-and-cut nodes whose LP was solved
-  std::int64_t lp_iterations = 0; ///< simplex iterations
-  std::int64_t cuts = 0;          ///< cutting planes added (SECs from separate(), Gomory, ...)
-  std::int64_t lazy_rows = 0;     ///< SECs added by check() on integer candidates
-  std::int64_t sec_rounds = 0;    ///< separate() calls that returned at least one row
-  std::int64_t blossoms = 0;      ///< blossom inequalities returned by separate()
-  double ap_bound = -kInf;        ///< assignment lower bound (asymmetric relaxation)
-  double root_bound = -kInf;      ///< root LP bound after cuts
-  double heuristic_length = kInf; ///< length of the start tour
-  double heuristic_time_s = 0.0;  ///< seconds spent in the heuristic
-  double time_s = 0.0;            ///< total wall-clock seconds
+  std::string method;      ///< "trivial", "held-karp", "proof", "branch-and-cut-atsp", "branch-and-cut-tsp"
+  std::int64_t nodes = 0;  ///< branch-and-cut nodes whose LP was solved
+  std::int64_t lp_iterations = 0;  ///< simplex iterations
+  std::int64_t cuts = 0;           ///< cutting planes added (SECs from separate(), Gomory, ...)
+  std::int64_t lazy_rows = 0;      ///< SECs added by check() on integer candidates
+  std::int64_t sec_rounds = 0;     ///< separate() calls that returned at least one row
+  std::int64_t blossoms = 0;       ///< blossom inequalities returned by separate()
+  double ap_bound = -kInf;         ///< assignment lower bound (asymmetric relaxation)
+  double root_bound = -kInf;       ///< root LP bound after cuts
+  double heuristic_length = kInf;  ///< length of the start tour
+  double heuristic_time_s = 0.0;   ///< seconds spent in the heuristic
+  double time_s = 0.0;             ///< total wall-clock seconds
 };
 
 struct TspResult {
   TspStatus status = TspStatus::kInfeasible;
-  Tour tour;                      ///< starts at Options::start; empty without a tour
-  double length = kInf;           ///< length of tour (+inf without one)
-  double bound = -kInf;           ///< proven lower bound on the optimum (= length when optimal; +inf when infeasible)
+  Tour tour;             ///< starts at Options::start; empty without a tour
+  double length = kInf;  ///< length of tour (+inf without one)
+  double bound = -kInf;  ///< proven lower bound on the optimum (= length when optimal; +inf when infeasible)
   TspStatistics stats;
 };
 
 class TspSolver {
  public:
   struct Options {
-    int start = 0;                      ///< node the tour starts at, 0 <= start < n
-    double time_limit_s = 1e30;         ///< wall clock for the whole solve, seconds
+    int start = 0;               ///< node the tour starts at, 0 <= start < n
+    double time_limit_s = 1e30;  ///< wall clock for the whole solve, seconds
     /// The caller's termination condition (duet/base/termination.h), honoured with
     /// time_limit_s by the heuristic and the branch-and-cut. Default: never.
     duet::Termination termination{};
     TspModel model = TspModel::kAutomatic;
-    int exact_max_nodes = 12;           ///< Held-Karp up to this many nodes (at most 20)
+    int exact_max_nodes = 12;  ///< Held-Karp up to this many nodes (at most 20)
     /// Seconds for the start heuristic; < 0: automatic, min(1, 2e-4 n^2, time_limit / 10).
     double heuristic_time_s = -1.0;
     /// A start incumbent from the caller (e.g. core's TourSolver, which has run the
@@ -122,12 +127,12 @@ class TspSolver {
     /// the first incumbent. Empty: run the heuristic. Any other tour: ModelError.
     Tour start_tour;
     std::uint64_t heuristic_seed = 1;
-    int max_secs_per_round = 64;        ///< violated sets returned per separate() call at most
+    int max_secs_per_round = 64;  ///< violated sets returned per separate() call at most
     /// Symmetric model: also separate blossom (2-matching) inequalities by the
     /// odd-component heuristic (see atsp_solver.cpp).
     bool blossom_cuts = true;
-    bool gomory_cuts = false;           ///< let the engine add Gomory cuts too (measured: SECs suffice)
-    double relative_gap = 1e-9;         ///< stop when (incumbent - bound) / incumbent <= this
+    bool gomory_cuts = false;    ///< let the engine add Gomory cuts too (measured: SECs suffice)
+    double relative_gap = 1e-9;  ///< stop when (incumbent - bound) / incumbent <= this
     /// Receives the engine's progress lines; empty: silent.
     std::function<void(std::string_view)> log;
   };

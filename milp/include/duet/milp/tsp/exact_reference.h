@@ -28,15 +28,15 @@ enum class ReferenceStatus {
 
 struct ReferenceResult {
   ReferenceStatus status = ReferenceStatus::kInfeasible;
-  Tour tour;                    ///< starts at the start node; empty when infeasible
-  double length = kForbidden;   ///< +inf when infeasible
+  Tour tour;                   ///< starts at the start node; empty when infeasible
+  double length = kForbidden;  ///< +inf when infeasible
 };
 
 class HeldKarp {
  public:
   struct Options {
-    int start = 0;        ///< node the tour starts at, 0 <= start < n
-    int max_nodes = 20;   ///< refuse larger instances (memory grows as 2^n n)
+    int start = 0;       ///< node the tour starts at, 0 <= start < n
+    int max_nodes = 20;  ///< refuse larger instances (memory grows as 2^n n)
   };
   /// Throws ModelError when n > max_nodes, n == 0, start is out of range or an
   /// entry is NaN / -inf.
@@ -47,8 +47,8 @@ class HeldKarp {
 class BruteForceTsp {
  public:
   struct Options {
-    int start = 0;        ///< node the tour starts at
-    int max_nodes = 10;   ///< refuse larger instances ((n-1)! orders)
+    int start = 0;       ///< node the tour starts at
+    int max_nodes = 10;  ///< refuse larger instances ((n-1)! orders)
   };
   [[nodiscard]] static ReferenceResult solve(const CostMatrix& cost, const Options& options);
   [[nodiscard]] static ReferenceResult solve(const CostMatrix& cost) { return solve(cost, Options{}); }

@@ -55,10 +55,10 @@ enum class AssignmentStatus {
 
 struct AssignmentResult {
   AssignmentStatus status = AssignmentStatus::kInfeasible;
-  std::vector<int> succ;   ///< succ[i] = j with x_ij = 1 (succ[i] != i)
+  std::vector<int> succ;     ///< succ[i] = j with x_ij = 1 (succ[i] != i)
   double cost = kForbidden;  ///< AP bound: cost of the cover (+inf when infeasible)
-  std::vector<double> u;   ///< row potentials (dual), meaningful when optimal
-  std::vector<double> v;   ///< column potentials (dual)
+  std::vector<double> u;     ///< row potentials (dual), meaningful when optimal
+  std::vector<double> v;     ///< column potentials (dual)
 };
 
 class AssignmentSolver {
@@ -70,26 +70,26 @@ class AssignmentSolver {
 };
 
 enum class HeuristicStatus {
-  kTourFound,     ///< tour is a Hamiltonian cycle of finite length
-  kInfeasible,     ///< proven: the AP has no finite solution, so no Hamiltonian cycle exists
+  kTourFound,    ///< tour is a Hamiltonian cycle of finite length
+  kInfeasible,   ///< proven: the AP has no finite solution, so no Hamiltonian cycle exists
   kNoTourFound,  ///< every tour tried uses a forbidden arc (not a proof)
 };
 
 class AtspHeuristic {
  public:
   struct Options {
-    int start = 0;                    ///< node the returned tour starts at
-    double time_limit_s = 1.0;        ///< wall-clock budget of the local search, seconds
+    int start = 0;              ///< node the returned tour starts at
+    double time_limit_s = 1.0;  ///< wall-clock budget of the local search, seconds
     /// The caller's termination condition (duet/base/termination.h): the kicks stop
     /// at its deadline or cancel flag as at time_limit_s, and the best tour so far is
     /// returned (the status stays tour_found). Default: never.
     duet::Termination termination{};
-    std::int64_t max_kicks = 100000;  ///< budget of ILS kicks (0 = local search only)
-    int candidates = 10;              ///< out-arcs per node in the candidate lists
-    int kick_segment = 30;            ///< maximum length of a kicked segment, nodes
-    std::uint64_t seed = 1;           ///< random seed of the kicks
+    std::int64_t max_kicks = 100000;          ///< budget of ILS kicks (0 = local search only)
+    int candidates = 10;                      ///< out-arcs per node in the candidate lists
+    int kick_segment = 30;                    ///< maximum length of a kicked segment, nodes
+    std::uint64_t seed = 1;                   ///< random seed of the kicks
     std::int64_t restart_after_kicks = 2000;  ///< kicks without a new best before a restart perturbation
-    int restart_kicks = 4;            ///< kicks applied (unconditionally) by a restart perturbation
+    int restart_kicks = 4;                    ///< kicks applied (unconditionally) by a restart perturbation
     /// Instances with at most this many nodes are solved exactly by Held-Karp
     /// (O(2^n n^2): about 0.25 M steps at 12 nodes); 0 = always the heuristic.
     int exact_max_nodes = 12;
@@ -97,13 +97,13 @@ class AtspHeuristic {
 
   struct Result {
     HeuristicStatus status = HeuristicStatus::kNoTourFound;
-    Tour tour;                        ///< starts at Options::start
-    double length = kForbidden;       ///< tour length (+inf unless tour_found)
-    double ap_bound = kForbidden;     ///< assignment lower bound on the optimum
+    Tour tour;                           ///< starts at Options::start
+    double length = kForbidden;          ///< tour length (+inf unless tour_found)
+    double ap_bound = kForbidden;        ///< assignment lower bound on the optimum
     double patched_length = kForbidden;  ///< length after patching, before local search
-    std::int64_t kicks = 0;           ///< ILS kicks performed
-    double time_s = 0.0;              ///< total wall-clock time, seconds
-    double best_time_s = 0.0;         ///< wall-clock time at which the returned tour was found, seconds
+    std::int64_t kicks = 0;              ///< ILS kicks performed
+    double time_s = 0.0;                 ///< total wall-clock time, seconds
+    double best_time_s = 0.0;            ///< wall-clock time at which the returned tour was found, seconds
   };
 
   /// Throws ModelError on bad options or matrix entries.

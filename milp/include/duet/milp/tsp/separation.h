@@ -68,8 +68,8 @@ struct Components {
 /// For a 0/1 symmetric TSP point (edges; every node of degree 2 in the edges of
 /// value 1, no other value away from 0) the cycles of that 2-factor, each in
 /// traversal order starting at its smallest node; std::nullopt otherwise. O(n + m).
-[[nodiscard]] std::optional<std::vector<std::vector<int>>> twoFactorCycles(const SupportGraph& g,
-                                                                           double integrality_tolerance = 1e-6);
+[[nodiscard]] std::optional<std::vector<std::vector<int>>> twoFactorCycles(
+    const SupportGraph& g, double integrality_tolerance = 1e-6);
 
 /// A node set S with its cut value: x(delta+(S)) for a directed graph, x(delta(S))
 /// for an undirected one. 0 < |S| < n; nodes sorted ascending.
@@ -100,12 +100,12 @@ struct SubtourCut {
 class DirectedSubtourSeparator {
  public:
   struct Options {
-    int root = 0;                        ///< node the flows start / end at
-    double rhs = 1.0;                    ///< SEC right-hand side (1 for ATSP)
-    double violation_tolerance = 1e-6;   ///< report S when x(delta+(S)) < rhs - this
-    double support_tolerance = 1e-9;     ///< arcs at or below this value are not support
-    int max_cuts = 64;                   ///< at most this many sets, most violated first
-    bool stop_after_components = true;   ///< skip the flows when components gave cuts
+    int root = 0;                       ///< node the flows start / end at
+    double rhs = 1.0;                   ///< SEC right-hand side (1 for ATSP)
+    double violation_tolerance = 1e-6;  ///< report S when x(delta+(S)) < rhs - this
+    double support_tolerance = 1e-9;    ///< arcs at or below this value are not support
+    int max_cuts = 64;                  ///< at most this many sets, most violated first
+    bool stop_after_components = true;  ///< skip the flows when components gave cuts
     /// The point satisfies x(delta+(v)) = x(delta-(v)) at every node (as the
     /// ATSP LP does through its degree rows). Then x(delta+(S)) = x(delta+(V \ S))
     /// for every S, so the root -> t flows find every violated set (as S or as
@@ -114,7 +114,9 @@ class DirectedSubtourSeparator {
   };
   /// Throws ModelError on a bad graph (node ids, negative / non-finite values) or options.
   [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g, const Options& options);
-  [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g) { return separate(g, Options{}); }
+  [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g) {
+    return separate(g, Options{});
+  }
 
   /// The exact minimum of x(delta+(S)) over 0 < |S| < n and one minimiser
   /// (2(n-1) unlimited flows). n >= 2.
@@ -134,13 +136,15 @@ class DirectedSubtourSeparator {
 class UndirectedSubtourSeparator {
  public:
   struct Options {
-    double rhs = 2.0;                    ///< SEC right-hand side (2 for the TSP)
-    double violation_tolerance = 1e-6;   ///< report S when x(delta(S)) < rhs - this
-    double support_tolerance = 1e-9;     ///< edges at or below this value are not support
-    int max_cuts = 64;                   ///< at most this many sets, most violated first
+    double rhs = 2.0;                   ///< SEC right-hand side (2 for the TSP)
+    double violation_tolerance = 1e-6;  ///< report S when x(delta(S)) < rhs - this
+    double support_tolerance = 1e-9;    ///< edges at or below this value are not support
+    int max_cuts = 64;                  ///< at most this many sets, most violated first
   };
   [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g, const Options& options);
-  [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g) { return separate(g, Options{}); }
+  [[nodiscard]] static std::vector<SubtourCut> separate(const SupportGraph& g) {
+    return separate(g, Options{});
+  }
 
   /// The exact global minimum of x(delta(S)) and one minimiser (Stoer-Wagner). n >= 2.
   [[nodiscard]] static SubtourCut minimumCut(const SupportGraph& g);

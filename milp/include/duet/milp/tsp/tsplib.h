@@ -37,13 +37,13 @@ namespace duet::milp::tsp {
 
 struct TsplibProblem {
   std::string name;
-  std::string type;                ///< "TSP" or "ATSP"
+  std::string type;  ///< "TSP" or "ATSP"
   std::string comment;
   int dimension = 0;
-  std::string edge_weight_type;    ///< e.g. "EUC_2D", "EXPLICIT"
-  std::string edge_weight_format;  ///< e.g. "FULL_MATRIX"; empty or "FUNCTION" for coordinates
+  std::string edge_weight_type;               ///< e.g. "EUC_2D", "EXPLICIT"
+  std::string edge_weight_format;             ///< e.g. "FULL_MATRIX"; empty or "FUNCTION" for coordinates
   std::vector<std::array<double, 2>> coords;  ///< NODE_COORD_SECTION, 0-based; empty for EXPLICIT
-  CostMatrix cost;                 ///< dimension x dimension, diagonal 0
+  CostMatrix cost;                            ///< dimension x dimension, diagonal 0
 
   [[nodiscard]] bool symmetric() const { return type == "TSP"; }
 };
@@ -56,7 +56,8 @@ struct TsplibProblem {
 /// returns 0-based node ids. When `expected_dimension` > 0 the tour must have
 /// that many nodes. Checks that the tour is a permutation of 0..n-1.
 [[nodiscard]] Tour readTsplibTour(const std::string& path, int expected_dimension = 0);
-[[nodiscard]] Tour parseTsplibTour(std::istream& in, const std::string& source_name, int expected_dimension = 0);
+[[nodiscard]] Tour parseTsplibTour(std::istream& in, const std::string& source_name,
+                                   int expected_dimension = 0);
 
 /// TSPLIB distance functions (exposed for tests); coordinates as in the file.
 [[nodiscard]] double tsplibEuc2d(std::array<double, 2> a, std::array<double, 2> b);
