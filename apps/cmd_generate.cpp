@@ -6,6 +6,7 @@
 // core as hooks.
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -127,6 +128,14 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
   kuka->add_option("--max-attempts", k.max_attempts, "Rejection-sampling attempts per pose or block before giving up")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  kuka->add_option("--layout", k.layout,
+                   "shared: starts and goals where both arms reach; reachability: starts on two side tables "
+                   "each reached by one arm, goals on the middle table (paper Fig. 10)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, core::KukaLayout>{{"shared", core::KukaLayout::kShared},
+                                                  {"reachability", core::KukaLayout::kReachability}},
+          CLI::ignore_case))
+      ->default_str("shared");
   kuka->add_option("--out,-o", kopts->out, "Output file (written atomically); default stdout");
   commands.add(kuka, [kopts] { return runGenerateKuka(*kopts); });
 }

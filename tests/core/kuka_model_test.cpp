@@ -361,6 +361,73 @@ TEST_CASE("kuka generator: the reachability hook is asked and obeyed", "[core][g
   CHECK_THROWS_AS(generateKuka(o), ModelError);
 }
 
+TEST_CASE("kuka generator: the footprint lattice is a packing in the region", "[core][generator][kuka]") {
+  const Box2 rect = kukaPlacementRectangle(1.1, 0.40, 0.70);
+  for (const std::array<double, 3>& size :
+       {std::array<double, 3>{0.05, 0.05, 0.10}, {0.03, 0.06, 0.12}, {0.02, 0.02, 0.05}}) {
+    const double r = cuboidFootprintRadius(size);
+    const std::vector<Point2> pts = kukaFootprintLattice(rect, r);
+    // At least the square grid of pitch 2r fits.
+    const auto across = [&](double w) {
+      return static_cast<std::size_t>(std::floor((w - 2.0 * r - 2e-5) / (2.0 * r + 1e-5))) + 1;
+    };
+    CHECK(pts.size() >= across(rect.max.x - rect.min.x) * across(rect.max.y - rect.min.y));
+    for (std::size_t a = 0; a < pts.size(); ++a) {
+      CHECK(rect.containsDisc(pts[a], r));
+      for (std::size_t b = a + 1; b < pts.size(); ++b)
+        CHECK(std::hypot(pts[a].x - pts[b].x, pts[a].y - pts[b].y) >= 2.0 * r);
+    }
+  }
+  // The paper's rectangle and 0.05 m cubes: 20 slots (3 staggered columns, 7 + 6 + 7).
+  CHECK(kukaFootprintLattice(rect, cuboidFootprintRadius({0.05, 0.05, 0.10})).size() >= 20);
+}
+
+TEST_CASE("kuka generator: n = 12 is placed for every seed 1..20", "[core][generator][kuka]") {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Problem p = generateKuka(options(12, seed));
+    REQUIRE(p.numObjects() == 12);
+    Problem back;
+    REQUIRE_NOTHROW(back = parseProblem(formatProblem(p), "seed " + std::to_string(seed)));  // monotone
+    int in_place = 0;
+    for (const Object& obj : p.objects) in_place += obj.start.x == obj.goal.x && obj.start.y == obj.goal.y;
+    // 24 footprints do not fit in 20 slots: at least 4 objects turn in place; no more are needed.
+    CHECK(in_place <= 4);
+    CHECK(generateKuka(options(12, seed)).objects.size() == 12);
+    CHECK(formatProblem(generateKuka(options(12, seed))) == formatProblem(p));  // deterministic
+  }
+}
+
+TEST_CASE("kuka generator: reachability layout, every object reached by one arm only",
+          "[core][generator][kuka]") {
+  const Box2 rect = kukaPlacementRectangle(1.1, 0.40, 0.70);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    KukaGeneratorOptions o = options(static_cast<int>(2 + seed % 11), seed);
+    o.layout = KukaLayout::kReachability;
+    o.blocks = static_cast<int>(seed % 3);
+    const Problem p = parseProblem(formatProblem(generateKuka(o)), "seed " + std::to_string(seed));
+    REQUIRE(p.numObjects() == o.objects);
+    std::array<int, 2> only{0, 0};
+    for (int i = 0; i < p.numObjects(); ++i) {
+      const Object& obj = p.objects[static_cast<std::size_t>(i)];
+      CHECK(rect.containsDisc(obj.goal.planar(), obj.radius));  // the middle table
+      // The start is within the annulus of one base and beyond the outer radius of the other.
+      const double d0 = std::hypot(obj.start.x + 0.55, obj.start.y),
+                   d1 = std::hypot(obj.start.x - 0.55, obj.start.y);
+      CHECK(std::min(d0, d1) >= 0.40);
+      CHECK(std::min(d0, d1) <= 0.70);
+      CHECK(std::max(d0, d1) > 0.70);
+      CHECK(p.reaches(0, i) != p.reaches(1, i));
+      ++only[p.reaches(0, i) ? 0 : 1];
+    }
+    // No single-arm plan: each arm misses some object.
+    CHECK(only[0] >= 1);
+    CHECK(only[1] >= 1);
+  }
+  KukaGeneratorOptions o = options(1, 1);
+  o.layout = KukaLayout::kReachability;
+  CHECK_THROWS_AS(generateKuka(o), ModelError);  // one object cannot be on both side tables
+}
+
 TEST_CASE("kuka generator: errors for bad options and crowded rectangles", "[core][generator][kuka]") {
   KukaGeneratorOptions o = options(40, 1);  // 80 footprints of radius 0.035 cannot fit 0.2 x 0.5 m
   o.max_attempts = 200;

@@ -89,3 +89,54 @@ TEST_CASE("kuka generator with the real hooks: grasps exist and the file validat
     }
   }
 }
+
+TEST_CASE("kuka generator with the real hooks: n = 12 on every seed 1..20", "[scene][generator][kuka]") {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    core::KukaGeneratorOptions o;
+    o.objects = 12;
+    o.seed = seed;
+    o.home_tool_point = scene::homeToolPoint;
+    o.pose_reachable = scene::kukaReachabilityHook();
+    core::Problem p;
+    REQUIRE_NOTHROW(p = core::parseProblem(core::formatProblem(core::generateKuka(o)), "gen"));
+    REQUIRE(p.numObjects() == 12);
+    REQUIRE_NOTHROW(scene::validateProblemGeometry(p, "gen"));
+    const scene::KukaReachability reach(p);
+    for (const core::Object& obj : p.objects) {
+      for (const core::Pose& pose : {obj.start, obj.goal}) {
+        CHECK(reach.grasp(0, pose, obj.size).has_value());
+        CHECK(reach.grasp(1, pose, obj.size).has_value());
+      }
+    }
+  }
+}
+
+TEST_CASE("kuka reachability layout with the real hooks: no single-arm plan exists",
+          "[scene][generator][kuka]") {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    core::KukaGeneratorOptions o;
+    o.objects = 8;
+    o.seed = seed;
+    o.layout = core::KukaLayout::kReachability;
+    o.home_tool_point = scene::homeToolPoint;
+    o.pose_reachable = scene::kukaReachabilityHook();
+    const core::Problem p = core::parseProblem(core::formatProblem(core::generateKuka(o)), "gen");
+    REQUIRE_NOTHROW(scene::validateProblemGeometry(p, "gen"));
+    const scene::KukaReachability reach(p);
+    // For each arm an object whose start that arm cannot grasp (inverse kinematics finds
+    // nothing), so neither arm alone can move every object.
+    for (int k = 0; k < 2; ++k) {
+      bool some_unreachable = false;
+      for (const core::Object& obj : p.objects) {
+        if (!reach.grasp(k, obj.start, obj.size).has_value()) some_unreachable = true;
+        CHECK(reach.grasp(k, obj.goal, obj.size).has_value());  // the middle table: both arms
+      }
+      CHECK(some_unreachable);
+    }
+    for (const core::Object& obj : p.objects) {
+      // Each start is grasped by exactly one arm.
+      CHECK(reach.grasp(0, obj.start, obj.size).has_value() !=
+            reach.grasp(1, obj.start, obj.size).has_value());
+    }
+  }
+}

@@ -24,6 +24,19 @@
 //     base yaw mirrors it); Arm::home is the tool point there, from the home_tool_point
 //     hook, rounded to 1e-6.
 //
+//   * layout kReachability (paper Fig. 10): side tables behind each arm (the
+//     rectangle mirrored through the base), reachable by that arm only; object i
+//     starts on the side table of arm i % 2 and ends in the rectangle; arm k's reach
+//     box spans its side table and the rectangle; the table grows to hold the sides.
+//
+// Placement: rejection sampling (max_attempts candidates per pose), in object order,
+// start then goal. When a pose cannot be placed (sequential sampling jams long before
+// the rectangle is full), every object is placed again from an empty table on the
+// slots of kukaFootprintLattice, shuffled by a second stream Xoshiro256(seed ^
+// 0x9e3779b97f4a7c15): all starts, then the goals in free slots, and when no slot is
+// free (more than half the slots needed) a goal at its own start's position with a
+// new yaw. Up to 8 yaws are tried per slot with the pose_reachable hook.
+//
 // Rejection sampling with the RNG of random.h; every sampled coordinate and angle is
 // rounded to a multiple of 1e-6 before it is tested, and only IEEE +, -, *, /, sqrt and
 // rounding are used, so the same options (and deterministic hooks) give a byte-identical
@@ -43,16 +56,25 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "duet/core/model.h"
 
 namespace duet::core {
+
+/// Where objects start and end: kShared, every start and goal in the placement
+/// rectangle both arms reach (paper Section VIII-B); kReachability, the paper's
+/// reachability benchmark (Section VIII-D, Fig. 10): two side tables, each reachable
+/// by one arm only, and the placement rectangle as the middle target table; objects
+/// start on the side tables and end on the middle table.
+enum class KukaLayout { kShared, kReachability };
 
 struct KukaGeneratorOptions {
   int objects = 4;                                  ///< number of objects, >= 0
   std::uint64_t seed = 1;                           ///< RNG seed
   std::array<double, 3> object_size{0.05, 0.05, 0.10};  ///< cuboid extents, metres, > 0
   int blocks = 0;                                   ///< number of random blocks, >= 0
+  KukaLayout layout = KukaLayout::kShared;          ///< see KukaLayout
   double base_distance = 1.1;                       ///< metres between the two bases, > 0
   double reach_inner = 0.40;                        ///< top-down reach annulus about each base, metres
   double reach_outer = 0.70;
@@ -76,6 +98,13 @@ struct KukaGeneratorOptions {
 /// (d/2, 0). Throws ModelError when the intersection is empty (outer <= d/2 or
 /// inner >= d/2) or the values are invalid.
 Box2 kukaPlacementRectangle(double base_distance, double reach_inner, double reach_outer);
+
+/// The densest of a family of staggered rectangular lattices of points inside
+/// `region` whose discs of `radius` lie in the region and are pairwise disjoint
+/// (core::footprintsOverlap false), coordinates multiples of 1e-6: rows along x or
+/// along y, a row spacing of 2 radius or of the width divided evenly, rows straight or
+/// shifted by half a spacing. Deterministic; the generator's fallback slots.
+std::vector<Point2> kukaFootprintLattice(const Box2& region, double radius);
 
 /// A random instance; throws ModelError for invalid options, a missing
 /// home_tool_point hook, or when a pose or block cannot be placed within max_attempts.
