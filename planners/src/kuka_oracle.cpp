@@ -264,6 +264,7 @@ core::MotionResult KukaOracle::plan(const Key& key, const Query& q, const std::s
 }
 
 core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, const std::string& what) {
+  ++straight_queries_;
   core::OperationLengths len{0.0, 0.0};
   for (int k = 0; k < core::kNumArms; ++k) {
     const ArmQuery& a = q[static_cast<std::size_t>(k)];

@@ -383,6 +383,38 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
   }
 }
 
+TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion; the options reach the planner",
+          "[planners][kuka]") {
+  const core::Problem p = handMade(3, false);
+  const std::vector<core::Transfer> transfers{{{0, 1}}, {{2, core::kIdle}}, {{core::kIdle, 2}}, {{1, 0}}};
+  planners::KukaOracle drrt(p, drrtOptions(200, 2000));
+  planners::KukaOracle dflt(p, defaultOptions(200, 2000));
+  for (planners::KukaOracle* o : {&drrt, &dflt}) {
+    for (const core::Transfer& t : transfers) {
+      o->transfer(t);
+      o->transit(core::kHome, t);
+    }
+  }
+  CHECK(drrt.straightQueries() == 0);
+  CHECK(drrt.straightSuccesses() == 0);
+  CHECK(drrt.drrtQueries() == 2 * static_cast<int>(transfers.size()));  // every motion
+  CHECK(dflt.straightQueries() ==
+        2 * static_cast<int>(transfers.size()));  // every motion tried straight first
+  // Roadmap size, iteration budget and planner seed reach the planner.
+  for (int k = 0; k < 2; ++k) {
+    const planners::Roadmap& rm = drrt.roadmap(k);
+    CHECK(rm.vertexCount() == 200 + static_cast<int>(rm.specialCount()));
+  }
+  CHECK(drrt.lastDrrt().iterations <= 2000);
+  planners::KukaOracle::Options other = drrtOptions(200, 2000);
+  other.prm.seed = 99;
+  planners::KukaOracle reseeded(p, other);
+  const planners::Roadmap& a = drrt.roadmap(0);
+  const planners::Roadmap& b = reseeded.roadmap(0);
+  const int v = static_cast<int>(a.specialCount());  // the first random vertex
+  CHECK((a.state(v) - b.state(v)).norm() > 1e-6);
+}
+
 TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans", "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
   for (const bool lazy : {false, true}) {

@@ -100,11 +100,17 @@ class KukaOracle : public core::MotionOracle {
   struct Options {
     enum class Planner { kDrrt, kStraight };
     Planner planner = Planner::kDrrt;
-    bool straight_first = true;                  ///< kDrrt: the straight motion when it is valid
+    /// kDrrt: try the straight motion first and return it when it is valid. false:
+    /// dRRT* plans every motion, as in the paper (straightQueries() stays 0).
+    bool straight_first = true;
     double resolution = kDefaultKukaResolution;  ///< edge checks, radians (joint-space norm), > 0
     double max_joint_speed = 1.0;                ///< rad/s (joint-space norm), > 0
-    PrmOptions prm = defaultPrm();               ///< per arm (arm k uses seed prm.seed + k); edges always lazy
-    DrrtOptions drrt;                            ///< per query (3 s by default)
+    /// Roadmaps: prm.vertices random vertices per arm (1000), arm k's seed prm.seed + k
+    /// (the planner seed); edges always lazy.
+    PrmOptions prm = defaultPrm();
+    /// dRRT* per query: drrt.time_limit_s (3 s, the paper's), or drrt.max_iterations with
+    /// the time limit 0 for deterministic runs.
+    DrrtOptions drrt;
     /// Clearance, contact slack, table. The clearance defaults to a safety margin of
     /// 5 mm (the checker, `duet check`, asks for 0): edges are tested at samples, and
     /// the checker samples elsewhere along the same path (see docs/kuka.md).
@@ -147,6 +153,8 @@ class KukaOracle : public core::MotionOracle {
   int drrtSuccesses() const { return drrt_successes_; }
   /// Motions answered by the straight segment (kStraight, or straight_first).
   int straightSuccesses() const { return straight_successes_; }
+  /// Straight motions tried (answered or not): 0 with kDrrt and straight_first false.
+  int straightQueries() const { return straight_queries_; }
   const DrrtResult& lastDrrt() const { return last_drrt_; }
   /// The empty-hand roadmap of arm k (built on first call; kDrrt only).
   const Roadmap& roadmap(int arm);
@@ -218,6 +226,7 @@ class KukaOracle : public core::MotionOracle {
   int drrt_queries_ = 0;
   int drrt_successes_ = 0;
   int straight_successes_ = 0;
+  int straight_queries_ = 0;
   DrrtResult last_drrt_;
   double roadmap_time_s_ = 0.0;
 };
