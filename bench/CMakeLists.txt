@@ -36,3 +36,14 @@ duet_target_warnings(duet_bench_kuka_geometry)
 add_executable(duet_bench_kuka_oracle kuka_oracle_bench.cpp)
 target_link_libraries(duet_bench_kuka_oracle PRIVATE duet_planners)
 duet_target_warnings(duet_bench_kuka_oracle)
+
+# The two-arm ratio diagnosis: one problem, one method, failures by cause, paired and
+# one-arm transfers (docs/kuka.md, "The two-arm advantage").
+add_executable(duet_bench_kuka_ratio kuka_ratio_bench.cpp)
+target_link_libraries(duet_bench_kuka_ratio PRIVATE duet_planners duet_check duet_scene)
+duet_target_warnings(duet_bench_kuka_ratio)
+
+# Endpoint collisions of paired Kuka grasps in the shared rectangle, per link radius.
+add_executable(duet_bench_kuka_pair_probe kuka_pair_probe.cpp)
+target_link_libraries(duet_bench_kuka_pair_probe PRIVATE duet_geometry)
+duet_target_warnings(duet_bench_kuka_pair_probe)

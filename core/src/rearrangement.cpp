@@ -61,6 +61,27 @@ double planCostUnder(MotionCosts& costs, const Plan& plan) {
 // TOM (Algorithm 1) with the iterative pair blocks of Section VI.
 
 Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
+  Candidate cand = proposeTom(costs, space, term);
+  if (cand.status != SolveStatus::kNoPlan || costs.mode() != CostMode::kEstimated) return cand;
+  const std::int64_t queries = costs.oracle().stats().queries();
+  if (!temporary_.empty() && queries != cleared_at_queries_) {
+    // New failures are known since the pairs were blocked: start the iteration afresh.
+    temporary_.clear();
+    cleared_at_queries_ = queries;
+    cand = proposeTom(costs, space, term);
+    if (cand.status != SolveStatus::kNoPlan) return cand;
+  }
+  if (!fallback_)
+    fallback_ = std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = 1, .max_draws = 1000});
+  Candidate other = fallback_->propose(costs, space, term);
+  if (other.status == SolveStatus::kSolved) {
+    other.tour_method = "random split (TOM found no matching and tour avoiding the failed motions)";
+    return other;
+  }
+  return cand;
+}
+
+Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   for (int attempt = 0;; ++attempt) {
     if (term.stop()) return stoppedCandidate(term, "TOM");
     const TransferMatching match = matchTransfers(costs, space, temporary_);

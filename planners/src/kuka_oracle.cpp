@@ -252,10 +252,15 @@ core::MotionResult KukaOracle::plan(const Key& key, const Query& q, const std::s
   for (const ArmQuery& a : q) {
     if (!a.from || !a.to) {
       last_failure_ = what + ": " + a.missing;
+      ++failures_.ik;
       return {core::MotionStatus::kFailed, {0.0, 0.0}};
     }
   }
-  if (options_.planner == Options::Planner::kStraight) return planStraight(key, q, what);
+  if (options_.planner == Options::Planner::kStraight) {
+    const core::MotionResult r = planStraight(key, q, what);
+    if (!r.planned()) ++failures_.straight;
+    return r;
+  }
   if (options_.straight_first) {
     const core::MotionResult r = planStraight(key, q, what);
     if (r.planned()) return r;
@@ -311,6 +316,13 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
   ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
     last_failure_ = what + ": drrt " + toString(r.status);
+    if (r.status == DrrtStatus::kInvalidEndpoint) {
+      ++failures_.endpoint;
+    } else if (r.status == DrrtStatus::kUnreachable) {
+      ++failures_.disconnected;
+    } else {
+      ++failures_.timeout;
+    }
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;

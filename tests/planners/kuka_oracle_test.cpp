@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "duet/check/plan_checker.h"
+#include "duet/core/kuka_generator.h"
 #include "duet/core/random.h"
 #include "duet/core/rearrangement.h"
 #include "duet/geometry/arm_collision.h"
@@ -452,6 +453,31 @@ TEST_CASE("kuka oracle: lazy TOM with dRRT* gives a valid plan", "[planners][kuk
   INFO(r.message << " / " << oracle.lastFailure());
   REQUIRE(r.status == core::SolveStatus::kSolved);
   requireValidPlan(p, core::toSolution(oracle, r), oracle.options().resolution, oracle.options().max_joint_speed);
+}
+
+TEST_CASE("kuka oracle: lazy TOM keeps searching where its matchings run out (generated n = 8, seed 1)",
+          "[planners][kuka]") {
+  // `duet generate kuka -n 8 --seed 1`: lazy TOM used to end with no plan after its
+  // temporary pair blocks left no matching, although eager TOM finds one.
+  core::KukaGeneratorOptions g;
+  g.objects = 8;
+  g.seed = 1;
+  g.home_tool_point = scene::homeToolPoint;
+  g.pose_reachable = scene::kukaReachabilityHook();
+  const core::Problem p = core::generateKuka(g);
+  planners::KukaOracle::Options o;
+  o.drrt.time_limit_s = 0.0;  // deterministic: iteration limit only
+  o.drrt.max_iterations = 3000;
+  planners::KukaOracle oracle(p, o);
+  auto m = core::makeMethod("tom", 1);
+  const core::SolveResult r = core::solveRearrangement(
+      oracle, *m,
+      {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 300.0});
+  INFO(r.message << " / rounds " << r.rounds << " / " << oracle.lastFailure());
+  CHECK(r.failed_queries > 0);  // the instance does make lazy TOM retry
+  REQUIRE(r.status == core::SolveStatus::kSolved);
+  const check::CheckReport report = check::checkSolution(p, core::toSolution(oracle, r));
+  CHECK(report.valid());
 }
 
 TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions; lazy TOM routes around it",

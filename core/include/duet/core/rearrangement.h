@@ -99,11 +99,21 @@ class TomMethod : public RearrangementMethod {
   TomMethod() : TomMethod(Options{}) {}
   explicit TomMethod(const Options& options) : options_(options) {}
   std::string name() const override { return "tom"; }
+  /// Lazily (costs in CostMode::kEstimated) TOM does not give up while the driver's
+  /// failed motions grow: when no matching or no tour is left, the temporary pair
+  /// blocks are dropped once per new planner answer (they were guesses made under
+  /// fewer known failures) and the iteration starts again; when that gives nothing,
+  /// the candidate is a random split (other pairings, one-arm transfers) that avoids
+  /// every failed motion. The driver plans it and blocks what fails, so the search goes
+  /// on until a plan is found, the termination condition, or max_lazy_rounds.
   Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
+  Candidate proposeTom(MotionCosts& costs, PlanSpace space, const duet::Termination& term);
   Options options_;
   std::vector<PairBlock> temporary_;
+  std::int64_t cleared_at_queries_ = -1;  ///< planner queries when temporary_ was last dropped
+  std::unique_ptr<class RandomSplitMethod> fallback_;
 };
 
 class ExhaustiveMethod : public RearrangementMethod {

@@ -153,6 +153,15 @@ class KukaOracle : public core::MotionOracle {
   int drrtSuccesses() const { return drrt_successes_; }
   /// Motions answered by the straight segment (kStraight, or straight_first).
   int straightSuccesses() const { return straight_successes_; }
+  /// Failed motion queries by cause: a grasp is missing (no IK solution, or the arm
+  /// collides at it), dRRT*'s start or goal composite state is invalid (the arms
+  /// collide at the endpoints), an arm's roadmap does not connect its endpoints, no
+  /// path within the dRRT* limits (time-out), the straight motion collides (kStraight).
+  struct FailureCounts {
+    int ik = 0, endpoint = 0, disconnected = 0, timeout = 0, straight = 0;
+    int total() const { return ik + endpoint + disconnected + timeout + straight; }
+  };
+  const FailureCounts& failureCounts() const { return failures_; }
   /// Straight motions tried (answered or not): 0 with kDrrt and straight_first false.
   int straightQueries() const { return straight_queries_; }
   const DrrtResult& lastDrrt() const { return last_drrt_; }
@@ -227,6 +236,7 @@ class KukaOracle : public core::MotionOracle {
   int drrt_successes_ = 0;
   int straight_successes_ = 0;
   int straight_queries_ = 0;
+  FailureCounts failures_;
   DrrtResult last_drrt_;
   double roadmap_time_s_ = 0.0;
 };
