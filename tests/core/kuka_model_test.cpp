@@ -68,6 +68,7 @@ KukaGeneratorOptions options(int n, std::uint64_t seed) {
   o.objects = n;
   o.seed = seed;
   o.home_tool_point = straightUpTool;
+  o.home_joints = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};  // what the stand-in hook computes
   return o;
 }
 

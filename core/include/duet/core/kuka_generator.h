@@ -21,8 +21,8 @@
 //     circles (core::cuboidFootprintRadius) pairwise disjoint and off the placement
 //     rectangle (blocks obstruct motions, not placements);
 //   * homes: both arms at the joint vector home_joints (the same vector for both; the
-//     base yaw mirrors it); Arm::home is the tool point there, from the home_tool_point
-//     hook, rounded to 1e-6.
+//     base yaw mirrors it; by default a ready pose above the table, see below); Arm::home is the tool point
+//     there, from the home_tool_point hook, rounded to 1e-6.
 //
 //   * layout kReachability (paper Fig. 10): side tables behind each arm (the
 //     rectangle mirrored through the base), reachable by that arm only; object i
@@ -78,10 +78,15 @@ struct KukaGeneratorOptions {
   double base_distance = 1.1;                       ///< metres between the two bases, > 0
   double reach_inner = 0.40;                        ///< top-down reach annulus about each base, metres
   double reach_outer = 0.70;
-  /// The home joint vector (radians, within the joint limits) of both arms: the arm
-  /// stands straight up (geometry/kuka_arm.h: q = 0), clear of the table and of the
-  /// other arm.
-  std::array<double, kKukaJoints> home_joints{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  /// The home joint vector (radians, within the joint limits) of both arms: a ready
+  /// pose above the table (paper Fig. 6) rather than straight up. q2 = -0.3 leans the
+  /// upper arm back, q4 = 2.05 folds the forearm forward, q6 = pi - q2 - q4 (rounded)
+  /// points the tool straight down: the tool point is 0.269 m in front of the base and
+  /// 0.414 m above the table, the wrist centre 0.690 m high, 0.18 m short of the
+  /// placement rectangle, so an idle arm at home leaves the rectangle to the other arm.
+  /// The grasps are found by inverse kinematics seeded here. (q = 0, straight up, was
+  /// the earlier default: every first and last transit then cost 2-3.5 rad.)
+  std::array<double, kKukaJoints> home_joints{0.0, -0.3, 0.0, 2.05, 0.0, 1.391593, 0.0};
   double per_unit = 1.0;     ///< cost per radian of joint-space path
   double pick_drop = 0.0;    ///< cost per pick-and-drop
   int max_attempts = 100000; ///< rejection-sampling attempts per pose or block before giving up
