@@ -103,8 +103,9 @@ class TomMethod : public RearrangementMethod {
   /// failed motions grow: when no matching or no tour is left, the temporary pair
   /// blocks are dropped once per new planner answer (they were guesses made under
   /// fewer known failures) and the iteration starts again; when that gives nothing,
-  /// the candidate is a random split (other pairings, one-arm transfers) that avoids
-  /// every failed motion. The driver plans it and blocks what fails, so the search goes
+  /// the candidate is the cheapest on the estimates of 50 random splits (other
+  /// pairings, one-arm transfers) and, in the general space, the single-arm tour, all
+  /// avoiding every failed motion. The driver plans it and blocks what fails, so the search goes
   /// on until a plan is found, the termination condition, or max_lazy_rounds.
   Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
