@@ -382,12 +382,27 @@ std::optional<std::vector<OperationLengths>> plannedLengths(MotionOracle& oracle
 
 namespace {
 
-// Plan the candidate's motions in execution order (Algorithm 2, lines 4-11). Returns
-// true when all planned; otherwise the first failure is blocked, or `stopped` is set
-// when the termination condition cut a query (nothing is blocked then). Eagerly, every
+// Plan the candidate's motions (Algorithm 2, lines 4-11): its transfers first, in
+// execution order, then its transits. Returns true when all planned; otherwise the
+// first failure is blocked, or `stopped` is set when the termination condition cut a
+// query (nothing is blocked then). Transfers first, because a transit ends where the
+// next transfer starts: when that start is impossible (e.g. two grasps in collision),
+// planning the transit first would fail it and block only that transit, and later
+// candidates would keep reaching the same transfer from elsewhere. Eagerly, every
 // motion of a candidate was planned (and cached) while the method read its costs, so
 // a candidate found just before the time limit plans from the cache and is kept.
 bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, bool& stopped) {
+  for (const Transfer& next : plan.transfers) {
+    const MotionResult carry = oracle.transfer(next);
+    if (carry.stopped()) {
+      stopped = true;
+      return false;
+    }
+    if (!carry.planned()) {
+      blocks.blockTransfer(next);
+      return false;
+    }
+  }
   Transfer prev = kHome;
   for (std::size_t i = 0; i <= plan.transfers.size(); ++i) {
     const Transfer next = i < plan.transfers.size() ? plan.transfers[i] : kHome;
@@ -398,16 +413,6 @@ bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, b
     }
     if (!move.planned()) {
       blocks.blockTransit(prev, next);
-      return false;
-    }
-    if (i == plan.transfers.size()) break;
-    const MotionResult carry = oracle.transfer(next);
-    if (carry.stopped()) {
-      stopped = true;
-      return false;
-    }
-    if (!carry.planned()) {
-      blocks.blockTransfer(next);
       return false;
     }
     prev = next;
