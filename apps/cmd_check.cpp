@@ -1,5 +1,6 @@
 // duet check PROBLEM SOLUTION: is the solution a valid plan for the problem?
-// Independent of every solver: it reads both files and runs duet::check::checkSolution.
+// Independent of every solver: it reads both files and runs the plan checker
+// (duet::check, duet/facade/io.h).
 // Exit 0 valid, 1 invalid (every violation is printed with its rule and operation),
 // 2 unreadable input.
 #include <memory>
@@ -10,9 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.h"
-#include "duet/check/plan_checker.h"
-#include "duet/core/io.h"
-#include "duet/scene/problem_validation.h"
+#include "duet/duet.h"
 
 namespace duet::app {
 namespace {
@@ -31,12 +30,12 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
                const std::string& solution_file) {
   auto plural = [](std::size_t n, const char* word) { return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s"); };
   fmt::print("problem   {}: {} domain, {}, {}, arms '{}' and '{}', per_unit {}, pick_drop {}\n", problem_file,
-             core::domainName(p.domain), plural(p.objects.size(), "object"),
+             duet::toString(p.domain), plural(p.objects.size(), "object"),
              p.domain == core::Domain::kKuka ? plural(p.blocks.size(), "block") : plural(p.obstacles.size(), "obstacle"),
              p.arms[0].name,
              p.arms[1].name, p.cost.per_unit, p.cost.pick_drop);
   fmt::print("solution  {}: method '{}', {} space, status {}, {} operations, cost {}\n", solution_file, s.method,
-             core::planSpaceName(s.space), core::solveStatusName(s.status), s.operations.size(),
+             duet::toString(s.space), duet::toString(s.status), s.operations.size(),
              s.cost ? fmt::format("{:.6f}", *s.cost) : std::string("-"));
   if (s.operations.empty()) return;
   fmt::print("\n  {:>3}  {:<8}  {:<18}  {:<18}  {:>10}\n", "op", "kind", p.arms[0].name, p.arms[1].name, "cost");
@@ -57,17 +56,17 @@ void printPlan(const core::Problem& p, const core::Solution& s, const std::strin
         cell[arm] = "-> " + to;
       }
     }
-    fmt::print("  {:>3}  {:<8}  {:<18}  {:<18}  {:>10.6f}\n", i, core::operationKindName(op.kind), cell[0], cell[1],
+    fmt::print("  {:>3}  {:<8}  {:<18}  {:<18}  {:>10.6f}\n", i, duet::toString(op.kind), cell[0], cell[1],
                op.cost);
   }
   fmt::print("\n");
 }
 
 int runCheck(const CheckCommandOptions& o) {
-  const core::Problem problem = scene::readProblemFile(o.problem);
-  const core::Solution solution = core::readSolutionFile(o.solution, problem);
+  const core::Problem problem = readProblem(o.problem);
+  const core::Solution solution = readSolution(o.solution, problem);
   spdlog::info("read {} objects and {} operations", problem.numObjects(), solution.operations.size());
-  const check::CheckReport report = check::checkSolution(problem, solution);
+  const check::CheckReport report = duet::checkSolution(problem, solution);
   if (o.json) {
     nlohmann::ordered_json out;
     out["valid"] = report.valid();

@@ -1,17 +1,42 @@
 #include "commands.h"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "duet/core/errors.h"
-#include "duet/milp/errors.h"
+#include "duet/base/error.h"
 
 namespace duet::app {
+namespace {
+GlobalOptions g_global;
+}  // namespace
+
+const GlobalOptions& globalOptions() { return g_global; }
+
+CLI::Validator timeLimitValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        const bool parsed = end != begin && *end == '\0' && errno != ERANGE;
+        if (!parsed || !std::isfinite(v) || !(v > 0.0)) {
+          return "must be a positive finite number of seconds, got '" + text + "'";
+        }
+        return {};
+      },
+      "SECONDS > 0");
+}
 
 void setupLogging(const GlobalOptions& global) {
+  g_global = global;
   auto logger = spdlog::stderr_color_mt("duet");
   logger->set_pattern("[%l] %v");
   spdlog::level::level_enum level = spdlog::level::warn;
@@ -33,13 +58,13 @@ int Commands::runParsed() const {
     if (!e.sub->parsed()) continue;
     try {
       return e.run();
-    } catch (const core::InputError& err) {
+    } catch (const duet::InputError& err) {  // every module's input error (core, milp, geometry, ...)
       std::fprintf(stderr, "duet: %s\n", err.what());
       return kExitBadInput;
-    } catch (const milp::ParseError& err) {
-      std::fprintf(stderr, "duet: %s\n", err.what());
-      return kExitBadInput;
-    } catch (const std::exception& err) {
+    } catch (const duet::Error& err) {  // duet::InternalError: a broken invariant
+      std::fprintf(stderr, "duet: internal error: %s\n", err.what());
+      return kExitInternal;
+    } catch (const std::exception& err) {  // std::bad_alloc, a library's exception
       std::fprintf(stderr, "duet: internal error: %s\n", err.what());
       return kExitInternal;
     }

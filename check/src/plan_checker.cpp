@@ -8,6 +8,7 @@
 #include "duet/core/io.h"
 #include "duet/geometry/closest_approach.h"
 #include "duet/scene/obstacles.h"
+#include "async_plan_checker.h"
 #include "kuka_plan_checker.h"
 
 namespace duet::check {
@@ -62,7 +63,7 @@ class Checker {
                                    !sol_.operations.empty();
     if (sol_.status != core::SolveStatus::kSolved && !stopped_with_plan) {
       add("status", -1, fmt::format("the solution's status is '{}': there is no plan to check",
-                                    core::solveStatusName(sol_.status)));
+                                    duet::toString(sol_.status)));
       return std::move(report_);
     }
     const bool structured = checkAlternation();
@@ -77,6 +78,9 @@ class Checker {
     } else {
       detail::checkKukaPlan(pb_, sol_, opt_, structured, report_.violations);
     }
+    // The asynchronous schedule, when there is one (async_plan_checker.cpp); the rules
+    // above have checked its paths as a synchronous plan.
+    if (sol_.schedule && structured) detail::checkSchedule(pb_, sol_, opt_, report_.violations, report_.notes);
     std::stable_sort(report_.violations.begin(), report_.violations.end(),
                      [](const Violation& a, const Violation& b) { return a.operation < b.operation; });
     return std::move(report_);
@@ -101,8 +105,8 @@ class Checker {
       const OperationKind want = core::operationKindAt(i);
       if (op(i).kind != want) {
         add("alternation", i,
-            fmt::format("operation {} is a {}, expected a {}", i, core::operationKindName(op(i).kind),
-                        core::operationKindName(want)));
+            fmt::format("operation {} is a {}, expected a {}", i, duet::toString(op(i).kind),
+                        duet::toString(want)));
         ok = false;
       }
     }

@@ -15,21 +15,17 @@ InputError::InputError(std::string file, std::string pointer, std::string what, 
       reason_(std::move(what)),
       value_(std::move(value)) {}
 
-const char* domainName(Domain domain) {
-  switch (domain) {
-    case Domain::kPicker:
-      return "picker";
-    case Domain::kKuka:
-      return "kuka";
-  }
-  return "?";
-}
-
 double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 double kukaJointLimit(int j) {
   if (j < 0 || j >= kKukaJoints) throw ModelError("kukaJointLimit: joint index " + std::to_string(j) + " out of range 0..6");
   return kKukaJointLimitsDeg[static_cast<std::size_t>(j)] * (3.14159265358979323846 / 180.0);
+}
+
+std::array<double, 7> Arm::kukaDefaultJointSpeeds() {
+  std::array<double, 7> v{};
+  for (std::size_t j = 0; j < v.size(); ++j) v[j] = kKukaJointSpeedLimitsDeg[j] * (3.14159265358979323846 / 180.0);
+  return v;
 }
 
 double cuboidFootprintRadius(const std::array<double, 3>& size) {

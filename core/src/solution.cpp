@@ -1,34 +1,12 @@
 #include "duet/core/solution.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "duet/core/errors.h"
 
 namespace duet::core {
-
-const char* solveStatusName(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kSolved:
-      return "solved";
-    case SolveStatus::kNoPlan:
-      return "no_plan";
-    case SolveStatus::kTimeLimit:
-      return "time_limit";
-    case SolveStatus::kInfeasible:
-      return "infeasible";
-    case SolveStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "?";
-}
-
-std::optional<SolveStatus> parseSolveStatus(std::string_view name) {
-  for (SolveStatus s : {SolveStatus::kSolved, SolveStatus::kNoPlan, SolveStatus::kTimeLimit, SolveStatus::kInfeasible,
-                        SolveStatus::kInterrupted}) {
-    if (name == solveStatusName(s)) return s;
-  }
-  return std::nullopt;
-}
 
 double arcLength(const std::vector<Waypoint>& path) {
   double total = 0.0;
@@ -83,6 +61,16 @@ Solution straightLineSolution(const Problem& problem, const Plan& plan, PlanSpac
     s.operations.push_back(std::move(o));
   }
   return s;
+}
+
+double Schedule::duration() const {
+  double d = 0.0;
+  for (const auto& arm : arms) {
+    for (const auto& path : arm) {
+      if (!path.empty()) d = std::max(d, path.back().t);
+    }
+  }
+  return d;
 }
 
 }  // namespace duet::core

@@ -3,9 +3,14 @@ add_executable(apps_tests
   lp_cli_test.cpp
   solve_test.cpp
   kuka_cli_test.cpp
+  interrupt_cli_test.cpp
+  status_line_test.cpp
+  ${PROJECT_SOURCE_DIR}/apps/status_line.cpp
   interrupt_test.cpp
 )
-target_link_libraries(apps_tests PRIVATE nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
+# status_line.cpp is compiled in to test its formatting (apps/status_line.h).
+target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+target_link_libraries(apps_tests PRIVATE duet_facade fmt::fmt nlohmann_json::nlohmann_json Catch2::Catch2WithMain)
 target_compile_definitions(apps_tests PRIVATE
   DUET_BINARY="$<TARGET_FILE:duet>"
   DUET_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
@@ -13,7 +18,7 @@ target_compile_definitions(apps_tests PRIVATE
   DUET_DATA_DIR="${DUET_DATA_DIR}")
 add_dependencies(apps_tests duet)
 duet_target_warnings(apps_tests)
-catch_discover_tests(apps_tests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
+catch_discover_tests(apps_tests EXTRA_ARGS -w NoTests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
 
 # The bundled examples and the golden file against docs/duet.schema.json (skipped
 # when python3 or its jsonschema module is missing).

@@ -384,7 +384,7 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
   }
 }
 
-TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion; the options reach the planner",
+TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the options reach the planner",
           "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
   const std::vector<core::Transfer> transfers{{{0, 1}}, {{2, core::kIdle}}, {{core::kIdle, 2}}, {{1, 0}}};
@@ -480,7 +480,7 @@ TEST_CASE("kuka oracle: lazy TOM keeps searching where its matchings run out (ge
   CHECK(report.valid());
 }
 
-TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions; lazy TOM routes around it",
+TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
           "[planners][kuka]") {
   const core::Problem open = handMade(4, false);
   const core::Problem walled = handMade(4, true);

@@ -15,10 +15,12 @@
 // metres for the picker, radians for the Kuka arms).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "duet/base/enum_names.h"
 #include "duet/core/model.h"
 #include "duet/core/plan.h"
 
@@ -32,9 +34,11 @@ enum class SolveStatus {
   kInfeasible,  ///< proven: no plan exists in the searched space
   kInterrupted, ///< stopped by the cancel flag (Ctrl-C, a user's cancel)
 };
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(SolveStatus) {
+  return duet::EnumNames<SolveStatus, 5>{{{SolveStatus::kSolved, "solved"}, {SolveStatus::kNoPlan, "no_plan"}, {SolveStatus::kTimeLimit, "time_limit"}, {SolveStatus::kInfeasible, "infeasible"}, {SolveStatus::kInterrupted, "interrupted"}}};
+}
 /// "solved", "no_plan", "time_limit", "infeasible", "interrupted".
-const char* solveStatusName(SolveStatus status);
-std::optional<SolveStatus> parseSolveStatus(std::string_view name);
 
 struct Waypoint {
   double t = 0.0;          ///< seconds from the operation's start
@@ -53,6 +57,20 @@ struct Operation {
   std::array<ArmMotion, kNumArms> arms;
 };
 
+/// An asynchronous schedule (docs/problem-format.md, "Asynchronous schedules"): each
+/// arm's own timeline over the whole plan. arms[k][op] is arm k's path of operation op
+/// re-timed: the same geometric path as operations[op].arms[k].path (the same vertices
+/// in order, possibly with extra waypoints on its segments and repeated positions where
+/// the arm waits), with times t in seconds from the start of the plan (not of the
+/// operation). Between the end of operation op and the start of op + 1 the arm rests
+/// where op left it (picking or dropping there). The schedule's duration (makespan) is
+/// the latest time of either timeline.
+struct Schedule {
+  std::array<std::vector<std::vector<Waypoint>>, kNumArms> arms;
+  /// max over arms of the last waypoint time (0 for an empty schedule).
+  double duration() const;
+};
+
 struct Solution {
   std::string method;                      ///< e.g. "tom", "milp", "exhaustive", "hand"
   PlanSpace space = PlanSpace::kPaired;    ///< the plan space the method searched
@@ -67,6 +85,9 @@ struct Solution {
   /// the running duet's version, whatever these hold.
   std::string problem_sha256;
   std::string duet_version;
+  /// The asynchronous schedule of the operations, when the plan has been smoothed
+  /// (planners/smoothing.h); absent for a synchronous plan.
+  std::optional<Schedule> schedule;
 };
 
 /// Arc length of a path: sum of Euclidean distances between consecutive waypoints.
