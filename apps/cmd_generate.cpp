@@ -109,7 +109,7 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
           std::map<std::string, core::KukaLayout>{{"shared", core::KukaLayout::kShared},
                                                   {"reachability", core::KukaLayout::kReachability}},
           CLI::ignore_case))
-      ->default_str("shared");
+      ->option_text("shared|reachability (default shared)");
   kuka->add_option("--out,-o", kopts->out, "Output file (written atomically); default stdout");
   commands.add(kuka, [kopts] { return runGenerateKuka(*kopts); });
 }
