@@ -61,6 +61,27 @@ double planCostUnder(MotionCosts& costs, const Plan& plan) {
 // TOM (Algorithm 1) with the iterative pair blocks of Section VI.
 
 Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
+  Candidate cand = proposeTom(costs, space, term);
+  if (cand.status != SolveStatus::kNoPlan || costs.mode() != CostMode::kEstimated) return cand;
+  const std::int64_t queries = costs.oracle().stats().queries();
+  if (!temporary_.empty() && queries != cleared_at_queries_) {
+    // New failures are known since the pairs were blocked: start the iteration afresh.
+    temporary_.clear();
+    cleared_at_queries_ = queries;
+    cand = proposeTom(costs, space, term);
+    if (cand.status != SolveStatus::kNoPlan) return cand;
+  }
+  if (!fallback_)
+    fallback_ = std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = 1, .max_draws = 1000});
+  Candidate other = fallback_->propose(costs, space, term);
+  if (other.status == SolveStatus::kSolved) {
+    other.tour_method = "random split (TOM found no matching and tour avoiding the failed motions)";
+    return other;
+  }
+  return cand;
+}
+
+Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   for (int attempt = 0;; ++attempt) {
     if (term.stop()) return stoppedCandidate(term, "TOM");
     const TransferMatching match = matchTransfers(costs, space, temporary_);
@@ -375,13 +396,29 @@ std::optional<std::vector<OperationLengths>> plannedLengths(MotionOracle& oracle
 
 namespace {
 
-// Plan the candidate's motions in execution order (Algorithm 2, lines 4-11). Returns
-// true when all planned; otherwise the first failure is blocked, or `stopped` is set
-// when the termination condition cut a query (nothing is blocked then). Eagerly, every
+// Plan the candidate's motions (Algorithm 2, lines 4-11): its transfers first, in
+// execution order, then its transits. Returns true when all planned; otherwise the
+// first failure is blocked, or `stopped` is set when the termination condition cut a
+// query (nothing is blocked then). Transfers first, because a transit ends where the
+// next transfer starts: when that start is impossible (e.g. two grasps in collision),
+// planning the transit first would fail it and block only that transit, and later
+// candidates would keep reaching the same transfer from elsewhere. Eagerly, every
 // motion of a candidate was planned (and cached) while the method read its costs, so
 // a candidate found just before the time limit plans from the cache and is kept.
 bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, bool& stopped,
                  const std::function<void()>& tick) {
+  for (const Transfer& next : plan.transfers) {
+    const MotionResult carry = oracle.transfer(next);
+    tick();
+    if (carry.stopped()) {
+      stopped = true;
+      return false;
+    }
+    if (!carry.planned()) {
+      blocks.blockTransfer(next);
+      return false;
+    }
+  }
   Transfer prev = kHome;
   for (std::size_t i = 0; i <= plan.transfers.size(); ++i) {
     const Transfer next = i < plan.transfers.size() ? plan.transfers[i] : kHome;
@@ -393,17 +430,6 @@ bool planInOrder(MotionOracle& oracle, const Plan& plan, MotionBlocks& blocks, b
     }
     if (!move.planned()) {
       blocks.blockTransit(prev, next);
-      return false;
-    }
-    if (i == plan.transfers.size()) break;
-    const MotionResult carry = oracle.transfer(next);
-    tick();
-    if (carry.stopped()) {
-      stopped = true;
-      return false;
-    }
-    if (!carry.planned()) {
-      blocks.blockTransfer(next);
       return false;
     }
     prev = next;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "duet/check/plan_checker.h"
+#include "duet/core/kuka_generator.h"
 #include "duet/core/random.h"
 #include "duet/core/rearrangement.h"
 #include "duet/geometry/arm_collision.h"
@@ -400,8 +401,39 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
   }
 }
 
-TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans",
+TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the options reach the planner",
           "[planners][kuka]") {
+  const core::Problem p = handMade(3, false);
+  const std::vector<core::Transfer> transfers{{{0, 1}}, {{2, core::kIdle}}, {{core::kIdle, 2}}, {{1, 0}}};
+  planners::KukaOracle drrt(p, drrtOptions(200, 2000));
+  planners::KukaOracle dflt(p, defaultOptions(200, 2000));
+  for (planners::KukaOracle* o : {&drrt, &dflt}) {
+    for (const core::Transfer& t : transfers) {
+      o->transfer(t);
+      o->transit(core::kHome, t);
+    }
+  }
+  CHECK(drrt.straightQueries() == 0);
+  CHECK(drrt.straightSuccesses() == 0);
+  CHECK(drrt.drrtQueries() == 2 * static_cast<int>(transfers.size()));  // every motion
+  CHECK(dflt.straightQueries() ==
+        2 * static_cast<int>(transfers.size()));  // every motion tried straight first
+  // Roadmap size, iteration budget and planner seed reach the planner.
+  for (int k = 0; k < 2; ++k) {
+    const planners::Roadmap& rm = drrt.roadmap(k);
+    CHECK(rm.vertexCount() == 200 + static_cast<int>(rm.specialCount()));
+  }
+  CHECK(drrt.lastDrrt().iterations <= 2000);
+  planners::KukaOracle::Options other = drrtOptions(200, 2000);
+  other.prm.seed = 99;
+  planners::KukaOracle reseeded(p, other);
+  const planners::Roadmap& a = drrt.roadmap(0);
+  const planners::Roadmap& b = reseeded.roadmap(0);
+  const int v = static_cast<int>(a.specialCount());  // the first random vertex
+  CHECK((a.state(v) - b.state(v)).norm() > 1e-6);
+}
+
+TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans", "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
   for (const bool lazy : {false, true}) {
     for (const std::string method : {"tom", "milp", "exhaustive", "random", "single"}) {
@@ -443,9 +475,33 @@ TEST_CASE("kuka oracle: lazy TOM with dRRT* gives a valid plan", "[planners][kuk
                    oracle.options().max_joint_speed);
 }
 
-TEST_CASE(
-    "kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
-    "[planners][kuka]") {
+TEST_CASE("kuka oracle: lazy TOM keeps searching where its matchings run out (generated n = 8, seed 1)",
+          "[planners][kuka]") {
+  // `duet generate kuka -n 8 --seed 1`: lazy TOM used to end with no plan after its
+  // temporary pair blocks left no matching, although eager TOM finds one.
+  core::KukaGeneratorOptions g;
+  g.objects = 8;
+  g.seed = 1;
+  g.home_tool_point = scene::homeToolPoint;
+  g.pose_reachable = scene::kukaReachabilityHook();
+  const core::Problem p = core::generateKuka(g);
+  planners::KukaOracle::Options o;
+  o.drrt.time_limit_s = 0.0;  // deterministic: iteration limit only
+  o.drrt.max_iterations = 3000;
+  planners::KukaOracle oracle(p, o);
+  auto m = core::makeMethod("tom", 1);
+  const core::SolveResult r = core::solveRearrangement(
+      oracle, *m,
+      {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 300.0});
+  INFO(r.message << " / rounds " << r.rounds << " / " << oracle.lastFailure());
+  CHECK(r.failed_queries > 0);  // the instance does make lazy TOM retry
+  REQUIRE(r.status == core::SolveStatus::kSolved);
+  const check::CheckReport report = check::checkSolution(p, core::toSolution(oracle, r));
+  CHECK(report.valid());
+}
+
+TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
+          "[planners][kuka]") {
   const core::Problem open = handMade(4, false);
   const core::Problem walled = handMade(4, true);
   planners::KukaOracle free_oracle(open, straightOptions());

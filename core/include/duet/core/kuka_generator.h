@@ -21,8 +21,21 @@
 //     circles (core::cuboidFootprintRadius) pairwise disjoint and off the placement
 //     rectangle (blocks obstruct motions, not placements);
 //   * homes: both arms at the joint vector home_joints (the same vector for both; the
-//     base yaw mirrors it); Arm::home is the tool point there, from the home_tool_point
-//     hook, rounded to 1e-6.
+//     base yaw mirrors it; by default a ready pose above the table, see below); Arm::home is the tool point
+//     there, from the home_tool_point hook, rounded to 1e-6.
+//
+//   * layout kReachability (paper Fig. 10): side tables behind each arm (the
+//     rectangle mirrored through the base), reachable by that arm only; object i
+//     starts on the side table of arm i % 2 and ends in the rectangle; arm k's reach
+//     box spans its side table and the rectangle; the table grows to hold the sides.
+//
+// Placement: rejection sampling (max_attempts candidates per pose), in object order,
+// start then goal. When a pose cannot be placed (sequential sampling jams long before
+// the rectangle is full), every object is placed again from an empty table on the
+// slots of kukaFootprintLattice, shuffled by a second stream Xoshiro256(seed ^
+// 0x9e3779b97f4a7c15): all starts, then the goals in free slots, and when no slot is
+// free (more than half the slots needed) a goal at its own start's position with a
+// new yaw. Up to 8 yaws are tried per slot with the pose_reachable hook.
 //
 // Rejection sampling with the RNG of random.h; every sampled coordinate and angle is
 // rounded to a multiple of 1e-6 before it is tested, and only IEEE +, -, *, /, sqrt and
@@ -43,26 +56,40 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "duet/core/model.h"
 
 namespace duet::core {
 
+/// Where objects start and end: kShared, every start and goal in the placement
+/// rectangle both arms reach (paper Section VIII-B); kReachability, the paper's
+/// reachability benchmark (Section VIII-D, Fig. 10): two side tables, each reachable
+/// by one arm only, and the placement rectangle as the middle target table; objects
+/// start on the side tables and end on the middle table.
+enum class KukaLayout { kShared, kReachability };
+
 struct KukaGeneratorOptions {
   int objects = 4;                                      ///< number of objects, >= 0
   std::uint64_t seed = 1;                               ///< RNG seed
   std::array<double, 3> object_size{0.05, 0.05, 0.10};  ///< cuboid extents, metres, > 0
-  int blocks = 0;                                       ///< number of random blocks, >= 0
-  double base_distance = 1.1;                           ///< metres between the two bases, > 0
-  double reach_inner = 0.40;                            ///< top-down reach annulus about each base, metres
+  int blocks = 0;                                   ///< number of random blocks, >= 0
+  KukaLayout layout = KukaLayout::kShared;          ///< see KukaLayout
+  double base_distance = 1.1;                       ///< metres between the two bases, > 0
+  double reach_inner = 0.40;                        ///< top-down reach annulus about each base, metres
   double reach_outer = 0.70;
-  /// The home joint vector (radians, within the joint limits) of both arms: the arm
-  /// stands straight up (geometry/kuka_arm.h: q = 0), clear of the table and of the
-  /// other arm.
-  std::array<double, kKukaJoints> home_joints{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double per_unit = 1.0;      ///< cost per radian of joint-space path
-  double pick_drop = 0.0;     ///< cost per pick-and-drop
-  int max_attempts = 100000;  ///< rejection-sampling attempts per pose or block before giving up
+  /// The home joint vector (radians, within the joint limits) of both arms: a ready
+  /// pose above the table (paper Fig. 6) rather than straight up. q2 = -0.3 leans the
+  /// upper arm back, q4 = 2.05 folds the forearm forward, q6 = pi - q2 - q4 (rounded)
+  /// points the tool straight down: the tool point is 0.269 m in front of the base and
+  /// 0.414 m above the table, the wrist centre 0.690 m high, 0.18 m short of the
+  /// placement rectangle, so an idle arm at home leaves the rectangle to the other arm.
+  /// The grasps are found by inverse kinematics seeded here. (q = 0, straight up, was
+  /// the earlier default: every first and last transit then cost 2-3.5 rad.)
+  std::array<double, kKukaJoints> home_joints{0.0, -0.3, 0.0, 2.05, 0.0, 1.391593, 0.0};
+  double per_unit = 1.0;     ///< cost per radian of joint-space path
+  double pick_drop = 0.0;    ///< cost per pick-and-drop
+  int max_attempts = 100000; ///< rejection-sampling attempts per pose or block before giving up
   /// Required: the tool point of arm k at its home joints (see the header comment).
   std::function<Point3(const Problem& problem, int arm)> home_tool_point;
   /// Optional: is a cuboid of `size` resting at `pose` graspable top-down (see above)?
@@ -77,6 +104,13 @@ struct KukaGeneratorOptions {
 /// (d/2, 0). Throws ModelError when the intersection is empty (outer <= d/2 or
 /// inner >= d/2) or the values are invalid.
 Box2 kukaPlacementRectangle(double base_distance, double reach_inner, double reach_outer);
+
+/// The densest of a family of staggered rectangular lattices of points inside
+/// `region` whose discs of `radius` lie in the region and are pairwise disjoint
+/// (core::footprintsOverlap false), coordinates multiples of 1e-6: rows along x or
+/// along y, a row spacing of 2 radius or of the width divided evenly, rows straight or
+/// shifted by half a spacing. Deterministic; the generator's fallback slots.
+std::vector<Point2> kukaFootprintLattice(const Box2& region, double radius);
 
 /// A random instance; throws ModelError for invalid options, a missing
 /// home_tool_point hook, or when a pose or block cannot be placed within max_attempts.
