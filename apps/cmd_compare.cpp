@@ -38,6 +38,7 @@ struct CompareCommandOptions {
   std::string tour = "auto";
   std::string csv;
   bool json = false;
+  PlannerSettings planner_settings;
 };
 
 // JSON has no NaN: numbers that are not finite are written as null.
@@ -53,6 +54,7 @@ int runCompare(const CompareCommandOptions& o) {
   request.time_limit_s = o.time_limit_s;
   request.seed = o.seed;
   request.planner = o.planner;
+  request.planner_settings = o.planner_settings;
   request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
   request.termination = Termination::onCancel(&interruptFlag());
   StatusLine line(stderr, StatusLine::forStderr(globalOptions().quiet, globalOptions().verbosity));
@@ -148,6 +150,7 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--planner", opts->planner, "Motion planner: " + plannerHelp())
       ->capture_default_str()
       ->check(CLI::IsMember(plannerNames()));
+  addPlannerSettingOptions(*sub, opts->planner_settings);
   sub->add_option("--tour", opts->tour, std::string(tourHelp()))
       ->capture_default_str()
       ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));

@@ -35,6 +35,7 @@ struct SolveCommandOptions {
   bool json = false;
   std::string export_mps;
   bool smooth = false;
+  PlannerSettings planner_settings;
 };
 
 // --export-mps: the model of core/rearrangement_milp.h with MTZ subtour rows, on the
@@ -62,6 +63,7 @@ int runSolve(const SolveCommandOptions& o) {
   request.termination = Termination::after(o.time_limit_s, &interruptFlag());
   request.seed = o.seed;
   request.planner = o.planner;
+  request.planner_settings = o.planner_settings;
   request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
   if (!o.export_mps.empty()) exportMps(problem, o, *space);
 
@@ -182,6 +184,7 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--planner", opts->planner, "Motion planner: " + plannerHelp())
       ->capture_default_str()
       ->check(CLI::IsMember(plannerNames()));
+  addPlannerSettingOptions(*sub, opts->planner_settings);
   sub->add_option("--tour", opts->tour, std::string(tourHelp()))
       ->capture_default_str()
       ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));

@@ -19,6 +19,17 @@ GlobalOptions g_global;
 
 const GlobalOptions& globalOptions() { return g_global; }
 
+void addPlannerSettingOptions(CLI::App& sub, PlannerSettings& settings) {
+  sub.add_option("--roadmap-vertices", settings.roadmap_vertices,
+                 "PRM* vertices per arm of the sampling planners (0: the planner's default, 1000 for kuka)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--query-time", settings.query_time_s,
+                 "dRRT* wall time per motion query, seconds (0: the default, the paper's 3 s)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--planner-seed", settings.seed,
+                 "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
+}
+
 CLI::Validator timeLimitValidator() {
   return CLI::Validator(
       [](std::string& text) -> std::string {

@@ -25,6 +25,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "duet/facade/registry.h"
+
 namespace duet::app {
 
 struct GlobalOptions {
@@ -45,6 +47,9 @@ const GlobalOptions& globalOptions();
 /// names the value as given (e.g. "--time-limit: must be a positive finite number of
 /// seconds, got '1e400'").
 CLI::Validator timeLimitValidator();
+
+/// --roadmap-vertices, --query-time and --planner-seed (the sampling planners' settings).
+void addPlannerSettingOptions(CLI::App& sub, PlannerSettings& settings);
 
 /// The subcommands known to main and the function that runs each.
 class Commands {

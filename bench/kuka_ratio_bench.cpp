@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
   }
   const auto& f = oracle.failureCounts();
   std::printf("%s,%s,%s,%.6f,%s,%lld,%lld,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.3f,%d\n", method_name.c_str(),
-              lazy ? "lazy" : "eager", std::string(duet::toString(r.status)).c_str(), r.has_plan ? r.cost : -1.0,
-              valid.c_str(), static_cast<long long>(r.planner_queries),
+              lazy ? "lazy" : "eager", std::string(duet::toString(r.status)).c_str(),
+              r.has_plan ? r.cost : -1.0, valid.c_str(), static_cast<long long>(r.planner_queries),
               static_cast<long long>(r.failed_queries), f.ik, f.endpoint, f.disconnected, f.timeout,
               f.straight, paired, one_arm, first, last, r.time_s, oracle.straightSuccesses());
   return 0;

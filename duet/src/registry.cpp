@@ -1,6 +1,7 @@
 #include "duet/facade/registry.h"
 
 #include <array>
+#include <cmath>
 
 #include "duet/core/errors.h"
 #include "duet/planners/kuka_oracle.h"
@@ -28,13 +29,16 @@ constexpr std::array<MethodInfo, 5> kMethods{{
 }};
 
 constexpr std::array<PlannerInfo, 5> kPlanners{{
-    {.name = "auto", .summary = "fast for picker problems, drrt for kuka", .picker = true, .kuka = true},
+    {.name = "auto",
+     .summary = "fast for picker problems; for kuka dRRT* that tries the straight joint-space motion first",
+     .picker = true,
+     .kuka = true},
     {.name = "fast",
      .summary = "picker: shortest paths among obstacles, time-coordinated; dRRT* where that fails",
      .picker = true},
     {.name = "fast-only", .summary = "picker: fast without the dRRT* fallback", .picker = true},
     {.name = "drrt",
-     .summary = "dRRT* on PRM* roadmaps for every operation, 3 s per query",
+     .summary = "dRRT* on PRM* roadmaps for every operation (no straight-line shortcut), 3 s per query",
      .picker = true,
      .kuka = true},
     {.name = "straight",
@@ -124,18 +128,39 @@ std::string effectivePlanner(const core::Problem& problem, std::string_view plan
   return std::string(planner);
 }
 
-std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner_name) {
+namespace {
+
+// The settings that are given (non-zero) onto a planner's roadmap and dRRT* options.
+template <typename Options>
+void applySettings(Options& options, const PlannerSettings& s) {
+  if (s.roadmap_vertices > 0) options.prm.vertices = s.roadmap_vertices;
+  if (s.query_time_s > 0) options.drrt.time_limit_s = s.query_time_s;
+  if (s.seed != 0) options.prm.seed = s.seed;
+}
+
+}  // namespace
+
+std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner_name,
+                                               const PlannerSettings& settings) {
+  if (settings.roadmap_vertices < 0 || std::isnan(settings.query_time_s) || settings.query_time_s < 0) {
+    throw core::InputError("planner settings", "", "roadmap vertices and query time must be >= 0");
+  }
   const std::string planner = effectivePlanner(problem, planner_name);
   try {
     if (problem.domain == core::Domain::kKuka) {
       planners::KukaOracle::Options options;
       if (planner == "straight") options.planner = planners::KukaOracle::Options::Planner::kStraight;
+      // The paper's planner on every query when drrt is named; auto tries the straight
+      // joint-space motion first (optimal for Eq. 4 whenever it is free).
+      if (planner_name == "drrt") options.straight_first = false;
+      applySettings(options, settings);
       return std::make_unique<planners::KukaOracle>(problem, options);
     }
     if (planner == "straight") return std::make_unique<planners::StraightPickerOracle>(problem);
     planners::PickerOracle::Options options;
     options.drrt_fallback = planner != "fast-only";
     if (planner == "drrt") options.planner = planners::PickerOracle::Options::Planner::kDrrt;
+    applySettings(options, settings);
     return std::make_unique<planners::PickerOracle>(problem, options);
   } catch (const core::ModelError& e) {
     throw core::InputError("planner", "", e.what(), std::string(planner_name));

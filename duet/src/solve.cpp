@@ -134,7 +134,8 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
         core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour});
   }
   if (!method) throw core::InputError(kWhat, "method", "not available in this build", request.method);
-  const std::unique_ptr<core::MotionOracle> oracle = makeOracle(problem, report.planner);
+  const std::unique_ptr<core::MotionOracle> oracle =
+      makeOracle(problem, request.planner, request.planner_settings);
 
   core::SolveOptions options;
   options.space = request.space;
@@ -222,6 +223,7 @@ CompareReport compare(const core::Problem& problem, const CompareRequest& reques
     s.time_limit_s = request.time_limit_s;
     s.seed = request.seed;
     s.planner = request.planner;
+    s.planner_settings = request.planner_settings;
     s.tour = request.tour;
     s.termination = request.termination;
     s.progress_interval_s = request.progress_interval_s;

@@ -16,6 +16,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/duet.h"
+#include "duet/planners/kuka_oracle.h"
 
 namespace fs = std::filesystem;
 
@@ -284,4 +285,23 @@ TEST_CASE("facade progress of the eager MILP: the branch-and-cut's bound and inc
   // Proven optimal: the final bound is the cost.
   CHECK(seen.back().bound == Approx(report.result.cost));
   CHECK(seen.back().incumbent == Approx(report.result.cost));
+}
+
+TEST_CASE(
+    "facade: --planner drrt on kuka has no straight shortcut, auto keeps it, settings reach the planner",
+    "[duet][registry]") {
+  const duet::core::Problem p = duet::readProblem(std::string(DUET_EXAMPLES_DIR) + "/kuka-4.json");
+  const duet::PlannerSettings settings{.roadmap_vertices = 321, .query_time_s = 0.7, .seed = 42};
+  const auto drrt = duet::makeOracle(p, "drrt", settings);
+  const auto* k = dynamic_cast<const duet::planners::KukaOracle*>(drrt.get());
+  REQUIRE(k != nullptr);
+  CHECK_FALSE(k->options().straight_first);
+  CHECK(k->options().prm.vertices == 321);
+  CHECK(k->options().drrt.time_limit_s == 0.7);
+  CHECK(k->options().prm.seed == 42);
+  const auto automatic = duet::makeOracle(p, "auto");
+  const auto* a = dynamic_cast<const duet::planners::KukaOracle*>(automatic.get());
+  REQUIRE(a != nullptr);
+  CHECK(a->options().straight_first);
+  CHECK_THROWS_AS(duet::makeOracle(p, "drrt", {.roadmap_vertices = -1}), duet::InputError);
 }

@@ -433,7 +433,8 @@ TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the opt
   CHECK((a.state(v) - b.state(v)).norm() > 1e-6);
 }
 
-TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans", "[planners][kuka]") {
+TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans",
+          "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
   for (const bool lazy : {false, true}) {
     for (const std::string method : {"tom", "milp", "exhaustive", "random", "single"}) {
@@ -500,8 +501,9 @@ TEST_CASE("kuka oracle: lazy TOM keeps searching where its matchings run out (ge
   CHECK(report.valid());
 }
 
-TEST_CASE("kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
-          "[planners][kuka]") {
+TEST_CASE(
+    "kuka oracle: a block walling off an object from one arm fails its motions, lazy TOM routes around it",
+    "[planners][kuka]") {
   const core::Problem open = handMade(4, false);
   const core::Problem walled = handMade(4, true);
   planners::KukaOracle free_oracle(open, straightOptions());

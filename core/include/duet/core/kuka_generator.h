@@ -73,10 +73,10 @@ struct KukaGeneratorOptions {
   int objects = 4;                                      ///< number of objects, >= 0
   std::uint64_t seed = 1;                               ///< RNG seed
   std::array<double, 3> object_size{0.05, 0.05, 0.10};  ///< cuboid extents, metres, > 0
-  int blocks = 0;                                   ///< number of random blocks, >= 0
-  KukaLayout layout = KukaLayout::kShared;          ///< see KukaLayout
-  double base_distance = 1.1;                       ///< metres between the two bases, > 0
-  double reach_inner = 0.40;                        ///< top-down reach annulus about each base, metres
+  int blocks = 0;                                       ///< number of random blocks, >= 0
+  KukaLayout layout = KukaLayout::kShared;              ///< see KukaLayout
+  double base_distance = 1.1;                           ///< metres between the two bases, > 0
+  double reach_inner = 0.40;                            ///< top-down reach annulus about each base, metres
   double reach_outer = 0.70;
   /// The home joint vector (radians, within the joint limits) of both arms: a ready
   /// pose above the table (paper Fig. 6) rather than straight up. q2 = -0.3 leans the
@@ -87,9 +87,9 @@ struct KukaGeneratorOptions {
   /// The grasps are found by inverse kinematics seeded here. (q = 0, straight up, was
   /// the earlier default: every first and last transit then cost 2-3.5 rad.)
   std::array<double, kKukaJoints> home_joints{0.0, -0.3, 0.0, 2.05, 0.0, 1.391593, 0.0};
-  double per_unit = 1.0;     ///< cost per radian of joint-space path
-  double pick_drop = 0.0;    ///< cost per pick-and-drop
-  int max_attempts = 100000; ///< rejection-sampling attempts per pose or block before giving up
+  double per_unit = 1.0;      ///< cost per radian of joint-space path
+  double pick_drop = 0.0;     ///< cost per pick-and-drop
+  int max_attempts = 100000;  ///< rejection-sampling attempts per pose or block before giving up
   /// Required: the tool point of arm k at its home joints (see the header comment).
   std::function<Point3(const Problem& problem, int arm)> home_tool_point;
   /// Optional: is a cuboid of `size` resting at `pose` graspable top-down (see above)?

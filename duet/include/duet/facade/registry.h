@@ -19,6 +19,7 @@
 //              colliding motions fail.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -71,6 +72,14 @@ std::string effectivePlanner(const core::Problem& problem, std::string_view plan
 /// core::InputError for an unknown name, a planner of another domain, or a problem the
 /// planner cannot take (e.g. invalid obstacle polygons, a Kuka arm in collision at its
 /// home).
-std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner);
+/// Roadmap and dRRT* settings of the sampling planners (drrt, the fast planner's dRRT*
+/// fallback, and the Kuka planners); 0 keeps each planner's default.
+struct PlannerSettings {
+  int roadmap_vertices = 0;  ///< PRM* vertices per arm (default 1000 for kuka; see the oracles)
+  double query_time_s = 0;   ///< dRRT* wall time per motion query, seconds (default 3, the paper's)
+  std::uint64_t seed = 0;    ///< roadmap seed (arm k samples with seed + k)
+};
+std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner,
+                                               const PlannerSettings& settings = {});
 
 }  // namespace duet

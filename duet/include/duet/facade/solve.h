@@ -37,6 +37,7 @@
 #include "duet/core/rearrangement.h"
 #include "duet/core/solution.h"
 #include "duet/core/tour_solver.h"
+#include "duet/facade/registry.h"
 
 namespace duet {
 
@@ -63,9 +64,10 @@ struct SolveRequest {
   std::string method = "tom";  ///< a registry method: tom | milp | exhaustive | random | single
   core::Evaluation evaluation = core::Evaluation::kEager;
   core::PlanSpace space = core::PlanSpace::kGeneral;
-  double time_limit_s = 300.0;   ///< wall time, seconds, > 0 (+infinity: none)
-  std::uint64_t seed = 1;        ///< the random split's generator seed
-  std::string planner = "auto";  ///< a registry planner: auto | fast | fast-only | drrt | straight
+  double time_limit_s = 300.0;         ///< wall time, seconds, > 0 (+infinity: none)
+  std::uint64_t seed = 1;              ///< the random split's generator seed
+  std::string planner = "auto";        ///< a registry planner: auto | fast | fast-only | drrt | straight
+  PlannerSettings planner_settings{};  ///< roadmap size, dRRT* time per query, planner seed
   core::TourMethod tour = core::TourMethod::kAuto;  ///< tour stage of tom and single (tour_solver.h)
   /// The caller's termination condition (deadline and cancel flag), combined with
   /// time_limit_s: the solve stops at the earlier. Default: never.
@@ -117,6 +119,7 @@ struct CompareRequest {
   double time_limit_s = 60.0;  ///< per method, seconds, > 0 (`duet compare`'s default)
   std::uint64_t seed = 1;
   std::string planner = "auto";
+  PlannerSettings planner_settings{};  ///< roadmap size, dRRT* time per query, planner seed
   core::TourMethod tour = core::TourMethod::kAuto;
   Termination termination{};    ///< for the whole comparison (each method also has time_limit_s)
   ProgressCallback progress{};  ///< per method (Progress::method_index)
