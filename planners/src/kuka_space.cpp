@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "duet/base/error.h"
+#include "segment_distance.h"
 
 namespace duet::planners {
 
@@ -41,38 +42,6 @@ bool KukaArmSpace::edgeValid(const State& a, const State& b) const {
 }
 
 namespace {
-
-// Distance between the segments p0-p1 and q0-q1: the closest pair of points with the
-// parameters clamped to [0, 1] (the classic case analysis of the 2x2 normal equations).
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                       const Eigen::Vector3d& q1) {
-  constexpr double kTiny = 1e-18;
-  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= kTiny && e <= kTiny) return r.norm();
-  if (a <= kTiny) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kTiny) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
-      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p0 + s * d1) - (q0 + t * d2)).norm();
-}
 
 // The arm's capsules at q, the held box as its circumscribed sphere (a capsule of zero length).
 std::vector<geometry::Capsule> boundingShapes(const geometry::KukaArm& arm, const State& q,
@@ -129,7 +98,7 @@ double KukaPairSpace::distanceBound(const State& q0, const State& q1) const {
   double d = std::numeric_limits<double>::infinity();
   for (const geometry::Capsule& a : s0)
     for (const geometry::Capsule& b : s1)
-      d = std::min(d, segmentDistance(a.a, a.b, b.a, b.b) - a.radius - b.radius);
+      d = std::min(d, detail::segmentDistance3(a.a, a.b, b.a, b.b) - a.radius - b.radius);
   return d - kBoundSlack;
 }
 

@@ -16,6 +16,7 @@
 #include "duet/core/errors.h"
 #include "duet/geometry/closest_approach.h"
 #include "duet/scene/kuka_scene.h"
+#include "segment_distance.h"
 #include "smoothing_model.h"
 
 namespace duet::planners {
@@ -60,36 +61,7 @@ using detail::SchedulePath;
 using detail::Timelines;
 using Clock = std::chrono::steady_clock;
 
-// Distance between the 3-D segments [p1, q1] and [p2, q2] (Ericson, Real-Time Collision
-// Detection, 5.1.9: closest points of two segments).
-double segmentDistance3(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
-                        const Eigen::Vector3d& q2) {
-  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  constexpr double kEps = 1e-18;
-  double s = 0.0, t = 0.0;
-  if (a <= kEps && e <= kEps) return r.norm();
-  if (a <= kEps) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kEps) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p1 + s * d1) - (p2 + t * d2)).norm();
-}
+using detail::segmentDistance3;
 
 double seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
