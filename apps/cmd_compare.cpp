@@ -147,13 +147,7 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-time limit per method, seconds")
       ->capture_default_str()
       ->check(timeLimitValidator());
-  sub->add_option("--planner", opts->planner, "Motion planner: " + plannerHelp())
-      ->capture_default_str()
-      ->check(CLI::IsMember(plannerNames()));
-  addPlannerSettingOptions(*sub, opts->planner_settings);
-  sub->add_option("--tour", opts->tour, std::string(tourHelp()))
-      ->capture_default_str()
-      ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));
+  addPlannerOptions(*sub, opts->planner, opts->planner_settings, opts->tour);
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv,
                   "Also write the table as CSV to this file (atomically; not when interrupted)");

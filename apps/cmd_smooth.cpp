@@ -33,30 +33,14 @@ int runSmooth(const SmoothCommandOptions& o) {
   request.termination = Termination::onCancel(&interruptFlag());
   request.refine = !o.no_refine;
   const SmoothReport r = smooth(problem, solution, request);
-  if (!r.check.valid()) {
-    const check::Violation& v = r.check.violations.front();
-    throw duet::InternalError(fmt::format("the smoothed schedule fails the checker: operation {}: [{}] {}",
-                                          v.operation, v.rule, v.message));
-  }
+  requireValid(r.check, "the smoothed schedule");
   const bool interrupted = r.status == "interrupted";
   if (!o.out.empty() && !interrupted) {
     writeSolution(o.out, r.solution, problem);
     spdlog::info("wrote {}", o.out);
   }
   if (o.json) {
-    nlohmann::ordered_json j;
-    j["status"] = r.status;
-    j["synchronous_duration_s"] = r.synchronous_duration;
-    j["diagram_duration_s"] = r.diagram_duration;
-    j["refined_duration_s"] = r.refined_duration;
-    j["duration_s"] = r.duration;
-    j["lower_bound_s"] = r.lower_bound;
-    j["improvement"] = r.improvement();
-    j["refined_accepted"] = r.refined_accepted;
-    j["diagram_time_s"] = r.diagram_time_s;
-    j["refine_time_s"] = r.refine_time_s;
-    j["time_s"] = r.time_s;
-    fmt::print("{}\n", j.dump());
+    fmt::print("{}\n", smoothingJson(r).dump());
   } else {
     fmt::print("smoothing: {}\n", r.status);
     fmt::print(

@@ -74,12 +74,7 @@ int runSolve(const SolveCommandOptions& o) {
   line.clear();
 
   const core::SolveResult& r = report.result;
-  if (r.has_plan && !report.check.valid()) {
-    // Our own plan failed the independent checker: a bug, never written out.
-    const check::Violation& v = report.check.violations.front();
-    throw duet::InternalError(fmt::format("the plan of '{}' fails the checker: operation {}: [{}] {}",
-                                          o.method, v.operation, v.rule, v.message));
-  }
+  if (r.has_plan) requireValid(report.check, "the plan of '" + o.method + "'");
   const bool interrupted = r.status == core::SolveStatus::kInterrupted;
   // --smooth: re-time the plan (each arm on its own timeline); what --out writes then.
   std::optional<SmoothReport> smoothed;
@@ -88,11 +83,7 @@ int runSolve(const SolveCommandOptions& o) {
     sr.time_limit_s = std::max(1.0, request.termination.remainingSeconds());
     sr.termination = Termination::onCancel(&interruptFlag());
     smoothed = smooth(problem, report.solution, sr);
-    if (!smoothed->check.valid()) {
-      const check::Violation& v = smoothed->check.violations.front();
-      throw duet::InternalError(fmt::format("the smoothed schedule fails the checker: operation {}: [{}] {}",
-                                            v.operation, v.rule, v.message));
-    }
+    requireValid(smoothed->check, "the smoothed schedule");
   }
   const bool smooth_interrupted = smoothed && smoothed->status == "interrupted";
   if (!o.out.empty() && r.has_plan && !interrupted && !smooth_interrupted) {
@@ -122,13 +113,7 @@ int runSolve(const SolveCommandOptions& o) {
     j["duration_s"] = r.has_plan ? nlohmann::ordered_json(solutionDuration(problem, report.solution))
                                  : nlohmann::ordered_json(nullptr);
     if (smoothed) {
-      j["smoothing"] = {{"status", smoothed->status},
-                        {"synchronous_duration_s", smoothed->synchronous_duration},
-                        {"diagram_duration_s", smoothed->diagram_duration},
-                        {"refined_duration_s", smoothed->refined_duration},
-                        {"duration_s", smoothed->duration},
-                        {"improvement", smoothed->improvement()},
-                        {"time_s", smoothed->time_s}};
+      j["smoothing"] = smoothingJson(*smoothed);
     }
     if (!solved) j["message"] = r.message;
     fmt::print("{}\n", j.dump());
@@ -181,13 +166,7 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
                   "Wall-time limit, seconds; at the limit the best plan so far is kept (status time_limit)")
       ->capture_default_str()
       ->check(timeLimitValidator());
-  sub->add_option("--planner", opts->planner, "Motion planner: " + plannerHelp())
-      ->capture_default_str()
-      ->check(CLI::IsMember(plannerNames()));
-  addPlannerSettingOptions(*sub, opts->planner_settings);
-  sub->add_option("--tour", opts->tour, std::string(tourHelp()))
-      ->capture_default_str()
-      ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));
+  addPlannerOptions(*sub, opts->planner, opts->planner_settings, opts->tour);
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_flag(
       "--smooth", opts->smooth,

@@ -1,5 +1,7 @@
 #include "commands.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +21,10 @@ GlobalOptions g_global;
 
 const GlobalOptions& globalOptions() { return g_global; }
 
-void addPlannerSettingOptions(CLI::App& sub, PlannerSettings& settings) {
+void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& settings, std::string& tour) {
+  sub.add_option("--planner", planner, "Motion planner: " + plannerHelp())
+      ->capture_default_str()
+      ->check(CLI::IsMember(plannerNames()));
   sub.add_option("--roadmap-vertices", settings.roadmap_vertices,
                  "PRM* vertices per arm of the sampling planners (0: the planner's default, 1000 for kuka)")
       ->check(CLI::NonNegativeNumber);
@@ -28,6 +33,32 @@ void addPlannerSettingOptions(CLI::App& sub, PlannerSettings& settings) {
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--planner-seed", settings.seed,
                  "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
+  sub.add_option("--tour", tour, std::string(tourHelp()))
+      ->capture_default_str()
+      ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));
+}
+
+void requireValid(const check::CheckReport& report, const std::string& what) {
+  if (report.valid()) return;
+  const check::Violation& v = report.violations.front();
+  throw duet::InternalError(
+      fmt::format("{} fails the checker: operation {}: [{}] {}", what, v.operation, v.rule, v.message));
+}
+
+nlohmann::ordered_json smoothingJson(const SmoothReport& r) {
+  nlohmann::ordered_json j;
+  j["status"] = r.status;
+  j["synchronous_duration_s"] = r.synchronous_duration;
+  j["diagram_duration_s"] = r.diagram_duration;
+  j["refined_duration_s"] = r.refined_duration;
+  j["duration_s"] = r.duration;
+  j["lower_bound_s"] = r.lower_bound;
+  j["improvement"] = r.improvement();
+  j["refined_accepted"] = r.refined_accepted;
+  j["diagram_time_s"] = r.diagram_time_s;
+  j["refine_time_s"] = r.refine_time_s;
+  j["time_s"] = r.time_s;
+  return j;
 }
 
 CLI::Validator timeLimitValidator() {

@@ -25,7 +25,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "duet/facade/registry.h"
+#include <nlohmann/json.hpp>
+
+#include "duet/duet.h"
 
 namespace duet::app {
 
@@ -48,8 +50,16 @@ const GlobalOptions& globalOptions();
 /// seconds, got '1e400'").
 CLI::Validator timeLimitValidator();
 
-/// --roadmap-vertices, --query-time and --planner-seed (the sampling planners' settings).
-void addPlannerSettingOptions(CLI::App& sub, PlannerSettings& settings);
+/// --planner, --roadmap-vertices, --query-time, --planner-seed and --tour (solve and compare).
+void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& settings, std::string& tour);
+
+/// Our own plan or schedule failed the independent checker: a bug, never written out.
+/// Throws duet::InternalError naming `what` and the first violation; returns otherwise.
+void requireValid(const check::CheckReport& report, const std::string& what);
+
+/// The JSON object of a smoothing (status, durations, improvement, times): duet smooth
+/// prints it, duet solve --smooth nests it under "smoothing".
+nlohmann::ordered_json smoothingJson(const SmoothReport& report);
 
 /// The subcommands known to main and the function that runs each.
 class Commands {

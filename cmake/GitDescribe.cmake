@@ -1,6 +1,7 @@
 # Writes ${OUT} with `#define DUET_GIT_DESCRIBE "..."` (git describe --always --dirty of
-# ${SRC}, or "unknown"). Run at every build (script mode); configure_file only touches
-# the file when the text changes, so an unchanged tree recompiles nothing.
+# ${SRC}, or "unknown"). Run at every build (script mode); the file is only rewritten when
+# its text changes, so an unchanged tree recompiles nothing.
+cmake_minimum_required(VERSION 3.22)
 set(describe "unknown")
 find_package(Git QUIET)
 if(GIT_FOUND AND EXISTS "${SRC}/.git")
@@ -10,5 +11,11 @@ if(GIT_FOUND AND EXISTS "${SRC}/.git")
     set(describe "${out}")
   endif()
 endif()
-file(WRITE "${OUT}.in" "#pragma once\n#define DUET_GIT_DESCRIBE \"@describe@\"\n")
-configure_file("${OUT}.in" "${OUT}" @ONLY)
+set(text "#pragma once\n#define DUET_GIT_DESCRIBE \"${describe}\"\n")
+set(old "")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE "${OUT}" "${text}")
+endif()
