@@ -1,4 +1,4 @@
-// duet render PROBLEM SOLUTION --svg F --html F: pictures of a picker plan
+// duet render PROBLEM SOLUTION --svg F --html F: pictures of a picker or Kuka plan
 // (duet/facade/render.h). Reads both files as duet check does, writes each requested
 // file atomically after both documents are made. Exit 0, or 2 for bad input (nothing
 // written).
@@ -53,10 +53,11 @@ int runRender(const RenderCommandOptions& o) {
 void addRenderCommand(CLI::App& app, Commands& commands) {
   auto opts = std::make_shared<RenderCommandOptions>();
   CLI::App* sub = app.add_subcommand("render",
-                                     "Draw a picker plan: SVG picture (table, obstacles and their grown "
-                                     "outlines, starts, goals, each operation's "
-                                     "paths numbered in order) and/or a self-contained HTML animation");
-  sub->add_option("problem", opts->problem, "Problem file (duet.problem/1, picker domain)")->required();
+                                     "Draw a plan: SVG picture (picker: table, obstacles and their grown "
+                                     "outlines, starts, goals, each operation's paths numbered in order; "
+                                     "kuka: top view) and/or a self-contained HTML animation (kuka: 3-D)");
+  sub->add_option("problem", opts->problem, "Problem file (duet.problem/1, picker or kuka domain)")
+      ->required();
   sub->add_option("solution", opts->solution, "Solution file (duet.solution/1, with paths)")->required();
   sub->add_option("--svg", opts->svg, "Write the SVG picture to this file (atomically)");
   sub->add_option("--html", opts->html,

@@ -8,6 +8,7 @@ add_library(duet_facade
   src/solve.cpp
   src/io.cpp
   src/render.cpp
+  src/kuka_render.cpp
   src/smooth.cpp
 )
 target_include_directories(duet_facade PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

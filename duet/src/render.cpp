@@ -12,6 +12,7 @@
 #include "duet/core/errors.h"
 #include "duet/geometry/free_space.h"
 #include "duet/scene/obstacles.h"
+#include "kuka_render.h"
 
 namespace duet {
 namespace {
@@ -121,7 +122,7 @@ core::Point2 midpoint(const std::vector<core::Point2>& pts, double& length) {
 
 void checkRenderable(const core::Problem& p, const RenderOptions& o) {
   if (p.domain != core::Domain::kPicker) {
-    throw core::InputError(o.solution_file, "", "render draws picker problems only",
+    throw core::InputError(o.solution_file, "", "render draws picker and kuka problems only",
                            std::string(duet::toString(p.domain)));
   }
   if (!(o.width_px > 0) || !std::isfinite(o.width_px)) {
@@ -269,6 +270,7 @@ std::string svgBody(const core::Problem& p, const core::Solution& s, const Rende
 
 std::string renderPlanSvg(const core::Problem& problem, const core::Solution& solution,
                           const RenderOptions& options) {
+  if (problem.domain == core::Domain::kKuka) return detail::renderKukaSvg(problem, solution, options);
   checkRenderable(problem, options);
   const Frame f = frameOf(problem, solution, options);
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + svgBody(problem, solution, options, f);
@@ -276,6 +278,7 @@ std::string renderPlanSvg(const core::Problem& problem, const core::Solution& so
 
 std::string renderPlanHtml(const core::Problem& problem, const core::Solution& solution,
                            const RenderOptions& options) {
+  if (problem.domain == core::Domain::kKuka) return detail::renderKukaHtml(problem, solution, options);
   checkRenderable(problem, options);
   const Frame f = frameOf(problem, solution, options);
   // Player data, in pixels: per operation its duration and per arm the timed points

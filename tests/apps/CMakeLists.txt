@@ -43,3 +43,14 @@ if(DUET_PYTHON3)
     COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_render.py $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(apps:render:svg-html PROPERTIES LABELS "apps")
 endif()
+
+# duet render on a Kuka plan in headless chromium: the screenshot is not blank and the
+# arms are drawn where the kinematics puts them (tests/apps/check_kuka_render.py; a few
+# seconds; skipped when /usr/bin/chromium is missing). Label "browser": ctest -L browser.
+if(DUET_PYTHON3)
+  add_test(NAME apps:render:kuka-browser
+    COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_kuka_render.py $<TARGET_FILE:duet>
+            ${PROJECT_SOURCE_DIR}/examples/kuka-4.json ${PROJECT_SOURCE_DIR}/examples/kuka-4.solution.json
+            /usr/bin/chromium)
+  set_tests_properties(apps:render:kuka-browser PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

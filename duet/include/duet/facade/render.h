@@ -1,5 +1,11 @@
-// Pictures of picker plans: an SVG drawing and a self-contained HTML animation
-// (`duet render`).
+// Pictures of plans: an SVG drawing and a self-contained HTML animation
+// (`duet render`). Picker plans are described here; for a problem of domain "kuka"
+// the same two calls give a top view (SVG: table, blocks, objects' start and goal
+// footprints, the arm bases, each operation's tool-point path per arm, one <path
+// class="motion arm-K transfer|transit" data-op data-arm> per arm per operation) and a
+// 3-D animation (HTML: a canvas drawn by an inline perspective renderer, both arms as
+// their link capsules from forward kinematics, table, blocks, objects and held boxes;
+// orbit, zoom, play, pause, scrub; the top view below). See docs/kuka.md, "Pictures".
 //
 // The SVG shows, in table coordinates mapped to pixels (x to the right, y up; the
 // picture is scaled so that its width is `width_px`):
@@ -36,8 +42,8 @@ struct RenderOptions {
   std::string solution_file = "<solution>";  ///< names the solution in error messages
 };
 
-/// The SVG document (UTF-8 text). Throws core::InputError naming options.solution_file when the
-/// problem is not a picker problem or a waypoint is not a planar configuration.
+/// The SVG document (UTF-8 text). Throws core::InputError naming options.solution_file when a
+/// waypoint is not a configuration of the problem's domain (2 coordinates, or 7 joint angles).
 std::string renderPlanSvg(const core::Problem& problem, const core::Solution& solution,
                           const RenderOptions& options);
 
