@@ -52,3 +52,9 @@ duet_target_warnings(duet_bench_kuka_ratio)
 add_executable(duet_bench_kuka_pair_probe kuka_pair_probe.cpp)
 target_link_libraries(duet_bench_kuka_pair_probe PRIVATE duet_geometry)
 duet_target_warnings(duet_bench_kuka_pair_probe)
+
+# The largest number of paired transfers a Kuka instance allows: simultaneous grasps at
+# starts and goals, maximum matching (docs/kuka.md, "The two-arm advantage").
+add_executable(duet_bench_kuka_pair_bound kuka_pair_bound.cpp)
+target_link_libraries(duet_bench_kuka_pair_bound PRIVATE duet_planners duet_scene)
+duet_target_warnings(duet_bench_kuka_pair_bound)

@@ -4,6 +4,7 @@ add_executable(duet_tests
   facade_test.cpp
   facade_termination_test.cpp
   enum_names_test.cpp
+  kuka_render_test.cpp
 )
 # enum_names_test.cpp reads the name tables of every module's printed enums.
 target_link_libraries(duet_tests PRIVATE duet_facade duet_planners duet_geometry Catch2::Catch2WithMain)
