@@ -13,11 +13,23 @@
 // Prints one CSV row: n, ordered arm-object pairs feasible / tried, object pairs with a
 // feasible assignment / all, the maximum matching M, n - M.
 //
-// Usage: duet_bench_kuka_pair_bound PROBLEM
+// With a pre-grasp height H (second argument), a pair also counts as possible when the
+// arms take turns: each waits with its tool H above its grasp point (top-down IK seeded at
+// its grasp) while the other is at its grasp, so that the pair must be free in the states
+// (grasp, pre-grasp) and (pre-grasp, grasp) instead of (grasp, grasp); how the arms get
+// from one to the other is not checked, so this over-counts what turn-taking allows.
+// Both objects count as held in every state. Prints to stderr how many colliding grasp
+// pairs each lifted state frees.
+//
+// Usage: duet_bench_kuka_pair_bound PROBLEM [PREGRASP_HEIGHT]
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <vector>
 
+#include "duet/geometry/kuka_arm.h"
 #include "duet/planners/kuka_oracle.h"
 #include "duet/scene/kuka_scene.h"
 #include "duet/scene/problem_validation.h"
@@ -25,8 +37,8 @@
 using namespace duet;
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s PROBLEM\n", argv[0]);
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr, "usage: %s PROBLEM [PREGRASP_HEIGHT]\n", argv[0]);
     return 2;
   }
   const core::Problem p = scene::readProblemFile(argv[1]);
@@ -35,14 +47,44 @@ int main(int argc, char** argv) {
   const planners::KukaOracle oracle(p, o);
   const geometry::ArmCollisionWorld world = scene::kukaCollisionWorld(p, o.world);
   const int n = p.numObjects();
-  auto feasible = [&](int i, int j) {  // arm 0 carries i, arm 1 carries j
+  const double lift = argc == 3 ? std::atof(argv[2]) : 0.0;
+  // Pre-grasp configurations: the tool `lift` above the grasp point, checked free.
+  std::array<std::vector<std::array<std::optional<planners::State>, 2>>, 2> pre;
+  for (int k = 0; k < 2 && lift > 0; ++k) {
+    const geometry::KukaArm arm = scene::kukaArm(p.arms[static_cast<std::size_t>(k)]);
+    pre[static_cast<std::size_t>(k)].resize(static_cast<std::size_t>(n));
+    for (int o = 0; o < n; ++o)
+      for (bool goal : {false, true}) {
+        const planners::State* g = oracle.grasp(k, o, goal);
+        if (g == nullptr) continue;
+        const core::Object& ob = p.objects[static_cast<std::size_t>(o)];
+        const core::Pose& pose = goal ? ob.goal : ob.start;
+        const core::Point3 gp = core::kukaGraspPoint(pose, ob.size);
+        auto q =
+            geometry::topDownIk(arm, Eigen::Vector3d(gp.x, gp.y, gp.z + lift), pose.yaw.value_or(0.0), *g);
+        if (q && world.armFree(k, *q, scene::heldBox(ob.size)))
+          pre[static_cast<std::size_t>(k)][static_cast<std::size_t>(o)][goal ? 1 : 0] = q;
+      }
+  }
+  std::array<int, 4> stagger{0, 0, 0, 0};  // free (grasp, pre), (pre, grasp), both; tried
+  auto feasible = [&](int i, int j) {      // arm 0 carries i, arm 1 carries j
     for (bool goal : {false, true}) {
       const planners::State* a = oracle.grasp(0, i, goal);
       const planners::State* b = oracle.grasp(1, j, goal);
       if (a == nullptr || b == nullptr) return false;
-      const auto& oi = p.objects[static_cast<std::size_t>(i)];
-      const auto& oj = p.objects[static_cast<std::size_t>(j)];
-      if (!world.pairFree(*a, *b, scene::heldBox(oi.size), scene::heldBox(oj.size))) return false;
+      const auto hi = scene::heldBox(p.objects[static_cast<std::size_t>(i)].size);
+      const auto hj = scene::heldBox(p.objects[static_cast<std::size_t>(j)].size);
+      if (world.pairFree(*a, *b, hi, hj)) continue;
+      if (lift <= 0) return false;
+      const auto& pa = pre[0][static_cast<std::size_t>(i)][goal ? 1 : 0];
+      const auto& pb = pre[1][static_cast<std::size_t>(j)][goal ? 1 : 0];
+      if (!pa || !pb) return false;
+      const bool gp = world.pairFree(*a, *pb, hi, hj), pg = world.pairFree(*pa, *b, hi, hj);
+      stagger[0] += gp;
+      stagger[1] += pg;
+      stagger[2] += gp && pg;
+      ++stagger[3];
+      if (!gp || !pg) return false;
     }
     return true;
   };
@@ -76,6 +118,14 @@ int main(int argc, char** argv) {
     best[s] = b;
   }
   const int m = best.back();
+  int pre_found = 0;
+  for (const auto& per_arm : pre)
+    for (const auto& per_object : per_arm)
+      for (const auto& q : per_object) pre_found += q.has_value();
+  std::fprintf(stderr,
+               "pre-grasp configurations found: %d of %d; colliding grasp pairs %d: free with arm 1 "
+               "lifted %d, arm 0 lifted %d, taking turns %d\n",
+               pre_found, lift > 0 ? 4 * n : 0, stagger[3], stagger[0], stagger[1], stagger[2]);
   std::printf("%d,%d,%d,%d,%d,%d,%d\n", n, ordered_ok, ordered, pairs_ok, n * (n - 1) / 2, m, n - m);
   return 0;
 }
