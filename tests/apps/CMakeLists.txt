@@ -46,7 +46,8 @@ endif()
 
 # duet render on a Kuka plan in headless chromium: the screenshot is not blank and the
 # arms are drawn where the kinematics puts them (tests/apps/check_kuka_render.py; a few
-# seconds; skipped when /usr/bin/chromium is missing). Label "browser": ctest -L browser.
+# seconds alone, up to a minute in a loaded parallel run; skipped when /usr/bin/chromium is
+# missing). Label "browser": ctest -L browser.
 if(DUET_PYTHON3)
   add_test(NAME apps:render:kuka-browser
     COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_kuka_render.py $<TARGET_FILE:duet>
