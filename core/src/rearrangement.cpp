@@ -84,7 +84,10 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Te
 Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   for (int attempt = 0;; ++attempt) {
     if (term.stop()) return stoppedCandidate(term, "TOM");
-    const TransferMatching match = matchTransfers(costs, space, temporary_);
+    MatchTransfersOptions match_options;
+    match_options.termination = term;
+    const TransferMatching match = matchTransfers(costs, space, temporary_, match_options);
+    if (match.stopped) return stoppedCandidate(term, "TOM's matching");
     if (!match.found) {
       return noCandidate(
           SolveStatus::kNoPlan,

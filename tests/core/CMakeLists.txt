@@ -2,6 +2,7 @@
 # geometry, scene or checker: core knows none of them, DESIGN §2).
 add_executable(core_tests
   matching_test.cpp
+  sparse_matching_test.cpp
   plan_cost_test.cpp
   io_test.cpp
   generator_test.cpp

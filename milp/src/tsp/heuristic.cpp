@@ -62,7 +62,35 @@ AssignmentResult solveAssignment(const FiniteCosts& a) {
   std::vector<double> u(idx(n) + 1, 0.0), v(idx(n) + 1, 0.0), minv(idx(n) + 1);
   std::vector<int> p(idx(n) + 1, 0), way(idx(n) + 1, 0);
   std::vector<char> used(idx(n) + 1);
+  // Start (Jonker & Volgenant 1987): column reduction v_j = min_i a_ij, row reduction
+  // u_i = min_j (a_ij - v_j), then every row takes a free column of zero reduced cost
+  // when it has one. The potentials are dual feasible (a - u - v >= 0) with equality on
+  // the pairs taken, which is all the augmentations below need; they then only run
+  // for the rows left free. Same optimum as starting from nothing, fewer O(n) scans.
+  for (int j = 1; j <= n; ++j) {
+    double m = kForbidden;
+    for (int i = 1; i <= n; ++i) m = std::min(m, a(i - 1, j - 1));
+    v[idx(j)] = m;
+  }
+  std::vector<char> row_done(idx(n) + 1, 0);
   for (int i = 1; i <= n; ++i) {
+    double m = kForbidden;
+    int arg = 0;
+    for (int j = 1; j <= n; ++j) {
+      const double r = a(i - 1, j - 1) - v[idx(j)];
+      if (r < m || (r == m && arg != 0 && p[idx(arg)] != 0 && p[idx(j)] == 0)) {
+        m = r;
+        arg = j;
+      }
+    }
+    u[idx(i)] = m;
+    if (arg != 0 && p[idx(arg)] == 0) {
+      p[idx(arg)] = i;
+      row_done[idx(i)] = 1;
+    }
+  }
+  for (int i = 1; i <= n; ++i) {
+    if (row_done[idx(i)]) continue;
     p[0] = i;
     int j0 = 0;
     std::fill(minv.begin(), minv.end(), kForbidden);

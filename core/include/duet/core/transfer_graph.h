@@ -27,6 +27,8 @@
 
 #include <vector>
 
+#include "duet/base/termination.h"
+
 #include "duet/core/motion_costs.h"
 #include "duet/core/plan.h"
 
@@ -57,11 +59,48 @@ struct TransferMatching {
   bool found = false;               ///< a perfect matching exists (finite costs only)
   std::vector<Transfer> transfers;  ///< the matched transfers, cheaper orientation each
   double cost = 0.0;                ///< sum of their Eq. 4 costs (the matching's weight)
+  bool stopped = false;             ///< the termination condition stopped the matching
+  int pricing_rounds = 0;           ///< sparse path: candidate graphs solved (0: dense path)
+};
+
+/// How matchTransfers solves the matching.
+///
+/// Dense (n <= dense_max_objects): LEMON's blossom on the whole transfer graph, with
+/// its V x V cost matrix (O(V^2) memory).
+///
+/// Sparse (larger n): a candidate graph keeps, for every object i, the `candidates`
+/// pairs {i, j} of least  c_U(i, j) - s_j / 2  (s_j = j's idle cost in the general
+/// space, 0 otherwise: a partner worth pairing with), every idle edge {i, d_i}, and
+/// O(n log n) 0-cost dummy edges {d_a, d_(a + 2^t mod n)}. Its minimum perfect matching
+/// comes with an optimal dual (y, z) (matching.h, SparseMatching). Pricing then
+/// evaluates every edge of the complete transfer graph once more, without storing it:
+/// an edge of negative reduced cost is added and the candidate graph re-solved; when
+/// none is left, (y, z) is dual feasible on the complete graph and complementary
+/// slackness holds, so the matching is a minimum-cost transfer set of the space, as
+/// the dense one (up to the dual tolerance 1e-9 W per edge). A candidate graph
+/// without a perfect matching gets 4 x the candidates (at n - 1 it is complete).
+/// Memory O(n k + V) besides the cost evaluations (and the kept c_U, see below); time
+/// O(n^2) evaluations in the first round, and in each other one unless kept.
+struct MatchTransfersOptions {
+  int dense_max_objects = 200;
+  int candidates = 8;
+  /// The sparse path keeps every pair's c_U (8 bytes each) when there are at most this
+  /// many pairs (default: 512 MB, n up to about 11 300), instead of evaluating the pairs
+  /// again in every pricing round.
+  double max_stored_pairs = 64.0 * 1024 * 1024;
+  /// Honoured between the pricing rounds and every few rows of a pass: when it says
+  /// stop, the result has found = false and stopped = true.
+  duet::Termination termination{};
 };
 
 /// Minimum-cost transfer set of `space` (see the header comment), skipping the pairs
-/// in `excluded`. Evaluates each possible transfer once through `costs`.
-TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space,
-                                const std::vector<PairBlock>& excluded = {});
+/// in `excluded`. Evaluates each possible transfer through `costs` (the sparse path
+/// evaluates them again in each pricing round: cached queries, or estimates).
+TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space, const std::vector<PairBlock>& excluded,
+                                const MatchTransfersOptions& options);
+inline TransferMatching matchTransfers(MotionCosts& costs, PlanSpace space,
+                                       const std::vector<PairBlock>& excluded = {}) {
+  return matchTransfers(costs, space, excluded, MatchTransfersOptions{});
+}
 
 }  // namespace duet::core
