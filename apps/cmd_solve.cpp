@@ -5,6 +5,7 @@
 // the file), 1 when the method found none (status says why), 2 bad input, 130 when
 // interrupted by Ctrl-C (the status is printed, nothing is written).
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -35,6 +36,7 @@ struct SolveCommandOptions {
   bool json = false;
   std::string export_mps;
   bool smooth = false;
+  bool bound = false;
   PlannerSettings planner_settings;
 };
 
@@ -65,6 +67,7 @@ int runSolve(const SolveCommandOptions& o) {
   request.planner = o.planner;
   request.planner_settings = o.planner_settings;
   request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
+  request.bound = o.bound;
   if (!o.export_mps.empty()) exportMps(problem, o, *space);
 
   StatusLine line(stderr, StatusLine::forStderr(globalOptions().quiet, globalOptions().verbosity));
@@ -115,6 +118,15 @@ int runSolve(const SolveCommandOptions& o) {
     if (smoothed) {
       j["smoothing"] = smoothingJson(*smoothed);
     }
+    if (o.bound) {
+      const auto number = [](double x) {
+        return std::isnan(x) ? nlohmann::ordered_json(nullptr)
+                             : (std::isinf(x) ? nlohmann::ordered_json(x > 0 ? "inf" : "-inf")
+                                              : nlohmann::ordered_json(x));
+      };
+      j["bound"] = number(report.bound);
+      j["gap"] = number(report.gap);
+    }
     if (!solved) j["message"] = r.message;
     fmt::print("{}\n", j.dump());
   } else {
@@ -133,6 +145,11 @@ int runSolve(const SolveCommandOptions& o) {
     if (r.has_plan)
       fmt::print("  duration {:.3f} s (synchronous, full speed)\n",
                  solutionDuration(problem, report.solution));
+    if (o.bound) {
+      fmt::print("  lower bound {:.6f}", report.bound);
+      if (!std::isnan(report.gap)) fmt::print(", certified gap {:.3f} %", 100.0 * report.gap);
+      fmt::print("\n");
+    }
     if (smoothed) {
       fmt::print(
           "  smoothed: {}, duration {:.3f} s ({:.1f} % shorter; diagram {:.3f} s, refined {:.3f} s), {:.3f} "
@@ -177,6 +194,10 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       "Write the solution (duet.solution/1, with paths) atomically to this file (not when interrupted)");
   sub->add_flag("--json", opts->json,
                 "Print one JSON object: status, method, space, planner, cost, planner_queries, time_s, ...");
+  sub->add_flag(
+      "--bound", opts->bound,
+      "Also certify the plan: a lower bound on the optimum of the space and the gap (cost - bound) / "
+      "bound (JSON: bound, gap), within the time limit");
   sub->add_option(
       "--export-mps", opts->export_mps,
       "With --method milp: write the MILP (Eqs. A-I, MTZ subtour rows) as free MPS for other solvers");

@@ -10,6 +10,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/core/random.h"
+#include "duet/core/rearrangement_bound.h"
 #include "duet/core/rearrangement_milp.h"
 
 namespace duet::core {
@@ -369,6 +370,11 @@ std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::ui
   if (name == "milp") return std::make_unique<MilpMethod>();
   if (name == "random") return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = seed});
   if (name == "single") return std::make_unique<SingleArmMethod>(SingleArmMethod::Options{.tour = tour});
+  if (name == "exact") {
+    ExactMethod::Options options;
+    options.tour = tour;
+    return std::make_unique<ExactMethod>(options);
+  }
   return nullptr;
 }
 
@@ -490,6 +496,7 @@ class ProgressReporter {
         snapshot_.bound = r.cost;
       }
     }
+    if (!std::isnan(r.bound)) snapshot_.bound = r.bound;
     report(duet::Termination::Clock::now(), true);
   }
 
@@ -572,6 +579,7 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
     progress.setRounds(r.rounds);
     r.tour_optimal = cand.tour_optimal;
     r.tour_method = cand.tour_method;
+    r.bound = cand.bound;
     if (cand.status != SolveStatus::kSolved) {
       r.status = cand.status;
       r.message = cand.message;
@@ -608,6 +616,9 @@ SolveResult solveRearrangement(MotionOracle& oracle, RearrangementMethod& method
     r.plan = cand.plan;
     r.has_plan = true;
     r.cost = planCost(problem.cost, r.plan, *lengths).total;
+    // A proven optimum's bound is its cost as the method summed it: same value up to
+    // the order of the additions.
+    if (r.bound > r.cost && r.bound <= r.cost + 1e-9 * std::max(1.0, std::abs(r.cost))) r.bound = r.cost;
     // A plan found while the termination condition cut the search short (queries the
     // method saw as impossible, a MIP stopped at its incumbent) is the best found so
     // far, not the method's answer: its status says why the search stopped.

@@ -11,7 +11,7 @@
 namespace duet {
 namespace {
 
-constexpr std::array<MethodInfo, 5> kMethods{{
+constexpr std::array<MethodInfo, 6> kMethods{{
     {.name = "tom",
      .summary = "Tour Over Matching: minimum-cost transfers by matching, then the best tour over them",
      .exact = false,
@@ -26,6 +26,11 @@ constexpr std::array<MethodInfo, 5> kMethods{{
      .summary = "a random split of the objects between the arms, in random order",
      .uses_seed = true},
     {.name = "single", .summary = "one arm does everything: the single-arm optimum", .uses_tour = true},
+    {.name = "exact",
+     .summary = "best-first search over the exhaustive search's states, bounded by a Lagrangian q-path "
+                "bound, from TOM's plan; exact, up to 32 objects, certified gap at the time limit",
+     .exact = true,
+     .uses_tour = true},
 }};
 
 constexpr std::array<PlannerInfo, 5> kPlanners{{

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "duet/core/errors.h"
+#include "duet/core/rearrangement_bound.h"
 #include "duet/core/rearrangement_milp.h"
 #include "duet/facade/registry.h"
 #include "duet/milp/mps.h"
@@ -88,6 +89,32 @@ std::int64_t expectedQueries(const core::Problem& problem, std::string_view meth
   if (method == "exhaustive") return perm2(n) + perm2(n) * perm2(n - 2) + 2 * perm2(n);
   return -1;
 }
+
+namespace {
+
+// SolveRequest::bound: the method's own bound, else planLowerBound on the estimates
+// within what is left of the time limit.
+void certify(core::MotionOracle& oracle, const SolveRequest& request,
+             std::chrono::steady_clock::time_point t0, SolveReport& report) {
+  const core::SolveResult& r = report.result;
+  double bound = r.bound;
+  if (std::isnan(bound)) {
+    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double left = request.time_limit_s - used;
+    if (left > 0.0 && !request.termination.stop()) {
+      core::MotionCosts estimates(oracle, core::CostMode::kEstimated);
+      core::BoundOptions options;
+      if (r.has_plan) options.upper = r.cost;
+      const core::PlanBound b =
+          core::planLowerBound(estimates, r.space, request.termination.within(left), options);
+      if (b.value > -std::numeric_limits<double>::infinity()) bound = b.value;
+    }
+  }
+  report.bound = bound;
+  if (r.has_plan) report.gap = core::certifiedGap(r.cost, bound);
+}
+
+}  // namespace
 
 SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
   if (findMethod(request.method) == nullptr) {
@@ -170,6 +197,7 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
     report.check = check::checkSolution(problem, report.solution);
     report.checked = true;
   }
+  if (request.bound) certify(*oracle, request, t0, report);
   return report;
 }
 

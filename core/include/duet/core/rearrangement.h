@@ -74,6 +74,9 @@ struct Candidate {
   /// had (e.g. the MILP's incumbent at the time limit): the driver reports the plan
   /// with the status kTimeLimit / kInterrupted instead of kSolved.
   bool stopped = false;
+  /// A proven lower bound on the optimum of the searched space under the costs the
+  /// method saw (NaN: the method proves none; rearrangement_bound.h).
+  double bound = std::numeric_limits<double>::quiet_NaN();
 };
 
 class RearrangementMethod {
@@ -237,6 +240,9 @@ struct SolveResult {
   std::int64_t failed_queries = 0;
   double time_s = 0.0;           ///< wall time of the whole solve
   double planning_time_s = 0.0;  ///< of which inside the planner
+  /// Candidate::bound of the last candidate: a proven lower bound on the optimum of the
+  /// space (NaN: the method proves none).
+  double bound = std::numeric_limits<double>::quiet_NaN();
   double combinatorialTime() const { return time_s - planning_time_s; }
 };
 

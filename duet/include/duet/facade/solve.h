@@ -74,6 +74,12 @@ struct SolveRequest {
   Termination termination{};
   ProgressCallback progress{};       ///< empty: no reports
   double progress_interval_s = 0.2;  ///< seconds between two reports at least
+  /// Also certify the result: a lower bound on the optimum of the searched space
+  /// (core/rearrangement_bound.h) in SolveReport::bound and gap. The exact method's own
+  /// bound is used when it has one; otherwise the bound is computed after the solve,
+  /// on the oracle's admissible estimates (no planner queries), within what is left of
+  /// time_limit_s.
+  bool bound = false;
 };
 
 struct SolveReport {
@@ -84,6 +90,11 @@ struct SolveReport {
   check::CheckReport check;
   std::string planner;   ///< the planner that ran ("auto" resolved: fast or drrt)
   bool checked = false;  ///< `check` was run
+  /// With SolveRequest::bound: a lower bound on the optimum of result.space (NaN: none
+  /// within the time limit; +infinity: the space has no plan), and the certified gap
+  /// (cost - bound) / bound of the result's plan (NaN without a plan or a bound).
+  double bound = std::numeric_limits<double>::quiet_NaN();
+  double gap = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Solve `problem` as `request` says (see the header comment).
