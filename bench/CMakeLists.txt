@@ -52,3 +52,9 @@ duet_target_warnings(duet_bench_kuka_ratio)
 add_executable(duet_bench_kuka_pair_probe kuka_pair_probe.cpp)
 target_link_libraries(duet_bench_kuka_pair_probe PRIVATE duet_geometry)
 duet_target_warnings(duet_bench_kuka_pair_probe)
+
+# TOM against the proven optimum / certified lower bound on picker instances
+# (docs/benchmarks.md, "Exact optima and certified gaps").
+add_executable(duet_bench_exact_gap exact_gap_bench.cpp)
+target_link_libraries(duet_bench_exact_gap PRIVATE duet_facade)
+duet_target_warnings(duet_bench_exact_gap)
