@@ -8,7 +8,8 @@
 //   exhaustive (--reference, n <= 14): the DP's optimum, to check the exact one.
 // One CSV row per instance on stdout (or --csv FILE):
 //   n,seed,space,tom_cost,tom_bound,tom_time_s (TOM and its bound, wall),exact_status,exact_cost,exact_bound,
-//   exact_time_s,tom_gap_true,tom_gap_certified,exhaustive_cost,exhaustive_time_s
+//   exact_time_s,tom_gap_true,tom_gap_certified,exhaustive_cost,exhaustive_time_s,
+//   tom_cpu_s,exact_cpu_s   (times: wall of the whole duet::solve call; CPU of this process)
 // tom_gap_true = TOM / optimum - 1 when the exact method proved its plan, else empty;
 // tom_gap_certified = (TOM - best bound) / best bound (an upper bound on the true gap).
 // Usage: exact_gap_bench --n 14,16 --seeds 1-10 [--space paired|general]
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -101,7 +103,7 @@ int main(int argc, char** argv) {
   }
   std::fprintf(out,
                "n,seed,space,tom_cost,tom_bound,tom_time_s,exact_status,exact_cost,exact_bound,exact_time_s,"
-               "tom_gap_true,tom_gap_certified,exhaustive_cost,exhaustive_time_s\n");
+               "tom_gap_true,tom_gap_certified,exhaustive_cost,exhaustive_time_s,tom_cpu_s,exact_cpu_s\n");
   int disagreements = 0;
   for (int n : ns) {
     for (int seed : seeds) {
@@ -118,10 +120,14 @@ int main(int argc, char** argv) {
       request.bound = true;
       request.method = "tom";
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       const duet::SolveReport tom = duet::solve(problem, request);
       const double tom_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double tom_cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
       request.method = "exact";
+      const std::clock_t c1 = std::clock();
       const duet::SolveReport exact = duet::solve(problem, request);
+      const double exact_cpu = static_cast<double>(std::clock() - c1) / CLOCKS_PER_SEC;
       const bool proven =
           exact.result.status == duet::core::SolveStatus::kSolved && exact.result.tour_optimal;
       const double tom_cost = tom.result.cost;
@@ -146,12 +152,12 @@ int main(int argc, char** argv) {
           }
         }
       }
-      std::fprintf(out, "%d,%d,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", n, seed, space_name.c_str(),
+      std::fprintf(out, "%d,%d,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", n, seed, space_name.c_str(),
                    num(tom_cost).c_str(), num(tom.bound).c_str(), num(tom_wall).c_str(),
                    std::string(duet::toString(exact.result.status)).c_str(), num(exact.result.cost).c_str(),
                    num(exact.bound).c_str(), num(exact.result.time_s).c_str(), num(true_gap).c_str(),
                    num(duet::core::certifiedGap(tom_cost, best_bound)).c_str(), num(ex_cost).c_str(),
-                   num(ex_time).c_str());
+                   num(ex_time).c_str(), num(tom_cpu).c_str(), num(exact_cpu).c_str());
       std::fflush(out);
     }
   }

@@ -511,7 +511,6 @@ Candidate ExactMethod::propose(MotionCosts& costs, PlanSpace space, const duet::
   const auto keyOf = [](std::uint64_t mask, int last) {
     return (mask << kShift) | static_cast<std::uint64_t>(last);
   };
-  const std::uint64_t full = (std::uint64_t{1} << n) - 1;
 
   StateTable states;
   using Item = std::pair<double, std::uint64_t>;
@@ -582,7 +581,6 @@ Candidate ExactMethod::propose(MotionCosts& costs, PlanSpace space, const duet::
       open.push({f2, keyOf(mask2, v)});
     }
   }
-  (void)full;
   if (goal != StateTable::kEmpty) {
     Plan plan;
     std::uint64_t key = goal;

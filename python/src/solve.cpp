@@ -66,6 +66,12 @@ void bindSolve(py::module_& m) {
                              [](const SolveReport& r) { return r.result.combinatorialTime(); })
       .def_property_readonly("tour_optimal", [](const SolveReport& r) { return r.result.tour_optimal; })
       .def_property_readonly("tour_method", [](const SolveReport& r) { return r.result.tour_method; })
+      .def_property_readonly(
+          "bound", [](const SolveReport& r) { return floatOrNone(!std::isnan(r.bound), r.bound); },
+          "With solve(..., bound=True): a lower bound on the optimum of the space (None: none)")
+      .def_property_readonly(
+          "gap", [](const SolveReport& r) { return floatOrNone(!std::isnan(r.gap), r.gap); },
+          "With solve(..., bound=True): the certified gap (cost - bound) / bound (None: none)")
       .def_property_readonly("message", [](const SolveReport& r) { return r.result.message; })
       .def_property_readonly(
           "transfers", [](const SolveReport& r) { return planTransfers(r.result.plan); },
@@ -87,7 +93,7 @@ void bindSolve(py::module_& m) {
       "solve",
       [](py::handle problem_arg, const std::string& method, bool lazy, const std::string& space,
          const std::string& planner, std::optional<double> time_limit, std::uint64_t seed,
-         const std::string& tour) {
+         const std::string& tour, bool bound) {
         const core::Problem problem = toProblem(problem_arg);
         SolveRequest request;
         request.method = method;
@@ -97,6 +103,7 @@ void bindSolve(py::module_& m) {
         request.time_limit_s = toTimeLimit(time_limit);
         request.seed = seed;
         request.tour = toTour(tour);
+        request.bound = bound;
         return runInterruptible<SolveReport>([&](const Termination& term) {
           request.termination = term;
           return duet::solve(problem, request);
@@ -104,9 +111,10 @@ void bindSolve(py::module_& m) {
       },
       py::arg("problem"), py::arg("method") = "tom", py::kw_only(), py::arg("lazy") = false,
       py::arg("space") = "general", py::arg("planner") = "auto", py::arg("time_limit") = 300.0,
-      py::arg("seed") = 1, py::arg("tour") = "auto",
+      py::arg("seed") = 1, py::arg("tour") = "auto", py::arg("bound") = false,
       "Plan `problem` (a Problem or a file path) with one task-level method (`duet solve`). time_limit in "
-      "seconds (None: none). Ctrl-C stops the solve and raises KeyboardInterrupt (its .result the partial "
+      "seconds (None: none). bound=True also certifies the plan (result.bound, result.gap). Ctrl-C stops the "
+      "solve and raises KeyboardInterrupt (its .result the partial "
       "result).");
 
   py::class_<CompareRow>(m, "CompareRow",

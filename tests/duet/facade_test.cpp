@@ -160,7 +160,7 @@ TEST_CASE("facade compare stops at a cancel: the rest are not run", "[duet][comp
 
 TEST_CASE("registry: names, domains, and every name documented", "[duet][registry]") {
   const std::vector<std::string> methods = duet::methodNames();
-  CHECK(methods == std::vector<std::string>{"tom", "milp", "exhaustive", "random", "single"});
+  CHECK(methods == std::vector<std::string>{"tom", "milp", "exhaustive", "random", "single", "exact"});
   const std::vector<std::string> planners = duet::plannerNames();
   CHECK(planners == std::vector<std::string>{"auto", "fast", "fast-only", "drrt", "straight"});
   for (const std::string& m : methods) {
@@ -304,4 +304,33 @@ TEST_CASE(
   REQUIRE(a != nullptr);
   CHECK(a->options().straight_first);
   CHECK_THROWS_AS(duet::makeOracle(p, "drrt", {.roadmap_vertices = -1}), duet::InputError);
+}
+
+TEST_CASE("facade solve with bound: certified gaps of tom and exact", "[duet][solve][bound]") {
+  for (const char* space : {"paired", "general"}) {
+    INFO(space);
+    duet::SolveRequest request;
+    request.space = *duet::parseEnum<duet::core::PlanSpace>(space);
+    request.planner = "straight";
+    request.method = "exhaustive";
+    const duet::SolveReport ex = duet::solve(picker6(), request);
+    REQUIRE(ex.result.status == duet::core::SolveStatus::kSolved);
+    CHECK(std::isnan(ex.bound));  // not asked for
+    request.bound = true;
+    request.method = "tom";
+    const duet::SolveReport tom = duet::solve(picker6(), request);
+    REQUIRE(tom.result.has_plan);
+    REQUIRE(std::isfinite(tom.bound));
+    CHECK(tom.bound <= ex.result.cost + 1e-9);
+    CHECK(tom.gap >= 0.0);
+    CHECK(tom.gap >= tom.result.cost / ex.result.cost - 1.0 - 1e-9);  // the gap bounds the true gap
+    request.method = "exact";
+    const duet::SolveReport exact = duet::solve(picker6(), request);
+    REQUIRE(exact.result.status == duet::core::SolveStatus::kSolved);
+    CHECK(exact.checked);
+    CHECK(exact.check.valid());
+    CHECK(std::abs(exact.result.cost - ex.result.cost) <= 1e-9 * std::max(1.0, ex.result.cost));
+    CHECK(exact.bound <= exact.result.cost);
+    CHECK(exact.gap == 0.0);
+  }
 }
