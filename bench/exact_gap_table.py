@@ -9,7 +9,8 @@ import sys
 
 
 def main(paths):
-    rows = [r for p in paths for r in csv.DictReader(open(p))]
+    # Instances whose space has no plan (paired space, unbalanced split reach) are left out.
+    rows = [r for p in paths for r in csv.DictReader(open(p)) if r["exact_status"] != "infeasible"]
     by = {}
     for r in rows:
         by.setdefault((r["space"], int(r["n"])), []).append(r)
@@ -20,7 +21,7 @@ def main(paths):
     for (space, n), rs in sorted(by.items()):
         proven = [r for r in rs if r["exact_status"] == "solved"]
         true_gap = [float(r["tom_gap_true"]) for r in rs if r["tom_gap_true"]]
-        cert = [float(r["tom_cost"]) / float(r["tom_bound"]) - 1.0 for r in rs]
+        cert = [float(r["tom_cost"]) / float(r["tom_bound"]) - 1.0 for r in rs if r["tom_bound"]]
         below = [1.0 - float(r["tom_bound"]) / float(r["exact_cost"]) for r in proven]
         wall = [float(r["exact_time_s"]) for r in rs]
         cpu = [float(r["exact_cpu_s"]) for r in rs if r.get("exact_cpu_s")]
