@@ -58,3 +58,9 @@ duet_target_warnings(duet_bench_kuka_pair_probe)
 add_executable(duet_bench_kuka_pair_bound kuka_pair_bound.cpp)
 target_link_libraries(duet_bench_kuka_pair_bound PRIVATE duet_planners duet_scene)
 duet_target_warnings(duet_bench_kuka_pair_bound)
+
+# TOM against the proven optimum / certified lower bound on picker instances
+# (docs/benchmarks.md, "Exact optima and certified gaps").
+add_executable(duet_bench_exact_gap exact_gap_bench.cpp)
+target_link_libraries(duet_bench_exact_gap PRIVATE duet_facade)
+duet_target_warnings(duet_bench_exact_gap)
