@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "duet/core/errors.h"
+#include "duet/geometry/closest_approach.h"
 #include "duet/geometry/polygon.h"
 #include "duet/scene/obstacles.h"
 
@@ -57,7 +59,8 @@ PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
   // Build both free spaces now so that bad obstacles are reported here, not mid-solve.
   for (int a = 0; a < core::kNumArms; ++a) {
     try {
-      planner_.freeSpace(problem.arms[static_cast<std::size_t>(a)].radius);
+      free_spaces_[static_cast<std::size_t>(a)] =
+          &planner_.freeSpace(problem.arms[static_cast<std::size_t>(a)].radius);
     } catch (const geometry::GeometryError& e) {
       throw core::ModelError(std::string("PickerOracle: arms[") + std::to_string(a) + "]: " + e.what());
     }
@@ -76,8 +79,10 @@ const geometry::DiscPath& PickerOracle::armPath(int arm, const core::Pose& from,
   const auto key = std::make_tuple(arm, from.x, from.y, to.x, to.y);
   auto it = arm_paths_.find(key);
   if (it == arm_paths_.end()) {
-    const double r = problem().arms[static_cast<std::size_t>(arm)].radius;
-    it = arm_paths_.emplace(key, planner_.shortestPath(r, planar(from), planar(to))).first;
+    it =
+        arm_paths_
+            .emplace(key, free_spaces_[static_cast<std::size_t>(arm)]->shortestPath(planar(from), planar(to)))
+            .first;
   }
   return it->second;
 }
@@ -214,15 +219,78 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
   return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
 }
 
+std::optional<core::OperationLengths> PickerOracle::straightMotion(const Endpoints& from,
+                                                                   const Endpoints& to) const {
+  core::OperationLengths lengths{0.0, 0.0};
+  std::array<geometry::LinearMotion, 2> motion;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Point2 p = planar(*from[k]);
+    const Point2 q = planar(*to[k]);
+    const geometry::FreeSpace& space = *free_spaces_[k];
+    if (p == q ? !space.isFree(p) : !space.isSegmentFree(p, q)) return std::nullopt;
+    lengths[k] = (q - p).norm();
+    motion[k] = {p, q, 0.0, lengths[k] / options_.coordination.max_speed};
+  }
+  const double reach = problem().arms[0].radius + problem().arms[1].radius;
+  if (reach > 0.0) {
+    // Both arms start together at full speed; the one that arrives first rests there.
+    const std::size_t early = motion[0].t1 <= motion[1].t1 ? 0 : 1;
+    const std::size_t late = 1 - early;
+    const double t_mid = motion[early].t1;
+    const geometry::LinearMotion first{motion[late].from, motion[late].at(t_mid), 0.0, t_mid};
+    if (geometry::closestApproach(motion[early], first).distance < reach) return std::nullopt;
+    if (motion[late].t1 > t_mid) {
+      const geometry::LinearMotion rest{motion[early].to, motion[early].to, t_mid, motion[late].t1};
+      const geometry::LinearMotion second{first.to, motion[late].to, t_mid, motion[late].t1};
+      if (geometry::closestApproach(rest, second).distance < reach) return std::nullopt;
+    }
+  }
+  return lengths;
+}
+
+core::OperationPaths PickerOracle::straightPaths(const Endpoints& from, const Endpoints& to) const {
+  core::OperationPaths out;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Point2 p = planar(*from[k]);
+    const Point2 q = planar(*to[k]);
+    out[k].push_back({0.0, {p.x(), p.y()}});
+    if (p != q) out[k].push_back({(q - p).norm() / options_.coordination.max_speed, {q.x(), q.y()}});
+  }
+  return out;
+}
+
 core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, const Endpoints& to,
                                       const std::string& what) {
   const bool transfer = key[2] == kNotATransit;
   if (options_.planner == Options::Planner::kDrrt) return planDrrt(key, from, to, transfer, what);
-  const std::array<Point2, 2> starts{planar(*from[0]), planar(*from[1])};
-  const std::array<Point2, 2> goals{planar(*to[0]), planar(*to[1])};
+  // Fast path (exact): both straight segments clear of the obstacles and the two
+  // full-speed straight motions never closer than r_0 + r_1. The straight segment is
+  // then each arm's shortest path and the schedule has the least possible duration.
+  if (const auto straight = straightMotion(from, to)) return {core::MotionStatus::kPlanned, *straight};
+  // Otherwise planDiscPairMotion's steps, with the shortest paths from the cache.
   const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
-  const DiscPairMotion m = planDiscPairMotion(planner_, starts, goals, radii, coordinator_, termination());
+  DiscPairMotion m;
+  m.status = DiscPairStatus::kFound;
+  for (std::size_t k = 0; k < 2 && m.status == DiscPairStatus::kFound; ++k) {
+    if (termination().stop()) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+    m.paths[k] = armPath(static_cast<int>(k), *from[k], *to[k]);
+    if (m.paths[k].status != geometry::PathStatus::kFound) m.status = DiscPairStatus::kNoPath;
+  }
+  if (m.status == DiscPairStatus::kFound) {
+    m.coordination = coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+    m.status = m.coordination.status == CoordinationStatus::kFound   ? DiscPairStatus::kFound
+               : m.coordination.reason == NoScheduleReason::kStopped ? DiscPairStatus::kStopped
+                                                                     : DiscPairStatus::kNoSchedule;
+  }
   if (m.status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+  if (m.status == DiscPairStatus::kNoSchedule && options_.detours) {
+    // The two shortest paths cannot be coordinated: try paths on which one arm keeps
+    // clear of where the other starts or ends (detour()), the cheapest that coordinates.
+    if (auto d = detour(from, to, m)) {
+      if (d->status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+      m = std::move(*d);
+    }
+  }
   if (m.status != DiscPairStatus::kFound) {
     last_failure_ = what + ": " + describe(m);
     // Discs that overlap at the start or the goal admit no motion at all: not retried.
@@ -241,10 +309,84 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
   return {core::MotionStatus::kPlanned, {m.paths[0].length, m.paths[1].length}};
 }
 
-core::OperationPaths PickerOracle::pathsOf(const Key& key) const {
+const geometry::FreeSpace* PickerOracle::avoidingSpace(int arm, const std::vector<Point2>& centres) {
+  std::vector<double> key{static_cast<double>(arm)};
+  for (const Point2& c : centres) key.insert(key.end(), {c.x(), c.y()});
+  auto it = avoiding_.find(key);
+  if (it != avoiding_.end()) return it->second.get();
+  // The other arm's disc at each centre, as a regular 16-gon circumscribed about it.
+  const double r_other = problem().arms[static_cast<std::size_t>(1 - arm)].radius;
+  constexpr int kSides = 16;
+  const double big = (r_other + 1e-9) / std::cos(std::numbers::pi / kSides);
+  std::vector<geometry::Polygon> obstacles = planner_.obstacles();
+  for (const Point2& c : centres) {
+    geometry::Polygon disc;
+    for (int i = 0; i < kSides; ++i) {
+      const double theta = 2.0 * std::numbers::pi * i / kSides;
+      disc.emplace_back(c.x() + big * std::cos(theta), c.y() + big * std::sin(theta));
+    }
+    obstacles.push_back(std::move(disc));
+  }
+  std::unique_ptr<geometry::FreeSpace> space;
+  try {
+    space = std::make_unique<geometry::FreeSpace>(
+        obstacles, problem().arms[static_cast<std::size_t>(arm)].radius, options_.free_space);
+  } catch (const geometry::GeometryError&) {
+    space.reset();  // a degenerate union: no detour through this space
+  }
+  return avoiding_.emplace(std::move(key), std::move(space)).first->second.get();
+}
+
+std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const Endpoints& to,
+                                                   const DiscPairMotion& direct) {
+  const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
+  if (radii[0] + radii[1] <= 0.0) return std::nullopt;
+  std::optional<DiscPairMotion> best;
+  auto key = [](const DiscPairMotion& m) {
+    return std::make_pair(std::max(m.paths[0].length, m.paths[1].length),
+                          m.paths[0].length + m.paths[1].length);
+  };
+  for (std::size_t a = 0; a < 2; ++a) {
+    const std::size_t b = 1 - a;
+    const Point2 pa = planar(*from[a]), qa = planar(*to[a]);
+    const Point2 pb = planar(*from[b]), qb = planar(*to[b]);
+    const std::array<std::vector<Point2>, 3> avoid{std::vector<Point2>{pb}, std::vector<Point2>{qb},
+                                                   std::vector<Point2>{pb, qb}};
+    for (std::size_t v = 0; v < avoid.size(); ++v) {
+      if (v == 2 && pb == qb) continue;
+      if (termination().stop()) {
+        DiscPairMotion stopped;
+        stopped.status = DiscPairStatus::kStopped;
+        return stopped;
+      }
+      const geometry::FreeSpace* space = avoidingSpace(static_cast<int>(a), avoid[v]);
+      if (space == nullptr) continue;
+      DiscPairMotion m;
+      m.paths[b] = direct.paths[b];
+      m.paths[a] = space->shortestPath(pa, qa);
+      if (m.paths[a].status != geometry::PathStatus::kFound) continue;
+      if (best && !(key(m) < key(*best))) continue;
+      m.coordination = coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+      if (m.coordination.status != CoordinationStatus::kFound) {
+        if (m.coordination.reason == NoScheduleReason::kStopped) {
+          m.status = DiscPairStatus::kStopped;
+          return m;
+        }
+        continue;
+      }
+      m.status = DiscPairStatus::kFound;
+      best = std::move(m);
+    }
+  }
+  return best;
+}
+
+core::OperationPaths PickerOracle::pathsOf(const Key& key, const Endpoints& from, const Endpoints& to) const {
   const auto it = paths_.find(key);
-  if (it == paths_.end()) throw core::ModelError("PickerOracle: paths of a motion that was not planned");
-  return it->second;
+  if (it != paths_.end()) return it->second;
+  // Motions answered by the straight fast path keep no paths: they are recomputed.
+  if (options_.planner == Options::Planner::kFast && straightMotion(from, to)) return straightPaths(from, to);
+  throw core::ModelError("PickerOracle: paths of a motion that was not planned");
 }
 
 core::MotionResult PickerOracle::computeTransfer(const core::Transfer& t) {
@@ -274,11 +416,13 @@ core::OperationLengths PickerOracle::computeTransitEstimate(const core::Transfer
 }
 
 core::OperationPaths PickerOracle::computeTransferPaths(const core::Transfer& t) {
-  return pathsOf(transferKey(t));
+  return pathsOf(transferKey(t), {&standAt(t, 0, true), &standAt(t, 1, true)},
+                 {&standAt(t, 0, false), &standAt(t, 1, false)});
 }
 
 core::OperationPaths PickerOracle::computeTransitPaths(const core::Transfer& from, const core::Transfer& to) {
-  return pathsOf(transitKey(from, to));
+  return pathsOf(transitKey(from, to), {&standAt(from, 0, false), &standAt(from, 1, false)},
+                 {&standAt(to, 0, true), &standAt(to, 1, true)});
 }
 
 }  // namespace duet::planners

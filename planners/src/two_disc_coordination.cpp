@@ -358,8 +358,25 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
   };
   while (nodes(h) > double(options_.max_grid_nodes)) h *= 1.25;
 
+  // Fast path: a diagram curve of L-infinity length max(L_0, L_1), the least any schedule
+  // can have, that is free by the exact conic test needs no grid. Tried: both arms at full
+  // speed (diagonal, then along the longer arm's axis), and both arriving together
+  // (the straight diagonal).
   std::vector<Eigen::Vector2d> route;
-  for (int attempt = 0; attempt <= options_.refinements; ++attempt) {
+  {
+    const double m = std::min(goal.x(), goal.y());
+    const Eigen::Vector2d corner(m, m);
+    const Eigen::Vector2d origin(0.0, 0.0);
+    if (diagram.isSegmentFree(origin, corner) && diagram.isSegmentFree(corner, goal)) {
+      route = {origin};
+      if (corner != origin && corner != goal) route.push_back(corner);
+      route.push_back(goal);
+    } else if (diagram.isSegmentFree(origin, goal)) {
+      route = {origin, goal};
+    }
+  }
+  const bool fast = !route.empty();
+  for (int attempt = 0; route.empty() && attempt <= options_.refinements; ++attempt) {
     const std::vector<double> g0 = gridLines(diagram.breakpoints(0), goal.x(), h);
     const std::vector<double> g1 = gridLines(diagram.breakpoints(1), goal.y(), h);
     result.grid_nodes = g0.size() * g1.size();
@@ -375,7 +392,7 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     result.reason = NoScheduleReason::kBlocked;
     return result;
   }
-  if (options_.shortcut && route.size() > 2) {
+  if (options_.shortcut && !fast && route.size() > 2) {
     for (int pass = 0; pass < 3; ++pass) {
       const std::size_t before = route.size();
       route = shortcut(diagram, route, term);

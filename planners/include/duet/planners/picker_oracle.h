@@ -76,6 +76,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <vector>
 
 namespace duet::planners {
 
@@ -86,7 +87,10 @@ class PickerOracle : public core::MotionOracle {
     CoordinationOptions coordination;       ///< time coordination (speed, grid step, ...)
     enum class Planner { kFast, kDrrt };
     Planner planner = Planner::kFast;
-    bool drrt_fallback = true;      ///< kFast: dRRT* when the coordination fails
+    bool drrt_fallback = true;  ///< kFast: dRRT* when the coordination fails
+    /// kFast: before the dRRT* fallback, try detours (one arm's shortest path keeping
+    /// clear of the other arm's start, goal or both; see detour()).
+    bool detours = true;
     DrrtOptions drrt;               ///< per query (time limit 3 s by default)
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
@@ -135,7 +139,21 @@ class PickerOracle : public core::MotionOracle {
   core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
   core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to,
                           const std::string& what);
-  core::OperationPaths pathsOf(const Key& key) const;
+  core::OperationPaths pathsOf(const Key& key, const Endpoints& from, const Endpoints& to) const;
+  /// The exact straight fast path: the lengths |q_k - p_k| when both straight segments
+  /// are free and the two full-speed straight motions keep r_0 + r_1 apart; else nullopt.
+  std::optional<core::OperationLengths> straightMotion(const Endpoints& from, const Endpoints& to) const;
+  /// The timed paths of a straightMotion (each arm at full speed, then resting).
+  core::OperationPaths straightPaths(const Endpoints& from, const Endpoints& to) const;
+  /// The free space of arm `arm` among the obstacles plus the other arm's disc at each
+  /// of `centres` (cached; nullptr when it cannot be built).
+  const geometry::FreeSpace* avoidingSpace(int arm, const std::vector<Point2>& centres);
+  /// When the two shortest paths of `direct` admit no schedule: for each arm a, its
+  /// shortest path avoiding the other arm's start, its goal, or both (the other arm on
+  /// its shortest path), coordinated; the found motion with the least (max, sum) of
+  /// the two lengths, or nullopt. A motion with status kStopped when stopped.
+  std::optional<DiscPairMotion> detour(const Endpoints& from, const Endpoints& to,
+                                       const DiscPairMotion& direct);
   /// Builds both roadmaps and the dRRT* planner on first use. False when `term` stopped
   /// the construction: then nothing is kept (the next call builds them again).
   bool ensureRoadmaps(const duet::Termination& term);
@@ -145,8 +163,10 @@ class PickerOracle : public core::MotionOracle {
 
   Options options_;
   geometry::DiscPathPlanner planner_;
+  std::array<const geometry::FreeSpace*, 2> free_spaces_{};  ///< of each arm's radius
   TwoDiscCoordinator coordinator_;
   std::map<std::tuple<int, double, double, double, double>, geometry::DiscPath> arm_paths_;
+  std::map<std::vector<double>, std::unique_ptr<geometry::FreeSpace>> avoiding_;
   std::map<Key, core::OperationPaths> paths_;  ///< planned queries only
   std::string last_failure_;
   // dRRT*: spaces, roadmaps (built on first use) and the planner over them.
