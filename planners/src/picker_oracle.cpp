@@ -288,7 +288,15 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
     // clear of where the other starts or ends (detour()), the cheapest that coordinates.
     if (auto d = detour(from, to, m)) {
       if (d->status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+      const double bound = std::max(m.paths[0].length, m.paths[1].length);
+      const double cost = std::max(d->paths[0].length, d->paths[1].length);
       m = std::move(*d);
+      if (cost > (1.0 + options_.detour_slack) * bound && options_.drrt_fallback) {
+        // A long detour: dRRT* may find a cheaper way (one arm waiting in a pocket).
+        const core::MotionResult r = planDrrt(key, from, to, transfer, what);
+        if (r.stopped()) return r;
+        if (r.planned() && std::max(r.length[0], r.length[1]) < cost) return r;
+      }
     }
   }
   if (m.status != DiscPairStatus::kFound) {

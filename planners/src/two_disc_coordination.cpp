@@ -358,6 +358,65 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
   };
   while (nodes(h) > double(options_.max_grid_nodes)) h *= 1.25;
 
+  // Timed paths of a diagram route (split at breakpoints, full speed of the faster arm),
+  // verified by the exact closest approach; false when the verification fails.
+  const auto schedule = [&](const std::vector<Eigen::Vector2d>& route) -> bool {
+    result.diagram_path.clear();
+    for (TimedPath& p : result.paths) p.clear();
+    // Split at breakpoints so that both arms move linearly between consecutive vertices.
+    std::vector<Eigen::Vector2d> fine{route.front()};
+    for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+      const Eigen::Vector2d& from = route[k];
+      const Eigen::Vector2d& to = route[k + 1];
+      std::vector<double> cuts;
+      for (int a = 0; a < 2; ++a) {
+        if (to[a] <= from[a]) continue;
+        const std::vector<double>& off = diagram.breakpoints(a);
+        for (auto it = std::upper_bound(off.begin(), off.end(), from[a]); it != off.end() && *it < to[a];
+             ++it) {
+          cuts.push_back((*it - from[a]) / (to[a] - from[a]));
+        }
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (double c : cuts) fine.push_back(from + c * (to - from));
+      fine.push_back(to);
+    }
+
+    double t = 0.0;
+    for (std::size_t k = 0; k < fine.size(); ++k) {
+      if (k > 0) {
+        const double step = linf(fine[k - 1], fine[k]);
+        if (step <= 0.0) continue;  // both arms still: no new waypoint
+        t += step / options_.max_speed;
+      }
+      result.diagram_path.push_back(fine[k]);
+      for (int a = 0; a < 2; ++a) {
+        // An arm at the end of its path is exactly at its last point (no round-off drift
+        // of the arc-length parametrisation while it rests there).
+        const double s = fine[k][a];
+        const Point2 at = s <= 0.0                 ? paths[a].front()
+                          : s >= diagram.length(a) ? paths[a].back()
+                                                   : diagram.position(a, s);
+        result.paths[a].push_back(TimedPoint{t, at});
+      }
+    }
+    // Exact end points (no drift from the arc-length parametrisation).
+    for (int a = 0; a < 2; ++a) {
+      result.paths[a].front().p = paths[a].front();
+      result.paths[a].back().p = paths[a].back();
+    }
+    result.duration = t;
+    result.min_separation = minSeparation(result.paths[0], result.paths[1]);
+    if (result.min_separation < d) {
+      result.reason = NoScheduleReason::kVerificationFailed;
+      result.duration = 0.0;
+      return false;
+    }
+    result.status = CoordinationStatus::kFound;
+    result.reason = NoScheduleReason::kNone;
+    return true;
+  };
+
   // Fast path: a diagram curve of L-infinity length max(L_0, L_1), the least any schedule
   // can have, that is free by the exact conic test needs no grid. Tried: both arms at full
   // speed (diagonal, then along the longer arm's axis), and both arriving together
@@ -376,6 +435,11 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     }
   }
   const bool fast = !route.empty();
+  if (fast) {
+    if (schedule(route)) return result;
+    route.clear();  // e.g. separation exactly r_0 + r_1 lost to round-off: search the grid
+    result.status = CoordinationStatus::kNoSchedule;
+  }
   for (int attempt = 0; route.empty() && attempt <= options_.refinements; ++attempt) {
     const std::vector<double> g0 = gridLines(diagram.breakpoints(0), goal.x(), h);
     const std::vector<double> g1 = gridLines(diagram.breakpoints(1), goal.y(), h);
@@ -404,49 +468,7 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     }
   }
 
-  // Split at breakpoints so that both arms move linearly between consecutive vertices.
-  std::vector<Eigen::Vector2d> fine{route.front()};
-  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
-    const Eigen::Vector2d& from = route[k];
-    const Eigen::Vector2d& to = route[k + 1];
-    std::vector<double> cuts;
-    for (int a = 0; a < 2; ++a) {
-      if (to[a] <= from[a]) continue;
-      const std::vector<double>& off = diagram.breakpoints(a);
-      for (auto it = std::upper_bound(off.begin(), off.end(), from[a]); it != off.end() && *it < to[a];
-           ++it) {
-        cuts.push_back((*it - from[a]) / (to[a] - from[a]));
-      }
-    }
-    std::sort(cuts.begin(), cuts.end());
-    for (double c : cuts) fine.push_back(from + c * (to - from));
-    fine.push_back(to);
-  }
-
-  double t = 0.0;
-  for (std::size_t k = 0; k < fine.size(); ++k) {
-    if (k > 0) {
-      const double step = linf(fine[k - 1], fine[k]);
-      if (step <= 0.0) continue;  // both arms still: no new waypoint
-      t += step / options_.max_speed;
-    }
-    result.diagram_path.push_back(fine[k]);
-    for (int a = 0; a < 2; ++a) result.paths[a].push_back(TimedPoint{t, diagram.position(a, fine[k][a])});
-  }
-  // Exact end points (no drift from the arc-length parametrisation).
-  for (int a = 0; a < 2; ++a) {
-    result.paths[a].front().p = paths[a].front();
-    result.paths[a].back().p = paths[a].back();
-  }
-  result.duration = t;
-  result.min_separation = minSeparation(result.paths[0], result.paths[1]);
-  if (result.min_separation < d) {
-    result.reason = NoScheduleReason::kVerificationFailed;
-    result.duration = 0.0;
-    return result;
-  }
-  result.status = CoordinationStatus::kFound;
-  result.reason = NoScheduleReason::kNone;
+  if (!schedule(route)) return result;
   return result;
 }
 

@@ -66,6 +66,7 @@ TEST_CASE("picker dRRT*: corridor swap fails for the fast planner, the fallback 
   const core::Transfer swap{{0, 1}};
   planners::PickerOracle::Options fast_only;
   fast_only.drrt_fallback = false;
+  fast_only.detours = false;
   planners::PickerOracle fast(p, fast_only);
   CHECK_FALSE(fast.transfer(swap).planned());
   CHECK(fast.lastFailure().find("no_schedule") != std::string::npos);

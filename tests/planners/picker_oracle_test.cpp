@@ -107,6 +107,7 @@ TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported fail
                core::Object::picker("o1", at(0.5, 0.5), at(0.5, 0.5), 0.01)};
   planners::PickerOracle::Options no_fallback;
   no_fallback.drrt_fallback = false;
+  no_fallback.detours = false;
   planners::PickerOracle oracle(p, no_fallback);
   const core::Transfer both{{0, 1}};
   CHECK(oracle.estimateTransfer(both)[0] == Approx(0.6));
@@ -117,6 +118,38 @@ TEST_CASE("picker oracle: a transfer that cannot be coordinated is reported fail
   CHECK_THROWS_AS(oracle.transferPaths(both), core::ModelError);
   // Alone, arm 0 can carry o0.
   CHECK(oracle.transfer(core::Transfer{{0, core::kIdle}}).planned());
+}
+
+TEST_CASE("picker oracle: a detour around the other arm plans what the shortest paths cannot",
+          "[planners][picker_oracle]") {
+  core::Problem p;
+  p.arms = {core::Arm{}, core::Arm{}};
+  p.arms[0].name = "a0";
+  p.arms[0].home = at(-0.2, 0.5);
+  p.arms[0].radius = 0.02;
+  p.arms[1].name = "a1";
+  p.arms[1].home = at(1.2, 0.5);
+  p.arms[1].radius = 0.02;
+  // Arm 1 stands on arm 0's straight path for the whole transfer: arm 0 must go round it.
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.8, 0.5), 0.01),
+               core::Object::picker("o1", at(0.5, 0.5), at(0.5, 0.5), 0.01)};
+  planners::PickerOracle::Options no_fallback;
+  no_fallback.drrt_fallback = false;
+  planners::PickerOracle oracle(p, no_fallback);
+  const core::Transfer both{{0, 1}};
+  const core::MotionResult r = oracle.transfer(both);
+  REQUIRE(r.planned());
+  // Longer than straight (0.6), shorter than round a 0.04 + 0.02 disc by far.
+  CHECK(r.length[0] > 0.6 + 1e-6);
+  CHECK(r.length[0] < 0.7);
+  CHECK(r.length[1] == 0.0);
+  const core::OperationPaths paths = oracle.transferPaths(both);
+  CHECK(core::arcLength(paths[0]) == Approx(r.length[0]).epsilon(1e-12));
+  std::array<planners::TimedPath, 2> timed;
+  for (std::size_t k = 0; k < 2; ++k)
+    for (const core::Waypoint& w : paths[k]) timed[k].push_back({w.t, planners::Point2(w.q[0], w.q[1])});
+  CHECK(planners::minSeparation(timed[0], timed[1]) >= 0.04);
+  CHECK(oracle.drrtQueries() == 0);
 }
 
 TEST_CASE("picker oracle: paths bend around an obstacle", "[planners][picker_oracle]") {

@@ -91,6 +91,9 @@ class PickerOracle : public core::MotionOracle {
     /// kFast: before the dRRT* fallback, try detours (one arm's shortest path keeping
     /// clear of the other arm's start, goal or both; see detour()).
     bool detours = true;
+    /// A detour longer than (1 + detour_slack) times the larger shortest-path length is
+    /// compared with dRRT* (when drrt_fallback), and the cheaper motion is kept.
+    double detour_slack = 0.01;
     DrrtOptions drrt;               ///< per query (time limit 3 s by default)
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
