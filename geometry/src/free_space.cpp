@@ -4,6 +4,7 @@
 #include "duet/geometry/clearance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -209,6 +210,134 @@ DiscPath FreeSpace::shortestPath(const Point2& start, const Point2& goal) const 
   }
   std::vector<Point2> reversed{goal};
   for (std::size_t v = parent[g]; v != s; v = parent[v]) reversed.push_back(vertices_[v].p);
+  reversed.push_back(start);
+  out.waypoints.assign(reversed.rbegin(), reversed.rend());
+  out.status = PathStatus::kFound;
+  out.length = dist[g];
+  return out;
+}
+
+DiscPath FreeSpace::shortestPathAvoiding(const Point2& start, const Point2& goal,
+                                         const std::vector<Point2>& centres, double keep_out) const {
+  checkFinite(start, "start");
+  checkFinite(goal, "goal");
+  DiscPath out;
+  if (!isFree(start)) {
+    out.status = PathStatus::kStartInCollision;
+    return out;
+  }
+  if (!isFree(goal)) {
+    out.status = PathStatus::kGoalInCollision;
+    return out;
+  }
+  const auto clearOf = [&](const Point2& p) {
+    for (const Point2& c : centres)
+      if ((p - c).norm() < keep_out) return false;
+    return true;
+  };
+  const auto segmentClear = [&](const Point2& a, const Point2& b) {
+    for (const Point2& c : centres)
+      if (pointSegmentDistance(c, a, b) < keep_out) return false;
+    return true;
+  };
+  if (!clearOf(start) || !clearOf(goal)) return out;  // kNoPath
+  if (start == goal) {
+    out.status = PathStatus::kFound;
+    out.waypoints = {start};
+    return out;
+  }
+  if (segmentClear(start, goal) && isSegmentFree(start, goal)) {
+    out.status = PathStatus::kFound;
+    out.waypoints = {start, goal};
+    out.length = (goal - start).norm();
+    return out;
+  }
+  // Nodes: the graph vertices clear of the keep-out discs, the free corners of the
+  // keep-out polygons, then start and goal.
+  constexpr int kSides = 16;
+  const double corner_radius = keep_out * (1.0 + 1e-9) / std::cos(std::numbers::pi / kSides);
+  std::vector<Vertex> nodes;
+  std::vector<std::size_t> base;  // graph vertex index of node i, or npos for a corner
+  const std::size_t npos = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> node_of(vertices_.size(), npos);
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    if (!clearOf(vertices_[i].p)) continue;
+    node_of[i] = nodes.size();
+    nodes.push_back(vertices_[i]);
+    base.push_back(i);
+  }
+  const std::size_t n_base = nodes.size();
+  for (const Point2& c : centres) {
+    std::array<Point2, kSides> ring;
+    for (int k = 0; k < kSides; ++k) {
+      const double theta = 2.0 * std::numbers::pi * k / kSides;
+      ring[static_cast<std::size_t>(k)] = c + corner_radius * Point2(std::cos(theta), std::sin(theta));
+    }
+    for (int k = 0; k < kSides; ++k) {
+      const Point2& p = ring[static_cast<std::size_t>(k)];
+      if (!clearOf(p) || !isFree(p)) continue;
+      // Boundary neighbours so that tangentAt applies (the polygon is convex).
+      nodes.push_back(Vertex{p, ring[static_cast<std::size_t>((k + kSides - 1) % kSides)],
+                             ring[static_cast<std::size_t>((k + 1) % kSides)]});
+      base.push_back(npos);
+    }
+  }
+  const std::size_t n = nodes.size();
+  std::vector<std::vector<std::pair<std::size_t, double>>> adj(n + 2);
+  const auto link = [&](std::size_t i, std::size_t j, double w) {
+    adj[i].emplace_back(j, w);
+    adj[j].emplace_back(i, w);
+  };
+  // Graph edges that stay clear of the keep-out discs.
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    if (node_of[i] == npos) continue;
+    for (const auto& [j, w] : adjacency_[i]) {
+      if (j < i || node_of[j] == npos) continue;
+      if (segmentClear(vertices_[i].p, vertices_[j].p)) link(node_of[i], node_of[j], w);
+    }
+  }
+  // Edges at the corners (bitangent rule at both ends, then the exact tests).
+  for (std::size_t i = n_base; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j >= n_base && j <= i) continue;
+      const Point2& a = nodes[i].p;
+      const Point2& b = nodes[j].p;
+      if (!tangentAt(nodes[i], b) || !tangentAt(nodes[j], a)) continue;
+      if (!segmentClear(a, b) || !isSegmentFree(a, b)) continue;
+      link(i, j, (b - a).norm());
+    }
+  }
+  const std::size_t s = n;
+  const std::size_t g = n + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const std::size_t e : {s, g}) {
+      const Point2& q = e == s ? start : goal;
+      if (segmentClear(q, nodes[i].p) && isSegmentFree(q, nodes[i].p)) link(e, i, (nodes[i].p - q).norm());
+    }
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(n + 2, inf);
+  std::vector<std::size_t> parent(n + 2, n + 2);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  dist[s] = 0.0;
+  heap.emplace(0.0, s);
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[u]) continue;
+    if (u == g) break;
+    for (const auto& [v, w] : adj[u]) {
+      if (d + w < dist[v]) {
+        dist[v] = d + w;
+        parent[v] = u;
+        heap.emplace(dist[v], v);
+      }
+    }
+  }
+  if (dist[g] == inf) return out;  // kNoPath
+  std::vector<Point2> reversed{goal};
+  for (std::size_t v = parent[g]; v != s; v = parent[v]) reversed.push_back(nodes[v].p);
   reversed.push_back(start);
   out.waypoints.assign(reversed.rbegin(), reversed.rend());
   out.status = PathStatus::kFound;

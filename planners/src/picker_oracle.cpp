@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,7 +47,12 @@ PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
     : core::MotionOracle(problem),
       options_(options),
       planner_(scene::obstaclePolygons(problem), options.free_space),
-      coordinator_(options.coordination) {
+      coordinator_(options.coordination),
+      detour_coordinator_([&] {
+        CoordinationOptions o = options.coordination;
+        o.refinements = 0;  // detours are a heuristic: no finer second search
+        return o;
+      }()) {
   if (problem.domain != core::Domain::kPicker) {
     throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") +
                            std::string(duet::toString(problem.domain)) + "'");
@@ -317,34 +321,6 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
   return {core::MotionStatus::kPlanned, {m.paths[0].length, m.paths[1].length}};
 }
 
-const geometry::FreeSpace* PickerOracle::avoidingSpace(int arm, const std::vector<Point2>& centres) {
-  std::vector<double> key{static_cast<double>(arm)};
-  for (const Point2& c : centres) key.insert(key.end(), {c.x(), c.y()});
-  auto it = avoiding_.find(key);
-  if (it != avoiding_.end()) return it->second.get();
-  // The other arm's disc at each centre, as a regular 16-gon circumscribed about it.
-  const double r_other = problem().arms[static_cast<std::size_t>(1 - arm)].radius;
-  constexpr int kSides = 16;
-  const double big = (r_other + 1e-9) / std::cos(std::numbers::pi / kSides);
-  std::vector<geometry::Polygon> obstacles = planner_.obstacles();
-  for (const Point2& c : centres) {
-    geometry::Polygon disc;
-    for (int i = 0; i < kSides; ++i) {
-      const double theta = 2.0 * std::numbers::pi * i / kSides;
-      disc.emplace_back(c.x() + big * std::cos(theta), c.y() + big * std::sin(theta));
-    }
-    obstacles.push_back(std::move(disc));
-  }
-  std::unique_ptr<geometry::FreeSpace> space;
-  try {
-    space = std::make_unique<geometry::FreeSpace>(
-        obstacles, problem().arms[static_cast<std::size_t>(arm)].radius, options_.free_space);
-  } catch (const geometry::GeometryError&) {
-    space.reset();  // a degenerate union: no detour through this space
-  }
-  return avoiding_.emplace(std::move(key), std::move(space)).first->second.get();
-}
-
 std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const Endpoints& to,
                                                    const DiscPairMotion& direct) {
   const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
@@ -354,27 +330,33 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
     return std::make_pair(std::max(m.paths[0].length, m.paths[1].length),
                           m.paths[0].length + m.paths[1].length);
   };
-  for (std::size_t a = 0; a < 2; ++a) {
+  // No motion is shorter than the direct shortest paths: a detour reaching their max is
+  // optimal and ends the search. The arm with the shorter path (more slack under the
+  // max) detours first.
+  const double bound = std::max(direct.paths[0].length, direct.paths[1].length);
+  const std::size_t first = direct.paths[0].length <= direct.paths[1].length ? 0 : 1;
+  for (const std::size_t a : {first, 1 - first}) {
     const std::size_t b = 1 - a;
     const Point2 pa = planar(*from[a]), qa = planar(*to[a]);
     const Point2 pb = planar(*from[b]), qb = planar(*to[b]);
-    const std::array<std::vector<Point2>, 3> avoid{std::vector<Point2>{pb}, std::vector<Point2>{qb},
+    const std::array<std::vector<Point2>, 3> avoid{std::vector<Point2>{qb}, std::vector<Point2>{pb},
                                                    std::vector<Point2>{pb, qb}};
     for (std::size_t v = 0; v < avoid.size(); ++v) {
-      if (v == 2 && pb == qb) continue;
+      if (best && key(*best).first <= bound) return best;
+      if (v == 1 && pb == qb) break;
       if (termination().stop()) {
         DiscPairMotion stopped;
         stopped.status = DiscPairStatus::kStopped;
         return stopped;
       }
-      const geometry::FreeSpace* space = avoidingSpace(static_cast<int>(a), avoid[v]);
-      if (space == nullptr) continue;
       DiscPairMotion m;
       m.paths[b] = direct.paths[b];
-      m.paths[a] = space->shortestPath(pa, qa);
+      // Kept out a little beyond r_0 + r_1: the coordination keeps a separation margin.
+      m.paths[a] = free_spaces_[a]->shortestPathAvoiding(pa, qa, avoid[v], radii[0] + radii[1] + 1e-8);
       if (m.paths[a].status != geometry::PathStatus::kFound) continue;
       if (best && !(key(m) < key(*best))) continue;
-      m.coordination = coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+      m.coordination =
+          detour_coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
       if (m.coordination.status != CoordinationStatus::kFound) {
         if (m.coordination.reason == NoScheduleReason::kStopped) {
           m.status = DiscPairStatus::kStopped;

@@ -245,6 +245,29 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
   std::vector<std::uint8_t> parent(n0 * n1, 0);  // 1: from (i-1, j), 2: from (i, j-1), 3: from (i-1, j-1)
   auto node = [&](std::size_t i, std::size_t j) { return Eigen::Vector2d(g0[i], g1[j]); };
   if (!diagram.isFree(node(0, 0))) return {};
+  // Every breakpoint is a grid line, so a move between neighbouring nodes lies in one
+  // cell of the diagram: per grid line, the segment an arm stays in (at the line) and
+  // moves in (from the previous line), as CoordinationDiagram::isSegmentFree picks them.
+  const std::array<const std::vector<double>*, 2> lines{&g0, &g1};
+  std::array<std::vector<std::size_t>, 2> stay, move;
+  for (int a = 0; a < 2; ++a) {
+    const std::vector<double>& g = *lines[static_cast<std::size_t>(a)];
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      stay[a].push_back(diagram.segmentAt(a, g[k]));
+      move[a].push_back(k == 0 ? stay[a][0] : diagram.segmentAt(a, 0.5 * (g[k - 1] + g[k])));
+    }
+  }
+  const std::vector<double>& off0 = diagram.breakpoints(0);
+  const std::vector<double>& off1 = diagram.breakpoints(1);
+  // The move into node (i, j) from (i - d0, j - d1) is free (exact conic minimum).
+  const auto moveFree = [&](std::size_t i, std::size_t j, std::size_t d0, std::size_t d1) {
+    const std::size_t si = d0 != 0 ? move[0][i] : stay[0][i];
+    const std::size_t sj = d1 != 0 ? move[1][j] : stay[1][j];
+    if (diagram.cellFree(si, sj)) return true;
+    const double oa = off0[si], ob = off1[sj];
+    return diagram.conic(si, sj).minOnSegment(g0[i - d0] - oa, g1[j - d1] - ob, g0[i] - oa, g1[j] - ob) >=
+           0.0;
+  };
   dist[0] = 0.0;
   for (std::size_t i = 0; i < n0; ++i) {
     if (term.stop()) return {};  // the caller tells this from "blocked" by term.stop()
@@ -258,7 +281,7 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
         if (base == inf) return;
         const Eigen::Vector2d there = node(pi, pj);
         const double cost = base + linf(there, here);
-        if (cost < best && diagram.isSegmentFree(there, here)) {
+        if (cost < best && moveFree(i, j, i - pi, j - pj)) {
           best = cost;
           from = tag;
         }

@@ -254,3 +254,32 @@ TEST_CASE("radius zero: paths go around obstacles, never through or along them",
   CHECK(path.length > 2.0 * std::sqrt(0.5) + 1.0);
   CHECK(space.shortestPath({-0.5, 0.0}, {1, 0}).status == PathStatus::kStartInCollision);  // on the boundary
 }
+
+TEST_CASE("keep-out discs: the path goes round them, between the exact optima", "[geometry]") {
+  // Round a disc of radius R about the origin from (-1, 0) to (1, 0): two tangents and an arc.
+  const auto around = [](double R) {
+    return 2.0 * std::sqrt(1.0 - R * R) + R * (std::numbers::pi - 2.0 * std::acos(R));
+  };
+  const double R = 0.2;
+  const FreeSpace open({}, 0.0);
+  const DiscPath p = open.shortestPathAvoiding({-1, 0}, {1, 0}, {{0, 0}}, R);
+  checkValidPath(open, p, {-1, 0}, {1, 0});
+  for (std::size_t i = 0; i + 1 < p.waypoints.size(); ++i)
+    CHECK(pointSegmentDistance({0, 0}, p.waypoints[i], p.waypoints[i + 1]) >= R);
+  CHECK(p.length >= around(R) - 1e-9);
+  CHECK(p.length <= around(R / std::cos(std::numbers::pi / 16)) + 1e-9);
+  // Without keep-out discs (or when they are out of the way) it is the plain shortest path.
+  CHECK(open.shortestPathAvoiding({-1, 0}, {1, 0}, {{0, 5}}, R).waypoints.size() == 2);
+  // A start or goal inside a keep-out disc: no path.
+  CHECK(open.shortestPathAvoiding({-1, 0}, {1, 0}, {{0.9, 0}}, R).status == PathStatus::kNoPath);
+
+  // With an obstacle: a square below the line and a keep-out disc on it; every segment
+  // keeps the disc's clearance from the square and R from the centre.
+  const double r = 0.05;
+  const FreeSpace space({box(-0.3, -0.6, 0.3, -0.1)}, r);
+  const DiscPath q = space.shortestPathAvoiding({-1, 0}, {1, 0}, {{0, 0.05}}, R);
+  checkValidPath(space, q, {-1, 0}, {1, 0});
+  for (std::size_t i = 0; i + 1 < q.waypoints.size(); ++i)
+    CHECK(pointSegmentDistance({0, 0.05}, q.waypoints[i], q.waypoints[i + 1]) >= R);
+  CHECK(q.length > space.shortestPath({-1, 0}, {1, 0}).length);
+}

@@ -118,6 +118,17 @@ class FreeSpace {
   /// Throws GeometryError on non-finite coordinates.
   DiscPath shortestPath(const Point2& start, const Point2& goal) const;
 
+  /// Shortest path as above that also keeps the disc centre at distance >= `keep_out`
+  /// from each of `centres` (e.g. where another disc stands). Each keep-out disc is
+  /// replaced by its circumscribed regular 16-gon (circumradius
+  /// keep_out (1 + 1e-9) / cos(pi/16)), whose free corners join the visibility graph;
+  /// every segment of the result is checked exactly: clearance as isSegmentFree and
+  /// point-segment distance >= keep_out to every centre. kNoPath when none is found
+  /// (also when the start or goal is within keep_out of a centre).
+  /// Complexity: O((V + 16 C) (16 C + 2) E + V^2) for C centres, no new union.
+  DiscPath shortestPathAvoiding(const Point2& start, const Point2& goal, const std::vector<Point2>& centres,
+                                double keep_out) const;
+
   std::size_t graphVertexCount() const { return vertices_.size(); }
   std::size_t graphEdgeCount() const;
 

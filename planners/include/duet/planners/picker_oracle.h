@@ -148,12 +148,10 @@ class PickerOracle : public core::MotionOracle {
   std::optional<core::OperationLengths> straightMotion(const Endpoints& from, const Endpoints& to) const;
   /// The timed paths of a straightMotion (each arm at full speed, then resting).
   core::OperationPaths straightPaths(const Endpoints& from, const Endpoints& to) const;
-  /// The free space of arm `arm` among the obstacles plus the other arm's disc at each
-  /// of `centres` (cached; nullptr when it cannot be built).
-  const geometry::FreeSpace* avoidingSpace(int arm, const std::vector<Point2>& centres);
   /// When the two shortest paths of `direct` admit no schedule: for each arm a, its
-  /// shortest path avoiding the other arm's start, its goal, or both (the other arm on
-  /// its shortest path), coordinated; the found motion with the least (max, sum) of
+  /// shortest path keeping r_0 + r_1 away from the other arm's goal, its start, or both
+  /// (geometry::FreeSpace::shortestPathAvoiding; the other arm on its shortest path),
+  /// coordinated; the found motion with the least (max, sum) of
   /// the two lengths, or nullopt. A motion with status kStopped when stopped.
   std::optional<DiscPairMotion> detour(const Endpoints& from, const Endpoints& to,
                                        const DiscPairMotion& direct);
@@ -168,8 +166,8 @@ class PickerOracle : public core::MotionOracle {
   geometry::DiscPathPlanner planner_;
   std::array<const geometry::FreeSpace*, 2> free_spaces_{};  ///< of each arm's radius
   TwoDiscCoordinator coordinator_;
+  TwoDiscCoordinator detour_coordinator_;  ///< the same without grid refinement
   std::map<std::tuple<int, double, double, double, double>, geometry::DiscPath> arm_paths_;
-  std::map<std::vector<double>, std::unique_ptr<geometry::FreeSpace>> avoiding_;
   std::map<Key, core::OperationPaths> paths_;  ///< planned queries only
   std::string last_failure_;
   // dRRT*: spaces, roadmaps (built on first use) and the planner over them.
