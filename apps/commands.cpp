@@ -33,6 +33,10 @@ void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& set
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--planner-seed", settings.seed,
                  "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
+  sub.add_option("--threads", settings.threads,
+                 "Worker threads for the eager methods' motion queries (0: the machine's hardware threads; "
+                 "results do not depend on it)")
+      ->check(CLI::NonNegativeNumber);
   sub.add_option("--tour", tour, std::string(tourHelp()))
       ->capture_default_str()
       ->check(CLI::IsMember(duet::enumNameList<core::TourMethod>()));

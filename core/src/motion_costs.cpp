@@ -12,6 +12,18 @@ bool MotionCosts::possible(const Transfer& t) const {
   return true;
 }
 
+void MotionCosts::prefetch(const std::vector<Transfer>& transfers,
+                           const std::vector<std::pair<Transfer, Transfer>>& transits) {
+  if (mode_ != CostMode::kPlanned) return;
+  std::vector<Transfer> ts;
+  for (const Transfer& t : transfers)
+    if (possible(t) && (blocks_ == nullptr || !blocks_->blocked(t))) ts.push_back(t);
+  std::vector<std::pair<Transfer, Transfer>> ms;
+  for (const auto& m : transits)
+    if (blocks_ == nullptr || !blocks_->blocked(m.first, m.second)) ms.push_back(m);
+  oracle_.prefetch(ts, ms);
+}
+
 double MotionCosts::transfer(const Transfer& t) {
   const double c = transferValue(t);
   if (observer_) observer_();

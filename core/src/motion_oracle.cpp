@@ -1,9 +1,14 @@
 #include "duet/core/motion_oracle.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <unordered_set>
 
 #include "duet/core/errors.h"
 
@@ -34,7 +39,8 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 
 }  // namespace
 
-MotionOracle::MotionOracle(const Problem& problem) : problem_(problem) {
+MotionOracle::MotionOracle(const Problem& problem)
+    : problem_(problem), threads_(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
   if (problem.arms.size() != static_cast<std::size_t>(kNumArms)) {
     throw ModelError("MotionOracle: the problem must have exactly 2 arms, it has " +
                      std::to_string(problem.arms.size()));
@@ -68,6 +74,14 @@ MotionResult MotionOracle::transfer(const Transfer& t) {
     throw ModelError("MotionOracle::transfer: a transfer with both arms idle is not a motion query");
   const std::uint64_t k = key(t);
   if (auto it = transfers_.find(k); it != transfers_.end()) return it->second;
+  if (auto it = pending_transfers_.find(k); it != pending_transfers_.end()) {
+    const MotionResult r = it->second;
+    pending_transfers_.erase(it);
+    ++stats_.transfer_queries;
+    if (!r.planned()) ++stats_.failed_queries;
+    transfers_.emplace(k, r);
+    return r;
+  }
   if (termination_.stop()) {
     ++stats_.stopped_queries;
     return {MotionStatus::kStopped, {0.0, 0.0}};
@@ -90,9 +104,16 @@ MotionResult MotionOracle::transit(const Transfer& from, const Transfer& to) {
   validate(to, "transit");
   if (from == kHome && to == kHome)
     throw ModelError("MotionOracle::transit: home -> home is not a motion query");
-  const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
-  const std::uint64_t k = key(from) * stride + key(to);
+  const std::uint64_t k = transitKey(from, to);
   if (auto it = transits_.find(k); it != transits_.end()) return it->second;
+  if (auto it = pending_transits_.find(k); it != pending_transits_.end()) {
+    const MotionResult r = it->second;
+    pending_transits_.erase(it);
+    ++stats_.transit_queries;
+    if (!r.planned()) ++stats_.failed_queries;
+    transits_.emplace(k, r);
+    return r;
+  }
   if (termination_.stop()) {
     ++stats_.stopped_queries;
     return {MotionStatus::kStopped, {0.0, 0.0}};
@@ -110,6 +131,84 @@ MotionResult MotionOracle::transit(const Transfer& from, const Transfer& to) {
   return r;
 }
 
+std::uint64_t MotionOracle::transitKey(const Transfer& from, const Transfer& to) const {
+  const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
+  return key(from) * stride + key(to);
+}
+
+void MotionOracle::setThreads(int threads) {
+  if (threads < 1)
+    throw ModelError("MotionOracle::setThreads: threads must be >= 1, got " + std::to_string(threads));
+  threads_ = threads;
+}
+
+void MotionOracle::prefetch(const std::vector<Transfer>& transfers,
+                            const std::vector<std::pair<Transfer, Transfer>>& transits) {
+  if (threads_ <= 1 || !concurrentQueries() || termination_.stop()) return;
+  // The distinct queries not known yet, in the given order: transfers, then transits.
+  struct Job {
+    bool transit;
+    Transfer from, to;
+    std::uint64_t key;
+    MotionResult result;
+  };
+  std::vector<Job> jobs;
+  std::unordered_set<std::uint64_t> seen_transfer, seen_transit;
+  for (const Transfer& t : transfers) {
+    validate(t, "prefetch");
+    if (t == kHome) continue;
+    const std::uint64_t k = key(t);
+    if (transfers_.count(k) || pending_transfers_.count(k) || !seen_transfer.insert(k).second) continue;
+    jobs.push_back({false, t, t, k, {}});
+  }
+  for (const auto& [from, to] : transits) {
+    validate(from, "prefetch");
+    validate(to, "prefetch");
+    if (from == kHome && to == kHome) continue;
+    const std::uint64_t k = transitKey(from, to);
+    if (transits_.count(k) || pending_transits_.count(k) || !seen_transit.insert(k).second) continue;
+    jobs.push_back({true, from, to, k, {}});
+  }
+  if (jobs.empty()) return;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto work = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size() || failed.load()) return;
+      Job& job = jobs[i];
+      if (termination_.stop()) {
+        job.result.status = MotionStatus::kStopped;
+        continue;
+      }
+      try {
+        job.result = job.transit ? computeTransit(job.from, job.to) : computeTransfer(job.from);
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed.store(true);
+        return;
+      }
+    }
+  };
+  const auto t0 = Clock::now();
+  {
+    const std::size_t n = std::min(jobs.size(), static_cast<std::size_t>(threads_));
+    std::vector<std::jthread> pool;
+    pool.reserve(n - 1);
+    for (std::size_t w = 1; w < n; ++w) pool.emplace_back(work);
+    work();
+  }  // joined
+  stats_.planning_time_s += secondsSince(t0);
+  if (error) std::rethrow_exception(error);
+  for (Job& job : jobs) {
+    if (job.result.stopped()) continue;
+    (job.transit ? pending_transits_ : pending_transfers_).emplace(job.key, job.result);
+  }
+}
+
 const MotionResult* MotionOracle::cachedTransfer(const Transfer& t) const {
   validate(t, "cachedTransfer");
   auto it = transfers_.find(key(t));
@@ -119,8 +218,7 @@ const MotionResult* MotionOracle::cachedTransfer(const Transfer& t) const {
 const MotionResult* MotionOracle::cachedTransit(const Transfer& from, const Transfer& to) const {
   validate(from, "cachedTransit");
   validate(to, "cachedTransit");
-  const std::uint64_t stride = key(Transfer{{problem_.numObjects() - 1, problem_.numObjects() - 1}}) + 1;
-  auto it = transits_.find(key(from) * stride + key(to));
+  auto it = transits_.find(transitKey(from, to));
   return it == transits_.end() ? nullptr : &it->second;
 }
 

@@ -84,6 +84,7 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Te
 Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet::Termination& term) {
   for (int attempt = 0;; ++attempt) {
     if (term.stop()) return stoppedCandidate(term, "TOM");
+    if (attempt == 0) costs.prefetch(possibleTransfers(costs.problem(), space), {});
     const TransferMatching match = matchTransfers(costs, space, temporary_);
     if (!match.found) {
       return noCandidate(
@@ -99,6 +100,11 @@ Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet:
     const auto vertex = [&](int a) -> const Transfer& {
       return a == 0 ? kHome : match.transfers[static_cast<std::size_t>(a - 1)];
     };
+    std::vector<std::pair<Transfer, Transfer>> moves;
+    for (int a = 0; a <= m; ++a)
+      for (int b = 0; b <= m; ++b)
+        if (a != b) moves.emplace_back(vertex(a), vertex(b));
+    costs.prefetch({}, moves);
     milp::tsp::CostMatrix c(m + 1);
     for (int a = 0; a <= m; ++a) {
       for (int b = 0; b <= m; ++b) {
@@ -153,7 +159,9 @@ class ExhaustiveSearch {
  public:
   ExhaustiveSearch(MotionCosts& costs, PlanSpace space, const duet::Termination& term)
       : costs_(costs), space_(space), term_(term), n_(costs.problem().numObjects()) {
-    for (const Transfer& t : possibleTransfers(costs.problem(), space)) {
+    const std::vector<Transfer> possible = possibleTransfers(costs.problem(), space);
+    costs.prefetch(possible, {});
+    for (const Transfer& t : possible) {
       const double c = costs.transfer(t);
       if (!std::isfinite(c)) continue;
       transfers_.push_back(t);
@@ -170,6 +178,19 @@ class ExhaustiveSearch {
     value_.assign(states, std::nan(""));
     choice_.assign(states, -1);
     transit_.assign(static_cast<std::size_t>(t_ + 1) * static_cast<std::size_t>(t_ + 1), std::nan(""));
+    // The transits the search may ask: from home, to home, and between transfers of
+    // disjoint objects (planned in parallel; the search still asks for each itself).
+    std::vector<std::pair<Transfer, Transfer>> moves;
+    for (int a = 0; a <= t_; ++a) {
+      for (int b = 0; b <= t_; ++b) {
+        if (a == b || (a < t_ && b < t_ &&
+                       (mask_[static_cast<std::size_t>(a)] & mask_[static_cast<std::size_t>(b)]) != 0))
+          continue;
+        if (a == t_ && b == t_) continue;
+        moves.emplace_back(vertex(a), vertex(b));
+      }
+    }
+    costs.prefetch({}, moves);
   }
 
   Candidate run() {

@@ -140,11 +140,28 @@ void applySettings(Options& options, const PlannerSettings& s) {
 
 }  // namespace
 
+namespace {
+std::unique_ptr<core::MotionOracle> makeOracleUnthreaded(const core::Problem& problem,
+                                                         std::string_view planner_name,
+                                                         const PlannerSettings& settings);
+}  // namespace
+
 std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner_name,
                                                const PlannerSettings& settings) {
   if (settings.roadmap_vertices < 0 || std::isnan(settings.query_time_s) || settings.query_time_s < 0) {
     throw core::InputError("planner settings", "", "roadmap vertices and query time must be >= 0");
   }
+  if (settings.threads < 0) throw core::InputError("planner settings", "", "threads must be >= 0");
+  std::unique_ptr<core::MotionOracle> oracle = makeOracleUnthreaded(problem, planner_name, settings);
+  if (settings.threads > 0) oracle->setThreads(settings.threads);
+  return oracle;
+}
+
+namespace {
+
+std::unique_ptr<core::MotionOracle> makeOracleUnthreaded(const core::Problem& problem,
+                                                         std::string_view planner_name,
+                                                         const PlannerSettings& settings) {
   const std::string planner = effectivePlanner(problem, planner_name);
   try {
     if (problem.domain == core::Domain::kKuka) {
@@ -166,5 +183,7 @@ std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std
     throw core::InputError("planner", "", e.what(), std::string(planner_name));
   }
 }
+
+}  // namespace
 
 }  // namespace duet

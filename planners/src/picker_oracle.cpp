@@ -81,19 +81,22 @@ PickerOracle::Key PickerOracle::transitKey(const core::Transfer& from, const cor
 
 const geometry::DiscPath& PickerOracle::armPath(int arm, const core::Pose& from, const core::Pose& to) {
   const auto key = std::make_tuple(arm, from.x, from.y, to.x, to.y);
-  auto it = arm_paths_.find(key);
-  if (it == arm_paths_.end()) {
-    it =
-        arm_paths_
-            .emplace(key, free_spaces_[static_cast<std::size_t>(arm)]->shortestPath(planar(from), planar(to)))
-            .first;
+  {
+    const std::lock_guard lock(cache_mutex_);
+    if (const auto it = arm_paths_.find(key); it != arm_paths_.end()) return it->second;
   }
-  return it->second;
+  // Computed outside the lock (FreeSpace queries are const and thread-safe); a path
+  // computed twice by two threads is the same path. Map references stay valid.
+  geometry::DiscPath path =
+      free_spaces_[static_cast<std::size_t>(arm)]->shortestPath(planar(from), planar(to));
+  const std::lock_guard lock(cache_mutex_);
+  return arm_paths_.emplace(key, std::move(path)).first->second;
 }
 
 core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpoints& to) {
   core::OperationLengths out{0.0, 0.0};
   if (options_.planner == Options::Planner::kDrrt) {
+    const std::lock_guard lock(drrt_mutex_);
     if (!ensureRoadmaps(termination())) {
       // Stopped while building the roadmaps: the Euclidean lower bound.
       for (int a = 0; a < core::kNumArms; ++a) {
@@ -189,6 +192,7 @@ bool PickerOracle::ensureRoadmaps(const duet::Termination& term) {
 }
 
 const Roadmap& PickerOracle::roadmap(int arm) {
+  const std::lock_guard lock(drrt_mutex_);
   ensureRoadmaps(duet::Termination());
   return *roadmaps_[static_cast<std::size_t>(arm)];
 }
@@ -202,6 +206,7 @@ int PickerOracle::vertexOf(int arm, const core::Pose& p) const {
 
 core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from, const Endpoints& to,
                                           bool transfer, const std::string& what) {
+  const std::lock_guard lock(drrt_mutex_);  // roadmaps, tables and counters are shared
   if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   const std::array<int, 2> start{vertexOf(0, *from[0]), vertexOf(1, *from[1])};
   const std::array<int, 2> goal{vertexOf(0, *to[0]), vertexOf(1, *to[1])};
@@ -212,14 +217,17 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
   }
   last_drrt_ = drrt_->plan(start, goal, opt, termination());
   const DrrtResult& r = last_drrt_;
+  last_drrt_status_ = r.status;
   if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
   ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
-    last_failure_ = what + ": drrt " + std::string(duet::toString(r.status));
+    setFailure(what + ": drrt " + std::string(duet::toString(r.status)));
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;
-  paths_[key] = timedPaths(*roadmaps_[0], *roadmaps_[1], r.path, options_.coordination.max_speed);
+  auto timed = timedPaths(*roadmaps_[0], *roadmaps_[1], r.path, options_.coordination.max_speed);
+  const std::lock_guard cache(cache_mutex_);
+  paths_[key] = std::move(timed);
   return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
 }
 
@@ -304,20 +312,24 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
     }
   }
   if (m.status != DiscPairStatus::kFound) {
-    last_failure_ = what + ": " + describe(m);
+    const std::string fast_failure = what + ": " + describe(m);
+    setFailure(fast_failure);
     // Discs that overlap at the start or the goal admit no motion at all: not retried.
     const NoScheduleReason why = m.coordination.reason;
     const bool endpoints_clash =
         why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose;
     if (m.status == DiscPairStatus::kNoSchedule && !endpoints_clash && options_.drrt_fallback) {
-      const std::string fast_failure = last_failure_;
       const core::MotionResult r = planDrrt(key, from, to, transfer, what);
-      if (!r.planned() && !r.stopped()) last_failure_ = fast_failure + "; " + last_failure_;
+      if (!r.planned() && !r.stopped()) {
+        setFailure(fast_failure + "; " + what + ": drrt " + std::string(duet::toString(last_drrt_status_)));
+      }
       return r;
     }
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
-  paths_[key] = {toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};
+  core::OperationPaths timed{toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};
+  const std::lock_guard lock(cache_mutex_);
+  paths_[key] = std::move(timed);
   return {core::MotionStatus::kPlanned, {m.paths[0].length, m.paths[1].length}};
 }
 
@@ -371,9 +383,17 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
   return best;
 }
 
+void PickerOracle::setFailure(std::string why) {
+  const std::lock_guard lock(cache_mutex_);
+  last_failure_ = std::move(why);
+}
+
 core::OperationPaths PickerOracle::pathsOf(const Key& key, const Endpoints& from, const Endpoints& to) const {
-  const auto it = paths_.find(key);
-  if (it != paths_.end()) return it->second;
+  {
+    const std::lock_guard lock(cache_mutex_);
+    const auto it = paths_.find(key);
+    if (it != paths_.end()) return it->second;
+  }
   // Motions answered by the straight fast path keep no paths: they are recomputed.
   if (options_.planner == Options::Planner::kFast && straightMotion(from, to)) return straightPaths(from, to);
   throw core::ModelError("PickerOracle: paths of a motion that was not planned");

@@ -10,6 +10,7 @@ add_executable(planners_tests
   kuka_oracle_test.cpp
   planner_termination_test.cpp
   smoothing_test.cpp
+  parallel_queries_test.cpp
 )
 target_link_libraries(planners_tests PRIVATE duet_planners duet_scene duet_check Catch2::Catch2WithMain)
 target_compile_definitions(planners_tests PRIVATE DUET_DATA_DIR="${DUET_DATA_DIR}" DUET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -81,6 +81,12 @@ class MotionCosts {
   /// cost(M(from -> to)), or kNoMotion. `from` / `to` may be kHome (not both).
   double transit(const Transfer& from, const Transfer& to);
 
+  /// In kPlanned mode, lets the oracle plan these queries in parallel before they are
+  /// asked (MotionOracle::prefetch; impossible and blocked ones are left out). Costs and
+  /// query counts are unchanged. Does nothing in kEstimated mode.
+  void prefetch(const std::vector<Transfer>& transfers,
+                const std::vector<std::pair<Transfer, Transfer>>& transits);
+
   /// Called after every transfer() / transit() (whether it asked the planner, the cache,
   /// the estimate or nothing); the rearrangement driver uses it to report progress.
   /// It must be cheap: it runs once per cost a method reads. Empty: nothing is called.

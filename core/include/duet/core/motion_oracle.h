@@ -40,6 +40,10 @@
 // path equals the length reported by the query (within round-off). Implementations
 // keep what they need to reproduce a path (the straight-line oracle recomputes it).
 //
+// Parallel evaluation (prefetch): eager methods hand the oracle the independent queries
+// they are about to ask; an oracle whose concurrentQueries() is true plans them on a
+// pool of threads, and the results wait, uncounted, until they are asked for.
+//
 // Implementing an oracle: derive from MotionOracle and override the protected
 // compute* hooks; the public methods add caching, counting and timing. The oracle
 // keeps a reference to the Problem, which must outlive it. Not thread-safe.
@@ -48,6 +52,7 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "duet/base/termination.h"
@@ -132,6 +137,24 @@ class MotionOracle {
 
   const OracleStats& stats() const { return stats_; }
 
+  /// Parallel evaluation. Plans, on up to threads() worker threads, every transfer and
+  /// transit of the lists that is not cached yet (duplicates, kHome and home -> home
+  /// skipped), and keeps the results aside: nothing is counted until transfer() or
+  /// transit() asks for a query, which then takes the kept result as if it had planned
+  /// it at that moment (stats() and every result are the same as without prefetch,
+  /// whatever the thread count, for oracles whose queries do not depend on their order).
+  /// Runs only when threads() > 1 and concurrentQueries(); each worker polls
+  /// termination() before every query (stopped queries are not kept). The first
+  /// exception of a worker is rethrown here after all workers joined.
+  void prefetch(const std::vector<Transfer>& transfers,
+                const std::vector<std::pair<Transfer, Transfer>>& transits);
+  /// Worker threads of prefetch (>= 1; default: std::thread::hardware_concurrency()).
+  void setThreads(int threads);
+  int threads() const { return threads_; }
+  /// True when the compute* hooks may run concurrently (the oracle guards its caches).
+  /// Default false: prefetch does nothing.
+  virtual bool concurrentQueries() const { return false; }
+
   /// The termination condition of the queries from now on (the rearrangement driver
   /// sets the one of its solve and restores the previous one at the end). While it
   /// says stop, transfer() and transit() answer MotionStatus::kStopped without calling
@@ -160,6 +183,11 @@ class MotionOracle {
   const Problem& problem_;
   std::unordered_map<std::uint64_t, MotionResult> transfers_;
   std::unordered_map<std::uint64_t, MotionResult> transits_;
+  // Prefetched results not asked for yet (planned or failed; never stopped).
+  std::unordered_map<std::uint64_t, MotionResult> pending_transfers_;
+  std::unordered_map<std::uint64_t, MotionResult> pending_transits_;
+  std::uint64_t transitKey(const Transfer& from, const Transfer& to) const;
+  int threads_ = 1;
   OracleStats stats_;
   duet::Termination termination_{};
 };

@@ -78,6 +78,9 @@ struct PlannerSettings {
   int roadmap_vertices = 0;  ///< PRM* vertices per arm (default 1000 for kuka; see the oracles)
   double query_time_s = 0;   ///< dRRT* wall time per motion query, seconds (default 3, the paper's)
   std::uint64_t seed = 0;    ///< roadmap seed (arm k samples with seed + k)
+  /// Worker threads of the oracle's parallel evaluation (core::MotionOracle::prefetch);
+  /// 0: the machine's hardware threads. Results do not depend on it.
+  int threads = 0;
 };
 std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner,
                                                const PlannerSettings& settings = {});

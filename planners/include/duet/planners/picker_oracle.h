@@ -56,6 +56,10 @@
 // share time stamps per composite edge (drrt.h, timedPaths) at max_speed. A failed
 // dRRT* query (no path within the time limit) is a failed motion.
 //
+// Threads. The hooks may run concurrently (MotionOracle::prefetch; see
+// concurrentQueries()); results do not depend on the order of the queries, except that
+// dRRT* runs to a wall-time limit.
+//
 // Termination. Every query polls the oracle's termination() (core/motion_oracle.h): the
 // coordination grid search, the roadmap construction (a cut construction keeps nothing)
 // and dRRT* (whose 3 s budget becomes termination().within(3 s)). A query it cuts short
@@ -73,6 +77,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -122,6 +127,12 @@ class PickerOracle : public core::MotionOracle {
   /// The roadmap of arm k (built on first call).
   const Roadmap& roadmap(int arm);
 
+  /// The compute hooks may run on several threads (MotionOracle::prefetch): the caches
+  /// are guarded, the straight test, shortest paths, detours and coordination run
+  /// concurrently, dRRT* queries (shared roadmaps) one at a time. lastFailure() is then
+  /// the failure of whichever query failed last.
+  bool concurrentQueries() const override { return true; }
+
  protected:
   core::MotionResult computeTransfer(const core::Transfer& t) override;
   core::MotionResult computeTransit(const core::Transfer& from, const core::Transfer& to) override;
@@ -169,7 +180,11 @@ class PickerOracle : public core::MotionOracle {
   TwoDiscCoordinator detour_coordinator_;  ///< the same without grid refinement
   std::map<std::tuple<int, double, double, double, double>, geometry::DiscPath> arm_paths_;
   std::map<Key, core::OperationPaths> paths_;  ///< planned queries only
+  void setFailure(std::string why);
   std::string last_failure_;
+  mutable std::mutex cache_mutex_;   ///< arm_paths_, paths_, last_failure_
+  std::recursive_mutex drrt_mutex_;  ///< roadmaps, dRRT* planner, counters
+  DrrtStatus last_drrt_status_ = DrrtStatus::kNotFound;
   // dRRT*: spaces, roadmaps (built on first use) and the planner over them.
   std::array<std::unique_ptr<PickerArmSpace>, 2> arm_spaces_;
   std::unique_ptr<PickerPairSpace> pair_space_;
