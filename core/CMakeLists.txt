@@ -32,3 +32,6 @@ duet_target_warnings(duet_core)
 # (its header duet/core/matching.h is C++17-clean).
 set_source_files_properties(src/matching.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_link_libraries(duet_core PRIVATE LEMON::lemon)
+# MotionOracle::prefetch runs queries on std::jthread workers.
+find_package(Threads REQUIRED)
+target_link_libraries(duet_core PUBLIC Threads::Threads)
