@@ -13,9 +13,24 @@
 //   length_k = L_k = |shortest path of disc k from p_k to q_k|,
 //   cost     = Eq. 4 of the two lengths (core::operationCost); waiting is free.
 //
+// Fast paths (exact, same results). A motion whose two straight segments are free
+// (FreeSpace::isSegmentFree, the shortest-path query's own first test) and whose two
+// straight full-speed motions stay >= r_0 + r_1 apart (closed-form closest approach)
+// is answered without a visibility graph or coordination: the segments are the shortest
+// paths and the schedule has the least duration. Its paths are recomputed when asked.
+// Along shortest paths the coordination first tries the least-duration diagram curves
+// (two_disc_coordination.h).
+//
+// Detours (Options::detours). When the two shortest paths admit no schedule, each arm in
+// turn takes its shortest path keeping r_0 + r_1 away from the other arm's goal, start or
+// both (FreeSpace::shortestPathAvoiding), the other arm on its shortest path; the
+// cheapest that coordinates is the motion (its lengths may exceed L_k). A detour longer
+// than (1 + detour_slack) max(L_0, L_1) is compared with dRRT* (when drrt_fallback), and
+// dRRT* runs as before when no detour coordinates.
+//
 // Estimates. estimate_k = L_k as well: the same shortest-path lengths, without the
-// coordination. Since the planned lengths ARE these lengths, the estimate never
-// exceeds the planned result (admissible, and exact whenever the motion plans).
+// coordination. The planned lengths are these lengths or longer (detours, dRRT*), so the
+// estimate never exceeds the planned result (admissible).
 // When an arm has no shortest path (an endpoint in collision or unreachable) the
 // estimate falls back to the Euclidean distance |q_k - p_k| (a lower bound on any
 // path). Shortest paths are cached per (arm, start, goal), so an estimate costs one
