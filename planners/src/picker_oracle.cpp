@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "duet/core/errors.h"
+#include "duet/geometry/closest_approach.h"
 #include "duet/geometry/polygon.h"
 #include "duet/scene/obstacles.h"
 
@@ -46,7 +47,12 @@ PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
     : core::MotionOracle(problem),
       options_(options),
       planner_(scene::obstaclePolygons(problem), options.free_space),
-      coordinator_(options.coordination) {
+      coordinator_(options.coordination),
+      detour_coordinator_([&] {
+        CoordinationOptions o = options.coordination;
+        o.refinements = 0;  // detours are a heuristic: no finer second search
+        return o;
+      }()) {
   if (problem.domain != core::Domain::kPicker) {
     throw core::ModelError(std::string("PickerOracle: domain must be picker, got '") +
                            std::string(duet::toString(problem.domain)) + "'");
@@ -57,7 +63,8 @@ PickerOracle::PickerOracle(const core::Problem& problem, const Options& options)
   // Build both free spaces now so that bad obstacles are reported here, not mid-solve.
   for (int a = 0; a < core::kNumArms; ++a) {
     try {
-      planner_.freeSpace(problem.arms[static_cast<std::size_t>(a)].radius);
+      free_spaces_[static_cast<std::size_t>(a)] =
+          &planner_.freeSpace(problem.arms[static_cast<std::size_t>(a)].radius);
     } catch (const geometry::GeometryError& e) {
       throw core::ModelError(std::string("PickerOracle: arms[") + std::to_string(a) + "]: " + e.what());
     }
@@ -74,17 +81,22 @@ PickerOracle::Key PickerOracle::transitKey(const core::Transfer& from, const cor
 
 const geometry::DiscPath& PickerOracle::armPath(int arm, const core::Pose& from, const core::Pose& to) {
   const auto key = std::make_tuple(arm, from.x, from.y, to.x, to.y);
-  auto it = arm_paths_.find(key);
-  if (it == arm_paths_.end()) {
-    const double r = problem().arms[static_cast<std::size_t>(arm)].radius;
-    it = arm_paths_.emplace(key, planner_.shortestPath(r, planar(from), planar(to))).first;
+  {
+    const std::lock_guard lock(cache_mutex_);
+    if (const auto it = arm_paths_.find(key); it != arm_paths_.end()) return it->second;
   }
-  return it->second;
+  // Computed outside the lock (FreeSpace queries are const and thread-safe); a path
+  // computed twice by two threads is the same path. Map references stay valid.
+  geometry::DiscPath path =
+      free_spaces_[static_cast<std::size_t>(arm)]->shortestPath(planar(from), planar(to));
+  const std::lock_guard lock(cache_mutex_);
+  return arm_paths_.emplace(key, std::move(path)).first->second;
 }
 
 core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpoints& to) {
   core::OperationLengths out{0.0, 0.0};
   if (options_.planner == Options::Planner::kDrrt) {
+    const std::lock_guard lock(drrt_mutex_);
     if (!ensureRoadmaps(termination())) {
       // Stopped while building the roadmaps: the Euclidean lower bound.
       for (int a = 0; a < core::kNumArms; ++a) {
@@ -180,6 +192,7 @@ bool PickerOracle::ensureRoadmaps(const duet::Termination& term) {
 }
 
 const Roadmap& PickerOracle::roadmap(int arm) {
+  const std::lock_guard lock(drrt_mutex_);
   ensureRoadmaps(duet::Termination());
   return *roadmaps_[static_cast<std::size_t>(arm)];
 }
@@ -193,6 +206,7 @@ int PickerOracle::vertexOf(int arm, const core::Pose& p) const {
 
 core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from, const Endpoints& to,
                                           bool transfer, const std::string& what) {
+  const std::lock_guard lock(drrt_mutex_);  // roadmaps, tables and counters are shared
   if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
   const std::array<int, 2> start{vertexOf(0, *from[0]), vertexOf(1, *from[1])};
   const std::array<int, 2> goal{vertexOf(0, *to[0]), vertexOf(1, *to[1])};
@@ -203,48 +217,186 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
   }
   last_drrt_ = drrt_->plan(start, goal, opt, termination());
   const DrrtResult& r = last_drrt_;
+  last_drrt_status_ = r.status;
   if (r.stopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};  // undecided: not counted
   ++drrt_queries_;
   if (r.status != DrrtStatus::kFound) {
-    last_failure_ = what + ": drrt " + std::string(duet::toString(r.status));
+    setFailure(what + ": drrt " + std::string(duet::toString(r.status)));
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;
-  paths_[key] = timedPaths(*roadmaps_[0], *roadmaps_[1], r.path, options_.coordination.max_speed);
+  auto timed = timedPaths(*roadmaps_[0], *roadmaps_[1], r.path, options_.coordination.max_speed);
+  const std::lock_guard cache(cache_mutex_);
+  paths_[key] = std::move(timed);
   return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
+}
+
+std::optional<core::OperationLengths> PickerOracle::straightMotion(const Endpoints& from,
+                                                                   const Endpoints& to) const {
+  core::OperationLengths lengths{0.0, 0.0};
+  std::array<geometry::LinearMotion, 2> motion;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Point2 p = planar(*from[k]);
+    const Point2 q = planar(*to[k]);
+    const geometry::FreeSpace& space = *free_spaces_[k];
+    if (p == q ? !space.isFree(p) : !space.isSegmentFree(p, q)) return std::nullopt;
+    lengths[k] = (q - p).norm();
+    motion[k] = {p, q, 0.0, lengths[k] / options_.coordination.max_speed};
+  }
+  const double reach = problem().arms[0].radius + problem().arms[1].radius;
+  if (reach > 0.0) {
+    // Both arms start together at full speed; the one that arrives first rests there.
+    const std::size_t early = motion[0].t1 <= motion[1].t1 ? 0 : 1;
+    const std::size_t late = 1 - early;
+    const double t_mid = motion[early].t1;
+    const geometry::LinearMotion first{motion[late].from, motion[late].at(t_mid), 0.0, t_mid};
+    if (geometry::closestApproach(motion[early], first).distance < reach) return std::nullopt;
+    if (motion[late].t1 > t_mid) {
+      const geometry::LinearMotion rest{motion[early].to, motion[early].to, t_mid, motion[late].t1};
+      const geometry::LinearMotion second{first.to, motion[late].to, t_mid, motion[late].t1};
+      if (geometry::closestApproach(rest, second).distance < reach) return std::nullopt;
+    }
+  }
+  return lengths;
+}
+
+core::OperationPaths PickerOracle::straightPaths(const Endpoints& from, const Endpoints& to) const {
+  core::OperationPaths out;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Point2 p = planar(*from[k]);
+    const Point2 q = planar(*to[k]);
+    out[k].push_back({0.0, {p.x(), p.y()}});
+    if (p != q) out[k].push_back({(q - p).norm() / options_.coordination.max_speed, {q.x(), q.y()}});
+  }
+  return out;
 }
 
 core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, const Endpoints& to,
                                       const std::string& what) {
   const bool transfer = key[2] == kNotATransit;
   if (options_.planner == Options::Planner::kDrrt) return planDrrt(key, from, to, transfer, what);
-  const std::array<Point2, 2> starts{planar(*from[0]), planar(*from[1])};
-  const std::array<Point2, 2> goals{planar(*to[0]), planar(*to[1])};
+  // Fast path (exact): both straight segments clear of the obstacles and the two
+  // full-speed straight motions never closer than r_0 + r_1. The straight segment is
+  // then each arm's shortest path and the schedule has the least possible duration.
+  if (const auto straight = straightMotion(from, to)) return {core::MotionStatus::kPlanned, *straight};
+  // Otherwise planDiscPairMotion's steps, with the shortest paths from the cache.
   const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
-  const DiscPairMotion m = planDiscPairMotion(planner_, starts, goals, radii, coordinator_, termination());
+  DiscPairMotion m;
+  m.status = DiscPairStatus::kFound;
+  for (std::size_t k = 0; k < 2 && m.status == DiscPairStatus::kFound; ++k) {
+    if (termination().stop()) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+    m.paths[k] = armPath(static_cast<int>(k), *from[k], *to[k]);
+    if (m.paths[k].status != geometry::PathStatus::kFound) m.status = DiscPairStatus::kNoPath;
+  }
+  if (m.status == DiscPairStatus::kFound) {
+    m.coordination = coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+    m.status = m.coordination.status == CoordinationStatus::kFound   ? DiscPairStatus::kFound
+               : m.coordination.reason == NoScheduleReason::kStopped ? DiscPairStatus::kStopped
+                                                                     : DiscPairStatus::kNoSchedule;
+  }
   if (m.status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+  if (m.status == DiscPairStatus::kNoSchedule && options_.detours) {
+    // The two shortest paths cannot be coordinated: try paths on which one arm keeps
+    // clear of where the other starts or ends (detour()), the cheapest that coordinates.
+    if (auto d = detour(from, to, m)) {
+      if (d->status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+      const double bound = std::max(m.paths[0].length, m.paths[1].length);
+      const double cost = std::max(d->paths[0].length, d->paths[1].length);
+      m = std::move(*d);
+      if (cost > (1.0 + options_.detour_slack) * bound && options_.drrt_fallback) {
+        // A long detour: dRRT* may find a cheaper way (one arm waiting in a pocket).
+        const core::MotionResult r = planDrrt(key, from, to, transfer, what);
+        if (r.stopped()) return r;
+        if (r.planned() && std::max(r.length[0], r.length[1]) < cost) return r;
+      }
+    }
+  }
   if (m.status != DiscPairStatus::kFound) {
-    last_failure_ = what + ": " + describe(m);
+    const std::string fast_failure = what + ": " + describe(m);
+    setFailure(fast_failure);
     // Discs that overlap at the start or the goal admit no motion at all: not retried.
     const NoScheduleReason why = m.coordination.reason;
     const bool endpoints_clash =
         why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose;
     if (m.status == DiscPairStatus::kNoSchedule && !endpoints_clash && options_.drrt_fallback) {
-      const std::string fast_failure = last_failure_;
       const core::MotionResult r = planDrrt(key, from, to, transfer, what);
-      if (!r.planned() && !r.stopped()) last_failure_ = fast_failure + "; " + last_failure_;
+      if (!r.planned() && !r.stopped()) {
+        setFailure(fast_failure + "; " + what + ": drrt " + std::string(duet::toString(last_drrt_status_)));
+      }
       return r;
     }
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
-  paths_[key] = {toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};
+  core::OperationPaths timed{toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};
+  const std::lock_guard lock(cache_mutex_);
+  paths_[key] = std::move(timed);
   return {core::MotionStatus::kPlanned, {m.paths[0].length, m.paths[1].length}};
 }
 
-core::OperationPaths PickerOracle::pathsOf(const Key& key) const {
-  const auto it = paths_.find(key);
-  if (it == paths_.end()) throw core::ModelError("PickerOracle: paths of a motion that was not planned");
-  return it->second;
+std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const Endpoints& to,
+                                                   const DiscPairMotion& direct) {
+  const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
+  if (radii[0] + radii[1] <= 0.0) return std::nullopt;
+  std::optional<DiscPairMotion> best;
+  auto key = [](const DiscPairMotion& m) {
+    return std::make_pair(std::max(m.paths[0].length, m.paths[1].length),
+                          m.paths[0].length + m.paths[1].length);
+  };
+  // No motion is shorter than the direct shortest paths: a detour reaching their max is
+  // optimal and ends the search. The arm with the shorter path (more slack under the
+  // max) detours first.
+  const double bound = std::max(direct.paths[0].length, direct.paths[1].length);
+  const std::size_t first = direct.paths[0].length <= direct.paths[1].length ? 0 : 1;
+  for (const std::size_t a : {first, 1 - first}) {
+    const std::size_t b = 1 - a;
+    const Point2 pa = planar(*from[a]), qa = planar(*to[a]);
+    const Point2 pb = planar(*from[b]), qb = planar(*to[b]);
+    const std::array<std::vector<Point2>, 3> avoid{std::vector<Point2>{qb}, std::vector<Point2>{pb},
+                                                   std::vector<Point2>{pb, qb}};
+    for (std::size_t v = 0; v < avoid.size(); ++v) {
+      if (best && key(*best).first <= bound) return best;
+      if (v == 1 && pb == qb) break;
+      if (termination().stop()) {
+        DiscPairMotion stopped;
+        stopped.status = DiscPairStatus::kStopped;
+        return stopped;
+      }
+      DiscPairMotion m;
+      m.paths[b] = direct.paths[b];
+      // Kept out a little beyond r_0 + r_1: the coordination keeps a separation margin.
+      m.paths[a] = free_spaces_[a]->shortestPathAvoiding(pa, qa, avoid[v], radii[0] + radii[1] + 1e-8);
+      if (m.paths[a].status != geometry::PathStatus::kFound) continue;
+      if (best && !(key(m) < key(*best))) continue;
+      m.coordination =
+          detour_coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+      if (m.coordination.status != CoordinationStatus::kFound) {
+        if (m.coordination.reason == NoScheduleReason::kStopped) {
+          m.status = DiscPairStatus::kStopped;
+          return m;
+        }
+        continue;
+      }
+      m.status = DiscPairStatus::kFound;
+      best = std::move(m);
+    }
+  }
+  return best;
+}
+
+void PickerOracle::setFailure(std::string why) {
+  const std::lock_guard lock(cache_mutex_);
+  last_failure_ = std::move(why);
+}
+
+core::OperationPaths PickerOracle::pathsOf(const Key& key, const Endpoints& from, const Endpoints& to) const {
+  {
+    const std::lock_guard lock(cache_mutex_);
+    const auto it = paths_.find(key);
+    if (it != paths_.end()) return it->second;
+  }
+  // Motions answered by the straight fast path keep no paths: they are recomputed.
+  if (options_.planner == Options::Planner::kFast && straightMotion(from, to)) return straightPaths(from, to);
+  throw core::ModelError("PickerOracle: paths of a motion that was not planned");
 }
 
 core::MotionResult PickerOracle::computeTransfer(const core::Transfer& t) {
@@ -274,11 +426,13 @@ core::OperationLengths PickerOracle::computeTransitEstimate(const core::Transfer
 }
 
 core::OperationPaths PickerOracle::computeTransferPaths(const core::Transfer& t) {
-  return pathsOf(transferKey(t));
+  return pathsOf(transferKey(t), {&standAt(t, 0, true), &standAt(t, 1, true)},
+                 {&standAt(t, 0, false), &standAt(t, 1, false)});
 }
 
 core::OperationPaths PickerOracle::computeTransitPaths(const core::Transfer& from, const core::Transfer& to) {
-  return pathsOf(transitKey(from, to));
+  return pathsOf(transitKey(from, to), {&standAt(from, 0, false), &standAt(from, 1, false)},
+                 {&standAt(to, 0, true), &standAt(to, 1, true)});
 }
 
 }  // namespace duet::planners

@@ -245,6 +245,29 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
   std::vector<std::uint8_t> parent(n0 * n1, 0);  // 1: from (i-1, j), 2: from (i, j-1), 3: from (i-1, j-1)
   auto node = [&](std::size_t i, std::size_t j) { return Eigen::Vector2d(g0[i], g1[j]); };
   if (!diagram.isFree(node(0, 0))) return {};
+  // Every breakpoint is a grid line, so a move between neighbouring nodes lies in one
+  // cell of the diagram: per grid line, the segment an arm stays in (at the line) and
+  // moves in (from the previous line), as CoordinationDiagram::isSegmentFree picks them.
+  const std::array<const std::vector<double>*, 2> lines{&g0, &g1};
+  std::array<std::vector<std::size_t>, 2> stay, move;
+  for (int a = 0; a < 2; ++a) {
+    const std::vector<double>& g = *lines[static_cast<std::size_t>(a)];
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      stay[a].push_back(diagram.segmentAt(a, g[k]));
+      move[a].push_back(k == 0 ? stay[a][0] : diagram.segmentAt(a, 0.5 * (g[k - 1] + g[k])));
+    }
+  }
+  const std::vector<double>& off0 = diagram.breakpoints(0);
+  const std::vector<double>& off1 = diagram.breakpoints(1);
+  // The move into node (i, j) from (i - d0, j - d1) is free (exact conic minimum).
+  const auto moveFree = [&](std::size_t i, std::size_t j, std::size_t d0, std::size_t d1) {
+    const std::size_t si = d0 != 0 ? move[0][i] : stay[0][i];
+    const std::size_t sj = d1 != 0 ? move[1][j] : stay[1][j];
+    if (diagram.cellFree(si, sj)) return true;
+    const double oa = off0[si], ob = off1[sj];
+    return diagram.conic(si, sj).minOnSegment(g0[i - d0] - oa, g1[j - d1] - ob, g0[i] - oa, g1[j] - ob) >=
+           0.0;
+  };
   dist[0] = 0.0;
   for (std::size_t i = 0; i < n0; ++i) {
     if (term.stop()) return {};  // the caller tells this from "blocked" by term.stop()
@@ -258,7 +281,7 @@ std::vector<Eigen::Vector2d> gridSearch(const CoordinationDiagram& diagram, cons
         if (base == inf) return;
         const Eigen::Vector2d there = node(pi, pj);
         const double cost = base + linf(there, here);
-        if (cost < best && diagram.isSegmentFree(there, here)) {
+        if (cost < best && moveFree(i, j, i - pi, j - pj)) {
           best = cost;
           from = tag;
         }
@@ -358,8 +381,89 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
   };
   while (nodes(h) > double(options_.max_grid_nodes)) h *= 1.25;
 
+  // Timed paths of a diagram route (split at breakpoints, full speed of the faster arm),
+  // verified by the exact closest approach; false when the verification fails.
+  const auto schedule = [&](const std::vector<Eigen::Vector2d>& route) -> bool {
+    result.diagram_path.clear();
+    for (TimedPath& p : result.paths) p.clear();
+    // Split at breakpoints so that both arms move linearly between consecutive vertices.
+    std::vector<Eigen::Vector2d> fine{route.front()};
+    for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+      const Eigen::Vector2d& from = route[k];
+      const Eigen::Vector2d& to = route[k + 1];
+      std::vector<double> cuts;
+      for (int a = 0; a < 2; ++a) {
+        if (to[a] <= from[a]) continue;
+        const std::vector<double>& off = diagram.breakpoints(a);
+        for (auto it = std::upper_bound(off.begin(), off.end(), from[a]); it != off.end() && *it < to[a];
+             ++it) {
+          cuts.push_back((*it - from[a]) / (to[a] - from[a]));
+        }
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (double c : cuts) fine.push_back(from + c * (to - from));
+      fine.push_back(to);
+    }
+
+    double t = 0.0;
+    for (std::size_t k = 0; k < fine.size(); ++k) {
+      if (k > 0) {
+        const double step = linf(fine[k - 1], fine[k]);
+        if (step <= 0.0) continue;  // both arms still: no new waypoint
+        t += step / options_.max_speed;
+      }
+      result.diagram_path.push_back(fine[k]);
+      for (int a = 0; a < 2; ++a) {
+        // An arm at the end of its path is exactly at its last point (no round-off drift
+        // of the arc-length parametrisation while it rests there).
+        const double s = fine[k][a];
+        const Point2 at = s <= 0.0                 ? paths[a].front()
+                          : s >= diagram.length(a) ? paths[a].back()
+                                                   : diagram.position(a, s);
+        result.paths[a].push_back(TimedPoint{t, at});
+      }
+    }
+    // Exact end points (no drift from the arc-length parametrisation).
+    for (int a = 0; a < 2; ++a) {
+      result.paths[a].front().p = paths[a].front();
+      result.paths[a].back().p = paths[a].back();
+    }
+    result.duration = t;
+    result.min_separation = minSeparation(result.paths[0], result.paths[1]);
+    if (result.min_separation < d) {
+      result.reason = NoScheduleReason::kVerificationFailed;
+      result.duration = 0.0;
+      return false;
+    }
+    result.status = CoordinationStatus::kFound;
+    result.reason = NoScheduleReason::kNone;
+    return true;
+  };
+
+  // Fast path: a diagram curve of L-infinity length max(L_0, L_1), the least any schedule
+  // can have, that is free by the exact conic test needs no grid. Tried: both arms at full
+  // speed (diagonal, then along the longer arm's axis), and both arriving together
+  // (the straight diagonal).
   std::vector<Eigen::Vector2d> route;
-  for (int attempt = 0; attempt <= options_.refinements; ++attempt) {
+  {
+    const double m = std::min(goal.x(), goal.y());
+    const Eigen::Vector2d corner(m, m);
+    const Eigen::Vector2d origin(0.0, 0.0);
+    if (diagram.isSegmentFree(origin, corner) && diagram.isSegmentFree(corner, goal)) {
+      route = {origin};
+      if (corner != origin && corner != goal) route.push_back(corner);
+      route.push_back(goal);
+    } else if (diagram.isSegmentFree(origin, goal)) {
+      route = {origin, goal};
+    }
+  }
+  const bool fast = !route.empty();
+  if (fast) {
+    if (schedule(route)) return result;
+    route.clear();  // e.g. separation exactly r_0 + r_1 lost to round-off: search the grid
+    result.status = CoordinationStatus::kNoSchedule;
+  }
+  for (int attempt = 0; route.empty() && attempt <= options_.refinements; ++attempt) {
     const std::vector<double> g0 = gridLines(diagram.breakpoints(0), goal.x(), h);
     const std::vector<double> g1 = gridLines(diagram.breakpoints(1), goal.y(), h);
     result.grid_nodes = g0.size() * g1.size();
@@ -375,7 +479,7 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     result.reason = NoScheduleReason::kBlocked;
     return result;
   }
-  if (options_.shortcut && route.size() > 2) {
+  if (options_.shortcut && !fast && route.size() > 2) {
     for (int pass = 0; pass < 3; ++pass) {
       const std::size_t before = route.size();
       route = shortcut(diagram, route, term);
@@ -387,49 +491,7 @@ CoordinationResult TwoDiscCoordinator::solve(const std::array<std::vector<Point2
     }
   }
 
-  // Split at breakpoints so that both arms move linearly between consecutive vertices.
-  std::vector<Eigen::Vector2d> fine{route.front()};
-  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
-    const Eigen::Vector2d& from = route[k];
-    const Eigen::Vector2d& to = route[k + 1];
-    std::vector<double> cuts;
-    for (int a = 0; a < 2; ++a) {
-      if (to[a] <= from[a]) continue;
-      const std::vector<double>& off = diagram.breakpoints(a);
-      for (auto it = std::upper_bound(off.begin(), off.end(), from[a]); it != off.end() && *it < to[a];
-           ++it) {
-        cuts.push_back((*it - from[a]) / (to[a] - from[a]));
-      }
-    }
-    std::sort(cuts.begin(), cuts.end());
-    for (double c : cuts) fine.push_back(from + c * (to - from));
-    fine.push_back(to);
-  }
-
-  double t = 0.0;
-  for (std::size_t k = 0; k < fine.size(); ++k) {
-    if (k > 0) {
-      const double step = linf(fine[k - 1], fine[k]);
-      if (step <= 0.0) continue;  // both arms still: no new waypoint
-      t += step / options_.max_speed;
-    }
-    result.diagram_path.push_back(fine[k]);
-    for (int a = 0; a < 2; ++a) result.paths[a].push_back(TimedPoint{t, diagram.position(a, fine[k][a])});
-  }
-  // Exact end points (no drift from the arc-length parametrisation).
-  for (int a = 0; a < 2; ++a) {
-    result.paths[a].front().p = paths[a].front();
-    result.paths[a].back().p = paths[a].back();
-  }
-  result.duration = t;
-  result.min_separation = minSeparation(result.paths[0], result.paths[1]);
-  if (result.min_separation < d) {
-    result.reason = NoScheduleReason::kVerificationFailed;
-    result.duration = 0.0;
-    return result;
-  }
-  result.status = CoordinationStatus::kFound;
-  result.reason = NoScheduleReason::kNone;
+  if (!schedule(route)) return result;
   return result;
 }
 

@@ -13,9 +13,24 @@
 //   length_k = L_k = |shortest path of disc k from p_k to q_k|,
 //   cost     = Eq. 4 of the two lengths (core::operationCost); waiting is free.
 //
+// Fast paths (exact, same results). A motion whose two straight segments are free
+// (FreeSpace::isSegmentFree, the shortest-path query's own first test) and whose two
+// straight full-speed motions stay >= r_0 + r_1 apart (closed-form closest approach)
+// is answered without a visibility graph or coordination: the segments are the shortest
+// paths and the schedule has the least duration. Its paths are recomputed when asked.
+// Along shortest paths the coordination first tries the least-duration diagram curves
+// (two_disc_coordination.h).
+//
+// Detours (Options::detours). When the two shortest paths admit no schedule, each arm in
+// turn takes its shortest path keeping r_0 + r_1 away from the other arm's goal, start or
+// both (FreeSpace::shortestPathAvoiding), the other arm on its shortest path; the
+// cheapest that coordinates is the motion (its lengths may exceed L_k). A detour longer
+// than (1 + detour_slack) max(L_0, L_1) is compared with dRRT* (when drrt_fallback), and
+// dRRT* runs as before when no detour coordinates.
+//
 // Estimates. estimate_k = L_k as well: the same shortest-path lengths, without the
-// coordination. Since the planned lengths ARE these lengths, the estimate never
-// exceeds the planned result (admissible, and exact whenever the motion plans).
+// coordination. The planned lengths are these lengths or longer (detours, dRRT*), so the
+// estimate never exceeds the planned result (admissible).
 // When an arm has no shortest path (an endpoint in collision or unreachable) the
 // estimate falls back to the Euclidean distance |q_k - p_k| (a lower bound on any
 // path). Shortest paths are cached per (arm, start, goal), so an estimate costs one
@@ -56,6 +71,10 @@
 // share time stamps per composite edge (drrt.h, timedPaths) at max_speed. A failed
 // dRRT* query (no path within the time limit) is a failed motion.
 //
+// Threads. The hooks may run concurrently (MotionOracle::prefetch; see
+// concurrentQueries()); results do not depend on the order of the queries, except that
+// dRRT* runs to a wall-time limit.
+//
 // Termination. Every query polls the oracle's termination() (core/motion_oracle.h): the
 // coordination grid search, the roadmap construction (a cut construction keeps nothing)
 // and dRRT* (whose 3 s budget becomes termination().within(3 s)). A query it cuts short
@@ -73,9 +92,11 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
+#include <vector>
 
 namespace duet::planners {
 
@@ -86,7 +107,13 @@ class PickerOracle : public core::MotionOracle {
     CoordinationOptions coordination;       ///< time coordination (speed, grid step, ...)
     enum class Planner { kFast, kDrrt };
     Planner planner = Planner::kFast;
-    bool drrt_fallback = true;      ///< kFast: dRRT* when the coordination fails
+    bool drrt_fallback = true;  ///< kFast: dRRT* when the coordination fails
+    /// kFast: before the dRRT* fallback, try detours (one arm's shortest path keeping
+    /// clear of the other arm's start, goal or both; see detour()).
+    bool detours = true;
+    /// A detour longer than (1 + detour_slack) times the larger shortest-path length is
+    /// compared with dRRT* (when drrt_fallback), and the cheaper motion is kept.
+    double detour_slack = 0.01;
     DrrtOptions drrt;               ///< per query (time limit 3 s by default)
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
@@ -115,6 +142,12 @@ class PickerOracle : public core::MotionOracle {
   /// The roadmap of arm k (built on first call).
   const Roadmap& roadmap(int arm);
 
+  /// The compute hooks may run on several threads (MotionOracle::prefetch): the caches
+  /// are guarded, the straight test, shortest paths, detours and coordination run
+  /// concurrently, dRRT* queries (shared roadmaps) one at a time. lastFailure() is then
+  /// the failure of whichever query failed last.
+  bool concurrentQueries() const override { return true; }
+
  protected:
   core::MotionResult computeTransfer(const core::Transfer& t) override;
   core::MotionResult computeTransit(const core::Transfer& from, const core::Transfer& to) override;
@@ -135,7 +168,19 @@ class PickerOracle : public core::MotionOracle {
   core::OperationLengths estimate(const Endpoints& from, const Endpoints& to);
   core::MotionResult plan(const Key& key, const Endpoints& from, const Endpoints& to,
                           const std::string& what);
-  core::OperationPaths pathsOf(const Key& key) const;
+  core::OperationPaths pathsOf(const Key& key, const Endpoints& from, const Endpoints& to) const;
+  /// The exact straight fast path: the lengths |q_k - p_k| when both straight segments
+  /// are free and the two full-speed straight motions keep r_0 + r_1 apart; else nullopt.
+  std::optional<core::OperationLengths> straightMotion(const Endpoints& from, const Endpoints& to) const;
+  /// The timed paths of a straightMotion (each arm at full speed, then resting).
+  core::OperationPaths straightPaths(const Endpoints& from, const Endpoints& to) const;
+  /// When the two shortest paths of `direct` admit no schedule: for each arm a, its
+  /// shortest path keeping r_0 + r_1 away from the other arm's goal, its start, or both
+  /// (geometry::FreeSpace::shortestPathAvoiding; the other arm on its shortest path),
+  /// coordinated; the found motion with the least (max, sum) of
+  /// the two lengths, or nullopt. A motion with status kStopped when stopped.
+  std::optional<DiscPairMotion> detour(const Endpoints& from, const Endpoints& to,
+                                       const DiscPairMotion& direct);
   /// Builds both roadmaps and the dRRT* planner on first use. False when `term` stopped
   /// the construction: then nothing is kept (the next call builds them again).
   bool ensureRoadmaps(const duet::Termination& term);
@@ -145,10 +190,16 @@ class PickerOracle : public core::MotionOracle {
 
   Options options_;
   geometry::DiscPathPlanner planner_;
+  std::array<const geometry::FreeSpace*, 2> free_spaces_{};  ///< of each arm's radius
   TwoDiscCoordinator coordinator_;
+  TwoDiscCoordinator detour_coordinator_;  ///< the same without grid refinement
   std::map<std::tuple<int, double, double, double, double>, geometry::DiscPath> arm_paths_;
   std::map<Key, core::OperationPaths> paths_;  ///< planned queries only
+  void setFailure(std::string why);
   std::string last_failure_;
+  mutable std::mutex cache_mutex_;   ///< arm_paths_, paths_, last_failure_
+  std::recursive_mutex drrt_mutex_;  ///< roadmaps, dRRT* planner, counters
+  DrrtStatus last_drrt_status_ = DrrtStatus::kNotFound;
   // dRRT*: spaces, roadmaps (built on first use) and the planner over them.
   std::array<std::unique_ptr<PickerArmSpace>, 2> arm_spaces_;
   std::unique_ptr<PickerPairSpace> pair_space_;
