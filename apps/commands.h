@@ -90,5 +90,6 @@ void addCompareCommand(CLI::App& app, Commands& commands);
 void addTspCommand(CLI::App& app, Commands& commands);
 void addRenderCommand(CLI::App& app, Commands& commands);
 void addSmoothCommand(CLI::App& app, Commands& commands);
+void addBenchCommand(CLI::App& app, Commands& commands);
 
 }  // namespace duet::app

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   duet::app::addTspCommand(app, commands);
   duet::app::addRenderCommand(app, commands);
   duet::app::addSmoothCommand(app, commands);
+  duet::app::addBenchCommand(app, commands);
 
   try {
     app.parse(argc, argv);

@@ -18,6 +18,7 @@ add_library(duet_core
   src/transfer_graph.cpp
   src/rearrangement.cpp
   src/rearrangement_milp.cpp
+  src/exhaustive_tree.cpp
 )
 # The generator's output must not depend on the compiler contracting a*b+c into FMA.
 set_source_files_properties(src/picker_generator.cpp src/kuka_generator.cpp src/random.cpp src/model.cpp

@@ -9,6 +9,7 @@ add_library(duet_facade
   src/io.cpp
   src/render.cpp
   src/smooth.cpp
+  src/bench.cpp
 )
 target_include_directories(duet_facade PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "duet/core/errors.h"
+#include "duet/core/exhaustive_tree.h"
 #include "duet/core/random.h"
 #include "duet/core/rearrangement_milp.h"
 
@@ -284,7 +285,10 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
     const bool r0 = p.reaches(0, i), r1 = p.reaches(1, i);
     (r0 && r1 ? both : (r0 ? only0 : only1)).push_back(i);
   }
-  for (int draw = 0; draw < options_.max_draws; ++draw) {
+  const int draws = costs.mode() == CostMode::kEstimated
+                        ? std::max(options_.max_draws, options_.lazy_max_draws)
+                        : options_.max_draws;
+  for (int draw = 0; draw < draws; ++draw) {
     if (term.stop()) return stoppedCandidate(term, "random split");
     std::vector<int> arm0 = only0, arm1 = only1, shared = both;
     shuffle(shared);
@@ -316,7 +320,9 @@ Candidate RandomSplitMethod::propose(MotionCosts& costs, PlanSpace space, const 
     const double cost = planCostUnder(costs, plan);
     if (std::isfinite(cost)) return solvedCandidate(std::move(plan), cost, false);
   }
-  return noCandidate(SolveStatus::kNoPlan, "none of " + std::to_string(options_.max_draws) +
+  if (draws == 1)
+    return noCandidate(SolveStatus::kNoPlan, "the random split uses an impossible or failed motion");
+  return noCandidate(SolveStatus::kNoPlan, "none of " + std::to_string(draws) +
                                                " random splits avoids the impossible and failed motions");
 }
 
@@ -368,6 +374,11 @@ std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::ui
   if (name == "exhaustive") return std::make_unique<ExhaustiveMethod>();
   if (name == "milp") return std::make_unique<MilpMethod>();
   if (name == "random") return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = seed});
+  if (name == "exhaustive-tree") return std::make_unique<ExhaustiveTreeMethod>();
+  if (name == "random-redraw") {
+    return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{
+        .seed = seed, .max_draws = 100, .lazy_max_draws = 100, .name = "random-redraw"});
+  }
   if (name == "single") return std::make_unique<SingleArmMethod>(SingleArmMethod::Options{.tour = tour});
   return nullptr;
 }

@@ -11,7 +11,7 @@
 namespace duet {
 namespace {
 
-constexpr std::array<MethodInfo, 5> kMethods{{
+constexpr std::array<MethodInfo, 7> kMethods{{
     {.name = "tom",
      .summary = "Tour Over Matching: minimum-cost transfers by matching, then the best tour over them",
      .exact = false,
@@ -23,9 +23,15 @@ constexpr std::array<MethodInfo, 5> kMethods{{
      .summary = "exact search over every plan of the space, up to 14 objects",
      .exact = true},
     {.name = "random",
-     .summary = "a random split of the objects between the arms, in random order",
+     .summary = "one random split of the objects between the arms, in random order (drawn once)",
      .uses_seed = true},
     {.name = "single", .summary = "one arm does everything: the single-arm optimum", .uses_tour = true},
+    {.name = "exhaustive-tree",
+     .summary = "the paper's search tree (Fig. 3) expanded branch by branch with plan reuse; exact, O(n!)",
+     .exact = true},
+    {.name = "random-redraw",
+     .summary = "the random split, redrawn up to 100 times until it avoids the impossible and failed motions",
+     .uses_seed = true},
 }};
 
 constexpr std::array<PlannerInfo, 5> kPlanners{{

@@ -160,7 +160,8 @@ TEST_CASE("facade compare stops at a cancel: the rest are not run", "[duet][comp
 
 TEST_CASE("registry: names, domains, and every name documented", "[duet][registry]") {
   const std::vector<std::string> methods = duet::methodNames();
-  CHECK(methods == std::vector<std::string>{"tom", "milp", "exhaustive", "random", "single"});
+  CHECK(methods == std::vector<std::string>{"tom", "milp", "exhaustive", "random", "single",
+                                            "exhaustive-tree", "random-redraw"});
   const std::vector<std::string> planners = duet::plannerNames();
   CHECK(planners == std::vector<std::string>{"auto", "fast", "fast-only", "drrt", "straight"});
   for (const std::string& m : methods) {

@@ -20,6 +20,7 @@
 
 #include "duet/base/error.h"
 #include "duet/base/termination.h"
+#include "duet/facade/bench.h"
 #include "duet/facade/io.h"
 #include "duet/facade/registry.h"
 #include "duet/facade/render.h"

@@ -28,9 +28,15 @@
 //               exactly Eq. 6 queries, nP2 + nP2 (n-2)P2 + 2 nP2. O(2^n T^2) time,
 //               O(2^n T) memory for T possible transfers.
 //   random      random split (Section VIII): each object to a random arm that reaches
-//               it (a balanced split in the paired space), pairs and order at random.
-//               Redraws (up to max_draws) a candidate that uses an impossible / failed
-//               motion.
+//               it (a balanced split in the paired space), pairs and order at random,
+//               drawn once per proposal as in the paper (max_draws = 1): eagerly the
+//               one draw is the answer or a failure. Under lazy evaluation a draw that
+//               uses a motion already known to fail is drawn again (lazy_max_draws),
+//               since planning it would only repeat the cached failure.
+//   random-redraw  the same split, redrawn up to max_draws = 100 times in either
+//               evaluation until a candidate avoids every impossible / failed motion.
+//   exhaustive-tree  the paper's search tree of Fig. 3 expanded branch by branch with
+//               plan reuse (exhaustive_tree.h): exact, O(n!) combinatorial work.
 //   single      the single-arm optimum (paper's [1]): one arm does everything, an ATSP
 //               over S and the objects with c(u, v) = cost(M(u -> v)) + cost(T(v)); the
 //               better of the arms that reach every object, else kInfeasible. Its plans
@@ -137,11 +143,15 @@ class RandomSplitMethod : public RearrangementMethod {
  public:
   struct Options {
     std::uint64_t seed = 1;  ///< generator seed (random.h, identical on every machine)
-    int max_draws = 100;     ///< candidates drawn per proposal before giving up
+    int max_draws = 1;       ///< candidates drawn per proposal before giving up
+    /// Under estimated costs (lazy evaluation): draws per proposal at least, so that a
+    /// draw over a motion known to fail is replaced by another (no planner query spent).
+    int lazy_max_draws = 1000;
+    std::string name = "random";  ///< name() (random-redraw for the redrawing variant)
   };
   RandomSplitMethod() : RandomSplitMethod(Options{}) {}
   explicit RandomSplitMethod(const Options& options);
-  std::string name() const override { return "random"; }
+  std::string name() const override { return options_.name; }
   Candidate propose(MotionCosts& costs, PlanSpace space, const duet::Termination& term) override;
 
  private:
@@ -164,8 +174,8 @@ class SingleArmMethod : public RearrangementMethod {
   Options options_;
 };
 
-/// The method named `name` ("tom", "milp", "exhaustive", "random", "single"), or
-/// nullptr. "milp" is MilpMethod (rearrangement_milp.h).
+/// The method named `name` ("tom", "milp", "exhaustive", "exhaustive-tree", "random",
+/// "random-redraw", "single"), or nullptr. "milp" is MilpMethod (rearrangement_milp.h).
 /// `seed` feeds the random split; `tour` configures the tour stage of TOM and of the
 /// single-arm baseline (its start node is set by the method).
 std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed,
