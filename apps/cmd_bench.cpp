@@ -242,7 +242,8 @@ void addBenchCommand(CLI::App& app, Commands& commands) {
   run->add_option("--planner", ro->planner,
                   "Motion planner (default drrt, as in the paper; " + plannerHelp() + ")");
   run->add_option("--space", ro->space, "Plan space: paired (default, the paper's) or general");
-  run->add_option("--shard", ro->shard, "Run part i of k of the grid (runs j with j mod k = i - 1)")
+  run->add_option("--shard", ro->shard,
+                  "Run part i of k of the grid: the (n, seed, method) groups g with g mod k = i - 1")
       ->capture_default_str();
   run->add_option("--out", ro->out, "Output directory")->required();
   run->add_flag("--quiet", ro->quiet, "No progress on stderr");

@@ -453,10 +453,19 @@ std::vector<BenchRun> benchGrid(const BenchOptions& o) {
 
 std::vector<BenchRun> benchShard(const BenchOptions& o) {
   const std::vector<BenchRun> grid = benchGrid(o);
+  // Group index: (domain, n, seed, method) in grid order; the evaluations of one group
+  // stay together on one shard (so that shards mix slow single-shot and fast lazy runs).
   std::vector<BenchRun> part;
+  std::size_t group = 0;
   for (std::size_t j = 0; j < grid.size(); ++j) {
-    if (static_cast<int>(j % static_cast<std::size_t>(o.shard_count)) + 1 == o.shard_index)
+    if (j > 0) {
+      const BenchRun& a = grid[j - 1];
+      const BenchRun& b = grid[j];
+      if (a.domain != b.domain || a.n != b.n || a.seed != b.seed || a.method != b.method) ++group;
+    }
+    if (static_cast<int>(group % static_cast<std::size_t>(o.shard_count)) + 1 == o.shard_index) {
       part.push_back(grid[j]);
+    }
   }
   return part;
 }

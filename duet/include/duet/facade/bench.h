@@ -20,8 +20,9 @@
 // duet::solve (the plan checker runs on every returned plan).
 // The runs are ordered n, then s, then method, then evaluation (Fig. 9: domain first).
 //
-// Shards. Run j (0-based, in grid order) belongs to shard (j mod k) + 1 of k: the same
-// options give the same partition on every machine.
+// Shards. The runs of one (domain, n, seed, method) form a group (its evaluations); group
+// g (0-based, in grid order) belongs to shard (g mod k) + 1 of k: the same options give
+// the same partition on every machine.
 //
 // Rows. A row is appended to the CSV and flushed when its run ends, so a killed run loses
 // at most the run in progress. On start the file is read back: a last line without its
