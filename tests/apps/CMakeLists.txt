@@ -43,3 +43,12 @@ if(DUET_PYTHON3)
     COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_render.py $<TARGET_FILE:duet> ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(apps:render:svg-html PROPERTIES LABELS "apps")
 endif()
+
+# duet bench: shard union = unsharded run, kill -9 and resume, checker verdicts and
+# optimality across methods, plots written (tests/apps/bench_cli_test.py).
+if(DUET_PYTHON3)
+  add_test(NAME apps:bench:cli
+    COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.py $<TARGET_FILE:duet>
+            ${PROJECT_SOURCE_DIR}/bench/plot_bench.py)
+  set_tests_properties(apps:bench:cli PROPERTIES LABELS "apps")
+endif()

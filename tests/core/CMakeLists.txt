@@ -23,6 +23,7 @@ catch_discover_tests(core_tests EXTRA_ARGS -w NoTests TEST_PREFIX "core:" PROPER
 add_executable(rearrangement_tests
   rearrangement_test.cpp
   rearrangement_milp_test.cpp
+  exhaustive_tree_test.cpp
 )
 target_link_libraries(rearrangement_tests PRIVATE duet_core duet_check Catch2::Catch2WithMain)
 duet_target_warnings(rearrangement_tests)
