@@ -343,8 +343,7 @@ std::vector<int> figureObjectCounts(int figure, bool quick) {
     case 5:
       return quick ? std::vector<int>{2, 4, 8, 16, 32, 64} : std::vector<int>{2, 4, 8, 16, 32, 64, 128, 256};
     case 7:
-      return quick ? std::vector<int>{2, 4, 6, 8}
-                   : std::vector<int>{2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24};
+      return quick ? std::vector<int>{2, 4, 6} : std::vector<int>{2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24};
     case 9:
       return quick ? std::vector<int>{2, 4} : std::vector<int>{2, 4, 6, 8, 10, 12};
     default:
@@ -363,28 +362,24 @@ BenchOptions quickDefaults(int figure) {
   o.figure = figure;
   o.quick = true;
   o.n = figureObjectCounts(figure, true);
-  o.query_time_s = 0.5;
+  // dRRT* keeps the paper's 3 s per query: with less, on a loaded machine, simple
+  // motions fail for want of time and the figure shows the planner's budget instead.
+  o.query_time_s = 3.0;
+  o.time_limit_s = 20.0;
   o.smooth_time_limit_s = 10.0;
   switch (figure) {
     case 5:
       o.instances = 50;
       break;
     case 7:
-      o.instances = 3;
-      o.time_limit_s = 10.0;
-      break;
-    case 8:
       o.instances = 2;
-      o.time_limit_s = 10.0;
       break;
     case 9:
-      o.instances = 2;
-      o.time_limit_s = 10.0;
-      o.methods = {"tom", "exhaustive", "single"};
+      o.instances = 1;
+      o.methods = {"tom", "exhaustive", "random", "single"};
       break;
     default:
       o.instances = 2;
-      o.time_limit_s = 10.0;
       break;
   }
   return o;
