@@ -13,6 +13,7 @@
 //   facade/solve.h     solve / compare: requests, reports, progress
 //   facade/io.h        read / write problem and solution files, check, generators
 //   facade/render.h    SVG and HTML pictures of picker plans
+//   facade/bench.h     `duet bench`: the paper's evaluation as a grid of runs, CSV rows, shards
 // The termination condition (duet::Termination, interruptFlag, installInterruptHandler)
 // is duet/base/termination.h; bad input throws duet::InputError (duet/base/error.h) or a
 // subclass (core::InputError names the file, the field and the value).
