@@ -55,3 +55,12 @@ if(DUET_PYTHON3)
             /usr/bin/chromium)
   set_tests_properties(apps:render:kuka-browser PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# duet bench: shard union = unsharded run, kill -9 and resume, checker verdicts and
+# optimality across methods, plots written (tests/apps/bench_cli_test.py).
+if(DUET_PYTHON3)
+  add_test(NAME apps:bench:cli
+    COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.py $<TARGET_FILE:duet>
+            ${PROJECT_SOURCE_DIR}/bench/plot_bench.py)
+  set_tests_properties(apps:bench:cli PROPERTIES LABELS "apps")
+endif()

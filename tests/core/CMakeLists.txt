@@ -25,6 +25,7 @@ add_executable(rearrangement_tests
   rearrangement_test.cpp
   rearrangement_milp_test.cpp
   rearrangement_bound_test.cpp
+  exhaustive_tree_test.cpp
 )
 target_link_libraries(rearrangement_tests PRIVATE duet_core duet_check Catch2::Catch2WithMain)
 duet_target_warnings(rearrangement_tests)
