@@ -33,6 +33,15 @@ if(DUET_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (fuzz/, clang only): every library is instrumented for coverage and
+# built with ASan + UBSan; only the fuzz programs link libFuzzer's main.
+option(DUET_FUZZ "Build the libFuzzer targets under fuzz/ (clang)" OFF)
+if(DUET_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings as errors on our own code only; third-party headers come in as SYSTEM.
 function(duet_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
@@ -71,5 +80,8 @@ if(DUET_BUILD_BENCH)
 endif()
 if(DUET_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(DUET_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 duet_install_package()

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build run test check-netlib asan clean
+.PHONY: all configure build run test check-netlib asan fuzz clean
 
 all: build
 
@@ -26,8 +26,22 @@ test: build
 check-netlib: build
 	cd $(BUILD) && ctest --output-on-failure -L netlib-full
 
+# The sanitizer stage of CI (docs/reliability.md): the test set built with ASan + UBSan
+# in build-asan/. Without the Python module and the install test, which need
+# unsanitized binaries; any sanitizer report fails the test that made it.
+ASAN_EXCLUDE ?= full|install|python
 asan:
-	$(MAKE) BUILD=build-asan CMAKE_FLAGS="-DDUET_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo" test
+	@test -f build-asan/CMakeCache.txt || cmake -S . -B build-asan -DDUET_SANITIZE=ON \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUET_PYTHON=OFF -DDUET_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build build-asan -j $(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) -LE "$(ASAN_EXCLUDE)"
 
 clean:
 	rm -rf $(BUILD)
+
+# libFuzzer targets (fuzz/, clang, build-fuzz/): each runs FUZZ_SECONDS (docs/reliability.md).
+FUZZ_SECONDS ?= 60
+fuzz:
+	scripts/fuzz.sh $(FUZZ_SECONDS)

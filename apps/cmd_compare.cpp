@@ -5,6 +5,8 @@
 // "lazy-" runs that method with lazy evaluation.
 // Exit 0 when at least one method found a plan, 1 otherwise, 2 bad input, 130 when
 // Ctrl-C interrupted it (the running method stops, the rest are not run, no --csv).
+// A plan the checker rejects is shown with status "invalid" (no ratio, never the best)
+// and makes the exit 1; a method's internal error is shown as "error" and makes it 3.
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -121,6 +123,15 @@ int runCompare(const CompareCommandOptions& o) {
           << r.check << '\n';
     }
     core::writeFileAtomic(o.csv, csv.str());
+  }
+  // A method's internal error, then a plan the checker rejected, outrank any result.
+  if (report.errors > 0) {
+    spdlog::error("{} method(s) failed with an internal error", report.errors);
+    return kExitInternal;
+  }
+  if (report.invalid > 0) {
+    spdlog::error("{} method(s) returned a plan the checker rejects", report.invalid);
+    return kExitNegative;
   }
   return std::isfinite(report.best_cost) ? kExitOk : kExitNegative;
 }

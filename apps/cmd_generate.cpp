@@ -71,23 +71,23 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
   sub->add_option("--seed,-s", g.seed, "Random seed (64-bit)")->required();
   sub->add_option("--radius", g.arm_radius, "Arm disc radius, metres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   sub->add_option("--object-radius", g.object_radius, "Object footprint radius, metres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   sub->add_option("--obstacles", g.obstacles, "Number of random polygonal obstacles (convex and non-convex)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--table", opts->table, "Table width and height, metres")
       ->expected(2)
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumberValidator(true));
   sub->add_option("--per-unit", g.per_unit, "Cost per metre of arm motion")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   sub->add_option("--pick-drop", g.pick_drop, "Cost of one pick-and-drop")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   sub->add_flag("--split-reach", g.split_reach, "Left arm reaches x <= 0.65 W, right arm x >= 0.35 W");
   sub->add_option("--out,-o", opts->out, "Output file (written atomically); default stdout");
   commands.add(sub, [opts] { return runGeneratePicker(*opts); });
@@ -104,21 +104,21 @@ void addGenerateCommand(CLI::App& app, Commands& commands) {
   kuka->add_option("--size", kopts->size, "Object extents sx sy sz, metres")
       ->expected(3)
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumberValidator(true));
   kuka->add_option("--base-distance", k.base_distance, "Distance between the two arm bases, metres")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumberValidator(true));
   kuka->add_option("--reach", kopts->reach,
                    "Top-down reach annulus about each base: inner and outer radius, metres")
       ->expected(2)
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   kuka->add_option("--per-unit", k.per_unit, "Cost per radian of joint-space motion")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   kuka->add_option("--pick-drop", k.pick_drop, "Cost of one pick-and-drop")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   kuka->add_option("--max-attempts", k.max_attempts,
                    "Rejection-sampling attempts per pose or block before giving up")
       ->capture_default_str()

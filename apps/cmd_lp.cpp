@@ -157,7 +157,7 @@ void addLpCommand(CLI::App& app, Commands& commands) {
   sub->add_option("file", opts->file, "MPS file")->required();
   sub->add_option("--time-limit", opts->time_limit_s,
                   "Wall-clock limit in seconds (presolve and simplex together)")
-      ->check(CLI::PositiveNumber);
+      ->check(timeLimitValidator());
   sub->add_option("--presolve", opts->presolve, "Presolve before the simplex: on or off (default on)")
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_option("--write-solution", opts->write_solution,

@@ -110,9 +110,9 @@ void addMilpCommand(CLI::App& app, Commands& commands) {
   CLI::App* sub = app.add_subcommand("milp", "Solve an MPS model (MILP or LP) by branch-and-cut");
   sub->add_option("file", opts->file, "Model file (fixed or free MPS)")->required();
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")
-      ->check(CLI::NonNegativeNumber);
+      ->check(timeLimitValidator());
   sub->add_option("--gap", opts->gap, "Relative gap at which to stop (default 1e-6)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   sub->add_option("--node-limit", opts->node_limit, "Node limit")->check(CLI::NonNegativeNumber);
   sub->add_option("--write-solution", opts->solution_file,
                   "Write status, objective and column values to this file");

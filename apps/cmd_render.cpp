@@ -63,7 +63,7 @@ void addRenderCommand(CLI::App& app, Commands& commands) {
                   "Write the HTML animation (SVG + player, no external assets) to this file");
   sub->add_option("--width", opts->width, "Picture width, pixels")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finiteNumberValidator(true));
   sub->add_option("--title", opts->title, "Title shown in the picture (default: the solution file name)");
   commands.add(sub, [opts] { return runRender(*opts); });
 }

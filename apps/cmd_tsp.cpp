@@ -101,7 +101,7 @@ void addTspCommand(CLI::App& app, Commands& commands) {
   CLI::App* sub = app.add_subcommand("tsp", "Solve a TSPLIB .atsp / .tsp instance exactly (branch-and-cut)");
   sub->add_option("file", opts->file, "TSPLIB file (.atsp or .tsp)")->required();
   sub->add_option("--time-limit", opts->time_limit_s, "Wall-clock limit, seconds")
-      ->check(CLI::NonNegativeNumber);
+      ->check(timeLimitValidator());
   sub->add_flag("--json", opts->json,
                 "Print one JSON object {status, length, bound, tour (0-based), nodes, time_s, ...}");
   sub->add_option("--export-mps", opts->mps_file,
@@ -114,7 +114,7 @@ void addTspCommand(CLI::App& app, Commands& commands) {
   sub->add_flag("--no-blossoms", opts->no_blossoms, "Symmetric model: no blossom (2-matching) cuts");
   sub->add_option("--heuristic-time", opts->heuristic_time_s,
                   "Seconds for the start heuristic (default: automatic)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   commands.add(sub, [opts] { return runTsp(*opts); });
 }
 

@@ -30,7 +30,7 @@ void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& set
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--query-time", settings.query_time_s,
                  "dRRT* wall time per motion query, seconds (0: the default, the paper's 3 s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNumberValidator(false));
   sub.add_option("--planner-seed", settings.seed,
                  "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
   sub.add_option("--tour", tour, std::string(tourHelp()))
@@ -75,6 +75,23 @@ CLI::Validator timeLimitValidator() {
         return {};
       },
       "SECONDS > 0");
+}
+
+CLI::Validator finiteNumberValidator(bool positive) {
+  return CLI::Validator(
+      [positive](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        const bool parsed = end != begin && *end == '\0' && errno != ERANGE;
+        if (!parsed || !std::isfinite(v) || (positive ? !(v > 0.0) : !(v >= 0.0))) {
+          return std::string("must be a ") + (positive ? "positive" : "non-negative") +
+                 " finite number, got '" + text + "'";
+        }
+        return {};
+      },
+      positive ? "NUMBER > 0" : "NUMBER >= 0");
 }
 
 void setupLogging(const GlobalOptions& global) {

@@ -49,6 +49,9 @@ const GlobalOptions& globalOptions();
 /// names the value as given (e.g. "--time-limit: must be a positive finite number of
 /// seconds, got '1e400'").
 CLI::Validator timeLimitValidator();
+/// A real-valued option that must be finite and > 0 (positive) or >= 0: rejects nan,
+/// inf, values out of double range (1e400) and trailing text, with the value named.
+CLI::Validator finiteNumberValidator(bool positive);
 
 /// --planner, --roadmap-vertices, --query-time, --planner-seed and --tour (solve and compare).
 void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& settings, std::string& tour);

@@ -31,4 +31,10 @@ duet_target_warnings(duet_core)
 # LEMON's maps do not compile as C++20: the one file that uses LEMON is C++17
 # (its header duet/core/matching.h is C++17-clean).
 set_source_files_properties(src/matching.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# GCC 12 with -fsanitize=address,undefined reports -Wmaybe-uninitialized inside LEMON's
+# maps (lemon/bits/array_map.h) as inlined into this file: warnings of the middle end
+# are not suppressed for system headers there. Off for this one file only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE src/matching.cpp APPEND PROPERTY COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
 target_link_libraries(duet_core PRIVATE LEMON::lemon)

@@ -32,10 +32,14 @@ duet_library(duet_geometry geometry)
 duet_target_warnings(duet_geometry)
 # GCC 12 reports -Wmaybe-uninitialized inside CGAL's inlined templates (the empty
 # traits object of Polygon_2::is_simple): not our code, silence it for this file.
-set(DUET_CGAL_TU_OPTIONS -Wno-maybe-uninitialized)
+# (GCC's option: clang has no -Wmaybe-uninitialized.)
+set(DUET_CGAL_TU_OPTIONS "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(DUET_CGAL_TU_OPTIONS -Wno-maybe-uninitialized)
+endif()
 # UBSan's vptr check reports CGAL's arrangement iterators' downcasts (Arr_face to Face),
 # a known false positive (CGAL issues #5241, #9140): off for this file only.
-if(DUET_SANITIZE)
+if(DUET_SANITIZE OR DUET_FUZZ)
   list(APPEND DUET_CGAL_TU_OPTIONS -fno-sanitize=vptr)
 endif()
 set_source_files_properties(src/cgal_ops.cpp PROPERTIES COMPILE_OPTIONS "${DUET_CGAL_TU_OPTIONS}")

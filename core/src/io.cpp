@@ -61,6 +61,11 @@ class Reader {
   static constexpr std::string_view kOverflowMarker = "__duet_overflow__";
 
   Json parse(std::string_view original) const {
+    try {
+      return parseOnce(original);  // the common case: no copy of the text
+    } catch (const Json::out_of_range& e) {
+      if (e.id != 406) throw InputError(file_, "", std::string("malformed JSON: ") + e.what());
+    }
     std::string text(original);
     for (int round = 0; round < 1000; ++round) {
       try {
@@ -95,7 +100,16 @@ class Reader {
 
   Json parseOnce(std::string_view text) const {
     try {
-      return Json::parse(text.begin(), text.end());
+      // A document nested deeper than kMaxJsonDepth (arrays and objects) is refused
+      // as the parser reaches that depth: the formats need 6, and a deep nesting would
+      // otherwise cost memory and, in anything that walks the tree recursively, the stack.
+      const auto limit_depth = [this](int depth, Json::parse_event_t, Json&) {
+        if (depth > kMaxJsonDepth) {
+          throw InputError(file_, "", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        }
+        return true;
+      };
+      return Json::parse(text.begin(), text.end(), limit_depth);
     } catch (const Json::parse_error& e) {
       // Translate the byte offset into line and column (1-based).
       std::size_t line = 1, col = 1;
@@ -629,6 +643,15 @@ OrderedJson boxJson(const Box2& b) {
 std::string readTextFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "", "cannot open the file for reading");
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxDocumentBytes) {
+      throw InputError(path.string(), "",
+                       "file of " + std::to_string(size) + " bytes, larger than the " +
+                           std::to_string(kMaxDocumentBytes >> 20) + " MiB a duet document may have");
+    }
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw InputError(path.string(), "", "error while reading the file");

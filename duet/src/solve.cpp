@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <string>
@@ -258,34 +259,66 @@ CompareReport compare(const core::Problem& problem, const CompareRequest& reques
       row.note = e.reason();
       report.rows.push_back(row);
       continue;
+    } catch (const duet::InputError&) {
+      throw;  // bad input of another kind: the whole comparison is refused, as before
+    } catch (const std::exception& e) {
+      // An internal error of this method: reported as such; the other methods still run.
+      row.status = "error";
+      row.note = e.what();
+      report.rows.push_back(row);
+      continue;
     }
-    const core::SolveResult& r = run.result;
-    row.status = duet::toString(r.status);
-    row.has_plan = r.has_plan;
-    if (r.has_plan) {
-      row.cost = r.cost;
-      row.check = run.check.valid() ? "ok" : "INVALID [" + run.check.violations.front().rule + "]";
-    }
-    if (r.status != core::SolveStatus::kSolved) row.note = r.message;
-    row.queries = r.planner_queries;
-    row.time_s = r.time_s;
-    row.combinatorial_s = r.combinatorialTime();
-    row.planning_s = r.planning_time_s;
-    report.rows.push_back(row);
-    if (r.status == core::SolveStatus::kInterrupted || request.termination.interrupted())
+    report.rows.push_back(compareRow(names[k], run));
+    if (run.result.status == core::SolveStatus::kInterrupted || request.termination.interrupted())
       report.interrupted = true;
   }
-  double best = INFINITY;
-  for (const CompareRow& row : report.rows) {
-    if (row.has_plan && row.check == "ok") best = std::min(best, row.cost);
-  }
-  if (std::isfinite(best)) {
-    report.best_cost = best;
-    for (CompareRow& row : report.rows) {
-      if (row.has_plan) row.ratio = best > 0.0 ? row.cost / best : 1.0;
+  rankCompareRows(report);
+  return report;
+}
+
+CompareRow compareRow(const std::string& method, const SolveReport& run) {
+  CompareRow row;
+  row.method = method;
+  const core::SolveResult& r = run.result;
+  row.status = duet::toString(r.status);
+  row.has_plan = r.has_plan;
+  if (r.has_plan) {
+    row.cost = r.cost;
+    if (!run.checked) {
+      row.check = "INVALID [not checked]";
+    } else if (!run.check.valid()) {
+      row.check = "INVALID [" + run.check.violations.front().rule + "]";
+    } else {
+      row.check = "ok";
+    }
+    if (row.check != "ok") {
+      row.status = "invalid";
+      row.note = run.checked && !run.check.violations.empty() ? run.check.violations.front().message
+                                                              : "the plan was not checked";
     }
   }
-  return report;
+  if (r.status != core::SolveStatus::kSolved && row.note.empty()) row.note = r.message;
+  row.queries = r.planner_queries;
+  row.time_s = r.time_s;
+  row.combinatorial_s = r.combinatorialTime();
+  row.planning_s = r.planning_time_s;
+  return row;
+}
+
+void rankCompareRows(CompareReport& report) {
+  double best = INFINITY;
+  report.invalid = 0;
+  report.errors = 0;
+  for (const CompareRow& row : report.rows) {
+    if (row.validPlan()) best = std::min(best, row.cost);
+    if (row.status == "invalid") ++report.invalid;
+    if (row.status == "error") ++report.errors;
+  }
+  report.best_cost = std::isfinite(best) ? best : std::numeric_limits<double>::quiet_NaN();
+  for (CompareRow& row : report.rows) {
+    row.ratio = std::numeric_limits<double>::quiet_NaN();
+    if (std::isfinite(best) && row.validPlan()) row.ratio = best > 0.0 ? row.cost / best : 1.0;
+  }
 }
 
 }  // namespace duet

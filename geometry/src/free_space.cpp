@@ -193,7 +193,8 @@ DiscPath FreeSpace::shortestPath(const Point2& start, const Point2& goal) const 
     heap.pop();
     if (d > dist[u]) continue;
     if (u == g) break;
-    auto relax = [&](std::size_t v, double w) {
+    // (d and u by value: clang before 16 cannot capture structured bindings.)
+    auto relax = [&, d = d, u = u](std::size_t v, double w) {
       if (d + w < dist[v]) {
         dist[v] = d + w;
         parent[v] = u;

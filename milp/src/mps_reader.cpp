@@ -718,6 +718,14 @@ LpModel readMpsString(std::string_view text, const MpsReadOptions& options, std:
 LpModel readMps(const std::filesystem::path& file, const MpsReadOptions& options) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ParseError(fmt::format("{}: cannot open file", file.string()));
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(file, ec)) {
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (!ec && size > kMaxMpsBytes) {
+      throw ParseError(fmt::format("{}: file of {} bytes, larger than the {} MiB the MPS reader takes",
+                                   file.string(), size, kMaxMpsBytes >> 20));
+    }
+  }
   std::ostringstream ss;
   ss << in.rdbuf();
   const std::string text = std::move(ss).str();

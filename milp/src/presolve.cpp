@@ -384,7 +384,8 @@ bool Presolve::Impl::doubleton(int i, PresolveStatus& status) {
   if (std::fabs(a) < opt.min_doubleton_ratio * std::fabs(b)) return false;
   const double r = rlo[i];
   // x_j = (r - b x_k) / a over x_k in [clo_k, cup_k].
-  auto through = [&](double xk) {
+  // (a and b by value: clang before 16 cannot capture structured bindings.)
+  auto through = [&, a = a, b = b](double xk) {
     if (!isFinite(xk)) {
       const double s = -(b / a) * (xk > 0 ? 1.0 : -1.0);
       return s > 0 ? kInf : -kInf;

@@ -136,6 +136,8 @@ void bindSolve(py::module_& m) {
           [](const CompareReport& r) { return floatOrNone(!std::isnan(r.best_cost), r.best_cost); })
       .def_readonly("interrupted", &CompareReport::interrupted)
       .def_readonly("planner", &CompareReport::planner)
+      .def_readonly("invalid", &CompareReport::invalid, "Rows whose plan the checker rejected")
+      .def_readonly("errors", &CompareReport::errors, "Rows whose method failed with an internal error")
       .def(
           "__getitem__",
           [](const CompareReport& r, const std::string& method) -> const CompareRow& {

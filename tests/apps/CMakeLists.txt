@@ -8,6 +8,10 @@ add_executable(apps_tests
   status_line_test.cpp
   ${PROJECT_SOURCE_DIR}/apps/status_line.cpp
   interrupt_test.cpp
+  hostile_input_test.cpp
+  numeric_option_test.cpp
+  determinism_test.cpp
+  milp_tsp_cli_test.cpp
 )
 # status_line.cpp is compiled in to test its formatting (apps/status_line.h).
 target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
@@ -19,7 +23,7 @@ target_compile_definitions(apps_tests PRIVATE
   DUET_DATA_DIR="${DUET_DATA_DIR}")
 add_dependencies(apps_tests duet)
 duet_target_warnings(apps_tests)
-catch_discover_tests(apps_tests EXTRA_ARGS -w NoTests TEST_PREFIX "apps:" PROPERTIES LABELS "apps")
+catch_discover_tests(apps_tests EXTRA_ARGS -w NoTests TEST_PREFIX "apps:" PROPERTIES LABELS "apps" ${DUET_DATA_TEST_PROPERTIES})
 
 # The bundled examples and the golden file against docs/duet.schema.json (skipped
 # when python3 or its jsonschema module is missing).

@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/shared_data.h"
 #include "cli_harness.h"
 
 using duet_cli_test::Scratch;
@@ -99,10 +100,7 @@ void checkInterrupted(const Interrupted& r, const fs::path& solution) {
 TEST_CASE("duet milp: SIGINT ends the search with status interrupted, exit 130, no solution file",
           "[apps][interrupt]") {
   const fs::path model = dataFile("miplib/markshare1.mps");
-  if (!fs::exists(model)) {
-    WARN("skipped: " << model.string() << " not found (shared data absent)");
-    return;
-  }
+  if (!duet::testing::haveSharedData(model)) return;
   Scratch d;
   const fs::path sol = d.path("sol.txt");
   const auto r = runAndInterrupt(
@@ -115,10 +113,7 @@ TEST_CASE("duet milp: SIGINT ends the search with status interrupted, exit 130, 
 TEST_CASE("duet lp: SIGINT ends the simplex with status interrupted, exit 130, no solution file",
           "[apps][interrupt]") {
   const fs::path model = dataFile("netlib/dfl001.mps");
-  if (!fs::exists(model)) {
-    WARN("skipped: " << model.string() << " not found (shared data absent)");
-    return;
-  }
+  if (!duet::testing::haveSharedData(model)) return;
   Scratch d;
   const fs::path sol = d.path("sol.json");
   const auto r = runAndInterrupt(

@@ -47,6 +47,10 @@ TEST_CASE("duet solve writes solutions that duet check accepts", "[apps][solve]"
         for (const char* key : {"status", "method", "space", "cost", "planner_queries", "time_s"})
           CHECK(j.contains(key));
         CHECK(j["method"] == method);
+        // Every run has a plan except the single arm on the split-reach instance, where
+        // each arm reaches only its side of the table, by construction.
+        const bool expect_plan = !(method == "single" && ex == "picker-10-split-reach.json");
+        CHECK((j["status"] == "solved") == expect_plan);
         if (j["status"] == "solved") {
           CHECK(r.code == 0);
           CHECK(j["cost"].is_number());
@@ -60,7 +64,6 @@ TEST_CASE("duet solve writes solutions that duet check accepts", "[apps][solve]"
           CHECK(r.code == 1);
           CHECK(j["message"].is_string());
           CHECK(j["cost"].is_null());
-          if (method == "tom" || method == "exhaustive") CHECK(ex != "picker-6.json");
         }
       }
     }
@@ -75,8 +78,9 @@ TEST_CASE("duet solve statuses and errors", "[apps][solve]") {
   const Result milp =
       s.duet("solve " + example("picker-6.json") + " --method milp --json --export-mps '" + mps + "'");
   const Result exh = s.duet("solve " + example("picker-6.json") + " --method exhaustive --json");
-  REQUIRE(milp.code == exh.code);
-  if (milp.code == 0) {
+  REQUIRE(milp.code == 0);
+  REQUIRE(exh.code == 0);
+  {
     const Json jm = Json::parse(milp.out), je = Json::parse(exh.out);
     CHECK(std::abs(jm["cost"].get<double>() - je["cost"].get<double>()) <=
           1e-9 * std::max(1.0, je["cost"].get<double>()));
@@ -97,16 +101,13 @@ TEST_CASE("duet solve statuses and errors", "[apps][solve]") {
   p["arms"][1]["reach"] = Json{{"min", {0.0, 0.0}}, {"max", {0.001, 0.001}}};
   std::ofstream(s / "q.json") << p.dump(1);
   const Result r = s.duet("solve '" + (s / "q.json").string() + "' --space paired --json");
-  if (r.code == 2) {
-    WARN("problem edit rejected by the reader: " << r.err);
-  } else {
-    CHECK(r.code == 1);
-    const Json j = Json::parse(r.out);
-    CHECK(j["status"] == "infeasible");
-    CHECK(j["cost"].is_null());
-    const Result g = s.duet("solve '" + (s / "q.json").string() + "' --space general --json");
-    CHECK(g.code == 0);
-  }
+  INFO(r.err);
+  REQUIRE(r.code == 1);  // the edited problem is valid (not 2) and has no paired plan
+  const Json j = Json::parse(r.out);
+  CHECK(j["status"] == "infeasible");
+  CHECK(j["cost"].is_null());
+  const Result g = s.duet("solve '" + (s / "q.json").string() + "' --space general --json");
+  CHECK(g.code == 0);
 }
 
 TEST_CASE("duet compare prints a table and a CSV", "[apps][compare]") {
@@ -208,13 +209,10 @@ TEST_CASE("duet solve on a kuka problem: the methods write plans that duet check
     const Result r =
         s.duet("solve '" + pb.string() + "' --method " + run + " --json -o '" + sol.string() + "'");
     INFO(r.out << r.err);
-    REQUIRE((r.code == 0 || r.code == 1));
+    // Every method has a plan here, the random split too (its seed is fixed: seed 1's
+    // assignment has plannable motions on this instance).
+    REQUIRE(r.code == 0);
     const Json j = Json::parse(r.out);
-    if (r.code == 1) {
-      // Only the random split may commit to an assignment whose motions fail.
-      CHECK(run == "random");
-      continue;
-    }
     CHECK(j["status"] == "solved");
     CHECK(j["planner_queries"].get<long>() > 0);
     const Result c = s.duet("check '" + pb.string() + "' '" + sol.string() + "'");

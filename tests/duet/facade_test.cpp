@@ -144,6 +144,56 @@ TEST_CASE("facade compare: rows, best cost and ratios", "[duet][compare]") {
   CHECK_THROWS_AS(duet::compare(picker6(), request), duet::InputError);
 }
 
+TEST_CASE("facade compare: a plan the checker rejects is invalid, never the best, an error is error",
+          "[duet][compare]") {
+  duet::SolveRequest request;
+  request.method = "tom";
+  const duet::SolveReport good = duet::solve(picker6(), request);
+  REQUIRE(good.result.has_plan);
+  REQUIRE(good.checked);
+  REQUIRE(good.check.valid());
+  const duet::CompareRow ok = duet::compareRow("tom", good);
+  CHECK(ok.status == "solved");
+  CHECK(ok.check == "ok");
+  CHECK(ok.validPlan());
+
+  // The same run with a cheaper cost that the checker rejected: shown invalid.
+  duet::SolveReport bad = good;
+  bad.result.cost = good.result.cost / 2;
+  bad.check.violations.push_back({"cost", -1, "recorded cost differs from the plan's"});
+  const duet::CompareRow invalid = duet::compareRow("lazy-tom", bad);
+  CHECK(invalid.status == "invalid");
+  CHECK(invalid.check == "INVALID [cost]");
+  CHECK_FALSE(invalid.validPlan());
+  CHECK(invalid.note == "recorded cost differs from the plan's");
+  // A plan that was never checked is not a result either.
+  duet::SolveReport unchecked = good;
+  unchecked.checked = false;
+  unchecked.check = {};
+  CHECK(duet::compareRow("x", unchecked).status == "invalid");
+
+  duet::CompareReport report;
+  report.rows = {ok, invalid};
+  duet::CompareRow error;
+  error.method = "milp";
+  error.status = "error";
+  error.note = "internal";
+  report.rows.push_back(error);
+  duet::rankCompareRows(report);
+  CHECK(report.best_cost == good.result.cost);  // not the invalid row's half cost
+  CHECK(report.rows[0].ratio == Approx(1.0));
+  CHECK(std::isnan(report.rows[1].ratio));
+  CHECK(std::isnan(report.rows[2].ratio));
+  CHECK(report.invalid == 1);
+  CHECK(report.errors == 1);
+
+  // Only invalid rows: no best cost at all.
+  duet::CompareReport only_invalid;
+  only_invalid.rows = {invalid};
+  duet::rankCompareRows(only_invalid);
+  CHECK(std::isnan(only_invalid.best_cost));
+}
+
 TEST_CASE("facade compare stops at a cancel: the rest are not run", "[duet][compare][termination]") {
   duet::CancelFlag cancel;
   cancel.request();

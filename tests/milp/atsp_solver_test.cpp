@@ -11,8 +11,11 @@
 #include <sstream>
 #include <string>
 
+#include "../support/shared_data.h"
 #include "duet/milp/dual_simplex.h"
 #include "duet/milp/errors.h"
+#include "duet/milp/lp_solve.h"
+#include "duet/milp/mip_solver.h"
 #include "duet/milp/tsp/atsp_solver.h"
 #include "duet/milp/tsp/exact_reference.h"
 #include "duet/milp/tsp/tsplib.h"
@@ -68,10 +71,7 @@ std::map<std::string, std::pair<int, double>> readOptima(const fs::path& file) {
 
 void solveTsplib(const std::string& dir, const std::string& name, const std::string& ext) {
   const fs::path folder = testing::dataDir() / dir;
-  if (!fs::exists(folder / "optima.tsv")) {
-    WARN("TSPLIB data not found at " << folder.string() << ": test skipped");
-    return;
-  }
+  if (!duet::testing::haveSharedData(folder / "optima.tsv")) return;
   const auto optima = readOptima(folder / "optima.tsv");
   REQUIRE(optima.count(name) == 1);
   const TsplibProblem p = readTsplib((folder / (name + ext)).string());
@@ -262,9 +262,54 @@ TEST_CASE("mtzModel: its LP relaxation is a valid lower bound and the optimal to
     CHECK(act[static_cast<std::size_t>(i)] <= m.row_upper[static_cast<std::size_t>(i)] + 1e-9);
   }
   CHECK(m.objectiveValue(x) == ref.length);
-  // a subtour assignment violates some MTZ row: 0->1->0 and 2->...->7->2
-  std::vector<double> y(static_cast<std::size_t>(m.numCols()), 0.0);
-  (void)y;
+
+  // The LP relaxation is a lower bound on the optimal tour length, and solving the
+  // model as a MIP gives exactly that length (MTZ is an exact ATSP formulation).
+  const LpSolveResult lp = solveLp(m);
+  REQUIRE(lp.lp.status == LpStatus::kOptimal);
+  CHECK(lp.lp.objective <= ref.length + 1e-6);
+  CHECK(lp.lp.objective > 0.0);
+  const MipResult mip = MipSolver().solve(m);
+  REQUIRE(mip.status == MipStatus::kOptimal);
+  CHECK(mip.objective == Approx(ref.length).margin(1e-6));
+
+  // A subtour assignment (0->1->0 and 2->3->...->7->2) satisfies the degree rows but
+  // no choice of the u variables satisfies the MTZ rows: with the x columns fixed to
+  // it, the LP over u is infeasible. (On a complete matrix: `c` lacks some arcs.)
+  LpModel fixed = mtzModel(testing::randomAtsp(8, 1, 0.0, rng));
+  std::vector<int> next(8);
+  next[0] = 1;
+  next[1] = 0;
+  for (int k = 2; k < 8; ++k) next[static_cast<std::size_t>(k)] = k == 7 ? 2 : k + 1;
+  int fixed_columns = 0;
+  for (int j = 0; j < fixed.numCols(); ++j) {
+    int a = 0, b = 0;
+    if (std::sscanf(fixed.colName(j).c_str(), "x%d_%d", &a, &b) != 2) continue;
+    const double v = next[static_cast<std::size_t>(a)] == b ? 1.0 : 0.0;
+    fixed.col_lower[static_cast<std::size_t>(j)] = v;
+    fixed.col_upper[static_cast<std::size_t>(j)] = v;
+    ++fixed_columns;
+  }
+  REQUIRE(fixed_columns > 0);
+  std::vector<double> sub(static_cast<std::size_t>(fixed.numCols()), 0.0);
+  for (int j = 0; j < fixed.numCols(); ++j)
+    sub[static_cast<std::size_t>(j)] = fixed.col_lower[static_cast<std::size_t>(j)];
+  const std::vector<double> degree = fixed.rowActivity(sub);
+  for (int i = 0; i < fixed.numRows(); ++i) {
+    const std::string row = fixed.rowName(i);
+    if (row[0] == 'o' || row[0] == 'i')
+      CHECK(degree[static_cast<std::size_t>(i)] == 1.0);  // degree rows hold
+  }
+  CHECK(solveLp(fixed).lp.status == LpStatus::kInfeasible);
+  // ... while the optimal tour, fixed the same way, leaves a feasible LP.
+  LpModel tour_fixed = m;
+  for (int j = 0; j < tour_fixed.numCols(); ++j) {
+    int a = 0, b = 0;
+    if (std::sscanf(tour_fixed.colName(j).c_str(), "x%d_%d", &a, &b) != 2) continue;
+    tour_fixed.col_lower[static_cast<std::size_t>(j)] = x[static_cast<std::size_t>(j)];
+    tour_fixed.col_upper[static_cast<std::size_t>(j)] = x[static_cast<std::size_t>(j)];
+  }
+  CHECK(solveLp(tour_fixed).lp.status == LpStatus::kOptimal);
 }
 
 // CI subset of TSPLIB (a few seconds).

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "../support/shared_data.h"
 #include "duet/milp/dual_simplex.h"
 #include "duet/milp/mps.h"
 #include "lp_certificates.h"
@@ -36,10 +37,7 @@ std::map<std::string, double> netlibOptima(const std::filesystem::path& dir) {
 
 TEST_CASE("DualSimplex: Netlib subset reaches the published optima", "[milp][simplex][netlib-subset]") {
   const std::filesystem::path dir = std::filesystem::path(DUET_DATA_DIR) / "netlib";
-  if (!std::filesystem::exists(dir / "optima.tsv")) {
-    WARN("skipped: " << dir.string() << " not found (shared data absent)");
-    return;
-  }
+  if (!duet::testing::haveSharedData(dir / "optima.tsv")) return;
   const auto optima = netlibOptima(dir);
   const char* names[] = {"afiro",    "sc50a",    "adlittle", "blend",  "kb2",   "share2b",
                          "stocfor1", "boeing2",  "israel",   "bore3d", "e226",  "grow7",

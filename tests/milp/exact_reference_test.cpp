@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "../support/shared_data.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/tsp/exact_reference.h"
 #include "duet/milp/tsp/tsplib.h"
@@ -19,10 +20,7 @@ TEST_CASE("Held-Karp reproduces published optima", "[milp][tsp][reference]") {
   for (const Case c : {Case{"tsplib-atsp/br17.atsp", 39}, Case{"tsplib-tsp/burma14.tsp", 3323},
                        Case{"tsplib-tsp/gr17.tsp", 2085}}) {
     const auto path = dataDir() / c.file;
-    if (!std::filesystem::exists(path)) {
-      WARN("TSPLIB file " << path.string() << " not found: skipped");
-      continue;
-    }
+    if (!duet::testing::haveSharedData(path)) continue;
     INFO(c.file);
     const TsplibProblem p = readTsplib(path.string());
     const ReferenceResult r = HeldKarp::solve(p.cost, {.start = 3});

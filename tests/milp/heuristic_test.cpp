@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include "../support/shared_data.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/tsp/exact_reference.h"
 #include "duet/milp/tsp/heuristic.h"
@@ -121,10 +122,7 @@ TEST_CASE("Heuristic on TSPLIB: valid tours, bounds around the published optimum
                         Case{"tsplib-atsp/ry48p.atsp", 14422}, Case{"tsplib-tsp/berlin52.tsp", 7542},
                         Case{"tsplib-atsp/rbg323.atsp", 1326}}) {
     const auto path = dataDir() / cs.file;
-    if (!std::filesystem::exists(path)) {
-      WARN("TSPLIB file " << path.string() << " not found: skipped");
-      continue;
-    }
+    if (!duet::testing::haveSharedData(path)) continue;
     INFO(cs.file);
     const TsplibProblem p = readTsplib(path.string());
     const auto h = AtspHeuristic::solve(p.cost, {.start = 1, .time_limit_s = 60.0, .max_kicks = 200});

@@ -15,6 +15,7 @@
 #include <random>
 #include <thread>
 
+#include "../support/shared_data.h"
 #include "duet/base/termination.h"
 #include "duet/milp/dual_simplex.h"
 #include "duet/milp/lp_solve.h"
@@ -53,10 +54,7 @@ LpModel coveringLp(int m, int n, std::uint64_t seed) {
 // dfl001 of the shared data, or nullopt (with a warning) when it is absent.
 std::optional<LpModel> slowNetlibLp() {
   const std::filesystem::path file = std::filesystem::path(DUET_DATA_DIR) / "netlib" / "dfl001.mps";
-  if (!std::filesystem::exists(file)) {
-    WARN("skipped: " << file.string() << " not found (shared data absent)");
-    return std::nullopt;
-  }
+  if (!duet::testing::haveSharedData(file)) return std::nullopt;
   return readMps(file);
 }
 

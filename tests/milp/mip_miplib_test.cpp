@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "../support/shared_data.h"
 #include "duet/base/termination.h"
 #include "duet/milp/mip_solver.h"
 #include "duet/milp/mps.h"
@@ -59,10 +60,7 @@ bool feasible(const LpModel& m, const std::vector<double>& x, double tol) {
 
 void solveMiplib(const std::string& name, double time_limit_s) {
   const std::filesystem::path file = kDir / (name + ".mps");
-  if (!std::filesystem::exists(file)) {
-    WARN("MIPLIB data not found (" << file.string() << "): test skipped");
-    return;
-  }
+  if (!duet::testing::haveSharedData(file)) return;
   const auto optima = readColumn(kDir / "optima.tsv", 4);
   const auto cbc = readColumn(kDir / "cbc-solved.tsv", 1);
   REQUIRE(optima.count(name) == 1);
@@ -98,10 +96,7 @@ void solveMiplib(const std::string& name, double time_limit_s) {
 /// loaded), a feasible incumbent and a valid bound.
 void stopMiplib(const std::string& name) {
   const std::filesystem::path file = kDir / (name + ".mps");
-  if (!std::filesystem::exists(file)) {
-    WARN("MIPLIB data not found (" << file.string() << "): test skipped");
-    return;
-  }
+  if (!duet::testing::haveSharedData(file)) return;
   const auto optima = readColumn(kDir / "optima.tsv", 4);
   REQUIRE(optima.count(name) == 1);
   const double opt = std::stod(optima.at(name));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/shared_data.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/mps.h"
 
@@ -89,10 +90,7 @@ std::string parseError(const std::string& text) {
 
 void roundTripDirectory(const std::string& set, bool with_integers) {
   const std::filesystem::path dir = std::filesystem::path(DUET_DATA_DIR) / set;
-  if (!std::filesystem::exists(dir / "optima.tsv")) {
-    WARN("skipped: " << dir.string() << " not found (shared data absent)");
-    return;
-  }
+  if (!duet::testing::haveSharedData(dir / "optima.tsv")) return;
   const auto manifest = readManifest(dir / "optima.tsv", with_integers);
   REQUIRE(!manifest.empty());
   for (const auto& e : manifest) {
@@ -133,10 +131,7 @@ TEST_CASE("MPS: read -> write -> read reproduces every MIPLIB model", "[milp][mp
 
 TEST_CASE("MPS: Netlib nonzero counts agree with the netlib readme", "[milp][mps][data]") {
   const std::filesystem::path tsv = std::filesystem::path(DUET_DATA_DIR) / "netlib" / "optima_sources.tsv";
-  if (!std::filesystem::exists(tsv)) {
-    WARN("skipped: " << tsv.string() << " not found (shared data absent)");
-    return;
-  }
+  if (!duet::testing::haveSharedData(tsv)) return;
   std::ifstream in(tsv);
   std::string line;
   std::getline(in, line);
@@ -160,10 +155,7 @@ TEST_CASE("MPS: Netlib nonzero counts agree with the netlib readme", "[milp][mps
 TEST_CASE("MPS: Netlib pitfalls (forplan blanks, e226 objective RHS, dsbmip free rows)",
           "[milp][mps][data]") {
   const std::filesystem::path dir = std::filesystem::path(DUET_DATA_DIR);
-  if (!std::filesystem::exists(dir / "netlib" / "forplan.mps")) {
-    WARN("skipped: shared data absent at " << dir.string());
-    return;
-  }
+  if (!duet::testing::haveSharedData(dir / "netlib" / "forplan.mps")) return;
   const LpModel forplan = readMps(dir / "netlib" / "forplan.mps");
   CHECK(std::find(forplan.row_names.begin(), forplan.row_names.end(), "DEDO3 1R") != forplan.row_names.end());
   CHECK(forplan.objective_name == "OB1PNW20");

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/shared_data.h"
 #include "duet/milp/lp_solve.h"
 #include "duet/milp/mps.h"
 #include "lp_certificates.h"
@@ -27,10 +28,7 @@ namespace {
 
 void solveNetlib(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(DUET_DATA_DIR) / "netlib";
-  if (!std::filesystem::exists(dir / "optima.tsv")) {
-    WARN("skipped: " << dir.string() << " not found (shared data absent)");
-    return;
-  }
+  if (!duet::testing::haveSharedData(dir / "optima.tsv")) return;
   double expected = std::nan("");
   {
     std::ifstream in(dir / "optima.tsv");

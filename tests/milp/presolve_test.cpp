@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <random>
 
+#include "../support/shared_data.h"
 #include "duet/milp/dual_simplex.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/lp_solve.h"
@@ -243,14 +244,10 @@ TEST_CASE("Presolve: random structured LPs, postsolve certified on the original 
 
 TEST_CASE("Presolve: Netlib instances, postsolve certified on the original model", "[milp][presolve][data]") {
   const std::filesystem::path dir = std::filesystem::path(DUET_DATA_DIR) / "netlib";
-  if (!std::filesystem::exists(dir / "afiro.mps")) {
-    WARN("skipped: " << dir.string() << " not found (shared data absent)");
-    return;
-  }
-  // (bore3d is left out: without presolve the simplex wrongly reports it infeasible.)
-  for (const char* name :
-       {"afiro", "adlittle", "blend", "sc50a", "sc105", "share2b", "kb2", "boeing2", "scagr7", "stocfor1",
-        "recipe", "brandy", "e226", "israel", "vtpbase", "lotfi", "capri", "forplan", "standgub"}) {
+  if (!duet::testing::haveSharedData(dir / "afiro.mps")) return;
+  for (const char* name : {"afiro",   "adlittle", "blend",    "sc50a",   "sc105",    "share2b", "kb2",
+                           "boeing2", "scagr7",   "stocfor1", "recipe",  "brandy",   "e226",    "israel",
+                           "vtpbase", "lotfi",    "capri",    "forplan", "standgub", "bore3d"}) {
     const LpModel lp = readMps(dir / (std::string(name) + ".mps"));
     const auto c = checkPresolve(lp, name);
     CHECK(c.optimal_reference);

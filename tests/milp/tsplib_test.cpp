@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/shared_data.h"
 #include "duet/milp/errors.h"
 #include "duet/milp/tsp/tsplib.h"
 
@@ -34,11 +35,7 @@ std::map<std::string, std::pair<int, double>> readOptima(const fs::path& file) {
   return out;
 }
 
-bool haveData(const fs::path& dir) {
-  if (fs::exists(dir / "optima.tsv")) return true;
-  WARN("TSPLIB data not found at " << dir.string() << ": test skipped");
-  return false;
-}
+bool haveData(const fs::path& dir) { return duet::testing::haveSharedData(dir / "optima.tsv"); }
 
 TsplibProblem parseString(const std::string& text) {
   std::istringstream in(text);
@@ -107,7 +104,7 @@ TEST_CASE("TSPLIB: all ATSP and TSP files parse with their dimension", "[milp][t
     }
   }
   // Spot values: br17 row 0 starts 9999(diag) 3 5 48; ftv33 has 34 nodes.
-  if (!fs::exists(kData / "tsplib-atsp" / "br17.atsp")) return;
+  if (!duet::testing::haveSharedData(kData / "tsplib-atsp" / "br17.atsp")) return;
   const TsplibProblem br17 = readTsplib((kData / "tsplib-atsp" / "br17.atsp").string());
   CHECK(br17.cost(0, 1) == 3.0);
   CHECK(br17.cost(0, 2) == 5.0);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -436,6 +437,7 @@ TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the opt
 TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm give valid plans",
           "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
+  std::map<std::string, double> cost;  // "[lazy ]method" -> cost of its plan
   for (const bool lazy : {false, true}) {
     for (const std::string method : {"tom", "milp", "exhaustive", "random", "single"}) {
       INFO((lazy ? "lazy " : "") << method);
@@ -459,7 +461,26 @@ TEST_CASE("kuka oracle: TOM, lazy TOM, MILP, exhaustive, random and single arm g
       const auto lengths = core::plannedLengths(oracle, r.plan);
       REQUIRE(lengths);
       CHECK(r.cost == Approx(core::planCost(p.cost, r.plan, *lengths).total).margin(1e-9));
+      cost[(lazy ? "lazy " : "") + method] = r.cost;
     }
+  }
+  // The exact methods agree on the optimum of the general space (the planner is
+  // deterministic, so every oracle sees the same motions), lazily or eagerly; every
+  // other method's plan lies in that space and costs at least as much.
+  REQUIRE(cost.count("exhaustive") == 1);
+  REQUIRE(cost.count("milp") == 1);
+  REQUIRE(cost.count("lazy exhaustive") == 1);
+  REQUIRE(cost.count("lazy milp") == 1);
+  const double optimum = cost.at("exhaustive");
+  const double tol = 1e-9 * std::max(1.0, optimum);
+  CHECK(cost.at("milp") == Approx(optimum).margin(tol));
+  CHECK(cost.at("lazy exhaustive") == Approx(optimum).margin(tol));
+  CHECK(cost.at("lazy milp") == Approx(optimum).margin(tol));
+  REQUIRE(cost.count("tom") == 1);
+  REQUIRE(cost.count("lazy tom") == 1);
+  for (const auto& [name, c] : cost) {
+    INFO(name << " " << c << " against the optimum " << optimum);
+    CHECK(c >= optimum - tol);
   }
 }
 

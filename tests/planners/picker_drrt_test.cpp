@@ -86,8 +86,15 @@ TEST_CASE("picker dRRT*: corridor swap fails for the fast planner, the fallback 
   CHECK(core::arcLength(paths[0]) == Approx(r.length[0]).epsilon(1e-12));
   CHECK(core::arcLength(paths[1]) == Approx(r.length[1]).epsilon(1e-12));
   requireCollisionFree(p, paths);
-  // Not longer than straight through plus a loop around the whole wall block.
-  CHECK(std::max(r.length[0], r.length[1]) >= 0.65);
+  // Each arm travels at least the straight distance between its ends (0.65), and not
+  // more than that plus a loop around the whole wall block grown by the arm radius
+  // (x in [0.28, 0.72], y in [0.08, 0.92]: perimeter 2 (0.44 + 0.84) = 2.56).
+  const double loop = 2.0 * ((0.7 - 0.3 + 0.04) + (0.9 - 0.1 + 0.04));
+  for (int k = 0; k < 2; ++k) {
+    INFO("arm " << k << " length " << r.length[static_cast<std::size_t>(k)]);
+    CHECK(r.length[static_cast<std::size_t>(k)] >= 0.65 - 1e-12);
+    CHECK(r.length[static_cast<std::size_t>(k)] <= 0.65 + loop);
+  }
 }
 
 TEST_CASE("picker dRRT*: --planner drrt plans pass the exact checker", "[planners][drrt][picker]") {

@@ -27,52 +27,46 @@ std::string upper(std::string s) {
 }
 
 /// Line-aware tokenizer: whole lines for the header, a stream of blank-separated
-/// tokens for the data sections.
+/// tokens for the data sections. Reads its input one line at a time (only the current
+/// line is held), and refuses a line longer than kMaxLineBytes, so that memory stays
+/// bounded whatever the input.
 class Lexer {
  public:
-  Lexer(std::istream& in, std::string source) : source_(std::move(source)) {
-    std::string line;
-    while (std::getline(in, line)) lines_.push_back(line);
-  }
+  static constexpr std::size_t kMaxLineBytes = std::size_t{16} << 20;
+
+  Lexer(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
 
   /// The rest of the current line, or the next line. False at end of input.
   bool nextLine(std::string& out, int& line_number) {
-    if (line_ < lines_.size() && pos_ > 0) {
-      out = lines_[line_].substr(std::min(pos_, lines_[line_].size()));
-      line_number = static_cast<int>(line_) + 1;
-      ++line_;
-      pos_ = 0;
-      return true;
-    }
-    if (line_ >= lines_.size()) return false;
-    out = lines_[line_];
-    line_number = static_cast<int>(line_) + 1;
-    ++line_;
+    if (!fetch()) return false;
+    out = line_.substr(std::min(pos_, line_.size()));
+    line_number = lines_read_;
+    have_line_ = false;
     pos_ = 0;
     return true;
   }
 
   /// Next blank-separated token across lines. False at end of input.
   bool nextToken(std::string& tok, int& line_number) {
-    while (line_ < lines_.size()) {
-      const std::string& l = lines_[line_];
+    while (fetch()) {
+      const std::string& l = line_;
       while (pos_ < l.size() && isBlank(l[pos_])) ++pos_;
       if (pos_ >= l.size()) {
-        ++line_;
+        have_line_ = false;
         pos_ = 0;
         continue;
       }
       const std::size_t b = pos_;
       while (pos_ < l.size() && !isBlank(l[pos_])) ++pos_;
       tok = l.substr(b, pos_ - b);
-      line_number = static_cast<int>(line_) + 1;
+      line_number = lines_read_;
       return true;
     }
     return false;
   }
 
-  /// Line number for "unexpected end of file" messages.
-  [[nodiscard]] int lastLine() const { return static_cast<int>(lines_.size()); }
+  /// Line number for "unexpected end of file" messages (the lines read so far).
+  [[nodiscard]] int lastLine() const { return lines_read_; }
   [[nodiscard]] const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(int line, const std::string& what, const std::string& token) const {
@@ -112,9 +106,37 @@ class Lexer {
   static bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
   }
+  // Makes the next line current unless one is; false at end of input.
+  bool fetch() {
+    if (have_line_) return true;
+    if (at_end_) return false;
+    line_.clear();
+    std::streambuf* buf = in_.rdbuf();
+    bool any = false;
+    for (int c = buf->sbumpc(); c != std::char_traits<char>::eof(); c = buf->sbumpc()) {
+      any = true;
+      if (c == '\n') break;
+      if (line_.size() >= kMaxLineBytes)
+        fail(lines_read_ + 1, "line longer than " + std::to_string(kMaxLineBytes) + " bytes",
+             line_.substr(0, 20));
+      line_.push_back(static_cast<char>(c));
+    }
+    if (!any) {
+      at_end_ = true;
+      return false;
+    }
+    ++lines_read_;
+    have_line_ = true;
+    pos_ = 0;
+    return true;
+  }
+
+  std::istream& in_;
   std::string source_;
-  std::vector<std::string> lines_;
-  std::size_t line_ = 0;
+  std::string line_;        ///< the current line
+  bool have_line_ = false;  ///< line_ holds an unconsumed line
+  bool at_end_ = false;
+  int lines_read_ = 0;
   std::size_t pos_ = 0;
 };
 
@@ -137,6 +159,10 @@ int parseDimension(const Lexer& lex, int line, const std::string& value) {
   auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), d);
   if (ec != std::errc() || p != value.data() + value.size() || d <= 0)
     lex.fail(line, "DIMENSION must be a positive integer, got", value);
+  if (d > kMaxTsplibDimension)
+    lex.fail(line,
+             "DIMENSION above " + std::to_string(kMaxTsplibDimension) + " (the cost matrix is dense), got",
+             value);
   return d;
 }
 
@@ -144,12 +170,16 @@ constexpr double kGeoPi = 3.141592;
 constexpr double kGeoRadius = 6378.388;
 
 double geoRadians(double v) {
-  const double deg = static_cast<double>(static_cast<long long>(v));  // truncation (TSPLIB reference code)
+  // Truncation toward zero (TSPLIB reference code); std::trunc, not a cast to an integer
+  // type, which is undefined for coordinates beyond its range.
+  const double deg = std::trunc(v);
   const double min = v - deg;
   return kGeoPi * (deg + 5.0 * min / 3.0) / 180.0;
 }
 
-double nint(double v) { return static_cast<double>(static_cast<long long>(v + 0.5)); }
+// The reference code's (int)(v + 0.5) for the distances v >= 0 it is applied to, without
+// the cast's undefined behaviour for values beyond an integer type's range.
+double nint(double v) { return std::floor(v + 0.5); }
 
 }  // namespace
 
@@ -181,8 +211,9 @@ double tsplibGeo(std::array<double, 2> a, std::array<double, 2> b) {
   const double q1 = std::cos(lon_a - lon_b);
   const double q2 = std::cos(lat_a - lat_b);
   const double q3 = std::cos(lat_a + lat_b);
-  return static_cast<double>(
-      static_cast<long long>(kGeoRadius * std::acos(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)) + 1.0));
+  // (int)(... + 1.0) of the reference code; std::trunc keeps a NaN (an acos argument
+  // just outside [-1, 1]) a NaN, which the reader then refuses, instead of a cast of it.
+  return std::trunc(kGeoRadius * std::acos(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)) + 1.0);
 }
 
 TsplibProblem parseTsplib(std::istream& in, const std::string& source_name) {
@@ -337,8 +368,12 @@ TsplibProblem parseTsplib(std::istream& in, const std::string& source_name) {
       lex.fail(lex.lastLine(), "EDGE_WEIGHT_TYPE " + t + " without NODE_COORD_SECTION", "EOF");
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        if (i != j)
+        if (i != j) {
           p.cost(i, j) = dist(p.coords[static_cast<std::size_t>(i)], p.coords[static_cast<std::size_t>(j)]);
+          if (!std::isfinite(p.cost(i, j)))
+            lex.fail(lex.lastLine(), "coordinates so large that a distance overflows, nodes",
+                     std::to_string(i + 1) + " and " + std::to_string(j + 1));
+        }
   }
   (void)ewf_line;
   return p;

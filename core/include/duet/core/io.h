@@ -20,6 +20,7 @@
 // decimal form of every number), so equal models give byte-identical files.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -56,7 +57,14 @@ std::string formatSolution(const Solution& solution, const Problem& problem);
 /// same problem, whatever its layout. Solution files record it to name their problem.
 std::string problemDigest(const Problem& problem);
 
-/// Read a whole file (InputError naming it when it cannot be read).
+/// Bounds on what the readers take, so that a hostile file ends in an InputError, not in
+/// exhausted memory or stack: a document of at most kMaxDocumentBytes (a 10,000-object
+/// problem is about 2 MB), nested at most kMaxJsonDepth deep (the formats need 6).
+inline constexpr std::uintmax_t kMaxDocumentBytes = std::uintmax_t{256} << 20;
+inline constexpr int kMaxJsonDepth = 64;
+
+/// Read a whole file (InputError naming it when it cannot be read, or when it is a
+/// regular file larger than kMaxDocumentBytes).
 std::string readTextFile(const std::filesystem::path& path);
 /// Write `content` to `path` atomically: a temporary file in the same directory, then
 /// rename. On failure nothing is left behind and InputError names the path.

@@ -131,8 +131,10 @@ inline constexpr int kCompareExhaustiveMaxObjects = 10;
 
 struct CompareRow {
   std::string method;  ///< as requested (e.g. "lazy-tom")
-  /// duet::toString(result.status), "skipped" (the method refused the instance)
-  /// or "interrupted" (not run: the comparison was interrupted before it).
+  /// duet::toString(result.status), "skipped" (the method refused the instance),
+  /// "interrupted" (not run: the comparison was interrupted before it), "invalid" (the
+  /// method returned a plan the independent checker rejects: a bug; never a result) or
+  /// "error" (the method failed with an internal error, named in `note`).
   std::string status;
   bool has_plan = false;
   double cost = std::numeric_limits<double>::quiet_NaN();   ///< when has_plan
@@ -143,6 +145,8 @@ struct CompareRow {
   double planning_s = 0.0;
   /// "ok", "INVALID [rule]" (the checker refused the plan: a bug), or "-" without a plan.
   std::string check = "-";
+  /// A plan the checker accepted: the only rows that count for best_cost and get a ratio.
+  [[nodiscard]] bool validPlan() const { return has_plan && check == "ok"; }
   std::string note;  ///< why there is no plan, or why the method was skipped
 };
 
@@ -151,7 +155,16 @@ struct CompareReport {
   double best_cost = std::numeric_limits<double>::quiet_NaN();  ///< least cost of a checked plan (NaN: none)
   bool interrupted = false;                                     ///< the cancel flag stopped the comparison
   std::string planner;                                          ///< the planner that ran ("auto" resolved)
+  int invalid = 0;  ///< rows with status "invalid" (a plan the checker rejected)
+  int errors = 0;   ///< rows with status "error" (a method's internal error)
 };
+
+/// The row of one finished method run, as compare makes it: an unchecked or rejected
+/// plan gives status "invalid" (and no cost counts for best_cost or ratios).
+CompareRow compareRow(const std::string& method, const SolveReport& run);
+/// best_cost (least cost of the rows with a checker-accepted plan), the ratio of those
+/// rows to it, and the invalid / error counts, from report.rows.
+void rankCompareRows(CompareReport& report);
 
 /// Run every method of `request` (see the header comment). Throws core::InputError for
 /// an unknown method or planner before running anything.

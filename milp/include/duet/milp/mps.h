@@ -57,6 +57,7 @@
 // Complexity: reading and writing are O(file size) with hashed name lookup.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -83,8 +84,12 @@ struct MpsWriteOptions {
   MpsFormat format = MpsFormat::kAutomatic;
 };
 
-/// Reads an MPS file. Throws ParseError (file, line, token) on bad input and
-/// when the file cannot be opened.
+/// Largest MPS file readMps takes (the whole file is read into memory, then parsed):
+/// a model with 10^6 nonzeros is about 40 MB.
+inline constexpr std::uintmax_t kMaxMpsBytes = std::uintmax_t{512} << 20;
+
+/// Reads an MPS file. Throws ParseError (file, line, token) on bad input, when the file
+/// cannot be opened and when it is larger than kMaxMpsBytes.
 [[nodiscard]] LpModel readMps(const std::filesystem::path& file, const MpsReadOptions& options = {});
 
 /// Reads MPS text; `source` names it in messages.

@@ -48,7 +48,13 @@ struct TsplibProblem {
   [[nodiscard]] bool symmetric() const { return type == "TSP"; }
 };
 
-/// Reads a .tsp / .atsp file. `source_name` is used in error messages.
+/// Largest DIMENSION the readers accept: the cost matrix is dense (n^2 doubles, 2 GiB at
+/// this size), so a larger one is refused with a ParseError before anything is allocated.
+inline constexpr int kMaxTsplibDimension = 16384;
+
+/// Reads a .tsp / .atsp file. `source_name` is used in error messages. The input is read
+/// line by line (lines of more than 16 MiB are refused), so memory stays bounded by the
+/// instance, not by the file.
 [[nodiscard]] TsplibProblem readTsplib(const std::string& path);
 [[nodiscard]] TsplibProblem parseTsplib(std::istream& in, const std::string& source_name);
 
