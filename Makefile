@@ -26,17 +26,18 @@ test: build
 check-netlib: build
 	cd $(BUILD) && ctest --output-on-failure -L netlib-full
 
-# The sanitizer stage of CI (docs/reliability.md): the test set built with ASan + UBSan
-# in build-asan/. Without the Python module and the install test, which need
-# unsanitized binaries; any sanitizer report fails the test that made it.
-ASAN_EXCLUDE ?= full|install|python
+# The sanitizer stage of CI (docs/reliability.md): the suites of the sanitizer_suite
+# target (tests/CMakeLists.txt) built with ASan + UBSan in build-asan/ and run; any
+# sanitizer report fails the test that made it. No Python module (it would need an
+# unsanitized interpreter). ASAN_LABELS selects the ctest entries of those suites.
+ASAN_LABELS ?= ^(base|milp|core|check|scene|duet|apps|fuzz)$$
 asan:
 	@test -f build-asan/CMakeCache.txt || cmake -S . -B build-asan -DDUET_SANITIZE=ON \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUET_PYTHON=OFF -DDUET_BUILD_BENCH=OFF $(CMAKE_FLAGS)
-	cmake --build build-asan -j $(JOBS)
+	cmake --build build-asan -j $(JOBS) --target sanitizer_suite
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS) -LE "$(ASAN_EXCLUDE)"
+	  ctest --output-on-failure -j $(JOBS) -L "$(ASAN_LABELS)" -LE full
 
 clean:
 	rm -rf $(BUILD)

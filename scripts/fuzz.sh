@@ -52,7 +52,13 @@ for t in "${targets[@]}"; do
   case "$t" in
     fuzz_mps_fixed | fuzz_mps_free) seed "$t" "$data"/netlib/*.mps "$data"/miplib/*.mps ;;
     fuzz_tsplib) seed "$t" "$data"/tsplib-tsp/* "$data"/tsplib-atsp/* ;;
-    fuzz_problem) seed "$t" "$root"/examples/*[0-9s].json "$root"/tests/core/data/*.json ;;
+    fuzz_problem)
+      problems=()
+      for f in "$root"/examples/*.json "$root"/tests/core/data/*.json; do
+        case "$f" in *.solution.json) ;; *) problems+=("$f") ;; esac
+      done
+      seed "$t" "${problems[@]}"
+      ;;
     fuzz_solution) seed "$t" "$root"/examples/*.solution.json ;;
     *) echo "fuzz.sh: unknown target $t" >&2; exit 2 ;;
   esac

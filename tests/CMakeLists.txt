@@ -34,3 +34,16 @@ if(DUET_PYTHON3)
     COMMAND ${DUET_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_tours.py ${PROJECT_SOURCE_DIR} $<TARGET_FILE:duet> ${CMAKE_BINARY_DIR})
   set_tests_properties("docs:tours" PROPERTIES LABELS "docs" TIMEOUT 900)
 endif()
+
+# What the sanitizer stage of CI builds and runs (make asan, docs/reliability.md): the
+# readers, the engine, the model, the checker, the facade and the command end to end.
+# The geometry and planner suites (CGAL, Bullet, dRRT*) are left to the normal stage to
+# keep CI within its time budget.
+add_custom_target(sanitizer_suite)
+add_dependencies(sanitizer_suite duet base_tests milp_tests tsp_tests mip_tests core_tests rearrangement_tests
+  check_tests scene_tests duet_tests apps_tests)
+foreach(t fuzz_mps_fixed fuzz_mps_free fuzz_tsplib fuzz_problem fuzz_solution)
+  if(TARGET ${t}_replay)
+    add_dependencies(sanitizer_suite ${t}_replay)
+  endif()
+endforeach()

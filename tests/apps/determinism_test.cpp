@@ -3,6 +3,7 @@
 // generated Kuka problem (small, so that the whole test takes seconds). The only
 // fields allowed to differ are the measured times of "stats" (keys naming a time);
 // everything else (plan, costs, paths, query counts, digest, version) must agree.
+// (dRRT* queries get a wall-time budget they never reach: see requireDeterministic.)
 #include <catch2/catch.hpp>
 
 #include "cli_harness.h"
@@ -34,7 +35,12 @@ void requireDeterministic(const Scratch& s, const fs::path& problem, const std::
   for (int k = 0; k < 2; ++k) {
     const fs::path out = s / ("run" + std::to_string(k) + ".solution.json");
     fs::remove(out);
-    const auto r = s.duet("solve " + q(problem) + " " + args + " -o " + q(out));
+    // dRRT* (the drrt planner, the fast planner's fallback, every Kuka motion) is
+    // deterministic when its queries end by their convergence certificate or iteration
+    // limit; its wall-time budget per query (3 s by default) would make the outcome
+    // depend on the machine's load. A budget far above what these queries need keeps
+    // the wall clock out of the result.
+    const auto r = s.duet("solve " + q(problem) + " " + args + " --query-time 120 -o " + q(out));
     INFO(r.err);
     REQUIRE((r.code == 0 || r.code == 1));
     code[k] = r.code;

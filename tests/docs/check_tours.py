@@ -120,7 +120,7 @@ def main():
                         key, _, value = run[len("export "):].partition("=")
                         env[key.strip()] = value.strip()
                         continue
-                    if "python3" in run and not (build / "python").is_dir():
+                    if "import duet" in run and not (build / "python").is_dir():
                         print(f"skipped (no Python module in this build): {where}")
                         continue
                     ran += 1
