@@ -30,7 +30,7 @@ check-netlib: build
 # target (tests/CMakeLists.txt) built with ASan + UBSan in build-asan/ and run; any
 # sanitizer report fails the test that made it. No Python module (it would need an
 # unsanitized interpreter). ASAN_LABELS selects the ctest entries of those suites.
-ASAN_LABELS ?= ^(base|milp|core|check|scene|duet|apps|fuzz)$$
+ASAN_LABELS ?= ^(base|milp|core|fuzz)$$
 asan:
 	@test -f build-asan/CMakeCache.txt || cmake -S . -B build-asan -DDUET_SANITIZE=ON \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUET_PYTHON=OFF -DDUET_BUILD_BENCH=OFF $(CMAKE_FLAGS)

@@ -35,13 +35,13 @@ if(DUET_PYTHON3)
   set_tests_properties("docs:tours" PROPERTIES LABELS "docs" TIMEOUT 900)
 endif()
 
-# What the sanitizer stage of CI builds and runs (make asan, docs/reliability.md): the
-# readers, the engine, the model, the checker, the facade and the command end to end.
-# The geometry and planner suites (CGAL, Bullet, dRRT*) are left to the normal stage to
-# keep CI within its time budget.
+# What the sanitizer stage of CI builds and runs (make asan, docs/reliability.md): base,
+# the LP/MILP/TSP engine with its readers, the core model with its JSON readers and the
+# methods, and the fuzz regression inputs. These need no geometry library; the suites
+# that do (geometry, scene, check, planners, facade, command) are left to the normal
+# stage, which keeps the sanitized build small enough for CI's time budget.
 add_custom_target(sanitizer_suite)
-add_dependencies(sanitizer_suite duet base_tests milp_tests tsp_tests mip_tests core_tests rearrangement_tests
-  check_tests scene_tests duet_tests apps_tests)
+add_dependencies(sanitizer_suite base_tests milp_tests tsp_tests mip_tests core_tests rearrangement_tests)
 foreach(t fuzz_mps_fixed fuzz_mps_free fuzz_tsplib fuzz_problem fuzz_solution)
   if(TARGET ${t}_replay)
     add_dependencies(sanitizer_suite ${t}_replay)
