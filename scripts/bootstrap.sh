@@ -2,7 +2,8 @@
 # duet set-up and entry point for a fresh Debian 12 machine.
 #
 #   bash scripts/bootstrap.sh run    install what is missing, build, run the main job
-#   bash scripts/bootstrap.sh test   install what is missing, build, run the test suite
+#   bash scripts/bootstrap.sh test   install what is missing, build, run the test suite, then
+#                                    the sanitizer stage (make asan; DUET_SANITIZE_STAGE=0: not)
 #   bash scripts/bootstrap.sh deps   only install what is missing
 #
 # Needs root or sudo for apt-get. Packages already present are skipped; the
@@ -38,6 +39,20 @@ cd "$root"
 case "$what" in
   deps) ;;
   run)  make run ;;
-  test) make test ;;
+  test)
+    # CI must have the shared benchmark data: the tests that need it fail there
+    # without it (elsewhere they are reported as skipped).
+    if [ "${CI:-}" = "true" ] && [ ! -d "$root/../shared/data" ]; then
+      echo "bootstrap: CI needs the shared data at $root/../shared/data" >&2
+      exit 1
+    fi
+    make test
+    # Then the sanitizer stage (ASan + UBSan, build-asan/); DUET_SANITIZE_STAGE=0 skips it.
+    if [ "${DUET_SANITIZE_STAGE:-1}" != 0 ]; then
+      start=$(date +%s)
+      make asan
+      echo "bootstrap: sanitizer stage took $(($(date +%s) - start)) s"
+    fi
+    ;;
   *) echo "bootstrap: unknown action '$what' (run, test, deps)" >&2; exit 2 ;;
 esac

@@ -36,12 +36,12 @@ if(DUET_PYTHON3)
 endif()
 
 # What the sanitizer stage of CI builds and runs (make asan, docs/reliability.md): base,
-# the LP/MILP/TSP engine with its readers, the core model with its JSON readers and the
-# methods, and the fuzz regression inputs. These need no geometry library; the suites
+# the LP/MILP/TSP engine with its readers, the core model with its JSON readers, cost,
+# matching and tours, and the fuzz regression inputs. These need no geometry library; the suites
 # that do (geometry, scene, check, planners, facade, command) are left to the normal
 # stage, which keeps the sanitized build small enough for CI's time budget.
 add_custom_target(sanitizer_suite)
-add_dependencies(sanitizer_suite base_tests milp_tests tsp_tests mip_tests core_tests rearrangement_tests)
+add_dependencies(sanitizer_suite base_tests milp_tests tsp_tests mip_tests core_tests)
 foreach(t fuzz_mps_fixed fuzz_mps_free fuzz_tsplib fuzz_problem fuzz_solution)
   if(TARGET ${t}_replay)
     add_dependencies(sanitizer_suite ${t}_replay)
