@@ -42,8 +42,9 @@ case "$what" in
   test)
     # CI must have the shared benchmark data: the tests that need it fail there
     # without it (elsewhere they are reported as skipped).
-    if [ "${CI:-}" = "true" ] && [ ! -d "$root/../shared/data" ]; then
-      echo "bootstrap: CI needs the shared data at $root/../shared/data" >&2
+    data="${DUET_DATA_DIR:-$root/../shared/data}"
+    if [ "${CI:-}" = "true" ] && [ ! -d "$data" ]; then
+      echo "bootstrap: CI needs the shared data at $data" >&2
       exit 1
     fi
     make test
