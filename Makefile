@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build run test check-netlib asan clean
+.PHONY: all configure build run test check-netlib asan fuzz clean
 
 all: build
 
@@ -26,8 +26,23 @@ test: build
 check-netlib: build
 	cd $(BUILD) && ctest --output-on-failure -L netlib-full
 
+# The sanitizer stage of CI (docs/reliability.md): the suites of the sanitizer_suite
+# target (tests/CMakeLists.txt) built with ASan + UBSan in build-asan/ and run; any
+# sanitizer report fails the test that made it. No Python module (it would need an
+# unsanitized interpreter). ASAN_LABELS selects the ctest entries of those suites.
+ASAN_LABELS ?= ^(base|milp|core|fuzz)$$
 asan:
-	$(MAKE) BUILD=build-asan CMAKE_FLAGS="-DDUET_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo" test
+	@test -f build-asan/CMakeCache.txt || cmake -S . -B build-asan -DDUET_SANITIZE=ON \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUET_PYTHON=OFF -DDUET_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build build-asan -j $(JOBS) --target sanitizer_suite
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) -L "$(ASAN_LABELS)" -LE full
 
 clean:
 	rm -rf $(BUILD)
+
+# libFuzzer targets (fuzz/, clang, build-fuzz/): each runs FUZZ_SECONDS (docs/reliability.md).
+FUZZ_SECONDS ?= 60
+fuzz:
+	scripts/fuzz.sh $(FUZZ_SECONDS)
