@@ -202,15 +202,16 @@ TEST_CASE("duet solve on a kuka problem: the methods write plans that duet check
   // Eager MILP and exhaustive search plan every motion (tens of dRRT* queries): the
   // planner tests run them on a smaller roadmap; here their lazy variants.
   for (const std::string run :
-       {"tom", "tom --lazy", "milp --lazy", "exhaustive --lazy", "random", "single --lazy"}) {
+       {"tom", "tom --lazy", "milp --lazy", "exhaustive --lazy", "random-redraw", "single --lazy"}) {
     INFO(run);
     const fs::path sol = s / "kuka.solution.json";
     fs::remove(sol);
     const Result r =
         s.duet("solve '" + pb.string() + "' --method " + run + " --json -o '" + sol.string() + "'");
     INFO(r.out << r.err);
-    // Every method has a plan here, the random split too (its seed is fixed: seed 1's
-    // assignment has plannable motions on this instance).
+    // Every method has a plan here, the redrawn random split too (its seed is fixed: a
+    // draw of seed 1's sequence has plannable motions on this instance; the single draw
+    // of `random` does not).
     REQUIRE(r.code == 0);
     const Json j = Json::parse(r.out);
     CHECK(j["status"] == "solved");

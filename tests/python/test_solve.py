@@ -5,7 +5,9 @@ import pytest
 import duet
 
 # Every bundled picker problem with TOM and the exact method, plus the Kuka example
-# (its default planner, dRRT*, is seeded and deterministic).
+# (its default planner, dRRT*, is seeded and deterministic). dRRT* queries stop at a
+# wall-clock budget, so both sides get a budget that no query reaches: otherwise a
+# loaded machine could end a query differently in the two runs.
 CASES = [
     ("picker-6.json", "tom", False),
     ("picker-6.json", "exhaustive", False),
@@ -21,9 +23,9 @@ CASES = [
 
 @pytest.mark.parametrize("name,method,lazy", CASES)
 def test_solve_equals_the_command(examples, cli, name, method, lazy):
-    args = ["solve", examples / name, "--method", method, "--json"] + (["--lazy"] if lazy else [])
-    expected = cli(*args)
-    result = duet.solve(duet.read_problem(examples / name), method=method, lazy=lazy)
+    args = ["solve", examples / name, "--method", method, "--json", "--query-time", "120"]
+    expected = cli(*(args + (["--lazy"] if lazy else [])))
+    result = duet.solve(duet.read_problem(examples / name), method=method, lazy=lazy, query_time=120.0)
     assert result.status == expected["status"]
     assert result.method == expected["method"]
     assert result.evaluation == expected["evaluation"]
