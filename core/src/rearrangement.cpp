@@ -69,6 +69,7 @@ Candidate TomMethod::propose(MotionCosts& costs, PlanSpace space, const duet::Te
   if (!temporary_.empty() && queries != cleared_at_queries_) {
     // New failures are known since the pairs were blocked: start the iteration afresh.
     temporary_.clear();
+    flipped_.clear();
     cleared_at_queries_ = queries;
     cand = proposeTom(costs, space, term);
     if (cand.status != SolveStatus::kNoPlan) return cand;
@@ -89,8 +90,21 @@ Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet:
     if (attempt == 0) costs.prefetch(possibleTransfers(costs.problem(), space), {});
     MatchTransfersOptions match_options;
     match_options.termination = term;
-    const TransferMatching match = matchTransfers(costs, space, temporary_, match_options);
+    TransferMatching match = matchTransfers(costs, space, temporary_, match_options);
     if (match.stopped) return stoppedCandidate(term, "TOM's matching");
+    const auto samePair = [](const PairBlock& b, const Transfer& t) {
+      return (b.u == t.object[0] && b.v == t.object[1]) || (b.u == t.object[1] && b.v == t.object[0]);
+    };
+    for (Transfer& t : match.transfers) {
+      if (t.idle(0) || t.idle(1)) continue;
+      if (std::none_of(flipped_.begin(), flipped_.end(), [&](const PairBlock& b) { return samePair(b, t); }))
+        continue;
+      const Transfer other{{t.object[1], t.object[0]}};
+      const double c_other = costs.transfer(other);
+      if (!std::isfinite(c_other)) continue;
+      match.cost += c_other - costs.transfer(t);
+      t = other;
+    }
     if (!match.found) {
       return noCandidate(
           SolveStatus::kNoPlan,
@@ -149,6 +163,19 @@ Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet:
       }
     }
     const Transfer& w = vertex(worst);
+    if (!w.idle(0) && !w.idle(1)) {
+      // A pair is first tried in its other orientation, if that transfer is possible.
+      const auto flip =
+          std::find_if(flipped_.begin(), flipped_.end(), [&](const PairBlock& b) { return samePair(b, w); });
+      if (flip == flipped_.end()) {
+        if (std::isfinite(costs.transfer(Transfer{{w.object[1], w.object[0]}}))) {
+          flipped_.push_back(PairBlock{w.object[0], w.object[1]});
+          continue;
+        }
+      } else {
+        flipped_.erase(flip);
+      }
+    }
     temporary_.push_back(
         w.idle(0) ? PairBlock{w.object[1], kIdle}
                   : (w.idle(1) ? PairBlock{w.object[0], kIdle} : PairBlock{w.object[0], w.object[1]}));

@@ -318,6 +318,37 @@ TEST_CASE("iterative TOM explores another matching when no tour exists", "[core]
   }
 }
 
+TEST_CASE("iterative TOM tries the other orientation of a pair before blocking it", "[core][rearrangement]") {
+  // n = 2 in the paired space: one pair, two orientations. When every transit of the
+  // orientation TOM matches first fails, the other orientation still plans; blocking the
+  // pair at once (both orientations) would leave no matching at all.
+  const core::Problem p = instance(2, 3, false);
+  core::StraightLineOracle plain(p);
+  const Outcome first = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kEager, &plain);
+  REQUIRE(first.result.status == SolveStatus::kSolved);
+  REQUIRE(first.result.plan.transfers.size() == 1);
+  const Transfer w = first.result.plan.transfers.front();
+  const Transfer w_rev{{w.object[1], w.object[0]}};
+  test::FailingOracle o2(p, {});
+  o2.failTransit(core::kHome, w);
+  o2.failTransit(w, core::kHome);
+  const Outcome o = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kEager, &o2);
+  REQUIRE(o.result.status == SolveStatus::kSolved);
+  CHECK(o.valid);
+  CHECK(!usesFailedMotion(o2, o.result.plan));
+  REQUIRE(o.result.plan.transfers.size() == 1);
+  CHECK(o.result.plan.transfers.front() == w_rev);
+  // And when both orientations fail, TOM reports no plan instead of looping (a fresh
+  // oracle: the first one has cached the motions it planned).
+  test::FailingOracle o3(p, {});
+  for (const Transfer& t : {w, w_rev}) {
+    o3.failTransit(core::kHome, t);
+    o3.failTransit(t, core::kHome);
+  }
+  const Outcome none = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kEager, &o3);
+  CHECK(none.result.status == SolveStatus::kNoPlan);
+}
+
 namespace {
 
 // A random dense ATSP matrix (deterministic LCG), entries in [0, 1).

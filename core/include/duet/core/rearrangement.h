@@ -124,6 +124,10 @@ class TomMethod : public RearrangementMethod {
   Candidate proposeTom(MotionCosts& costs, PlanSpace space, const duet::Termination& term);
   Options options_;
   std::vector<PairBlock> temporary_;
+  /// Matched pairs taken in their other orientation (objects swapped between the arms)
+  /// after a failed tour: a pair is tried that way once before it is blocked, since the
+  /// failed transits of one orientation say nothing about the other's.
+  std::vector<PairBlock> flipped_;
   std::int64_t cleared_at_queries_ = -1;  ///< planner queries when temporary_ was last dropped
   std::unique_ptr<class RandomSplitMethod> fallback_;
 };
