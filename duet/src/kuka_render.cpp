@@ -32,35 +32,10 @@
 namespace duet::detail {
 namespace {
 
-constexpr const char* kArmColour[core::kNumArms] = {"#1f6fb4", "#d0452b"};
 constexpr double kFrameStep = 0.1;      // seconds between regular samples
 constexpr std::size_t kMaxGrid = 4000;  // regular samples at most (the step grows beyond)
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string esc(const std::string& s) { return xmlEscape(s); }
 
 double round4(double v) { return std::round(v * 1e4) / 1e4; }
 

@@ -14,6 +14,12 @@
 
 namespace duet::detail {
 
+/// The arms' colours in every picture (arm 0 blue, arm 1 red).
+inline constexpr const char* kArmColour[core::kNumArms] = {"#1f6fb4", "#d0452b"};
+
+/// `s` with the five XML special characters escaped (SVG and HTML text).
+std::string xmlEscape(const std::string& s);
+
 /// The top view of a Kuka plan (SVG text). Throws core::InputError for a waypoint
 /// that is not 7 finite joint angles.
 std::string renderKukaSvg(const core::Problem& problem, const core::Solution& solution,

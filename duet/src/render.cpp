@@ -15,9 +15,7 @@
 #include "kuka_render.h"
 
 namespace duet {
-namespace {
-
-constexpr const char* kArmColour[core::kNumArms] = {"#1f6fb4", "#d0452b"};
+namespace detail {
 
 std::string xmlEscape(const std::string& s) {
   std::string out;
@@ -44,6 +42,13 @@ std::string xmlEscape(const std::string& s) {
   }
   return out;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::kArmColour;
+using detail::xmlEscape;
 
 // Table coordinates (metres, y up) to picture pixels (y down).
 struct Frame {
