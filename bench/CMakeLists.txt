@@ -64,3 +64,9 @@ duet_target_warnings(duet_bench_kuka_pair_bound)
 add_executable(duet_bench_exact_gap exact_gap_bench.cpp)
 target_link_libraries(duet_bench_exact_gap PRIVATE duet_facade)
 duet_target_warnings(duet_bench_exact_gap)
+
+# The picker planners: where --planner drrt still runs dRRT*, and the default planner's
+# cost on the 100 operations of duet_bench_drrt (docs/benchmarks.md, "Picker planners").
+add_executable(duet_bench_picker_planner picker_planner_bench.cpp)
+target_link_libraries(duet_bench_picker_planner PRIVATE duet_facade duet_planners duet_scene)
+duet_target_warnings(duet_bench_picker_planner)

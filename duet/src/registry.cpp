@@ -40,7 +40,7 @@ constexpr std::array<MethodInfo, 8> kMethods{{
      .uses_seed = true},
 }};
 
-constexpr std::array<PlannerInfo, 5> kPlanners{{
+constexpr std::array<PlannerInfo, 6> kPlanners{{
     {.name = "auto",
      .summary = "fast for picker problems; for kuka dRRT* that tries the straight joint-space motion first",
      .picker = true,
@@ -50,11 +50,16 @@ constexpr std::array<PlannerInfo, 5> kPlanners{{
      .picker = true},
     {.name = "fast-only", .summary = "picker: fast without the dRRT* fallback", .picker = true},
     {.name = "drrt",
-     .summary = "dRRT* on PRM* roadmaps for every operation (no straight-line shortcut), 3 s per query",
+     .summary = "dRRT* on PRM* roadmaps, 3 s per query, except where a faster motion is provably no costlier "
+                "(the straight motion; picker: the fast motion within the roadmap distances)",
      .picker = true,
      .kuka = true},
     {.name = "straight",
      .summary = "straight segments, in joint space for kuka; colliding motions fail",
+     .picker = true,
+     .kuka = true},
+    {.name = "drrt-only",
+     .summary = "dRRT* on PRM* roadmaps for every operation (no shortcut, as in the paper), 3 s per query",
      .picker = true,
      .kuka = true},
 }};
@@ -179,16 +184,18 @@ std::unique_ptr<core::MotionOracle> makeOracleUnthreaded(const core::Problem& pr
     if (problem.domain == core::Domain::kKuka) {
       planners::KukaOracle::Options options;
       if (planner == "straight") options.planner = planners::KukaOracle::Options::Planner::kStraight;
-      // The paper's planner on every query when drrt is named; auto tries the straight
-      // joint-space motion first (optimal for Eq. 4 whenever it is free).
-      if (planner_name == "drrt") options.straight_first = false;
+      // drrt and auto try the straight joint-space motion first (optimal for Eq. 4
+      // whenever it is free); drrt-only runs the paper's planner on every query.
+      if (planner == "drrt-only") options.straight_first = false;
       applySettings(options, settings);
       return std::make_unique<planners::KukaOracle>(problem, options);
     }
     if (planner == "straight") return std::make_unique<planners::StraightPickerOracle>(problem);
     planners::PickerOracle::Options options;
     options.drrt_fallback = planner != "fast-only";
-    if (planner == "drrt") options.planner = planners::PickerOracle::Options::Planner::kDrrt;
+    if (planner == "drrt" || planner == "drrt-only")
+      options.planner = planners::PickerOracle::Options::Planner::kDrrt;
+    options.exact_first = planner == "drrt";  // drrt-only: dRRT* for every motion
     applySettings(options, settings);
     return std::make_unique<planners::PickerOracle>(problem, options);
   } catch (const core::ModelError& e) {

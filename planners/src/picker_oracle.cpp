@@ -111,13 +111,17 @@ core::OperationLengths PickerOracle::estimate(const Endpoints& from, const Endpo
           drrt_->table(a, vertexOf(a, *to[k])).dist[static_cast<std::size_t>(vertexOf(a, *from[k]))];
       out[k] = d < kUnreachable ? d : core::distance(from[k]->planar(), to[k]->planar());
     }
-    return out;
   }
+  if (options_.planner == Options::Planner::kDrrt && !options_.exact_first) return out;
+  const bool drrt = options_.planner == Options::Planner::kDrrt;
   for (int a = 0; a < core::kNumArms; ++a) {
     const auto k = static_cast<std::size_t>(a);
     const geometry::DiscPath& p = armPath(a, *from[k], *to[k]);
-    out[k] = p.status == geometry::PathStatus::kFound ? p.length
-                                                      : core::distance(from[k]->planar(), to[k]->planar());
+    const double fast = p.status == geometry::PathStatus::kFound
+                            ? p.length
+                            : core::distance(from[k]->planar(), to[k]->planar());
+    // exact_first: the motion is the fast one (>= the shortest path) or dRRT*'s (>= the roadmap distance).
+    out[k] = drrt ? std::min(out[k], fast) : fast;
   }
   return out;
 }
@@ -271,53 +275,78 @@ core::OperationPaths PickerOracle::straightPaths(const Endpoints& from, const En
   return out;
 }
 
+DiscPairMotion PickerOracle::fastMotion(const Endpoints& from, const Endpoints& to, double* direct_bound) {
+  const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
+  DiscPairMotion m;
+  m.status = DiscPairStatus::kFound;
+  *direct_bound = 0.0;
+  for (std::size_t k = 0; k < 2 && m.status == DiscPairStatus::kFound; ++k) {
+    if (termination().stop()) {
+      m.status = DiscPairStatus::kStopped;
+      return m;
+    }
+    m.paths[k] = armPath(static_cast<int>(k), *from[k], *to[k]);
+    if (m.paths[k].status != geometry::PathStatus::kFound) m.status = DiscPairStatus::kNoPath;
+  }
+  if (m.status != DiscPairStatus::kFound) return m;
+  *direct_bound = std::max(m.paths[0].length, m.paths[1].length);
+  m.coordination = coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+  m.status = m.coordination.status == CoordinationStatus::kFound   ? DiscPairStatus::kFound
+             : m.coordination.reason == NoScheduleReason::kStopped ? DiscPairStatus::kStopped
+                                                                   : DiscPairStatus::kNoSchedule;
+  if (m.status == DiscPairStatus::kNoSchedule && options_.detours) {
+    // The two shortest paths cannot be coordinated: try paths on which one arm keeps
+    // clear of where the other starts or ends (detour()), the cheapest that coordinates.
+    if (auto d = detour(from, to, m)) m = std::move(*d);
+  }
+  return m;
+}
+
+void PickerOracle::keepPaths(const Key& key, const DiscPairMotion& m) {
+  core::OperationPaths timed{toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};
+  const std::lock_guard lock(cache_mutex_);
+  paths_[key] = std::move(timed);
+}
+
+double PickerOracle::costOf(const Key& key, const core::OperationLengths& lengths) const {
+  const bool transfer = key[2] == kNotATransit;
+  const std::array<int, 2> picks{transfer && key[0] != core::kIdle ? 1 : 0,
+                                 transfer && key[1] != core::kIdle ? 1 : 0};
+  return core::operationCost(problem().cost, lengths, picks);
+}
+
 core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, const Endpoints& to,
                                       const std::string& what) {
   const bool transfer = key[2] == kNotATransit;
-  if (options_.planner == Options::Planner::kDrrt) return planDrrt(key, from, to, transfer, what);
+  const bool drrt = options_.planner == Options::Planner::kDrrt;
+  if (drrt && !options_.exact_first) return planDrrt(key, from, to, transfer, what);
   // Fast path (exact): both straight segments clear of the obstacles and the two
   // full-speed straight motions never closer than r_0 + r_1. The straight segment is
   // then each arm's shortest path and the schedule has the least possible duration.
   if (const auto straight = straightMotion(from, to)) return {core::MotionStatus::kPlanned, *straight};
-  // Otherwise planDiscPairMotion's steps, with the shortest paths from the cache.
-  const std::array<double, 2> radii{problem().arms[0].radius, problem().arms[1].radius};
-  DiscPairMotion m;
-  m.status = DiscPairStatus::kFound;
-  for (std::size_t k = 0; k < 2 && m.status == DiscPairStatus::kFound; ++k) {
-    if (termination().stop()) return {core::MotionStatus::kStopped, {0.0, 0.0}};
-    m.paths[k] = armPath(static_cast<int>(k), *from[k], *to[k]);
-    if (m.paths[k].status != geometry::PathStatus::kFound) m.status = DiscPairStatus::kNoPath;
-  }
-  if (m.status == DiscPairStatus::kFound) {
-    m.coordination = coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
-    m.status = m.coordination.status == CoordinationStatus::kFound   ? DiscPairStatus::kFound
-               : m.coordination.reason == NoScheduleReason::kStopped ? DiscPairStatus::kStopped
-                                                                     : DiscPairStatus::kNoSchedule;
-  }
+  // Otherwise planDiscPairMotion's steps, with the shortest paths from the cache, and
+  // detours when the shortest paths cannot be coordinated.
+  double bound = 0.0;
+  DiscPairMotion m = fastMotion(from, to, &bound);
   if (m.status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
-  if (m.status == DiscPairStatus::kNoSchedule && options_.detours) {
-    // The two shortest paths cannot be coordinated: try paths on which one arm keeps
-    // clear of where the other starts or ends (detour()), the cheapest that coordinates.
-    if (auto d = detour(from, to, m)) {
-      if (d->status == DiscPairStatus::kStopped) return {core::MotionStatus::kStopped, {0.0, 0.0}};
-      const double bound = std::max(m.paths[0].length, m.paths[1].length);
-      const double cost = std::max(d->paths[0].length, d->paths[1].length);
-      m = std::move(*d);
-      if (cost > (1.0 + options_.detour_slack) * bound && options_.drrt_fallback) {
-        // A long detour: dRRT* may find a cheaper way (one arm waiting in a pocket).
-        const core::MotionResult r = planDrrt(key, from, to, transfer, what);
-        if (r.stopped()) return r;
-        if (r.planned() && std::max(r.length[0], r.length[1]) < cost) return r;
-      }
+  const NoScheduleReason why = m.coordination.reason;
+  const bool endpoints_clash =
+      m.status == DiscPairStatus::kNoSchedule &&
+      (why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose);
+  if (drrt) return planExactFirst(key, from, to, what, m, endpoints_clash);
+  if (m.status == DiscPairStatus::kFound) {
+    const double cost = std::max(m.paths[0].length, m.paths[1].length);
+    if (cost > (1.0 + options_.detour_slack) * bound && options_.drrt_fallback) {
+      // A long detour: dRRT* may find a cheaper way (one arm waiting in a pocket).
+      const core::MotionResult r = planDrrt(key, from, to, transfer, what);
+      if (r.stopped()) return r;
+      if (r.planned() && std::max(r.length[0], r.length[1]) < cost) return r;
     }
   }
   if (m.status != DiscPairStatus::kFound) {
     const std::string fast_failure = what + ": " + describe(m);
     setFailure(fast_failure);
     // Discs that overlap at the start or the goal admit no motion at all: not retried.
-    const NoScheduleReason why = m.coordination.reason;
-    const bool endpoints_clash =
-        why == NoScheduleReason::kStartsTooClose || why == NoScheduleReason::kGoalsTooClose;
     if (m.status == DiscPairStatus::kNoSchedule && !endpoints_clash && options_.drrt_fallback) {
       const core::MotionResult r = planDrrt(key, from, to, transfer, what);
       if (!r.planned() && !r.stopped()) {
@@ -327,10 +356,49 @@ core::MotionResult PickerOracle::plan(const Key& key, const Endpoints& from, con
     }
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
-  core::OperationPaths timed{toWaypoints(m.coordination.paths[0]), toWaypoints(m.coordination.paths[1])};
-  const std::lock_guard lock(cache_mutex_);
-  paths_[key] = std::move(timed);
+  keepPaths(key, m);
   return {core::MotionStatus::kPlanned, {m.paths[0].length, m.paths[1].length}};
+}
+
+core::MotionResult PickerOracle::planExactFirst(const Key& key, const Endpoints& from, const Endpoints& to,
+                                                const std::string& what, const DiscPairMotion& m,
+                                                bool endpoints_clash) {
+  const bool transfer = key[2] == kNotATransit;
+  if (endpoints_clash) {
+    // The discs overlap at the start or at the goal: no motion exists, dRRT*'s included.
+    setFailure(what + ": " + describe(m));
+    return {core::MotionStatus::kFailed, {0.0, 0.0}};
+  }
+  if (m.status != DiscPairStatus::kFound) return planDrrt(key, from, to, transfer, what);
+  const core::OperationLengths fast{m.paths[0].length, m.paths[1].length};
+  const double c_fast = costOf(key, fast);
+  // Lower bounds on the length of arm k in any motion dRRT* can return: the endpoint
+  // distance (any path), and the arm's roadmap distance (every dRRT* path is a roadmap walk).
+  core::OperationLengths lower{0.0, 0.0};
+  for (std::size_t k = 0; k < 2; ++k) lower[k] = core::distance(from[k]->planar(), to[k]->planar());
+  bool proven = c_fast <= costOf(key, lower);
+  if (!proven) {
+    const std::lock_guard lock(drrt_mutex_);
+    if (!ensureRoadmaps(termination())) return {core::MotionStatus::kStopped, {0.0, 0.0}};
+    for (int a = 0; a < core::kNumArms; ++a) {
+      const auto k = static_cast<std::size_t>(a);
+      const double d =
+          drrt_->table(a, vertexOf(a, *to[k])).dist[static_cast<std::size_t>(vertexOf(a, *from[k]))];
+      // An unreachable goal: dRRT* cannot plan; the fast motion is better than none.
+      lower[k] = d < kUnreachable ? std::max(lower[k], d) : std::numeric_limits<double>::infinity();
+    }
+    proven = c_fast <= costOf(key, lower);
+  }
+  if (!proven) {
+    // dRRT* might find a cheaper motion: run it and keep the cheaper of the two.
+    const std::lock_guard lock(drrt_mutex_);
+    ++exact_first_drrt_runs_;
+    const core::MotionResult r = planDrrt(key, from, to, transfer, what);
+    if (r.stopped()) return r;
+    if (r.planned() && costOf(key, r.length) < c_fast) return r;
+  }
+  keepPaths(key, m);
+  return {core::MotionStatus::kPlanned, fast};
 }
 
 std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const Endpoints& to,
@@ -380,7 +448,86 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
       best = std::move(m);
     }
   }
+  if (best && key(*best).first <= bound) return best;
+  // Dodges: arm a walks to a point D beside the other arm's shortest path, can wait there
+  // while b passes, and goes on to its goal (a's path = shortest(p_a, D) + shortest(D, q_a);
+  // b on its shortest path). Two arms swapping along one line pass each other so, and the
+  // arm with the shorter path can often dodge within the larger length (then optimal).
+  for (const std::size_t a : {first, 1 - first}) {
+    const std::size_t b = 1 - a;
+    const std::vector<Point2>& pa = direct.paths[a].waypoints;
+    const std::vector<Point2>& pb = direct.paths[b].waypoints;
+    if (pa.size() < 2 || pb.size() < 2) continue;
+    for (const Point2& d : dodgePoints(pa, pb, radii[0] + radii[1], *free_spaces_[a])) {
+      if (best && key(*best).first <= bound) return best;
+      if (termination().stop()) {
+        DiscPairMotion stopped;
+        stopped.status = DiscPairStatus::kStopped;
+        return stopped;
+      }
+      const geometry::DiscPath to_d = free_spaces_[a]->shortestPath(pa.front(), d);
+      if (to_d.status != geometry::PathStatus::kFound) continue;
+      const geometry::DiscPath from_d = free_spaces_[a]->shortestPath(d, pa.back());
+      if (from_d.status != geometry::PathStatus::kFound) continue;
+      DiscPairMotion m;
+      m.paths[b] = direct.paths[b];
+      m.paths[a].status = geometry::PathStatus::kFound;
+      m.paths[a].waypoints = to_d.waypoints;
+      m.paths[a].waypoints.insert(m.paths[a].waypoints.end(), from_d.waypoints.begin() + 1,
+                                  from_d.waypoints.end());
+      m.paths[a].length = to_d.length + from_d.length;
+      if (best && !(key(m) < key(*best))) continue;
+      m.coordination =
+          detour_coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+      if (m.coordination.status != CoordinationStatus::kFound) {
+        if (m.coordination.reason == NoScheduleReason::kStopped) {
+          m.status = DiscPairStatus::kStopped;
+          return m;
+        }
+        continue;
+      }
+      m.status = DiscPairStatus::kFound;
+      best = std::move(m);
+    }
+  }
   return best;
+}
+
+std::vector<Point2> PickerOracle::dodgePoints(const std::vector<Point2>& pa, const std::vector<Point2>& pb,
+                                              double reach, const geometry::FreeSpace& space) {
+  // Where the two paths come within `reach`: b's points there (b's path sampled every
+  // reach / 2), first, middle and last of them. Beside each, on both sides of b's
+  // segment, the point at 1.01 reach from it; kept when free for arm a and >= reach
+  // (1 + 1e-6) from every segment of b's path.
+  const double step = 0.5 * reach;
+  const auto distanceTo = [](const std::vector<Point2>& poly, const Point2& x) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < poly.size(); ++i)
+      d = std::min(d, geometry::pointSegmentDistance(x, poly[i], poly[i + 1]));
+    return d;
+  };
+  std::vector<std::pair<Point2, Point2>> close;  // (point of b's path, unit normal there)
+  for (std::size_t i = 0; i + 1 < pb.size(); ++i) {
+    const Point2 u = pb[i + 1] - pb[i];
+    const double len = u.norm();
+    if (len <= 0.0) continue;
+    const Point2 normal(-u.y() / len, u.x() / len);
+    const int samples = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int j = 0; j < samples; ++j) {
+      const Point2 y = pb[i] + u * (static_cast<double>(j) / samples);
+      if (distanceTo(pa, y) < reach) close.emplace_back(y, normal);
+    }
+  }
+  std::vector<Point2> out;
+  if (close.empty()) return out;
+  for (const std::size_t i : {std::size_t{0}, close.size() / 2, close.size() - 1}) {
+    for (const double side : {1.0, -1.0}) {
+      const Point2 d = close[i].first + close[i].second * (side * 1.01 * reach);
+      if (!space.isFree(d) || distanceTo(pb, d) < reach * (1.0 + 1e-6)) continue;
+      if (std::find(out.begin(), out.end(), d) == out.end()) out.push_back(d);
+    }
+  }
+  return out;
 }
 
 void PickerOracle::setFailure(std::string why) {
@@ -395,7 +542,8 @@ core::OperationPaths PickerOracle::pathsOf(const Key& key, const Endpoints& from
     if (it != paths_.end()) return it->second;
   }
   // Motions answered by the straight fast path keep no paths: they are recomputed.
-  if (options_.planner == Options::Planner::kFast && straightMotion(from, to)) return straightPaths(from, to);
+  const bool fast_paths = options_.planner == Options::Planner::kFast || options_.exact_first;
+  if (fast_paths && straightMotion(from, to)) return straightPaths(from, to);
   throw core::ModelError("PickerOracle: paths of a motion that was not planned");
 }
 

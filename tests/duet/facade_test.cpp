@@ -213,7 +213,7 @@ TEST_CASE("registry: names, domains, and every name documented", "[duet][registr
   CHECK(methods == std::vector<std::string>{"tom", "milp", "exhaustive", "random", "single", "exact",
                                             "exhaustive-tree", "random-redraw"});
   const std::vector<std::string> planners = duet::plannerNames();
-  CHECK(planners == std::vector<std::string>{"auto", "fast", "fast-only", "drrt", "straight"});
+  CHECK(planners == std::vector<std::string>{"auto", "fast", "fast-only", "drrt", "straight", "drrt-only"});
   for (const std::string& m : methods) {
     REQUIRE(duet::findMethod(m) != nullptr);
     CHECK(duet::methodHelp().find(m + " (") != std::string::npos);
@@ -339,14 +339,20 @@ TEST_CASE("facade progress of the eager MILP: the branch-and-cut's bound and inc
 }
 
 TEST_CASE(
-    "facade: --planner drrt on kuka has no straight shortcut, auto keeps it, settings reach the planner",
+    "facade: --planner drrt-only on kuka has no straight shortcut, drrt and auto keep it, settings reach the "
+    "planner",
     "[duet][registry]") {
   const duet::core::Problem p = duet::readProblem(std::string(DUET_EXAMPLES_DIR) + "/kuka-4.json");
   const duet::PlannerSettings settings{.roadmap_vertices = 321, .query_time_s = 0.7, .seed = 42};
+  const auto only = duet::makeOracle(p, "drrt-only", settings);
+  const auto* o = dynamic_cast<const duet::planners::KukaOracle*>(only.get());
+  REQUIRE(o != nullptr);
+  CHECK_FALSE(o->options().straight_first);
+  CHECK(o->options().prm.vertices == 321);
   const auto drrt = duet::makeOracle(p, "drrt", settings);
   const auto* k = dynamic_cast<const duet::planners::KukaOracle*>(drrt.get());
   REQUIRE(k != nullptr);
-  CHECK_FALSE(k->options().straight_first);
+  CHECK(k->options().straight_first);
   CHECK(k->options().prm.vertices == 321);
   CHECK(k->options().drrt.time_limit_s == 0.7);
   CHECK(k->options().prm.seed == 42);

@@ -175,3 +175,88 @@ TEST_CASE("picker oracle: paths bend around an obstacle", "[planners][picker_ora
   CHECK(r.length[0] <= detour);
   CHECK(oracle.estimateTransfer(t)[0] == Approx(r.length[0]).margin(1e-12));
 }
+
+TEST_CASE("picker oracle: two arms swapping along one line pass by a dodge at the least cost",
+          "[planners][picker_oracle]") {
+  core::Problem p;
+  p.arms = {core::Arm{}, core::Arm{}};
+  p.arms[0].name = "a0";
+  p.arms[0].home = at(-0.2, 0.5);
+  p.arms[0].radius = 0.02;
+  p.arms[1].name = "a1";
+  p.arms[1].home = at(1.2, 0.5);
+  p.arms[1].radius = 0.02;
+  // Head on along y = 0.5: arm 0 goes 0.6 to the right, arm 1 0.7 to the left. No
+  // schedule along the straight lines; keeping clear of the other's start or goal
+  // costs more than 0.7; arm 0 stepping aside while arm 1 passes costs exactly 0.7.
+  p.objects = {core::Object::picker("o0", at(0.2, 0.5), at(0.8, 0.5), 0.01),
+               core::Object::picker("o1", at(0.75, 0.5), at(0.05, 0.5), 0.01)};
+  planners::PickerOracle::Options no_fallback;
+  no_fallback.drrt_fallback = false;
+  planners::PickerOracle oracle(p, no_fallback);
+  const core::Transfer swap{{0, 1}};
+  const core::MotionResult r = oracle.transfer(swap);
+  INFO(oracle.lastFailure());
+  REQUIRE(r.planned());
+  CHECK(r.length[1] == Approx(0.7).epsilon(1e-12));  // arm 1 straight
+  CHECK(r.length[0] > 0.6 + 1e-3);                   // arm 0 steps aside
+  CHECK(r.length[0] <= 0.7 + 1e-12);                 // within arm 1's length: cost 0.7
+  const core::OperationPaths paths = oracle.transferPaths(swap);
+  CHECK(core::arcLength(paths[0]) == Approx(r.length[0]).epsilon(1e-12));
+  std::array<planners::TimedPath, 2> timed;
+  for (std::size_t k = 0; k < 2; ++k)
+    for (const core::Waypoint& w : paths[k]) timed[k].push_back({w.t, planners::Point2(w.q[0], w.q[1])});
+  CHECK(planners::minSeparation(timed[0], timed[1]) >= 0.04);
+}
+
+TEST_CASE("picker oracle: drrt with exact_first is never costlier than dRRT*, and estimates stay admissible",
+          "[planners][picker_oracle][drrt]") {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const core::Problem problem = generated(4, 2, seed);
+    planners::PickerOracle::Options pure;
+    pure.planner = planners::PickerOracle::Options::Planner::kDrrt;
+    pure.drrt.time_limit_s = 0.0;  // deterministic: iteration limit only
+    pure.drrt.max_iterations = 3000;
+    planners::PickerOracle::Options first = pure;
+    first.exact_first = true;
+    planners::PickerOracle drrt(problem, pure), exact(problem, first);
+    const auto cost = [&](const core::Transfer& t, const core::MotionResult& m) {
+      return core::transferCost(problem.cost, t, m.length);
+    };
+    const int n = problem.numObjects();
+    int compared = 0;
+    for (int a = -1; a < n; ++a) {
+      for (int b = -1; b < n; ++b) {
+        if (a == b) continue;
+        const core::Transfer t{{a, b}};
+        const core::MotionResult e = exact.transfer(t);
+        const core::MotionResult d = drrt.transfer(t);
+        INFO("seed " << seed << " transfer (" << a << ", " << b << ")");
+        if (d.planned()) {
+          REQUIRE(e.planned());
+          CHECK(cost(t, e) <= cost(t, d) + 1e-12);
+          ++compared;
+        }
+        if (e.planned()) {
+          const core::OperationLengths est = exact.estimateTransfer(t);
+          CHECK(est[0] <= e.length[0] + 1e-12);
+          CHECK(est[1] <= e.length[1] + 1e-12);
+          const core::OperationPaths paths = exact.transferPaths(t);
+          CHECK(core::arcLength(paths[0]) == Approx(e.length[0]).margin(1e-12).epsilon(1e-9));
+          CHECK(core::arcLength(paths[1]) == Approx(e.length[1]).margin(1e-12).epsilon(1e-9));
+        }
+      }
+    }
+    CHECK(compared > 0);
+    // The exact fast paths answered some motions without dRRT*.
+    CHECK(exact.drrtQueries() < drrt.drrtQueries());
+    // Lazy TOM on the exact_first oracle: every plan passes the checker.
+    auto method = core::makeMethod("tom", 1);
+    const core::SolveResult r = core::solveRearrangement(
+        exact, *method,
+        {.space = core::PlanSpace::kGeneral, .evaluation = core::Evaluation::kLazy, .time_limit_s = 60.0});
+    REQUIRE(r.status == core::SolveStatus::kSolved);
+    const check::CheckReport report = check::checkSolution(problem, core::toSolution(exact, r));
+    CHECK(report.valid());
+  }
+}

@@ -12,11 +12,14 @@
 //   fast       picker: shortest paths among the grown obstacles, coordinated in time,
 //              dRRT* where that coordination fails (planners::PickerOracle);
 //   fast-only  picker: fast without the dRRT* fallback;
-//   drrt       picker: dRRT* for every operation; kuka: dRRT* over one PRM* per arm
-//              (planners::KukaOracle), 3 s per query;
+//   drrt       picker: dRRT* (planners::PickerOracle, exact_first) except where the
+//              straight motion or the fast motion is provably no costlier; kuka: dRRT*
+//              over one PRM* per arm (planners::KukaOracle), the straight motion first;
+//              3 s per query;
 //   straight   picker: straight segments with exact collision checks
 //              (planners::StraightPickerOracle); kuka: joint-space straight segments,
-//              colliding motions fail.
+//              colliding motions fail;
+//   drrt-only  dRRT* for every operation, no shortcut (the paper's planner).
 #pragma once
 
 #include <cstdint>

@@ -23,8 +23,11 @@
 //
 // Detours (Options::detours). When the two shortest paths admit no schedule, each arm in
 // turn takes its shortest path keeping r_0 + r_1 away from the other arm's goal, start or
-// both (FreeSpace::shortestPathAvoiding), the other arm on its shortest path; the
-// cheapest that coordinates is the motion (its lengths may exceed L_k). A detour longer
+// both (FreeSpace::shortestPathAvoiding), the other arm on its shortest path; then
+// dodges: one arm's path through a point beside the other arm's shortest path (at
+// 1.01 (r_0 + r_1) from it, where the two paths come close), where it can wait while the
+// other passes (dodgePoints). The cheapest that coordinates is the motion (its lengths
+// may exceed L_k); the search ends once one reaches max(L_0, L_1), the lower bound. A detour longer
 // than (1 + detour_slack) max(L_0, L_1) is compared with dRRT* (when drrt_fallback), and
 // dRRT* runs as before when no detour coordinates.
 //
@@ -59,6 +62,23 @@
 //   kDrrt            every operation by dRRT* (as the paper does). Estimates are the
 //                    roadmap shortest-path lengths from the Dijkstra tables, a lower
 //                    bound on the length of any roadmap walk, hence on dRRT*'s result.
+//                    With exact_first, a motion is answered without dRRT* when a
+//                    proof says dRRT* cannot return a cheaper one (Eq. 4 cost,
+//                    core::operationCost, monotone in each arm's length):
+//                      1. the straight fast path above: each length is the endpoint
+//                         distance, a lower bound on any path, so the motion is optimal;
+//                      2. otherwise the fast motion (shortest paths, coordination,
+//                         detours) when its cost is <= the cost of the lengths
+//                         lb_k = max(|q_k - p_k|, d_k), d_k the arm's roadmap distance
+//                         (Dijkstra table): every dRRT* path is a walk on the roadmaps,
+//                         so its lengths are >= lb_k and its cost >= that bound. The
+//                         bound holds for dRRT* on the roadmaps as they are when it is
+//                         taken (they are fixed once built);
+//                      3. otherwise dRRT* runs and the cheaper of its motion and the fast
+//                         one is returned (the fast one when dRRT* fails).
+//                    Discs that overlap at the start or the goal fail at once (no motion
+//                    exists). Estimates are then min(L_k, d_k) per arm (admissible: the
+//                    result is the fast motion, whose lengths are >= L_k, or dRRT*'s).
 // Roadmaps: one PRM* per arm (planners/roadmap.h) over PickerArmSpace (exact clearance),
 // built on first use and reused by every query; special vertices are the arm's home
 // and every object's start and goal, plus boundary samples (points every
@@ -114,6 +134,10 @@ class PickerOracle : public core::MotionOracle {
     /// A detour longer than (1 + detour_slack) times the larger shortest-path length is
     /// compared with dRRT* (when drrt_fallback), and the cheaper motion is kept.
     double detour_slack = 0.01;
+    /// kDrrt: answer a motion by the fast planner when that is provably no costlier than
+    /// dRRT*'s (straight fast path, or fast cost <= the roadmap bound; see the header),
+    /// dRRT* otherwise (keeping the cheaper). false: dRRT* plans every motion.
+    bool exact_first = false;
     DrrtOptions drrt;               ///< per query (time limit 3 s by default)
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
@@ -137,6 +161,8 @@ class PickerOracle : public core::MotionOracle {
   /// dRRT* queries made (fallbacks included) and how many found a path.
   int drrtQueries() const { return drrt_queries_; }
   int drrtSuccesses() const { return drrt_successes_; }
+  /// exact_first: dRRT* queries run because no bound proved the fast motion no costlier.
+  int exactFirstDrrtRuns() const { return exact_first_drrt_runs_; }
   /// The result of the most recent dRRT* query (diagnostics; empty before any).
   const DrrtResult& lastDrrt() const { return last_drrt_; }
   /// The roadmap of arm k (built on first call).
@@ -179,8 +205,24 @@ class PickerOracle : public core::MotionOracle {
   /// (geometry::FreeSpace::shortestPathAvoiding; the other arm on its shortest path),
   /// coordinated; the found motion with the least (max, sum) of
   /// the two lengths, or nullopt. A motion with status kStopped when stopped.
+  /// The fast planner's motion without dRRT*: both shortest paths (cached), their
+  /// coordination, and detour() when that fails. `direct_bound` receives the larger
+  /// shortest-path length (0 when an arm has none). Status kStopped when stopped.
+  DiscPairMotion fastMotion(const Endpoints& from, const Endpoints& to, double* direct_bound);
+  /// kDrrt with exact_first, after the straight test: the fast motion `m` when a bound
+  /// proves dRRT* no cheaper, else the cheaper of dRRT*'s and `m` (see the header).
+  core::MotionResult planExactFirst(const Key& key, const Endpoints& from, const Endpoints& to,
+                                    const std::string& what, const DiscPairMotion& m, bool endpoints_clash);
+  /// Stores the coordinated paths of a found motion for transferPaths / transitPaths.
+  void keepPaths(const Key& key, const DiscPairMotion& m);
+  /// Eq. 4 cost of the query `key` (a transfer's non-idle arms pick) with these lengths.
+  double costOf(const Key& key, const core::OperationLengths& lengths) const;
   std::optional<DiscPairMotion> detour(const Endpoints& from, const Endpoints& to,
                                        const DiscPairMotion& direct);
+  /// Dodge points for detour(): beside b's path `pb` where it comes within `reach` of
+  /// a's path `pa`, at 1.01 reach on either side, free for `space` and >= reach from pb.
+  static std::vector<Point2> dodgePoints(const std::vector<Point2>& pa, const std::vector<Point2>& pb,
+                                         double reach, const geometry::FreeSpace& space);
   /// Builds both roadmaps and the dRRT* planner on first use. False when `term` stopped
   /// the construction: then nothing is kept (the next call builds them again).
   bool ensureRoadmaps(const duet::Termination& term);
@@ -208,6 +250,7 @@ class PickerOracle : public core::MotionOracle {
   std::array<std::map<std::pair<double, double>, int>, 2> special_;  // (x, y) -> vertex
   int drrt_queries_ = 0;
   int drrt_successes_ = 0;
+  int exact_first_drrt_runs_ = 0;  ///< under drrt_mutex_
   DrrtResult last_drrt_;
 };
 
