@@ -1,12 +1,14 @@
 #include "duet/core/rearrangement.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "duet/core/errors.h"
 #include "duet/core/exhaustive_tree.h"
@@ -226,8 +228,15 @@ class ExhaustiveSearch {
   }
 
   Candidate run() {
-    const double best = solve(0, t_);
+    const std::size_t masks = std::size_t{1} << n_;
+    by_level_.assign(static_cast<std::size_t>(n_) + 1, {});
+    for (std::size_t m = 0; m < masks; ++m)
+      by_level_[static_cast<std::size_t>(std::popcount(static_cast<std::uint32_t>(m)))].push_back(
+          static_cast<std::uint32_t>(m));
+    reach();
+    if (!timed_out_) sweep();
     if (timed_out_) return stoppedCandidate(term_, "exhaustive search");
+    const double best = value_[index(0, t_)];
     if (!std::isfinite(best)) {
       return noCandidate(SolveStatus::kNoPlan,
                          "no plan of the space avoids the impossible and failed motions");
@@ -252,40 +261,152 @@ class ExhaustiveSearch {
     return static_cast<std::size_t>(mask) * static_cast<std::size_t>(t_ + 1) + static_cast<std::size_t>(last);
   }
   const Transfer& vertex(int k) const { return k == t_ ? kHome : transfers_[static_cast<std::size_t>(k)]; }
-  double transit(int from, int to) {
-    double& v = transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) +
-                         static_cast<std::size_t>(to)];
-    if (std::isnan(v)) v = costs_.transit(vertex(from), vertex(to));
-    return v;
+  double& transitAt(int from, int to) {
+    return transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) +
+                    static_cast<std::size_t>(to)];
   }
 
-  // Least cost to finish from state (mask moved, arms where transfer `last` left them).
-  double solve(std::uint32_t mask, int last) {
-    if (mask == full()) return n_ == 0 ? 0.0 : transit(last, t_);
-    double& memo = value_[index(mask, last)];
-    if (!std::isnan(memo)) return memo;
-    if ((++calls_ & 63u) == 0 && term_.stop()) timed_out_ = true;
-    if (timed_out_) return kNoMotion;
-    const int remaining = n_ - std::popcount(mask);
-    const bool idle_allowed = space_ == PlanSpace::kGeneral || remaining % 2 == 1;
-    double best = kNoMotion;
-    int arg = -1;
-    for (int k = 0; k < t_; ++k) {
-      if ((mask_[static_cast<std::size_t>(k)] & mask) != 0) continue;
-      if (idle_[static_cast<std::size_t>(k)] && !idle_allowed) continue;
-      const double move = transit(last, k);
-      if (!std::isfinite(move)) continue;
-      const double rest = solve(mask | mask_[static_cast<std::size_t>(k)], k);
-      const double total = move + transfer_cost_[static_cast<std::size_t>(k)] + rest;
-      if (total < best) {
-        best = total;
-        arg = k;
+  // The states the recursive search from (0, home) reaches, and the transits it asks
+  // there, asked once each: from a reached state (mask, last), every transfer k of
+  // objects outside mask (an idle one only where the space allows it) asks
+  // transit(last, k), and (mask | objects(k), k) is reached when that is finite; a
+  // reached state with every object moved asks transit(last, home). Level by level
+  // (|mask| = 0, 1, ...) on bitsets over `last`: reached_[mask] (the reached lasts) and
+  // finite_[k] (the lasts whose transit to k is finite), so that the serial part is a
+  // few word operations per state; the sweep then reads a plain table on several threads.
+  void reach() {
+    const std::uint32_t all = full();
+    words_ = (static_cast<std::size_t>(t_) + 1 + 63) / 64;
+    const std::size_t masks = std::size_t{1} << n_;
+    reached_.assign(masks * words_, 0);
+    if (n_ == 0) return;
+    std::vector<std::uint64_t> finite(static_cast<std::size_t>(t_) * words_, 0);
+    std::vector<std::uint64_t> asked(static_cast<std::size_t>(t_ + 1) * words_, 0);  // [last] over k
+    std::vector<std::uint64_t> wanted(static_cast<std::size_t>(t_ + 1) * words_, 0);
+    std::vector<std::uint64_t> cand(words_);
+    const auto bit = [](std::uint64_t* set, std::size_t i) { set[i / 64] |= std::uint64_t{1} << (i % 64); };
+    const auto test = [](const std::uint64_t* set, std::size_t i) { return (set[i / 64] >> (i % 64)) & 1u; };
+    bit(&reached_[index0(0)], static_cast<std::size_t>(t_));
+    std::uint64_t calls = 0;
+    for (int level = 0; level < n_; ++level) {
+      const bool idle_allowed = space_ == PlanSpace::kGeneral || (n_ - level) % 2 == 1;
+      const auto candidates = [&](std::uint32_t mask) {
+        std::fill(cand.begin(), cand.end(), 0);
+        for (int k = 0; k < t_; ++k) {
+          const auto kk = static_cast<std::size_t>(k);
+          if ((mask_[kk] & mask) == 0 && (!idle_[kk] || idle_allowed)) bit(cand.data(), kk);
+        }
+      };
+      const std::vector<std::uint32_t>& level_masks = by_level_[static_cast<std::size_t>(level)];
+      // The transits the reached states of this level ask.
+      for (const std::uint32_t mask : level_masks) {
+        const std::uint64_t* r = &reached_[index0(mask)];
+        if (std::all_of(r, r + words_, [](std::uint64_t w) { return w == 0; })) continue;
+        candidates(mask);
+        for (std::size_t last = 0; last <= static_cast<std::size_t>(t_); ++last) {
+          if (!test(r, last)) continue;
+          for (std::size_t w = 0; w < words_; ++w) wanted[last * words_ + w] |= cand[w];
+        }
+      }
+      for (int last = 0; last <= t_; ++last) {
+        const auto l = static_cast<std::size_t>(last);
+        for (int k = 0; k < t_; ++k) {
+          const auto kk = static_cast<std::size_t>(k);
+          if (!test(&wanted[l * words_], kk) || test(&asked[l * words_], kk)) continue;
+          if ((++calls & 63u) == 0 && term_.stop()) {
+            timed_out_ = true;
+            return;
+          }
+          bit(&asked[l * words_], kk);
+          double& v = transitAt(last, k);
+          v = costs_.transit(vertex(last), vertex(k));
+          if (std::isfinite(v)) bit(&finite[kk * words_], l);
+        }
+      }
+      // The states they reach.
+      for (const std::uint32_t mask : level_masks) {
+        const std::uint64_t* r = &reached_[index0(mask)];
+        if (std::all_of(r, r + words_, [](std::uint64_t w) { return w == 0; })) continue;
+        candidates(mask);
+        for (int k = 0; k < t_; ++k) {
+          const auto kk = static_cast<std::size_t>(k);
+          if (!test(cand.data(), kk)) continue;
+          bool any = false;
+          for (std::size_t w = 0; w < words_ && !any; ++w) any = (r[w] & finite[kk * words_ + w]) != 0;
+          if (any) bit(&reached_[index0(mask | mask_[kk])], kk);
+        }
       }
     }
-    if (timed_out_) return kNoMotion;
-    memo = best;
-    choice_[index(mask, last)] = arg;
-    return best;
+    for (int last = 0; last < t_; ++last) {
+      if (test(&reached_[index0(all)], static_cast<std::size_t>(last)))
+        transitAt(last, t_) = costs_.transit(vertex(last), kHome);
+    }
+    if (term_.stop()) timed_out_ = true;
+  }
+  std::size_t index0(std::uint32_t mask) const { return static_cast<std::size_t>(mask) * words_; }
+  bool reached(std::uint32_t mask, int last) const {
+    const auto l = static_cast<std::size_t>(last);
+    return (reached_[index0(mask) + l / 64] >> (l % 64)) & 1u;
+  }
+
+  // The least cost to finish from state (mask moved, arms where transfer `last` left them):
+  //   V(full, last) = transit(last, home),
+  //   V(mask, last) = min over transfers k disjoint from mask (an idle one only where the
+  //                   space allows it) of transit(last, k) + c(k) + V(mask | objects(k), k),
+  // the first k (in order) of least total kept, so the plan does not depend on the order
+  // of evaluation. Evaluated by levels of decreasing |mask| (a level reads only larger
+  // masks), each level's masks shared among the oracle's threads (a state's value is a
+  // function of the larger masks' values only, so any split gives the same table). Only
+  // the states reach() marked are evaluated; they read only reached states.
+  void sweep() {
+    const std::uint32_t all = full();
+    for (int last = 0; last < t_; ++last) {
+      if (reached(all, last)) value_[index(all, last)] = transitAt(last, t_);
+    }
+    if (n_ == 0) value_[index(0, t_)] = 0.0;
+    const int threads = std::max(1, costs_.oracle().threads());
+    std::atomic<bool> stop{false};
+    for (int level = n_ - 1; level >= 0 && !stop.load(); --level) {
+      const std::vector<std::uint32_t>& level_masks = by_level_[static_cast<std::size_t>(level)];
+      const bool idle_allowed = space_ == PlanSpace::kGeneral || (n_ - level) % 2 == 1;
+      std::atomic<std::size_t> next{0};
+      const auto work = [&] {
+        for (;;) {
+          const std::size_t i = next.fetch_add(1);
+          if (i >= level_masks.size() || stop.load()) return;
+          if ((i & 15u) == 0 && term_.stop()) {
+            stop.store(true);
+            return;
+          }
+          const std::uint32_t mask = level_masks[i];
+          for (int last = 0; last <= t_; ++last) {
+            if (!reached(mask, last)) continue;
+            double best = kNoMotion;
+            int arg = -1;
+            for (int k = 0; k < t_; ++k) {
+              if ((mask_[static_cast<std::size_t>(k)] & mask) != 0) continue;
+              if (idle_[static_cast<std::size_t>(k)] && !idle_allowed) continue;
+              const double move = transitAt(last, k);
+              if (!std::isfinite(move)) continue;
+              const double rest = value_[index(mask | mask_[static_cast<std::size_t>(k)], k)];
+              const double total = move + transfer_cost_[static_cast<std::size_t>(k)] + rest;
+              if (total < best) {
+                best = total;
+                arg = k;
+              }
+            }
+            value_[index(mask, last)] = best;
+            choice_[index(mask, last)] = arg;
+          }
+        }
+      };
+      const std::size_t n_threads = std::min(level_masks.size() / 8 + 1, static_cast<std::size_t>(threads));
+      std::vector<std::jthread> pool;
+      pool.reserve(n_threads - 1);
+      for (std::size_t w = 1; w < n_threads; ++w) pool.emplace_back(work);
+      work();
+    }  // each level's pool is joined before the next level starts
+    if (stop.load()) timed_out_ = true;
   }
 
   MotionCosts& costs_;
@@ -300,7 +421,9 @@ class ExhaustiveSearch {
   std::vector<double> value_;
   std::vector<int> choice_;
   std::vector<double> transit_;
-  std::uint64_t calls_ = 0;
+  std::vector<std::vector<std::uint32_t>> by_level_;  ///< masks by number of objects
+  std::vector<std::uint64_t> reached_;                ///< per mask, a bitset of the reached lasts
+  std::size_t words_ = 1;                             ///< words per bitset over last (t_ + 1 bits)
   bool timed_out_ = false;
 };
 
