@@ -35,6 +35,7 @@ struct BenchRunOptions {
   std::string n;
   double time_limit_s = 0;
   double query_time_s = -1;
+  long query_iterations = -1;
   std::string methods;
   std::string evaluation = "both";
   std::string planner;
@@ -78,6 +79,7 @@ bench::BenchOptions toOptions(const BenchRunOptions& c) {
   }
   if (c.time_limit_s > 0) o.time_limit_s = c.time_limit_s;
   if (c.query_time_s >= 0) o.query_time_s = c.query_time_s;
+  if (c.query_iterations >= 0) o.query_iterations = c.query_iterations;
   if (!c.methods.empty()) o.methods = splitList(c.methods);
   if (c.evaluation == "single-shot") {
     o.evaluations = {core::Evaluation::kEager};
@@ -234,7 +236,16 @@ void addBenchCommand(CLI::App& app, Commands& commands) {
                   "Comma-separated object counts (default: the figure's, e.g. 2,4,..,24 for Fig. 7)");
   run->add_option("--time-limit", ro->time_limit_s, "Seconds per run (default 300)")
       ->check(timeLimitValidator());
-  run->add_option("--query-time", ro->query_time_s, "dRRT* seconds per motion query (default 3)");
+  run->add_option("--query-time", ro->query_time_s,
+                  "dRRT* wall seconds per motion query (default: none; the paper's form is --query-time 3 "
+                  "with --query-iterations 0)");
+  run->add_option("--query-iterations", ro->query_iterations,
+                  "dRRT* iterations per motion query (default: about 3 s of one core, " +
+                      std::to_string(bench::kPickerQueryIterations) + " for the picker and " +
+                      std::to_string(bench::kKukaQueryIterations) +
+                      " for kuka, unless --query-time is given; 0: none). Results then do not depend on "
+                      "the machine's load")
+      ->check(CLI::NonNegativeNumber);
   run->add_option("--methods", ro->methods,
                   "Comma-separated registry methods (default exhaustive,milp,tom,random,single; Fig. 5: "
                   "random-pairing,tom-pairing)");

@@ -31,6 +31,11 @@ void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& set
   sub.add_option("--query-time", settings.query_time_s,
                  "dRRT* wall time per motion query, seconds (0: the default, the paper's 3 s)")
       ->check(finiteNumberValidator(false));
+  sub.add_option("--query-iterations", settings.query_iterations,
+                 "dRRT* iterations per motion query instead of a wall-clock limit (0: none); the result "
+                 "then does not depend on the machine's load. With --query-time too, the first limit ends "
+                 "the query")
+      ->check(CLI::NonNegativeNumber);
   sub.add_option("--planner-seed", settings.seed,
                  "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
   sub.add_option("--threads", settings.threads,

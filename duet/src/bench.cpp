@@ -41,6 +41,7 @@ const std::vector<std::string> kColumns{"figure",
                                         "planner",
                                         "time_limit_s",
                                         "query_time_s",
+                                        "query_iterations",
                                         "status",
                                         "success",
                                         "has_plan",
@@ -293,6 +294,7 @@ BenchRow baseRow(const BenchOptions& o, const BenchRun& run) {
   row["planner"] = run.planner;
   row["time_limit_s"] = usesPlanner(run.figure) ? num(o.time_limit_s) : "";
   row["query_time_s"] = usesPlanner(run.figure) ? num(o.query_time_s) : "";
+  row["query_iterations"] = usesPlanner(run.figure) ? std::to_string(queryIterations(o, run.domain)) : "";
   row["version"] = versionLine();
   row["host"] = hostName();
   return row;
@@ -356,15 +358,20 @@ std::vector<std::string> defaultMethods(int figure) {
   return {"exhaustive", "milp", "tom", "random", "single"};
 }
 
+long queryIterations(const BenchOptions& o, const std::string& domain) {
+  if (o.query_iterations >= 0) return o.query_iterations;
+  if (o.query_time_s > 0) return 0;
+  return domain == "kuka" ? kKukaQueryIterations : kPickerQueryIterations;
+}
+
 BenchOptions quickDefaults(int figure) {
   requireFigure(figure);
   BenchOptions o;
   o.figure = figure;
   o.quick = true;
   o.n = figureObjectCounts(figure, true);
-  // dRRT* keeps the paper's 3 s per query: with less, on a loaded machine, simple
-  // motions fail for want of time and the figure shows the planner's budget instead.
-  o.query_time_s = 3.0;
+  // dRRT* keeps the full protocol's budget per query (the iterations of about 3 s): with
+  // less, simple motions fail for want of time and the figure shows the planner's budget.
   o.time_limit_s = 20.0;
   o.smooth_time_limit_s = 10.0;
   switch (figure) {
@@ -403,7 +410,8 @@ std::vector<BenchRun> benchGrid(const BenchOptions& o) {
   requireFigure(o.figure);
   if (o.instances < 1) throw InputError("--instances: must be >= 1");
   if (!(o.time_limit_s > 0)) throw InputError("--time-limit: must be > 0");
-  if (!(o.query_time_s >= 0)) throw InputError("--query-time: must be >= 0");
+  if (!(o.query_time_s >= 0) || std::isinf(o.query_time_s)) throw InputError("--query-time: must be >= 0");
+  if (o.query_iterations < -1) throw InputError("--query-iterations: must be >= 0");
   if (o.shard_count < 1 || o.shard_index < 1 || o.shard_index > o.shard_count) {
     throw InputError("--shard: expected i/k with 1 <= i <= k");
   }
@@ -505,6 +513,7 @@ BenchRow runBench(const BenchOptions& o, const BenchRun& run, const Termination&
   req.seed = run.seed;
   req.planner = o.planner;
   req.planner_settings.query_time_s = o.query_time_s;
+  req.planner_settings.query_iterations = queryIterations(o, run.domain);
   req.termination = termination;
   SolveReport rep;
   try {

@@ -146,7 +146,12 @@ namespace {
 template <typename Options>
 void applySettings(Options& options, const PlannerSettings& s) {
   if (s.roadmap_vertices > 0) options.prm.vertices = s.roadmap_vertices;
-  if (s.query_time_s > 0) options.drrt.time_limit_s = s.query_time_s;
+  if (s.query_iterations > 0) {
+    options.drrt.max_iterations = s.query_iterations;
+    options.drrt.time_limit_s = s.query_time_s;  // 0: no wall-clock limit
+  } else if (s.query_time_s > 0) {
+    options.drrt.time_limit_s = s.query_time_s;
+  }
   if (s.seed != 0) options.prm.seed = s.seed;
 }
 
@@ -160,8 +165,10 @@ std::unique_ptr<core::MotionOracle> makeOracleUnthreaded(const core::Problem& pr
 
 std::unique_ptr<core::MotionOracle> makeOracle(const core::Problem& problem, std::string_view planner_name,
                                                const PlannerSettings& settings) {
-  if (settings.roadmap_vertices < 0 || std::isnan(settings.query_time_s) || settings.query_time_s < 0) {
-    throw core::InputError("planner settings", "", "roadmap vertices and query time must be >= 0");
+  if (settings.roadmap_vertices < 0 || std::isnan(settings.query_time_s) || settings.query_time_s < 0 ||
+      settings.query_iterations < 0) {
+    throw core::InputError("planner settings", "",
+                           "roadmap vertices, query time and query iterations must be >= 0");
   }
   if (settings.threads < 0) throw core::InputError("planner settings", "", "threads must be >= 0");
   std::unique_ptr<core::MotionOracle> oracle = makeOracleUnthreaded(problem, planner_name, settings);

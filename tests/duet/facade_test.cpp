@@ -17,6 +17,7 @@
 #include "duet/core/errors.h"
 #include "duet/duet.h"
 #include "duet/planners/kuka_oracle.h"
+#include "duet/planners/picker_oracle.h"
 
 namespace fs = std::filesystem;
 
@@ -355,6 +356,28 @@ TEST_CASE(
   REQUIRE(a != nullptr);
   CHECK(a->options().straight_first);
   CHECK_THROWS_AS(duet::makeOracle(p, "drrt", {.roadmap_vertices = -1}), duet::InputError);
+  CHECK_THROWS_AS(duet::makeOracle(p, "drrt", {.query_iterations = -1}), duet::InputError);
+  // An iteration budget replaces the wall-clock limit, unless both are given.
+  const auto iter = duet::makeOracle(p, "drrt", {.query_iterations = 77});
+  const auto* ki = dynamic_cast<const duet::planners::KukaOracle*>(iter.get());
+  REQUIRE(ki != nullptr);
+  CHECK(ki->options().drrt.max_iterations == 77);
+  CHECK(ki->options().drrt.time_limit_s == 0.0);
+  const auto both = duet::makeOracle(p, "drrt", {.query_time_s = 0.5, .query_iterations = 77});
+  const auto* kb = dynamic_cast<const duet::planners::KukaOracle*>(both.get());
+  REQUIRE(kb != nullptr);
+  CHECK(kb->options().drrt.max_iterations == 77);
+  CHECK(kb->options().drrt.time_limit_s == 0.5);
+  // The picker's dRRT* and the fast planner's dRRT* fallback take it too.
+  const duet::core::Problem picker = duet::readProblem(std::string(DUET_EXAMPLES_DIR) + "/picker-6.json");
+  for (const char* planner : {"drrt", "fast"}) {
+    INFO(planner);
+    const auto po = duet::makeOracle(picker, planner, {.query_iterations = 55});
+    const auto* pk = dynamic_cast<const duet::planners::PickerOracle*>(po.get());
+    REQUIRE(pk != nullptr);
+    CHECK(pk->options().drrt.max_iterations == 55);
+    CHECK(pk->options().drrt.time_limit_s == 0.0);
+  }
 }
 
 TEST_CASE("facade solve with bound: certified gaps of tom and exact", "[duet][solve][bound]") {

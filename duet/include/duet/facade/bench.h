@@ -48,12 +48,19 @@ namespace duet::bench {
 
 /// The paper's protocol (Section VIII) unless changed.
 struct BenchOptions {
-  int figure = 7;                      ///< 5, 7, 8, 9 or 10
-  bool quick = false;                  ///< the reduced grid of the figure (quickDefaults)
-  int instances = 50;                  ///< instance seeds 1..instances per n
-  std::vector<int> n{};                ///< empty: the figure's list
-  double time_limit_s = 300.0;         ///< per run, wall seconds
-  double query_time_s = 3.0;           ///< dRRT* time per motion query, seconds
+  int figure = 7;               ///< 5, 7, 8, 9 or 10
+  bool quick = false;           ///< the reduced grid of the figure (quickDefaults)
+  int instances = 50;           ///< instance seeds 1..instances per n
+  std::vector<int> n{};         ///< empty: the figure's list
+  double time_limit_s = 300.0;  ///< per run, wall seconds
+  /// dRRT*'s budget per motion query. The paper gives each query 3 s of wall time; the
+  /// harness gives it a number of iterations instead (queryIterations), so that every
+  /// method of an instance sees the same motion costs whatever the machine's load.
+  /// query_time_s > 0 adds a wall-clock limit (the paper's form with query_iterations 0).
+  double query_time_s = 0.0;  ///< seconds; 0: no wall-clock limit
+  /// Iterations per query; -1: the domain's calibrated count (kPickerQueryIterations,
+  /// kKukaQueryIterations) when query_time_s is 0, else none; 0: none.
+  long query_iterations = -1;
   std::vector<std::string> methods{};  ///< registry names; empty: the paper's five
   std::vector<core::Evaluation> evaluations{core::Evaluation::kEager, core::Evaluation::kLazy};
   std::string planner = "drrt";  ///< a registry planner (the paper: dRRT*)
@@ -62,6 +69,15 @@ struct BenchOptions {
   int shard_count = 1;
   double smooth_time_limit_s = 60.0;  ///< Fig. 9: duet::smooth per plan
 };
+
+/// dRRT* iterations that take about 3 s (the paper's query budget) on one core of a
+/// 2024 x86 server for the slowest queries measured: picker operations run 10,000 to
+/// 20,000 iterations a second, Kuka ones, whose lazy edge checks run Bullet, about 10 on the slowest queries
+/// (docs/results.md, "Query budget").
+inline constexpr long kPickerQueryIterations = 30000;
+inline constexpr long kKukaQueryIterations = 60;
+/// The iteration budget per query that `o` gives a run of `domain` ("picker", "kuka").
+long queryIterations(const BenchOptions& o, const std::string& domain);
 
 /// The figure's defaults with quick = true applied: few instances, short limits, small n
 /// (docs/results.md lists them). Fields the caller set explicitly are applied after.

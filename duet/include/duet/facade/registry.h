@@ -77,7 +77,11 @@ std::string effectivePlanner(const core::Problem& problem, std::string_view plan
 struct PlannerSettings {
   int roadmap_vertices = 0;  ///< PRM* vertices per arm (default 1000 for kuka; see the oracles)
   double query_time_s = 0;   ///< dRRT* wall time per motion query, seconds (default 3, the paper's)
-  std::uint64_t seed = 0;    ///< roadmap seed (arm k samples with seed + k)
+  /// dRRT* iterations per motion query; > 0 makes the query's limit an iteration count
+  /// instead of wall time, so that its result does not depend on the machine's load
+  /// (with query_time_s also > 0, both limits apply and the first reached ends the query).
+  long query_iterations = 0;
+  std::uint64_t seed = 0;  ///< roadmap seed (arm k samples with seed + k)
   /// Worker threads of the oracle's parallel evaluation (core::MotionOracle::prefetch);
   /// 0: the machine's hardware threads. Results do not depend on it.
   int threads = 0;

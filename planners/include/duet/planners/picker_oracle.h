@@ -129,6 +129,7 @@ class PickerOracle : public core::MotionOracle {
   /// not a picker problem or an obstacle polygon is invalid (message names the field).
   PickerOracle(const core::Problem& problem, const Options& options);
   explicit PickerOracle(const core::Problem& problem) : PickerOracle(problem, Options{}) {}
+  const Options& options() const { return options_; }
 
   /// Why the last failed query failed ("" before any failure), e.g.
   /// "transfer (0, 3): no_schedule (blocked)".
