@@ -8,6 +8,7 @@
 
 #include "duet/core/errors.h"
 #include "duet/core/transfer_graph.h"
+#include "usable_transfers.h"
 
 namespace duet::core {
 namespace {
@@ -16,19 +17,8 @@ class TreeSearch {
  public:
   TreeSearch(MotionCosts& costs, PlanSpace space, const duet::Termination& term)
       : costs_(costs), space_(space), term_(term), n_(costs.problem().numObjects()) {
-    for (const Transfer& t : possibleTransfers(costs.problem(), space)) {
-      const double c = costs.transfer(t);
-      if (!std::isfinite(c)) continue;
-      transfers_.push_back(t);
-      transfer_cost_.push_back(c);
-      std::uint32_t mask = 0;
-      for (int o : t.object) {
-        if (o != kIdle) mask |= 1u << o;
-      }
-      mask_.push_back(mask);
-      idle_.push_back(t.idle(0) || t.idle(1));
-    }
-    t_ = static_cast<int>(transfers_.size());
+    usable_ = usableTransfers(costs, possibleTransfers(costs.problem(), space));
+    t_ = usable_.size();
     transit_.assign(static_cast<std::size_t>(t_ + 1) * static_cast<std::size_t>(t_ + 1), std::nan(""));
     full_ = n_ == 0 ? 0u : static_cast<std::uint32_t>((std::uint64_t{1} << n_) - 1);
   }
@@ -69,7 +59,9 @@ class TreeSearch {
   }
 
  private:
-  const Transfer& vertex(int k) const { return k == t_ ? kHome : transfers_[static_cast<std::size_t>(k)]; }
+  const Transfer& vertex(int k) const {
+    return k == t_ ? kHome : usable_.transfers[static_cast<std::size_t>(k)];
+  }
   double transit(int from, int to) {
     double& v = transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) +
                          static_cast<std::size_t>(to)];
@@ -78,7 +70,7 @@ class TreeSearch {
   }
   Plan bestPlan() const {
     Plan plan;
-    for (int k : best_) plan.transfers.push_back(transfers_[static_cast<std::size_t>(k)]);
+    for (int k : best_) plan.transfers.push_back(usable_.transfers[static_cast<std::size_t>(k)]);
     return plan;
   }
 
@@ -99,12 +91,12 @@ class TreeSearch {
     const bool idle_allowed = space_ == PlanSpace::kGeneral || (n_ - moved) % 2 == 1;
     for (int k = 0; k < t_ && !stopped_; ++k) {
       const auto ks = static_cast<std::size_t>(k);
-      if ((mask_[ks] & mask) != 0) continue;
-      if (idle_[ks] && !idle_allowed) continue;
+      if ((usable_.mask[ks] & mask) != 0) continue;
+      if (usable_.idle[ks] && !idle_allowed) continue;
       const double move = transit(last, k);
       if (!std::isfinite(move)) continue;
       branch_.push_back(k);
-      expand(mask | mask_[ks], k, so_far + move + transfer_cost_[ks]);
+      expand(mask | usable_.mask[ks], k, so_far + move + usable_.cost[ks]);
       branch_.pop_back();
     }
   }
@@ -115,10 +107,7 @@ class TreeSearch {
   int n_;
   int t_ = 0;
   std::uint32_t full_ = 0;
-  std::vector<Transfer> transfers_;
-  std::vector<double> transfer_cost_;
-  std::vector<std::uint32_t> mask_;
-  std::vector<char> idle_;
+  UsableTransfers usable_;
   std::vector<double> transit_;
   std::vector<int> branch_;
   std::vector<int> best_;

@@ -13,6 +13,7 @@
 #include "duet/core/random.h"
 #include "duet/core/rearrangement_bound.h"
 #include "duet/core/rearrangement_milp.h"
+#include "usable_transfers.h"
 
 namespace duet::core {
 
@@ -193,19 +194,8 @@ class ExhaustiveSearch {
       : costs_(costs), space_(space), term_(term), n_(costs.problem().numObjects()) {
     const std::vector<Transfer> possible = possibleTransfers(costs.problem(), space);
     costs.prefetch(possible, {});
-    for (const Transfer& t : possible) {
-      const double c = costs.transfer(t);
-      if (!std::isfinite(c)) continue;
-      transfers_.push_back(t);
-      transfer_cost_.push_back(c);
-      std::uint32_t mask = 0;
-      for (int o : t.object) {
-        if (o != kIdle) mask |= 1u << o;
-      }
-      mask_.push_back(mask);
-      idle_.push_back(t.idle(0) || t.idle(1));
-    }
-    t_ = static_cast<int>(transfers_.size());
+    usable_ = usableTransfers(costs, possible);
+    t_ = usable_.size();
     const std::size_t states = (std::size_t{1} << n_) * static_cast<std::size_t>(t_ + 1);
     value_.assign(states, std::nan(""));
     choice_.assign(states, -1);
@@ -215,8 +205,9 @@ class ExhaustiveSearch {
     std::vector<std::pair<Transfer, Transfer>> moves;
     for (int a = 0; a <= t_; ++a) {
       for (int b = 0; b <= t_; ++b) {
-        if (a == b || (a < t_ && b < t_ &&
-                       (mask_[static_cast<std::size_t>(a)] & mask_[static_cast<std::size_t>(b)]) != 0))
+        if (a == b ||
+            (a < t_ && b < t_ &&
+             (usable_.mask[static_cast<std::size_t>(a)] & usable_.mask[static_cast<std::size_t>(b)]) != 0))
           continue;
         if (a == t_ && b == t_) continue;
         moves.emplace_back(vertex(a), vertex(b));
@@ -237,8 +228,8 @@ class ExhaustiveSearch {
     int last = t_;
     while (mask != full()) {
       const int k = choice_[index(mask, last)];
-      plan.transfers.push_back(transfers_[static_cast<std::size_t>(k)]);
-      mask |= mask_[static_cast<std::size_t>(k)];
+      plan.transfers.push_back(usable_.transfers[static_cast<std::size_t>(k)]);
+      mask |= usable_.mask[static_cast<std::size_t>(k)];
       last = k;
     }
     return solvedCandidate(std::move(plan), best, true);
@@ -251,7 +242,9 @@ class ExhaustiveSearch {
   std::size_t index(std::uint32_t mask, int last) const {
     return static_cast<std::size_t>(mask) * static_cast<std::size_t>(t_ + 1) + static_cast<std::size_t>(last);
   }
-  const Transfer& vertex(int k) const { return k == t_ ? kHome : transfers_[static_cast<std::size_t>(k)]; }
+  const Transfer& vertex(int k) const {
+    return k == t_ ? kHome : usable_.transfers[static_cast<std::size_t>(k)];
+  }
   double transit(int from, int to) {
     double& v = transit_[static_cast<std::size_t>(from) * static_cast<std::size_t>(t_ + 1) +
                          static_cast<std::size_t>(to)];
@@ -271,12 +264,12 @@ class ExhaustiveSearch {
     double best = kNoMotion;
     int arg = -1;
     for (int k = 0; k < t_; ++k) {
-      if ((mask_[static_cast<std::size_t>(k)] & mask) != 0) continue;
-      if (idle_[static_cast<std::size_t>(k)] && !idle_allowed) continue;
+      if ((usable_.mask[static_cast<std::size_t>(k)] & mask) != 0) continue;
+      if (usable_.idle[static_cast<std::size_t>(k)] && !idle_allowed) continue;
       const double move = transit(last, k);
       if (!std::isfinite(move)) continue;
-      const double rest = solve(mask | mask_[static_cast<std::size_t>(k)], k);
-      const double total = move + transfer_cost_[static_cast<std::size_t>(k)] + rest;
+      const double rest = solve(mask | usable_.mask[static_cast<std::size_t>(k)], k);
+      const double total = move + usable_.cost[static_cast<std::size_t>(k)] + rest;
       if (total < best) {
         best = total;
         arg = k;
@@ -293,10 +286,7 @@ class ExhaustiveSearch {
   const duet::Termination& term_;
   int n_;
   int t_ = 0;
-  std::vector<Transfer> transfers_;
-  std::vector<double> transfer_cost_;
-  std::vector<std::uint32_t> mask_;
-  std::vector<char> idle_;
+  UsableTransfers usable_;
   std::vector<double> value_;
   std::vector<int> choice_;
   std::vector<double> transit_;
