@@ -9,8 +9,10 @@ succeeded (status solved and check = ok):
   over the planned motion costs; lazy: the same candidate, the optimum over the
   estimates with the same failed motions blocked, planned by the same deterministic
   queries), within REL relative tolerance (default 1e-6);
-- no method's cost, single-shot or lazy, is below the single-shot optimum of the
-  instance (every plan is made of motions the single-shot optimum could have used).
+- no two-arm method's cost, single-shot or lazy, is below the single-shot optimum of
+  the instance (every such plan is made of motions the single-shot optimum could have
+  used). The single arm (`single`) plans in another space, one arm doing every
+  transfer, and may be cheaper than the best plan of the paired space.
   Lazy exact methods are not optimal (the paper, Section VI), so a lazy TOM below a
   lazy MILP is no violation.
 Also, every success row's plan must have passed the checker. Prints one line per
@@ -21,6 +23,7 @@ import sys
 from collections import defaultdict
 
 EXACT = ("milp", "exhaustive", "exhaustive-tree")
+OTHER_SPACE = ("single",)  # plans outside the two-arm space of the exact methods
 
 
 def main(argv):
@@ -76,6 +79,8 @@ def main(argv):
         if optimum is None:
             continue
         for (e, m), c in costs.items():
+            if m in OTHER_SPACE:
+                continue
             if c < optimum * (1 - tol) - 1e-12:
                 print(f"{name}: {e} {m} {c:.9g} below the single-shot optimum {optimum:.9g}")
                 bad += 1

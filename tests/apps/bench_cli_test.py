@@ -7,7 +7,8 @@ straight-line planner, so that every non-timing column is reproducible):
   2. kill -9 mid-run, plus a cut-off last line, then the same command again: no
      duplicate or partial rows, and the same final rows as the uninterrupted run;
   3. every success row passed the plan checker; on every instance where they all
-     succeed, MILP = exhaustive = exhaustive-tree and TOM >= that optimum;
+     succeed, MILP = exhaustive = exhaustive-tree and TOM >= that optimum, and
+     bench/bench_consistency.py agrees (and flags a doctored MILP cost);
   4. `duet bench plot` writes both the SVG and the PNG (Figs. 7 and 5).
 
 Usage: bench_cli_test.py DUET PLOT_SCRIPT
@@ -109,6 +110,24 @@ def main():
             if "tom" in c:
                 check(c["tom"] >= min(exact) * (1 - 1e-7), f"{key}: TOM {c['tom']} below the optimum {min(exact)}")
     check(compared >= 3, f"only {compared} instances where every exact method succeeded")
+    # The same relations by bench/bench_consistency.py (docs/results.md uses it on the
+    # dRRT* CSVs): clean on this CSV, and it flags a MILP cost raised by 1 %.
+    consistency = os.path.join(os.path.dirname(SCRIPT), "bench_consistency.py")
+    merged = os.path.join(w, "a.csv")
+    r = subprocess.run([sys.executable, consistency, merged], capture_output=True, text=True)
+    check(r.returncode == 0 and "0 violations" in r.stdout, f"bench_consistency on the run: {r.stdout}{r.stderr}")
+    doctored = os.path.join(w, "doctored.csv")
+    with open(merged, newline="") as f:
+        rd = csv.DictReader(f)
+        fields, rows = rd.fieldnames, list(rd)
+    hit = next(x for x in rows if x["method"] == "milp" and x["success"] == "1" and x["evaluation"] == "single-shot")
+    hit["cost"] = repr(float(hit["cost"]) * 1.01)
+    with open(doctored, "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=fields)
+        wr.writeheader()
+        wr.writerows(rows)
+    r = subprocess.run([sys.executable, consistency, doctored], capture_output=True, text=True)
+    check(r.returncode == 1 and "milp" in r.stdout, f"bench_consistency missed a raised MILP cost: {r.stdout}")
 
     # 4. plots.
     run(["bench", "plot", full, "--script", SCRIPT])
