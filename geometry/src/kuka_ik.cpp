@@ -226,4 +226,73 @@ std::optional<Eigen::VectorXd> topDownIk(const KukaArm& arm, const Eigen::Vector
   return std::nullopt;
 }
 
+std::vector<Eigen::VectorXd> topDownIkSwivel(const KukaArm& arm, const Eigen::Vector3d& point, double yaw,
+                                             double swivel, const Eigen::VectorXd& near,
+                                             const IkOptions& options) {
+  validate(point, yaw, near, options);
+  if (!std::isfinite(swivel)) throw GeometryError("geometry: topDownIkSwivel: the swivel is not finite");
+  const Eigen::Vector3d x_axis(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d z_axis(0.0, 0.0, -1.0);
+  Target target;
+  target.point = point;
+  target.rotation.col(0) = x_axis;
+  target.rotation.col(1) = z_axis.cross(x_axis);
+  target.rotation.col(2) = z_axis;
+  const Eigen::Isometry3d to_base = arm.base().inverse();
+  const Eigen::Matrix3d r_target = to_base.linear() * target.rotation;  // base frame
+  const Eigen::Vector3d wrist =
+      to_base * (point - (arm.options().tool_length + kKukaWristToFlange) * target.rotation.col(2));
+  const Eigen::Vector3d shoulder(0.0, 0.0, kKukaBaseToShoulder);
+  const double a = kKukaShoulderToElbow;
+  const double b = kKukaElbowToWrist;
+  const Eigen::Vector3d v = wrist - shoulder;
+  const double len = v.norm();
+  std::vector<Eigen::VectorXd> out;
+  if (!(len > 1e-9) || len > a + b || len < std::abs(a - b)) return out;
+  const Eigen::Vector3d vh = v / len;
+  const double along = (a * a - b * b + len * len) / (2.0 * len);  // S to the circle's centre
+  const double radius = std::sqrt(std::max(0.0, a * a - along * along));
+  Eigen::Vector3d n0 = Eigen::Vector3d::UnitZ() - vh.z() * vh;
+  if (n0.norm() < 1e-9) n0 = Eigen::Vector3d::UnitX() - vh.x() * vh;
+  n0.normalize();
+  const Eigen::Vector3d n1 = vh.cross(n0);
+  const Eigen::Vector3d elbow =
+      shoulder + along * vh + radius * (std::cos(swivel) * n0 + std::sin(swivel) * n1);
+  const Eigen::Vector3d u = (elbow - shoulder) / a;
+  const Eigen::Vector3d f = (wrist - elbow) / b;
+  auto rz = [](double t) { return Eigen::AngleAxisd(t, Eigen::Vector3d::UnitZ()).toRotationMatrix(); };
+  auto ry = [](double t) { return Eigen::AngleAxisd(t, Eigen::Vector3d::UnitY()).toRotationMatrix(); };
+  for (const double s2 : {1.0, -1.0}) {
+    const double q2 = s2 * std::acos(std::clamp(u.z(), -1.0, 1.0));
+    const double q1 = std::abs(std::sin(q2)) < 1e-12 ? 0.0 : std::atan2(s2 * u.y(), s2 * u.x());
+    const Eigen::Matrix3d r2 = rz(q1) * ry(q2);
+    const Eigen::Vector3d fl = r2.transpose() * f;  // = Rz(q3) Ry(q4) e_z
+    for (const double s4 : {1.0, -1.0}) {
+      const double q4 = s4 * std::acos(std::clamp(fl.z(), -1.0, 1.0));
+      const double q3 = std::abs(std::sin(q4)) < 1e-12 ? 0.0 : std::atan2(s4 * fl.y(), s4 * fl.x());
+      const Eigen::Matrix3d m = (r2 * rz(q3) * ry(q4)).transpose() * r_target;  // = Rz(q5) Ry(q6) Rz(q7)
+      for (const double s6 : {1.0, -1.0}) {
+        const double q6 = s6 * std::acos(std::clamp(m(2, 2), -1.0, 1.0));
+        double q5 = 0.0, q7 = 0.0;
+        if (std::abs(std::sin(q6)) < 1e-12) {
+          q7 = std::atan2(m(1, 0), m(0, 0));  // q5 + q7 (or q5 - q7) only: put it in q7
+        } else {
+          q5 = std::atan2(s6 * m(1, 2), s6 * m(0, 2));
+          q7 = std::atan2(s6 * m(2, 1), -s6 * m(2, 0));
+        }
+        Eigen::VectorXd q(kKukaDof);
+        q << q1, q2, q3, q4, q5, q6, q7;
+        if (!meetsTarget(arm, q, target, options)) continue;
+        bool duplicate = false;
+        for (const Eigen::VectorXd& p : out) duplicate = duplicate || (p - q).norm() < 1e-9;
+        if (!duplicate) out.push_back(std::move(q));
+      }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [&](const Eigen::VectorXd& p, const Eigen::VectorXd& q) {
+    return (p - near).squaredNorm() < (q - near).squaredNorm();
+  });
+  return out;
+}
+
 }  // namespace duet::geometry

@@ -346,3 +346,70 @@ TEST_CASE("kuka ik rejects bad input", "[kuka][geometry][ik]") {
   bad.restarts = -1;
   CHECK_THROWS_AS(topDownIk(arm, p, 0.0, Eigen::VectorXd::Zero(7), bad), GeometryError);
 }
+
+TEST_CASE("kuka ik swivel: every branch is a top-down grasp with its elbow on the swivel circle",
+          "[kuka][geometry][ik]") {
+  const KukaArm left(planarBase(0.0, 0.0, 0.0));
+  const KukaArm right(planarBase(1.1, 0.0, kPi));
+  const IkOptions options;
+  int found = 0, swivels = 0;
+  for (const KukaArm* arm : {&left, &right}) {
+    for (const IkCase& t : annulusTargets(arm->base(), 20, arm == &left ? 31 : 32)) {
+      // Shoulder and wrist centre written out from the chain (world frame).
+      const Eigen::Vector3d shoulder = arm->base() * Eigen::Vector3d(0.0, 0.0, 0.360);
+      const Eigen::Vector3d wrist = t.point + Eigen::Vector3d(0.0, 0.0, arm->options().tool_length + 0.126);
+      for (int i = 0; i < 12; ++i) {
+        const double swivel = -kPi + i * kPi / 6.0;
+        const std::vector<Eigen::VectorXd> qs =
+            topDownIkSwivel(*arm, t.point, t.yaw, swivel, Eigen::VectorXd::Zero(7), options);
+        swivels += !qs.empty();
+        std::vector<Eigen::Vector3d> elbows;
+        for (std::size_t j = 0; j < qs.size(); ++j) {
+          checkSolution(*arm, qs[j], t, options);
+          const auto f = arm->frames(qs[j]);
+          const Eigen::Vector3d elbow = f[3].translation();
+          CHECK(std::abs((elbow - shoulder).norm() - 0.420) < 1e-9);
+          CHECK(std::abs((wrist - elbow).norm() - 0.400) < 1e-6);
+          CHECK((f[5].translation() - wrist).norm() < 1e-4);
+          elbows.push_back(elbow);
+          if (j > 0) CHECK(qs[j - 1].squaredNorm() <= qs[j].squaredNorm() + 1e-12);  // nearest to 0 first
+          ++found;
+        }
+        // All branches of one swivel share the elbow.
+        for (const Eigen::Vector3d& e : elbows) CHECK((e - elbows.front()).norm() < 1e-6);
+      }
+    }
+  }
+  CHECK(found > 0);
+  CHECK(swivels >= 40 * 12 / 3);  // most swivels of the annulus targets have a branch in the limits
+}
+
+TEST_CASE("kuka ik swivel: swivel 0 holds the elbow highest and contains the planar solution",
+          "[kuka][geometry][ik]") {
+  const KukaArm arm(planarBase(0.0, 0.0, 0.0));
+  const Eigen::Vector3d p(0.55, 0.1, 0.05);
+  const Eigen::Vector3d shoulder(0.0, 0.0, 0.360);
+  const Eigen::Vector3d wrist = p + Eigen::Vector3d(0.0, 0.0, 0.15 + 0.126);
+  const Eigen::Vector3d axis = (wrist - shoulder).normalized();
+  auto elbow_height = [&](double swivel) {
+    const auto qs = topDownIkSwivel(arm, p, 0.3, swivel, Eigen::VectorXd::Zero(7));
+    REQUIRE_FALSE(qs.empty());
+    return arm.frames(qs.front())[3].translation();
+  };
+  const Eigen::Vector3d top = elbow_height(0.0);
+  for (double s : {-2.0, -1.0, -0.3, 0.3, 1.0, 2.0}) CHECK(elbow_height(s).z() < top.z());
+  // Swivel +-s mirror the elbow about the vertical plane through shoulder and wrist.
+  const Eigen::Vector3d normal = axis.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d a = elbow_height(0.8), b = elbow_height(-0.8);
+  CHECK(std::abs((a - shoulder).dot(normal) + (b - shoulder).dot(normal)) < 1e-9);
+  CHECK(std::abs((a - shoulder).dot(normal)) > 0.05);
+  // The planar (q3 = q5 = 0) solution is a swivel-0 branch.
+  const auto qs = topDownIkSwivel(arm, p, 0.3, 0.0, Eigen::VectorXd::Zero(7));
+  bool planar = false;
+  for (const Eigen::VectorXd& q : qs) planar = planar || (std::abs(q[2]) < 1e-9 && std::abs(q[4]) < 1e-9);
+  CHECK(planar);
+  // Out of reach: no branch; bad input throws.
+  CHECK(topDownIkSwivel(arm, Eigen::Vector3d(1.7, 0.1, 0.1), 0.3, 0.0, Eigen::VectorXd::Zero(7)).empty());
+  CHECK_THROWS_AS(topDownIkSwivel(arm, p, 0.3, std::nan(""), Eigen::VectorXd::Zero(7)), GeometryError);
+  CHECK_THROWS_AS(topDownIkSwivel(arm, p, 0.3, 0.0, Eigen::VectorXd::Zero(6)), GeometryError);
+}

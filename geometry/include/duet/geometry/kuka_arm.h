@@ -150,4 +150,26 @@ struct IkOptions {
 std::optional<Eigen::VectorXd> topDownIk(const KukaArm& arm, const Eigen::Vector3d& point, double yaw,
                                          const Eigen::VectorXd& seed_q, const IkOptions& options = {});
 
+/// The arm's self-motion at a top-down grasp: all joint vectors, within the limits and
+/// certified by forward kinematics as topDownIk's results are, that put the tool point
+/// at `point` with the tool pointing straight down at `yaw` and the elbow at swivel
+/// angle `swivel` (radians). Empty when the wrist centre is out of reach or every
+/// branch leaves the limits. Deterministic, closed form (no solver).
+///
+/// Geometry. Shoulder S = base * (0, 0, 0.360) and wrist centre W = point +
+/// (tool_length + 0.126) * (0, 0, 1) are fixed by the grasp; the elbow E lies on the
+/// circle of points 0.420 m from S and 0.400 m from W, in the plane normal to
+/// v = W - S. The swivel is E's angle on that circle from n0, the unit component of the
+/// base z axis normal to v (the elbow highest above the shoulder-wrist line; base x
+/// when v is vertical), towards n1 = v^ x n0. Then (base frame) q1, q2 point the upper
+/// arm at E (u = (sin q2 cos q1, sin q2 sin q1, cos q2), both signs of q2), q3, q4
+/// point the forearm at W (both signs of q4), and q5, q6, q7 are the Z-Y-Z angles of
+/// the remaining wrist rotation (both signs of q6): up to 8 branches, sorted by their
+/// joint distance from `near` (a 7-vector; its size is checked). The swivel 0 family
+/// contains the closed-form q3 = q5 = 0 solutions of topDownIk. Throws GeometryError
+/// for non-finite input.
+std::vector<Eigen::VectorXd> topDownIkSwivel(const KukaArm& arm, const Eigen::Vector3d& point, double yaw,
+                                             double swivel, const Eigen::VectorXd& near,
+                                             const IkOptions& options = {});
+
 }  // namespace duet::geometry
