@@ -64,3 +64,9 @@ duet_target_warnings(duet_bench_kuka_pair_bound)
 add_executable(duet_bench_exact_gap exact_gap_bench.cpp)
 target_link_libraries(duet_bench_exact_gap PRIVATE duet_facade)
 duet_target_warnings(duet_bench_exact_gap)
+
+# Paired transfers whose end states are free: does the planner find them
+# (docs/kuka.md, "The two-arm advantage").
+add_executable(duet_bench_kuka_pair_motions kuka_pair_motions.cpp)
+target_link_libraries(duet_bench_kuka_pair_motions PRIVATE duet_planners duet_scene)
+duet_target_warnings(duet_bench_kuka_pair_motions)

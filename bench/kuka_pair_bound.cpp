@@ -21,12 +21,21 @@
 // Both objects count as held in every state. Prints to stderr how many colliding grasp
 // pairs each lifted state frees.
 //
-// Usage: duet_bench_kuka_pair_bound PROBLEM [PREGRASP_HEIGHT]
+// To stderr also: per bin of the objects' distance in the table plane, the end states
+// tried, free with the primary grasps and free with some pair of the oracle's grasps.
+//
+// With swivel=N the oracle keeps swivel grasps (KukaOracle::Options::swivel_grasps, N
+// angles; 0: the primary grasp only) and a pair counts when the grasps the oracle picks
+// for the paired transfer are free at both ends.
+//
+// Usage: duet_bench_kuka_pair_bound PROBLEM [PREGRASP_HEIGHT] [swivel=N]
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "duet/geometry/kuka_arm.h"
@@ -37,17 +46,25 @@
 using namespace duet;
 
 int main(int argc, char** argv) {
-  if (argc != 2 && argc != 3) {
-    std::fprintf(stderr, "usage: %s PROBLEM [PREGRASP_HEIGHT]\n", argv[0]);
+  if (argc < 2 || argc > 4) {
+    std::fprintf(stderr, "usage: %s PROBLEM [PREGRASP_HEIGHT] [swivel=N]\n", argv[0]);
     return 2;
   }
   const core::Problem p = scene::readProblemFile(argv[1]);
   planners::KukaOracle::Options o;
   o.planner = planners::KukaOracle::Options::Planner::kStraight;  // grasps only, no roadmap
-  const planners::KukaOracle oracle(p, o);
+  double lift = 0.0;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("swivel=", 0) == 0) {
+      o.swivel_grasps = std::atoi(a.c_str() + 7);
+    } else {
+      lift = std::atof(a.c_str());
+    }
+  }
+  planners::KukaOracle oracle(p, o);
   const geometry::ArmCollisionWorld world = scene::kukaCollisionWorld(p, o.world);
   const int n = p.numObjects();
-  const double lift = argc == 3 ? std::atof(argv[2]) : 0.0;
   // Pre-grasp configurations: the tool `lift` above the grasp point, checked free.
   std::array<std::vector<std::array<std::optional<planners::State>, 2>>, 2> pre;
   for (int k = 0; k < 2 && lift > 0; ++k) {
@@ -68,6 +85,9 @@ int main(int argc, char** argv) {
   }
   std::array<int, 4> stagger{0, 0, 0, 0};  // free (grasp, pre), (pre, grasp), both; tried
   auto feasible = [&](int i, int j) {      // arm 0 carries i, arm 1 carries j
+    // The oracle's grasps for the paired transfer (the primary grasps, or swivel grasps
+    // where the primary ones collide).
+    if (oracle.transferEndsFree(core::Transfer{{i, j}})) return true;
     for (bool goal : {false, true}) {
       const planners::State* a = oracle.grasp(0, i, goal);
       const planners::State* b = oracle.grasp(1, j, goal);
@@ -126,6 +146,34 @@ int main(int argc, char** argv) {
                "pre-grasp configurations found: %d of %d; colliding grasp pairs %d: free with arm 1 "
                "lifted %d, arm 0 lifted %d, taking turns %d\n",
                pre_found, lift > 0 ? 4 * n : 0, stagger[3], stagger[0], stagger[1], stagger[2]);
+  // By the distance d of the two objects' centres in the table plane (bins of 0.04 m):
+  // the end states (start or goal pairs, both arm assignments) tried, free with the
+  // primary grasps, free with some pair of the oracle's grasps (primary or swivel).
+  std::array<std::array<int, 3>, 10> by_distance{};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const core::Object& oi = p.objects[static_cast<std::size_t>(i)];
+      const core::Object& oj = p.objects[static_cast<std::size_t>(j)];
+      for (bool goal : {false, true}) {
+        const std::vector<planners::State>& a = oracle.grasps(0, i, goal);
+        const std::vector<planners::State>& b = oracle.grasps(1, j, goal);
+        if (a.empty() || b.empty()) continue;
+        const core::Pose& pi = goal ? oi.goal : oi.start;
+        const core::Pose& pj = goal ? oj.goal : oj.start;
+        const auto bin = static_cast<std::size_t>(std::min(9.0, std::hypot(pi.x - pj.x, pi.y - pj.y) / 0.04));
+        const auto hi = scene::heldBox(oi.size), hj = scene::heldBox(oj.size);
+        bool any = false;
+        for (const auto& qa : a)
+          for (const auto& qb : b) any = any || world.pairFree(qa, qb, hi, hj);
+        by_distance[bin][0] += 1;
+        by_distance[bin][1] += world.pairFree(a[0], b[0], hi, hj);
+        by_distance[bin][2] += any;
+      }
+    }
+  for (std::size_t b = 0; b < by_distance.size(); ++b)
+    std::fprintf(stderr, "distance,%.2f,%d,%d,%d\n", 0.04 * static_cast<double>(b), by_distance[b][0],
+                 by_distance[b][1], by_distance[b][2]);
   std::printf("%d,%d,%d,%d,%d,%d,%d\n", n, ordered_ok, ordered, pairs_ok, n * (n - 1) / 2, m, n - m);
   return 0;
 }

@@ -4,7 +4,11 @@
 // first and last transits (from and back to home), wall time.
 //
 // Usage: duet_bench_kuka_ratio PROBLEM METHOD eager|lazy TIME_LIMIT [no-straight-first]
-//   [vertices=N] [drrt-time=S] [seed=N]
+//   [vertices=N] [drrt-time=S] [seed=N] [swivel=N] [iterations=N]
+// iterations=N: dRRT* stops after N iterations per query, with no wall-clock limit, so
+// the result does not depend on the machine's load. no-shortcut: KukaOracle's shortcut
+// off. swivel=N: KukaOracle's swivel_grasps.
+// With the environment variable DUET_BENCH_PLAN set, the plan's transfers go to stderr.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -29,9 +33,15 @@ int main(int argc, char** argv) {
   for (int i = 5; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "no-straight-first") o.straight_first = false;
+    if (a == "no-shortcut") o.shortcut = false;
     if (a.rfind("vertices=", 0) == 0) o.prm.vertices = std::atoi(a.c_str() + 9);
     if (a.rfind("drrt-time=", 0) == 0) o.drrt.time_limit_s = std::atof(a.c_str() + 10);
     if (a.rfind("seed=", 0) == 0) o.prm.seed = std::strtoull(a.c_str() + 5, nullptr, 10);
+    if (a.rfind("swivel=", 0) == 0) o.swivel_grasps = std::atoi(a.c_str() + 7);
+    if (a.rfind("iterations=", 0) == 0) {  // an iteration budget, no wall-clock limit
+      o.drrt.max_iterations = std::atol(a.c_str() + 11);
+      o.drrt.time_limit_s = 0.0;
+    }
   }
   planners::KukaOracle oracle(problem, o);
   auto method = core::makeMethod(method_name, 1);
@@ -45,7 +55,9 @@ int main(int argc, char** argv) {
   if (r.has_plan) {
     for (const core::Transfer& t : r.plan.transfers) {
       (t.object[0] != core::kIdle && t.object[1] != core::kIdle ? paired : one_arm) += 1;
+      if (std::getenv("DUET_BENCH_PLAN")) std::fprintf(stderr, "(%d, %d) ", t.object[0], t.object[1]);
     }
+    if (std::getenv("DUET_BENCH_PLAN")) std::fprintf(stderr, "\n");
     const core::Solution s = core::toSolution(oracle, r);
     if (!s.operations.empty()) {
       first = s.operations.front().cost;

@@ -31,6 +31,11 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
     throw core::ModelError("KukaOracle: resolution must be > 0 radians");
   if (!(options.max_joint_speed > 0.0) || !std::isfinite(options.max_joint_speed))
     throw core::ModelError("KukaOracle: max_joint_speed must be > 0 rad/s");
+  if (options.swivel_grasps < 0) throw core::ModelError("KukaOracle: swivel_grasps must be >= 0");
+  if (!(options.swivel_separation >= 0.0) || !std::isfinite(options.swivel_separation))
+    throw core::ModelError("KukaOracle: swivel_separation must be >= 0 radians");
+  if (!(options.swivel_weight >= 0.0) || !std::isfinite(options.swivel_weight))
+    throw core::ModelError("KukaOracle: swivel_weight must be >= 0");
   if (problem.domain != core::Domain::kKuka) {
     throw core::ModelError(std::string("KukaOracle: domain must be kuka, got '") +
                            std::string(duet::toString(problem.domain)) + "'");
@@ -66,10 +71,9 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
   // Grasps: one top-down IK per arm, object and end, seeded from the home joints.
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    grasps_[kk].assign(problem.objects.size(), {State(), State()});
+    grasps_[kk].assign(problem.objects.size(), {});
     unreachable_[kk].assign(problem.objects.size(), std::string());
-    grasp_special_[kk].assign(problem.objects.size(), {-1, -1});
-    int next_special = kHomeSpecial + 1;
+    grasp_special_[kk].assign(problem.objects.size(), {});
     for (int o = 0; o < problem.numObjects(); ++o) {
       const auto oo = static_cast<std::size_t>(o);
       const core::Object& obj = problem.objects[oo];
@@ -96,18 +100,124 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
             armName(k) + " cannot grasp object " + std::to_string(o) + " ('" + obj.name + "'): " + why;
         continue;
       }
-      grasps_[kk][oo] = q;
-      grasp_special_[kk][oo] = {next_special, next_special + 1};
-      next_special += 2;
+      grasps_[kk][oo] = {std::vector<State>{q[0]}, std::vector<State>{q[1]}};
     }
   }
+  addSwivelGrasps();
+  // Special vertices: the home, then per reachable object its start grasps and its goal
+  // grasps (primary first).
+  for (int k = 0; k < core::kNumArms; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    int next_special = kHomeSpecial + 1;
+    for (std::size_t o = 0; o < grasps_[kk].size(); ++o)
+      for (std::size_t e = 0; e < 2; ++e)
+        for (std::size_t v = 0; v < grasps_[kk][o][e].size(); ++v)
+          grasp_special_[kk][o][e].push_back(next_special++);
+  }
+}
+
+void KukaOracle::addSwivelGrasps() {
+  if (options_.swivel_grasps == 0) return;
+  constexpr double kTwoPi = 6.283185307179586;
+  for (int k = 0; k < core::kNumArms; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    for (int o = 0; o < problem().numObjects(); ++o) {
+      const auto oo = static_cast<std::size_t>(o);
+      if (grasps_[kk][oo][0].empty()) continue;
+      const core::Object& obj = problem().objects[oo];
+      for (int e = 0; e < 2; ++e) {
+        std::vector<State>& kept = grasps_[kk][oo][static_cast<std::size_t>(e)];
+        const State primary = kept.front();
+        const core::Pose& pose = e == 0 ? obj.start : obj.goal;
+        const core::Point3 g = core::kukaGraspPoint(pose, obj.size);
+        for (int i = 0; i < options_.swivel_grasps; ++i) {
+          const double swivel = -0.5 * kTwoPi + kTwoPi * i / options_.swivel_grasps;
+          for (const State& q :
+               geometry::topDownIkSwivel(world_->arm(k), Eigen::Vector3d(g.x, g.y, g.z),
+                                         pose.yaw.value_or(0.0), swivel, primary, options_.ik)) {
+            bool distinct = true;
+            for (const State& other : kept)
+              distinct = distinct && (q - other).norm() >= options_.swivel_separation;
+            if (!distinct) break;  // the nearest branch to the primary is taken or none
+            if (heldSpace(k, core::kIdle).stateValid(q) && heldSpace(k, o).stateValid(q)) {
+              kept.push_back(q);
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+const std::vector<State>& KukaOracle::grasps(int arm, int object, bool at_goal) const {
+  return grasps_[static_cast<std::size_t>(arm)][static_cast<std::size_t>(object)][at_goal ? 1 : 0];
+}
+
+const KukaOracle::GraspChoice& KukaOracle::graspChoice(const core::Transfer& t) {
+  static const GraspChoice kPrimary{{{0, 0}, {0, 0}}};
+  const int o0 = t.object[0], o1 = t.object[1];
+  if (o0 == core::kIdle || o1 == core::kIdle) return kPrimary;
+  const auto it = choices_.find({o0, o1});
+  if (it != choices_.end()) return it->second;
+  GraspChoice& choice = choices_[{o0, o1}];
+  choice = kPrimary;
+  const std::vector<State>& s0 = grasps(0, o0, false);
+  const std::vector<State>& g0 = grasps(0, o0, true);
+  const std::vector<State>& s1 = grasps(1, o1, false);
+  const std::vector<State>& g1 = grasps(1, o1, true);
+  if (s0.empty() || s1.empty()) return choice;
+  const KukaPairSpace pair(heldSpace(0, o0), heldSpace(1, o1));
+  if (pair.pairStateValid(s0[0], s1[0]) && pair.pairStateValid(g0[0], g1[0])) return choice;
+  // The free pairs at the start and at the goal, then the cheapest combination.
+  auto freePairs = [&](const std::vector<State>& a, const std::vector<State>& b) {
+    std::vector<std::array<int, 2>> out;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < b.size(); ++j)
+        if (pair.pairStateValid(a[i], b[j])) out.push_back({static_cast<int>(i), static_cast<int>(j)});
+    return out;
+  };
+  const std::vector<std::array<int, 2>> at_start = freePairs(s0, s1);
+  if (at_start.empty()) return choice;
+  const std::vector<std::array<int, 2>> at_goal = freePairs(g0, g1);
+  const double w = options_.swivel_weight;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& a : at_start) {
+    const State& qs0 = s0[static_cast<std::size_t>(a[0])];
+    const State& qs1 = s1[static_cast<std::size_t>(a[1])];
+    const double dev_start = (qs0 - s0[0]).norm() + (qs1 - s1[0]).norm();
+    for (const auto& b : at_goal) {
+      const State& qg0 = g0[static_cast<std::size_t>(b[0])];
+      const State& qg1 = g1[static_cast<std::size_t>(b[1])];
+      const double c = std::max((qg0 - qs0).norm(), (qg1 - qs1).norm()) +
+                       w * (dev_start + (qg0 - g0[0]).norm() + (qg1 - g1[0]).norm());
+      if (c < best) {
+        best = c;
+        choice = {{{a[0], b[0]}, {a[1], b[1]}}};
+      }
+    }
+  }
+  return choice;
+}
+
+const State* KukaOracle::transferEnd(const core::Transfer& t, int arm, bool at_goal) {
+  ArmQuery q;
+  standAtJoints(t, arm, !at_goal, q, true);
+  return q.from;
+}
+
+bool KukaOracle::transferEndsFree(const core::Transfer& t) {
+  const Query q = transferQuery(t);
+  if (!q[0].from || !q[0].to || !q[1].from || !q[1].to) return false;
+  const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
+  return pair.pairStateValid(*q[0].from, *q[1].from) && pair.pairStateValid(*q[0].to, *q[1].to);
 }
 
 KukaOracle::~KukaOracle() = default;
 
 const State* KukaOracle::grasp(int arm, int object, bool at_goal) const {
-  const State& q = grasps_[static_cast<std::size_t>(arm)][static_cast<std::size_t>(object)][at_goal ? 1 : 0];
-  return q.size() == 0 ? nullptr : &q;
+  const std::vector<State>& q = grasps(arm, object, at_goal);
+  return q.empty() ? nullptr : &q.front();
 }
 
 const std::string& KukaOracle::unreachable(int arm, int object) const {
@@ -132,11 +242,9 @@ bool KukaOracle::ensureRoadmaps(const duet::Termination& term) {
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     std::vector<State> special{home_[kk]};
-    for (std::size_t o = 0; o < grasps_[kk].size(); ++o) {
-      if (grasp_special_[kk][o][0] < 0) continue;
-      special.push_back(grasps_[kk][o][0]);
-      special.push_back(grasps_[kk][o][1]);
-    }
+    for (std::size_t o = 0; o < grasps_[kk].size(); ++o)
+      for (std::size_t e = 0; e < 2; ++e)
+        for (const State& g : grasps_[kk][o][e]) special.push_back(g);
     PrmOptions prm = options_.prm;
     prm.seed = options_.prm.seed + static_cast<std::uint64_t>(k);
     prm.lazy = true;
@@ -191,7 +299,7 @@ KukaOracle::PairPlanner& KukaOracle::pairPlanner(int held0, int held1) {
   return p;
 }
 
-void KukaOracle::standAtJoints(const core::Transfer& t, int arm, bool before, ArmQuery& q, bool from) const {
+void KukaOracle::standAtJoints(const core::Transfer& t, int arm, bool before, ArmQuery& q, bool from) {
   const auto kk = static_cast<std::size_t>(arm);
   const int o = t.object[kk];
   const State** state = from ? &q.from : &q.to;
@@ -202,18 +310,19 @@ void KukaOracle::standAtJoints(const core::Transfer& t, int arm, bool before, Ar
     return;
   }
   const auto oo = static_cast<std::size_t>(o);
-  if (grasp_special_[kk][oo][0] < 0) {
+  if (grasps_[kk][oo][0].empty()) {
     *state = nullptr;
     *special = -1;
     q.missing = unreachable_[kk][oo];
     return;
   }
-  const int e = before ? 0 : 1;
-  *state = &grasps_[kk][oo][static_cast<std::size_t>(e)];
-  *special = grasp_special_[kk][oo][static_cast<std::size_t>(e)];
+  const auto e = static_cast<std::size_t>(before ? 0 : 1);
+  const auto v = static_cast<std::size_t>(graspChoice(t)[kk][e]);
+  *state = &grasps_[kk][oo][e][v];
+  *special = grasp_special_[kk][oo][e][v];
 }
 
-KukaOracle::Query KukaOracle::transferQuery(const core::Transfer& t) const {
+KukaOracle::Query KukaOracle::transferQuery(const core::Transfer& t) {
   Query q;
   for (int k = 0; k < core::kNumArms; ++k) {
     ArmQuery& a = q[static_cast<std::size_t>(k)];
@@ -225,7 +334,7 @@ KukaOracle::Query KukaOracle::transferQuery(const core::Transfer& t) const {
   return q;
 }
 
-KukaOracle::Query KukaOracle::transitQuery(const core::Transfer& from, const core::Transfer& to) const {
+KukaOracle::Query KukaOracle::transitQuery(const core::Transfer& from, const core::Transfer& to) {
   Query q;
   for (int k = 0; k < core::kNumArms; ++k) {
     ArmQuery& a = q[static_cast<std::size_t>(k)];
@@ -334,9 +443,65 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;
-  paths_[key] =
-      timedPaths(planner.drrt->roadmap(0), planner.drrt->roadmap(1), r.path, options_.max_joint_speed);
-  return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
+  if (!(options_.shortcut && options_.straight_first)) {
+    paths_[key] =
+        timedPaths(planner.drrt->roadmap(0), planner.drrt->roadmap(1), r.path, options_.max_joint_speed);
+    return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
+  }
+  std::vector<std::array<State, 2>> states;
+  for (const std::array<int, 2>& v : r.path)
+    states.push_back({planner.drrt->roadmap(0).state(v[0]), planner.drrt->roadmap(1).state(v[1])});
+  shortcut(q, states);
+  core::OperationLengths len{0.0, 0.0};
+  for (std::size_t i = 1; i < states.size(); ++i)
+    for (std::size_t k = 0; k < 2; ++k) len[k] += (states[i][k] - states[i - 1][k]).norm();
+  paths_[key] = timedStatePaths(states);
+  return {core::MotionStatus::kPlanned, len};
+}
+
+void KukaOracle::shortcut(const Query& q, std::vector<std::array<State, 2>>& states) {
+  const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
+  auto segmentValid = [&](const std::array<State, 2>& a, const std::array<State, 2>& b) {
+    for (int k = 0; k < core::kNumArms; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (a[kk] != b[kk] && !heldSpace(k, q[kk].held).edgeValid(a[kk], b[kk])) return false;
+    }
+    return pair.pairEdgeValid(a[0], b[0], a[1], b[1]);
+  };
+  for (int pass = 0; pass < 3 && states.size() > 2; ++pass) {
+    std::vector<std::array<State, 2>> out{states.front()};
+    std::size_t i = 0;
+    bool changed = false;
+    while (i + 1 < states.size()) {
+      std::size_t j = i + 1;  // the next state is reached by a checked roadmap edge
+      while (j + 1 < states.size() && segmentValid(states[i], states[j + 1])) ++j;
+      changed = changed || j > i + 1;
+      out.push_back(states[j]);
+      i = j;
+    }
+    states = std::move(out);
+    if (!changed) break;
+  }
+}
+
+core::OperationPaths KukaOracle::timedStatePaths(const std::vector<std::array<State, 2>>& states) const {
+  core::OperationPaths out;
+  double t = 0.0;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (i > 0) {
+      const double longest =
+          std::max((states[i][0] - states[i - 1][0]).norm(), (states[i][1] - states[i - 1][1]).norm());
+      t += longest / options_.max_joint_speed;
+    }
+    for (std::size_t k = 0; k < 2; ++k) {
+      auto& w = out[k];
+      // As timedPaths: an arm resting through a state keeps only the rest's first and last waypoints.
+      if (w.size() >= 2 && i >= 2 && states[i][k] == states[i - 1][k] && states[i - 1][k] == states[i - 2][k])
+        w.pop_back();
+      w.push_back({t, toVector(states[i][k])});
+    }
+  }
+  return out;
 }
 
 core::OperationPaths KukaOracle::pathsOf(const Key& key) const {

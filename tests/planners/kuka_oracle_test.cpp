@@ -304,29 +304,107 @@ TEST_CASE("kuka oracle: grasps are top-down at the objects' top faces and collis
   const core::Problem p = handMade(4, false);
   const planners::KukaOracle oracle(p, straightOptions());
   const Scene scene(p);
+  int swivels = 0;
   for (int k = 0; k < 2; ++k) {
     for (int o = 0; o < p.numObjects(); ++o) {
       INFO("arm " << k << ", object " << o << ": " << oracle.unreachable(k, o));
       REQUIRE(oracle.grasp(k, o, false) != nullptr);
       for (bool goal : {false, true}) {
-        const Vec& q = *oracle.grasp(k, o, goal);
-        CHECK(geometry::KukaArm::withinLimits(q));
-        CHECK(graspsObject(scene, k, q, o, goal));
-        CHECK(scene.world.armFree(k, q));
-        CHECK(scene.world.armFree(k, q, scene.held(o)));
+        // The primary grasp first, then the swivel grasps: the same tool frame (yaw
+        // too), all free, no two closer than the separation.
+        const std::vector<Vec>& all = oracle.grasps(k, o, goal);
+        REQUIRE(!all.empty());
+        CHECK(all.front() == *oracle.grasp(k, o, goal));
+        const core::Pose& pose =
+            goal ? p.objects[static_cast<std::size_t>(o)].goal : p.objects[static_cast<std::size_t>(o)].start;
+        const double yaw = pose.yaw.value_or(0.0);
+        for (std::size_t v = 0; v < all.size(); ++v) {
+          const Vec& q = all[v];
+          CHECK(geometry::KukaArm::withinLimits(q));
+          CHECK(graspsObject(scene, k, q, o, goal));
+          CHECK(scene.world.arm(k).tool(q).linear().col(0).dot(
+                    Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)) > 1 - 1e-4);
+          CHECK(scene.world.armFree(k, q));
+          CHECK(scene.world.armFree(k, q, scene.held(o)));
+          for (std::size_t w = 0; w < v; ++w)
+            CHECK((q - all[w]).norm() >= oracle.options().swivel_separation);
+        }
+        swivels += static_cast<int>(all.size()) - 1;
       }
     }
   }
+  CHECK(swivels >= 2 * 4 * 2);  // at least two swivel grasps per arm, object and end
+  // Without swivel grasps: the primary grasp only.
+  planners::KukaOracle::Options one = straightOptions();
+  one.swivel_grasps = 0;
+  const planners::KukaOracle primary(p, one);
+  for (int k = 0; k < 2; ++k)
+    for (int o = 0; o < p.numObjects(); ++o)
+      for (bool goal : {false, true}) {
+        CHECK(primary.grasps(k, o, goal).size() == 1);
+        CHECK(primary.grasps(k, o, goal).front() == oracle.grasps(k, o, goal).front());
+      }
+}
+
+TEST_CASE("kuka oracle: swivel grasps free paired transfers whose primary grasps collide (generated n = 8)",
+          "[planners][kuka]") {
+  core::KukaGeneratorOptions g;
+  g.objects = 8;
+  g.seed = 3;
+  g.home_tool_point = scene::homeToolPoint;
+  g.pose_reachable = scene::kukaReachabilityHook();
+  const core::Problem p = core::generateKuka(g);
+  planners::KukaOracle::Options one = straightOptions();
+  one.swivel_grasps = 0;
+  planners::KukaOracle primary(p, one);
+  planners::KukaOracle oracle(p, straightOptions());
+  geometry::ArmCollisionWorld::Options wo;
+  wo.clearance = oracle.options().world.clearance;
+  const Scene scene(p);
+  const geometry::ArmCollisionWorld world(
+      {scene.world.arm(0), scene.world.arm(1)}, Eigen::Vector2d(p.table.min.x, p.table.min.y),
+      Eigen::Vector2d(p.table.max.x, p.table.max.y), Scene::blocks(p), wo);
+  int free_primary = 0, free_swivel = 0;
+  for (int i = 0; i < p.numObjects(); ++i)
+    for (int j = 0; j < p.numObjects(); ++j) {
+      if (i == j) continue;
+      const core::Transfer t{{i, j}};
+      const bool a = primary.transferEndsFree(t), b = oracle.transferEndsFree(t);
+      INFO("transfer (" << i << ", " << j << ")");
+      CHECK((!a || b));  // the primary grasps are tried first
+      free_primary += a;
+      free_swivel += b;
+      // The ends the oracle uses, checked here: grasps of the objects, apart at the
+      // planner's clearance exactly when transferEndsFree says so.
+      for (bool goal : {false, true}) {
+        const Vec& q0 = *oracle.transferEnd(t, 0, goal);
+        const Vec& q1 = *oracle.transferEnd(t, 1, goal);
+        CHECK(graspsObject(scene, 0, q0, i, goal));
+        CHECK(graspsObject(scene, 1, q1, j, goal));
+        if (b) CHECK(world.pairFree(q0, q1, scene.held(i), scene.held(j)));
+        if (a) CHECK(q0 == *primary.grasp(0, i, goal));
+      }
+      // A one-arm transfer keeps the primary grasps.
+      CHECK(*oracle.transferEnd(core::Transfer{{i, core::kIdle}}, 0, true) == *oracle.grasp(0, i, true));
+    }
+  INFO(free_primary << " ordered pairs free with the primary grasps, " << free_swivel
+                    << " with swivel grasps");
+  CHECK(free_swivel > free_primary);
 }
 
 namespace {
 
 // Where arm k stands before (`before`) or after transfer t: the grasp of its object at
-// the start / goal, or its home.
-Vec standAt(const planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k,
+// the start / goal the transfer uses (checked to be a grasp of the object), or its home.
+Vec standAt(planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k,
             bool before) {
   const int o = t.object[static_cast<std::size_t>(k)];
-  return o == core::kIdle ? homeOf(p, k) : *oracle.grasp(k, o, !before);
+  if (o == core::kIdle) return homeOf(p, k);
+  const Vec* q = oracle.transferEnd(t, k, !before);
+  REQUIRE(q != nullptr);
+  const auto& grasps = oracle.grasps(k, o, !before);
+  CHECK(std::find(grasps.begin(), grasps.end(), *q) != grasps.end());
+  return *q;
 }
 
 // Plans the transfer (`from` only) or the transit from -> to; when it plans, checks the
@@ -399,6 +477,42 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
     const core::OperationLengths est = oracle.estimateTransfer(t);
     CHECK(est[0] <= r->length[0] + 1e-9);
     CHECK(est[1] <= r->length[1] + 1e-9);
+  }
+}
+
+TEST_CASE("kuka oracle: shortcuts never lengthen a dRRT* path and keep it valid", "[planners][kuka]") {
+  const core::Problem p = handMade(3, false);
+  const Scene scene(p);
+  planners::KukaOracle::Options off = defaultOptions(1000, 3000);
+  off.shortcut = false;
+  planners::KukaOracle with(p, defaultOptions(1000, 3000));  // same roadmaps, same dRRT* runs
+  planners::KukaOracle without(p, off);
+  int shorter = 0, drrt = 0;
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
+    INFO("transfer (" << t.object[0] << ", " << t.object[1] << ")");
+    const int before = with.drrtQueries();
+    const bool planned = checkMotion(with, p, scene, t, std::nullopt);  // endpoints, lengths, finer re-check
+    const core::MotionResult b = without.transfer(t);
+    REQUIRE(planned == b.planned());
+    if (!planned || with.drrtQueries() == before) continue;  // failed, or the straight motion
+    ++drrt;
+    const core::MotionResult a = *with.cachedTransfer(t);
+    CHECK(a.length[0] <= b.length[0] + 1e-9);
+    CHECK(a.length[1] <= b.length[1] + 1e-9);
+    shorter += std::max(a.length[0], a.length[1]) < std::max(b.length[0], b.length[1]) - 1e-6;
+  }
+  INFO(drrt << " transfers planned by dRRT*, " << shorter << " shortened");
+  CHECK(drrt > 0);
+  CHECK(shorter > 0);
+  // Without straight_first there is no shortcut (the roadmap estimates stay admissible).
+  planners::KukaOracle paper(p, drrtOptions(300, 3000));
+  planners::KukaOracle::Options paper_off = drrtOptions(300, 3000);
+  paper_off.shortcut = false;
+  planners::KukaOracle paper_without(p, paper_off);
+  for (const core::Transfer& t : {core::Transfer{{0, 1}}, core::Transfer{{2, core::kIdle}}}) {
+    const core::MotionResult a = paper.transfer(t), b = paper_without.transfer(t);
+    CHECK(a.planned() == b.planned());
+    CHECK(a.length == b.length);
   }
 }
 

@@ -4,14 +4,31 @@
 // with box obstacles (geometry/arm_collision.h, kuka_space.h).
 //
 // Configurations. Arm k waits at its home joints (core::Arm::home_joints). An object is
-// grasped top-down, once per pose: the grasp configuration of arm k at the object's
-// start (goal) is topDownIk with the tool point at the centre of the object's top face
+// grasped top-down: the primary grasp configuration of arm k at the object's start
+// (goal) is topDownIk with the tool point at the centre of the object's top face
 // (core::kukaGraspPoint) and yaw = the pose's yaw, seeded from the arm's home
-// joints (so the grasps of one arm are all "the same elbow"). They are computed once,
-// in the constructor. An object is unreachable for an arm when either grasp has no IK
-// solution, or the arm is in collision there with or without the object in hand;
-// every motion that needs such a grasp fails (kFailed, never an exception), and
-// unreachable(k, o) / lastFailure() say why.
+// joints (so the grasps of one arm are all "the same elbow"). An object is unreachable
+// for an arm when either primary grasp has no IK solution, or the arm is in collision
+// there with or without the object in hand; every motion that needs such a grasp fails
+// (kFailed, never an exception), and unreachable(k, o) / lastFailure() say why.
+//
+// Swivel grasps (Options::swivel_grasps > 0). The 7-DOF arm holds the same tool frame
+// along a one-parameter self-motion (the elbow turning about the shoulder-wrist line,
+// geometry::topDownIkSwivel). For a reachable pose the oracle also keeps the
+// configurations at `swivel_grasps` swivel angles evenly spaced over the circle (per
+// angle the branch nearest the primary), each free with an empty hand and with the
+// object in hand, and at least `swivel_separation` rad (joint-space norm) from every
+// grasp kept before it. They are the same grasp for `duet check` (same tool frame). A
+// one-arm transfer uses the primary grasps. A paired transfer (o0, o1) uses the primary
+// grasps when the arms are apart at both its ends; otherwise, among the combinations of
+// the four grasps (each arm's at the start and at the goal) whose start pair and goal
+// pair are free (KukaPairSpace, both objects in hand), the one of least
+//     max(|s0 - g0|, |s1 - g1|) + swivel_weight * (sum of each grasp's distance from
+//                                                  its primary),
+// (the transfer's straight lengths plus a charge for the transits into and out of it),
+// and the primary grasps when there is none. The choice is a function of (o0, o1), made
+// on first use and kept, so every transit into or out of the transfer meets it at the
+// same configurations (transferEnd). All grasps are special vertices of the roadmaps.
 //
 // Lengths and costs. Every arm's length is its configuration-space arc length, the sum
 // of the joint-space Euclidean distances between consecutive waypoints (radians);
@@ -50,6 +67,16 @@
 // grasps) are tested with the box in the constructor. The dRRT* planner (and its
 // pair space with both held boxes) is kept per pair of holding states. So a returned
 // path is checked, at the resolution, with exactly the shapes that move along it.
+//
+// Shortcuts (Options::shortcut, with kDrrt and straight_first). A dRRT* path is a walk
+// over roadmap edges, and in 7-D a roadmap of 1000 vertices zigzags. Each found path's
+// composite states s_0..s_m are shortened greedily: from s_i the farthest s_j (j > i + 1,
+// tried in increasing j while they pass) whose straight composite segment s_i -> s_j is
+// valid (each moving arm's edge with what it holds, KukaArmSpace::edgeValid, and the two
+// arms apart along it, KukaPairSpace::pairEdgeValid) replaces s_i..s_j; passes repeat
+// until nothing changes (at most 3). By the triangle inequality no arm's arc length
+// grows, so neither does the Eq. 4 cost, and every segment returned was checked with the
+// shapes that move along it. An arm fixed at its start stays there.
 //
 // Estimates (admissible: never above a length the planner returns).
 //   kStraight, and kDrrt with straight_first: the endpoint distance |b - a| (the
@@ -116,6 +143,15 @@ class KukaOracle : public core::MotionOracle {
     /// the checker samples elsewhere along the same path (see docs/kuka.md).
     geometry::ArmCollisionWorld::Options world = defaultWorld();
     geometry::IkOptions ik;  ///< grasp IK
+    /// Swivel grasps (above): swivel angles sampled per pose (0: the primary grasp only),
+    /// the least joint-space distance between two kept grasps of a pose (rad), and the
+    /// weight of a grasp's distance from its primary in a paired transfer's choice.
+    int swivel_grasps = 12;
+    /// kDrrt with straight_first: shorten every dRRT* path by shortcuts (below). Off
+    /// without straight_first, whose roadmap-distance estimates a shortcut could undercut.
+    bool shortcut = true;
+    double swivel_separation = 0.25;
+    double swivel_weight = 0.5;
     static geometry::ArmCollisionWorld::Options defaultWorld() {
       geometry::ArmCollisionWorld::Options w;
       w.clearance = 0.005;
@@ -143,6 +179,16 @@ class KukaOracle : public core::MotionOracle {
   /// Arm k's grasp of object o at its start (`at_goal` false) or goal, or nullptr when
   /// the object is unreachable for the arm.
   const State* grasp(int arm, int object, bool at_goal) const;
+  /// All grasps of object o by arm k at its start or goal, the primary first (empty when
+  /// unreachable).
+  const std::vector<State>& grasps(int arm, int object, bool at_goal) const;
+  /// Where arm k stands at the start (`at_goal` false) or end of transfer t: its home
+  /// when idle, else the grasp of its object the transfer uses (above), nullptr when
+  /// that grasp is missing. Transits into and out of t start and end there.
+  const State* transferEnd(const core::Transfer& t, int arm, bool at_goal);
+  /// Whether the arms are apart (KukaPairSpace, with what they hold) at both ends of
+  /// transfer t, with the grasps transferEnd gives: false when a grasp is missing.
+  bool transferEndsFree(const core::Transfer& t);
   /// Why object o is unreachable for arm k ("" when it is reachable).
   const std::string& unreachable(int arm, int object) const;
 
@@ -200,15 +246,24 @@ class KukaOracle : public core::MotionOracle {
     std::unique_ptr<DrrtPlanner> drrt;
   };
 
-  Query transferQuery(const core::Transfer& t) const;
-  Query transitQuery(const core::Transfer& from, const core::Transfer& to) const;
+  Query transferQuery(const core::Transfer& t);
+  Query transitQuery(const core::Transfer& from, const core::Transfer& to);
   /// Where arm `arm` stands before / after transfer t, into q.from (`from`) or q.to.
-  void standAtJoints(const core::Transfer& t, int arm, bool before, ArmQuery& q, bool from) const;
+  void standAtJoints(const core::Transfer& t, int arm, bool before, ArmQuery& q, bool from);
+  /// Computes the swivel grasps of every reachable pose (constructor).
+  void addSwivelGrasps();
+  /// The grasp indices transfer t uses: [arm][0 = start, 1 = goal] into grasps_.
+  using GraspChoice = std::array<std::array<int, 2>, 2>;
+  const GraspChoice& graspChoice(const core::Transfer& t);
   core::OperationLengths estimate(const Query& q);
   core::MotionResult plan(const Key& key, const Query& q, const std::string& what);
   core::MotionResult planStraight(const Key& key, const Query& q, const std::string& what);
   core::MotionResult planDrrt(const Key& key, const Query& q, const std::string& what);
   core::OperationPaths pathsOf(const Key& key) const;
+  /// Shortcuts (above) of a composite state sequence, in place.
+  void shortcut(const Query& q, std::vector<std::array<State, 2>>& states);
+  /// Timed paths of a composite state sequence (each segment max(l0, l1) / speed long).
+  core::OperationPaths timedStatePaths(const std::vector<std::array<State, 2>>& states) const;
   /// Builds the empty-hand roadmaps on first use. False when `term` stopped the
   /// construction: then nothing is kept (the next call builds them again).
   bool ensureRoadmaps(const duet::Termination& term);
@@ -221,12 +276,14 @@ class KukaOracle : public core::MotionOracle {
   Options options_;
   std::unique_ptr<geometry::ArmCollisionWorld> world_;
   std::array<State, 2> home_;
-  /// grasps_[k][o][0 = start, 1 = goal]; empty States when unreachable.
-  std::array<std::vector<std::array<State, 2>>, 2> grasps_;
+  /// grasps_[k][o][0 = start, 1 = goal]: the primary grasp, then the swivel grasps;
+  /// empty when unreachable.
+  std::array<std::vector<std::array<std::vector<State>, 2>>, 2> grasps_;
   std::array<std::vector<std::string>, 2> unreachable_;
-  /// Index of grasps_[k][o][e] among the special states of arm k's roadmap (-1 when
-  /// unreachable); the home is special state 0.
-  std::array<std::vector<std::array<int, 2>>, 2> grasp_special_;
+  /// Index of grasps_[k][o][e][v] among the special states of arm k's roadmap (empty
+  /// when unreachable); the home is special state 0.
+  std::array<std::vector<std::array<std::vector<int>, 2>>, 2> grasp_special_;
+  std::map<std::pair<int, int>, GraspChoice> choices_;  ///< paired transfers, on first use
   std::array<std::map<int, std::unique_ptr<KukaArmSpace>>, 2> spaces_;
   std::array<std::unique_ptr<Roadmap>, 2> roadmaps_;  ///< empty-hand roadmaps
   std::array<std::map<int, std::unique_ptr<Roadmap>>, 2> held_roadmaps_;

@@ -1,0 +1,84 @@
+// Does the planner find the paired transfers whose grasps coexist? For one Kuka problem,
+// every ordered pair (i, j) (arm 0 carries i, arm 1 carries j) whose end states are free
+// (KukaOracle::transferEndsFree, with the grasps the oracle picks) is planned as a
+// transfer, and then the transits from home into it and from it back home. One CSV row
+// per pair to stdout: i, j, the transfer's status (planned by the straight motion,
+// found by dRRT*, or the dRRT* status), its Eq. 4 length, dRRT* iterations, and the same
+// status for the two transits. Summary to stderr.
+//
+// Usage: duet_bench_kuka_pair_motions PROBLEM [swivel=N] [iterations=N] [drrt-time=S]
+//   [no-straight-first] [vertices=N] [seed=N]
+// iterations=N sets DrrtOptions::max_iterations with no time limit (results independent
+// of the machine's load); drrt-time=S a wall-clock budget instead.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "duet/planners/kuka_oracle.h"
+#include "duet/scene/problem_validation.h"
+
+using namespace duet;
+
+namespace {
+
+std::string statusOf(const planners::KukaOracle& oracle, const core::MotionResult& r, int straight_before) {
+  if (r.planned()) return oracle.straightSuccesses() > straight_before ? "straight" : "found";
+  if (oracle.lastFailure().find("drrt ") == std::string::npos) return "grasp";
+  return std::string(duet::toString(oracle.lastDrrt().status));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s PROBLEM [options]\n", argv[0]);
+    return 2;
+  }
+  const core::Problem problem = scene::readProblemFile(argv[1]);
+  planners::KukaOracle::Options o;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "no-straight-first") o.straight_first = false;
+    if (a.rfind("swivel=", 0) == 0) o.swivel_grasps = std::atoi(a.c_str() + 7);
+    if (a.rfind("vertices=", 0) == 0) o.prm.vertices = std::atoi(a.c_str() + 9);
+    if (a.rfind("seed=", 0) == 0) o.prm.seed = std::strtoull(a.c_str() + 5, nullptr, 10);
+    if (a.rfind("drrt-time=", 0) == 0) o.drrt.time_limit_s = std::atof(a.c_str() + 10);
+    if (a.rfind("iterations=", 0) == 0) {
+      o.drrt.max_iterations = std::atol(a.c_str() + 11);
+      o.drrt.time_limit_s = 0.0;
+    }
+  }
+  planners::KukaOracle oracle(problem, o);
+  const int n = problem.numObjects();
+  int pairs = 0, planned = 0, all_three = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::printf("i,j,transfer,length,iterations,transit_in,transit_out\n");
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const core::Transfer t{{i, j}};
+      if (i == j || !oracle.transferEndsFree(t)) continue;
+      ++pairs;
+      int s = oracle.straightSuccesses();
+      const core::MotionResult r = oracle.transfer(t);
+      const std::string st = statusOf(oracle, r, s);
+      const long iterations = st == "straight" ? 0 : oracle.lastDrrt().iterations;
+      s = oracle.straightSuccesses();
+      const core::MotionResult in = oracle.transit(core::kHome, t);
+      const std::string si = statusOf(oracle, in, s);
+      s = oracle.straightSuccesses();
+      const core::MotionResult out = oracle.transit(t, core::kHome);
+      const std::string so = statusOf(oracle, out, s);
+      planned += r.planned();
+      all_three += r.planned() && in.planned() && out.planned();
+      std::printf("%d,%d,%s,%.4f,%ld,%s,%s\n", i, j, st.c_str(),
+                  r.planned() ? std::max(r.length[0], r.length[1]) : -1.0, iterations, si.c_str(),
+                  so.c_str());
+    }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(
+      stderr,
+      "%d ordered pairs with free end states: transfer planned %d, with both home transits %d; %.1f s\n",
+      pairs, planned, all_three, secs);
+  return 0;
+}
