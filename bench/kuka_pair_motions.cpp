@@ -2,12 +2,12 @@
 // every ordered pair (i, j) (arm 0 carries i, arm 1 carries j) whose end states are free
 // (KukaOracle::transferEndsFree, with the grasps the oracle picks) is planned as a
 // transfer, and then the transits from home into it and from it back home. One CSV row
-// per pair to stdout: i, j, the transfer's status (planned by the straight motion,
-// found by dRRT*, or the dRRT* status), its Eq. 4 length, dRRT* iterations, and the same
-// status for the two transits. Summary to stderr.
+// per pair to stdout: i, j, the transfer's status (planned by a fast path:
+// straight, staggered or lifted, found by dRRT*, or the dRRT* status), its Eq. 4 length, dRRT* iterations,
+// and the same status for the two transits. Summary to stderr.
 //
 // Usage: duet_bench_kuka_pair_motions PROBLEM [swivel=N] [iterations=N] [drrt-time=S]
-//   [no-straight-first] [vertices=N] [seed=N]
+//   [no-straight-first] [no-shortcut] [no-staggered] [no-lift] [vertices=N] [seed=N]
 // iterations=N sets DrrtOptions::max_iterations with no time limit (results independent
 // of the machine's load); drrt-time=S a wall-clock budget instead.
 #include <chrono>
@@ -22,8 +22,13 @@ using namespace duet;
 
 namespace {
 
-std::string statusOf(const planners::KukaOracle& oracle, const core::MotionResult& r, int straight_before) {
-  if (r.planned()) return oracle.straightSuccesses() > straight_before ? "straight" : "found";
+// Motions answered without dRRT*: straight, staggered or lifted.
+int fastPaths(const planners::KukaOracle& o) {
+  return o.straightSuccesses() + o.staggeredSuccesses() + o.liftedSuccesses();
+}
+
+std::string statusOf(const planners::KukaOracle& oracle, const core::MotionResult& r, int fast_before) {
+  if (r.planned()) return fastPaths(oracle) > fast_before ? "fast" : "found";
   if (oracle.lastFailure().find("drrt ") == std::string::npos) return "grasp";
   return std::string(duet::toString(oracle.lastDrrt().status));
 }
@@ -40,6 +45,9 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "no-straight-first") o.straight_first = false;
+    if (a == "no-shortcut") o.shortcut = false;
+    if (a == "no-staggered") o.staggered = false;
+    if (a == "no-lift") o.lift_heights.clear();
     if (a.rfind("swivel=", 0) == 0) o.swivel_grasps = std::atoi(a.c_str() + 7);
     if (a.rfind("vertices=", 0) == 0) o.prm.vertices = std::atoi(a.c_str() + 9);
     if (a.rfind("seed=", 0) == 0) o.prm.seed = std::strtoull(a.c_str() + 5, nullptr, 10);
@@ -59,14 +67,14 @@ int main(int argc, char** argv) {
       const core::Transfer t{{i, j}};
       if (i == j || !oracle.transferEndsFree(t)) continue;
       ++pairs;
-      int s = oracle.straightSuccesses();
+      int s = fastPaths(oracle);
       const core::MotionResult r = oracle.transfer(t);
       const std::string st = statusOf(oracle, r, s);
-      const long iterations = st == "straight" ? 0 : oracle.lastDrrt().iterations;
-      s = oracle.straightSuccesses();
+      const long iterations = st == "fast" ? 0 : oracle.lastDrrt().iterations;
+      s = fastPaths(oracle);
       const core::MotionResult in = oracle.transit(core::kHome, t);
       const std::string si = statusOf(oracle, in, s);
-      s = oracle.straightSuccesses();
+      s = fastPaths(oracle);
       const core::MotionResult out = oracle.transit(t, core::kHome);
       const std::string so = statusOf(oracle, out, s);
       planned += r.planned();

@@ -6,9 +6,10 @@
 // Usage: duet_bench_kuka_ratio PROBLEM METHOD eager|lazy TIME_LIMIT [no-straight-first]
 //   [vertices=N] [drrt-time=S] [seed=N] [swivel=N] [iterations=N]
 // iterations=N: dRRT* stops after N iterations per query, with no wall-clock limit, so
-// the result does not depend on the machine's load. no-shortcut: KukaOracle's shortcut
-// off. swivel=N: KukaOracle's swivel_grasps.
-// With the environment variable DUET_BENCH_PLAN set, the plan's transfers go to stderr.
+// the result does not depend on the machine's load. no-shortcut, no-staggered: KukaOracle's shortcut
+// or staggered straight motions off. no-lift: no lifted motions. The last two columns count
+// the staggered and the lifted motions. swivel=N: KukaOracle's
+// swivel_grasps. With the environment variable DUET_BENCH_PLAN set, the plan's transfers go to stderr.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "no-straight-first") o.straight_first = false;
     if (a == "no-shortcut") o.shortcut = false;
+    if (a == "no-staggered") o.staggered = false;
+    if (a == "no-lift") o.lift_heights.clear();
     if (a.rfind("vertices=", 0) == 0) o.prm.vertices = std::atoi(a.c_str() + 9);
     if (a.rfind("drrt-time=", 0) == 0) o.drrt.time_limit_s = std::atof(a.c_str() + 10);
     if (a.rfind("seed=", 0) == 0) o.prm.seed = std::strtoull(a.c_str() + 5, nullptr, 10);
@@ -66,10 +69,11 @@ int main(int argc, char** argv) {
     valid = check::checkSolution(problem, s).valid() ? "OK" : "FAIL";
   }
   const auto& f = oracle.failureCounts();
-  std::printf("%s,%s,%s,%.6f,%s,%lld,%lld,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.3f,%d\n", method_name.c_str(),
-              lazy ? "lazy" : "eager", std::string(duet::toString(r.status)).c_str(),
+  std::printf("%s,%s,%s,%.6f,%s,%lld,%lld,%d,%d,%d,%d,%d,%d,%d,%.4f,%.4f,%.3f,%d,%d,%d\n",
+              method_name.c_str(), lazy ? "lazy" : "eager", std::string(duet::toString(r.status)).c_str(),
               r.has_plan ? r.cost : -1.0, valid.c_str(), static_cast<long long>(r.planner_queries),
               static_cast<long long>(r.failed_queries), f.ik, f.endpoint, f.disconnected, f.timeout,
-              f.straight, paired, one_arm, first, last, r.time_s, oracle.straightSuccesses());
+              f.straight, paired, one_arm, first, last, r.time_s, oracle.straightSuccesses(),
+              oracle.staggeredSuccesses(), oracle.liftedSuccesses());
   return 0;
 }

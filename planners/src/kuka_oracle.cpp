@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -109,10 +110,13 @@ KukaOracle::KukaOracle(const core::Problem& problem, const Options& options)
   for (int k = 0; k < core::kNumArms; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     int next_special = kHomeSpecial + 1;
+    special_pose_[kk] = {{-1, -1}};
     for (std::size_t o = 0; o < grasps_[kk].size(); ++o)
       for (std::size_t e = 0; e < 2; ++e)
-        for (std::size_t v = 0; v < grasps_[kk][o][e].size(); ++v)
+        for (std::size_t v = 0; v < grasps_[kk][o][e].size(); ++v) {
           grasp_special_[kk][o][e].push_back(next_special++);
+          special_pose_[kk].push_back({static_cast<int>(o), static_cast<int>(e)});
+        }
   }
 }
 
@@ -379,14 +383,26 @@ core::MotionResult KukaOracle::plan(const Key& key, const Query& q, const std::s
     return r;
   }
   if (options_.straight_first) {
-    const core::MotionResult r = planStraight(key, q, what);
-    if (r.planned()) return r;
+    const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
+    if (pair.pairStateValid(*q[0].from, *q[1].from) && pair.pairStateValid(*q[0].to, *q[1].to)) {
+      const core::MotionResult r = planStraight(key, q, what);
+      if (r.planned()) return r;
+      if (options_.staggered && straight_arms_met_) {
+        const core::MotionResult s = planStaggered(key, q);
+        if (s.planned()) return s;
+      }
+      if (!options_.lift_heights.empty()) {
+        const core::MotionResult s = planLifted(key, q);
+        if (s.planned()) return s;
+      }
+    }
   }
   return planDrrt(key, q, what);
 }
 
 core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, const std::string& what) {
   ++straight_queries_;
+  straight_arms_met_ = false;
   core::OperationLengths len{0.0, 0.0};
   for (int k = 0; k < core::kNumArms; ++k) {
     const ArmQuery& a = q[static_cast<std::size_t>(k)];
@@ -400,6 +416,7 @@ core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, cons
   }
   const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
   if (!pair.pairEdgeValid(*q[0].from, *q[0].to, *q[1].from, *q[1].to)) {
+    straight_arms_met_ = true;
     last_failure_ = what + ": straight: the arms collide";
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
@@ -413,6 +430,122 @@ core::MotionResult KukaOracle::planStraight(const Key& key, const Query& q, cons
   paths_[key] = std::move(paths);
   ++straight_successes_;
   return {core::MotionStatus::kPlanned, len};
+}
+
+core::MotionResult KukaOracle::planStaggered(const Key& key, const Query& q) {
+  const State& a0 = *q[0].from;
+  const State& b0 = *q[0].to;
+  const State& a1 = *q[1].from;
+  const State& b1 = *q[1].to;
+  if (a0 == b0 || a1 == b1) return {core::MotionStatus::kFailed, {0.0, 0.0}};  // already straight
+  const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
+  const core::OperationLengths len{(b0 - a0).norm(), (b1 - a1).norm()};
+  for (int first = 0; first < core::kNumArms; ++first) {
+    // Leg 1: arm `first` moves, the other rests at its start; leg 2 the reverse, at the ends.
+    const bool ok = first == 0 ? pair.pairEdgeValid(a0, b0, a1, a1) && pair.pairEdgeValid(b0, b0, a1, b1)
+                               : pair.pairEdgeValid(a0, a0, a1, b1) && pair.pairEdgeValid(a0, b0, b1, b1);
+    if (!ok) continue;
+    const auto f = static_cast<std::size_t>(first), o = 1 - f;
+    const double t1 = len[f] / options_.max_joint_speed;
+    const double t2 = t1 + len[o] / options_.max_joint_speed;
+    core::OperationPaths paths;
+    paths[f] = {{0.0, toVector(*q[f].from)}, {t1, toVector(*q[f].to)}, {t2, toVector(*q[f].to)}};
+    paths[o] = {{0.0, toVector(*q[o].from)}, {t1, toVector(*q[o].from)}, {t2, toVector(*q[o].to)}};
+    paths_[key] = std::move(paths);
+    ++staggered_successes_;
+    return {core::MotionStatus::kPlanned, len};
+  }
+  return {core::MotionStatus::kFailed, {0.0, 0.0}};
+}
+
+const State* KukaOracle::liftedGrasp(int arm, int special, int held, double height) {
+  const auto kk = static_cast<std::size_t>(arm);
+  if (special <= kHomeSpecial) return nullptr;
+  auto [it, fresh] = lifted_.try_emplace({arm, special, held, height});
+  if (fresh) {
+    const std::array<int, 2> where = special_pose_[kk][static_cast<std::size_t>(special)];
+    const auto oo = static_cast<std::size_t>(where[0]);
+    const auto e = static_cast<std::size_t>(where[1]);
+    const core::Object& obj = problem().objects[oo];
+    const core::Pose& pose = e == 0 ? obj.start : obj.goal;
+    const core::Point3 g = core::kukaGraspPoint(pose, obj.size);
+    const auto v = static_cast<std::size_t>(special - grasp_special_[kk][oo][e].front());
+    const State& grasp = grasps_[kk][oo][e][v];
+    std::optional<State> up = geometry::topDownIk(world_->arm(arm), Eigen::Vector3d(g.x, g.y, g.z + height),
+                                                  pose.yaw.value_or(0.0), grasp, options_.ik);
+    if (up && heldSpace(arm, held).stateValid(*up)) it->second = std::move(up);
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
+core::MotionResult KukaOracle::planLifted(const Key& key, const Query& q) {
+  const KukaPairSpace pair(heldSpace(0, q[0].held), heldSpace(1, q[1].held));
+  using Leg = std::array<State, 2>;
+  // Whether the composite segments between consecutive states are valid.
+  auto valid = [&](const std::vector<Leg>& states) {
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      const Leg& a = states[i - 1];
+      const Leg& b = states[i];
+      for (int k = 0; k < core::kNumArms; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        if (a[kk] != b[kk] && !heldSpace(k, q[kk].held).edgeValid(a[kk], b[kk])) return false;
+      }
+      if (!pair.pairEdgeValid(a[0], b[0], a[1], b[1])) return false;
+    }
+    return true;
+  };
+  for (const double h : options_.lift_heights) {
+    // Each arm's four waypoints: its start, above it, above its goal, its goal.
+    std::array<std::array<State, 4>, 2> w;
+    bool ok = true, lifts = false;
+    for (int k = 0; k < core::kNumArms && ok; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const ArmQuery& a = q[kk];
+      w[kk] = {*a.from, *a.from, *a.to, *a.to};
+      if (*a.from == *a.to) {
+        w[kk][2] = *a.from;
+        continue;
+      }
+      const State* up_from = liftedGrasp(k, a.from_special, a.held, h);
+      const State* up_to = liftedGrasp(k, a.to_special, a.held, h);
+      if ((a.from_special > kHomeSpecial && !up_from) || (a.to_special > kHomeSpecial && !up_to)) ok = false;
+      if (up_from) w[kk][1] = *up_from;
+      if (up_to) w[kk][2] = *up_to;
+      lifts = lifts || up_from || up_to;
+    }
+    if (!ok || !lifts) continue;
+    std::vector<std::vector<Leg>> tries;
+    tries.push_back({{w[0][0], w[1][0]}, {w[0][1], w[1][1]}, {w[0][2], w[1][2]}, {w[0][3], w[1][3]}});
+    for (int first = 0; first < core::kNumArms; ++first) {
+      const auto f = static_cast<std::size_t>(first), o = 1 - f;
+      std::vector<Leg> seq;
+      for (std::size_t i = 0; i < 4; ++i) {
+        Leg s;
+        s[f] = w[f][i];
+        s[o] = w[o][0];
+        seq.push_back(s);
+      }
+      for (std::size_t i = 1; i < 4; ++i) {
+        Leg s;
+        s[f] = w[f][3];
+        s[o] = w[o][i];
+        seq.push_back(s);
+      }
+      tries.push_back(std::move(seq));
+    }
+    for (std::vector<Leg>& states : tries) {
+      // Drop repeated composite states (an arm's missing lift, or both resting).
+      states.erase(std::unique(states.begin(), states.end()), states.end());
+      if (!valid(states)) continue;
+      core::OperationLengths len{0.0, 0.0};
+      for (std::size_t i = 1; i < states.size(); ++i)
+        for (std::size_t k = 0; k < 2; ++k) len[k] += (states[i][k] - states[i - 1][k]).norm();
+      paths_[key] = timedStatePaths(states);
+      ++lifted_successes_;
+      return {core::MotionStatus::kPlanned, len};
+    }
+  }
+  return {core::MotionStatus::kFailed, {0.0, 0.0}};
 }
 
 core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const std::string& what) {

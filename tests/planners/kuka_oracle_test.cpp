@@ -483,9 +483,12 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
 TEST_CASE("kuka oracle: shortcuts never lengthen a dRRT* path and keep it valid", "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
   const Scene scene(p);
-  planners::KukaOracle::Options off = defaultOptions(1000, 3000);
+  planners::KukaOracle::Options on = defaultOptions(1000, 3000);
+  on.lift_heights.clear();  // more motions for dRRT*
+  on.staggered = false;
+  planners::KukaOracle::Options off = on;
   off.shortcut = false;
-  planners::KukaOracle with(p, defaultOptions(1000, 3000));  // same roadmaps, same dRRT* runs
+  planners::KukaOracle with(p, on);  // same roadmaps, same dRRT* runs
   planners::KukaOracle without(p, off);
   int shorter = 0, drrt = 0;
   for (const core::Transfer& t : allTransfers(p.numObjects())) {
@@ -516,6 +519,33 @@ TEST_CASE("kuka oracle: shortcuts never lengthen a dRRT* path and keep it valid"
   }
 }
 
+TEST_CASE("kuka oracle: lifted and staggered motions start and end right, lengths match, re-checked finer",
+          "[planners][kuka]") {
+  const core::Problem p = handMade(4, false);
+  const Scene scene(p);
+  planners::KukaOracle fast(p, defaultOptions(300, 3000));
+  planners::KukaOracle::Options none = defaultOptions(300, 3000);
+  none.lift_heights.clear();
+  none.staggered = false;
+  planners::KukaOracle slow(p, none);
+  int planned = 0;
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
+    INFO("transfer (" << t.object[0] << ", " << t.object[1] << ")");
+    planned += checkMotion(fast, p, scene, t, std::nullopt);  // endpoints, lengths, estimates, finer re-check
+    planned += checkMotion(fast, p, scene, core::kHome, t);
+    slow.transfer(t);
+    slow.transit(core::kHome, t);
+  }
+  INFO(planned << " planned; lifted " << fast.liftedSuccesses() << ", staggered "
+               << fast.staggeredSuccesses());
+  CHECK(fast.liftedSuccesses() > 0);
+  CHECK(slow.liftedSuccesses() == 0);
+  CHECK(slow.staggeredSuccesses() == 0);
+  // The motions a fast path answers are not given to dRRT*.
+  CHECK(fast.drrtQueries() < slow.drrtQueries());
+  CHECK(fast.straightSuccesses() == slow.straightSuccesses());
+}
+
 TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the options reach the planner",
           "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
@@ -531,8 +561,9 @@ TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the opt
   CHECK(drrt.straightQueries() == 0);
   CHECK(drrt.straightSuccesses() == 0);
   CHECK(drrt.drrtQueries() == 2 * static_cast<int>(transfers.size()));  // every motion
-  CHECK(dflt.straightQueries() ==
-        2 * static_cast<int>(transfers.size()));  // every motion tried straight first
+  // Every motion is tried straight first, except those whose start or goal composite
+  // state collides: dRRT* reports them as invalid endpoints at once.
+  CHECK(dflt.straightQueries() + dflt.failureCounts().endpoint == 2 * static_cast<int>(transfers.size()));
   // Roadmap size, iteration budget and planner seed reach the planner.
   for (int k = 0; k < 2; ++k) {
     const planners::Roadmap& rm = drrt.roadmap(k);

@@ -68,6 +68,31 @@
 // pair space with both held boxes) is kept per pair of holding states. So a returned
 // path is checked, at the resolution, with exactly the shapes that move along it.
 //
+// Staggered straight motions (Options::staggered, with kDrrt and straight_first). When
+// both arms move, each arm's straight segment is valid with what it holds, and only the
+// two arms meet on the synchronous straight motion, the oracle tries the two staggered
+// ones: arm k moves along its segment while the other waits at its start, then the
+// other moves along its own while arm k waits at its end (first k = 0, then k = 1). The
+// arms are checked apart along both legs (KukaPairSpace::pairEdgeValid, one arm
+// resting). Eq. 4 charges each arm its arc length, not its time, so a staggered motion
+// costs max(|b0 - a0|, |b1 - a1|) like the synchronous one: no motion is cheaper, and
+// the joint-space estimate stays admissible. Its paths: the mover's two waypoints and
+// the waiting arm's rest (two waypoints at one configuration).
+//
+// Lifted motions (Options::lift_heights, with kDrrt and straight_first). Between two
+// grasps at table height the joint-space segment often carries the object or the tool
+// through the table. Before dRRT*, for each height h in turn, every arm at a grasp is
+// first lifted: its waypoints are the grasp, the top-down IK solution with the tool h
+// higher (seeded at the grasp, valid with what the arm holds), the same above its goal
+// grasp, the goal grasp (an end at home is not lifted; an arm that does not move
+// rests). The composite motion is tried synchronously, segment by segment, then
+// sequentially (one arm's whole motion while the other rests at its start, then the
+// other's, either order), every segment checked as a straight motion is (each moving
+// arm's edge with what it holds, the arms apart along it). The first valid one is
+// returned. Its lengths are the sums of the segments' joint-space distances, at least
+// |b - a| (the estimate stays admissible). A query whose start or goal composite state
+// is in collision skips all fast paths (dRRT* reports the invalid endpoint).
+//
 // Shortcuts (Options::shortcut, with kDrrt and straight_first). A dRRT* path is a walk
 // over roadmap edges, and in 7-D a roadmap of 1000 vertices zigzags. Each found path's
 // composite states s_0..s_m are shortened greedily: from s_i the farthest s_j (j > i + 1,
@@ -110,6 +135,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -150,6 +176,12 @@ class KukaOracle : public core::MotionOracle {
     /// kDrrt with straight_first: shorten every dRRT* path by shortcuts (below). Off
     /// without straight_first, whose roadmap-distance estimates a shortcut could undercut.
     bool shortcut = true;
+    /// kDrrt with straight_first: when the straight motion fails only because the arms
+    /// meet, try the staggered straight motions (below) before dRRT*.
+    bool staggered = true;
+    /// kDrrt with straight_first: then try the lifted motions (below) at these heights
+    /// of the tool above each grasp (metres), before dRRT*; empty: none.
+    std::vector<double> lift_heights{0.1, 0.2};
     double swivel_separation = 0.25;
     double swivel_weight = 0.5;
     static geometry::ArmCollisionWorld::Options defaultWorld() {
@@ -210,6 +242,10 @@ class KukaOracle : public core::MotionOracle {
   const FailureCounts& failureCounts() const { return failures_; }
   /// Straight motions tried (answered or not): 0 with kDrrt and straight_first false.
   int straightQueries() const { return straight_queries_; }
+  /// Motions answered by a staggered straight motion (straight_first and staggered).
+  int staggeredSuccesses() const { return staggered_successes_; }
+  /// Motions answered by a lifted motion (straight_first and lift_heights).
+  int liftedSuccesses() const { return lifted_successes_; }
   const DrrtResult& lastDrrt() const { return last_drrt_; }
   /// The empty-hand roadmap of arm k (built on first call; kDrrt only).
   const Roadmap& roadmap(int arm);
@@ -259,6 +295,14 @@ class KukaOracle : public core::MotionOracle {
   core::MotionResult plan(const Key& key, const Query& q, const std::string& what);
   core::MotionResult planStraight(const Key& key, const Query& q, const std::string& what);
   core::MotionResult planDrrt(const Key& key, const Query& q, const std::string& what);
+  /// Staggered straight motions (above); kFailed when neither order is valid.
+  core::MotionResult planStaggered(const Key& key, const Query& q);
+  /// Lifted motions (above); kFailed when none is valid.
+  core::MotionResult planLifted(const Key& key, const Query& q);
+  /// The configuration `height` above the grasp that is special vertex `special` of arm
+  /// k's roadmap, valid with `held` in hand; nullptr when there is none (home, no IK,
+  /// collision). Cached.
+  const State* liftedGrasp(int arm, int special, int held, double height);
   core::OperationPaths pathsOf(const Key& key) const;
   /// Shortcuts (above) of a composite state sequence, in place.
   void shortcut(const Query& q, std::vector<std::array<State, 2>>& states);
@@ -294,6 +338,13 @@ class KukaOracle : public core::MotionOracle {
   int drrt_successes_ = 0;
   int straight_successes_ = 0;
   int straight_queries_ = 0;
+  int staggered_successes_ = 0;
+  int lifted_successes_ = 0;
+  /// special_pose_[k][s]: (object, 0 = start / 1 = goal) of arm k's special vertex s
+  /// ({-1, -1} for the home).
+  std::array<std::vector<std::array<int, 2>>, 2> special_pose_;
+  std::map<std::tuple<int, int, int, double>, std::optional<State>> lifted_;
+  bool straight_arms_met_ = false;  ///< the last straight motion failed only by the arms meeting
   FailureCounts failures_;
   DrrtResult last_drrt_;
   double roadmap_time_s_ = 0.0;
