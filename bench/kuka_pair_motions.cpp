@@ -83,6 +83,24 @@ int main(int argc, char** argv) {
                   r.planned() ? std::max(r.length[0], r.length[1]) : -1.0, iterations, si.c_str(),
                   so.c_str());
     }
+  // The one-arm transfers, for comparison: object, arm, status, length.
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 2; ++k) {
+      const core::Transfer t = k == 0 ? core::Transfer{{i, core::kIdle}} : core::Transfer{{core::kIdle, i}};
+      const int s = fastPaths(oracle);
+      const core::MotionResult r = oracle.transfer(t);
+      // The endpoint distance with the primary grasps, and the least over all pairs of
+      // the arm's grasps (primary or swivel) at the start and the goal.
+      const std::vector<planners::State>& a = oracle.grasps(k, i, false);
+      const std::vector<planners::State>& b = oracle.grasps(k, i, true);
+      double least = -1.0;
+      for (const auto& qa : a)
+        for (const auto& qb : b)
+          if (least < 0 || (qb - qa).norm() < least) least = (qb - qa).norm();
+      std::fprintf(stderr, "one-arm,%d,%d,%s,%.4f,%.4f,%.4f\n", i, k, statusOf(oracle, r, s).c_str(),
+                   r.planned() ? r.length[static_cast<std::size_t>(k)] : -1.0,
+                   a.empty() ? -1.0 : (b.front() - a.front()).norm(), least);
+    }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(
       stderr,

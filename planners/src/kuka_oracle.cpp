@@ -161,43 +161,47 @@ const std::vector<State>& KukaOracle::grasps(int arm, int object, bool at_goal) 
 const KukaOracle::GraspChoice& KukaOracle::graspChoice(const core::Transfer& t) {
   static const GraspChoice kPrimary{{{0, 0}, {0, 0}}};
   const int o0 = t.object[0], o1 = t.object[1];
-  if (o0 == core::kIdle || o1 == core::kIdle) return kPrimary;
   const auto it = choices_.find({o0, o1});
   if (it != choices_.end()) return it->second;
   GraspChoice& choice = choices_[{o0, o1}];
   choice = kPrimary;
-  const std::vector<State>& s0 = grasps(0, o0, false);
-  const std::vector<State>& g0 = grasps(0, o0, true);
-  const std::vector<State>& s1 = grasps(1, o1, false);
-  const std::vector<State>& g1 = grasps(1, o1, true);
-  if (s0.empty() || s1.empty()) return choice;
+  // Each arm's candidates at the start and the goal: its grasps, or its home when idle.
+  std::array<std::array<std::vector<State>, 2>, 2> cand;
+  for (int k = 0; k < core::kNumArms; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const int o = t.object[kk];
+    for (int e = 0; e < 2; ++e) {
+      auto& c = cand[kk][static_cast<std::size_t>(e)];
+      c = o == core::kIdle ? std::vector<State>{home_[kk]} : grasps(k, o, e == 1);
+      if (c.empty()) return choice;  // unreachable: the motion fails anyway
+    }
+  }
   const KukaPairSpace pair(heldSpace(0, o0), heldSpace(1, o1));
-  if (pair.pairStateValid(s0[0], s1[0]) && pair.pairStateValid(g0[0], g1[0])) return choice;
-  // The free pairs at the start and at the goal, then the cheapest combination.
-  auto freePairs = [&](const std::vector<State>& a, const std::vector<State>& b) {
-    std::vector<std::array<int, 2>> out;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      for (std::size_t j = 0; j < b.size(); ++j)
-        if (pair.pairStateValid(a[i], b[j])) out.push_back({static_cast<int>(i), static_cast<int>(j)});
+  // The free pairs of candidates at one end (both arms as they stand there).
+  auto freePairs = [&](std::size_t e) {
+    std::vector<std::array<std::size_t, 2>> out;
+    for (std::size_t i = 0; i < cand[0][e].size(); ++i)
+      for (std::size_t j = 0; j < cand[1][e].size(); ++j)
+        if (pair.pairStateValid(cand[0][e][i], cand[1][e][j])) out.push_back({i, j});
     return out;
   };
-  const std::vector<std::array<int, 2>> at_start = freePairs(s0, s1);
+  const std::vector<std::array<std::size_t, 2>> at_start = freePairs(0);
   if (at_start.empty()) return choice;
-  const std::vector<std::array<int, 2>> at_goal = freePairs(g0, g1);
+  const std::vector<std::array<std::size_t, 2>> at_goal = freePairs(1);
   const double w = options_.swivel_weight;
+  auto charge = [&](std::size_t k, const State& q) { return w * (q - home_[k]).norm(); };
   double best = std::numeric_limits<double>::infinity();
   for (const auto& a : at_start) {
-    const State& qs0 = s0[static_cast<std::size_t>(a[0])];
-    const State& qs1 = s1[static_cast<std::size_t>(a[1])];
-    const double dev_start = (qs0 - s0[0]).norm() + (qs1 - s1[0]).norm();
+    const double c_start = charge(0, cand[0][0][a[0]]) + charge(1, cand[1][0][a[1]]);
     for (const auto& b : at_goal) {
-      const State& qg0 = g0[static_cast<std::size_t>(b[0])];
-      const State& qg1 = g1[static_cast<std::size_t>(b[1])];
-      const double c = std::max((qg0 - qs0).norm(), (qg1 - qs1).norm()) +
-                       w * (dev_start + (qg0 - g0[0]).norm() + (qg1 - g1[0]).norm());
+      double longest = 0.0;
+      for (std::size_t k = 0; k < 2; ++k)
+        longest = std::max(longest, (cand[k][1][b[k]] - cand[k][0][a[k]]).norm());
+      const double c = longest + c_start + charge(0, cand[0][1][b[0]]) + charge(1, cand[1][1][b[1]]);
       if (c < best) {
         best = c;
-        choice = {{{a[0], b[0]}, {a[1], b[1]}}};
+        choice = {{{static_cast<int>(a[0]), static_cast<int>(b[0])},
+                   {static_cast<int>(a[1]), static_cast<int>(b[1])}}};
       }
     }
   }

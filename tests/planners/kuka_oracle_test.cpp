@@ -346,8 +346,10 @@ TEST_CASE("kuka oracle: grasps are top-down at the objects' top faces and collis
       }
 }
 
-TEST_CASE("kuka oracle: swivel grasps free paired transfers whose primary grasps collide (generated n = 8)",
-          "[planners][kuka]") {
+TEST_CASE(
+    "kuka oracle: swivel grasps free paired transfers whose primary grasps collide, no choice worse than the "
+    "primary one (generated n = 8)",
+    "[planners][kuka]") {
   core::KukaGeneratorOptions g;
   g.objects = 8;
   g.seed = 3;
@@ -365,28 +367,51 @@ TEST_CASE("kuka oracle: swivel grasps free paired transfers whose primary grasps
       {scene.world.arm(0), scene.world.arm(1)}, Eigen::Vector2d(p.table.min.x, p.table.min.y),
       Eigen::Vector2d(p.table.max.x, p.table.max.y), Scene::blocks(p), wo);
   int free_primary = 0, free_swivel = 0;
-  for (int i = 0; i < p.numObjects(); ++i)
-    for (int j = 0; j < p.numObjects(); ++j) {
-      if (i == j) continue;
-      const core::Transfer t{{i, j}};
-      const bool a = primary.transferEndsFree(t), b = oracle.transferEndsFree(t);
-      INFO("transfer (" << i << ", " << j << ")");
-      CHECK((!a || b));  // the primary grasps are tried first
+  const double w = oracle.options().swivel_weight;
+  // The choice's criterion (kuka_oracle.h): the longest straight length plus w times
+  // the grasps' distances from the homes.
+  auto criterion = [&](const core::Transfer& t, const std::array<std::array<Vec, 2>, 2>& ends) {
+    double longest = 0.0, charge = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      longest = std::max(longest, (ends[kk][1] - ends[kk][0]).norm());
+      if (t.object[kk] != core::kIdle)
+        charge += (ends[kk][0] - homeOf(p, k)).norm() + (ends[kk][1] - homeOf(p, k)).norm();
+    }
+    return longest + w * charge;
+  };
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
+    const int i = t.object[0], j = t.object[1];
+    const bool a = primary.transferEndsFree(t), b = oracle.transferEndsFree(t);
+    INFO("transfer (" << i << ", " << j << ")");
+    CHECK((!a || b));  // the primary grasps are among the candidates
+    if (i != core::kIdle && j != core::kIdle) {
       free_primary += a;
       free_swivel += b;
-      // The ends the oracle uses, checked here: grasps of the objects, apart at the
-      // planner's clearance exactly when transferEndsFree says so.
-      for (bool goal : {false, true}) {
-        const Vec& q0 = *oracle.transferEnd(t, 0, goal);
-        const Vec& q1 = *oracle.transferEnd(t, 1, goal);
-        CHECK(graspsObject(scene, 0, q0, i, goal));
-        CHECK(graspsObject(scene, 1, q1, j, goal));
-        if (b) CHECK(world.pairFree(q0, q1, scene.held(i), scene.held(j)));
-        if (a) CHECK(q0 == *primary.grasp(0, i, goal));
-      }
-      // A one-arm transfer keeps the primary grasps.
-      CHECK(*oracle.transferEnd(core::Transfer{{i, core::kIdle}}, 0, true) == *oracle.grasp(0, i, true));
     }
+    // The ends the oracle uses, checked here: grasps of the objects (or the homes),
+    // apart at the planner's clearance exactly when transferEndsFree says so, and no
+    // worse by the criterion than the primary grasps when those are apart.
+    std::array<std::array<Vec, 2>, 2> ends, primaries;
+    for (int k = 0; k < 2; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const int o = t.object[kk];
+      for (bool goal : {false, true}) {
+        ends[kk][goal] = *oracle.transferEnd(t, k, goal);
+        primaries[kk][goal] = *primary.transferEnd(t, k, goal);
+        if (o == core::kIdle) {
+          CHECK(ends[kk][goal] == homeOf(p, k));
+        } else {
+          CHECK(graspsObject(scene, k, ends[kk][goal], o, goal));
+          CHECK(primaries[kk][goal] == *oracle.grasp(k, o, goal));
+        }
+      }
+    }
+    for (bool goal : {false, true}) {
+      if (b) CHECK(world.pairFree(ends[0][goal], ends[1][goal], scene.held(i), scene.held(j)));
+    }
+    if (a) CHECK(criterion(t, ends) <= criterion(t, primaries) + 1e-9);
+  }
   INFO(free_primary << " ordered pairs free with the primary grasps, " << free_swivel
                     << " with swivel grasps");
   CHECK(free_swivel > free_primary);
@@ -484,8 +509,9 @@ TEST_CASE("kuka oracle: shortcuts never lengthen a dRRT* path and keep it valid"
   const core::Problem p = handMade(3, false);
   const Scene scene(p);
   planners::KukaOracle::Options on = defaultOptions(1000, 3000);
-  on.lift_heights.clear();  // more motions for dRRT*
+  on.lift_heights.clear();  // more motions for dRRT*: no fast paths, primary grasps only
   on.staggered = false;
+  on.swivel_grasps = 0;
   planners::KukaOracle::Options off = on;
   off.shortcut = false;
   planners::KukaOracle with(p, on);  // same roadmaps, same dRRT* runs

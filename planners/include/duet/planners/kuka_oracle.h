@@ -18,17 +18,19 @@
 // configurations at `swivel_grasps` swivel angles evenly spaced over the circle (per
 // angle the branch nearest the primary), each free with an empty hand and with the
 // object in hand, and at least `swivel_separation` rad (joint-space norm) from every
-// grasp kept before it. They are the same grasp for `duet check` (same tool frame). A
-// one-arm transfer uses the primary grasps. A paired transfer (o0, o1) uses the primary
-// grasps when the arms are apart at both its ends; otherwise, among the combinations of
-// the four grasps (each arm's at the start and at the goal) whose start pair and goal
-// pair are free (KukaPairSpace, both objects in hand), the one of least
-//     max(|s0 - g0|, |s1 - g1|) + swivel_weight * (sum of each grasp's distance from
-//                                                  its primary),
-// (the transfer's straight lengths plus a charge for the transits into and out of it),
-// and the primary grasps when there is none. The choice is a function of (o0, o1), made
-// on first use and kept, so every transit into or out of the transfer meets it at the
-// same configurations (transferEnd). All grasps are special vertices of the roadmaps.
+// grasp kept before it. They are the same grasp for `duet check` (same tool frame).
+// Every transfer (o0, o1), one-arm or paired, takes, among the combinations of each busy
+// arm's grasps at the start and at the goal (an idle arm at its home) whose start pair
+// and goal pair are free (KukaPairSpace, with what the arms hold), the one of least
+//     max_k |g_k - s_k| + swivel_weight * sum over its grasps of |grasp - home_k|,
+// the transfer's straight length plus a charge for the transits into and out of it
+// (each bounded through the home by the triangle inequality), and the primary grasps
+// when none is free. The primary grasps of one pose pair can lie on different IK
+// branches (q7 or the elbow turned far), so that the straight length between them is
+// several radians where a pair of swivel grasps is a fraction of one. The choice is a
+// function of (o0, o1), made on first use and kept, so every transit into or out of the
+// transfer meets it at the same configurations (transferEnd). All grasps are special
+// vertices of the roadmaps.
 //
 // Lengths and costs. Every arm's length is its configuration-space arc length, the sum
 // of the joint-space Euclidean distances between consecutive waypoints (radians);
@@ -171,7 +173,7 @@ class KukaOracle : public core::MotionOracle {
     geometry::IkOptions ik;  ///< grasp IK
     /// Swivel grasps (above): swivel angles sampled per pose (0: the primary grasp only),
     /// the least joint-space distance between two kept grasps of a pose (rad), and the
-    /// weight of a grasp's distance from its primary in a paired transfer's choice.
+    /// weight of a grasp's distance from the arm's home in a transfer's choice.
     int swivel_grasps = 12;
     /// kDrrt with straight_first: shorten every dRRT* path by shortcuts (below). Off
     /// without straight_first, whose roadmap-distance estimates a shortcut could undercut.
