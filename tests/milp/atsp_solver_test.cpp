@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -116,6 +117,39 @@ TEST_CASE("TspSolver: random ATSPs of 4-12 nodes through branch-and-cut match br
     checkAgainstReference(c, TspSolver::solve(c, d), ref, start);
   }
   CHECK(infeasible >= 10);  // the family does exercise the no-Hamiltonian-cycle case
+}
+
+TEST_CASE("TspSolver: reduced-cost fixing removes arcs and keeps the optimum", "[milp][tsp][exact]") {
+  // Held-Karp is the reference; the branch-and-cut runs with and without fixing from
+  // the same start tour, on asymmetric and symmetric matrices.
+  std::mt19937 rng(4242);
+  std::int64_t fixed = 0, arcs = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 8 + trial % 5;
+    const int kind = (trial / 5) % 3;
+    CostMatrix c = testing::randomAtsp(n, kind, trial % 2 == 0 ? 0.0 : 0.2, rng);
+    const bool symmetric = trial % 3 == 0;
+    if (symmetric) c = testing::symmetrized(c);
+    INFO("trial " << trial << " n " << n << " kind " << kind << " symmetric " << symmetric);
+    const ReferenceResult ref = reference(c, 0);
+    TspSolver::Options o;
+    o.exact_max_nodes = 0;
+    o.heuristic_time_s = 0.0;  // the patched assignment: a gap for the tree to close
+    const TspResult with = TspSolver::solve(c, o);
+    checkAgainstReference(c, with, ref, 0);
+    o.reduced_cost_fixing = false;
+    const TspResult without = TspSolver::solve(c, o);
+    checkAgainstReference(c, without, ref, 0);
+    CHECK(without.stats.fixed_arcs == 0);
+    if (with.stats.method.rfind("branch-and-cut", 0) == 0) {
+      CHECK(with.stats.fixed_arcs <= with.stats.model_arcs);
+      fixed += with.stats.fixed_arcs;
+      arcs += with.stats.model_arcs;
+    }
+  }
+  // The fixing does work on this family: a good share of the arcs is proven useless.
+  CHECK(arcs > 0);
+  CHECK(fixed * 10 >= arcs);
 }
 
 TEST_CASE("TspSolver: random symmetric TSPs through the edge model match Held-Karp", "[milp][tsp][exact]") {

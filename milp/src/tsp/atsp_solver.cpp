@@ -35,6 +35,66 @@ struct Graph {
   }
 };
 
+/// Reduced-cost fixing with the assignment problem's potentials (u, v): every tour is an
+/// assignment, so for any tour T, len(T) = L + sum over the arcs a of T of r_a, with
+/// r_ij = c_ij - u_i - v_j and L = sum u + sum v. With dual feasibility up to a slack
+/// e (r_a >= -e for every finite arc), a tour through an arc with
+/// r_a > U - L + (n - 1) e is longer than U. With U the start tour's length, such arcs
+/// cannot be in a tour shorter than the start tour, so they are set to +inf in the
+/// returned copy (both directions, for the symmetric model, only when both qualify).
+/// The start tour's own arcs always qualify to stay (their r sum to U - L); they are
+/// kept explicitly too. `fixed` receives the number of arcs (edges) removed, `arcs` the
+/// finite ones there were. Returns false (and no copy) when the potentials are not
+/// given, not finite, or the slack is not small.
+bool fixByReducedCosts(const CostMatrix& c, const std::vector<double>& u, const std::vector<double>& v,
+                       const Tour& start_tour, double upper, bool symmetric, CostMatrix& out,
+                       std::int64_t& fixed, std::int64_t& arcs) {
+  const int n = c.size();
+  fixed = arcs = 0;
+  if (static_cast<int>(u.size()) != n || static_cast<int>(v.size()) != n || !std::isfinite(upper))
+    return false;
+  double lower = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(u[static_cast<std::size_t>(i)]) || !std::isfinite(v[static_cast<std::size_t>(i)]))
+      return false;
+    lower += u[static_cast<std::size_t>(i)] + v[static_cast<std::size_t>(i)];
+  }
+  const auto reduced = [&](int i, int j) {
+    return c(i, j) - u[static_cast<std::size_t>(i)] - v[static_cast<std::size_t>(j)];
+  };
+  double slack = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j && std::isfinite(c(i, j))) slack = std::max(slack, -reduced(i, j));
+  const double scale = std::max(1.0, std::abs(upper));
+  if (slack > 1e-6 * scale) return false;
+  const double threshold = upper - lower + static_cast<double>(n - 1) * slack + 1e-9 * scale;
+  std::vector<char> keep(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
+  const auto at = [n](int i, int j) {
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j);
+  };
+  for (std::size_t k = 0; k < start_tour.size(); ++k) {
+    const int i = start_tour[k];
+    const int j = start_tour[(k + 1) % start_tour.size()];
+    keep[at(i, j)] = 1;
+    if (symmetric) keep[at(j, i)] = 1;
+  }
+  out = c;
+  for (int i = 0; i < n; ++i)
+    for (int j = symmetric ? i + 1 : 0; j < n; ++j) {
+      if (i == j || !std::isfinite(c(i, j))) continue;
+      ++arcs;
+      if (keep[at(i, j)]) continue;
+      const bool drop =
+          symmetric ? std::min(reduced(i, j), reduced(j, i)) > threshold : reduced(i, j) > threshold;
+      if (!drop) continue;
+      ++fixed;
+      out(i, j) = kInf;
+      if (symmetric) out(j, i) = kInf;
+    }
+  return true;
+}
+
 Graph buildGraph(const CostMatrix& c, bool symmetric) {
   Graph g;
   g.n = c.size();
@@ -386,6 +446,8 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
     const auto th = Clock::now();
     const AssignmentResult ap = AssignmentSolver::solve(cost);
     h.ap_bound = ap.cost;
+    h.ap_u = ap.u;
+    h.ap_v = ap.v;
     if (ap.status == AssignmentStatus::kInfeasible) {
       h.status = HeuristicStatus::kInfeasible;
     } else {
@@ -431,8 +493,15 @@ TspResult TspSolver::solve(const CostMatrix& cost, const Options& options) {
   const bool use_symmetric =
       options.model == TspModel::kSymmetric || (options.model == TspModel::kAutomatic && symmetric_matrix);
   result.stats.method = use_symmetric ? "branch-and-cut-tsp" : "branch-and-cut-atsp";
-  const Graph g = buildGraph(cost, use_symmetric);
-  const LpModel model = buildModel(g, cost);
+  // The branch-and-cut's matrix: `cost`, or a copy without the arcs that reduced-cost
+  // fixing rules out. Tours and lengths are always measured on `cost`.
+  CostMatrix fixed_cost;
+  const bool fixed = options.reduced_cost_fixing && !result.tour.empty() &&
+                     fixByReducedCosts(cost, h.ap_u, h.ap_v, result.tour, result.length, use_symmetric,
+                                       fixed_cost, result.stats.fixed_arcs, result.stats.model_arcs);
+  const CostMatrix& model_cost = fixed ? fixed_cost : cost;
+  const Graph g = buildGraph(model_cost, use_symmetric);
+  const LpModel model = buildModel(g, model_cost);
   SubtourHandler handler(g, options.max_secs_per_round, options.blossom_cuts);
   MipSolver::Options mo;
   mo.time_limit_s = std::max(0.0, options.time_limit_s - secondsSince(t0));

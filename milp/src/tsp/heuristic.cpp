@@ -499,6 +499,8 @@ AtspHeuristic::Result AtspHeuristic::solve(const CostMatrix& cost, const Options
     r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;
   }
+  r.ap_u = ap.u;
+  r.ap_v = ap.v;
   if (n <= 3 || n <= o.exact_max_nodes) {
     const ReferenceResult exact = n <= 3 ? BruteForceTsp::solve(cost, {.start = o.start})
                                          : HeldKarp::solve(cost, {.start = o.start, .max_nodes = n});

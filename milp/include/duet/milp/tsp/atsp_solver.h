@@ -98,7 +98,11 @@ struct TspStatistics {
   double root_bound = -kInf;       ///< root LP bound after cuts
   double heuristic_length = kInf;  ///< length of the start tour
   double heuristic_time_s = 0.0;   ///< seconds spent in the heuristic
-  double time_s = 0.0;             ///< total wall-clock seconds
+  /// Arcs (edges for the symmetric model) of the finite cost matrix, and how many of them
+  /// reduced-cost fixing left out of the branch-and-cut (0 when it did not run).
+  std::int64_t model_arcs = 0;
+  std::int64_t fixed_arcs = 0;
+  double time_s = 0.0;  ///< total wall-clock seconds
 };
 
 struct TspResult {
@@ -133,6 +137,11 @@ class TspSolver {
     bool blossom_cuts = true;
     bool gomory_cuts = false;    ///< let the engine add Gomory cuts too (measured: SECs suffice)
     double relative_gap = 1e-9;  ///< stop when (incumbent - bound) / incumbent <= this
+    /// Before the branch-and-cut, drop every arc whose assignment reduced cost exceeds the
+    /// gap between the start tour and the assignment bound: no tour through it is
+    /// shorter than the start tour (atsp_solver.cpp, fixByReducedCosts). Optimality
+    /// and bounds are unchanged; the model shrinks.
+    bool reduced_cost_fixing = true;
     /// Receives the engine's progress lines; empty: silent.
     std::function<void(std::string_view)> log;
   };

@@ -97,9 +97,13 @@ class AtspHeuristic {
 
   struct Result {
     HeuristicStatus status = HeuristicStatus::kNoTourFound;
-    Tour tour;                           ///< starts at Options::start
-    double length = kForbidden;          ///< tour length (+inf unless tour_found)
-    double ap_bound = kForbidden;        ///< assignment lower bound on the optimum
+    Tour tour;                     ///< starts at Options::start
+    double length = kForbidden;    ///< tour length (+inf unless tour_found)
+    double ap_bound = kForbidden;  ///< assignment lower bound on the optimum
+    /// Optimal dual potentials of the assignment problem (AssignmentResult::u, v):
+    /// c_ij - ap_u[i] - ap_v[j] >= 0 is arc (i, j)'s reduced cost. Empty when the
+    /// assignment problem was not solved or is infeasible.
+    std::vector<double> ap_u, ap_v;
     double patched_length = kForbidden;  ///< length after patching, before local search
     std::int64_t kicks = 0;              ///< ILS kicks performed
     double time_s = 0.0;                 ///< total wall-clock time, seconds
