@@ -34,6 +34,7 @@ struct TspCommandOptions {
   std::string model = "auto";
   bool gomory = false;
   bool no_blossoms = false;
+  bool no_fixing = false;
   double heuristic_time_s = -1.0;
 };
 
@@ -59,6 +60,7 @@ int runTsp(const TspCommandOptions& o) {
   so.gomory_cuts = o.gomory;
   so.blossom_cuts = !o.no_blossoms;
   so.heuristic_time_s = o.heuristic_time_s;
+  so.reduced_cost_fixing = !o.no_fixing;
   if (spdlog::should_log(spdlog::level::info))
     so.log = [](std::string_view line) { fmt::print(stderr, "{}\n", line); };
   const milp::tsp::TspResult r = milp::tsp::TspSolver::solve(p.cost, so);
@@ -82,6 +84,8 @@ int runTsp(const TspCommandOptions& o) {
     out["root_bound"] = number(r.stats.root_bound);
     out["heuristic_length"] = number(r.stats.heuristic_length);
     out["heuristic_time_s"] = r.stats.heuristic_time_s;
+    out["model_arcs"] = r.stats.model_arcs;
+    out["fixed_arcs"] = r.stats.fixed_arcs;
     out["time_s"] = r.stats.time_s;
     fmt::print("{}\n", out.dump());
     return exit_code;
@@ -112,6 +116,9 @@ void addTspCommand(CLI::App& app, Commands& commands) {
       ->check(CLI::IsMember(duet::enumNameList<milp::tsp::TspModel>()));
   sub->add_flag("--gomory", opts->gomory, "Let the engine add Gomory cuts besides the subtour cuts");
   sub->add_flag("--no-blossoms", opts->no_blossoms, "Symmetric model: no blossom (2-matching) cuts");
+  sub->add_flag(
+      "--no-fixing", opts->no_fixing,
+      "No reduced-cost fixing of arcs before the branch-and-cut (for comparison; the result is the same)");
   sub->add_option("--heuristic-time", opts->heuristic_time_s,
                   "Seconds for the start heuristic (default: automatic)")
       ->check(finiteNumberValidator(false));

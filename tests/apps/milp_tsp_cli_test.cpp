@@ -158,9 +158,10 @@ TEST_CASE("duet tsp: JSON fields against enumeration, the exported MTZ model, ex
   const auto r = s.duet("tsp " + q(tsp) + " --json --start 2 --export-mps " + q(s / "mtz.mps"));
   REQUIRE(r.code == 0);
   const Json j = Json::parse(r.out);
-  for (const char* key :
-       {"file", "name", "n", "status", "length", "bound", "tour", "nodes", "method", "time_s"})
+  for (const char* key : {"file", "name", "n", "status", "length", "bound", "tour", "nodes", "method",
+                          "time_s", "model_arcs", "fixed_arcs"})
     CHECK(j.contains(key));
+  CHECK(j["fixed_arcs"].get<long>() <= j["model_arcs"].get<long>());
   CHECK(j["name"] == "six");
   CHECK(j["n"] == 6);
   CHECK(j["status"] == "optimal");
@@ -189,6 +190,7 @@ TEST_CASE("duet tsp: JSON fields against enumeration, the exported MTZ model, ex
   CHECK(s.duet("tsp " + q(s / "missing.tsp")).code == 2);
   const auto help = s.duet("tsp --help");
   CHECK(help.code == 0);
-  for (const char* opt : {"--time-limit", "--json", "--export-mps", "--start", "--model", "--heuristic-time"})
+  for (const char* opt :
+       {"--time-limit", "--json", "--export-mps", "--start", "--model", "--heuristic-time", "--no-fixing"})
     CHECK(help.out.find(opt) != std::string::npos);
 }
