@@ -50,8 +50,9 @@ constexpr std::array<PlannerInfo, 6> kPlanners{{
      .picker = true},
     {.name = "fast-only", .summary = "picker: fast without the dRRT* fallback", .picker = true},
     {.name = "drrt",
-     .summary = "dRRT* on PRM* roadmaps, 3 s per query, except where a faster motion is provably no costlier "
-                "(the straight motion; picker: the fast motion within the roadmap distances)",
+     .summary =
+         "dRRT* on PRM* roadmaps, 3 s per query; picker: except where the straight or the fast motion is "
+         "provably no costlier (within the roadmap distances); kuka: every operation",
      .picker = true,
      .kuka = true},
     {.name = "straight",
@@ -191,9 +192,9 @@ std::unique_ptr<core::MotionOracle> makeOracleUnthreaded(const core::Problem& pr
     if (problem.domain == core::Domain::kKuka) {
       planners::KukaOracle::Options options;
       if (planner == "straight") options.planner = planners::KukaOracle::Options::Planner::kStraight;
-      // drrt and auto try the straight joint-space motion first (optimal for Eq. 4
-      // whenever it is free); drrt-only runs the paper's planner on every query.
-      if (planner == "drrt-only") options.straight_first = false;
+      // The paper's planner on every query when drrt or drrt-only is named; auto tries
+      // the straight joint-space motion and other fast motions first (straight_first).
+      if (planner_name == "drrt" || planner == "drrt-only") options.straight_first = false;
       applySettings(options, settings);
       return std::make_unique<planners::KukaOracle>(problem, options);
     }

@@ -340,8 +340,8 @@ TEST_CASE("facade progress of the eager MILP: the branch-and-cut's bound and inc
 }
 
 TEST_CASE(
-    "facade: --planner drrt-only on kuka has no straight shortcut, drrt and auto keep it, settings reach the "
-    "planner",
+    "facade: --planner drrt and drrt-only on kuka have no straight shortcut, auto keeps it, settings reach "
+    "the planner",
     "[duet][registry]") {
   const duet::core::Problem p = duet::readProblem(std::string(DUET_EXAMPLES_DIR) + "/kuka-4.json");
   const duet::PlannerSettings settings{.roadmap_vertices = 321, .query_time_s = 0.7, .seed = 42};
@@ -353,7 +353,7 @@ TEST_CASE(
   const auto drrt = duet::makeOracle(p, "drrt", settings);
   const auto* k = dynamic_cast<const duet::planners::KukaOracle*>(drrt.get());
   REQUIRE(k != nullptr);
-  CHECK(k->options().straight_first);
+  CHECK_FALSE(k->options().straight_first);
   CHECK(k->options().prm.vertices == 321);
   CHECK(k->options().drrt.time_limit_s == 0.7);
   CHECK(k->options().prm.seed == 42);

@@ -14,7 +14,7 @@
 //   fast-only  picker: fast without the dRRT* fallback;
 //   drrt       picker: dRRT* (planners::PickerOracle, exact_first) except where the
 //              straight motion or the fast motion is provably no costlier; kuka: dRRT*
-//              over one PRM* per arm (planners::KukaOracle), the straight motion first;
+//              over one PRM* per arm (planners::KukaOracle) for every operation;
 //              3 s per query;
 //   straight   picker: straight segments with exact collision checks
 //              (planners::StraightPickerOracle); kuka: joint-space straight segments,
