@@ -250,8 +250,9 @@ void addBenchCommand(CLI::App& app, Commands& commands) {
                   "Comma-separated registry methods (default exhaustive,milp,tom,random,single; Fig. 5: "
                   "random-pairing,tom-pairing)");
   run->add_option("--evaluation", ro->evaluation, "single-shot, lazy or both")->capture_default_str();
-  run->add_option("--planner", ro->planner,
-                  "Motion planner (default drrt, as in the paper; " + plannerHelp() + ")");
+  run->add_option(
+      "--planner", ro->planner,
+      "Motion planner (default drrt-only: dRRT* on every operation, as in the paper; " + plannerHelp() + ")");
   run->add_option("--space", ro->space, "Plan space: paired (default, the paper's) or general");
   run->add_option("--shard", ro->shard,
                   "Run part i of k of the grid: the (n, seed, method) groups g with g mod k = i - 1")

@@ -63,7 +63,9 @@ struct BenchOptions {
   long query_iterations = -1;
   std::vector<std::string> methods{};  ///< registry names; empty: the paper's five
   std::vector<core::Evaluation> evaluations{core::Evaluation::kEager, core::Evaluation::kLazy};
-  std::string planner = "drrt";  ///< a registry planner (the paper: dRRT*)
+  /// A registry planner; the paper: dRRT* on every operation (`drrt-only`; `drrt` adds
+  /// the shortcuts that are provably no costlier).
+  std::string planner = "drrt-only";
   core::PlanSpace space = core::PlanSpace::kPaired;
   int shard_index = 1;  ///< 1-based
   int shard_count = 1;
