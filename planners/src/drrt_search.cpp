@@ -32,11 +32,16 @@ DrrtSearch::DrrtSearch(DrrtPlanner& planner, const ArmPairSpace& space, const st
       outer_(outer),
       budget_(options.time_limit_s > 0.0 ? outer.within(options.time_limit_s) : outer),
       t_begin_(duet::Termination::Clock::now()),
-      n1_(static_cast<std::int64_t>(planner.roadmap(1).vertexCount())),
+      use_frontier_(options.mode == DrrtMode::kSweep),
       rng_(options.seed) {}
 
 DrrtResult DrrtSearch::finish(DrrtStatus status) {
   r_.status = status;
+  syncEdgeChecks();
+  for (std::size_t k = 0; k < 2; ++k) {
+    r_.states[k].clear();
+    for (const Composite& q : r_.path) r_.states[k].push_back(stateOf(static_cast<int>(k), q[k]));
+  }
   r_.time_s = std::chrono::duration<double>(duet::Termination::Clock::now() - t_begin_).count();
   return r_;
 }
@@ -92,7 +97,7 @@ void DrrtSearch::reparent(int n, int p, const Vec& e) {
     const Node& pn = node(cn.parent);
     cn.g = {pn.g[0] + cn.e[0], pn.g[1] + cn.e[1]};
     ++cn.version;
-    frontier_.push({bound(cn.v, cn.g), c, cn.version});
+    if (use_frontier_) frontier_.push({bound(cn.v, cn.g), c, cn.version});
     for (int ch : cn.children) stack.push_back(ch);
   }
 }
@@ -100,6 +105,7 @@ void DrrtSearch::reparent(int n, int p, const Vec& e) {
 // Every tensor neighbour q whose bound through c is below the best cost is added with
 // parent c, or re-parented to c when that is a Pareto improvement (valid edges only).
 void DrrtSearch::expand(int c) {
+  ++r_.best_first_expansions;
   std::array<std::vector<Move>, 2> m;
   const Composite cv = node(c).v;
   moves(0, cv[0], m[0]);
@@ -148,11 +154,11 @@ void DrrtSearch::checkTarget() {
   std::reverse(r_.path.begin(), r_.path.end());
   if (r_.first_solution_iteration < 0) r_.first_solution_iteration = it_;
   r_.improvements.emplace_back(it_, cost);
+  last_gain_it_ = it_;
 }
 
 DrrtSearch::Composite DrrtSearch::informedStep(int near) {
-  // Refresh the tables if edges were found invalid since they were built.
-  h_ = {&planner_.table(0, goal_[0]), &planner_.table(1, goal_[1])};
+  refreshTables();  // edges found invalid since the tables were built
   Composite q_new{};
   for (std::size_t k = 0; k < 2; ++k) {
     const int v = node(near).v[k];
@@ -250,6 +256,7 @@ bool DrrtSearch::extend(const Composite& q_new, int near) {
     if (outerStop()) return true;
     if (!edgeValid(q_new, node(c.node).v, c.edge)) continue;
     reparent(c.node, qn, c.e);
+    ++r_.rewires;
   }
   return true;
 }
@@ -269,10 +276,94 @@ bool DrrtSearch::limitReached() {
   return false;
 }
 
+void DrrtSearch::refreshTables() {
+  for (std::size_t k = 0; k < 2; ++k) {
+    const int arm = static_cast<int>(k);
+    if (!local_[k]) {
+      h_[k] = &planner_.table(arm, goal_[k]);
+      continue;
+    }
+    if (local_h_dirty_[k] || local_h_invalid_[k] != local_[k]->invalidEdges()) {
+      local_h_[k] = dijkstra(*local_[k], goal_[k]);
+      local_h_invalid_[k] = local_[k]->invalidEdges();
+      local_h_dirty_[k] = false;
+    }
+    h_[k] = &local_h_[k];
+  }
+}
+
+void DrrtSearch::densify() {
+  // Samples that cannot lie on a path cheaper than the best one are not added: for arm
+  // k every such path has L_k < best and passes x, so d(s_k, x) + d(x, g_k) < best (the
+  // informed set of Gammell et al. 2014, a prolate hyperspheroid for the Euclidean metric).
+  constexpr int kDrawsPerVertex = 10;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const int arm = static_cast<int>(k);
+    if (options_.fixed[k]) continue;
+    if (!local_[k]) {
+      local_[k] = std::make_unique<Roadmap>(*rm_[k]);
+      rm_[k] = local_[k].get();
+      local_h_dirty_[k] = true;
+    }
+    Roadmap& rm = *local_[k];
+    const ArmSpace& sp = rm.space();
+    const State s = stateOf(arm, start_[k]);
+    const State g = stateOf(arm, goal_[k]);
+    int added = 0;
+    for (int draw = 0; draw < options_.densify_batch * kDrawsPerVertex && added < options_.densify_batch;
+         ++draw) {
+      const State x = sp.sample(rng_);
+      if (best_ < kUnreachable && !(sp.distance(s, x) + sp.distance(x, g) < best_ - kCostTolerance)) continue;
+      if (!sp.stateValid(x)) continue;
+      addPrmVertex(rm, x);
+      ++added;
+    }
+    if (added > 0) local_h_dirty_[k] = true;
+    r_.added_vertices[k] += added;
+  }
+  refreshTables();
+  r_.lower_bound = lowerBound();
+}
+
+void DrrtSearch::startCertify() {
+  use_frontier_ = true;
+  r_.certify_iteration = it_;
+  refreshTables();
+  frontier_ = {};
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    frontier_.push({bound(nodes_[i].v, nodes_[i].g), static_cast<int>(i), nodes_[i].version});
+}
+
+void DrrtSearch::syncEdgeChecks() {
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (!local_[k]) continue;
+    Roadmap& base = planner_.roadmap(static_cast<int>(k));
+    for (std::size_t e = 0; e < base.edgeCount(); ++e)
+      base.recordEdgeStatus(static_cast<int>(e), local_[k]->edgeStatus(static_cast<int>(e)));
+  }
+}
+
+void DrrtSearch::treeStep() {
+  Composite q_new{};
+  int near = -1;
+  if (last_ >= 0) {
+    near = last_;
+    q_new = informedStep(near);
+    ++r_.informed_expansions;
+  } else {
+    near = randomStep(q_new);
+    ++r_.random_expansions;
+  }
+  last_ = -1;
+  if (q_new == node(near).v) return;
+  if (hOf(0, q_new[0]) == kUnreachable || hOf(1, q_new[1]) == kUnreachable) return;
+  if (extend(q_new, near)) checkTarget();
+}
+
 DrrtResult DrrtSearch::run() {
   if (!endpointsValid()) return finish(DrrtStatus::kInvalidEndpoint);
   h_ = {&planner_.table(0, goal_[0]), &planner_.table(1, goal_[1])};
-  r_.lower_bound = std::max(hOf(0, start_[0]), hOf(1, start_[1]));
+  r_.lower_bound = lowerBound();
   if (r_.lower_bound == kUnreachable) return finish(DrrtStatus::kUnreachable);
   if (start_ == goal_) {
     r_.path = {start_};
@@ -283,11 +374,55 @@ DrrtResult DrrtSearch::run() {
   }
   addNode(start_);
   target_id_ = idOf(goal_);
-  frontier_.push({bound(start_, {0.0, 0.0}), 0, 0});
+  if (use_frontier_) frontier_.push({bound(start_, {0.0, 0.0}), 0, 0});
+  const DrrtResult out = options_.mode == DrrtMode::kSweep ? runSweep() : runPaper();
+  return out;
+}
+
+bool DrrtSearch::atLowerBound() const {
+  return options_.stop_at_lower_bound &&
+         best_ <= r_.lower_bound + kCostTolerance * std::max(1.0, r_.lower_bound);
+}
+
+DrrtResult DrrtSearch::runPaper() {
+  last_ = 0;  // the first iteration is an informed step from the start
   for (;; ++it_) {
     if (limitReached()) break;
-    if (options_.stop_at_lower_bound &&
-        best_ <= r_.lower_bound + kCostTolerance * std::max(1.0, r_.lower_bound)) {
+    if (atLowerBound()) {
+      r_.converged = true;  // optimal over the current roadmaps
+      break;
+    }
+    if (use_frontier_) {
+      // Certification sweep: best-first expansions until no node of bound < best is left.
+      const int fnode = nextFrontier();
+      if (fnode < 0) {
+        r_.converged = true;
+        break;
+      }
+      frontier_.pop();
+      expand(fnode);
+      checkTarget();
+      continue;
+    }
+    if (options_.certify && options_.patience > 0 && it_ - last_gain_it_ >= options_.patience) {
+      startCertify();
+      continue;
+    }
+    if (options_.densify_every > 0 && it_ > 0 && it_ % options_.densify_every == 0) {
+      densify();
+      if (atLowerBound()) continue;
+    }
+    treeStep();
+  }
+  r_.iterations = it_;
+  r_.tree_size = nodes_.size();
+  return finish(r_.path.empty() ? DrrtStatus::kNotFound : DrrtStatus::kFound);
+}
+
+DrrtResult DrrtSearch::runSweep() {
+  for (;; ++it_) {
+    if (limitReached()) break;
+    if (atLowerBound()) {
       r_.converged = true;  // optimal over the roadmaps
       break;
     }
@@ -303,18 +438,7 @@ DrrtResult DrrtSearch::run() {
       checkTarget();
       continue;
     }
-    Composite q_new{};
-    int near = -1;
-    if (last_ >= 0) {
-      near = last_;
-      q_new = informedStep(near);
-    } else {
-      near = randomStep(q_new);
-    }
-    last_ = -1;
-    if (q_new == node(near).v) continue;
-    if (hOf(0, q_new[0]) == kUnreachable || hOf(1, q_new[1]) == kUnreachable) continue;
-    if (extend(q_new, near)) checkTarget();
+    treeStep();
   }
   r_.iterations = it_;
   r_.tree_size = nodes_.size();

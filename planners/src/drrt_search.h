@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <queue>
 #include <unordered_map>
 #include <utility>
@@ -73,7 +74,10 @@ class DrrtSearch {
 
   DrrtResult finish(DrrtStatus status);
   const State& stateOf(int k, int v) const { return rm_[static_cast<std::size_t>(k)]->state(v); }
-  std::int64_t idOf(const Composite& q) const { return static_cast<std::int64_t>(q[0]) * n1_ + q[1]; }
+  // Key of a composite vertex (the roadmaps may grow during the query).
+  static std::int64_t idOf(const Composite& q) {
+    return (static_cast<std::int64_t>(q[0]) << 32) | static_cast<std::uint32_t>(q[1]);
+  }
   double hOf(int k, int v) const {
     return h_[static_cast<std::size_t>(k)]->dist[static_cast<std::size_t>(v)];
   }
@@ -109,6 +113,23 @@ class DrrtSearch {
   /// then rewires those neighbours through it; sets last_ for an informed follow-up.
   /// False when no valid parent was found (the tree is unchanged).
   bool extend(const Composite& q_new, int near);
+  /// The heuristic tables of the roadmaps in use (the planner's cached ones, or the
+  /// query's own for a grown roadmap), recomputed when edges were found invalid.
+  void refreshTables();
+  /// best_ has reached the lower bound (when stop_at_lower_bound).
+  bool atLowerBound() const;
+  /// max_k h_k(start_k) on the roadmaps in use.
+  double lowerBound() const { return std::max(hOf(0, start_[0]), hOf(1, start_[1])); }
+  /// Densification round (kPaper): vertices added to each moving arm's own roadmap.
+  void densify();
+  /// kPaper: starts the certification sweep (every tree node enters the frontier).
+  void startCertify();
+  DrrtResult runSweep();
+  DrrtResult runPaper();
+  /// One informed or random expansion (kPaper, and kSweep's non-best-first share).
+  void treeStep();
+  /// Copies the edge checks of the query's own roadmaps back to the planner's.
+  void syncEdgeChecks();
   /// The query's own limits or the outer condition say stop (before an iteration).
   bool limitReached();
   /// The outer condition says stop (checked inside expansions, before edge checks).
@@ -122,7 +143,12 @@ class DrrtSearch {
   const duet::Termination& outer_;
   const duet::Termination budget_;
   const duet::Termination::Clock::time_point t_begin_;
-  const std::int64_t n1_;
+  std::array<std::unique_ptr<Roadmap>, 2> local_;  // kPaper: grown copies of the roadmaps
+  std::array<ShortestPathTable, 2> local_h_;
+  std::array<std::size_t, 2> local_h_invalid_{0, 0};
+  std::array<bool, 2> local_h_dirty_{false, false};
+  bool use_frontier_ = true;  // kSweep, and kPaper while certifying
+  long last_gain_it_ = 0;     // iteration of the last improvement of best_
 
   DrrtResult r_;
   std::array<const ShortestPathTable*, 2> h_{nullptr, nullptr};

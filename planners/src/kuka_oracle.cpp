@@ -334,8 +334,7 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;
-  paths_[key] =
-      timedPaths(planner.drrt->roadmap(0), planner.drrt->roadmap(1), r.path, options_.max_joint_speed);
+  paths_[key] = planner.drrt->timedPaths(r, options_.max_joint_speed);
   return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
 }
 

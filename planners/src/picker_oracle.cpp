@@ -225,7 +225,7 @@ core::MotionResult PickerOracle::planDrrt(const Key& key, const Endpoints& from,
     return {core::MotionStatus::kFailed, {0.0, 0.0}};
   }
   ++drrt_successes_;
-  auto timed = timedPaths(*roadmaps_[0], *roadmaps_[1], r.path, options_.coordination.max_speed);
+  auto timed = drrt_->timedPaths(r, options_.coordination.max_speed);
   const std::lock_guard cache(cache_mutex_);
   paths_[key] = std::move(timed);
   return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};

@@ -134,6 +134,27 @@ int Roadmap::findEdge(int u, int v) const {
   return -1;
 }
 
+void Roadmap::recordEdgeStatus(int edge, EdgeStatus status) {
+  EdgeStatus& s = edge_status_[static_cast<std::size_t>(edge)];
+  if (s != EdgeStatus::kUnknown || status == EdgeStatus::kUnknown) return;
+  s = status;
+  if (s == EdgeStatus::kInvalid) ++invalid_edges_;
+}
+
+int addPrmVertex(Roadmap& roadmap, const State& q) {
+  const int v = roadmap.addVertex(q, true);
+  const int n = roadmap.vertexCount();
+  const int k = prmStarK(n, roadmap.space().dimension());
+  std::vector<Candidate> near;
+  near.reserve(static_cast<std::size_t>(n));
+  for (int u = 0; u < v; ++u)
+    if (roadmap.vertexValid(u)) near.emplace_back((roadmap.state(u) - q).squaredNorm(), u);
+  const auto kk = std::min(near.size(), static_cast<std::size_t>(k));
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(kk), near.end());
+  for (std::size_t i = 0; i < kk; ++i) roadmap.addEdge(near[i].second, v);
+  return v;
+}
+
 void Roadmap::validateAllEdges() {
   for (std::size_t e = 0; e < edge_status_.size(); ++e) checkEdge(static_cast<int>(e));
 }

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "duet/base/error.h"
@@ -93,16 +94,27 @@ double tensorOptimum(const planners::Roadmap& r0, const planners::Roadmap& r1,
 
 // Every composite edge of the path: arm motions valid by a fine resolution check, and
 // the two points never closer than `separation` by dense sampling of the synchronous
-// motion (independent of the exact tests the planner uses).
-void requireValidPath(const planners::Roadmap& r0, const planners::Roadmap& r1,
-                      const std::vector<std::array<int, 2>>& path, double separation) {
+// motion (independent of the exact tests the planner uses). The geometry is the result's
+// states; path vertices of the given roadmaps (not added by densification) must carry
+// their states, and two such consecutive vertices must be joined by a roadmap edge.
+void requireValidPath(const planners::Roadmap& r0, const planners::Roadmap& r1, const planners::DrrtResult& r,
+                      double separation) {
+  const std::array<const planners::Roadmap*, 2> rm{&r0, &r1};
+  const auto& path = r.path;
+  for (std::size_t k = 0; k < 2; ++k) {
+    REQUIRE(r.states[k].size() == path.size());
+    for (std::size_t i = 0; i < path.size(); ++i)
+      if (path[i][k] < rm[k]->vertexCount()) REQUIRE(r.states[k][i] == rm[k]->state(path[i][k]));
+  }
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const State& a0 = r0.state(path[i - 1][0]);
-    const State& b0 = r0.state(path[i][0]);
-    const State& a1 = r1.state(path[i - 1][1]);
-    const State& b1 = r1.state(path[i][1]);
-    REQUIRE(((path[i][0] == path[i - 1][0]) || r0.findEdge(path[i - 1][0], path[i][0]) >= 0));
-    REQUIRE(((path[i][1] == path[i - 1][1]) || r1.findEdge(path[i - 1][1], path[i][1]) >= 0));
+    const State& a0 = r.states[0][i - 1];
+    const State& b0 = r.states[0][i];
+    const State& a1 = r.states[1][i - 1];
+    const State& b1 = r.states[1][i];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const int u = path[i - 1][k], v = path[i][k];
+      if (u != v && u < rm[k]->vertexCount() && v < rm[k]->vertexCount()) REQUIRE(rm[k]->findEdge(u, v) >= 0);
+    }
     REQUIRE(planners::checkedEdge(r0.space(), a0, b0, 1e-4));
     REQUIRE(planners::checkedEdge(r1.space(), a1, b1, 1e-4));
     for (int s = 0; s <= 1000; ++s) {
@@ -244,23 +256,36 @@ TEST_CASE("dRRT*: corridor swap with a side pocket reaches the hand-computed opt
     const double exact = tensorOptimum(r0, r1, pair, start, goal);
     CHECK(exact == Approx(6.0).epsilon(1e-12));
     planners::DrrtPlanner planner(r0, r1, pair);
-    planners::DrrtOptions opt;
-    opt.time_limit_s = 0.0;
-    opt.max_iterations = 3000;
-    opt.seed = 2;
-    const planners::DrrtResult r = planner.plan(start, goal, opt);
-    INFO("step " << step << " iterations " << r.iterations);
-    REQUIRE(r.status == planners::DrrtStatus::kFound);
-    CHECK(r.cost == Approx(exact).epsilon(1e-12));
-    CHECK(std::min(r.lengths[0], r.lengths[1]) == Approx(4.0).epsilon(1e-12));
-    CHECK(r.lower_bound == Approx(4.0).epsilon(1e-12));
-    REQUIRE(r.path.front() == start);
-    REQUIRE(r.path.back() == goal);
-    requireValidPath(r0, r1, r.path, 0.8);
-    // Some composite vertex has one arm in the pocket.
-    bool pocketed = false;
-    for (const auto& q : r.path) pocketed = pocketed || q[0] == pocket || q[1] == pocket;
-    CHECK(pocketed);
+    // The sweep; the paper's expansions on these fixed roadmaps (densification off: a
+    // grown roadmap leaves the corridor) with and without the certification sweep.
+    for (const char* variant : {"sweep", "paper", "paper without certification"}) {
+      planners::DrrtOptions opt;
+      opt.time_limit_s = 0.0;
+      opt.max_iterations = 3000;
+      opt.seed = 2;
+      opt.mode = std::string(variant) == "sweep" ? planners::DrrtMode::kSweep : planners::DrrtMode::kPaper;
+      opt.densify_every = 0;
+      opt.certify = std::string(variant) != "paper without certification";
+      if (!opt.certify) opt.max_iterations = 20000;
+      const planners::DrrtResult r = planner.plan(start, goal, opt);
+      INFO(variant << " step " << step << " iterations " << r.iterations);
+      if (opt.mode == planners::DrrtMode::kPaper) {
+        CHECK(r.informed_expansions > 0);
+        CHECK(r.random_expansions > 0);
+      }
+      if (!opt.certify) CHECK(r.best_first_expansions == 0);
+      REQUIRE(r.status == planners::DrrtStatus::kFound);
+      CHECK(r.cost == Approx(exact).epsilon(1e-12));
+      CHECK(std::min(r.lengths[0], r.lengths[1]) == Approx(4.0).epsilon(1e-12));
+      CHECK(r.lower_bound == Approx(4.0).epsilon(1e-12));
+      REQUIRE(r.path.front() == start);
+      REQUIRE(r.path.back() == goal);
+      requireValidPath(r0, r1, r, 0.8);
+      // Some composite vertex has one arm in the pocket.
+      bool pocketed = false;
+      for (const auto& q : r.path) pocketed = pocketed || q[0] == pocket || q[1] == pocket;
+      CHECK(pocketed);
+    }
   }
 }
 
@@ -286,7 +311,8 @@ TEST_CASE("dRRT*: cost never increases with more iterations, paths valid", "[pla
   opt.seed = 12;
   const planners::PrmOptions opt1 = opt;
   opt.seed = 11;
-  for (double best_first : {0.3, 0.95}) {
+  // Sweep with best-first shares 0.3 and 0.95 (-1 below), and the paper's mode (densifying).
+  for (double best_first : {0.3, 0.95, -1.0}) {
     double previous = std::numeric_limits<double>::infinity();
     bool found_before = false;
     int found_runs = 0;
@@ -301,7 +327,8 @@ TEST_CASE("dRRT*: cost never increases with more iterations, paths valid", "[pla
       d.max_iterations = iters;
       d.seed = 4;
       d.stop_at_lower_bound = false;
-      d.best_first_probability = best_first;
+      d.mode = best_first < 0 ? planners::DrrtMode::kPaper : planners::DrrtMode::kSweep;
+      if (best_first >= 0) d.best_first_probability = best_first;
       const planners::DrrtResult r = planner.plan(start, goal, d);
       INFO("best-first " << best_first << ", iterations " << iters);
       if (found_before) REQUIRE(r.status == planners::DrrtStatus::kFound);
@@ -314,17 +341,15 @@ TEST_CASE("dRRT*: cost never increases with more iterations, paths valid", "[pla
       for (std::size_t i = 1; i < r.improvements.size(); ++i)
         CHECK(r.improvements[i].second < r.improvements[i - 1].second);
       previous = r.cost;
-      requireValidPath(r0, r1, r.path, 0.1);
+      requireValidPath(r0, r1, r, 0.1);
       // Lengths are the sums along the path.
       std::array<double, 2> sum{0.0, 0.0};
-      for (std::size_t i = 1; i < r.path.size(); ++i) {
-        sum[0] += (r0.state(r.path[i][0]) - r0.state(r.path[i - 1][0])).norm();
-        sum[1] += (r1.state(r.path[i][1]) - r1.state(r.path[i - 1][1])).norm();
-      }
+      for (std::size_t i = 1; i < r.path.size(); ++i)
+        for (std::size_t k = 0; k < 2; ++k) sum[k] += (r.states[k][i] - r.states[k][i - 1]).norm();
       CHECK(sum[0] == Approx(r.lengths[0]).epsilon(1e-12));
       CHECK(sum[1] == Approx(r.lengths[1]).epsilon(1e-12));
       // Timed paths: shared stamps per composite vertex, arc lengths preserved.
-      const auto timed = planners::timedPaths(r0, r1, r.path, 2.0);
+      const auto timed = planner.timedPaths(r, 2.0);
       for (int k = 0; k < 2; ++k) {
         double arc = 0.0;
         const auto& p = timed[static_cast<std::size_t>(k)];
@@ -416,4 +441,109 @@ TEST_CASE("PRM*: edges are exactly the symmetric k-nearest relation (d = 2 kd-tr
     CHECK(actual == expected);
     CHECK(rm.edgeCount() == expected.size());
   }
+}
+
+TEST_CASE("dRRT* paper mode: informed and random expansions, rewiring and densification all run",
+          "[planners][drrt]") {
+  RandomWorld w;
+  planners::PrmOptions opt;
+  opt.vertices = 200;
+  opt.seed = 11;
+  const std::vector<State> special{s2(0.1, 0.3), s2(0.9, 0.7), s2(0.9, 0.3), s2(0.1, 0.7)};
+  planners::Roadmap r0 = planners::buildPrm(w.space, special, opt);
+  planners::Roadmap r1 = planners::buildPrm(w.space, special, opt);
+  const int base0 = r0.vertexCount(), base1 = r1.vertexCount();
+  planners::DrrtPlanner planner(r0, r1, w.pair);
+  planners::DrrtOptions d;  // the default mode
+  REQUIRE(d.mode == planners::DrrtMode::kPaper);
+  d.time_limit_s = 0.0;
+  d.max_iterations = 3000;
+  d.stop_at_lower_bound = false;
+  d.patience = 0;  // no certification sweep: only the paper's expansions
+  const std::array<int, 2> start{r0.specialVertex(0), r1.specialVertex(2)};
+  const std::array<int, 2> goal{r0.specialVertex(1), r1.specialVertex(3)};
+  const planners::DrrtResult r = planner.plan(start, goal, d);
+  INFO("informed " << r.informed_expansions << " random " << r.random_expansions << " rewires " << r.rewires
+                   << " added " << r.added_vertices[0] << "/" << r.added_vertices[1]);
+  REQUIRE(r.status == planners::DrrtStatus::kFound);
+  CHECK(r.iterations == 3000);
+  CHECK(r.informed_expansions > 0);
+  CHECK(r.random_expansions > 0);
+  CHECK(r.best_first_expansions == 0);
+  CHECK(r.rewires > 0);
+  CHECK(r.added_vertices[0] > 0);
+  CHECK(r.added_vertices[1] > 0);
+  CHECK(r.informed_expansions + r.random_expansions <= r.iterations);
+  // The query grew its own copies: the planner's roadmaps keep their vertices.
+  CHECK(r0.vertexCount() == base0);
+  CHECK(r1.vertexCount() == base1);
+  requireValidPath(r0, r1, r, 0.1);
+  for (std::size_t k = 0; k < 2; ++k)
+    CHECK(r.cost >= (r.states[k].front() - r.states[k].back()).norm() - 1e-12);
+}
+
+TEST_CASE("dRRT* paper mode: densification takes the cost below the fixed roadmaps' optimum",
+          "[planners][drrt]") {
+  // An empty unit square and two arms far apart: the continuous optimum is the longer
+  // straight segment. A sparse roadmap is well above it; the grown roadmaps come closer.
+  const planners::BoxArmSpace space(s2(0, 0), s2(1, 1), {});
+  const planners::BoxPairSpace pair(space, space, 0.05);
+  planners::PrmOptions opt;
+  opt.vertices = 30;
+  opt.seed = 3;
+  const std::vector<State> special{s2(0.1, 0.1), s2(0.9, 0.2), s2(0.1, 0.9), s2(0.9, 0.8)};
+  const double straight = (special[1] - special[0]).norm();
+  double previous = std::numeric_limits<double>::infinity();
+  double fixed_optimum = 0.0;
+  for (long iters : {100L, 1000L, 4000L}) {
+    planners::Roadmap r0 = planners::buildPrm(space, special, opt);
+    planners::Roadmap r1 = planners::buildPrm(space, special, opt);
+    planners::DrrtPlanner planner(r0, r1, pair);
+    const std::array<int, 2> start{r0.specialVertex(0), r1.specialVertex(2)};
+    const std::array<int, 2> goal{r0.specialVertex(1), r1.specialVertex(3)};
+    fixed_optimum = std::max(planner.table(0, goal[0]).dist[static_cast<std::size_t>(start[0])],
+                             planner.table(1, goal[1]).dist[static_cast<std::size_t>(start[1])]);
+    planners::DrrtOptions d;
+    d.time_limit_s = 0.0;
+    d.max_iterations = iters;
+    d.stop_at_lower_bound = false;
+    d.patience = 0;
+    const planners::DrrtResult r = planner.plan(start, goal, d);
+    INFO("iterations " << iters << " cost " << r.cost << " fixed " << fixed_optimum << " straight "
+                       << straight);
+    REQUIRE(r.status == planners::DrrtStatus::kFound);
+    CHECK(r.cost <= previous);
+    CHECK(r.cost >= straight - 1e-12);
+    CHECK(r.lower_bound <= fixed_optimum + 1e-12);
+    requireValidPath(r0, r1, r, 0.05);
+    previous = r.cost;
+  }
+  CHECK(fixed_optimum > straight * 1.01);
+  CHECK(previous < fixed_optimum - 1e-9);
+}
+
+TEST_CASE("dRRT* paper mode: iteration budget, same result on every run", "[planners][drrt]") {
+  RandomWorld w;
+  const std::vector<State> special{s2(0.1, 0.3), s2(0.9, 0.7), s2(0.9, 0.3), s2(0.1, 0.7)};
+  const auto run = [&](std::uint64_t seed) {
+    planners::PrmOptions opt;
+    opt.vertices = 150;
+    planners::Roadmap r0 = planners::buildPrm(w.space, special, opt);
+    planners::Roadmap r1 = planners::buildPrm(w.space, special, opt);
+    planners::DrrtPlanner planner(r0, r1, w.pair);
+    planners::DrrtOptions d;
+    d.time_limit_s = 0.0;
+    d.max_iterations = 1500;
+    d.seed = seed;
+    d.stop_at_lower_bound = false;
+    const auto r = planner.plan({r0.specialVertex(0), r1.specialVertex(2)},
+                                {r0.specialVertex(1), r1.specialVertex(3)}, d);
+    std::vector<double> flat;
+    for (const auto& arm : r.states)
+      for (const State& q : arm) flat.insert(flat.end(), {q[0], q[1]});
+    return std::make_tuple(r.path, flat, r.cost, r.iterations, r.informed_expansions, r.random_expansions,
+                           r.added_vertices, r.improvements);
+  };
+  CHECK(run(5) == run(5));
+  CHECK(std::get<1>(run(5)) != std::get<1>(run(6)));
 }

@@ -84,19 +84,46 @@ class Termination;  // duet/base/termination.h
 
 namespace duet::planners {
 
+/// Which dRRT* runs (see the header comment and docs/drrt.md).
+enum class DrrtMode {
+  kPaper,  ///< Shome et al. 2019: informed and random expansions, rewiring, densifying roadmaps
+  kSweep,  ///< best-first sweep over the fixed roadmaps with its convergence certificate
+};
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(DrrtMode) {
+  return duet::EnumNames<DrrtMode, 2>{{{DrrtMode::kPaper, "paper"}, {DrrtMode::kSweep, "sweep"}}};
+}
+
 struct DrrtOptions {
+  DrrtMode mode = DrrtMode::kPaper;
   /// Wall-clock budget per query; <= 0: none (then max_iterations > 0). The search
   /// polls term.within(time_limit_s), `term` the caller's termination condition.
   double time_limit_s = 3.0;
   long max_iterations = 0;          ///< 0: unlimited
-  std::uint64_t seed = 1;           ///< random expansion
+  std::uint64_t seed = 1;           ///< random expansion and densification samples
   bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
-  /// Share of iterations that expand the tree node of lowest bound (see the header).
+  /// kSweep: share of iterations that expand the tree node of lowest bound.
   double best_first_probability = 1.0;
-  /// Stop when the convergence certificate holds (see the header comment).
+  /// Stop when the convergence certificate holds (kSweep; kPaper after `patience`).
   bool certify = true;
   double stay_probability = 0.1;            ///< random expansion: chance that an arm stays
   std::array<bool, 2> fixed{false, false};  ///< an arm that must stay at its start
+  /// kPaper: after this many iterations without a cheaper solution (counted from the
+  /// later of the first solution and the last improvement; from the start while there
+  /// is none) the densification stops and a best-first sweep of the current roadmaps
+  /// certifies the result (when `certify`); 0: never.
+  long patience = 400;
+  /// kPaper: every densify_every iterations each moving arm's roadmap (a copy owned by
+  /// the query) gains densify_batch vertices, joined PRM*-style; 0: fixed roadmaps.
+  long densify_every = 50;
+  int densify_batch = 8;
+  /// The defaults without densification: for callers whose length estimates are the
+  /// fixed roadmaps' shortest-path distances (a grown roadmap can be shorter).
+  static DrrtOptions withFixedRoadmaps() {
+    DrrtOptions o;
+    o.densify_every = 0;
+    return o;
+  }
 };
 
 /// Outcome (append only).
@@ -133,6 +160,17 @@ struct DrrtResult {
   std::size_t tree_size = 0;
   /// (iteration, cost) at every improvement of the best solution.
   std::vector<std::pair<long, double>> improvements;
+  /// States of `path`, per arm (with densification, `path` names vertices of the query's
+  /// own grown roadmaps, which the planner's roadmaps do not have).
+  std::array<std::vector<State>, 2> states;
+  /// Expansions by kind: informed steps toward the goal, random steps (direction
+  /// oracle), best-first expansions (kSweep, and kPaper's certification sweep).
+  long informed_expansions = 0;
+  long random_expansions = 0;
+  long best_first_expansions = 0;
+  long rewires = 0;                         ///< tree nodes re-parented through a new node
+  std::array<int, 2> added_vertices{0, 0};  ///< densification: vertices added per arm
+  long certify_iteration = -1;              ///< kPaper: iteration the certification sweep began (-1: never)
 };
 
 class DrrtPlanner {
@@ -156,6 +194,9 @@ class DrrtPlanner {
   const ShortestPathTable& table(int arm, int v);
 
   Roadmap& roadmap(int arm) { return *roadmaps_[static_cast<std::size_t>(arm)]; }
+
+  /// Timed waypoints of a result's path (its `states`), as timedPaths below.
+  std::array<std::vector<core::Waypoint>, 2> timedPaths(const DrrtResult& result, double speed) const;
 
  private:
   std::array<Roadmap*, 2> roadmaps_;

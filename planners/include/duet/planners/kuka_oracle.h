@@ -110,7 +110,8 @@ class KukaOracle : public core::MotionOracle {
     PrmOptions prm = defaultPrm();
     /// dRRT* per query: drrt.time_limit_s (3 s, the paper's), or drrt.max_iterations with
     /// the time limit 0 for deterministic runs.
-    DrrtOptions drrt;
+    /// Fixed roadmaps: the estimates are their shortest-path lengths, admissible only then.
+    DrrtOptions drrt = DrrtOptions::withFixedRoadmaps();
     /// Clearance, contact slack, table. The clearance defaults to a safety margin of
     /// 5 mm (the checker, `duet check`, asks for 0): edges are tested at samples, and
     /// the checker samples elsewhere along the same path (see docs/kuka.md).

@@ -114,7 +114,9 @@ class PickerOracle : public core::MotionOracle {
     /// A detour longer than (1 + detour_slack) times the larger shortest-path length is
     /// compared with dRRT* (when drrt_fallback), and the cheaper motion is kept.
     double detour_slack = 0.01;
-    DrrtOptions drrt;               ///< per query (time limit 3 s by default)
+    /// Per query (time limit 3 s by default). Fixed roadmaps: the kDrrt estimates are
+    /// their shortest-path lengths, admissible only then.
+    DrrtOptions drrt = DrrtOptions::withFixedRoadmaps();
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
     /// boundaries (narrow passages); 0: none.

@@ -115,6 +115,9 @@ class Roadmap {
   int findEdge(int u, int v) const;
   void setSpecial(std::vector<int> special) { special_ = std::move(special); }
   void setConnectionK(int k) { k_ = k; }
+  /// Records the status of an edge checked elsewhere (a copy of this roadmap); only an
+  /// unknown status changes.
+  void recordEdgeStatus(int edge, EdgeStatus status);
   /// The construction was cut short by its termination condition (buildPrm with a
   /// Termination): fewer vertices than asked for and / or not every k-nearest edge.
   bool stopped() const { return stopped_; }
@@ -148,6 +151,12 @@ Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const
 /// as if complete.
 Roadmap buildPrm(const ArmSpace& space, const std::vector<State>& special, const PrmOptions& options,
                  const duet::Termination& term);
+
+/// Densification: adds q (valid for the arm) as a vertex joined, with lazy (unknown)
+/// edges, to its k nearest valid vertices, k = prmStarK(n, d) for the new vertex count n
+/// (PRM*: as n grows the ball holding the k nearest shrinks like (log n / n)^(1/d)).
+/// Brute-force neighbours, O(n d). Returns the new vertex.
+int addPrmVertex(Roadmap& roadmap, const State& q);
 
 inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
