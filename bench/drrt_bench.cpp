@@ -5,6 +5,10 @@
 //                   [--long-subset K] [--long-runs R] [--long-time S] [--best-first P]
 //                   [--iterations I] [--csv FILE]
 //   duet_bench_drrt --knn N     kd-tree vs brute-force k nearest (N points, d = 2, 7)
+//   duet_bench_drrt --modes FILE [--anytime-time S]   the dRRT* modes on the same queries:
+//          sweep, paper (fixed roadmaps, as the oracles run it), paper-densify (the
+//          DrrtOptions defaults: grown roadmaps), and paper-densify-anytime (no early
+//          stop, S seconds each); results in docs/drrt.md
 //
 // Queries: N transfers (o_i by arm 0, o_j by arm 1: the first pair whose start and goal
 // configurations are collision-free) on generated picker instances with
@@ -151,9 +155,29 @@ core::Transfer feasibleTransfer(const core::Problem& p) {
   return core::Transfer{{0, 1}};
 }
 
+// A dRRT* variant of the mode comparison (--modes).
+struct Variant {
+  const char* name;
+  planners::DrrtMode mode;
+  bool densify;  // the DrrtOptions defaults (grown roadmaps) instead of the oracle's fixed ones
+  bool anytime;  // no early stop: neither the lower bound nor the certification sweep
+};
+const Variant* g_variant = nullptr;
+planners::DrrtResult g_last;  // the last query's full result (mode comparison)
+
 DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::uint64_t seed) {
   planners::PickerOracle::Options opt;
   opt.drrt.best_first_probability = g_best_first;
+  if (g_variant) {
+    const planners::DrrtOptions defaults;
+    opt.drrt.mode = g_variant->mode;
+    if (g_variant->densify) opt.drrt.densify_every = defaults.densify_every;
+    if (g_variant->anytime) {
+      opt.drrt.stop_at_lower_bound = false;
+      opt.drrt.patience = 0;
+      opt.drrt.certify = false;
+    }
+  }
   opt.planner = planners::PickerOracle::Options::Planner::kDrrt;
   opt.drrt.time_limit_s = g_iterations > 0 ? 0.0 : time_limit;
   opt.drrt.max_iterations = g_iterations;
@@ -175,6 +199,7 @@ DrrtRun runDrrt(const core::Problem& p, double time_limit, int vertices, std::ui
   out.lower_bound = oracle.lastDrrt().lower_bound;
   out.status = duet::toString(oracle.lastDrrt().status).data();
   out.converged = oracle.lastDrrt().converged;
+  g_last = oracle.lastDrrt();
   if (out.ok) {
     out.cost = std::max(m.length[0], m.length[1]);
     out.valid = exactValid(p, oracle.transferPaths(t));
@@ -207,12 +232,61 @@ int knnBench(int n, int d) {
   return a == b ? 0 : 1;
 }
 
+// Mode comparison: every query with each variant; one CSV row per (query, variant). The
+// improvements column lists "seconds:cost" at every improvement (anytime curve).
+int modesBench(const std::string& csv, int n_random, int n_corridor, double time_limit, double anytime_time,
+               int vertices) {
+  static const Variant kVariants[] = {
+      {"sweep", planners::DrrtMode::kSweep, false, false},
+      {"paper", planners::DrrtMode::kPaper, false, false},
+      {"paper-densify", planners::DrrtMode::kPaper, true, false},
+      {"paper-densify-anytime", planners::DrrtMode::kPaper, true, true},
+  };
+  std::ofstream out(csv);
+  if (!out) {
+    std::cerr << "duet_bench_drrt: cannot write " << csv << "\n";
+    return 2;
+  }
+  out << "query,kind,variant,ok,valid,cost,wall_s,cpu_s,first_solution_s,iterations,converged,lower_bound,"
+         "informed,random,best_first,rewires,added0,added1,certify_iteration,status,improvements\n";
+  for (int q = 0; q < n_corridor + n_random; ++q) {
+    const bool is_corridor = q < n_corridor;
+    const core::Problem p =
+        is_corridor ? corridor(static_cast<std::uint64_t>(q + 1)) : randomInstance(q - n_corridor);
+    for (const Variant& v : kVariants) {
+      g_variant = &v;
+      const DrrtRun d = runDrrt(p, v.anytime ? anytime_time : time_limit, vertices, 1);
+      const planners::DrrtResult& r = g_last;
+      std::string imp;
+      for (std::size_t i = 0; i < r.improvements.size(); ++i) {
+        char b[64];
+        std::snprintf(b, sizeof b, "%s%.6f:%.9f", i ? ";" : "", r.improvement_times_s[i],
+                      r.improvements[i].second);
+        imp += b;
+      }
+      char line[1024];
+      std::snprintf(line, sizeof line,
+                    "%d,%s,%s,%d,%d,%.9f,%.4f,%.4f,%.6f,%ld,%d,%.9f,%ld,%ld,%ld,%ld,%d,%d,%ld,%s,", q,
+                    is_corridor ? "corridor" : "random", v.name, d.ok ? 1 : 0, d.valid ? 1 : 0, d.cost,
+                    d.wall, d.cpu, r.improvement_times_s.empty() ? -1.0 : r.improvement_times_s.front(),
+                    d.iterations, d.converged ? 1 : 0, d.lower_bound, r.informed_expansions,
+                    r.random_expansions, r.best_first_expansions, r.rewires, r.added_vertices[0],
+                    r.added_vertices[1], r.certify_iteration, d.status);
+      out << line << imp << "\n";
+      std::cout << line << std::endl;
+    }
+    g_variant = nullptr;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int n_random = 70, n_corridor = 30, vertices = 1500, long_subset = 10, long_runs = 3;
   double time_limit = 3.0, long_time = 10.0;
-  std::string csv = "bench/out/drrt.csv";
+  std::string csv = "bench/out/drrt.csv", modes_csv;
+  double anytime_time = 1.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -221,6 +295,7 @@ int main(int argc, char** argv) {
              "K]\n"
              "                [--long-runs R] [--long-time S] [--best-first P] [--iterations I]\n"
              "                [--csv FILE]\n"
+             "duet_bench_drrt --modes FILE [--anytime-time S] [--random N] [--corridors M]  (dRRT* modes)\n"
              "duet_bench_drrt --knn N   (kd-tree against brute-force k nearest, N points, d = 2 and 7)\n";
       return 0;
     }
@@ -250,6 +325,10 @@ int main(int argc, char** argv) {
         g_best_first = std::stod(v);
       else if (a == "--iterations")
         g_iterations = std::stol(v);
+      else if (a == "--modes")
+        modes_csv = v;
+      else if (a == "--anytime-time")
+        anytime_time = std::stod(v);
       else if (a == "--knn")
         return knnBench(std::stoi(v), 2) | knnBench(std::stoi(v), 7);
       else {
@@ -261,6 +340,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!modes_csv.empty())
+    return modesBench(modes_csv, n_random, n_corridor, time_limit, anytime_time, vertices);
   std::ofstream out(csv);
   if (!out) {
     std::cerr << "duet_bench_drrt: cannot write " << csv << "\n";

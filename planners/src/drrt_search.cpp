@@ -154,6 +154,8 @@ void DrrtSearch::checkTarget() {
   std::reverse(r_.path.begin(), r_.path.end());
   if (r_.first_solution_iteration < 0) r_.first_solution_iteration = it_;
   r_.improvements.emplace_back(it_, cost);
+  r_.improvement_times_s.push_back(
+      std::chrono::duration<double>(duet::Termination::Clock::now() - t_begin_).count());
   last_gain_it_ = it_;
 }
 
@@ -326,12 +328,19 @@ void DrrtSearch::densify() {
 }
 
 void DrrtSearch::startCertify() {
+  // A fresh best-first tree from the start, pruned by the best cost so far. The random
+  // tree is dropped: its nodes hold one (L0, L1) vector each, found by chance, and the
+  // dominance rule would keep better non-dominating vectors out. The best path is stored
+  // explicitly and stays; the roadmaps (grown or not) stay too.
   use_frontier_ = true;
   r_.certify_iteration = it_;
   refreshTables();
+  nodes_.clear();
+  index_.clear();
+  last_ = -1;
+  addNode(start_);
   frontier_ = {};
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    frontier_.push({bound(nodes_[i].v, nodes_[i].g), static_cast<int>(i), nodes_[i].version});
+  frontier_.push({bound(start_, {0.0, 0.0}), 0, 0});
 }
 
 void DrrtSearch::syncEdgeChecks() {
@@ -369,6 +378,7 @@ DrrtResult DrrtSearch::run() {
     r_.path = {start_};
     r_.tree_size = 1;
     r_.improvements.emplace_back(0, 0.0);
+    r_.improvement_times_s.push_back(0.0);
     r_.first_solution_iteration = 0;
     return finish(DrrtStatus::kFound);
   }

@@ -160,6 +160,8 @@ struct DrrtResult {
   std::size_t tree_size = 0;
   /// (iteration, cost) at every improvement of the best solution.
   std::vector<std::pair<long, double>> improvements;
+  /// Wall seconds since the query began at each improvement (parallel to improvements).
+  std::vector<double> improvement_times_s;
   /// States of `path`, per arm (with densification, `path` names vertices of the query's
   /// own grown roadmaps, which the planner's roadmaps do not have).
   std::array<std::vector<State>, 2> states;
