@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -31,6 +32,8 @@ void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& set
   sub.add_option("--query-time", settings.query_time_s,
                  "dRRT* wall time per motion query, seconds (0: the default, the paper's 3 s)")
       ->check(finiteNumberValidator(false));
+  sub.add_option("--drrt-mode", settings.drrt_mode, "dRRT* mode: paper (default) or sweep (docs/drrt.md)")
+      ->check(CLI::IsMember(std::vector<std::string>{"paper", "sweep"}));
   sub.add_option("--planner-seed", settings.seed,
                  "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
   sub.add_option("--threads", settings.threads,

@@ -142,12 +142,19 @@ std::string effectivePlanner(const core::Problem& problem, std::string_view plan
 
 namespace {
 
+planners::DrrtMode parseDrrtMode(const std::string& name) {
+  const auto mode = duet::parseEnum<planners::DrrtMode>(name);
+  if (!mode) throw core::InputError("drrt_mode", "", "unknown dRRT* mode (expected paper or sweep)", name);
+  return *mode;
+}
+
 // The settings that are given (non-zero) onto a planner's roadmap and dRRT* options.
 template <typename Options>
 void applySettings(Options& options, const PlannerSettings& s) {
   if (s.roadmap_vertices > 0) options.prm.vertices = s.roadmap_vertices;
   if (s.query_time_s > 0) options.drrt.time_limit_s = s.query_time_s;
   if (s.seed != 0) options.prm.seed = s.seed;
+  if (!s.drrt_mode.empty()) options.drrt.mode = parseDrrtMode(s.drrt_mode);
 }
 
 }  // namespace

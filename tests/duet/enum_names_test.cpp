@@ -66,9 +66,9 @@ TEMPLATE_TEST_CASE("an enum's name table covers it and round-trips", "[enum]", d
                    duet::milp::MipStatus, duet::milp::tsp::TspStatus, duet::milp::tsp::TspModel,
                    duet::geometry::PathStatus, duet::planners::DiscPairStatus,
                    duet::planners::CoordinationStatus, duet::planners::NoScheduleReason,
-                   duet::planners::DrrtStatus, duet::core::Domain, duet::core::PlanSpace,
-                   duet::core::OperationKind, duet::core::SolveStatus, duet::core::Evaluation,
-                   duet::core::TourStatus, duet::core::TourMethod) {
+                   duet::planners::DrrtStatus, duet::planners::DrrtMode, duet::core::Domain,
+                   duet::core::PlanSpace, duet::core::OperationKind, duet::core::SolveStatus,
+                   duet::core::Evaluation, duet::core::TourStatus, duet::core::TourMethod) {
   using E = TestType;
   const auto table = duet::enumTable<E>();
   const std::set<int> enumerators = enumeratorsOf<E>();
