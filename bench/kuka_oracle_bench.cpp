@@ -9,6 +9,12 @@
 //                          [--iterations N]   (N > 0: iteration limit, no time limit)
 //                          [--csv FILE]       one row per query (no timings: with
 //                                             --iterations the file is deterministic)
+//                          [--modes]          dRRT* for every query (no straight motions
+//                                             first), once per dRRT* variant: sweep, paper
+//                                             (fixed roadmaps, the oracle's default) and
+//                                             paper-densify (grown roadmaps); the CSV then
+//                                             has the query time and the first solution's
+//                                             time (docs/drrt.md)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,8 +56,18 @@ int main(int argc, char** argv) {
   double time_limit = 3.0;
   long iterations = 0;
   std::string csv;
-  for (int i = 2; i + 1 < argc; i += 2) {
+  bool modes = false;
+  for (int i = 2; i < argc; i += 2) {
     const std::string a = argv[i];
+    if (a == "--modes") {
+      modes = true;
+      --i;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "option %s needs a value\n", a.c_str());
+      return 2;
+    }
     if (a == "--vertices")
       vertices = parseList(argv[i + 1]);
     else if (a == "--time-limit")
@@ -74,7 +90,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     rows << "vertices,straight_first,query,status,length0,length1,drrt_status,iterations,converged,tree_"
-            "size\n";
+            "size,variant,time_s,first_solution_s,lower_bound,informed,random,best_first\n";
   }
   const int n = problem.numObjects();
   std::vector<core::Transfer> transfers;
@@ -87,60 +103,80 @@ int main(int argc, char** argv) {
                              : ("time limit " + std::to_string(time_limit) + " s").c_str());
   std::printf("%8s %9s %10s %8s %8s %9s %10s %10s %8s\n", "vertices", "straight1", "roadmap_s", "planned",
               "failed", "straight", "total_s", "max_q_s", "cpu_s");
+  struct Variant {
+    const char* name;
+    planners::DrrtMode mode;
+    bool densify;
+  };
+  const std::vector<Variant> variants =
+      modes ? std::vector<Variant>{{"sweep", planners::DrrtMode::kSweep, false},
+                                   {"paper", planners::DrrtMode::kPaper, false},
+                                   {"paper-densify", planners::DrrtMode::kPaper, true}}
+            : std::vector<Variant>{{"default", planners::DrrtMode::kPaper, false}};
   for (const int v : vertices) {
     for (const bool straight_first : {true, false}) {
-      planners::KukaOracle::Options o;
-      o.prm.vertices = v;
-      o.straight_first = straight_first;
-      o.drrt.time_limit_s = iterations > 0 ? 0.0 : time_limit;
-      o.drrt.max_iterations = iterations;
-      const double cpu0 = cpuSeconds();
-      planners::KukaOracle oracle(problem, o);
-      oracle.roadmap(0);  // builds both
-      int planned = 0, failed = 0;
-      std::map<std::string, int> reasons;
-      double total = 0.0, largest = 0.0;
-      const auto timed = [&](auto&& query, const std::string& name) {
-        const int drrt_before = oracle.drrtQueries();
-        const auto t0 = std::chrono::steady_clock::now();
-        const core::MotionResult r = query();
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        total += s;
-        largest = std::max(largest, s);
-        ++(r.planned() ? planned : failed);
-        if (rows.is_open()) {
-          const bool drrt = oracle.drrtQueries() > drrt_before;
-          const planners::DrrtResult& d = oracle.lastDrrt();
-          char line[256];
-          std::snprintf(line, sizeof line, "%d,%d,%s,%s,%.12g,%.12g,%s,%ld,%d,%zu", v, straight_first ? 1 : 0,
-                        name.c_str(),
-                        r.planned()   ? "planned"
-                        : r.stopped() ? "stopped"
-                                      : "failed",
-                        r.length[0], r.length[1], drrt ? duet::toString(d.status).data() : "-",
-                        drrt ? d.iterations : 0L, drrt && d.converged ? 1 : 0,
-                        drrt ? d.tree_size : std::size_t{0});
-          rows << line << "\n";
+      if (modes && straight_first) continue;
+      for (const Variant& var : variants) {
+        planners::KukaOracle::Options o;
+        o.prm.vertices = v;
+        o.straight_first = straight_first;
+        if (modes) {
+          o.drrt.mode = var.mode;
+          if (var.densify) o.drrt.densify_every = planners::DrrtOptions{}.densify_every;
         }
-        if (!r.planned()) {
-          const std::string& why = oracle.lastFailure();
-          for (const char* c : {"cannot grasp", "invalid_endpoint", "unreachable", "not_found"})
-            if (why.find(c) != std::string::npos) ++reasons[c];
+        o.drrt.time_limit_s = iterations > 0 ? 0.0 : time_limit;
+        o.drrt.max_iterations = iterations;
+        const double cpu0 = cpuSeconds();
+        planners::KukaOracle oracle(problem, o);
+        oracle.roadmap(0);  // builds both
+        int planned = 0, failed = 0;
+        std::map<std::string, int> reasons;
+        double total = 0.0, largest = 0.0;
+        const auto timed = [&](auto&& query, const std::string& name) {
+          const int drrt_before = oracle.drrtQueries();
+          const auto t0 = std::chrono::steady_clock::now();
+          const core::MotionResult r = query();
+          const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          total += s;
+          largest = std::max(largest, s);
+          ++(r.planned() ? planned : failed);
+          if (rows.is_open()) {
+            const bool drrt = oracle.drrtQueries() > drrt_before;
+            const planners::DrrtResult& d = oracle.lastDrrt();
+            char line[512];
+            std::snprintf(
+                line, sizeof line, "%d,%d,%s,%s,%.12g,%.12g,%s,%ld,%d,%zu,%s,%.4f,%.6f,%.12g,%ld,%ld,%ld", v,
+                straight_first ? 1 : 0, name.c_str(),
+                r.planned()   ? "planned"
+                : r.stopped() ? "stopped"
+                              : "failed",
+                r.length[0], r.length[1], drrt ? duet::toString(d.status).data() : "-",
+                drrt ? d.iterations : 0L, drrt && d.converged ? 1 : 0, drrt ? d.tree_size : std::size_t{0},
+                var.name, s, drrt && !d.improvement_times_s.empty() ? d.improvement_times_s.front() : -1.0,
+                drrt ? d.lower_bound : 0.0, drrt ? d.informed_expansions : 0L,
+                drrt ? d.random_expansions : 0L, drrt ? d.best_first_expansions : 0L);
+            rows << line << "\n";
+          }
+          if (!r.planned()) {
+            const std::string& why = oracle.lastFailure();
+            for (const char* c : {"cannot grasp", "invalid_endpoint", "unreachable", "not_found"})
+              if (why.find(c) != std::string::npos) ++reasons[c];
+          }
+        };
+        for (const core::Transfer& t : transfers) {
+          const std::string w = "(" + std::to_string(t.object[0]) + " " + std::to_string(t.object[1]) + ")";
+          timed([&] { return oracle.transfer(t); }, "transfer " + w);
+          timed([&] { return oracle.transit(core::kHome, t); }, "transit home->" + w);
+          timed([&] { return oracle.transit(t, core::kHome); }, "transit " + w + "->home");
         }
-      };
-      for (const core::Transfer& t : transfers) {
-        const std::string w = "(" + std::to_string(t.object[0]) + " " + std::to_string(t.object[1]) + ")";
-        timed([&] { return oracle.transfer(t); }, "transfer " + w);
-        timed([&] { return oracle.transit(core::kHome, t); }, "transit home->" + w);
-        timed([&] { return oracle.transit(t, core::kHome); }, "transit " + w + "->home");
+        std::printf("%8d %9s %10.3f %8d %8d %9d %10.2f %10.3f %8.2f %s\n", v, straight_first ? "yes" : "no",
+                    oracle.roadmapBuildTime(), planned, failed, oracle.straightSuccesses(), total, largest,
+                    cpuSeconds() - cpu0, var.name);
+        std::printf("         failures:");
+        for (const auto& [why, count] : reasons) std::printf(" %s %d;", why.c_str(), count);
+        std::printf("\n");
+        std::fflush(stdout);
       }
-      std::printf("%8d %9s %10.3f %8d %8d %9d %10.2f %10.3f %8.2f\n", v, straight_first ? "yes" : "no",
-                  oracle.roadmapBuildTime(), planned, failed, oracle.straightSuccesses(), total, largest,
-                  cpuSeconds() - cpu0);
-      std::printf("         failures:");
-      for (const auto& [why, count] : reasons) std::printf(" %s %d;", why.c_str(), count);
-      std::printf("\n");
-      std::fflush(stdout);
     }
   }
   return 0;

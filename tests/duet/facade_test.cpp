@@ -355,6 +355,13 @@ TEST_CASE(
   REQUIRE(a != nullptr);
   CHECK(a->options().straight_first);
   CHECK_THROWS_AS(duet::makeOracle(p, "drrt", {.roadmap_vertices = -1}), duet::InputError);
+  // The dRRT* mode: paper by default, sweep when named, an unknown name refused.
+  CHECK(k->options().drrt.mode == duet::planners::DrrtMode::kPaper);
+  const auto sweep = duet::makeOracle(p, "drrt", {.drrt_mode = "sweep"});
+  const auto* s = dynamic_cast<const duet::planners::KukaOracle*>(sweep.get());
+  REQUIRE(s != nullptr);
+  CHECK(s->options().drrt.mode == duet::planners::DrrtMode::kSweep);
+  CHECK_THROWS_AS(duet::makeOracle(p, "drrt", {.drrt_mode = "fast"}), duet::InputError);
 }
 
 TEST_CASE("facade solve with bound: certified gaps of tom and exact", "[duet][solve][bound]") {

@@ -78,7 +78,7 @@ struct PlannerSettings {
   int roadmap_vertices = 0;  ///< PRM* vertices per arm (default 1000 for kuka; see the oracles)
   double query_time_s = 0;   ///< dRRT* wall time per motion query, seconds (default 3, the paper's)
   std::uint64_t seed = 0;    ///< roadmap seed (arm k samples with seed + k)
-  std::string drrt_mode;     ///< dRRT* mode, "paper" or "sweep" (planners/drrt.h); "": the default
+  std::string drrt_mode{};   ///< dRRT* mode, "paper" or "sweep" (planners/drrt.h); "": the default
   /// Worker threads of the oracle's parallel evaluation (core::MotionOracle::prefetch);
   /// 0: the machine's hardware threads. Results do not depend on it.
   int threads = 0;

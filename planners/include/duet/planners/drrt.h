@@ -31,33 +31,56 @@
 // (pruning), and the search stops early when the best cost reaches
 // max(h0(start0), h1(start1)) (optimal over the roadmaps).
 //
-// Expansion (one iteration).
+// Two modes (DrrtOptions::mode).
+//
+// kPaper (the default; Shome et al. 2019, Algorithms 1-2). One iteration:
 //   * Informed: if the last iteration added or improved a node whose heuristic
-//     max(h0, h1) is below its parent's, expand from it toward the goal: each arm steps to
-//     the next vertex of its shortest path to its goal (an arm at its goal stays).
-//   * Otherwise: draw a random composite sample (each arm from its space's sampler),
-//     take the tree node nearest to it (composite Euclidean metric over the arms'
-//     distances; linear scan) and apply the direction oracle: each arm steps to the
+//     max(h0, h1) is below its parent's (and at the first iteration, from the start),
+//     expand from it toward the goal: each arm steps to the next vertex of its shortest
+//     path to its goal (an arm at its goal stays) -- the tensor neighbour that best
+//     follows the per-arm heuristics.
+//   * Otherwise random: draw a random composite sample (each arm from its space's
+//     sampler), take the tree node nearest to it (composite Euclidean metric over the
+//     arms' distances; linear scan) and apply the direction oracle: each arm steps to the
 //     roadmap neighbour whose direction is closest in angle to its sample, or stays
 //     with probability stay_probability.
 //   * The step's target q_new gets its best parent (as above), is added (or
 //     re-parented when already in the tree and the new vector dominates), and its tree
 //     neighbours are rewired through it.
-// The best solution is kept as an explicit path; it only changes when a strictly
-// cheaper one is found, so the reported cost never increases with more iterations.
+//   * Densification: every densify_every iterations each moving arm's roadmap gains
+//     densify_batch valid uniform samples (a copy of the planner's roadmap owned by the
+//     query, so queries stay independent), each joined to its k nearest vertices with
+//     k = ceil(e (1 + 1/d) ln n) for the grown vertex count n (PRM*: the ball holding the
+//     k nearest shrinks like (log n / n)^(1/d)); new edges are checked lazily. A sample x
+//     with d(s_k, x) + d(x, g_k) >= best cannot lie on a cheaper path of arm k and is
+//     not added (informed sampling, Gammell et al. 2014). The heuristic tables are then
+//     recomputed on the grown roadmaps. Shome et al. prove asymptotic optimality for
+//     per-arm PRM* roadmaps whose size grows without bound; this is what lets the cost
+//     tend to the continuous optimum rather than the fixed roadmaps' (kSweep's) one.
+//   * Stops: the iteration or time limit; the best cost reaching the lower bound
+//     max_k h_k(start_k) of the current roadmaps (optimal over them: their tensor
+//     product has no cheaper path); and, after `patience` iterations without a cheaper
+//     solution, the certification: densification stops and a fresh best-first sweep
+//     (as kSweep, pruned by the best cost so far) runs until its certificate holds --
+//     then no path over the current roadmaps is cheaper (or none exists, when nothing
+//     was found), so the query ends.
 //
-// Best-first expansions and convergence certificate. Every node whose vector is set or
+// kSweep (best-first sweep over the fixed roadmaps). Every node whose vector is set or
 // changed enters a frontier ordered by its bound f. With probability
-// best_first_probability (when no informed step is pending) an iteration instead
+// best_first_probability (when no informed step is pending) an iteration
 // pops the frontier's lowest-f node c and relaxes all its tensor neighbours q: q is
 // added with parent c when its bound through c is below the best cost, or re-parented
 // to c on a Pareto improvement (valid edges only) -- an A*-like sweep that finds the
 // waiting manoeuvres (one arm into a side pocket) that random expansion rarely
-// proposes. Since the Dijkstra heuristics are consistent, a neighbour's bound is never
-// below its parent's; so when no frontier node with f < best is left, no iteration
-// could add a node that improves the best cost: the search stops with converged = true
-// (with a solution: the best path is final for these roadmaps; without one: no path
-// exists in the tensor roadmap).
+// proposes; otherwise the iteration is an informed or random step as above. Since the
+// Dijkstra heuristics are consistent, a neighbour's bound is never below its parent's;
+// so when no frontier node with f < best is left, no iteration could add a node that
+// improves the best cost: the search stops with converged = true (with a solution: the
+// best path is final for these roadmaps; without one: no path exists in the tensor
+// roadmap). No densification.
+//
+// The best solution is kept as an explicit path; it only changes when a strictly
+// cheaper one is found, so the reported cost never increases with more iterations.
 //
 // Limits: the time limit (default 3 s, as in the paper) and an iteration limit
 // (deterministic runs: with a time limit the iteration count depends on the machine);
@@ -67,7 +90,8 @@
 // The same roadmaps, query and seed with an iteration limit and no time limit give the
 // same path. Fixed arms (fixed[k]) never leave their start (start must equal goal):
 // an idle arm stays. Complexity per iteration: O(T) for the nearest tree node (T tree
-// nodes) plus O(deg0 * deg1 log) for the tensor neighbourhood.
+// nodes) plus O(deg0 * deg1 log) for the tensor neighbourhood; a densification round
+// O(batch * n d) (brute-force neighbours) plus two Dijkstra runs.
 #include <array>
 #include <cstdint>
 #include <map>
