@@ -304,29 +304,132 @@ TEST_CASE("kuka oracle: grasps are top-down at the objects' top faces and collis
   const core::Problem p = handMade(4, false);
   const planners::KukaOracle oracle(p, straightOptions());
   const Scene scene(p);
+  int swivels = 0;
   for (int k = 0; k < 2; ++k) {
     for (int o = 0; o < p.numObjects(); ++o) {
       INFO("arm " << k << ", object " << o << ": " << oracle.unreachable(k, o));
       REQUIRE(oracle.grasp(k, o, false) != nullptr);
       for (bool goal : {false, true}) {
-        const Vec& q = *oracle.grasp(k, o, goal);
-        CHECK(geometry::KukaArm::withinLimits(q));
-        CHECK(graspsObject(scene, k, q, o, goal));
-        CHECK(scene.world.armFree(k, q));
-        CHECK(scene.world.armFree(k, q, scene.held(o)));
+        // The primary grasp first, then the swivel grasps: the same tool frame (yaw
+        // too), all free, no two closer than the separation.
+        const std::vector<Vec>& all = oracle.grasps(k, o, goal);
+        REQUIRE(!all.empty());
+        CHECK(all.front() == *oracle.grasp(k, o, goal));
+        const core::Pose& pose =
+            goal ? p.objects[static_cast<std::size_t>(o)].goal : p.objects[static_cast<std::size_t>(o)].start;
+        const double yaw = pose.yaw.value_or(0.0);
+        for (std::size_t v = 0; v < all.size(); ++v) {
+          const Vec& q = all[v];
+          CHECK(geometry::KukaArm::withinLimits(q));
+          CHECK(graspsObject(scene, k, q, o, goal));
+          CHECK(scene.world.arm(k).tool(q).linear().col(0).dot(
+                    Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)) > 1 - 1e-4);
+          CHECK(scene.world.armFree(k, q));
+          CHECK(scene.world.armFree(k, q, scene.held(o)));
+          for (std::size_t w = 0; w < v; ++w)
+            CHECK((q - all[w]).norm() >= oracle.options().swivel_separation);
+        }
+        swivels += static_cast<int>(all.size()) - 1;
       }
     }
   }
+  CHECK(swivels >= 2 * 4 * 2);  // at least two swivel grasps per arm, object and end
+  // Without swivel grasps: the primary grasp only.
+  planners::KukaOracle::Options one = straightOptions();
+  one.swivel_grasps = 0;
+  const planners::KukaOracle primary(p, one);
+  for (int k = 0; k < 2; ++k)
+    for (int o = 0; o < p.numObjects(); ++o)
+      for (bool goal : {false, true}) {
+        CHECK(primary.grasps(k, o, goal).size() == 1);
+        CHECK(primary.grasps(k, o, goal).front() == oracle.grasps(k, o, goal).front());
+      }
+}
+
+TEST_CASE(
+    "kuka oracle: swivel grasps free paired transfers whose primary grasps collide, no choice worse than the "
+    "primary one (generated n = 8)",
+    "[planners][kuka]") {
+  core::KukaGeneratorOptions g;
+  g.objects = 8;
+  g.seed = 3;
+  g.home_tool_point = scene::homeToolPoint;
+  g.pose_reachable = scene::kukaReachabilityHook();
+  const core::Problem p = core::generateKuka(g);
+  planners::KukaOracle::Options one = straightOptions();
+  one.swivel_grasps = 0;
+  planners::KukaOracle primary(p, one);
+  planners::KukaOracle oracle(p, straightOptions());
+  geometry::ArmCollisionWorld::Options wo;
+  wo.clearance = oracle.options().world.clearance;
+  const Scene scene(p);
+  const geometry::ArmCollisionWorld world(
+      {scene.world.arm(0), scene.world.arm(1)}, Eigen::Vector2d(p.table.min.x, p.table.min.y),
+      Eigen::Vector2d(p.table.max.x, p.table.max.y), Scene::blocks(p), wo);
+  int free_primary = 0, free_swivel = 0;
+  const double w = oracle.options().swivel_weight;
+  // The choice's criterion (kuka_oracle.h): the longest straight length plus w times
+  // the grasps' distances from the homes.
+  auto criterion = [&](const core::Transfer& t, const std::array<std::array<Vec, 2>, 2>& ends) {
+    double longest = 0.0, charge = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      longest = std::max(longest, (ends[kk][1] - ends[kk][0]).norm());
+      if (t.object[kk] != core::kIdle)
+        charge += (ends[kk][0] - homeOf(p, k)).norm() + (ends[kk][1] - homeOf(p, k)).norm();
+    }
+    return longest + w * charge;
+  };
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
+    const int i = t.object[0], j = t.object[1];
+    const bool a = primary.transferEndsFree(t), b = oracle.transferEndsFree(t);
+    INFO("transfer (" << i << ", " << j << ")");
+    CHECK((!a || b));  // the primary grasps are among the candidates
+    if (i != core::kIdle && j != core::kIdle) {
+      free_primary += a;
+      free_swivel += b;
+    }
+    // The ends the oracle uses, checked here: grasps of the objects (or the homes),
+    // apart at the planner's clearance exactly when transferEndsFree says so, and no
+    // worse by the criterion than the primary grasps when those are apart.
+    std::array<std::array<Vec, 2>, 2> ends, primaries;
+    for (int k = 0; k < 2; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const int o = t.object[kk];
+      for (bool goal : {false, true}) {
+        ends[kk][goal] = *oracle.transferEnd(t, k, goal);
+        primaries[kk][goal] = *primary.transferEnd(t, k, goal);
+        if (o == core::kIdle) {
+          CHECK(ends[kk][goal] == homeOf(p, k));
+        } else {
+          CHECK(graspsObject(scene, k, ends[kk][goal], o, goal));
+          CHECK(primaries[kk][goal] == *oracle.grasp(k, o, goal));
+        }
+      }
+    }
+    for (bool goal : {false, true}) {
+      if (b) CHECK(world.pairFree(ends[0][goal], ends[1][goal], scene.held(i), scene.held(j)));
+    }
+    if (a) CHECK(criterion(t, ends) <= criterion(t, primaries) + 1e-9);
+  }
+  INFO(free_primary << " ordered pairs free with the primary grasps, " << free_swivel
+                    << " with swivel grasps");
+  CHECK(free_swivel > free_primary);
 }
 
 namespace {
 
 // Where arm k stands before (`before`) or after transfer t: the grasp of its object at
-// the start / goal, or its home.
-Vec standAt(const planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k,
+// the start / goal the transfer uses (checked to be a grasp of the object), or its home.
+Vec standAt(planners::KukaOracle& oracle, const core::Problem& p, const core::Transfer& t, int k,
             bool before) {
   const int o = t.object[static_cast<std::size_t>(k)];
-  return o == core::kIdle ? homeOf(p, k) : *oracle.grasp(k, o, !before);
+  if (o == core::kIdle) return homeOf(p, k);
+  const Vec* q = oracle.transferEnd(t, k, !before);
+  REQUIRE(q != nullptr);
+  const auto& grasps = oracle.grasps(k, o, !before);
+  CHECK(std::find(grasps.begin(), grasps.end(), *q) != grasps.end());
+  return *q;
 }
 
 // Plans the transfer (`from` only) or the transit from -> to; when it plans, checks the
@@ -402,6 +505,73 @@ TEST_CASE("kuka oracle: dRRT* motions: endpoints, arc lengths, admissible estima
   }
 }
 
+TEST_CASE("kuka oracle: shortcuts never lengthen a dRRT* path and keep it valid", "[planners][kuka]") {
+  const core::Problem p = handMade(3, false);
+  const Scene scene(p);
+  planners::KukaOracle::Options on = defaultOptions(1000, 3000);
+  on.lift_heights.clear();  // more motions for dRRT*: no fast paths, primary grasps only
+  on.staggered = false;
+  on.swivel_grasps = 0;
+  planners::KukaOracle::Options off = on;
+  off.shortcut = false;
+  planners::KukaOracle with(p, on);  // same roadmaps, same dRRT* runs
+  planners::KukaOracle without(p, off);
+  int shorter = 0, drrt = 0;
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
+    INFO("transfer (" << t.object[0] << ", " << t.object[1] << ")");
+    const int before = with.drrtQueries();
+    const bool planned = checkMotion(with, p, scene, t, std::nullopt);  // endpoints, lengths, finer re-check
+    const core::MotionResult b = without.transfer(t);
+    REQUIRE(planned == b.planned());
+    if (!planned || with.drrtQueries() == before) continue;  // failed, or the straight motion
+    ++drrt;
+    const core::MotionResult a = *with.cachedTransfer(t);
+    CHECK(a.length[0] <= b.length[0] + 1e-9);
+    CHECK(a.length[1] <= b.length[1] + 1e-9);
+    shorter += std::max(a.length[0], a.length[1]) < std::max(b.length[0], b.length[1]) - 1e-6;
+  }
+  INFO(drrt << " transfers planned by dRRT*, " << shorter << " shortened");
+  CHECK(drrt > 0);
+  CHECK(shorter > 0);
+  // Without straight_first there is no shortcut (the roadmap estimates stay admissible).
+  planners::KukaOracle paper(p, drrtOptions(300, 3000));
+  planners::KukaOracle::Options paper_off = drrtOptions(300, 3000);
+  paper_off.shortcut = false;
+  planners::KukaOracle paper_without(p, paper_off);
+  for (const core::Transfer& t : {core::Transfer{{0, 1}}, core::Transfer{{2, core::kIdle}}}) {
+    const core::MotionResult a = paper.transfer(t), b = paper_without.transfer(t);
+    CHECK(a.planned() == b.planned());
+    CHECK(a.length == b.length);
+  }
+}
+
+TEST_CASE("kuka oracle: lifted and staggered motions start and end right, lengths match, re-checked finer",
+          "[planners][kuka]") {
+  const core::Problem p = handMade(4, false);
+  const Scene scene(p);
+  planners::KukaOracle fast(p, defaultOptions(300, 3000));
+  planners::KukaOracle::Options none = defaultOptions(300, 3000);
+  none.lift_heights.clear();
+  none.staggered = false;
+  planners::KukaOracle slow(p, none);
+  int planned = 0;
+  for (const core::Transfer& t : allTransfers(p.numObjects())) {
+    INFO("transfer (" << t.object[0] << ", " << t.object[1] << ")");
+    planned += checkMotion(fast, p, scene, t, std::nullopt);  // endpoints, lengths, estimates, finer re-check
+    planned += checkMotion(fast, p, scene, core::kHome, t);
+    slow.transfer(t);
+    slow.transit(core::kHome, t);
+  }
+  INFO(planned << " planned; lifted " << fast.liftedSuccesses() << ", staggered "
+               << fast.staggeredSuccesses());
+  CHECK(fast.liftedSuccesses() > 0);
+  CHECK(slow.liftedSuccesses() == 0);
+  CHECK(slow.staggeredSuccesses() == 0);
+  // The motions a fast path answers are not given to dRRT*.
+  CHECK(fast.drrtQueries() < slow.drrtQueries());
+  CHECK(fast.straightSuccesses() == slow.straightSuccesses());
+}
+
 TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the options reach the planner",
           "[planners][kuka]") {
   const core::Problem p = handMade(3, false);
@@ -417,8 +587,9 @@ TEST_CASE("kuka oracle: without straight_first dRRT* plans every motion, the opt
   CHECK(drrt.straightQueries() == 0);
   CHECK(drrt.straightSuccesses() == 0);
   CHECK(drrt.drrtQueries() == 2 * static_cast<int>(transfers.size()));  // every motion
-  CHECK(dflt.straightQueries() ==
-        2 * static_cast<int>(transfers.size()));  // every motion tried straight first
+  // Every motion is tried straight first, except those whose start or goal composite
+  // state collides: dRRT* reports them as invalid endpoints at once.
+  CHECK(dflt.straightQueries() + dflt.failureCounts().endpoint == 2 * static_cast<int>(transfers.size()));
   // Roadmap size, iteration budget and planner seed reach the planner.
   for (int k = 0; k < 2; ++k) {
     const planners::Roadmap& rm = drrt.roadmap(k);
