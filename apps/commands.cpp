@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -36,6 +37,8 @@ void addPlannerOptions(CLI::App& sub, std::string& planner, PlannerSettings& set
                  "then does not depend on the machine's load. With --query-time too, the first limit ends "
                  "the query")
       ->check(CLI::NonNegativeNumber);
+  sub.add_option("--drrt-mode", settings.drrt_mode, "dRRT* mode: paper (default) or sweep (docs/drrt.md)")
+      ->check(CLI::IsMember(std::vector<std::string>{"paper", "sweep"}));
   sub.add_option("--planner-seed", settings.seed,
                  "Seed of the roadmaps (arm k uses seed + k; 0: the default)");
   sub.add_option("--threads", settings.threads,

@@ -581,13 +581,11 @@ core::MotionResult KukaOracle::planDrrt(const Key& key, const Query& q, const st
   }
   ++drrt_successes_;
   if (!(options_.shortcut && options_.straight_first)) {
-    paths_[key] =
-        timedPaths(planner.drrt->roadmap(0), planner.drrt->roadmap(1), r.path, options_.max_joint_speed);
+    paths_[key] = planner.drrt->timedPaths(r, options_.max_joint_speed);
     return {core::MotionStatus::kPlanned, {r.lengths[0], r.lengths[1]}};
   }
   std::vector<std::array<State, 2>> states;
-  for (const std::array<int, 2>& v : r.path)
-    states.push_back({planner.drrt->roadmap(0).state(v[0]), planner.drrt->roadmap(1).state(v[1])});
+  for (std::size_t i = 0; i < r.path.size(); ++i) states.push_back({r.states[0][i], r.states[1][i]});
   shortcut(q, states);
   core::OperationLengths len{0.0, 0.0};
   for (std::size_t i = 1; i < states.size(); ++i)

@@ -72,12 +72,12 @@ struct BenchOptions {
   double smooth_time_limit_s = 60.0;  ///< Fig. 9: duet::smooth per plan
 };
 
-/// dRRT* iterations that take about 3 s (the paper's query budget) on one core of a
-/// 2024 x86 server for the slowest queries measured: picker operations run 10,000 to
-/// 20,000 iterations a second, Kuka ones, whose lazy edge checks run Bullet, about 10 on the slowest queries
-/// (docs/results.md, "Query budget").
+/// dRRT* iterations per query that stand for the paper's 3 s (docs/results.md, "Query
+/// budget"): in the default (paper) mode, the slowest picker queries measured converged
+/// within about 14,000 iterations and 3 s of a loaded core gave Kuka queries up to about
+/// 1,150 (each Kuka iteration checks roadmap edges with Bullet).
 inline constexpr long kPickerQueryIterations = 30000;
-inline constexpr long kKukaQueryIterations = 60;
+inline constexpr long kKukaQueryIterations = 2000;
 /// The iteration budget per query that `o` gives a run of `domain` ("picker", "kuka").
 long queryIterations(const BenchOptions& o, const std::string& domain);
 

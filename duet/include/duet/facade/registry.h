@@ -84,7 +84,8 @@ struct PlannerSettings {
   /// instead of wall time, so that its result does not depend on the machine's load
   /// (with query_time_s also > 0, both limits apply and the first reached ends the query).
   long query_iterations = 0;
-  std::uint64_t seed = 0;  ///< roadmap seed (arm k samples with seed + k)
+  std::uint64_t seed = 0;   ///< roadmap seed (arm k samples with seed + k)
+  std::string drrt_mode{};  ///< dRRT* mode, "paper" or "sweep" (planners/drrt.h); "": the default
   /// Worker threads of the oracle's parallel evaluation (core::MotionOracle::prefetch);
   /// 0: the machine's hardware threads. Results do not depend on it.
   int threads = 0;

@@ -31,33 +31,56 @@
 // (pruning), and the search stops early when the best cost reaches
 // max(h0(start0), h1(start1)) (optimal over the roadmaps).
 //
-// Expansion (one iteration).
+// Two modes (DrrtOptions::mode).
+//
+// kPaper (the default; Shome et al. 2019, Algorithms 1-2). One iteration:
 //   * Informed: if the last iteration added or improved a node whose heuristic
-//     max(h0, h1) is below its parent's, expand from it toward the goal: each arm steps to
-//     the next vertex of its shortest path to its goal (an arm at its goal stays).
-//   * Otherwise: draw a random composite sample (each arm from its space's sampler),
-//     take the tree node nearest to it (composite Euclidean metric over the arms'
-//     distances; linear scan) and apply the direction oracle: each arm steps to the
+//     max(h0, h1) is below its parent's (and at the first iteration, from the start),
+//     expand from it toward the goal: each arm steps to the next vertex of its shortest
+//     path to its goal (an arm at its goal stays) -- the tensor neighbour that best
+//     follows the per-arm heuristics.
+//   * Otherwise random: draw a random composite sample (each arm from its space's
+//     sampler), take the tree node nearest to it (composite Euclidean metric over the
+//     arms' distances; linear scan) and apply the direction oracle: each arm steps to the
 //     roadmap neighbour whose direction is closest in angle to its sample, or stays
 //     with probability stay_probability.
 //   * The step's target q_new gets its best parent (as above), is added (or
 //     re-parented when already in the tree and the new vector dominates), and its tree
 //     neighbours are rewired through it.
-// The best solution is kept as an explicit path; it only changes when a strictly
-// cheaper one is found, so the reported cost never increases with more iterations.
+//   * Densification: every densify_every iterations each moving arm's roadmap gains
+//     densify_batch valid uniform samples (a copy of the planner's roadmap owned by the
+//     query, so queries stay independent), each joined to its k nearest vertices with
+//     k = ceil(e (1 + 1/d) ln n) for the grown vertex count n (PRM*: the ball holding the
+//     k nearest shrinks like (log n / n)^(1/d)); new edges are checked lazily. A sample x
+//     with d(s_k, x) + d(x, g_k) >= best cannot lie on a cheaper path of arm k and is
+//     not added (informed sampling, Gammell et al. 2014). The heuristic tables are then
+//     recomputed on the grown roadmaps. Shome et al. prove asymptotic optimality for
+//     per-arm PRM* roadmaps whose size grows without bound; this is what lets the cost
+//     tend to the continuous optimum rather than the fixed roadmaps' (kSweep's) one.
+//   * Stops: the iteration or time limit; the best cost reaching the lower bound
+//     max_k h_k(start_k) of the current roadmaps (optimal over them: their tensor
+//     product has no cheaper path); and, after `patience` iterations without a cheaper
+//     solution, the certification: densification stops and a fresh best-first sweep
+//     (as kSweep, pruned by the best cost so far) runs until its certificate holds --
+//     then no path over the current roadmaps is cheaper (or none exists, when nothing
+//     was found), so the query ends.
 //
-// Best-first expansions and convergence certificate. Every node whose vector is set or
+// kSweep (best-first sweep over the fixed roadmaps). Every node whose vector is set or
 // changed enters a frontier ordered by its bound f. With probability
-// best_first_probability (when no informed step is pending) an iteration instead
+// best_first_probability (when no informed step is pending) an iteration
 // pops the frontier's lowest-f node c and relaxes all its tensor neighbours q: q is
 // added with parent c when its bound through c is below the best cost, or re-parented
 // to c on a Pareto improvement (valid edges only) -- an A*-like sweep that finds the
 // waiting manoeuvres (one arm into a side pocket) that random expansion rarely
-// proposes. Since the Dijkstra heuristics are consistent, a neighbour's bound is never
-// below its parent's; so when no frontier node with f < best is left, no iteration
-// could add a node that improves the best cost: the search stops with converged = true
-// (with a solution: the best path is final for these roadmaps; without one: no path
-// exists in the tensor roadmap).
+// proposes; otherwise the iteration is an informed or random step as above. Since the
+// Dijkstra heuristics are consistent, a neighbour's bound is never below its parent's;
+// so when no frontier node with f < best is left, no iteration could add a node that
+// improves the best cost: the search stops with converged = true (with a solution: the
+// best path is final for these roadmaps; without one: no path exists in the tensor
+// roadmap). No densification.
+//
+// The best solution is kept as an explicit path; it only changes when a strictly
+// cheaper one is found, so the reported cost never increases with more iterations.
 //
 // Limits: the time limit (default 3 s, as in the paper) and an iteration limit
 // (deterministic runs: with a time limit the iteration count depends on the machine);
@@ -67,7 +90,8 @@
 // The same roadmaps, query and seed with an iteration limit and no time limit give the
 // same path. Fixed arms (fixed[k]) never leave their start (start must equal goal):
 // an idle arm stays. Complexity per iteration: O(T) for the nearest tree node (T tree
-// nodes) plus O(deg0 * deg1 log) for the tensor neighbourhood.
+// nodes) plus O(deg0 * deg1 log) for the tensor neighbourhood; a densification round
+// O(batch * n d) (brute-force neighbours) plus two Dijkstra runs.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -84,19 +108,46 @@ class Termination;  // duet/base/termination.h
 
 namespace duet::planners {
 
+/// Which dRRT* runs (see the header comment and docs/drrt.md).
+enum class DrrtMode {
+  kPaper,  ///< Shome et al. 2019: informed and random expansions, rewiring, densifying roadmaps
+  kSweep,  ///< best-first sweep over the fixed roadmaps with its convergence certificate
+};
+/// Names in files and on the command line (duet::toString, duet::parseEnum).
+constexpr auto enumNames(DrrtMode) {
+  return duet::EnumNames<DrrtMode, 2>{{{DrrtMode::kPaper, "paper"}, {DrrtMode::kSweep, "sweep"}}};
+}
+
 struct DrrtOptions {
+  DrrtMode mode = DrrtMode::kPaper;
   /// Wall-clock budget per query; <= 0: none (then max_iterations > 0). The search
   /// polls term.within(time_limit_s), `term` the caller's termination condition.
   double time_limit_s = 3.0;
   long max_iterations = 0;          ///< 0: unlimited
-  std::uint64_t seed = 1;           ///< random expansion
+  std::uint64_t seed = 1;           ///< random expansion and densification samples
   bool stop_at_lower_bound = true;  ///< stop once best cost == max_k h_k(start)
-  /// Share of iterations that expand the tree node of lowest bound (see the header).
+  /// kSweep: share of iterations that expand the tree node of lowest bound.
   double best_first_probability = 1.0;
-  /// Stop when the convergence certificate holds (see the header comment).
+  /// Stop when the convergence certificate holds (kSweep; kPaper after `patience`).
   bool certify = true;
   double stay_probability = 0.1;            ///< random expansion: chance that an arm stays
   std::array<bool, 2> fixed{false, false};  ///< an arm that must stay at its start
+  /// kPaper: after this many iterations without a cheaper solution (counted from the
+  /// later of the first solution and the last improvement; from the start while there
+  /// is none) the densification stops and a best-first sweep of the current roadmaps
+  /// certifies the result (when `certify`); 0: never.
+  long patience = 400;
+  /// kPaper: every densify_every iterations each moving arm's roadmap (a copy owned by
+  /// the query) gains densify_batch vertices, joined PRM*-style; 0: fixed roadmaps.
+  long densify_every = 50;
+  int densify_batch = 8;
+  /// The defaults without densification: for callers whose length estimates are the
+  /// fixed roadmaps' shortest-path distances (a grown roadmap can be shorter).
+  static DrrtOptions withFixedRoadmaps() {
+    DrrtOptions o;
+    o.densify_every = 0;
+    return o;
+  }
 };
 
 /// Outcome (append only).
@@ -133,6 +184,19 @@ struct DrrtResult {
   std::size_t tree_size = 0;
   /// (iteration, cost) at every improvement of the best solution.
   std::vector<std::pair<long, double>> improvements;
+  /// Wall seconds since the query began at each improvement (parallel to improvements).
+  std::vector<double> improvement_times_s;
+  /// States of `path`, per arm (with densification, `path` names vertices of the query's
+  /// own grown roadmaps, which the planner's roadmaps do not have).
+  std::array<std::vector<State>, 2> states;
+  /// Expansions by kind: informed steps toward the goal, random steps (direction
+  /// oracle), best-first expansions (kSweep, and kPaper's certification sweep).
+  long informed_expansions = 0;
+  long random_expansions = 0;
+  long best_first_expansions = 0;
+  long rewires = 0;                         ///< tree nodes re-parented through a new node
+  std::array<int, 2> added_vertices{0, 0};  ///< densification: vertices added per arm
+  long certify_iteration = -1;              ///< kPaper: iteration the certification sweep began (-1: never)
 };
 
 class DrrtPlanner {
@@ -156,6 +220,9 @@ class DrrtPlanner {
   const ShortestPathTable& table(int arm, int v);
 
   Roadmap& roadmap(int arm) { return *roadmaps_[static_cast<std::size_t>(arm)]; }
+
+  /// Timed waypoints of a result's path (its `states`), as timedPaths below.
+  std::array<std::vector<core::Waypoint>, 2> timedPaths(const DrrtResult& result, double speed) const;
 
  private:
   std::array<Roadmap*, 2> roadmaps_;

@@ -138,7 +138,9 @@ class PickerOracle : public core::MotionOracle {
     /// dRRT*'s (straight fast path, or fast cost <= the roadmap bound; see the header),
     /// dRRT* otherwise (keeping the cheaper). false: dRRT* plans every motion.
     bool exact_first = false;
-    DrrtOptions drrt;               ///< per query (time limit 3 s by default)
+    /// Per query (time limit 3 s by default). Fixed roadmaps: the kDrrt estimates are
+    /// their shortest-path lengths, admissible only then.
+    DrrtOptions drrt = DrrtOptions::withFixedRoadmaps();
     PrmOptions prm = defaultPrm();  ///< per arm (arm k uses seed prm.seed + k)
     /// Extra roadmap vertices every this many metres along the grown obstacles'
     /// boundaries (narrow passages); 0: none.
