@@ -87,9 +87,10 @@ TEST_CASE("duet solve: Ctrl-C exits 130, says interrupted and writes nothing", "
   Scratch s;
   const fs::path sol = s / "plan.json";
   // Eager exhaustive search on 12 objects with dRRT* for every query: hours of work.
-  const Interrupted r = runAndInterrupt({"solve", example("picker-12-obstacles.json"), "--method",
-                                         "exhaustive", "--planner", "drrt", "--json", "--out", sol.string()},
-                                        s / "out", s / "err", 0.5);
+  const Interrupted r =
+      runAndInterrupt({"solve", example("picker-12-obstacles.json"), "--method", "exhaustive", "--planner",
+                       "drrt-only", "--json", "--out", sol.string()},
+                      s / "out", s / "err", 0.5);
   INFO(slurp(s / "err"));
   CHECK(r.code == 130);
   CHECK(r.exit_after_s <= 2.0);
@@ -103,9 +104,10 @@ TEST_CASE("duet compare: Ctrl-C stops the method, skips the rest, writes no CSV"
           "[apps][compare][termination]") {
   Scratch s;
   const fs::path csv = s / "t.csv";
-  const Interrupted r = runAndInterrupt({"compare", example("picker-12-obstacles.json"), "--methods",
-                                         "exhaustive,tom,single", "--planner", "drrt", "--csv", csv.string()},
-                                        s / "out", s / "err", 0.5);
+  const Interrupted r =
+      runAndInterrupt({"compare", example("picker-12-obstacles.json"), "--methods", "exhaustive,tom,single",
+                       "--planner", "drrt-only", "--csv", csv.string()},
+                      s / "out", s / "err", 0.5);
   INFO(slurp(s / "err"));
   CHECK(r.code == 130);
   CHECK(r.exit_after_s <= 2.0);
