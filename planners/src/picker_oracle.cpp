@@ -415,6 +415,27 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
   // max) detours first.
   const double bound = std::max(direct.paths[0].length, direct.paths[1].length);
   const std::size_t first = direct.paths[0].length <= direct.paths[1].length ? 0 : 1;
+  const auto stoppedMotion = [] {
+    DiscPairMotion stopped;
+    stopped.status = DiscPairStatus::kStopped;
+    return stopped;
+  };
+  // Coordinates the candidate `m` (its paths set) and keeps it as `best` when it is
+  // cheaper. Returns true when the termination condition stopped the coordination; `m`
+  // is then the stopped result to return.
+  const auto consider = [&](DiscPairMotion& m) {
+    if (best && !(key(m) < key(*best))) return false;
+    m.coordination =
+        detour_coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
+    if (m.coordination.status != CoordinationStatus::kFound) {
+      if (m.coordination.reason != NoScheduleReason::kStopped) return false;
+      m.status = DiscPairStatus::kStopped;
+      return true;
+    }
+    m.status = DiscPairStatus::kFound;
+    best = std::move(m);
+    return false;
+  };
   for (const std::size_t a : {first, 1 - first}) {
     const std::size_t b = 1 - a;
     const Point2 pa = planar(*from[a]), qa = planar(*to[a]);
@@ -424,28 +445,13 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
     for (std::size_t v = 0; v < avoid.size(); ++v) {
       if (best && key(*best).first <= bound) return best;
       if (v == 1 && pb == qb) break;
-      if (termination().stop()) {
-        DiscPairMotion stopped;
-        stopped.status = DiscPairStatus::kStopped;
-        return stopped;
-      }
+      if (termination().stop()) return stoppedMotion();
       DiscPairMotion m;
       m.paths[b] = direct.paths[b];
       // Kept out a little beyond r_0 + r_1: the coordination keeps a separation margin.
       m.paths[a] = free_spaces_[a]->shortestPathAvoiding(pa, qa, avoid[v], radii[0] + radii[1] + 1e-8);
       if (m.paths[a].status != geometry::PathStatus::kFound) continue;
-      if (best && !(key(m) < key(*best))) continue;
-      m.coordination =
-          detour_coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
-      if (m.coordination.status != CoordinationStatus::kFound) {
-        if (m.coordination.reason == NoScheduleReason::kStopped) {
-          m.status = DiscPairStatus::kStopped;
-          return m;
-        }
-        continue;
-      }
-      m.status = DiscPairStatus::kFound;
-      best = std::move(m);
+      if (consider(m)) return m;
     }
   }
   if (best && key(*best).first <= bound) return best;
@@ -460,11 +466,7 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
     if (pa.size() < 2 || pb.size() < 2) continue;
     for (const Point2& d : dodgePoints(pa, pb, radii[0] + radii[1], *free_spaces_[a])) {
       if (best && key(*best).first <= bound) return best;
-      if (termination().stop()) {
-        DiscPairMotion stopped;
-        stopped.status = DiscPairStatus::kStopped;
-        return stopped;
-      }
+      if (termination().stop()) return stoppedMotion();
       const geometry::DiscPath to_d = free_spaces_[a]->shortestPath(pa.front(), d);
       if (to_d.status != geometry::PathStatus::kFound) continue;
       const geometry::DiscPath from_d = free_spaces_[a]->shortestPath(d, pa.back());
@@ -476,18 +478,7 @@ std::optional<DiscPairMotion> PickerOracle::detour(const Endpoints& from, const 
       m.paths[a].waypoints.insert(m.paths[a].waypoints.end(), from_d.waypoints.begin() + 1,
                                   from_d.waypoints.end());
       m.paths[a].length = to_d.length + from_d.length;
-      if (best && !(key(m) < key(*best))) continue;
-      m.coordination =
-          detour_coordinator_.solve({m.paths[0].waypoints, m.paths[1].waypoints}, radii, termination());
-      if (m.coordination.status != CoordinationStatus::kFound) {
-        if (m.coordination.reason == NoScheduleReason::kStopped) {
-          m.status = DiscPairStatus::kStopped;
-          return m;
-        }
-        continue;
-      }
-      m.status = DiscPairStatus::kFound;
-      best = std::move(m);
+      if (consider(m)) return m;
     }
   }
   return best;
