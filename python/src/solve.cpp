@@ -94,7 +94,7 @@ void bindSolve(py::module_& m) {
       [](py::handle problem_arg, const std::string& method, bool lazy, const std::string& space,
          const std::string& planner, std::optional<double> time_limit, std::uint64_t seed,
          const std::string& tour, bool bound, std::optional<double> query_time,
-         std::optional<long> query_iterations) {
+         std::optional<long> query_iterations, const std::string& drrt_mode) {
         const core::Problem problem = toProblem(problem_arg);
         SolveRequest request;
         if (query_time) {
@@ -107,6 +107,7 @@ void bindSolve(py::module_& m) {
             throw core::InputError("solve", "", "query_iterations must be a positive number", "");
           request.planner_settings.query_iterations = *query_iterations;
         }
+        request.planner_settings.drrt_mode = drrt_mode;
         request.method = method;
         request.evaluation = lazy ? core::Evaluation::kLazy : core::Evaluation::kEager;
         request.space = toSpace(space);
@@ -124,11 +125,12 @@ void bindSolve(py::module_& m) {
       py::arg("space") = "general", py::arg("planner") = "auto", py::arg("time_limit") = 300.0,
       py::arg("seed") = 1, py::arg("tour") = "auto", py::arg("bound") = false,
       py::arg("query_time") = std::nullopt, py::arg("query_iterations") = std::nullopt,
+      py::arg("drrt_mode") = "",
       "Plan `problem` (a Problem or a file path) with one task-level method (`duet solve`). time_limit in "
       "seconds (None: none). query_time: dRRT*'s wall time per motion query (None: 3 s). "
       "query_iterations: dRRT*'s iterations per motion query instead (None: none; with it the result does "
       "not "
-      "depend on the machine's load). bound=True also "
+      "depend on the machine's load). drrt_mode: \"paper\" or \"sweep\" (\"\": the default, paper). bound=True also "
       "certifies the plan (result.bound, result.gap). Ctrl-C stops the "
       "solve and raises KeyboardInterrupt (its .result the partial "
       "result).");

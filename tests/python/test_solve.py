@@ -89,6 +89,20 @@ def test_solve_accepts_a_path_and_the_options(examples):
     assert rnd[0] == rnd[1]
 
 
+def test_solve_takes_the_drrt_budget_and_mode(examples, cli):
+    # An iteration budget and the mode reach dRRT* (drrt-only: every motion by dRRT*):
+    # both modes certify the roadmap optimum, so they agree, and the command agrees.
+    p = examples / "picker-6.json"
+    runs = {m: duet.solve(p, "tom", planner="drrt-only", query_iterations=30000, drrt_mode=m) for m in ("paper", "sweep")}
+    assert runs["paper"].status == "solved" and runs["paper"].cost == pytest.approx(runs["sweep"].cost, rel=1e-9)
+    out = cli("solve", str(p), "--method", "tom", "--planner", "drrt-only", "--query-iterations", "30000", "--json")
+    assert out["cost"] == pytest.approx(runs["paper"].cost, rel=1e-12)
+    with pytest.raises(duet.InputError):
+        duet.solve(p, "tom", planner="drrt-only", drrt_mode="nope")
+    with pytest.raises(duet.InputError):
+        duet.solve(p, "tom", planner="drrt-only", query_iterations=0)
+
+
 def test_compare_equals_the_command(examples, cli, tmp_path):
     csv = tmp_path / "rows.csv"
     cli("compare", examples / "picker-6.json", "--methods", "tom,exhaustive,lazy-tom", "--csv", csv)
