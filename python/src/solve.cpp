@@ -130,7 +130,8 @@ void bindSolve(py::module_& m) {
       "seconds (None: none). query_time: dRRT*'s wall time per motion query (None: 3 s). "
       "query_iterations: dRRT*'s iterations per motion query instead (None: none; with it the result does "
       "not "
-      "depend on the machine's load). drrt_mode: \"paper\" or \"sweep\" (\"\": the default, paper). bound=True also "
+      "depend on the machine's load). drrt_mode: \"paper\" or \"sweep\" (\"\": the default, paper). "
+      "bound=True also "
       "certifies the plan (result.bound, result.gap). Ctrl-C stops the "
       "solve and raises KeyboardInterrupt (its .result the partial "
       "result).");
