@@ -38,6 +38,7 @@ struct CompareCommandOptions {
   std::uint64_t seed = 1;
   std::string planner = "auto";
   std::string tour = "auto";
+  bool paper_tom = false;
   std::string csv;
   bool json = false;
   PlannerSettings planner_settings;
@@ -58,6 +59,7 @@ int runCompare(const CompareCommandOptions& o) {
   request.planner = o.planner;
   request.planner_settings = o.planner_settings;
   request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
+  request.paper_tom = o.paper_tom;
   request.termination = Termination::onCancel(&interruptFlag());
   StatusLine line(stderr, StatusLine::forStderr(globalOptions().quiet, globalOptions().verbosity));
   if (line.mode() != StatusLine::Mode::kOff)
@@ -159,6 +161,9 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str()
       ->check(timeLimitValidator());
   addPlannerOptions(*sub, opts->planner, opts->planner_settings, opts->tour);
+  sub->add_flag("--paper-tom", opts->paper_tom,
+                "TOM as in the paper: each matched pair keeps the orientation the matching chose (default: "
+                "TOM chooses the orientations with the tour when that is cheaper)");
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_option("--csv", opts->csv,
                   "Also write the table as CSV to this file (atomically; not when interrupted)");

@@ -32,6 +32,7 @@ struct SolveCommandOptions {
   std::uint64_t seed = 1;
   std::string planner = "auto";
   std::string tour = "auto";
+  bool paper_tom = false;
   std::string out;
   bool json = false;
   std::string export_mps;
@@ -67,6 +68,7 @@ int runSolve(const SolveCommandOptions& o) {
   request.planner = o.planner;
   request.planner_settings = o.planner_settings;
   request.tour = duet::parseEnum<core::TourMethod>(o.tour).value_or(core::TourMethod::kAuto);
+  request.paper_tom = o.paper_tom;
   request.bound = o.bound;
   if (!o.export_mps.empty()) exportMps(problem, o, *space);
 
@@ -184,6 +186,9 @@ void addSolveCommand(CLI::App& app, Commands& commands) {
       ->capture_default_str()
       ->check(timeLimitValidator());
   addPlannerOptions(*sub, opts->planner, opts->planner_settings, opts->tour);
+  sub->add_flag("--paper-tom", opts->paper_tom,
+                "TOM as in the paper: each matched pair keeps the orientation the matching chose (default: "
+                "TOM chooses the orientations with the tour when that is cheaper)");
   sub->add_option("--seed", opts->seed, "Seed of the random split")->capture_default_str();
   sub->add_flag(
       "--smooth", opts->smooth,

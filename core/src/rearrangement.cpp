@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -58,6 +59,82 @@ double planCostUnder(MotionCosts& costs, const Plan& plan) {
   }
   total += costs.transit(prev, kHome);
   return total;
+}
+
+// TOM's tour with every matched transfer in either orientation where the other one is
+// possible (a pair's two objects swapped between the arms, a lone object carried by the
+// other arm): a generalised TSP whose clusters are {t, flip(t)} (and {home}), solved as
+// an ATSP by the Noon-Bean transformation. Node i of cluster C gets the zero arc to the
+// other node of C; an arc u -> w of the generalised problem (clusters of u and w apart;
+// cost transit(u, w) + transfer(w)) becomes partner(u) -> w at that cost plus M. Every
+// cluster is then entered once, at the orientation taken, and left from its partner.
+// With M = cost(fixed) + 1 every tour that breaks a cluster costs at least (K + 1) M
+// (K clusters), more than the K M + cost(fixed) of the fixed tour, so an optimal ATSP tour
+// keeps the clusters whole, and its cost less K M is the best tour over the orientations
+// (never above `fixed`'s). Returns the candidate when it is cheaper than `fixed`.
+std::optional<Candidate> orientedTour(MotionCosts& costs, const std::vector<Transfer>& matched,
+                                      const Candidate& fixed, const TourSolver::Options& tour_options,
+                                      int max_nodes) {
+  std::vector<Transfer> node{kHome};
+  std::vector<int> cluster{0};
+  std::vector<int> partner{0};
+  bool any = false;
+  for (std::size_t i = 0; i < matched.size(); ++i) {
+    const Transfer& t = matched[i];
+    const Transfer flip{{t.object[1], t.object[0]}};
+    const int a = static_cast<int>(node.size());
+    node.push_back(t);
+    cluster.push_back(static_cast<int>(i) + 1);
+    partner.push_back(a);
+    if (std::isfinite(costs.transfer(flip))) {
+      node.push_back(flip);
+      cluster.push_back(static_cast<int>(i) + 1);
+      partner[static_cast<std::size_t>(a)] = a + 1;
+      partner.push_back(a);
+      any = true;
+    }
+  }
+  const int n = static_cast<int>(node.size());
+  if (!any || n > max_nodes || !std::isfinite(fixed.cost)) return std::nullopt;
+  std::vector<std::pair<Transfer, Transfer>> moves;
+  for (int u = 0; u < n; ++u)
+    for (int w = 0; w < n; ++w)
+      if (cluster[static_cast<std::size_t>(u)] != cluster[static_cast<std::size_t>(w)])
+        moves.emplace_back(node[static_cast<std::size_t>(u)], node[static_cast<std::size_t>(w)]);
+  costs.prefetch({}, moves);
+  const double big = fixed.cost + 1.0;
+  milp::tsp::CostMatrix c(n);
+  for (int u = 0; u < n; ++u) {
+    const auto uu = static_cast<std::size_t>(u);
+    if (partner[uu] != u) c(u, partner[uu]) = 0.0;
+    for (int w = 0; w < n; ++w) {
+      const auto ww = static_cast<std::size_t>(w);
+      if (cluster[uu] == cluster[ww]) continue;
+      double arc = costs.transit(node[uu], node[ww]);
+      if (w != 0) arc += costs.transfer(node[ww]);
+      if (std::isfinite(arc)) c(partner[uu], w) = arc + big;
+    }
+  }
+  TourSolver::Options options = tour_options;
+  options.start = 0;
+  const TourResult tour = TourSolver::solve(c, options);
+  if (!tour.hasTour()) return std::nullopt;
+  // Each cluster's nodes must be consecutive: its first is the orientation taken.
+  Plan plan;
+  for (std::size_t k = 1; k < tour.tour.size(); ++k) {
+    const auto v = static_cast<std::size_t>(tour.tour[k]);
+    plan.transfers.push_back(node[v]);
+    if (partner[v] != static_cast<int>(v)) {
+      if (k + 1 >= tour.tour.size() || tour.tour[k + 1] != partner[v]) return std::nullopt;
+      ++k;
+    }
+  }
+  if (plan.transfers.size() != matched.size()) return std::nullopt;
+  const double cost = planCostUnder(costs, plan);
+  if (!(cost < fixed.cost - 1e-9 * std::max(1.0, fixed.cost))) return std::nullopt;
+  Candidate cand = solvedCandidate(std::move(plan), cost, tour.status == TourStatus::kOptimal);
+  cand.tour_method = tour.method;
+  return cand;
 }
 
 }  // namespace
@@ -144,6 +221,11 @@ Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet:
       Candidate cand =
           solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
       cand.tour_method = tour.method;
+      if (options_.choose_orientations) {
+        if (auto oriented =
+                orientedTour(costs, match.transfers, cand, tour_options, options_.orientation_max_nodes))
+          return std::move(*oriented);
+      }
       return cand;
     }
     if (attempt >= options_.max_matching_retries) {
@@ -534,8 +616,11 @@ Candidate SingleArmMethod::propose(MotionCosts& costs, PlanSpace, const duet::Te
 }
 
 std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed,
-                                                const TourSolver::Options& tour) {
-  if (name == "tom") return std::make_unique<TomMethod>(TomMethod::Options{.tour = tour});
+                                                const TourSolver::Options& tour, bool tom_orientations) {
+  if (name == "tom") {
+    return std::make_unique<TomMethod>(
+        TomMethod::Options{.tour = tour, .choose_orientations = tom_orientations});
+  }
   if (name == "exhaustive") return std::make_unique<ExhaustiveMethod>();
   if (name == "milp") return std::make_unique<MilpMethod>();
   if (name == "random") return std::make_unique<RandomSplitMethod>(RandomSplitMethod::Options{.seed = seed});

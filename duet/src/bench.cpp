@@ -514,6 +514,7 @@ BenchRow runBench(const BenchOptions& o, const BenchRun& run, const Termination&
   req.planner = o.planner;
   req.planner_settings.query_time_s = o.query_time_s;
   req.planner_settings.query_iterations = queryIterations(o, run.domain);
+  req.paper_tom = true;  // the figures reproduce the paper's TOM
   req.termination = termination;
   SolveReport rep;
   try {

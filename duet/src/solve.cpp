@@ -77,7 +77,7 @@ struct MilpProgress {
 }  // namespace
 
 std::int64_t expectedQueries(const core::Problem& problem, std::string_view method,
-                             core::Evaluation evaluation, core::PlanSpace space) {
+                             core::Evaluation evaluation, core::PlanSpace space, bool paper_tom) {
   const std::int64_t n = problem.numObjects();
   if (evaluation != core::Evaluation::kEager || space != core::PlanSpace::kPaired || n < 2 || n % 2 != 0)
     return -1;
@@ -86,7 +86,12 @@ std::int64_t expectedQueries(const core::Problem& problem, std::string_view meth
       if (!problem.reaches(arm, o)) return -1;
     }
   }
-  if (method == "tom") return perm2(n) + perm2(n / 2 + 1);
+  if (method == "tom") {
+    // The oriented tour (core::TomMethod) asks every transit between the two
+    // orientations of different pairs and home: 4 (n/2)^2 = n^2, the fixed ones among them.
+    const bool oriented = !paper_tom && n + 1 <= core::TomMethod::Options{}.orientation_max_nodes;
+    return perm2(n) + (oriented ? n * n : perm2(n / 2 + 1));
+  }
   if (method == "exhaustive") return perm2(n) + perm2(n) * perm2(n - 2) + 2 * perm2(n);
   return -1;
 }
@@ -128,7 +133,8 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
   std::unique_ptr<core::RearrangementMethod> method;
   MilpProgress milp;
   const std::string label = (request.evaluation == core::Evaluation::kLazy ? "lazy-" : "") + request.method;
-  const std::int64_t expected = expectedQueries(problem, request.method, request.evaluation, request.space);
+  const std::int64_t expected =
+      expectedQueries(problem, request.method, request.evaluation, request.space, request.paper_tom);
   const auto t0 = std::chrono::steady_clock::now();
   std::int64_t queries_seen = 0;
   double last_milp_report = -INFINITY;
@@ -158,8 +164,8 @@ SolveReport solve(const core::Problem& problem, const SolveRequest& request) {
     };
     method = std::make_unique<core::MilpMethod>(std::move(mo));
   } else {
-    method =
-        core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour});
+    method = core::makeMethod(request.method, request.seed, core::TourSolver::Options{.method = request.tour},
+                              !request.paper_tom);
   }
   if (!method) throw core::InputError(kWhat, "method", "not available in this build", request.method);
   const std::unique_ptr<core::MotionOracle> oracle =
@@ -254,6 +260,7 @@ CompareReport compare(const core::Problem& problem, const CompareRequest& reques
     s.planner = request.planner;
     s.planner_settings = request.planner_settings;
     s.tour = request.tour;
+    s.paper_tom = request.paper_tom;
     s.termination = request.termination;
     s.progress_interval_s = request.progress_interval_s;
     solves.push_back(std::move(s));

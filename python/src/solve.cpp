@@ -94,7 +94,7 @@ void bindSolve(py::module_& m) {
       [](py::handle problem_arg, const std::string& method, bool lazy, const std::string& space,
          const std::string& planner, std::optional<double> time_limit, std::uint64_t seed,
          const std::string& tour, bool bound, std::optional<double> query_time,
-         std::optional<long> query_iterations, const std::string& drrt_mode) {
+         std::optional<long> query_iterations, const std::string& drrt_mode, bool paper_tom) {
         const core::Problem problem = toProblem(problem_arg);
         SolveRequest request;
         if (query_time) {
@@ -116,6 +116,7 @@ void bindSolve(py::module_& m) {
         request.seed = seed;
         request.tour = toTour(tour);
         request.bound = bound;
+        request.paper_tom = paper_tom;
         return runInterruptible<SolveReport>([&](const Termination& term) {
           request.termination = term;
           return duet::solve(problem, request);
@@ -125,12 +126,13 @@ void bindSolve(py::module_& m) {
       py::arg("space") = "general", py::arg("planner") = "auto", py::arg("time_limit") = 300.0,
       py::arg("seed") = 1, py::arg("tour") = "auto", py::arg("bound") = false,
       py::arg("query_time") = std::nullopt, py::arg("query_iterations") = std::nullopt,
-      py::arg("drrt_mode") = "",
+      py::arg("drrt_mode") = "", py::arg("paper_tom") = false,
       "Plan `problem` (a Problem or a file path) with one task-level method (`duet solve`). time_limit in "
       "seconds (None: none). query_time: dRRT*'s wall time per motion query (None: 3 s). "
       "query_iterations: dRRT*'s iterations per motion query instead (None: none; with it the result does "
       "not "
       "depend on the machine's load). drrt_mode: \"paper\" or \"sweep\" (\"\": the default, paper). "
+      "paper_tom=True: TOM as in the paper (each matched pair keeps the matching's orientation). "
       "bound=True also "
       "certifies the plan (result.bound, result.gap). Ctrl-C stops the "
       "solve and raises KeyboardInterrupt (its .result the partial "
@@ -182,9 +184,10 @@ void bindSolve(py::module_& m) {
       "compare",
       [](py::handle problem_arg, std::optional<std::vector<std::string>> methods, const std::string& space,
          const std::string& planner, std::optional<double> time_limit, std::uint64_t seed,
-         const std::string& tour) {
+         const std::string& tour, bool paper_tom) {
         const core::Problem problem = toProblem(problem_arg);
         CompareRequest request;
+        request.paper_tom = paper_tom;
         if (methods) request.methods = *methods;
         request.space = toSpace(space);
         request.planner = planner;
@@ -198,7 +201,7 @@ void bindSolve(py::module_& m) {
       },
       py::arg("problem"), py::arg("methods") = py::none(), py::kw_only(), py::arg("space") = "general",
       py::arg("planner") = "auto", py::arg("time_limit") = 60.0, py::arg("seed") = 1,
-      py::arg("tour") = "auto",
+      py::arg("tour") = "auto", py::arg("paper_tom") = false,
       "Run several methods (names, optionally 'lazy-'; None: the default list) side by side (`duet "
       "compare`). "
       "time_limit is per method.");

@@ -127,18 +127,34 @@ void battery(int n, std::uint64_t seed, bool split) {
     CHECK(mi.result.tour_optimal);
     CHECK(relClose(mi.result.cost, opt));
 
+    const Outcome paper = run(p, "paper-tom", space, core::Evaluation::kEager);
+    REQUIRE(paper.result.status == SolveStatus::kSolved);
+    CHECK(paper.valid);
+    CHECK(paper.result.cost >= opt - 1e-9 * std::max(1.0, opt));
+    if (space == PlanSpace::kPaired && n % 2 == 0) {
+      CHECK(relClose(planTransferCost(p, paper.result.plan), bruteForceMatching(p)));
+    }
+    // TOM with the orientations chosen with the tour: the same pairs, the best order and
+    // orientations of them (by enumeration), never above the paper's TOM.
     const Outcome tom = run(p, "tom", space, core::Evaluation::kEager);
     REQUIRE(tom.result.status == SolveStatus::kSolved);
     CHECK(tom.valid);
     CHECK(tom.result.cost >= opt - 1e-9 * std::max(1.0, opt));
-    if (space == PlanSpace::kPaired && n % 2 == 0) {
-      CHECK(relClose(planTransferCost(p, tom.result.plan), bruteForceMatching(p)));
-    }
+    CHECK(tom.result.cost <= paper.result.cost + 1e-9 * std::max(1.0, paper.result.cost));
+    CHECK(relClose(tom.result.cost, test::bestOrientedTour(p, paper.result.plan.transfers)));
+    const auto pairs = [](const core::Plan& plan) {
+      std::vector<std::pair<int, int>> out;
+      for (const core::Transfer& t : plan.transfers)
+        out.emplace_back(std::min(t.object[0], t.object[1]), std::max(t.object[0], t.object[1]));
+      std::sort(out.begin(), out.end());
+      return out;
+    };
+    CHECK(pairs(tom.result.plan) == pairs(paper.result.plan));
     if (space == PlanSpace::kPaired && n % 2 == 0 && !split && n >= 2) {
       // Eq. 6 and Eq. 12's denominator.
       CHECK(static_cast<double>(ex.result.planner_queries) == eq6Queries(n));
       CHECK(static_cast<double>(mi.result.planner_queries) == eq6Queries(n));
-      CHECK(static_cast<double>(tom.result.planner_queries) ==
+      CHECK(static_cast<double>(paper.result.planner_queries) ==
             permutations(n, 2) + permutations(n / 2 + 1, 2));
       const Outcome lazy_tom = run(p, "tom", space, core::Evaluation::kLazy);
       CHECK(lazy_tom.result.planner_queries < tom.result.planner_queries);
@@ -198,8 +214,9 @@ TEST_CASE("query counts of Eqs. 6 and 12 for even n", "[core][rearrangement]") {
   for (int n : {2, 4, 6, 8}) {
     const core::Problem p = instance(n, 11, false);
     const Outcome ex = run(p, "exhaustive", PlanSpace::kPaired, core::Evaluation::kEager);
-    const Outcome tom = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kEager);
-    const Outcome lazy = run(p, "tom", PlanSpace::kPaired, core::Evaluation::kLazy);
+    // The paper's TOM (Eq. 12 counts its queries; the oriented tour asks more transits).
+    const Outcome tom = run(p, "paper-tom", PlanSpace::kPaired, core::Evaluation::kEager);
+    const Outcome lazy = run(p, "paper-tom", PlanSpace::kPaired, core::Evaluation::kLazy);
     const Outcome mi = run(p, "milp", PlanSpace::kPaired, core::Evaluation::kEager);
     const double np2 = permutations(n, 2);
     CHECK(static_cast<double>(ex.result.planner_queries) == np2 + np2 * permutations(n - 2, 2) + 2 * np2);

@@ -106,7 +106,8 @@ inline Outcome runMethod(const core::Problem& p, const std::string& method, core
                          double time_limit_s = 120.0) {
   core::StraightLineOracle own(p);
   core::MotionOracle& oracle = oracle_in ? *oracle_in : own;
-  auto m = core::makeMethod(method, 7);
+  // "paper-tom": TOM as in the paper (the matching's orientations), not a registry name.
+  auto m = method == "paper-tom" ? core::makeMethod("tom", 7, {}, false) : core::makeMethod(method, 7);
   REQUIRE(m);
   Outcome o;
   o.result = core::solveRearrangement(oracle, *m,
@@ -120,6 +121,37 @@ inline Outcome runMethod(const core::Problem& p, const std::string& method, core
     CHECK(relClose(o.result.cost, referenceCost(p, o.result.plan)));
   }
   return o;
+}
+
+/// The least Eq. 4 cost over every order of `transfers` and every orientation of each
+/// (its two objects swapped between the arms, or a lone object carried by the other arm)
+/// that the arms reach, by plain enumeration: the reference of TOM's oriented tour.
+inline double bestOrientedTour(const core::Problem& p, std::vector<core::Transfer> transfers) {
+  const auto possible = [&](const core::Transfer& t) {
+    for (int arm = 0; arm < 2; ++arm) {
+      const int o = t.object[static_cast<std::size_t>(arm)];
+      if (o != core::kIdle && !p.reaches(arm, o)) return false;
+    }
+    return true;
+  };
+  const std::size_t m = transfers.size();
+  double best = kInf;
+  std::vector<int> order(m);
+  for (std::size_t i = 0; i < m; ++i) order[i] = static_cast<int>(i);
+  do {
+    for (std::uint32_t flips = 0; flips < (1u << m); ++flips) {
+      core::Plan plan;
+      bool ok = true;
+      for (std::size_t k = 0; k < m && ok; ++k) {
+        core::Transfer t = transfers[static_cast<std::size_t>(order[k])];
+        if ((flips >> order[k]) & 1u) t = core::Transfer{{t.object[1], t.object[0]}};
+        ok = possible(t);
+        plan.transfers.push_back(t);
+      }
+      if (ok) best = std::min(best, referenceCost(p, plan));
+    }
+  } while (std::next_permutation(order.begin(), order.end()));
+  return best;
 }
 
 /// Whether the plan uses a motion that `oracle` fails.

@@ -61,6 +61,7 @@ TEST_CASE("facade solve on picker-6 equals the command's earlier output", "[duet
     duet::SolveRequest request;
     request.method = e.method;
     request.evaluation = e.evaluation;
+    request.paper_tom = true;  // the output above is the paper's TOM's
     const duet::SolveReport report = duet::solve(picker6(), request);
     const duet::core::SolveResult& r = report.result;
     REQUIRE(r.status == duet::core::SolveStatus::kSolved);
@@ -272,12 +273,14 @@ TEST_CASE("facade solve refuses bad requests", "[duet][solve]") {
 }
 
 TEST_CASE("facade progress: paced reports, one final report with the exact query count", "[duet][progress]") {
-  for (const char* method : {"tom", "exhaustive"}) {
-    INFO(method);
+  for (const auto& [method, paper_tom] :
+       {std::pair{"tom", true}, std::pair{"tom", false}, std::pair{"exhaustive", false}}) {
+    INFO(method << (paper_tom ? " (paper)" : ""));
     std::vector<duet::Progress> seen;
     duet::SolveRequest request;
     request.method = method;
     request.space = duet::core::PlanSpace::kPaired;
+    request.paper_tom = paper_tom;
     request.progress_interval_s = 0.0;  // every cost read that moved the query count
     request.progress = [&seen](const duet::Progress& p) { seen.push_back(p); };
     const duet::SolveReport report = duet::solve(picker6(), request);
@@ -289,11 +292,13 @@ TEST_CASE("facade progress: paced reports, one final report with the exact query
       CHECK(seen[k].queries >= seen[k - 1].queries);
       CHECK(seen[k].elapsed_s >= seen[k - 1].elapsed_s);
     }
-    // Eager, paired space, even n, full reach: Eq. 12's denominator (tom) and Eq. 6
+    // Eager, paired space, even n, full reach: Eq. 12's denominator (the paper's tom),
+    // the transits between both orientations of the n/2 pairs and home (tom), and Eq. 6
     // (exhaustive) count the queries exactly.
     const std::int64_t n = picker6().numObjects();
-    const std::int64_t formula = std::string(method) == "tom" ? n * (n - 1) + (n / 2 + 1) * (n / 2)
-                                                              : n * (n - 1) * (1 + (n - 2) * (n - 3) + 2);
+    const std::int64_t formula = std::string(method) == "tom"
+                                     ? n * (n - 1) + (paper_tom ? (n / 2 + 1) * (n / 2) : n * n)
+                                     : n * (n - 1) * (1 + (n - 2) * (n - 3) + 2);
     CHECK(seen.back().queries_expected == formula);
     CHECK(seen.back().queries == report.result.planner_queries);
     CHECK(report.result.planner_queries == formula);

@@ -106,6 +106,16 @@ class TomMethod : public RearrangementMethod {
   struct Options {
     TourSolver::Options tour;         ///< tour stage (start is set by TOM)
     int max_matching_retries = 1000;  ///< iterative TOM: temporary pair blocks at most
+    /// Choose each matched transfer's orientation together with the tour: the pair's
+    /// objects swapped between the arms (a lone object carried by the other arm) where
+    /// that transfer is possible, by an exact tour over both orientations of every
+    /// matched transfer (a generalised TSP; Noon-Bean transformation to an ATSP). The
+    /// plan is kept only when cheaper than the paper's (matching's orientations, then
+    /// the tour), so TOM's cost never rises. false: the paper's TOM.
+    bool choose_orientations = true;
+    /// ... only while the oriented tour has at most this many vertices (home + both
+    /// orientations of every matched transfer); above, the paper's orientations.
+    int orientation_max_nodes = 301;
   };
   TomMethod() : TomMethod(Options{}) {}
   explicit TomMethod(const Options& options) : options_(options) {}
@@ -184,9 +194,11 @@ class SingleArmMethod : public RearrangementMethod {
 /// The method named `name` ("tom", "milp", "exhaustive", "exhaustive-tree", "random",
 /// "random-redraw", "single"), or nullptr. "milp" is MilpMethod (rearrangement_milp.h).
 /// `seed` feeds the random split; `tour` configures the tour stage of TOM and of the
-/// single-arm baseline (its start node is set by the method).
+/// single-arm baseline (its start node is set by the method); `tom_orientations` is
+/// TomMethod::Options::choose_orientations.
 std::unique_ptr<RearrangementMethod> makeMethod(const std::string& name, std::uint64_t seed,
-                                                const TourSolver::Options& tour = {});
+                                                const TourSolver::Options& tour = {},
+                                                bool tom_orientations = true);
 
 // --------------------------------------------------------------------------------------
 // The driver.

@@ -69,6 +69,10 @@ struct SolveRequest {
   std::string planner = "auto";        ///< a registry planner: auto | fast | fast-only | drrt | straight
   PlannerSettings planner_settings{};  ///< roadmap size, dRRT* time per query, planner seed
   core::TourMethod tour = core::TourMethod::kAuto;  ///< tour stage of tom and single (tour_solver.h)
+  /// TOM as in the paper: every matched pair keeps the orientation the matching gave it.
+  /// false (default): TOM chooses the orientations with the tour and keeps that plan when
+  /// it is cheaper (core::TomMethod::Options::choose_orientations).
+  bool paper_tom = false;
   /// The caller's termination condition (deadline and cancel flag), combined with
   /// time_limit_s: the solve stops at the earlier. Default: never.
   Termination termination{};
@@ -115,11 +119,13 @@ MpsExport exportRearrangementMps(const core::Problem& problem, const std::string
 /// The distinct planner queries an eager run of `method` asks in the end, where the
 /// paper counts them exactly: the paired space with an even number n of objects, both
 /// arms reaching every object, and no failed motion:
-///   tom         Eq. 12's denominator  nP2 + (n/2 + 1)P2,
+///   tom         Eq. 12's denominator  nP2 + (n/2 + 1)P2 (the paper's TOM, `paper_tom`),
+///               nP2 + n^2 (the orientations chosen with the tour: every transit
+///               between the 2 orientations of the n/2 pairs and home),
 ///   exhaustive  Eq. 6                 nP2 + nP2 (n-2)P2 + 2 nP2,
 /// with kP2 = k (k - 1). -1 in every other case.
 std::int64_t expectedQueries(const core::Problem& problem, std::string_view method,
-                             core::Evaluation evaluation, core::PlanSpace space);
+                             core::Evaluation evaluation, core::PlanSpace space, bool paper_tom = false);
 
 struct CompareRequest {
   /// Method names of the registry, each optionally prefixed "lazy-" (lazy evaluation).
@@ -132,6 +138,7 @@ struct CompareRequest {
   std::string planner = "auto";
   PlannerSettings planner_settings{};  ///< roadmap size, dRRT* time per query, planner seed
   core::TourMethod tour = core::TourMethod::kAuto;
+  bool paper_tom = false;       ///< SolveRequest::paper_tom for every method
   Termination termination{};    ///< for the whole comparison (each method also has time_limit_s)
   ProgressCallback progress{};  ///< per method (Progress::method_index)
   double progress_interval_s = 0.2;
