@@ -1,6 +1,7 @@
 #include "duet/core/rearrangement.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -61,41 +62,51 @@ double planCostUnder(MotionCosts& costs, const Plan& plan) {
   return total;
 }
 
+// The other orientation of `t`: its two objects swapped between the arms (a lone object
+// carried by the other arm).
+Transfer flipped(const Transfer& t) { return Transfer{{t.object[1], t.object[0]}}; }
+
+bool cheaper(double a, double b) { return a < b - 1e-9 * std::max(1.0, std::abs(b)); }
+
 // TOM's tour with every matched transfer in either orientation where the other one is
-// possible (a pair's two objects swapped between the arms, a lone object carried by the
-// other arm): a generalised TSP whose clusters are {t, flip(t)} (and {home}), solved as
-// an ATSP by the Noon-Bean transformation. Node i of cluster C gets the zero arc to the
-// other node of C; an arc u -> w of the generalised problem (clusters of u and w apart;
-// cost transit(u, w) + transfer(w)) becomes partner(u) -> w at that cost plus M. Every
-// cluster is then entered once, at the orientation taken, and left from its partner.
-// With M = cost(fixed) + 1 every tour that breaks a cluster costs at least (K + 1) M
-// (K clusters), more than the K M + cost(fixed) of the fixed tour, so an optimal ATSP tour
-// keeps the clusters whole, and its cost less K M is the best tour over the orientations
-// (never above `fixed`'s). Returns the candidate when it is cheaper than `fixed`.
+// possible. Up to `exact_max_nodes` tour vertices, exactly: a generalised TSP whose
+// clusters are {t, flipped(t)} (and {home}), solved as an ATSP by the Noon-Bean
+// transformation. Node i of cluster C gets the zero arc to the other node of C; an arc
+// u -> w of the generalised problem (clusters of u and w apart; cost transit(u, w) +
+// transfer(w)) becomes partner(u) -> w at that cost plus M. Every cluster is then entered
+// once, at the orientation taken, and left from its partner. With M = cost(fixed) + 1
+// every tour that breaks a cluster costs at least (K + 1) M (K clusters), more than the
+// K M + cost(fixed) of the fixed tour, so an optimal ATSP tour keeps the clusters whole
+// and its cost less K M is the best tour over the orientations. Above exact_max_nodes
+// nothing (the transformed ATSP's assignment bound is weak, since each cluster's two zero
+// arcs form a 2-cycle, and its branch-and-cut grows slow: 0.2 s at 61 vertices, 1.3 s at
+// 81, 11 s at 201; a descent over orientations for the tour's order, then the order for
+// them, measured, found nothing on generated instances above 61). Returns the candidate
+// when it is cheaper than `fixed`.
 std::optional<Candidate> orientedTour(MotionCosts& costs, const std::vector<Transfer>& matched,
                                       const Candidate& fixed, const TourSolver::Options& tour_options,
-                                      int max_nodes) {
+                                      int exact_max_nodes) {
   std::vector<Transfer> node{kHome};
   std::vector<int> cluster{0};
   std::vector<int> partner{0};
   bool any = false;
   for (std::size_t i = 0; i < matched.size(); ++i) {
     const Transfer& t = matched[i];
-    const Transfer flip{{t.object[1], t.object[0]}};
     const int a = static_cast<int>(node.size());
     node.push_back(t);
     cluster.push_back(static_cast<int>(i) + 1);
     partner.push_back(a);
-    if (std::isfinite(costs.transfer(flip))) {
-      node.push_back(flip);
+    if (std::isfinite(costs.transfer(flipped(t)))) {
+      node.push_back(flipped(t));
       cluster.push_back(static_cast<int>(i) + 1);
       partner[static_cast<std::size_t>(a)] = a + 1;
       partner.push_back(a);
       any = true;
     }
   }
+  if (!any || !std::isfinite(fixed.cost)) return std::nullopt;
   const int n = static_cast<int>(node.size());
-  if (!any || n > max_nodes || !std::isfinite(fixed.cost)) return std::nullopt;
+  if (n > exact_max_nodes) return std::nullopt;
   std::vector<std::pair<Transfer, Transfer>> moves;
   for (int u = 0; u < n; ++u)
     for (int w = 0; w < n; ++w)
@@ -131,7 +142,7 @@ std::optional<Candidate> orientedTour(MotionCosts& costs, const std::vector<Tran
   }
   if (plan.transfers.size() != matched.size()) return std::nullopt;
   const double cost = planCostUnder(costs, plan);
-  if (!(cost < fixed.cost - 1e-9 * std::max(1.0, fixed.cost))) return std::nullopt;
+  if (!cheaper(cost, fixed.cost)) return std::nullopt;
   Candidate cand = solvedCandidate(std::move(plan), cost, tour.status == TourStatus::kOptimal);
   cand.tour_method = tour.method;
   return cand;
@@ -222,8 +233,8 @@ Candidate TomMethod::proposeTom(MotionCosts& costs, PlanSpace space, const duet:
           solvedCandidate(std::move(plan), match.cost + tour.length, tour.status == TourStatus::kOptimal);
       cand.tour_method = tour.method;
       if (options_.choose_orientations) {
-        if (auto oriented =
-                orientedTour(costs, match.transfers, cand, tour_options, options_.orientation_max_nodes))
+        if (auto oriented = orientedTour(costs, match.transfers, cand, tour_options,
+                                         options_.orientation_exact_max_nodes))
           return std::move(*oriented);
       }
       return cand;

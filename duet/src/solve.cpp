@@ -89,7 +89,7 @@ std::int64_t expectedQueries(const core::Problem& problem, std::string_view meth
   if (method == "tom") {
     // The oriented tour (core::TomMethod) asks every transit between the two
     // orientations of different pairs and home: 4 (n/2)^2 = n^2, the fixed ones among them.
-    const bool oriented = !paper_tom && n + 1 <= core::TomMethod::Options{}.orientation_max_nodes;
+    const bool oriented = !paper_tom && n + 1 <= core::TomMethod::Options{}.orientation_exact_max_nodes;
     return perm2(n) + (oriented ? n * n : perm2(n / 2 + 1));
   }
   if (method == "exhaustive") return perm2(n) + perm2(n) * perm2(n - 2) + 2 * perm2(n);

@@ -108,14 +108,14 @@ class TomMethod : public RearrangementMethod {
     int max_matching_retries = 1000;  ///< iterative TOM: temporary pair blocks at most
     /// Choose each matched transfer's orientation together with the tour: the pair's
     /// objects swapped between the arms (a lone object carried by the other arm) where
-    /// that transfer is possible, by an exact tour over both orientations of every
-    /// matched transfer (a generalised TSP; Noon-Bean transformation to an ATSP). The
-    /// plan is kept only when cheaper than the paper's (matching's orientations, then
-    /// the tour), so TOM's cost never rises. false: the paper's TOM.
+    /// that transfer is possible. Exactly (a generalised TSP over both orientations of
+    /// every matched transfer, by the Noon-Bean transformation to an ATSP) while that
+    /// tour has at most orientation_exact_max_nodes vertices (home + 2 per transfer:
+    /// up to 30 matched transfers); above, the paper's. The plan is kept only when cheaper than the
+    /// paper's (the matching's orientations, then the tour), so TOM's cost never rises.
+    /// false: the paper's TOM.
     bool choose_orientations = true;
-    /// ... only while the oriented tour has at most this many vertices (home + both
-    /// orientations of every matched transfer); above, the paper's orientations.
-    int orientation_max_nodes = 301;
+    int orientation_exact_max_nodes = 61;
   };
   TomMethod() : TomMethod(Options{}) {}
   explicit TomMethod(const Options& options) : options_(options) {}

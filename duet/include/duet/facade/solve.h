@@ -120,8 +120,8 @@ MpsExport exportRearrangementMps(const core::Problem& problem, const std::string
 /// paper counts them exactly: the paired space with an even number n of objects, both
 /// arms reaching every object, and no failed motion:
 ///   tom         Eq. 12's denominator  nP2 + (n/2 + 1)P2 (the paper's TOM, `paper_tom`),
-///               nP2 + n^2 (the orientations chosen with the tour: every transit
-///               between the 2 orientations of the n/2 pairs and home),
+///               nP2 + n^2 (the orientations chosen with the tour, up to n = 60:
+///               every transit between the 2 orientations of the n/2 pairs and home),
 ///   exhaustive  Eq. 6                 nP2 + nP2 (n-2)P2 + 2 nP2,
 /// with kP2 = k (k - 1). -1 in every other case.
 std::int64_t expectedQueries(const core::Problem& problem, std::string_view method,
