@@ -10,25 +10,10 @@ Fig. 5: mean and 10 / 90 % quantiles of the ratio per n. Fig. 9: mean smoothing 
 (% of the synchronous duration, and seconds) and mean smoothing time.
 """
 import csv
-import math
 import sys
 from collections import defaultdict
 
-
-def num(s):
-    try:
-        v = float(s)
-        return v if math.isfinite(v) else None
-    except (TypeError, ValueError):
-        return None
-
-
-def q(v, p):
-    s = sorted(v)
-    pos = p * (len(s) - 1)
-    lo = int(pos)
-    hi = min(lo + 1, len(s) - 1)
-    return s[lo] + (s[hi] - s[lo]) * (pos - lo)
+from bench_stats import num, quantile as q
 
 
 def main():

@@ -17,7 +17,6 @@ Needs matplotlib (Debian python3-matplotlib).
 """
 import argparse
 import csv
-import math
 import os
 import sys
 from collections import defaultdict
@@ -26,6 +25,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from bench_stats import num, quantile  # noqa: E402
 
 METHOD_ORDER = ["exhaustive", "exhaustive-tree", "milp", "tom", "random", "random-redraw", "single"]
 STYLE = {
@@ -43,26 +44,8 @@ DOMAIN_TITLE = {"picker": "picker", "kuka": "Kuka", "kuka-reachability": "Kuka r
                 "unit-square": "unit square"}
 
 
-def num(s):
-    try:
-        v = float(s)
-        return v if math.isfinite(v) else None
-    except (TypeError, ValueError):
-        return None
-
-
 def mean(v):
     return sum(v) / len(v) if v else None
-
-
-def quantile(v, q):
-    s = sorted(v)
-    if not s:
-        return None
-    pos = q * (len(s) - 1)
-    lo = int(math.floor(pos))
-    hi = min(lo + 1, len(s) - 1)
-    return s[lo] + (s[hi] - s[lo]) * (pos - lo)
 
 
 def methods_of(rows):
