@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <sstream>
 #include <string>
@@ -139,16 +140,25 @@ std::size_t FreeSpace::graphEdgeCount() const {
   return twice / 2;
 }
 
-DiscPath FreeSpace::shortestPath(const Point2& start, const Point2& goal) const {
+namespace {
+
+// Why no path can join `start` and `goal` whatever lies between them (an endpoint in
+// collision), or nullopt; throws GeometryError for a non-finite endpoint. Shared by
+// shortestPath and shortestPathAvoiding.
+std::optional<PathStatus> endpointStatus(const FreeSpace& space, const Point2& start, const Point2& goal) {
   checkFinite(start, "start");
   checkFinite(goal, "goal");
+  if (!space.isFree(start)) return PathStatus::kStartInCollision;
+  if (!space.isFree(goal)) return PathStatus::kGoalInCollision;
+  return std::nullopt;
+}
+
+}  // namespace
+
+DiscPath FreeSpace::shortestPath(const Point2& start, const Point2& goal) const {
   DiscPath out;
-  if (!isFree(start)) {
-    out.status = PathStatus::kStartInCollision;
-    return out;
-  }
-  if (!isFree(goal)) {
-    out.status = PathStatus::kGoalInCollision;
+  if (const auto bad = endpointStatus(*this, start, goal)) {
+    out.status = *bad;
     return out;
   }
   if (start == goal) {
@@ -220,15 +230,9 @@ DiscPath FreeSpace::shortestPath(const Point2& start, const Point2& goal) const 
 
 DiscPath FreeSpace::shortestPathAvoiding(const Point2& start, const Point2& goal,
                                          const std::vector<Point2>& centres, double keep_out) const {
-  checkFinite(start, "start");
-  checkFinite(goal, "goal");
   DiscPath out;
-  if (!isFree(start)) {
-    out.status = PathStatus::kStartInCollision;
-    return out;
-  }
-  if (!isFree(goal)) {
-    out.status = PathStatus::kGoalInCollision;
+  if (const auto bad = endpointStatus(*this, start, goal)) {
+    out.status = *bad;
     return out;
   }
   const auto clearOf = [&](const Point2& p) {
