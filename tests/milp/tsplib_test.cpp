@@ -190,6 +190,11 @@ TEST_CASE("TSPLIB: errors name file, line and token", "[milp][tsp][tsplib]") {
   CHECK(
       parseError("NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n1\n") ==
       "mem.tsp:5: EDGE_WEIGHT_SECTION needs a supported EDGE_WEIGHT_FORMAT before it, got '(none)'");
+  // A second DIMENSION after the sections it sized (found by fuzz_tsplib: the distance
+  // loop read past the coordinates).
+  CHECK(
+      parseError("NAME: t\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 "
+                 "1\nDIMENSION: 42\n") == "mem.tsp:8: DIMENSION given twice, again as '42'");
   CHECK_THROWS_AS(readTsplib("/nonexistent/x.tsp"), ParseError);
 
   auto tourError = [](const std::string& text) -> std::string {

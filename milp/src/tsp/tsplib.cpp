@@ -247,6 +247,8 @@ TsplibProblem parseTsplib(std::istream& in, const std::string& source_name) {
     } else if (key == "COMMENT") {
       p.comment += p.comment.empty() ? value : "\n" + value;
     } else if (key == "DIMENSION") {
+      // Once only: the sections read so far were sized by the first one.
+      if (p.dimension > 0) lex.fail(ln, "DIMENSION given twice, again as", value);
       p.dimension = parseDimension(lex, ln, value);
     } else if (key == "EDGE_WEIGHT_TYPE") {
       p.edge_weight_type = upper(value);
@@ -402,6 +404,8 @@ Tour parseTsplibTour(std::istream& in, const std::string& source_name, int expec
     if (key == "TYPE") {
       if (upper(value) != "TOUR") lex.fail(ln, "TYPE of a tour file must be TOUR, got", value);
     } else if (key == "DIMENSION") {
+      if (dimension > 0 && dimension != expected_dimension)
+        lex.fail(ln, "DIMENSION given twice, again as", value);
       const int d = parseDimension(lex, ln, value);
       if (expected_dimension > 0 && d != expected_dimension)
         lex.fail(ln, "DIMENSION differs from the problem's " + std::to_string(expected_dimension) + ":",
