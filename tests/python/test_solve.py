@@ -89,6 +89,19 @@ def test_solve_accepts_a_path_and_the_options(examples):
     assert rnd[0] == rnd[1]
 
 
+def test_paper_tom_equals_the_command_and_is_never_cheaper(examples, cli):
+    # picker-24: the orientations chosen with the tour give a cheaper plan than the paper's.
+    p = duet.read_problem(examples / "picker-24.json")
+    paper = duet.solve(p, "tom", paper_tom=True)
+    expected = cli("solve", examples / "picker-24.json", "--paper-tom", "--json")
+    assert paper.cost == pytest.approx(expected["cost"], rel=1e-12)
+    assert paper.queries == expected["planner_queries"]
+    oriented = duet.solve(p, "tom")
+    assert oriented.cost < paper.cost
+    rows = duet.compare(p, methods=["tom"], paper_tom=True).rows
+    assert rows[0].cost == pytest.approx(paper.cost, rel=1e-12)
+
+
 def test_solve_takes_the_drrt_budget_and_mode(examples, cli):
     # An iteration budget and the mode reach dRRT* (drrt-only: every motion by dRRT*):
     # both modes certify the roadmap optimum, so they agree, and the command agrees.
