@@ -114,7 +114,8 @@ std::optional<Candidate> orientedTour(MotionCosts& costs, const std::vector<Tran
         moves.emplace_back(node[static_cast<std::size_t>(u)], node[static_cast<std::size_t>(w)]);
   costs.prefetch({}, moves);
   const double big = fixed.cost + 1.0;
-  milp::tsp::CostMatrix c(n);
+  milp::tsp::CostMatrix c(n, milp::tsp::kForbidden);  // unusable arcs stay forbidden
+  for (int u = 0; u < n; ++u) c(u, u) = 0.0;
   for (int u = 0; u < n; ++u) {
     const auto uu = static_cast<std::size_t>(u);
     if (partner[uu] != u) c(u, partner[uu]) = 0.0;

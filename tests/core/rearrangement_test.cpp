@@ -256,6 +256,40 @@ TEST_CASE("the paired space with unbalanced reach has no plan", "[core][rearrang
 
 using test::usesFailedMotion;
 
+TEST_CASE("TOM's oriented tour with 20% of the motions failing (eager)", "[core][rearrangement]") {
+  // The oriented tour must never pass through a failed motion, and it is the best order
+  // and orientation of the paper TOM's pairs among the plans that avoid every failure.
+  int compared = 0;
+  for (int n = 2; n <= 7; ++n) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (bool split : {false, true}) {
+        const core::Problem p = instance(n, seed, split);
+        for (PlanSpace space : {PlanSpace::kPaired, PlanSpace::kGeneral}) {
+          if (core::spaceInfeasibility(p, space)) continue;
+          INFO("n = " << n << ", seed " << seed << ", split " << split << ", " << duet::toString(space));
+          const test::FailingOracle::Options fail{.random_fraction = 0.2,
+                                                  .seed = seed * 17 + static_cast<std::uint64_t>(n)};
+          test::FailingOracle paper_oracle(p, fail);
+          const Outcome paper = run(p, "paper-tom", space, core::Evaluation::kEager, &paper_oracle);
+          if (paper.result.status != SolveStatus::kSolved) continue;
+          test::FailingOracle oracle(p, fail);
+          const Outcome tom = run(p, "tom", space, core::Evaluation::kEager, &oracle);
+          REQUIRE(tom.result.status == SolveStatus::kSolved);
+          CHECK(tom.valid);
+          CHECK(!usesFailedMotion(oracle, tom.result.plan));
+          CHECK(tom.result.cost <= paper.result.cost + 1e-9 * std::max(1.0, paper.result.cost));
+          CHECK(relClose(tom.result.cost,
+                         test::bestOrientedTour(p, paper.result.plan.transfers, [&](const core::Plan& plan) {
+                           return !usesFailedMotion(oracle, plan);
+                         })));
+          ++compared;
+        }
+      }
+    }
+  }
+  CHECK(compared >= 20);
+}
+
 TEST_CASE("lazy evaluation with 20% of the motions failing", "[core][rearrangement][lazy]") {
   int solved = 0, total = 0;
   for (int n = 2; n <= 7; ++n) {

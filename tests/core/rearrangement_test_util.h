@@ -126,7 +126,9 @@ inline Outcome runMethod(const core::Problem& p, const std::string& method, core
 /// The least Eq. 4 cost over every order of `transfers` and every orientation of each
 /// (its two objects swapped between the arms, or a lone object carried by the other arm)
 /// that the arms reach, by plain enumeration: the reference of TOM's oriented tour.
-inline double bestOrientedTour(const core::Problem& p, std::vector<core::Transfer> transfers) {
+/// `usable` (when set) rejects plans, e.g. those that use a failed motion.
+inline double bestOrientedTour(const core::Problem& p, std::vector<core::Transfer> transfers,
+                               const std::function<bool(const core::Plan&)>& usable = {}) {
   const auto possible = [&](const core::Transfer& t) {
     for (int arm = 0; arm < 2; ++arm) {
       const int o = t.object[static_cast<std::size_t>(arm)];
@@ -148,7 +150,7 @@ inline double bestOrientedTour(const core::Problem& p, std::vector<core::Transfe
         ok = possible(t);
         plan.transfers.push_back(t);
       }
-      if (ok) best = std::min(best, referenceCost(p, plan));
+      if (ok && (!usable || usable(plan))) best = std::min(best, referenceCost(p, plan));
     }
   } while (std::next_permutation(order.begin(), order.end()));
   return best;
