@@ -28,8 +28,8 @@ def python_handles_sigint_again():
 
 def test_ctrl_c_stops_a_long_solve():
     problem = duet.generate_picker(objects=12, seed=3)  # the eager MILP takes far longer than 1 s here
+    start = time.monotonic()  # before the timer starts: the signal comes >= 0.5 s after it
     sigint_after(0.5)
-    start = time.monotonic()
     with pytest.raises(KeyboardInterrupt) as err:
         duet.solve(problem, method="milp", time_limit=120)
     elapsed = time.monotonic() - start
@@ -43,8 +43,8 @@ def test_ctrl_c_stops_a_long_milp(data_dir):
     path = data_dir / "miplib" / "markshare1.mps"  # hard for every solver (hours)
     if not path.exists():
         pytest.skip(f"{path} absent")
-    sigint_after(0.5)
     start = time.monotonic()
+    sigint_after(0.5)
     with pytest.raises(KeyboardInterrupt) as err:
         duet.milp(path)
     assert time.monotonic() - start < 10
