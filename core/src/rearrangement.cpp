@@ -1,7 +1,6 @@
 #include "duet/core/rearrangement.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <bit>
 #include <chrono>
