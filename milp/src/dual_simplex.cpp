@@ -20,7 +20,13 @@ using Clock = std::chrono::steady_clock;
 
 // Fixed numerical constants of the simplex (the tolerances a caller may change
 // are in DualSimplex::Options). All act on the scaled problem.
-constexpr double kAuxFreeBound = 1000.0;       // dual phase 1 box [-1000, 1000] of a free variable
+constexpr double kAuxFreeBound = 1000.0;  // dual phase 1 box [-1000, 1000] of a free variable
+// Artificial bounds of a cold start: a nonbasic variable whose reduced cost
+// points to an infinite bound gets a bound this far from its finite one (or
+// [-kArtificialBound, kArtificialBound] when free), which makes the start dual
+// feasible by a flip. Measured on Netlib (2026-12-18): 1e5 to 1e10 give about
+// the same iteration counts; the smaller end keeps the primal values moderate.
+constexpr double kArtificialBound = 1e6;
 constexpr double kMinWeight = 1e-6;            // floor of the dual steepest-edge weights
 constexpr double kDevexReferenceWeight = 1.0;  // floor of the leaving row's Devex weight
 constexpr double kFactorResidualTol = 1e-9;    // relative residual a kept factorisation must meet
@@ -96,6 +102,7 @@ struct DualSimplex::Impl {
   std::vector<int> head;         // variable basic at each position
   std::vector<VarStatus> state;  // per variable
   std::vector<double> x, d, dse;
+  std::vector<double> pdevex;  // primal Devex weights, per variable (reference framework: primalLoop's start)
   bool have_basis = false;
   detail::BasisFactor lu;
   // lu (with its etas) factorises the basis in `head` of the current scaled
@@ -944,15 +951,19 @@ struct DualSimplex::Impl {
   // flip of the entering variable or a basis change with the dual update
   // through the pivot row.
 
-  // Pricing: the variable with the largest dual infeasibility above
-  // dual_feasibility_tol (in the model's units while `strict`); -1 if none.
+  // Pricing (Devex, Forrest-Goldfarb's approximation of primal steepest edge):
+  // among the variables with a dual infeasibility above dual_feasibility_tol (in
+  // the model's units while `strict`), the one with the largest
+  // infeasibility^2 / weight; -1 if none.
   [[nodiscard]] int primalPricing() const {
     int q = -1;
-    double best = opt.dual_feasibility_tol;
+    double best = 0.0;
     for (int j = 0; j < n + m; ++j) {
-      const double inf = strict ? dualInfeasibility(j) * dmul[j] : dualInfeasibility(j);
-      if (inf > best) {
-        best = inf;
+      const double inf = dualInfeasibility(j);
+      if ((strict ? inf * dmul[j] : inf) <= opt.dual_feasibility_tol) continue;
+      const double score = inf * inf / pdevex[j];
+      if (score > best) {
+        best = score;
         q = j;
       }
     }
@@ -1023,6 +1034,15 @@ struct DualSimplex::Impl {
       if (state[j] != VarStatus::kBasic) d[j] -= theta_d * row_alpha[j];
     d[q] = 0.0;
     d[pv] = -theta_d;
+    // Devex: w_j = max(w_j, (alpha_rj / alpha_rq)^2 w_q) along the pivot row,
+    // and the leaving variable max(w_q / alpha_rq^2, 1).
+    const double wq = pdevex[q];
+    for (int j : row_nz) {
+      if (state[j] == VarStatus::kBasic || j == q) continue;
+      const double ratio = row_alpha[j] / alpha[r];
+      pdevex[j] = std::max(pdevex[j], ratio * ratio * wq);
+    }
+    pdevex[pv] = std::max(wq / (alpha[r] * alpha[r]), kDevexReferenceWeight);
     head[r] = q;
     state[q] = VarStatus::kBasic;
     state[pv] = to_lower ? VarStatus::kAtLower : VarStatus::kAtUpper;
@@ -1037,6 +1057,7 @@ struct DualSimplex::Impl {
   // Phase 2 from a primal feasible basis (working bounds, working costs).
   Outcome primalLoop() {
     std::vector<double> alpha(static_cast<std::size_t>(m)), rho(static_cast<std::size_t>(m));
+    pdevex.assign(static_cast<std::size_t>(n + m), kDevexReferenceWeight);
     int retries = 0;
     while (true) {
       Outcome lim;
@@ -1092,6 +1113,42 @@ struct DualSimplex::Impl {
     for (int j = 0; j < n + m; ++j) fixNonbasicStatus(j);
   }
 
+  // Artificial bounds (the artificial bounding method of the dual simplex
+  // literature; Koberstein's 2005 thesis on the dual simplex compares it with
+  // the other phase 1 methods): every nonbasic variable whose reduced cost has
+  // the wrong sign and that is not boxed gets a bound kArtificialBound from its
+  // finite one (+-kArtificialBound when free) on the side d points to, and sits
+  // there. The working bounds lo / up hold them; lo0 / up0 keep the true ones.
+  // Returns how many were set.
+  int setArtificialBounds() {
+    int count = 0;
+    for (int j = 0; j < n + m; ++j) {
+      if (state[j] == VarStatus::kBasic || boxed(j) || dualInfeasibility(j) <= opt.dual_feasibility_tol)
+        continue;
+      ++count;
+      if (finite(lo[j])) {
+        up[j] = lo[j] + kArtificialBound;
+        state[j] = VarStatus::kAtUpper;
+      } else if (finite(up[j])) {
+        lo[j] = up[j] - kArtificialBound;
+        state[j] = VarStatus::kAtLower;
+      } else {
+        lo[j] = -kArtificialBound;
+        up[j] = kArtificialBound;
+        state[j] = d[j] >= 0.0 ? VarStatus::kAtLower : VarStatus::kAtUpper;
+      }
+    }
+    return count;
+  }
+  // Is a nonbasic variable at a bound that is not a true one?
+  [[nodiscard]] bool atArtificialBound() const {
+    for (int j = 0; j < n + m; ++j) {
+      if (state[j] == VarStatus::kAtLower && lo[j] != lo0[j]) return true;
+      if (state[j] == VarStatus::kAtUpper && up[j] != up0[j]) return true;
+    }
+    return false;
+  }
+
   // Sets the boxed nonbasic variables to the bound matching the sign of d.
   void flipToDualFeasible() {
     for (int j = 0; j < n + m; ++j)
@@ -1129,6 +1186,16 @@ struct DualSimplex::Impl {
     flipToDualFeasible();
     computePrimal();
     dual_feasible = maxDualInfeasibility() <= opt.dual_feasibility_tol;
+    if (!dual_feasible && out == Outcome::kOptimal) {
+      // The auxiliary problem ended optimal, yet some reduced costs keep a wrong
+      // sign (on Netlib's cycle: 15 of them, all below 7e-7, after round-off).
+      // Their costs are shifted to make d_j = 0, and phase 2 goes on; the shifts
+      // are removed after it, and the primal simplex repairs what they changed.
+      // This is valid for any size of shift: if the LP is in fact unbounded,
+      // that primal simplex finds the ray.
+      restoreDualFeasibility();
+      dual_feasible = true;
+    }
     phase = "dual2";
     return Outcome::kOptimal;
   }
@@ -1167,17 +1234,41 @@ struct DualSimplex::Impl {
       if (out != Outcome::kOptimal) return out;
       return Outcome::kOptimal;
     }
-    flipToDualFeasible();
-    computePrimal();
-    if (maxDualInfeasibility() > opt.dual_feasibility_tol) {
-      bool dual_feasible = false;
-      Outcome out = dualPhase1(dual_feasible);
-      if (out != Outcome::kOptimal) return out;
-      if (!dual_feasible) return feasibilityThenPrimal();
+    // A start that is not dual feasible first gets artificial bounds (once);
+    // if one of them binds at the end, or the bounded problem is infeasible,
+    // the true bounds return and the same basis starts again, with dual phase 1.
+    bool artificial_tried = false;
+    Outcome out = Outcome::kOptimal;
+    while (true) {
+      flipToDualFeasible();
+      computePrimal();
+      bool artificial = false;
+      if (!artificial_tried && maxDualInfeasibility() > opt.dual_feasibility_tol) {
+        artificial_tried = true;
+        artificial = setArtificialBounds() > 0;
+        computePrimal();
+      }
+      if (maxDualInfeasibility() > opt.dual_feasibility_tol) {
+        bool dual_feasible = false;
+        out = dualPhase1(dual_feasible);
+        if (out != Outcome::kOptimal) return out;
+        if (!dual_feasible) return feasibilityThenPrimal();
+      }
+      phase = "dual2";
+      if (opt.perturbation) perturbCosts();
+      out = dualLoop();
+      if (!artificial) break;
+      const bool binding = atArtificialBound();
+      useTrueBounds();
+      if ((binding && out == Outcome::kOptimal) || out == Outcome::kInfeasible) {
+        wcost = cost;
+        computePrimal();
+        computeDual();
+        continue;
+      }
+      computePrimal();
+      break;
     }
-    phase = "dual2";
-    if (opt.perturbation) perturbCosts();
-    Outcome out = dualLoop();
     if (out != Outcome::kOptimal) return out;
     // remove perturbation and shifts; finish with the primal simplex
     wcost = cost;
