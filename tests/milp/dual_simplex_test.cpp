@@ -204,6 +204,72 @@ TEST_CASE("DualSimplex: infeasible and unbounded hand-made LPs", "[milp][simplex
   }
 }
 
+TEST_CASE("DualSimplex: solutions beyond the artificial bounds of a cold start", "[milp][simplex]") {
+  // A cold start whose reduced costs point to infinite bounds gets artificial
+  // bounds 1e6 away (dual_simplex.cpp, kArtificialBound). Here the answers lie
+  // beyond them: the solver must notice and start again on the true bounds.
+  const int r01[] = {0, 1};
+  SECTION("the optimum is 3e6: the artificial bound binds") {
+    // min -y  s.t.  y - x <= 0,  x >= 2e6 (row),  0 <= x <= 3e6,  y >= 0
+    LpModel lp;
+    lp.a.rows = 2;
+    lp.row_lower = {-kInf, 2e6};
+    lp.row_upper = {0, kInf};
+    const double vx[] = {-1, 1};
+    lp.addColumn(0, 0, 3e6, r01, vx);
+    const int r0[] = {0};
+    const double vy[] = {1};
+    lp.addColumn(-1, 0, kInf, r0, vy);
+    DualSimplex s;
+    s.load(lp);
+    auto r = s.solve();
+    REQUIRE(r.status == LpStatus::kOptimal);
+    CHECK(r.objective == Approx(-3e6));
+    auto c = checkOptimal(lp, r);
+    INFO(c.why);
+    CHECK(c.ok);
+  }
+  SECTION("feasible only beyond the artificial bound") {
+    // min -y  s.t.  y >= 2e6 (row),  y - x <= 0 (row),  0 <= x <= 3e6,  y >= 0:
+    // with y <= 1e6 the LP would be infeasible
+    LpModel lp;
+    lp.a.rows = 2;
+    lp.row_lower = {2e6, -kInf};
+    lp.row_upper = {kInf, 0};
+    const int r1[] = {1};
+    const double vx[] = {-1};
+    lp.addColumn(0, 0, 3e6, r1, vx);
+    const double vy[] = {1, 1};
+    lp.addColumn(-1, 0, kInf, r01, vy);
+    DualSimplex s;
+    s.load(lp);
+    auto r = s.solve();
+    REQUIRE(r.status == LpStatus::kOptimal);
+    CHECK(r.objective == Approx(-3e6));
+    auto c = checkOptimal(lp, r);
+    INFO(c.why);
+    CHECK(c.ok);
+  }
+  SECTION("unbounded along free columns") {
+    // min -x + y  s.t.  x - y <= 1,  x and y free
+    LpModel lp;
+    lp.a.rows = 1;
+    lp.row_lower = {-kInf};
+    lp.row_upper = {1};
+    const int r0[] = {0};
+    const double one[] = {1.0}, m1[] = {-1.0};
+    lp.addColumn(-1, -kInf, kInf, r0, one);
+    lp.addColumn(0.5, -kInf, kInf, r0, m1);
+    DualSimplex s;
+    s.load(lp);
+    auto r = s.solve();
+    REQUIRE(r.status == LpStatus::kUnbounded);
+    auto c = checkUnbounded(lp, r);
+    INFO(c.why);
+    CHECK(c.ok);
+  }
+}
+
 TEST_CASE("DualSimplex: random LP battery verified by certificates", "[milp][simplex][random]") {
   std::mt19937_64 rng(20261214);
   Tally tally;
