@@ -44,8 +44,13 @@ constexpr double kCancelledEntry = 1e-300;
 // m / kRowWiseDensityDivisor entries of rho are nonzero, else column by column.
 constexpr int kRowWiseDensityDivisor = 3;
 // Cost perturbation: xi_j = (base + kPerturbRelative |c_j|) (1 + U[0,1)) with
-// base = kPerturbBase * clamp(max_j |c_j|, 1, kPerturbCostCap).
+// base = kPerturbBase * clamp(max_j |c_j|, 1, kPerturbCostCap), or
+// kPerturbBaseCold instead of kPerturbBase in a solve from a cold start. The
+// larger cold value was chosen on Netlib's iteration counts (1e-5 against 5e-7:
+// sum over the 88 LPs of log(iterations) -2.5) and checked on the held-out
+// root LPs of MIPLIB 3 (-0.5); warm starts in branch-and-cut keep the small one.
 constexpr double kPerturbBase = 5e-7;
+constexpr double kPerturbBaseCold = 1e-5;
 constexpr double kPerturbCostCap = 1e3;
 constexpr double kPerturbRelative = 1e-7;
 constexpr int kScalingPasses = 6;         // geometric-mean scaling passes before equilibration
@@ -103,6 +108,7 @@ struct DualSimplex::Impl {
   std::vector<VarStatus> state;  // per variable
   std::vector<double> x, d, dse;
   std::vector<double> pdevex;  // primal Devex weights, per variable (reference framework: primalLoop's start)
+  bool cold_start = true;      // the current solve() started from no usable basis (run(warm = false))
   bool have_basis = false;
   detail::BasisFactor lu;
   // lu (with its etas) factorises the basis in `head` of the current scaled
@@ -573,7 +579,8 @@ struct DualSimplex::Impl {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     double cmax = 0.0;
     for (int j = 0; j < n; ++j) cmax = std::max(cmax, std::abs(cost[j]));
-    const double base = kPerturbBase * std::max(1.0, std::min(cmax, kPerturbCostCap));
+    const double base =
+        (cold_start ? kPerturbBaseCold : kPerturbBase) * std::max(1.0, std::min(cmax, kPerturbCostCap));
     for (int j = 0; j < n; ++j) {
       if (lo[j] == up[j]) continue;
       const double xi = (base + kPerturbRelative * std::abs(cost[j])) * (1.0 + u(rng));
@@ -1202,6 +1209,7 @@ struct DualSimplex::Impl {
 
   // Full solve on the current basis. Fills farkas / ray on infeasible / unbounded.
   Outcome run(bool warm) {
+    cold_start = !warm;
     wcost = cost;
     lo = lo0;
     up = up0;
