@@ -29,6 +29,8 @@ enum class StepKind : std::uint8_t {
   kForcingRow,
   kSlackCol,
   kDoubleton,
+  kDualFixedCol,   // postsolved like kEmptyCol
+  kFreeSingleton,  // implied free column singleton of an equation
 };
 
 struct Step {
@@ -38,7 +40,7 @@ struct Step {
   int col2 = -1;     // doubleton: eliminated column k
   double a = 0.0;    // coefficient of col in row
   double b = 0.0;    // doubleton: coefficient of col2
-  double rhs = 0.0;  // doubleton: equation right-hand side
+  double rhs = 0.0;  // doubleton, free singleton: equation right-hand side
   double value = 0.0;
   double cost = 0.0;            // stage cost of col
   double cost2 = 0.0;           // stage cost of col2
@@ -47,7 +49,7 @@ struct Step {
   double lk = 0.0, uk = 0.0;    // doubleton: bounds of col2
   double rlo = 0.0, rup = 0.0;  // row bounds before the step
   int side = 0;                 // forcing row: +1 activity at lower bound, -1 at upper
-  Entries snap{};               // entries of col (stage), or of row for slack_col
+  Entries snap{};               // entries of col (stage), or of row for slack_col and free singleton
   Entries snap2{};              // doubleton: entries of col2
   std::vector<int> cols{};      // forcing row: its columns
   std::vector<double> coefs{}, values{}, costs{}, lows{}, ups{};
@@ -143,6 +145,8 @@ struct Presolve::Impl {
   bool rowPass(int i, PresolveStatus& status);
   bool colPass(int j, PresolveStatus& status);
   bool doubleton(int i, PresolveStatus& status);
+  bool dualFix(int j, PresolveStatus& status);
+  bool freeSingleton(int j);
   void buildReduced();
   LpSolution postsolve(const LpSolution& s) const;
 };
@@ -369,7 +373,96 @@ bool Presolve::Impl::colPass(int j, PresolveStatus& status) {
     ++stats.slack_cols;
     return true;
   }
+  if (opt.dual_fixing && dualFix(j, status)) return true;
+  if (status != PresolveStatus::kReduced) return false;
+  if (col_len[j] == 1 && opt.free_column_singletons) return freeSingleton(j);
   return false;
+}
+
+// Dual fixing: if raising x_j never helps any row (every row where a_ij > 0
+// has no lower bound, every row where a_ij < 0 no upper bound) and c_j >= 0,
+// some optimum has x_j at its lower bound; the mirror case fixes it at its
+// upper bound. Its reduced cost then has the right sign whatever the duals of
+// those rows: y_i <= 0 on a row with only an upper bound, >= 0 with only a
+// lower one, so d_j = c_j - sum a_ij y_i >= c_j. A preferred bound that is
+// infinite stops presolve, as for an empty column.
+bool Presolve::Impl::dualFix(int j, PresolveStatus& status) {
+  bool up_helps = false, down_helps = false;  // raising / lowering x_j can help a row
+  for (auto [i, a] : cols[j]) {
+    if (a == 0.0 || !row_alive[i]) continue;
+    const bool has_lo = isFinite(rlo[i]), has_up = isFinite(rup[i]);
+    if ((a > 0 && has_lo) || (a < 0 && has_up)) up_helps = true;
+    if ((a > 0 && has_up) || (a < 0 && has_lo)) down_helps = true;
+    if (up_helps && down_helps) return false;
+  }
+  const double c = cost[j];
+  double x;
+  if (!up_helps && c >= 0.0 && !(c == 0.0 && !isFinite(clo[j]))) {
+    if (!isFinite(clo[j])) {
+      status = PresolveStatus::kUnboundedOrInfeasible;
+      return false;
+    }
+    x = clo[j];
+  } else if (!down_helps && c <= 0.0 && !(c == 0.0 && !isFinite(cup[j]))) {
+    if (!isFinite(cup[j])) {
+      status = PresolveStatus::kUnboundedOrInfeasible;
+      return false;
+    }
+    x = cup[j];
+  } else {
+    return false;
+  }
+  Step s{.kind = StepKind::kDualFixedCol, .col = j, .value = x, .cost = c};
+  s.bl = clo[j];
+  s.bu = cup[j];
+  steps.push_back(std::move(s));
+  killColAt(j, x);
+  ++stats.dual_fixed_cols;
+  return true;
+}
+
+// Implied free column singleton: x_j appears only in the equation
+// a x_j + sum_k a_k x_k = b, and the bounds of the other x_k imply
+// l_j <= (b - sum_k a_k x_k) / a <= u_j. Then the bounds of x_j never bind, and
+// x_j = (b - sum_k a_k x_k) / a is substituted: the row and x_j go, the cost
+// of every x_k of the row becomes c_k - c_j a_k / a, the offset gains
+// c_j b / a. Postsolve: x_j from the equation, basic; y_i = c_j / a makes
+// d_j = 0, and the reduced costs of the other columns are those of the
+// reduced model.
+bool Presolve::Impl::freeSingleton(int j) {
+  const Entries ce = liveCol(j);
+  const auto [i, a] = ce.front();
+  if (rlo[i] != rup[i] || !isFinite(rlo[i])) return false;
+  const double b = rlo[i];
+  const Entries others = liveRow(i, j);
+  double minO = 0.0, maxO = 0.0;  // activity bounds of sum_k a_k x_k
+  for (auto [k, v] : others) {
+    const double lo = v > 0 ? clo[k] : cup[k];
+    const double up = v > 0 ? cup[k] : clo[k];
+    minO += isFinite(lo) ? v * lo : -kInf;
+    maxO += isFinite(up) ? v * up : kInf;
+  }
+  // The range of x_j = (b - O) / a over the box of the others.
+  double ilo = a > 0 ? (b - maxO) / a : (b - minO) / a;
+  double iup = a > 0 ? (b - minO) / a : (b - maxO) / a;
+  if (std::isnan(ilo)) ilo = -kInf;
+  if (std::isnan(iup)) iup = kInf;
+  if (isFinite(clo[j]) && !(ilo >= clo[j] + tol(clo[j]))) return false;
+  if (isFinite(cup[j]) && !(iup <= cup[j] - tol(cup[j]))) return false;
+  Step s{.kind = StepKind::kFreeSingleton, .row = i, .col = j, .a = a, .rhs = b, .cost = cost[j]};
+  s.bl = clo[j];
+  s.bu = cup[j];
+  s.snap = others;
+  const double c = cost[j];
+  if (c != 0.0) {
+    for (auto [k, v] : others) cost[k] -= c * v / a;
+    offset += c * b / a;
+  }
+  killRow(i);
+  killColPlain(j);
+  steps.push_back(std::move(s));
+  ++stats.free_col_singletons;
+  return true;
 }
 
 bool Presolve::Impl::doubleton(int i, PresolveStatus& status) {
@@ -524,7 +617,8 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
         y[st.row] = 0.0;
         rs[st.row] = VarStatus::kBasic;
         break;
-      case StepKind::kEmptyCol: {
+      case StepKind::kEmptyCol:
+      case StepKind::kDualFixedCol: {
         x[st.col] = st.value;
         if (st.bl == st.bu)
           cs[st.col] = VarStatus::kFixed;
@@ -630,6 +724,16 @@ LpSolution Presolve::Impl::postsolve(const LpSolution& s) const {
             rs[i] = rowStatus(st.rlo, st.rup, target == st.rlo);
           }
         }
+        break;
+      }
+      case StepKind::kFreeSingleton: {
+        const int i = st.row, j = st.col;
+        double r = 0.0;
+        for (auto [k, v] : st.snap) r += v * x[k];
+        x[j] = (st.rhs - r) / st.a;
+        cs[j] = VarStatus::kBasic;
+        y[i] = st.cost / st.a;
+        rs[i] = VarStatus::kFixed;
         break;
       }
       case StepKind::kDoubleton: {

@@ -221,6 +221,8 @@ TEST_CASE("Presolve: random structured LPs, postsolve certified on the original 
       total.fixed_cols += s.fixed_cols;
       total.empty_cols += s.empty_cols;
       total.redundant_rows += s.redundant_rows;
+      total.dual_fixed_cols += s.dual_fixed_cols;
+      total.free_col_singletons += s.free_col_singletons;
     }
     const auto c = checkPresolve(lp, "random LP " + std::to_string(t));
     optimal += c.optimal_reference;
@@ -236,6 +238,9 @@ TEST_CASE("Presolve: random structured LPs, postsolve certified on the original 
   CHECK(total.fixed_cols > 0);
   CHECK(total.empty_cols > 0);
   CHECK(total.redundant_rows > 0);
+  INFO("dual fixed " << total.dual_fixed_cols << ", free column singletons " << total.free_col_singletons);
+  CHECK(total.dual_fixed_cols > 0);
+  CHECK(total.free_col_singletons > 0);
   // The postsolved basis is optimal for the original: the cleanup solve
   // should (almost always) need no iteration.
   CHECK(clean >= optimal * 9 / 10);

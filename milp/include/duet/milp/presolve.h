@@ -22,6 +22,15 @@
 //   slack column     a zero-cost column singleton in row i is a slack of the
 //                    row: drop it and widen the row bounds by [min a x_j, max a x_j];
 //                    postsolve places x_j so that the row activity is restored.
+//   dual fixing      raising x_j helps no row (a_ij > 0 only in rows without a
+//                    lower bound, a_ij < 0 only in rows without an upper
+//                    bound) and c_j >= 0: x_j at its lower bound (mirror: upper).
+//                    Postsolve: as an empty column; d_j >= c_j for any duals.
+//   free column      x_j only in the equation a x_j + sum a_k x_k = b, and the
+//   singleton        others' bounds keep (b - sum a_k x_k) / a within x_j's
+//                    bounds: substitute x_j, drop the row; the costs c_k
+//                    become c_k - c_j a_k / a. Postsolve: x_j from the row,
+//                    basic, y_i = c_j / a.
 //   doubleton        a x_j + b x_k = r with |b| >= |a|: substitute
 //   equation         x_k = (r - a x_j) / b into the objective and the other rows
 //                    of x_k, and turn the bounds of x_k into bounds on x_j.
@@ -71,7 +80,9 @@ struct PresolveOptions {
   bool singleton_rows = true;
   bool slack_columns = true;
   bool doubleton_equations = true;
-  double min_doubleton_ratio = 1e-3;  ///< skip a doubleton when |a| / |b| is smaller
+  double min_doubleton_ratio = 1e-3;   ///< skip a doubleton when |a| / |b| is smaller
+  bool dual_fixing = true;             ///< columns that no row wants moved go to their cheaper bound
+  bool free_column_singletons = true;  ///< implied free column singletons of equations are substituted
 };
 
 struct PresolveStats {
@@ -81,6 +92,7 @@ struct PresolveStats {
   std::int64_t nonzeros_after = 0;
   int empty_rows = 0, free_rows = 0, redundant_rows = 0, forcing_rows = 0, singleton_rows = 0;
   int empty_cols = 0, fixed_cols = 0, slack_cols = 0, doubletons = 0;
+  int dual_fixed_cols = 0, free_col_singletons = 0;
   int passes = 0;
 };
 
