@@ -71,6 +71,22 @@ class BasisFactor {
   std::vector<double> eta_value_;
   void applyEtas(std::vector<double>& rhs) const;
   mutable std::vector<double> pack_;
+
+  // Hypersparse solves over the factors of the last factorisation, extracted
+  // from KLU (klu_extract): in the permuted space M = L U + F with L and U
+  // block diagonal (the blocks of the block triangular form) and F the entries
+  // above the diagonal blocks; M(k, l) = B(P[k], Q[l]) / Rs[P[k]]. A solve
+  // whose right-hand side has few nonzeros visits only the blocks it reaches
+  // through F (symbolic pass), in block order; a dense one goes to KLU.
+  bool extractFactors();
+  [[nodiscard]] bool sparseSolve(std::vector<double>& rhs, bool transpose) const;
+  bool have_sparse_ = false;
+  std::vector<int> lp_, li_, up_, ui_, fp_, fi_, ftp_, ftj_;
+  std::vector<double> lx_, ux_, fx_, ftx_, rs_;
+  std::vector<int> p_, q_, pinv_, qinv_, r_, block_of_;
+  mutable std::vector<double> work_;   // permuted space, zero between solves
+  mutable std::vector<char> reached_;  // per block, zero between solves
+  mutable std::vector<int> blocks_, inputs_;
 };
 
 }  // namespace duet::milp::detail
