@@ -13,6 +13,7 @@ constexpr double kEtaDrop = 1e-14;        // eta entries below this are dropped
 // A solve goes the hypersparse way while its right-hand side, and the rows of
 // the blocks it reaches, stay below m / kSparseDivisor.
 constexpr int kSparseDivisor = 10;
+constexpr int kSkipAfterDense = 4;
 constexpr int kMaxFtranMany = 8;  // right-hand sides of one ftranMany call
 }  // namespace
 
@@ -105,6 +106,27 @@ bool BasisFactor::extractFactors() {
                    ux_.data(), fp_.data(), fi_.data(), fx_.data(), p_.data(), q_.data(), rs_.data(),
                    r_.data(), &common_))
     return false;
+  // The diagonal of U apart, and L and U without their diagonals.
+  udiag_.assign(static_cast<std::size_t>(m), 1.0);
+  auto strip = [&](std::vector<int>& pp, std::vector<int>& ii, std::vector<double>& xx, bool keep_diag) {
+    int at = 0;
+    for (int j = 0; j < m; ++j) {
+      const int begin = pp[j], end = pp[j + 1];
+      pp[j] = at;
+      for (int q = begin; q < end; ++q) {
+        if (ii[q] == j) {
+          if (keep_diag) udiag_[j] = xx[q];
+          continue;
+        }
+        ii[at] = ii[q];
+        xx[at] = xx[q];
+        ++at;
+      }
+    }
+    pp[m] = at;
+  };
+  strip(lp_, li_, lx_, false);
+  strip(up_, ui_, ux_, true);
   pinv_.resize(static_cast<std::size_t>(m));
   qinv_.resize(static_cast<std::size_t>(m));
   for (int k = 0; k < m; ++k) {
@@ -135,6 +157,21 @@ bool BasisFactor::extractFactors() {
 // Solves B x = rhs (transpose: B^T x = rhs) in place when rhs is sparse enough;
 // false (rhs untouched) otherwise.
 bool BasisFactor::sparseSolve(std::vector<double>& rhs, bool transpose) const {
+  // After a dense solve of this kind the next kSkipAfterDense go straight to KLU.
+  int& skip = skip_[transpose ? 1 : 0];
+  if (skip > 0) {
+    --skip;
+    return false;
+  }
+  if (!sparseSolveNow(rhs, transpose)) {
+    skip = kSkipAfterDense;
+    return false;
+  }
+  ++sparse_solves_;
+  return true;
+}
+
+bool BasisFactor::sparseSolveNow(std::vector<double>& rhs, bool transpose) const {
   const int m = m_;
   const int limit = m / kSparseDivisor;
   inputs_.clear();
@@ -180,23 +217,17 @@ bool BasisFactor::sparseSolve(std::vector<double>& rhs, bool transpose) const {
     for (int b : blocks_) {
       const int k1 = r_[b], k2 = r_[b + 1];
       if (k2 - k1 == 1) {
-        work_[k1] /= ux_[up_[k1 + 1] - 1];
+        work_[k1] /= udiag_[k1];
       } else {
         // U_b^T y = v (forward), then L_b^T w = y (backward), by dot products.
         for (int j = k1; j < k2; ++j) {
-          double v = work_[j], diag = 1.0;
-          for (int q = up_[j]; q < up_[j + 1]; ++q) {
-            if (ui_[q] == j)
-              diag = ux_[q];
-            else
-              v -= ux_[q] * work_[ui_[q]];
-          }
-          work_[j] = v / diag;
+          double v = work_[j];
+          for (int q = up_[j]; q < up_[j + 1]; ++q) v -= ux_[q] * work_[ui_[q]];
+          work_[j] = v / udiag_[j];
         }
         for (int j = k2 - 1; j >= k1; --j) {
           double v = work_[j];
-          for (int q = lp_[j]; q < lp_[j + 1]; ++q)
-            if (li_[q] != j) v -= lx_[q] * work_[li_[q]];
+          for (int q = lp_[j]; q < lp_[j + 1]; ++q) v -= lx_[q] * work_[li_[q]];
           work_[j] = v;
         }
       }
@@ -222,24 +253,19 @@ bool BasisFactor::sparseSolve(std::vector<double>& rhs, bool transpose) const {
     for (int b : blocks_) {
       const int k1 = r_[b], k2 = r_[b + 1];
       if (k2 - k1 == 1) {
-        work_[k1] /= ux_[up_[k1 + 1] - 1];
+        work_[k1] /= udiag_[k1];
       } else {
         // L_b y = c (forward), then U_b z = y (backward), by columns.
         for (int j = k1; j < k2; ++j) {
           const double yj = work_[j];
           if (yj == 0.0) continue;
-          for (int q = lp_[j]; q < lp_[j + 1]; ++q)
-            if (li_[q] != j) work_[li_[q]] -= lx_[q] * yj;
+          for (int q = lp_[j]; q < lp_[j + 1]; ++q) work_[li_[q]] -= lx_[q] * yj;
         }
         for (int j = k2 - 1; j >= k1; --j) {
-          double diag = 1.0;
-          for (int q = up_[j]; q < up_[j + 1]; ++q)
-            if (ui_[q] == j) diag = ux_[q];
-          const double zj = work_[j] / diag;
+          const double zj = work_[j] / udiag_[j];
           work_[j] = zj;
           if (zj == 0.0) continue;
-          for (int q = up_[j]; q < up_[j + 1]; ++q)
-            if (ui_[q] != j) work_[ui_[q]] -= ux_[q] * zj;
+          for (int q = up_[j]; q < up_[j + 1]; ++q) work_[ui_[q]] -= ux_[q] * zj;
         }
       }
       for (int k = k1; k < k2; ++k) {

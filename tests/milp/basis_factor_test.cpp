@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -169,6 +170,77 @@ TEST_CASE("BasisFactor: FTRAN/BTRAN after many eta updates satisfy B z = b and a
   }
   INFO("updates " << updates_total);
   CHECK(checked > 1000);
+}
+
+TEST_CASE("BasisFactor: hypersparse FTRAN/BTRAN of sparse right-hand sides satisfy B z = b", "[milp][lu]") {
+  // Bases of a few hundred rows that are mostly logicals (many 1 x 1 blocks of
+  // the block triangular form) with some structurals (larger blocks), and right-
+  // hand sides of 1 to 4 nonzeros: these take the hypersparse path (counted),
+  // and dense ones in between send the next few to KLU. Every result is
+  // certified on the explicit basis, with and without etas.
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::int64_t sparse_before = 0;
+  int checked = 0;
+  for (int inst = 0; inst < 12; ++inst) {
+    const int m = 150 + static_cast<int>(u(rng) * 250);
+    const int n = m;
+    Csc a = randomMatrix(rng, m, n, 3.0 / m);
+    // rows of very different sizes, so that KLU's row scaling is not 1
+    std::vector<double> row_factor(static_cast<std::size_t>(m));
+    for (double& f : row_factor) f = std::pow(10.0, -1.0 + 2.0 * u(rng));
+    for (std::size_t k = 0; k < a.index.size(); ++k) a.value[k] *= row_factor[a.index[k]];
+    ColumnSource cols{m, n, &a.start, &a.index, &a.value};
+    std::vector<int> basis(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) basis[i] = n + i;
+    // about a third of the positions take a structural column (kept only if nonsingular)
+    for (int p = 0; p < m; ++p)
+      if (u(rng) < 0.35) basis[p] = p;
+    // dependent columns give way to the logicals of the rows they leave uncovered
+    BasisFactor lu;
+    int structurals = 0;
+    for (int attempt = 0; attempt < 50; ++attempt) {
+      const auto bad = lu.factorize(cols, basis);
+      if (bad.empty()) break;
+      for (const auto& b : bad) basis[b.position] = n + b.row;
+    }
+    REQUIRE(lu.valid());
+    for (int v : basis) structurals += v < n;
+    INFO("instance " << inst << " structurals in the basis " << structurals);
+    REQUIRE(structurals > m / 5);
+    sparse_before = lu.numSparseSolves();
+    for (int t = 0; t < 200; ++t) {
+      std::vector<double> b(static_cast<std::size_t>(m), 0.0);
+      const bool dense = t % 17 == 0;
+      const int nz = dense ? m : 1 + static_cast<int>(u(rng) * 4);
+      for (int k = 0; k < nz; ++k)
+        b[static_cast<int>(u(rng) * m) % m] = dense ? -5.0 + 10.0 * u(rng) : 1.0 + k;
+      std::vector<double> z = b, y = b;
+      lu.ftran(z);
+      lu.btran(y);
+      INFO("instance " << inst << " m " << m << " solve " << t << " etas " << lu.numUpdates());
+      CHECK(ftranResidual(a, basis, z, b) < 1e-9);
+      CHECK(btranResidual(a, basis, y, b) < 1e-9);
+      ++checked;
+      // every 20 solves a basis change (an eta) at a position with a usable pivot
+      if (t % 20 == 19) {
+        const int q = static_cast<int>(u(rng) * n) % n;
+        if (std::find(basis.begin(), basis.end(), q) != basis.end()) continue;
+        std::vector<double> alpha(static_cast<std::size_t>(m), 0.0);
+        addColumn(a, q, 1.0, alpha);
+        lu.ftran(alpha);
+        int r = -1;
+        for (int p = 0; p < m; ++p)
+          if (std::abs(alpha[p]) >= 0.1 && (r < 0 || std::abs(alpha[p]) > std::abs(alpha[r]))) r = p;
+        if (r < 0) continue;
+        lu.update(r, alpha);
+        basis[r] = q;
+      }
+    }
+    INFO("instance " << inst << " sparse solves " << lu.numSparseSolves() - sparse_before);
+    CHECK(lu.numSparseSolves() - sparse_before > 100);
+  }
+  CHECK(checked == 12 * 200);
 }
 
 TEST_CASE("BasisFactor: a dependent column is reported with an uncovered row", "[milp][lu]") {

@@ -10,6 +10,7 @@
 // O(sum of eta lengths) per solve.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <klu.h>
@@ -53,6 +54,8 @@ class BasisFactor {
   void update(int r, const std::vector<double>& alpha);
   [[nodiscard]] int numUpdates() const { return static_cast<int>(eta_row_.size()); }
   [[nodiscard]] bool valid() const { return numeric_ != nullptr; }
+  /// Solves done the hypersparse way since construction (for tests and probes).
+  [[nodiscard]] std::int64_t numSparseSolves() const { return sparse_solves_; }
   void invalidate();
 
  private:
@@ -80,9 +83,12 @@ class BasisFactor {
   // through F (symbolic pass), in block order; a dense one goes to KLU.
   bool extractFactors();
   [[nodiscard]] bool sparseSolve(std::vector<double>& rhs, bool transpose) const;
+  [[nodiscard]] bool sparseSolveNow(std::vector<double>& rhs, bool transpose) const;
+  mutable std::int64_t sparse_solves_ = 0;
+  mutable int skip_[2] = {0, 0};  // FTRAN, BTRAN: solves left to send to KLU after a dense one
   bool have_sparse_ = false;
   std::vector<int> lp_, li_, up_, ui_, fp_, fi_, ftp_, ftj_;
-  std::vector<double> lx_, ux_, fx_, ftx_, rs_;
+  std::vector<double> lx_, ux_, fx_, ftx_, rs_, udiag_;
   std::vector<int> p_, q_, pinv_, qinv_, r_, block_of_;
   mutable std::vector<double> work_;   // permuted space, zero between solves
   mutable std::vector<char> reached_;  // per block, zero between solves
