@@ -14,6 +14,9 @@ constexpr double kEtaDrop = 1e-14;        // eta entries below this are dropped
 // the blocks it reaches, stay below m / kSparseDivisor.
 constexpr int kSparseDivisor = 10;
 constexpr int kSkipAfterDense = 4;
+// Below this many rows KLU's dense-vector solve is as fast (measured on bell3a's
+// 123-row node LPs: the hypersparse path cost 8 % more there).
+constexpr int kMinSparseRows = 300;
 constexpr int kMaxFtranMany = 8;  // right-hand sides of one ftranMany call
 }  // namespace
 
@@ -82,7 +85,7 @@ std::vector<BasisFactor::Singular> BasisFactor::factorize(const ColumnSource& co
     freeFactors();
     return bad;
   }
-  have_sparse_ = extractFactors();
+  have_sparse_ = m_ >= kMinSparseRows && extractFactors();
   return bad;
 }
 

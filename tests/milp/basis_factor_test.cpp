@@ -183,7 +183,7 @@ TEST_CASE("BasisFactor: hypersparse FTRAN/BTRAN of sparse right-hand sides satis
   std::int64_t sparse_before = 0;
   int checked = 0;
   for (int inst = 0; inst < 12; ++inst) {
-    const int m = 150 + static_cast<int>(u(rng) * 250);
+    const int m = 350 + static_cast<int>(u(rng) * 300);  // the hypersparse path starts at 300 rows
     const int n = m;
     Csc a = randomMatrix(rng, m, n, 3.0 / m);
     // rows of very different sizes, so that KLU's row scaling is not 1
