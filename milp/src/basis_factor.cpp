@@ -174,6 +174,17 @@ bool BasisFactor::sparseSolve(std::vector<double>& rhs, bool transpose) const {
   return true;
 }
 
+// work[idx[q]] -= val[q] * work[k] for the entries q of F (by columns: FTRAN) or of
+// F by rows (BTRAN) at the indices k of one solved block [k1, k2).
+void BasisFactor::scatterOffDiagonal(int k1, int k2, const std::vector<int>& ptr, const std::vector<int>& idx,
+                                     const std::vector<double>& val) const {
+  for (int k = k1; k < k2; ++k) {
+    const double wk = work_[k];
+    if (wk == 0.0) continue;
+    for (int q = ptr[k]; q < ptr[k + 1]; ++q) work_[idx[q]] -= val[q] * wk;
+  }
+}
+
 bool BasisFactor::sparseSolveNow(std::vector<double>& rhs, bool transpose) const {
   const int m = m_;
   const int limit = m / kSparseDivisor;
@@ -234,11 +245,7 @@ bool BasisFactor::sparseSolveNow(std::vector<double>& rhs, bool transpose) const
           work_[j] = v;
         }
       }
-      for (int k = k1; k < k2; ++k) {
-        const double wk = work_[k];
-        if (wk == 0.0) continue;
-        for (int q = ftp_[k]; q < ftp_[k + 1]; ++q) work_[ftj_[q]] -= ftx_[q] * wk;
-      }
+      scatterOffDiagonal(k1, k2, ftp_, ftj_, ftx_);
     }
     for (int b : blocks_) {
       reached_[b] = 0;
@@ -271,11 +278,7 @@ bool BasisFactor::sparseSolveNow(std::vector<double>& rhs, bool transpose) const
           for (int q = up_[j]; q < up_[j + 1]; ++q) work_[ui_[q]] -= ux_[q] * zj;
         }
       }
-      for (int k = k1; k < k2; ++k) {
-        const double zk = work_[k];
-        if (zk == 0.0) continue;
-        for (int q = fp_[k]; q < fp_[k + 1]; ++q) work_[fi_[q]] -= fx_[q] * zk;
-      }
+      scatterOffDiagonal(k1, k2, fp_, fi_, fx_);
     }
     for (int b : blocks_) {
       reached_[b] = 0;

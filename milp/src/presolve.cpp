@@ -121,6 +121,16 @@ struct Presolve::Impl {
     ++stats.cols_removed;
   }
 
+  // Records a step that removes column j at x (empty or dual fixed column:
+  // postsolved by putting x_j back at x, at the bound it is on).
+  void fixColumn(StepKind kind, int j, double x) {
+    Step s{.kind = kind, .col = j, .value = x, .cost = cost[j]};
+    s.bl = clo[j];
+    s.bu = cup[j];
+    steps.push_back(std::move(s));
+    killColAt(j, x);
+  }
+
   // Adds delta to the entry (i, j), creating it if needed.
   void addToEntry(int i, int j, double delta) {
     for (auto& [jj, v] : rows[i]) {
@@ -339,11 +349,7 @@ bool Presolve::Impl::colPass(int j, PresolveStatus& status) {
     } else {
       x = isFinite(clo[j]) ? clo[j] : isFinite(cup[j]) ? cup[j] : 0.0;
     }
-    Step s{.kind = StepKind::kEmptyCol, .col = j, .value = x, .cost = c};
-    s.bl = clo[j];
-    s.bu = cup[j];
-    steps.push_back(std::move(s));
-    killColAt(j, x);
+    fixColumn(StepKind::kEmptyCol, j, x);
     ++stats.empty_cols;
     return true;
   }
@@ -412,11 +418,7 @@ bool Presolve::Impl::dualFix(int j, PresolveStatus& status) {
   } else {
     return false;
   }
-  Step s{.kind = StepKind::kDualFixedCol, .col = j, .value = x, .cost = c};
-  s.bl = clo[j];
-  s.bu = cup[j];
-  steps.push_back(std::move(s));
-  killColAt(j, x);
+  fixColumn(StepKind::kDualFixedCol, j, x);
   ++stats.dual_fixed_cols;
   return true;
 }

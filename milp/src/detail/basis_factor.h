@@ -84,6 +84,8 @@ class BasisFactor {
   bool extractFactors();
   [[nodiscard]] bool sparseSolve(std::vector<double>& rhs, bool transpose) const;
   [[nodiscard]] bool sparseSolveNow(std::vector<double>& rhs, bool transpose) const;
+  void scatterOffDiagonal(int k1, int k2, const std::vector<int>& ptr, const std::vector<int>& idx,
+                          const std::vector<double>& val) const;
   mutable std::int64_t sparse_solves_ = 0;
   mutable int skip_[2] = {0, 0};  // FTRAN, BTRAN: solves left to send to KLU after a dense one
   bool have_sparse_ = false;
