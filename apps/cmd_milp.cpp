@@ -34,6 +34,7 @@ struct MilpCommandOptions {
   bool no_cuts = false;
   bool no_presolve = false;
   bool no_rens = false;
+  bool no_probing = false;
   int rins_frequency = milp::MipSolver::Options{}.rins_frequency;
   int diving_frequency = milp::MipSolver::Options{}.diving_frequency;
   bool lp_keep_etas = false;
@@ -61,6 +62,7 @@ int runMilp(const MilpCommandOptions& o) {
   }
   opt.presolve = !o.no_presolve;
   opt.rens = !o.no_rens;
+  opt.probing = !o.no_probing;
   opt.rins_frequency = o.rins_frequency;
   opt.diving_frequency = o.diving_frequency;
   opt.lp.keep_factor_updates = o.lp_keep_etas;
@@ -123,6 +125,8 @@ void addMilpCommand(CLI::App& app, Commands& commands) {
   sub->add_flag("--no-cuts", opts->no_cuts, "No Gomory or cover cuts");
   sub->add_flag("--no-presolve", opts->no_presolve, "Skip the MIP presolve");
   sub->add_flag("--no-rens", opts->no_rens, "No RENS sub-MIP at the root");
+  sub->add_flag("--no-probing", opts->no_probing,
+                "No probing on the binaries (fixings, implied bound cuts) at the root");
   sub->add_option("--rins-frequency", opts->rins_frequency,
                   fmt::format("RINS sub-MIP every N nodes, -1: never (default {})", opts->rins_frequency));
   sub->add_option(

@@ -13,6 +13,7 @@ add_library(duet_milp
   src/mip/lp_relaxation.cpp
   src/mip/node_queue.cpp
   src/mip/primal_heuristics.cpp
+  src/mip/probing.cpp
   src/basis_factor.cpp
   src/dual_simplex.cpp
   src/presolve.cpp

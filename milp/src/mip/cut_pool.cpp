@@ -6,9 +6,12 @@
 #include <memory>
 #include <utility>
 
+#include <fmt/format.h>
+
 namespace duet::milp::mip {
 
-void CutPool::init(std::vector<double> implied_lb, std::vector<double> implied_ub) {
+void CutPool::init(std::vector<double> implied_lb, std::vector<double> implied_ub,
+                   std::vector<ImpliedBound> probed) {
   implied_lb_ = std::move(implied_lb);
   implied_ub_ = std::move(implied_ub);
   model_rows_.clear();
@@ -16,6 +19,20 @@ void CutPool::init(std::vector<double> implied_lb, std::vector<double> implied_u
   model_lower_ = ctx_.work.row_lower;
   model_upper_ = ctx_.work.row_upper;
   detectVariableBounds(model_rows_, model_lower_, model_upper_, ctx_.glb, ctx_.gub, ctx_.is_int, vlb_, vub_);
+  probed_ = std::move(probed);
+  addImpliedVariableBounds(probed_, ctx_.is_int, vlb_, vub_);
+}
+
+void CutPool::impliedBoundCuts(const std::vector<double>& x, std::vector<Cut>& out) const {
+  const double tol = ctx_.opt.min_cut_violation;
+  const CutSafety safety{kCutTinyCoefficient, ctx_.opt.max_cut_dynamism};
+  for (const ImpliedBound& ib : probed_) {
+    const double y = x[ib.bin], v = x[ib.col];
+    const double lim = ib.b0 + (ib.b1 - ib.b0) * y;
+    if (ib.upper ? v <= lim + tol : v >= lim - tol) continue;
+    Cut c = impliedBoundCut(ib);
+    if (makeCutSafe(c, ctx_.glb, ctx_.gub, safety)) out.push_back(std::move(c));
+  }
 }
 
 CutPool::RoundResult CutPool::round(const LpResult& r, Node& node, int round) {
@@ -23,27 +40,57 @@ CutPool::RoundResult CutPool::round(const LpResult& r, Node& node, int round) {
   const bool root = node.depth == 0;
   const std::vector<double>& x = r.solution.x;
   RoundResult out;
-  std::vector<Cut> cand;
+  std::vector<Cut> cand, implied;
+  std::size_t n_gmi = 0;  // candidates [0, n_gmi) GMI, then cover / c-MIR
   if (root) {
     // tableau access needs the factorised basis of r: before any row changes
     if (opt.gomory_cuts && lp_.rows().size() == r.solution.basis.row_status.size()) gomoryCuts(r, cand);
+    n_gmi = cand.size();
     if (opt.knapsack_cover_cuts || opt.mir_cuts) coverAndMirCuts(x, cand);
+    impliedBoundCuts(x, implied);
+  } else if (tree_implied_added_ < kMaxTreeImpliedBoundCuts) {
+    // tree nodes: violated implied bound cuts join the LP as global cuts
+    impliedBoundCuts(x, implied);
+    const int room = std::min(kMaxImpliedBoundCutsPerNode, kMaxTreeImpliedBoundCuts - tree_implied_added_);
+    for (std::size_t k : select(implied, x, false, room)) {
+      ConstraintRow row;
+      row.cols = implied[k].cols;
+      row.values = implied[k].vals;
+      row.lower = implied[k].rhs;
+      lp_.addGlobalRow(row, RowKind::kCut);
+      ++out.added;
+      ++tree_implied_added_;
+      ++ctx_.stats.cuts_added;
+    }
   }
   out.added += separateHandlers(x, r.objective, node.depth, round, root, &node);
   if (root) {
     ageCuts(r);
-    const std::vector<std::size_t> chosen = select(cand, x);
-    for (std::size_t k : chosen) {
+    const std::vector<std::size_t> chosen = select(cand, x, true, opt.max_cuts_per_round);
+    // implied bound cuts: two terms each, no parallelism test (cuts on the same
+    // binary with large coefficients are nearly parallel, yet each bounds another column)
+    const std::vector<std::size_t> chosen_implied = select(implied, x, false, kMaxImpliedBoundCutsPerRound);
+    for (std::size_t k : chosen)
       lp_.addRow(SparseRow{cand[k].cols, cand[k].vals}, cand[k].rhs, kInf, RowKind::kCut);
-      ++out.added;
-    }
-    out.root_cuts = !chosen.empty();
-    ctx_.stats.cuts_added += static_cast<std::int64_t>(chosen.size());
+    for (std::size_t k : chosen_implied)
+      lp_.addRow(SparseRow{implied[k].cols, implied[k].vals}, implied[k].rhs, kInf, RowKind::kCut);
+    const std::size_t added = chosen.size() + chosen_implied.size();
+    out.added += static_cast<int>(added);
+    out.root_cuts = added > 0;
+    ctx_.stats.cuts_added += static_cast<std::int64_t>(added);
+    std::size_t chosen_gmi = 0;
+    for (std::size_t k : chosen) chosen_gmi += k < n_gmi ? 1 : 0;
+    ctx_.log(fmt::format(
+        "root cut round {}: bound {:.10g}; candidates / added: gmi {} / {}, cover and c-MIR {} / {}, implied "
+        "bound {} / {}",
+        round, ctx_.toModel(r.objective), n_gmi, chosen_gmi, cand.size() - n_gmi, chosen.size() - chosen_gmi,
+        implied.size(), chosen_implied.size()));
   }
   return out;
 }
 
-std::vector<std::size_t> CutPool::select(const std::vector<Cut>& cand, const std::vector<double>& x) const {
+std::vector<std::size_t> CutPool::select(const std::vector<Cut>& cand, const std::vector<double>& x,
+                                         bool check_parallelism, int max_cuts) const {
   const MipSolver::Options& opt = ctx_.opt;
   std::vector<std::pair<double, std::size_t>> eff;
   for (std::size_t k = 0; k < cand.size(); ++k) {
@@ -61,6 +108,7 @@ std::vector<std::size_t> CutPool::select(const std::vector<Cut>& cand, const std
     nc = std::sqrt(nc);
     bool parallel = false;
     for (std::size_t q : chosen) {
+      if (!check_parallelism) break;
       const Cut& o = cand[q];
       for (std::size_t e = 0; e < o.cols.size(); ++e) dense[o.cols[e]] = o.vals[e];
       double dot = 0.0, no = 0.0;
@@ -73,7 +121,7 @@ std::vector<std::size_t> CutPool::select(const std::vector<Cut>& cand, const std
       }
     }
     if (!parallel) chosen.push_back(k);
-    if (static_cast<int>(chosen.size()) >= opt.max_cuts_per_round) break;
+    if (static_cast<int>(chosen.size()) >= max_cuts) break;
   }
   return chosen;
 }

@@ -18,12 +18,20 @@
 
 #include "mip/cuts.h"
 #include "mip/lp_relaxation.h"
+#include "mip/probing.h"
 #include "mip/search_types.h"
 
 namespace duet::milp::mip {
 
 /// Basic integer columns with min(f, 1 - f) below this are no Gomory candidates.
 inline constexpr double kGomoryMinFractionality = 0.01;
+
+/// Implied bound cuts (probing) added per root round at most.
+inline constexpr int kMaxImpliedBoundCutsPerRound = 500;
+
+/// Implied bound cuts added at one tree node (per round) at most, and in the whole tree.
+inline constexpr int kMaxImpliedBoundCutsPerNode = 20;
+inline constexpr int kMaxTreeImpliedBoundCuts = 2000;
 
 /// Generic cuts may have max_cut_density * n + this many entries.
 inline constexpr int kCutLengthSlack = 10;
@@ -34,8 +42,11 @@ class CutPool {
 
   /// Takes the model rows from the freshly loaded LP (before any cut) and the
   /// implied column bounds of presolve (used only for c-MIR's bound
-  /// substitution), and finds the variable bounds for aggregated c-MIR.
-  void init(std::vector<double> implied_lb, std::vector<double> implied_ub);
+  /// substitution) and probing's implied bounds (separated as cuts at the
+  /// root), and finds the variable bounds for aggregated c-MIR (two-term
+  /// rows first, then implied bounds of the form x <= c y or x >= c y).
+  void init(std::vector<double> implied_lb, std::vector<double> implied_ub,
+            std::vector<ImpliedBound> probed = {});
 
   struct RoundResult {
     int added = 0;           ///< rows added to the LP (generic cuts and handler rows)
@@ -49,10 +60,14 @@ class CutPool {
  private:
   int gomoryCuts(const LpResult& r, std::vector<Cut>& out);
   void coverAndMirCuts(const std::vector<double>& x, std::vector<Cut>& out);
+  /// Violated implied bound cuts of probing.
+  void impliedBoundCuts(const std::vector<double>& x, std::vector<Cut>& out) const;
   /// The handlers' separate(); local rows of a tree node go to node->local_rows.
   int separateHandlers(const std::vector<double>& x, double obj, int depth, int round, bool root, Node* node);
-  /// Indices of the candidates to add, best efficacy first.
-  std::vector<std::size_t> select(const std::vector<Cut>& cand, const std::vector<double>& x) const;
+  /// Indices of the candidates to add, best efficacy first, at most max_cuts
+  /// (with check_parallelism: none nearly parallel to one chosen before).
+  std::vector<std::size_t> select(const std::vector<Cut>& cand, const std::vector<double>& x,
+                                  bool check_parallelism, int max_cuts) const;
   void ageCuts(const LpResult& r);
   int maxCutLength() const { return static_cast<int>(ctx_.opt.max_cut_density * ctx_.n) + kCutLengthSlack; }
 
@@ -65,6 +80,8 @@ class CutPool {
   std::vector<SparseRow> model_rows_;
   std::vector<double> model_lower_, model_upper_;
   std::vector<VariableBound> vlb_, vub_;
+  std::vector<ImpliedBound> probed_;
+  int tree_implied_added_ = 0;  ///< implied bound cuts added at tree nodes so far
 };
 
 }  // namespace duet::milp::mip

@@ -40,15 +40,15 @@ int LpRelaxation::addRow(const SparseRow& r, double lo, double up, RowKind kind)
   return i;
 }
 
-void LpRelaxation::addGlobalRow(const ConstraintRow& r) {
+void LpRelaxation::addGlobalRow(const ConstraintRow& r, RowKind kind) {
   if (num_local_ > 0) {
     // keep local rows at the end of the LP
     auto keep = local_rows_;
     removeLocalRows();
-    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::kLazy);
+    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, kind);
     installLocalRows(keep);
   } else {
-    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, RowKind::kLazy);
+    addRow(SparseRow{r.cols, r.values}, r.lower, r.upper, kind);
   }
 }
 

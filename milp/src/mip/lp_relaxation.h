@@ -41,8 +41,8 @@ class LpRelaxation {
 
   /// Appends a row to the LP and the mirror; returns its LP index.
   int addRow(const SparseRow& r, double lo, double up, RowKind kind);
-  /// Appends a global lazy row, before the local rows.
-  void addGlobalRow(const ConstraintRow& r);
+  /// Appends a global row (a lazy row unless told), before the local rows.
+  void addGlobalRow(const ConstraintRow& r, RowKind kind = RowKind::kLazy);
   /// Sets the columns whose bounds differ from the LP's.
   void setBounds(const std::vector<double>& lb, const std::vector<double>& ub);
   void setColBounds(int j, double lb, double ub) { lp_.setColBounds(j, lb, ub); }

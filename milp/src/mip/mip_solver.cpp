@@ -21,6 +21,7 @@
 #include "mip/node_queue.h"
 #include "mip/presolve.h"
 #include "mip/primal_heuristics.h"
+#include "mip/probing.h"
 #include "mip/search_types.h"
 
 namespace duet::milp {
@@ -94,6 +95,9 @@ class Search {
   void buildWork();
   /// Presolve and integer bound rounding; false when the model is infeasible.
   bool presolveAndRoundBounds();
+  /// Probing on the binaries: fixings into the global bounds, implied bounds
+  /// for the cut pool; false when the model is infeasible.
+  bool probe();
   /// Objective integrality, rows over integer columns, locks, column lengths.
   void analyseColumns();
   void loadLp();
@@ -141,8 +145,9 @@ class Search {
   mip::PrimalHeuristics heur_;
   mip::NodeQueue queue_;
 
-  std::vector<double> implied_lb_, implied_ub_;  ///< presolve's implied bounds (for the cut pool)
-  std::vector<int> change_pos_;                  ///< scratch of childChanges, -1 everywhere between calls
+  std::vector<double> implied_lb_, implied_ub_;   ///< presolve's implied bounds (for the cut pool)
+  std::vector<mip::ImpliedBound> probed_bounds_;  ///< probing's implied bounds (for the cut pool)
+  std::vector<int> change_pos_;                   ///< scratch of childChanges, -1 everywhere between calls
   double unresolved_bound_ = kInf;  ///< smallest LP bound of a node given up for numerical reasons
   double last_log_ = -1e30;
   double current_bound_ = -kInf;
@@ -212,6 +217,26 @@ bool Search::presolveAndRoundBounds() {
   return true;
 }
 
+bool Search::probe() {
+  if (!ctx_.opt.probing) return true;
+  mip::ProbingOptions po;
+  po.feasibility_tol = ctx_.opt.feasibility_tol;
+  const double t0 = ctx_.elapsed();
+  mip::ProbingResult pr = mip::probeBinaries(ctx_.work, ctx_.glb, ctx_.gub, ctx_.is_int, po, ctx_.term);
+  ctx_.log(fmt::format("probing: {} binaries, {} fixed, {} implied bounds, {:.2f} s{}", pr.probed,
+                       pr.fixed_to_zero.size() + pr.fixed_to_one.size(), pr.implied.size(),
+                       ctx_.elapsed() - t0, pr.infeasible ? ", infeasible" : ""));
+  if (pr.infeasible) return false;
+  for (int j : pr.fixed_to_zero) ctx_.glb[j] = ctx_.gub[j] = 0.0;
+  for (int j : pr.fixed_to_one) ctx_.glb[j] = ctx_.gub[j] = 1.0;
+  ctx_.work.col_lower = ctx_.glb;
+  ctx_.work.col_upper = ctx_.gub;
+  for (int j : pr.fixed_to_zero) implied_lb_[j] = implied_ub_[j] = 0.0;
+  for (int j : pr.fixed_to_one) implied_lb_[j] = implied_ub_[j] = 1.0;
+  probed_bounds_ = std::move(pr.implied);
+  return true;
+}
+
 void Search::analyseColumns() {
   const LpModel& work = ctx_.work;
   const LpModel& orig = ctx_.orig;
@@ -253,7 +278,7 @@ void Search::loadLp() {
                          sb.row_status.size() == static_cast<std::size_t>(ctx_.work.numRows()) &&
                          ctx_.stats.presolve_removed_rows == 0;
   lp_.load(use_start ? &sb : nullptr);
-  cuts_.init(implied_lb_, implied_ub_);
+  cuts_.init(implied_lb_, implied_ub_, std::move(probed_bounds_));
 }
 
 // =====================================================================
@@ -306,7 +331,11 @@ Search::NodeOutcome Search::splitUnsolved(const Node& node, std::vector<Node>& c
 bool Search::integralPoint(Node& node, const LpResult& r, NodeLoop& loop) {
   RowList local_new;
   bool added = false;
-  heur_.tryCandidate(r.solution.x, CandidateSource::kLp, node.depth, &local_new, &added);
+  // integer columns just outside their bounds (LP tolerance) are taken at the bound
+  std::vector<double> x = r.solution.x;
+  for (int j = 0; j < ctx_.n; ++j)
+    if (ctx_.is_int[j]) x[j] = std::clamp(x[j], lp_.lower()[j], lp_.upper()[j]);
+  heur_.tryCandidate(x, CandidateSource::kLp, node.depth, &local_new, &added);
   if (!local_new.empty()) {
     auto rows_copy = std::make_shared<RowList>(node.local_rows ? *node.local_rows : RowList{});
     rows_copy->insert(rows_copy->end(), local_new.begin(), local_new.end());
@@ -506,10 +535,14 @@ Search::NodeOutcome Search::processNode(Node& node, bool warm_continue, std::vec
       ctx_.stats.root_bound =
           ctx_.toModel(node.bound);  // best root LP bound (the cut cleanup may lower the LP)
     if (r.objective >= inc_.cutoff()) return NodeOutcome::kPruned;
+    // an integer column a little outside its (node) bounds, within the LP's
+    // tolerance, is not fractional: no branch would exclude its value
     std::vector<int> frac;
-    for (int j = 0; j < ctx_.n; ++j)
-      if (ctx_.is_int[j] && std::abs(r.solution.x[j] - std::round(r.solution.x[j])) > opt.integrality_tol)
-        frac.push_back(j);
+    for (int j = 0; j < ctx_.n; ++j) {
+      if (!ctx_.is_int[j]) continue;
+      const double v = std::clamp(r.solution.x[j], lp_.lower()[j], lp_.upper()[j]);
+      if (std::abs(v - std::round(v)) > opt.integrality_tol) frac.push_back(j);
+    }
     if (frac.empty()) {
       if (integralPoint(node, r, loop)) continue;
       return NodeOutcome::kPruned;
@@ -641,6 +674,7 @@ MipResult Search::run() {
     inc_.setExternalCutoff(ctx_.sense * ctx_.opt.objective_cutoff);
   logHeader();
   if (!presolveAndRoundBounds()) return finish(MipStatus::kInfeasible);
+  if (!probe()) return finish(MipStatus::kInfeasible);
   analyseColumns();
   loadLp();
   if (!ctx_.opt.start_solution.empty())

@@ -152,6 +152,9 @@ class MipSolver {
     bool mir_cuts = true;             ///< c-MIR on single model rows
     bool aggregated_mir_cuts = true;  ///< c-MIR on aggregated rows with variable-bound substitution
     int mir_max_aggregation = 5;      ///< rows per aggregation at most (aggregated c-MIR)
+    /// Probing on the binary columns at the root (fixings, implied bound cuts
+    /// and variable bounds for c-MIR; see milp/src/mip/probing.h).
+    bool probing = true;
     int max_gomory_per_round = 100;
     int max_cuts_per_round = 50;      ///< generic cuts added per round at most
     double max_cut_density = 0.3;     ///< generic cuts with more than this * n + 10 entries are dropped
