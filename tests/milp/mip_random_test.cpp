@@ -297,6 +297,22 @@ TEST_CASE("random general integers with negative bounds match brute force", "[mi
   for (int t = 0; t < 80; ++t) checkAgainstBruteForce(randomGeneral(rng, t % 3 == 0), quiet(), t);
 }
 
+TEST_CASE("with probing on, random models match brute force", "[milp][mip]") {
+  // Probing is off by default (MipSolver::Options::probing); this runs the
+  // solver with it on models with binaries (knapsacks, set covers, assignments,
+  // general integers with binaries among them).
+  std::mt19937 rng(16);
+  MipSolver::Options opt = quiet();
+  opt.probing = true;
+  for (int t = 0; t < 60; ++t) {
+    const LpModel m = t % 4 == 0   ? randomKnapsack(rng)
+                      : t % 4 == 1 ? randomSetCover(rng)
+                      : t % 4 == 2 ? randomAssignment(rng)
+                                   : randomGeneral(rng, t % 8 == 3);
+    checkAgainstBruteForce(m, opt, t);
+  }
+}
+
 TEST_CASE("options variants give the same optima", "[milp][mip]") {
   std::mt19937 rng(15);
   MipSolver::Options plain;
