@@ -107,8 +107,6 @@ struct DualSimplex::Impl {
   std::vector<int> head;         // variable basic at each position
   std::vector<VarStatus> state;  // per variable
   std::vector<double> x, d, dse;
-  std::vector<double> pdevex;  // primal Devex weights, per variable (reference framework: primalLoop's start)
-  bool cold_start = true;      // the current solve() started from no usable basis (run(warm = false))
   bool have_basis = false;
   detail::BasisFactor lu;
   // lu (with its etas) factorises the basis in `head` of the current scaled
@@ -575,12 +573,13 @@ struct DualSimplex::Impl {
     return true;
   }
 
-  void perturbCosts() {
+  // cold: the solve started from no usable basis (run(warm = false)).
+  void perturbCosts(bool cold) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     double cmax = 0.0;
     for (int j = 0; j < n; ++j) cmax = std::max(cmax, std::abs(cost[j]));
     const double base =
-        (cold_start ? kPerturbBaseCold : kPerturbBase) * std::max(1.0, std::min(cmax, kPerturbCostCap));
+        (cold ? kPerturbBaseCold : kPerturbBase) * std::max(1.0, std::min(cmax, kPerturbCostCap));
     for (int j = 0; j < n; ++j) {
       if (lo[j] == up[j]) continue;
       const double xi = (base + kPerturbRelative * std::abs(cost[j])) * (1.0 + u(rng));
@@ -961,14 +960,14 @@ struct DualSimplex::Impl {
   // Pricing (Devex, Forrest-Goldfarb's approximation of primal steepest edge):
   // among the variables with a dual infeasibility above dual_feasibility_tol (in
   // the model's units while `strict`), the one with the largest
-  // infeasibility^2 / weight; -1 if none.
-  [[nodiscard]] int primalPricing() const {
+  // infeasibility^2 / weight (devex, per variable); -1 if none.
+  [[nodiscard]] int primalPricing(const std::vector<double>& devex) const {
     int q = -1;
     double best = 0.0;
     for (int j = 0; j < n + m; ++j) {
       const double inf = dualInfeasibility(j);
       if ((strict ? inf * dmul[j] : inf) <= opt.dual_feasibility_tol) continue;
-      const double score = inf * inf / pdevex[j];
+      const double score = inf * inf / devex[j];
       if (score > best) {
         best = score;
         q = j;
@@ -1024,8 +1023,8 @@ struct DualSimplex::Impl {
   // Update: the entering variable q moves by dir * t and enters at position r;
   // the leaving one goes to the bound it reached; the reduced costs follow the
   // pivot row (BTRAN of e_r). False if the periodic refactorisation fails.
-  [[nodiscard]] bool primalPivot(const std::vector<double>& alpha, std::vector<double>& rho, int r, int q,
-                                 double dir, double t) {
+  [[nodiscard]] bool primalPivot(const std::vector<double>& alpha, std::vector<double>& rho,
+                                 std::vector<double>& devex, int r, int q, double dir, double t) {
     const int pv = head[r];
     const bool to_lower = -dir * alpha[r] < 0.0;
     for (int p = 0; p < m; ++p)
@@ -1043,13 +1042,13 @@ struct DualSimplex::Impl {
     d[pv] = -theta_d;
     // Devex: w_j = max(w_j, (alpha_rj / alpha_rq)^2 w_q) along the pivot row,
     // and the leaving variable max(w_q / alpha_rq^2, 1).
-    const double wq = pdevex[q];
+    const double wq = devex[q];
     for (int j : row_nz) {
       if (state[j] == VarStatus::kBasic || j == q) continue;
       const double ratio = row_alpha[j] / alpha[r];
-      pdevex[j] = std::max(pdevex[j], ratio * ratio * wq);
+      devex[j] = std::max(devex[j], ratio * ratio * wq);
     }
-    pdevex[pv] = std::max(wq / (alpha[r] * alpha[r]), kDevexReferenceWeight);
+    devex[pv] = std::max(wq / (alpha[r] * alpha[r]), kDevexReferenceWeight);
     head[r] = q;
     state[q] = VarStatus::kBasic;
     state[pv] = to_lower ? VarStatus::kAtLower : VarStatus::kAtUpper;
@@ -1064,12 +1063,13 @@ struct DualSimplex::Impl {
   // Phase 2 from a primal feasible basis (working bounds, working costs).
   Outcome primalLoop() {
     std::vector<double> alpha(static_cast<std::size_t>(m)), rho(static_cast<std::size_t>(m));
-    pdevex.assign(static_cast<std::size_t>(n + m), kDevexReferenceWeight);
+    // Devex weights, reference framework: the nonbasic variables at this start
+    std::vector<double> devex(static_cast<std::size_t>(n + m), kDevexReferenceWeight);
     int retries = 0;
     while (true) {
       Outcome lim;
       if (limitHit(lim)) return lim;
-      const int q = primalPricing();
+      const int q = primalPricing(devex);
       if (q < 0) return Outcome::kOptimal;
       const double dir = d[q] < 0.0 ? 1.0 : -1.0;  // x_q increases (+1) or decreases (-1)
       std::fill(alpha.begin(), alpha.end(), 0.0);
@@ -1099,7 +1099,7 @@ struct DualSimplex::Impl {
         ++iter;
         continue;
       }
-      if (!primalPivot(alpha, rho, r, q, dir, t)) return Outcome::kNumericalError;
+      if (!primalPivot(alpha, rho, devex, r, q, dir, t)) return Outcome::kNumericalError;
     }
   }
 
@@ -1209,7 +1209,6 @@ struct DualSimplex::Impl {
 
   // Full solve on the current basis. Fills farkas / ray on infeasible / unbounded.
   Outcome run(bool warm) {
-    cold_start = !warm;
     wcost = cost;
     lo = lo0;
     up = up0;
@@ -1260,10 +1259,10 @@ struct DualSimplex::Impl {
         bool dual_feasible = false;
         out = dualPhase1(dual_feasible);
         if (out != Outcome::kOptimal) return out;
-        if (!dual_feasible) return feasibilityThenPrimal();
+        if (!dual_feasible) return feasibilityThenPrimal(!warm);
       }
       phase = "dual2";
-      if (opt.perturbation) perturbCosts();
+      if (opt.perturbation) perturbCosts(!warm);
       out = dualLoop();
       if (!artificial) break;
       const bool binding = atArtificialBound();
@@ -1292,13 +1291,13 @@ struct DualSimplex::Impl {
 
   // The problem is dual infeasible: find a primal feasible point with zero
   // costs (dual simplex), then run the primal simplex on the true costs.
-  Outcome feasibilityThenPrimal() {
+  Outcome feasibilityThenPrimal(bool cold) {
     phase = "feasibility";
     std::fill(wcost.begin(), wcost.end(), 0.0);
     useTrueBounds();
     computePrimal();
     computeDual();
-    if (opt.perturbation) perturbCosts();
+    if (opt.perturbation) perturbCosts(cold);
     Outcome out = dualLoop();
     if (out != Outcome::kOptimal) return out;
     wcost = cost;
